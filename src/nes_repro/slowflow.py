@@ -237,13 +237,24 @@ def rho0_U(a: complex, b: complex, mu: float) -> float:
     )
 
 
-def rho0_U_numeric(a: complex, b: complex, mu: float, alpha: float) -> float:
-    """``rho^U_0`` by root finding on ``f_s(s^U) = 0``: a fixed point sits at ``s^U``."""
+def rho0_U_numeric(a: complex, b: complex, mu: float, alpha: float, n_scan: int = 400) -> float:
+    """``rho^U_0`` by root finding on ``s^e_2(rho) = s^U`` (Brent, bracket from a scan).
+
+    The scan runs over ``rho`` in ``[rho^S - 20 (1 + |rho^S|), rho^S)``.  Returns ``nan``
+    when ``s^e_2 > s^U`` on the whole range (``mu > mu*``: the limit is then ``rho^S``).
+    """
     sU = s_up(mu, alpha)
-    # On the manifold, f is linear in rho: f = (rho - a_R) H(s) - g(s).
-    g = float((b.real * np.cos(critical_manifold_phase(sU, mu, alpha))
-               - b.imag * np.sin(critical_manifold_phase(sU, mu, alpha))) * sU)
-    return a.real + g / float(critical_manifold(sU, mu, alpha))
+    rS = rho_S(a, b, mu)
+
+    def F(rho: float) -> float:
+        return fixed_points(rho, a, b, mu, alpha)[1] - sU
+
+    grid = np.linspace(rS - 20.0 * (1.0 + abs(rS)), rS - 1e-9 * (1.0 + abs(rS)), n_scan)
+    vals = np.array([F(x) for x in grid])
+    for i in range(n_scan - 1, 0, -1):  # the crossing closest to rho^S
+        if np.isfinite(vals[i]) and np.isfinite(vals[i - 1]) and vals[i] * vals[i - 1] <= 0:
+            return float(brentq(F, grid[i - 1], grid[i], xtol=1e-13))
+    return math.nan
 
 
 def trivial_solution_stable(rho: float, a: complex, b: complex, mu: float, eps: float) -> bool:
