@@ -48,6 +48,7 @@ __all__ = [
     "rho_eps_U_asymptotic",
     "mu_eps_opt",
     "mu_eps_opt_asymptotic",
+    "drho_dmu",
 ]
 
 
@@ -414,3 +415,35 @@ def mu_eps_opt_asymptotic(
     d1 = (_rho1(a, b, m0 + h, alpha) - _rho1(a, b, m0 - h, alpha)) / (2 * h)
     d2 = (rho0_U(a, b, m0 + h) - 2 * rho0_U(a, b, m0) + rho0_U(a, b, m0 - h)) / h**2
     return m0 - eps ** (2.0 / 3.0) * d1 / d2
+
+
+def drho_dmu(
+    a: complex, b: complex, mu: float, alpha: float, eps: float, h: float = 1e-6
+) -> float:
+    """Slope ``d rho^U_eps / d mu`` by implicit differentiation of eq:defNewrhoml.
+
+    With ``F(rho, mu) = f1(rho, mu) - f2(mu) - f3(rho, mu)`` (``f1 = H(s^e_2)``,
+    ``f2 = H(s^LF)``, ``f3 = K^inf eps^(2/3)``), ``d rho/d mu = -F_mu / F_rho``, i.e.
+    ``(d_mu f2 + d_mu f3 - d_mu f1) / (d_rho f1 - d_rho f3)``.  The printed eq:drho1 has
+    ``d_mu`` in the denominator (docs/errata.md).  Partial derivatives by centred
+    differences of step ``h``.
+    """
+    rho = rho_eps_U(a, b, mu, alpha, eps)
+    e23 = eps ** (2.0 / 3.0)
+
+    def f1(r, m):
+        return float(critical_manifold(_s_e2(r, a, b, m, alpha), m, alpha))
+
+    def f2(m):
+        return fold_points(m, alpha)["r_LF"]
+
+    def f3(r, m):
+        return fold_scaling(r, a, b, m, alpha, eps).Kinf * e23
+
+    d = lambda g: (g(+h) - g(-h)) / (2 * h)  # noqa: E731
+    f1_mu = d(lambda x: f1(rho, mu + x))
+    f3_mu = d(lambda x: f3(rho, mu + x))
+    f2_mu = d(lambda x: f2(mu + x))
+    f1_rho = d(lambda x: f1(rho + x, mu))
+    f3_rho = d(lambda x: f3(rho + x, mu))
+    return (f2_mu + f3_mu - f1_mu) / (f1_rho - f3_rho)

@@ -1,0 +1,20 @@
+import pytest
+
+from nes_repro.model import wing_nes, wing_primary
+from nes_repro.reduction import hopf_point, reduce_system
+
+
+@pytest.fixture(scope="session")
+def wing():
+    return wing_primary()
+
+
+@pytest.fixture(scope="session")
+def theta_hopf(wing):
+    return hopf_point(wing)
+
+
+@pytest.fixture(scope="session")
+def wing_red(wing, theta_hopf):
+    """Reduction of the wing with the NES of Fig. 5 (zeta_h = 0.25, eps = 0.005)."""
+    return reduce_system(wing, wing_nes(0.005, 0.25), theta_hopf)

@@ -1,0 +1,94 @@
+import numpy as np
+import pytest
+
+from nes_repro.model import PrimaryStructure, ParameterError, wing_nes, wing_primary
+from nes_repro.reduction import (
+    coupling_matrices,
+    critical_eigenpair,
+    growth_rate,
+    hopf_point,
+    printed_a_b,
+    reduce_system,
+)
+
+
+def test_hopf_point_of_the_wing(theta_hopf, wing):
+    # paper, section 6: Theta_Hopf = 0.933
+    assert theta_hopf == pytest.approx(0.933, abs=5e-4)
+    assert abs(growth_rate(wing, theta_hopf)) < 1e-12
+    assert growth_rate(wing, theta_hopf - 1e-3) < 0 < growth_rate(wing, theta_hopf + 1e-3)
+
+
+def test_biorthogonality_plain_transpose(wing, theta_hopf):
+    lam, r1, l1 = critical_eigenpair(wing, theta_hopf)
+    from nes_repro.model import state_matrix
+
+    D = state_matrix(wing, theta_hopf)
+    assert lam.imag > 0
+    np.testing.assert_allclose(D @ r1, lam * r1, atol=1e-12)
+    np.testing.assert_allclose(l1 @ D, lam * l1, atol=1e-12)
+    assert l1 @ r1 == pytest.approx(1.0, abs=1e-12)
+    # plain transpose, not Hermitian: l1^T conj(r1) = 0 (biorthogonal to the conjugate mode)
+    assert abs(l1 @ np.conj(r1)) < 1e-12
+
+
+def test_a_b_independent_of_eigenvector_scaling(wing_red):
+    # rescaling r1 -> c r1, l1 -> l1/c leaves a and b unchanged
+    red = wing_red
+    D1, D2, D3 = coupling_matrices(red.primary, red.nes, red.sigma_hopf)
+    c = 0.3 - 2.1j
+    r1, l1 = c * red.r1, red.l1 / c
+    n = red.primary.n_dof
+    from nes_repro.model import mass_normalised_matrices
+
+    C, K = mass_normalised_matrices(red.primary, red.sigma_hopf)
+    kappa = (red.nes.A @ K @ r1[:n] + red.nes.A @ C @ r1[n:]) / red.omega**2
+    a = -(l1 @ D1 @ r1) / red.omega
+    b = kappa * (-1j * (l1 @ D2) / red.omega + l1 @ D3)
+    assert a == pytest.approx(red.a, rel=1e-12)
+    assert b == pytest.approx(red.b, rel=1e-12)
+
+
+def test_b_equals_j_a_identity(wing_red):
+    # At the Hopf point (K + lambda C) r^U = -lambda^2 r^U = omega^2 r^U, so kappa = A r^U
+    # and b = j a for any attachment; a structural check of the derivation.
+    n = wing_red.primary.n_dof
+    assert wing_red.kappa == pytest.approx(wing_red.nes.A @ wing_red.r1[:n], rel=1e-10)
+    assert wing_red.b == pytest.approx(1j * wing_red.a, rel=1e-10)
+
+
+def test_printed_a_b_differ_by_omega_factors(wing_red):
+    a_p, b_p = printed_a_b(wing_red)
+    assert a_p == pytest.approx(wing_red.a * wing_red.omega, rel=1e-12)
+    # printed b misses 1/omega on the D2 term and 1/omega on the whole (1/omega^2 vs ^3)
+    assert abs(b_p - wing_red.b) > 1e-3
+
+
+def test_mu_alpha_and_rho_inverse(wing_red):
+    assert wing_red.mu == pytest.approx(0.25 / wing_red.omega)
+    assert wing_red.alpha == pytest.approx(5.0 / wing_red.omega**2)
+    for rho in (0.5, 1.8, 4.0):
+        th = wing_red.sigma(rho)
+        assert wing_red.rho(th) == pytest.approx(rho, rel=1e-10)
+
+
+def test_omega_equals_imaginary_part_at_hopf(wing_red, wing):
+    lam = critical_eigenpair(wing, wing_red.sigma_hopf)[0]
+    assert wing_red.omega == pytest.approx(lam.imag, rel=1e-14)
+    assert 0.5 < wing_red.omega < 1.0
+
+
+def test_non_hopf_and_stable_systems_rejected():
+    stable = PrimaryStructure(
+        mass=np.eye(1), damping=(np.array([[0.1]]),), stiffness=(np.array([[1.0]]),),
+        sigma_range=(0.0, 1.0),
+    )
+    with pytest.raises(ParameterError, match="no instability"):
+        hopf_point(stable)
+    # divergence: stiffness 1 - 2 sigma crosses zero, a real eigenvalue goes unstable
+    divergence = PrimaryStructure(
+        mass=np.eye(1), damping=(np.array([[0.1]]),),
+        stiffness=(np.array([[1.0]]), np.array([[-2.0]])), sigma_range=(0.0, 1.0),
+    )
+    with pytest.raises(ParameterError, match="not a Hopf"):
+        hopf_point(divergence)
