@@ -172,9 +172,11 @@ def _arrow(
     lw: float = 1.0,
     scale: float = 11.0,
     color: str = "k",
+    zorder: float = 4.0,
 ) -> None:
     """Straight arrow ``start -> end``, or an arrow along ``path``."""
-    kw = {"arrowstyle": style, "mutation_scale": scale, "lw": lw, "color": color}
+    kw = {"arrowstyle": style, "mutation_scale": scale, "lw": lw, "color": color,
+          "zorder": zorder}
     if path is not None:
         patch = FancyArrowPatch(path=path, **kw)
     else:
@@ -285,11 +287,12 @@ def make_figure() -> Figure:
     yc = (_R_TORSION + 0.18) * np.sin(np.radians(58.0))
     ax.text(xc, yc, r"$C_\varphi$", ha="left", va="center", **_TEXT_KW)
 
-    # pitch phi (positive nose-up = clockwise here), arc about B on the nose side
+    # pitch phi (positive nose-up = clockwise here), arc about B on the nose side,
+    # passing behind the section
     r_phi = 1.62
     th = np.radians(np.linspace(199.0, 161.0, 40))
     _arrow(ax, None, path=Path(np.column_stack([_X_B + r_phi * np.cos(th),
-                                                r_phi * np.sin(th)])))
+                                                r_phi * np.sin(th)])), zorder=1.0)
     ax.text(_X_B + r_phi * np.cos(np.radians(158.0)) - 0.08,
             r_phi * np.sin(np.radians(158.0)) + 0.08, r"$\varphi$", ha="right",
             va="bottom", **_TEXT_KW)
