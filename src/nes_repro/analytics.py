@@ -163,8 +163,18 @@ def theta_rho_dataset(primary: PrimaryStructure, omega: float, sigma_hopf: float
 
     eps_values = np.asarray(eps_values, dtype=float)
     rhos = np.linspace(0.0, rho_max, n_rho)
-    sig = np.array([[sigma_of_rho(primary, r, e, omega, sigma_hopf) for r in rhos]
-                    for e in eps_values])
+
+    def inv(r: float, e: float) -> float:
+        try:
+            return sigma_of_rho(primary, r, e, omega, sigma_hopf)
+        except ParameterError:  # rho beyond the maximum of Re lambda_1 / (eps omega)
+            return math.nan
+
+    sig = np.array([[inv(r, e) for r in rhos] for e in eps_values])
+    if np.isnan(sig[-1, -1]):
+        raise ParameterError(
+            f"rho_max={rho_max} is not reached for eps={eps_values[-1]}: lower rho_max"
+        )
     # consistency: rho(sigma(rho)) = rho
     back = growth_rate(primary, float(sig[-1, -1])) / (eps_values[-1] * omega)
     if not math.isclose(back, rhos[-1], rel_tol=1e-8, abs_tol=1e-10):

@@ -189,6 +189,8 @@ class BatchResult:
         ``tau = slow_time_factor * t``.
     wall_s : float
         Wall-clock time of the kernel call.
+    kind : int
+        System kind code of the batch.
     """
 
     t: np.ndarray
@@ -204,6 +206,7 @@ class BatchResult:
     bound: np.ndarray
     slow_time_factor: np.ndarray
     wall_s: float
+    kind: int = -1
 
     @property
     def n_batch(self) -> int:
@@ -325,7 +328,7 @@ def integrate_batch(
     return BatchResult(
         t=out_t, y=out_y, amp=out_amp, env=out_env, peak=out_peak, status=status,
         t_stop=t_stop, n_valid=n_valid, r_max=r_max, dt=dt, bound=bound,
-        slow_time_factor=stf, wall_s=wall,
+        slow_time_factor=stf, wall_s=wall, kind=int(kind),
     )
 
 

@@ -1,0 +1,76 @@
+# Parameters of every paper figure (Bergeot 2021, JSV 503:116109).
+# Validated against workflow/schemas/config.schema.yaml before any job runs.
+
+wing:                     # eq:airfoilpar
+  zeta_x: 0.01
+  zeta_phi: 0.01
+  s_phi: 0.2
+  r_phi: 0.5
+  Omega: 0.5
+  eta: 0.4
+  gamma: 0.2
+
+nes:                      # eq:NESpar
+  m_h: 1.0
+  delta: -0.8
+  xi_h: 5.0
+  coupling: lagrangian    # B~ = A^T, docs/errata.md E1 ("paper_eq" keeps the printed sign)
+
+fig01:                    # eq:RealCMa, Fig. 1
+  mu: 0.25
+  alpha: 5.0
+  n_s: 600
+
+fig02:                    # eq:slowRealSlow3 vs eq:q1vAi1, Fig. 2
+  eps_hat: 0.01
+  q0: -1.0
+  v0: -0.5
+  v_end: 0.06             # integrate until v reaches this (past the singularity at 2.338 eps_hat^(2/3) = 0.0504)
+  dt: 0.01                # RK4 step in the normal form's fast time v/eps_hat
+
+fig04:                    # eq:airfiolnodim with cubic primary, Fig. 4
+  eps: 0.01
+  zeta_h: 0.3
+  xi_h: 4.0
+  xi_x: 4.0
+  xi_phi: 8.0
+  thetas: [0.94, 0.945, 0.97, 0.98]
+  t_end: 12000.0          # dimensionless wing time t
+  dt: 0.05
+  x0: 0.01                # initial heave (rescaled), other states zero
+
+fig05:                    # eq:slowRealSlow2 and eq:srAi1, Fig. 5
+  zeta_h: 0.25
+  eps: 0.005
+  theta: 0.95
+  s0: 0.15
+  r0: 0.04
+  delta0: 0.0             # initial phase difference (not given in the paper)
+  tau_end: 6.0            # slow time
+  dt: 0.02                # RK4 step in fast time T
+
+fig06:                    # eq:laidNES, eq:defNewrhoml, eq:mitlimEps and simulations, Fig. 6
+  eps: [0.001, 0.005, 0.02, 0.1]
+  zeta_h_for_alpha: 0.25  # only alpha = xi_h/omega^2 matters; mu is swept
+  n_mu_analytic: 200
+  n_mu_sim: 15
+  mu_margin: 0.001        # grids stay in [1e-3, 1 - 1e-3] / sqrt(3)
+  systems: [slow, full]
+  search:
+    rel_tol: 0.001        # bisection tolerance on rho (relative)
+    n_scan: 12            # coarse scan points
+    horizon_tau: 40.0     # slow-time horizon of each simulation
+    bound_factor: 10.0    # harmful when r > bound_factor * r_RF... see docs/engine.md
+    r_init: 0.01          # initial modal amplitude (small perturbation)
+    dt_slow: 0.05         # RK4 step, slow flow (fast time T)
+    dt_full: 0.05         # RK4 step, full-order (wing time t)
+
+fig07:                    # eq:rhodef, Fig. 7
+  eps: [0.001, 0.005, 0.02, 0.1]
+  rho_max: 3.0             # rho(Theta) peaks at 3.28 near Theta = 2 for eps = 0.1
+  n_rho: 200
+
+fig08:                    # eq:muopt0, eq:drho1, eq:muoptEpsAs, Fig. 8
+  eps_min: 0.0001
+  eps_max: 0.1
+  n_eps: 40

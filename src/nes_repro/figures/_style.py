@@ -1,0 +1,40 @@
+"""Shared figure helpers: colours of the paper's captions and deterministic PDF output."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+
+from matplotlib.figure import Figure
+
+#: Colours named in the captions.
+BLUE = "tab:blue"
+GREEN = "#00cc00"  # myGreen of the paper's preamble (0, 0.8, 0)
+ORANGE = "tab:orange"
+MAGENTA = "#ff00ff"  # myMagenta (1, 0, 1)
+RED = "tab:red"
+GRAY = "0.55"
+BLACK = "k"
+
+#: Metadata that make matplotlib's PDF output byte-identical between runs.
+PDF_METADATA = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": "nes-repro"}
+
+
+def new_figure(width: float, height: float) -> Figure:
+    """A Figure not registered with pyplot (no global state), constrained layout."""
+    return Figure(figsize=(width, height), layout="constrained")
+
+
+def save_pdf(fig: Figure, path: str) -> None:
+    """Write ``fig`` to ``path`` atomically (temp file + rename) with fixed metadata."""
+    directory = os.path.dirname(os.path.abspath(path))
+    os.makedirs(directory, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(suffix=".pdf", dir=directory)
+    os.close(fd)
+    try:
+        fig.savefig(tmp, format="pdf", metadata=PDF_METADATA)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise

@@ -1,0 +1,71 @@
+# Stage 2: analytic predictions (sections 4 and 5).
+
+
+rule critical_manifold:
+    input:
+        CORE_SRC,
+    output:
+        "results/analytics/critical_manifold_{which}.nc",
+    wildcard_constraints:
+        which="fig01|fig05",
+    log:
+        "logs/critical_manifold_{which}.log",
+    benchmark:
+        "benchmarks/results/critical_manifold_{which}.tsv"
+    script:
+        "../scripts/critical_manifold.py"
+
+
+rule analytic_limits:
+    input:
+        CORE_SRC,
+        model="results/model/wing_reduction.nc",
+    output:
+        "results/analytics/mitigation_limits.nc",
+    log:
+        "logs/analytic_limits.log",
+    benchmark:
+        "benchmarks/results/analytic_limits.tsv"
+    script:
+        "../scripts/analytic_limits.py"
+
+
+rule theta_rho:
+    input:
+        CORE_SRC,
+        model="results/model/wing_reduction.nc",
+    output:
+        "results/analytics/theta_rho.nc",
+    log:
+        "logs/theta_rho.log",
+    benchmark:
+        "benchmarks/results/theta_rho.tsv"
+    script:
+        "../scripts/theta_rho.py"
+
+
+rule optimal_damping:
+    input:
+        CORE_SRC,
+        model="results/model/wing_reduction.nc",
+    output:
+        "results/analytics/optimal_damping.nc",
+    log:
+        "logs/optimal_damping.log",
+    benchmark:
+        "benchmarks/results/optimal_damping.tsv"
+    script:
+        "../scripts/optimal_damping.py"
+
+
+rule scaling_law:
+    input:
+        CORE_SRC,
+    output:
+        "results/analytics/scaling_law_fig05.nc",
+    log:
+        "logs/scaling_law.log",
+    benchmark:
+        "benchmarks/results/scaling_law.tsv"
+    script:
+        "../scripts/scaling_law.py"

@@ -1,0 +1,38 @@
+# Shared definitions: config validation, figure list, library sources per stage.
+import glob
+
+from snakemake.utils import validate
+
+validate(config, schema="../schemas/config.schema.yaml")
+
+FIGURES = [
+    "fig01_critical_manifold",
+    "fig02_normal_form",
+    "fig03_wing_sketch",
+    "fig04_full_system_regimes",
+    "fig05_slow_flow_scaling_law",
+    "fig06_mitigation_limits",
+    "fig07_theta_vs_rho",
+    "fig08_optimal_damping",
+]
+
+PKG = "src/nes_repro"
+# Library modules each stage depends on: editing a formula reruns what uses it.
+CORE_SRC = [f"{PKG}/{m}.py" for m in ("__init__", "model", "reduction", "slowflow", "scaling", "analytics", "io")]
+ENGINE_SRC = CORE_SRC + [f"{PKG}/{m}.py" for m in ("systems", "integrate", "regimes", "limits", "jumps", "sweeps")]
+STYLE_SRC = [f"{PKG}/figures/__init__.py", f"{PKG}/figures/_style.py"]
+
+
+def fig_src(name):
+    return [f"{PKG}/figures/{name}.py"] + STYLE_SRC
+
+
+def eps_tag(e):
+    return f"{float(e):g}"
+
+
+SWEEP_FILES = [
+    f"results/sweeps/limits_{system}_eps{eps_tag(e)}.nc"
+    for system in config["fig06"]["systems"]
+    for e in config["fig06"]["eps"]
+]

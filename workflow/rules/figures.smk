@@ -1,0 +1,115 @@
+# Stage 4: one PDF per paper figure; each rule's inputs are exactly the data it plots.
+
+
+rule fig01_critical_manifold:
+    input:
+        fig_src("fig01_critical_manifold"),
+        cm="results/analytics/critical_manifold_fig01.nc",
+    output:
+        "figures/fig01_critical_manifold.pdf",
+    log:
+        "logs/fig01_critical_manifold.log",
+    benchmark:
+        "benchmarks/results/fig01_critical_manifold.tsv"
+    script:
+        "../scripts/fig01_critical_manifold.py"
+
+
+rule fig02_normal_form:
+    input:
+        fig_src("fig02_normal_form"),
+        nf="results/sims/normal_form.nc",
+    output:
+        "figures/fig02_normal_form.pdf",
+    log:
+        "logs/fig02_normal_form.log",
+    benchmark:
+        "benchmarks/results/fig02_normal_form.tsv"
+    script:
+        "../scripts/fig02_normal_form.py"
+
+
+rule fig03_wing_sketch:
+    input:
+        fig_src("fig03_wing_sketch"),
+    output:
+        "figures/fig03_wing_sketch.pdf",
+    log:
+        "logs/fig03_wing_sketch.log",
+    benchmark:
+        "benchmarks/results/fig03_wing_sketch.tsv"
+    script:
+        "../scripts/fig03_wing_sketch.py"
+
+
+rule fig04_full_system_regimes:
+    input:
+        fig_src("fig04_full_system_regimes"),
+        runs="results/sims/fig04_regimes.nc",
+    output:
+        "figures/fig04_full_system_regimes.pdf",
+    log:
+        "logs/fig04_full_system_regimes.log",
+    benchmark:
+        "benchmarks/results/fig04_full_system_regimes.tsv"
+    script:
+        "../scripts/fig04_full_system_regimes.py"
+
+
+rule fig05_slow_flow_scaling_law:
+    input:
+        fig_src("fig05_slow_flow_scaling_law"),
+        traj="results/sims/fig05_slow_flow.nc",
+        law="results/analytics/scaling_law_fig05.nc",
+        cm="results/analytics/critical_manifold_fig05.nc",
+    output:
+        "figures/fig05_slow_flow_scaling_law.pdf",
+    log:
+        "logs/fig05_slow_flow_scaling_law.log",
+    benchmark:
+        "benchmarks/results/fig05_slow_flow_scaling_law.tsv"
+    script:
+        "../scripts/fig05_slow_flow_scaling_law.py"
+
+
+rule fig06_mitigation_limits:
+    input:
+        fig_src("fig06_mitigation_limits"),
+        limits="results/analytics/mitigation_limits.nc",
+        sweeps=SWEEP_FILES,
+    output:
+        "figures/fig06_mitigation_limits.pdf",
+    log:
+        "logs/fig06_mitigation_limits.log",
+    benchmark:
+        "benchmarks/results/fig06_mitigation_limits.tsv"
+    script:
+        "../scripts/fig06_mitigation_limits.py"
+
+
+rule fig07_theta_vs_rho:
+    input:
+        fig_src("fig07_theta_vs_rho"),
+        tr="results/analytics/theta_rho.nc",
+    output:
+        "figures/fig07_theta_vs_rho.pdf",
+    log:
+        "logs/fig07_theta_vs_rho.log",
+    benchmark:
+        "benchmarks/results/fig07_theta_vs_rho.tsv"
+    script:
+        "../scripts/fig07_theta_vs_rho.py"
+
+
+rule fig08_optimal_damping:
+    input:
+        fig_src("fig08_optimal_damping"),
+        od="results/analytics/optimal_damping.nc",
+    output:
+        "figures/fig08_optimal_damping.pdf",
+    log:
+        "logs/fig08_optimal_damping.log",
+    benchmark:
+        "benchmarks/results/fig08_optimal_damping.tsv"
+    script:
+        "../scripts/fig08_optimal_damping.py"

@@ -1,0 +1,14 @@
+# Stage 1: model set-up and modal reduction of the wing.
+
+
+rule model:
+    input:
+        CORE_SRC,
+    output:
+        "results/model/wing_reduction.nc",
+    log:
+        "logs/model.log",
+    benchmark:
+        "benchmarks/results/model.tsv"
+    script:
+        "../scripts/model.py"

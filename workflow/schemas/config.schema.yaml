@@ -1,0 +1,122 @@
+$schema: "http://json-schema.org/draft-07/schema#"
+description: nes-repro pipeline configuration (config/config.yaml)
+type: object
+additionalProperties: false
+definitions:
+  pos: {type: number, exclusiveMinimum: 0}
+  nonneg: {type: number, minimum: 0}
+  eps: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+  epslist:
+    type: array
+    minItems: 1
+    items: {$ref: "#/definitions/eps"}
+  mu: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5773502691896258}
+properties:
+  wing:
+    type: object
+    additionalProperties: false
+    required: [zeta_x, zeta_phi, s_phi, r_phi, Omega, eta, gamma]
+    properties:
+      zeta_x: {$ref: "#/definitions/nonneg"}
+      zeta_phi: {$ref: "#/definitions/nonneg"}
+      s_phi: {type: number}
+      r_phi: {$ref: "#/definitions/pos"}
+      Omega: {$ref: "#/definitions/pos"}
+      eta: {type: number}
+      gamma: {$ref: "#/definitions/pos"}
+  nes:
+    type: object
+    additionalProperties: false
+    required: [m_h, delta, xi_h, coupling]
+    properties:
+      m_h: {$ref: "#/definitions/pos"}
+      delta: {type: number}
+      xi_h: {$ref: "#/definitions/pos"}
+      coupling: {enum: [lagrangian, paper_eq]}
+  fig01:
+    type: object
+    additionalProperties: false
+    required: [mu, alpha, n_s]
+    properties:
+      mu: {$ref: "#/definitions/mu"}
+      alpha: {$ref: "#/definitions/pos"}
+      n_s: {type: integer, minimum: 10}
+  fig02:
+    type: object
+    additionalProperties: false
+    required: [eps_hat, q0, v0, v_end, dt]
+    properties:
+      eps_hat: {$ref: "#/definitions/pos"}
+      q0: {type: number}
+      v0: {type: number, exclusiveMaximum: 0}
+      v_end: {type: number}
+      dt: {$ref: "#/definitions/pos"}
+  fig04:
+    type: object
+    additionalProperties: false
+    required: [eps, zeta_h, xi_h, xi_x, xi_phi, thetas, t_end, dt, x0]
+    properties:
+      eps: {$ref: "#/definitions/eps"}
+      zeta_h: {$ref: "#/definitions/nonneg"}
+      xi_h: {$ref: "#/definitions/pos"}
+      xi_x: {$ref: "#/definitions/nonneg"}
+      xi_phi: {$ref: "#/definitions/nonneg"}
+      thetas: {type: array, minItems: 1, items: {$ref: "#/definitions/pos"}}
+      t_end: {$ref: "#/definitions/pos"}
+      dt: {$ref: "#/definitions/pos"}
+      x0: {$ref: "#/definitions/pos"}
+  fig05:
+    type: object
+    additionalProperties: false
+    required: [zeta_h, eps, theta, s0, r0, delta0, tau_end, dt]
+    properties:
+      zeta_h: {$ref: "#/definitions/pos"}
+      eps: {$ref: "#/definitions/eps"}
+      theta: {$ref: "#/definitions/pos"}
+      s0: {$ref: "#/definitions/pos"}
+      r0: {$ref: "#/definitions/pos"}
+      delta0: {type: number}
+      tau_end: {$ref: "#/definitions/pos"}
+      dt: {$ref: "#/definitions/pos"}
+  fig06:
+    type: object
+    additionalProperties: false
+    required: [eps, zeta_h_for_alpha, n_mu_analytic, n_mu_sim, mu_margin, systems, search]
+    properties:
+      eps: {$ref: "#/definitions/epslist"}
+      zeta_h_for_alpha: {$ref: "#/definitions/pos"}
+      n_mu_analytic: {type: integer, minimum: 2}
+      n_mu_sim: {type: integer, minimum: 1}
+      mu_margin: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5}
+      systems:
+        type: array
+        minItems: 1
+        items: {enum: [slow, full]}
+      search:
+        type: object
+        additionalProperties: false
+        properties:
+          rel_tol: {$ref: "#/definitions/pos"}
+          n_scan: {type: integer, minimum: 3}
+          horizon_tau: {$ref: "#/definitions/pos"}
+          bound_factor: {type: number, exclusiveMinimum: 1}
+          r_init: {$ref: "#/definitions/pos"}
+          dt_slow: {$ref: "#/definitions/pos"}
+          dt_full: {$ref: "#/definitions/pos"}
+  fig07:
+    type: object
+    additionalProperties: false
+    required: [eps, rho_max, n_rho]
+    properties:
+      eps: {$ref: "#/definitions/epslist"}
+      rho_max: {$ref: "#/definitions/pos"}
+      n_rho: {type: integer, minimum: 2}
+  fig08:
+    type: object
+    additionalProperties: false
+    required: [eps_min, eps_max, n_eps]
+    properties:
+      eps_min: {$ref: "#/definitions/eps"}
+      eps_max: {$ref: "#/definitions/eps"}
+      n_eps: {type: integer, minimum: 2}
+required: [wing, nes, fig01, fig02, fig04, fig05, fig06, fig07, fig08]

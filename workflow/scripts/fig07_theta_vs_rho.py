@@ -1,0 +1,9 @@
+"""Figure script: fig07_theta_vs_rho.pdf from its declared inputs (see workflow/rules/figures.smk)."""
+from nes_repro.figures._style import save_pdf
+from nes_repro.figures.fig07_theta_vs_rho import make_figure
+from nes_repro.io import read_dataset
+from nes_repro.pipeline import logged
+
+with logged(snakemake.log[0]):  # noqa: F821
+    fig = make_figure(read_dataset(snakemake.input.tr))  # noqa: F821
+    save_pdf(fig, snakemake.output[0])  # noqa: F821

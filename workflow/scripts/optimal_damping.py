@@ -1,0 +1,17 @@
+"""Fig. 8 data: mu^opt against eps (eq:muopt0, eq:drho1 + eq:defNewrhomlc, eq:muoptEpsAs)."""
+import numpy as np
+
+from nes_repro.analytics import optimal_damping_dataset
+from nes_repro.io import read_dataset
+from nes_repro.pipeline import logged, write_with_provenance
+
+cfg = snakemake.config  # noqa: F821
+with logged(snakemake.log[0]):  # noqa: F821
+    m = read_dataset(snakemake.input.model)  # noqa: F821
+    a = complex(float(m.a_re), float(m.a_im))
+    b = complex(float(m.b_re), float(m.b_im))
+    alpha = cfg["nes"]["xi_h"] / float(m.omega) ** 2
+    p = cfg["fig08"]
+    eps = np.geomspace(p["eps_min"], p["eps_max"], p["n_eps"])
+    ds = optimal_damping_dataset(a, b, alpha, eps, mu_margin=cfg["fig06"]["mu_margin"])
+    write_with_provenance(ds, snakemake.output[0], cfg, "fig08")  # noqa: F821

@@ -1,0 +1,10 @@
+"""Fig. 5 data: Airy scaling law s*(r) near the left fold (eq:srAi1) and r^LF, r^inf."""
+from nes_repro.analytics import airy_law_dataset
+from nes_repro.pipeline import logged, reduction_from_config, write_with_provenance
+
+cfg = snakemake.config  # noqa: F821
+with logged(snakemake.log[0]):  # noqa: F821
+    p = cfg["fig05"]
+    red = reduction_from_config(cfg, p["eps"], p["zeta_h"])
+    ds = airy_law_dataset(red, red.rho(p["theta"]))
+    write_with_provenance(ds, snakemake.output[0], cfg, "fig05")  # noqa: F821
