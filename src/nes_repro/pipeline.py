@@ -48,7 +48,7 @@ def reduction_from_config(cfg: dict[str, Any], eps: float, zeta_h: float,
 
 
 def write_with_provenance(ds: xr.Dataset, path: str, cfg: dict[str, Any],
-                          section: str | None = None) -> None:
+                          section: str | None = None, equation: str | None = None) -> None:
     """Attach the config (as JSON) and write ``ds`` atomically to netCDF.
 
     Parameters
@@ -59,6 +59,8 @@ def write_with_provenance(ds: xr.Dataset, path: str, cfg: dict[str, Any],
         The whole pipeline config; stored as ``attrs["config"]``.
     section : str, optional
         The config section the dataset was made from; stored as ``attrs["parameters"]``.
+    equation : str, optional
+        Paper equation label(s) the dataset implements.
     """
     from .io import write_dataset
 
@@ -67,7 +69,7 @@ def write_with_provenance(ds: xr.Dataset, path: str, cfg: dict[str, Any],
     if section is not None:
         ds.attrs["parameters"] = json.dumps(cfg.get(section, {}), sort_keys=True)
         ds.attrs["config_section"] = section
-    write_dataset(ds, path)
+    write_dataset(ds, path, equation=equation)
 
 
 @contextlib.contextmanager

@@ -263,7 +263,10 @@ def classify_response(
     G1, G3 = float(np.max(rw[thirds[0]])), float(np.max(rw[thirds[2]]))
     decay = A3 / A1 if A1 > 0 else nan
     m_r, m_s = modulation_depth(rw), modulation_depth(sw)
-    n_cyc, period, jump = count_cycles(tw, sw)
+    if max(m_r, m_s) >= criteria.periodic_modulation:
+        n_cyc, period, jump = count_cycles(tw, sw)
+    else:  # a constant envelope has no cycles (its ripple is not counted)
+        n_cyc, period, jump = 0, nan, nan
     stats = dict(r_mean=float(np.mean(rw)), r_max_window=float(np.max(rw)),
                  modulation_r=m_r, modulation_s=m_s, n_cycles=n_cyc, cycle_period=period,
                  jump_fraction=jump, decay_ratio=decay)

@@ -11,4 +11,4 @@ with logged(snakemake.log[0]):  # noqa: F821
     alpha = cfg["nes"]["xi_h"] / float(m.omega) ** 2
     p = cfg["fig06"]
     ds = analytic_limits_dataset(a, b, alpha, p["eps"], p["n_mu_analytic"], p["mu_margin"])
-    write_with_provenance(ds, snakemake.output[0], cfg, "fig06")  # noqa: F821
+    write_with_provenance(ds, snakemake.output[0], cfg, "fig06", "eq:laidNES, eq:defNewrhoml, eq:mitlimEps")  # noqa: F821

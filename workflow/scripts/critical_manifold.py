@@ -13,4 +13,4 @@ with logged(snakemake.log[0]):  # noqa: F821
         red = reduction_from_config(cfg, p["eps"], p["zeta_h"])
         mu, alpha, n = red.mu, red.alpha, 600
     ds = critical_manifold_dataset(mu, alpha, n)
-    write_with_provenance(ds, snakemake.output[0], cfg, which)  # noqa: F821
+    write_with_provenance(ds, snakemake.output[0], cfg, which, "eq:RealCMa, eq:rNrm, eq:N2")  # noqa: F821

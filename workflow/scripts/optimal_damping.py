@@ -12,6 +12,9 @@ with logged(snakemake.log[0]):  # noqa: F821
     b = complex(float(m.b_re), float(m.b_im))
     alpha = cfg["nes"]["xi_h"] / float(m.omega) ** 2
     p = cfg["fig08"]
-    eps = np.geomspace(p["eps_min"], p["eps_max"], p["n_eps"])
+    # half log-spaced (small eps, where mu^opt moves as eps^(2/3)), half linear (Fig. 8 axis)
+    n = p["n_eps"]
+    eps = np.unique(np.concatenate([np.geomspace(p["eps_min"], p["eps_max"], n // 2),
+                                    np.linspace(p["eps_min"], p["eps_max"], n - n // 2)]))
     ds = optimal_damping_dataset(a, b, alpha, eps, mu_margin=cfg["fig06"]["mu_margin"])
-    write_with_provenance(ds, snakemake.output[0], cfg, "fig08")  # noqa: F821
+    write_with_provenance(ds, snakemake.output[0], cfg, "fig08", "eq:muopt0, eq:drho1, eq:muoptEpsAs")  # noqa: F821

@@ -7,4 +7,4 @@ with logged(snakemake.log[0]):  # noqa: F821
     p = cfg["fig05"]
     red = reduction_from_config(cfg, p["eps"], p["zeta_h"])
     ds = airy_law_dataset(red, red.rho(p["theta"]))
-    write_with_provenance(ds, snakemake.output[0], cfg, "fig05")  # noqa: F821
+    write_with_provenance(ds, snakemake.output[0], cfg, "fig05", "eq:aa, eq:vepsh, eq:srAi1, eq:rinfty")  # noqa: F821

@@ -9,4 +9,4 @@ with logged(snakemake.log[0]):  # noqa: F821
     p = cfg["fig07"]
     ds = theta_rho_dataset(wing_from_config(cfg), float(m.omega), float(m.sigma_hopf),
                            p["eps"], p["rho_max"], p["n_rho"])
-    write_with_provenance(ds, snakemake.output[0], cfg, "fig07")  # noqa: F821
+    write_with_provenance(ds, snakemake.output[0], cfg, "fig07", "eq:rhodef")  # noqa: F821

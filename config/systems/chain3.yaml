@@ -1,0 +1,40 @@
+# Three-link chain (Ziegler-type triple pendulum) loaded by a tangential follower force P
+# at its free end: a classical non-conservative system that loses stability by flutter.
+# Rigid massless links of length l, point masses m at the three joints above the base,
+# rotational springs k at the hinges, absolute link angles theta_i.  Dimensionless with
+# m = l = k = 1 (time unit sqrt(m l^2 / k)); sigma = P l / k.
+#   M~_ij = 4 - max(i, j)                     (kinetic energy of the point masses)
+#   K~(P) = K_s - P (I - 1 e_3^T)            (hinge springs; follower-force work)
+#   C~    = c_e M~ + c_h K_s                 (air drag on the masses + hinge dampers)
+# The NES is attached horizontally at the second joint: X_2 = l (theta_1 + theta_2),
+# so A = (1, 1, 0) and, from the Lagrangian, B~ = A^T.  (At the tip, A = (1, 1, 1), the
+# NES mass alone lowers the flutter load so much that no NES damping mitigates: see
+# docs/design.md.)
+name: chain3
+description: >
+  3-link chain (triple pendulum) under a tangential follower force P at the tip, external
+  and hinge damping; NES at the second joint.
+parameter:
+  name: P                # follower load P l / k
+  range: [0.0, 1.5]
+constants:
+  c_e: 0.1               # external (air) damping on the masses
+  c_h: 0.05              # hinge damping
+dofs: [theta1, theta2, theta3]
+mass:
+  - [3, 2, 1]
+  - [2, 2, 1]
+  - [1, 1, 1]
+damping:
+  - [3*c_e + 2*c_h, 2*c_e - c_h,   c_e]
+  - [2*c_e - c_h,   2*c_e + 2*c_h, c_e - c_h]
+  - [c_e,           c_e - c_h,     c_e + c_h]
+stiffness:
+  - [2 - P, -1,     P]
+  - [-1,    2 - P,  -1 + P]
+  - [0,     -1,     1]
+nes:
+  A: [1, 1, 0]
+  B_tilde: [1, 1, 0]
+  m_h: 1
+  xi_h: 1
