@@ -8,8 +8,8 @@
 #   C~    = c_e M~ + c_h K_s                 (air drag on the masses + hinge dampers)
 # The NES is attached horizontally at the second joint: X_2 = l (theta_1 + theta_2),
 # so A = (1, 1, 0) and, from the Lagrangian, B~ = A^T.  (At the tip, A = (1, 1, 1), the
-# NES mass alone lowers the flutter load so much that no NES damping mitigates: see
-# docs/design.md.)
+# NES mass alone lowers the flutter load (a_R < 0) and `nes-repro design` refuses: no
+# useful mitigation for any NES damping; see docs/design.md.)
 name: chain3
 description: >
   3-link chain (triple pendulum) under a tangential follower force P at the tip, external

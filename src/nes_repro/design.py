@@ -66,6 +66,9 @@ __all__ = [
     "write_design_pdf",
     "write_design_json",
     "add_design_parser",
+    "auto_validation_mu",
+    "VALIDATION_KEYS",
+    "VALIDATION_TOLERANCE",
 ]
 
 #: Default search interval of mu: the one of :func:`nes_repro.scaling.mu_eps_opt`,
@@ -285,7 +288,7 @@ def design(
         raise DesignError(
             f"{name}: no mitigation: the best zeroth-order limit rho^U_0={rho0_max:.4g} "
             f"(at mu={mu0:.4g}) is not beyond the Hopf point (rho <= 0); with a_R="
-            f"{a.real:.4g} the NES cannot delay the instability. Attach it elsewhere "
+            f"{a.real + 0.0:.4g} the NES cannot delay the instability. Attach it elsewhere "
             "(A, B~)"
         )
     if where0 != "interior":
@@ -501,6 +504,11 @@ def _validate(primary: PrimaryStructure, red: ModalReduction, out: dict[str, Any
         mdev = None
         if main["sigma"] is not None and out["sigma_margin"]:
             mdev = (main["sigma"] - out["sigma_hopf"]) / out["sigma_margin"] - 1.0
+    sim_pts = [p for p in points if p["rho"] is not None]
+    best = max(sim_pts, key=lambda p: p["rho"]) if sim_pts else None
+    if best is not None and best["mu"] != mu_d and rho_s is not None and best["rho"] > rho_s:
+        notes.append(f"among the simulated points the best is mu={best['mu']:.4g} "
+                     f"(rho={best['rho']:.4g} > {rho_s:.4g} at mu_design)")
     val = {
         "mu": mu_d,
         "rho_predicted": rho_p,
@@ -517,6 +525,8 @@ def _validate(primary: PrimaryStructure, red: ModalReduction, out: dict[str, Any
         "conservative": None if dev is None else bool(dev >= 0),
         "non_monotone": main["non_monotone"],
         "notes": notes,
+        "best_simulated": None if best is None else {"mu": best["mu"], "rho": best["rho"],
+                                                     "sigma": best["sigma"]},
         "points": points,
         "system": "full-order (linear primary + NES, eq:systprotec4), nes_repro.limits",
     }
@@ -591,7 +601,7 @@ def write_design_pdf(result: dict[str, Any], path: str) -> None:
         return np.array([np.nan if v is None else v for v in c[key]], dtype=float)
 
     fig = Figure(figsize=(11.69, 8.27), layout="constrained")
-    gs = fig.add_gridspec(2, 2, height_ratios=[3.2, 1.0])
+    gs = fig.add_gridspec(2, 2, height_ratios=[3.1, 1.2])
     ax_r = fig.add_subplot(gs[0, 0])
     ax_s = fig.add_subplot(gs[0, 1])
     ax_t = fig.add_subplot(gs[1, :])
@@ -640,7 +650,7 @@ def write_design_pdf(result: dict[str, Any], path: str) -> None:
             ax.annotate(r"$\mu^*$", (r["mu_star"], 0.97), xycoords=("data", "axes fraction"),
                         xytext=(3, 0), textcoords="offset points", fontsize=10)
         ax.axvline(MU_MAX, color="0.3", lw=0.8)
-        ax.annotate(r"$1/\sqrt{3}$", (MU_MAX, 0.97), xycoords=("data", "axes fraction"),
+        ax.annotate(r"$1/\sqrt{3}$", (MU_MAX, 0.90), xycoords=("data", "axes fraction"),
                     xytext=(-30, 0), textcoords="offset points", fontsize=10, va="top")
         ax.set_xlim(0.0, MU_MAX * 1.01)
         ax.set_xlabel(r"NES damping $\mu = \eta_h / \omega$")

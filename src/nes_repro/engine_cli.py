@@ -294,6 +294,12 @@ def run_simulate(args: argparse.Namespace) -> int:
     _require("--t-end", args.t_end, positive=True)
     _require("--dt", args.dt, positive=True)
     _require("--sample-dt", args.sample_dt, positive=True)
+    if args.out:
+        from pathlib import Path
+
+        parent = Path(args.out).parent
+        if not parent.is_dir():
+            raise ParameterError(f"--out {args.out}: directory {str(parent)!r} does not exist")
     primary, nes, red = _wing(args)
     handler = {"slow": _sim_slow, "normal-form": _sim_normal_form, "full": _sim_full}[
         args.system]

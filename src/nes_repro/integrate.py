@@ -16,9 +16,11 @@ What the kernel does for each run ``b`` of the batch
   without having crossed the bound first (a step-size failure, never a physical
   outcome);
 * every ``decim[b]`` steps a sample is stored: the state, ``(r, s)`` at the sample, and
-  the *window envelope*: the maxima of ``r``, ``s`` and of ``|y_j|`` over all steps since
-  the previous sample (so a decimated output never misses a peak).  The last, possibly
-  partial, window is stored when the run stops early.
+  the *window envelope*: the maxima of ``r``, ``s`` and of ``|y_j|`` over all step points
+  of the closed window ``[t_(k-1), t_k]`` between the previous sample and this one (so a
+  decimated output never misses a peak; closing the window on the left makes the
+  envelope of a monotone stretch independent of the step, and its step error second
+  order).  The last, possibly partial, window is stored when the run stops early.
 
 Everything is deterministic (no shared state between runs; results do not depend on the
 number of threads).
@@ -99,8 +101,11 @@ def _rk4_batch(
         out_envmax[b, 0, 0] = r
         out_envmax[b, 0, 1] = s
         k = 1
-        wr = 0.0
-        wsm = 0.0
+        # windows are closed: [t_(k-1), t_k]; start each with the sample's own values
+        wr = r
+        wsm = s
+        for j in range(ns):
+            peak[j] = abs(y[j])
         rmax = r
         st = 0
         nstep = n_steps[b]
@@ -143,13 +148,13 @@ def _rk4_batch(
                 for j in range(ns):
                     out_y[b, k, j] = y[j]
                     out_peak[b, k, j] = peak[j]
-                    peak[j] = 0.0
+                    peak[j] = abs(y[j])
                 out_amp[b, k, 0] = r
                 out_amp[b, k, 1] = s
                 out_envmax[b, k, 0] = wr
                 out_envmax[b, k, 1] = wsm
-                wr = 0.0
-                wsm = 0.0
+                wr = r
+                wsm = s
                 k += 1
             if st != 0:
                 break
@@ -386,7 +391,7 @@ def simulate(
     nb = len(systems)
     n_state = ns.pop()
     y0 = np.asarray(y0, dtype=float)
-    if y0.ndim == 1:
+    if y0.ndim == 1 and y0.shape == (n_state,):
         y0 = np.broadcast_to(y0, (nb, n_state))
     if y0.shape != (nb, n_state):
         raise ParameterError(f"y0 must have shape {(n_state,)} or {(nb, n_state)}, got {y0.shape}")

@@ -34,6 +34,7 @@ import os
 import re
 from dataclasses import dataclass, field
 from importlib import resources
+from types import MappingProxyType
 from typing import Any, Callable, Mapping, Sequence, Union
 
 import numpy as np
@@ -50,6 +51,8 @@ __all__ = [
     "polynomial_from_callable",
     "parse_polynomial",
     "structure_schema",
+    "check_mu_range",
+    "MAX_DEGREE",
 ]
 
 #: Highest power of sigma accepted in an entry (guards against ``Theta**1000``).
@@ -85,6 +88,8 @@ class StructureSpec:
     description : str
     source : str
         File the structure was read from (``"<python>"`` for the Python API).
+    constants : mapping
+        Named constants of the file (read-only).
     """
 
     primary: PrimaryStructure
@@ -96,6 +101,9 @@ class StructureSpec:
     description: str = ""
     source: str = "<python>"
     constants: Mapping[str, float] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "constants", MappingProxyType(dict(self.constants)))
 
     @property
     def name(self) -> str:
@@ -358,20 +366,22 @@ def _path(parts: Sequence[Any]) -> str:
     out = ""
     for p in parts:
         out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
-    return out or "top level"
+    return out
 
 
 def _schema_error_message(err) -> str:
     where = _path(list(err.absolute_path))
+    in_where = f"in {where}" if where else "at the top level"
+    where = where or "top level"
     v = err.validator
     if v == "additionalProperties":
         allowed = sorted(err.schema.get("properties", {}))
         extra = sorted(set(err.instance) - set(allowed))
         pretty = ", ".join(repr(k) for k in extra)
-        return f"unknown key {pretty} in {where} (allowed: {', '.join(allowed)})"
+        return f"unknown key {pretty} {in_where} (allowed: {', '.join(allowed)})"
     if v == "required":
         missing = [k for k in err.validator_value if k not in err.instance]
-        return f"missing required key {', '.join(map(repr, missing))} in {where}"
+        return f"missing required key {', '.join(map(repr, missing))} {in_where}"
     if v in ("minItems", "maxItems") and err.validator_value == 2 and where.endswith("range"):
         return f"{where}: expected [lo, hi], got {err.instance!r}"
     if v == "oneOf":
@@ -521,8 +531,8 @@ def _check_mass(mass: np.ndarray) -> None:
     if not np.allclose(mass, mass.T, rtol=1e-12, atol=0.0):
         i, j = np.unravel_index(np.argmax(np.abs(mass - mass.T)), mass.shape)
         raise ParameterError(
-            f"mass: must be symmetric, got mass[{i}][{j}]={mass[i, j]!r} != "
-            f"mass[{j}][{i}]={mass[j, i]!r}"
+            f"mass: must be symmetric, got mass[{i}][{j}]={float(mass[i, j])!r} != "
+            f"mass[{j}][{i}]={float(mass[j, i])!r}"
         )
     ev = np.linalg.eigvalsh(mass)
     if ev[0] <= 1e-12 * max(1.0, abs(ev[-1])):
@@ -708,7 +718,9 @@ def structure_from_arrays(
     for key, coeffs in (("damping", C), ("stiffness", K)):
         for c in coeffs:
             if np.shape(c) != (n, n):
-                raise ParameterError(f"{key}: coefficient has shape {np.shape(c)}, expected {(n, n)}")
+                raise ParameterError(
+                    f"{key}: coefficient has shape {np.shape(c)}, expected {(n, n)}"
+                )
     if mu_range is not None:
         mu_range = check_mu_range(mu_range)
     primary = PrimaryStructure(

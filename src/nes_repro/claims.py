@@ -1,0 +1,381 @@
+"""The reproduction check: measure every claim of the registry and give a verdict.
+
+The registry (``config/claims.yaml``) states each claim, its criterion and the expected
+verdict; this module holds one measuring function per claim id.  Each function reads the
+pipeline intermediates it needs (through :class:`ClaimInputs`) and returns the measured
+numbers and a verdict: ``reproduced``, ``partly`` or ``not_reproduced``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Mapping
+
+import numpy as np
+import xarray as xr
+import yaml
+
+from .io import read_dataset, to_jsonable
+from .model import ParameterError
+from .scaling import airy_zeros, fold_jacobian
+from .slowflow import MU_MAX, rho0_U, rho0_U_numeric, rho_S
+
+__all__ = ["ClaimInputs", "load_registry", "evaluate_claims", "write_report", "MEASURES"]
+
+VERDICTS = ("reproduced", "partly", "not_reproduced")
+_REQUIRED = ("id", "source", "statement", "measure", "criterion", "why", "expected_verdict")
+
+
+@dataclass
+class ClaimInputs:
+    """Paths of the intermediates, loaded on first use.
+
+    Keys: ``model``, ``limits``, ``optimal_damping``, ``fig04``, ``fig05``, ``law05``,
+    ``jump_scaling`` and ``sweeps`` (a list of paths).
+    """
+
+    paths: Mapping[str, Any]
+    _cache: dict[str, Any] = field(default_factory=dict)
+
+    def __getitem__(self, key: str) -> Any:
+        if key not in self._cache:
+            p = self.paths[key]
+            self._cache[key] = [read_dataset(x) for x in p] if isinstance(p, (list, tuple)) else read_dataset(p)
+        return self._cache[key]
+
+    def sweep(self, system: str, eps: float) -> xr.Dataset | None:
+        for ds in self["sweeps"]:
+            if ds.attrs["system"] == system and math.isclose(float(ds.attrs["eps"]), eps, rel_tol=1e-9):
+                return ds
+        return None
+
+    def ab(self) -> tuple[complex, complex]:
+        m = self["model"]
+        return complex(float(m.a_re), float(m.a_im)), complex(float(m.b_re), float(m.b_im))
+
+
+def load_registry(path: str | Path) -> list[dict[str, Any]]:
+    """Read and validate the claims registry."""
+    with open(path) as fh:
+        doc = yaml.safe_load(fh)
+    if not isinstance(doc, dict) or not isinstance(doc.get("claims"), list):
+        raise ParameterError(f"{path}: expected a mapping with a 'claims' list")
+    seen = set()
+    for c in doc["claims"]:
+        missing = [k for k in _REQUIRED if k not in c]
+        if missing:
+            raise ParameterError(f"{path}: claim {c.get('id')!r} lacks {missing}")
+        if c["expected_verdict"] not in VERDICTS:
+            raise ParameterError(f"claim {c['id']}: expected_verdict {c['expected_verdict']!r} not in {VERDICTS}")
+        if c["id"] in seen:
+            raise ParameterError(f"duplicate claim id {c['id']!r}")
+        if c["id"] not in MEASURES:
+            raise ParameterError(f"claim {c['id']!r} has no measuring function in nes_repro.claims")
+        seen.add(c["id"])
+    return doc["claims"]
+
+
+def _verdict(flags: list[bool]) -> str:
+    if all(flags):
+        return "reproduced"
+    return "partly" if any(flags) else "not_reproduced"
+
+
+# ----------------------------------------------------------------------------- measures
+
+
+def hopf_point(d: ClaimInputs) -> tuple[dict, str]:
+    th = float(d["model"].sigma_hopf)
+    return {"theta_hopf": th, "paper": 0.933}, _verdict([abs(th - 0.933) <= 5e-4])
+
+
+def fold_jacobian_eigenvalues(d: ClaimInputs) -> tuple[dict, str]:
+    alpha = 5.0 / float(d["model"].omega) ** 2
+    mus = np.linspace(0.01, MU_MAX * (1 - 1e-3), 25)
+    dev = 0.0
+    for m in mus:
+        ev = np.sort(np.linalg.eigvals(fold_jacobian(m, alpha)).real)
+        dev = max(dev, abs(ev[0] + m), abs(ev[1]))
+    return {"max_deviation": dev, "n_mu": mus.size}, _verdict([dev <= 1e-10])
+
+
+def airy_zeros_claim(d: ClaimInputs) -> tuple[dict, str]:
+    zp, z = airy_zeros()
+    return ({"Ai_prime_zero": zp, "Ai_zero": z, "paper": [1.01879, 2.33810]},
+            _verdict([abs(zp - 1.01879) <= 1e-5, abs(z - 2.33810) <= 1e-5]))
+
+
+def mu_star_below_bound(d: ClaimInputs) -> tuple[dict, str]:
+    a, b = d.ab()
+    ms = float(d["limits"].mu_star)
+    ok = math.isfinite(ms) and 0 < ms < MU_MAX
+    res = abs(rho0_U(a, b, ms) - rho_S(a, b, ms)) if ok else math.nan
+    return {"mu_star": ms, "residual": res, "bound": MU_MAX}, _verdict([ok and res <= 1e-6])
+
+
+def zeroth_order_alpha_independent(d: ClaimInputs) -> tuple[dict, str]:
+    a, b = d.ab()
+    spread = 0.0
+    for m in np.linspace(0.05, 0.45, 5):
+        vals = [rho0_U_numeric(a, b, m, al) for al in (1.0, 7.27, 40.0)]
+        spread = max(spread, (max(vals) - min(vals)) / abs(np.mean(vals)))
+    return {"max_relative_spread": spread}, _verdict([spread <= 1e-9])
+
+
+def fig4_regimes(d: ClaimInputs) -> tuple[dict, str]:
+    ds = d["fig04"]
+    got = [str(x) for x in ds.regime.values]
+    want = ["complete_suppression", "periodic", "smr", "no_mitigation"]
+    thetas = [float(t) for t in ds.theta.values]
+    if thetas != [0.94, 0.945, 0.97, 0.98]:
+        return {"theta": thetas, "regimes": got, "note": "config differs from Fig. 4"}, "not_reproduced"
+    return {"theta": thetas, "regimes": got, "expected": want}, _verdict([g == w for g, w in zip(got, want)])
+
+
+def fig5_relaxation_oscillations(d: ClaimInputs) -> tuple[dict, str]:
+    ds = d["fig05"]
+    kinds = [str(k) for k in np.atleast_1d(ds.jump_kind.values)] if "jump_kind" in ds else []
+    n = len(kinds)
+    alternating = all(kinds[i] != kinds[i + 1] for i in range(n - 1))
+    return {"n_jumps": n, "kinds": kinds}, _verdict([n >= 3 and alternating])
+
+
+def fig5_airy_agreement(d: ClaimInputs) -> tuple[dict, str]:
+    tr, law = d["fig05"], d["law05"]
+    sLF, rLF, r0 = float(law.s_LF), float(law.r_LF), float(law.r0)
+    tau = tr.tau.values
+    t_jump = float(tr.attrs["tau_first_jump"])
+    t_land = float(tr.attrs["tau_first_landing_left"])
+    sel = (tau >= t_land) & (tau <= t_jump)
+    r, s = tr.r.values[sel], tr.s.values[sel]
+    # on the approach r increases monotonically; keep the increasing part
+    keep = np.concatenate([[True], np.diff(r) > 0])
+    r, s = r[keep], s[keep]
+    grid = np.linspace(rLF - 0.03, r0, 60)
+    grid = grid[(grid >= r.min()) & (grid <= r.max())]
+    s_traj = np.interp(grid, r, s)
+    s_law = np.interp(grid, law.r.values, law.s_star.values)
+    err = float(np.max(np.abs(s_traj - s_law)))
+    return ({"max_abs_ds": err, "threshold": 0.05 * sLF, "r_range": [float(grid.min()), float(grid.max())],
+             "n_points": int(grid.size)}, _verdict([grid.size >= 20 and err <= 0.05 * sLF]))
+
+
+def fig5_rinf_better_than_rLF(d: ClaimInputs) -> tuple[dict, str]:
+    tr, law = d["fig05"], d["law05"]
+    r_land = float(tr.attrs["r_land_first"])
+    e_inf = abs(r_land - float(law.r_inf))
+    e_lf = abs(r_land - float(law.r_LF))
+    return ({"r_land": r_land, "r_inf": float(law.r_inf), "r_LF": float(law.r_LF),
+             "err_rinf": e_inf, "err_rLF": e_lf}, _verdict([e_inf < e_lf]))
+
+
+def _solved_at(d: ClaimInputs, eps: float, mu: np.ndarray) -> np.ndarray:
+    lim = d["limits"]
+    k = int(np.argmin(np.abs(lim.eps.values - eps)))
+    return np.interp(mu, lim.mu.values, lim.rho_eps_U.values[k])
+
+
+def fig6_zeroth_order_inaccurate(d: ClaimInputs) -> tuple[dict, str]:
+    sw = d.sweep("full", 0.001)
+    if sw is None:
+        return {"note": "no full-order sweep at eps = 0.001"}, "not_reproduced"
+    mu, sim = sw.mu.values, sw.rho_limit.values
+    lim = d["limits"]
+    zero = np.interp(mu, lim.mu.values, lim.rho0_star.values)
+    e0 = float(np.nanmean(np.abs(zero - sim) / sim))
+    e1 = float(np.nanmean(np.abs(_solved_at(d, 0.001, mu) - sim) / sim))
+    return {"mean_rel_err_zeroth": e0, "mean_rel_err_solved": e1}, _verdict([e0 >= 0.03 and e0 >= 2 * e1])
+
+
+def fig6_solved_very_good_eps0001(d: ClaimInputs) -> tuple[dict, str]:
+    out, flags = {}, []
+    for system in ("slow", "full"):
+        sw = d.sweep(system, 0.001)
+        if sw is None:
+            flags.append(False)
+            continue
+        mu, sim = sw.mu.values, sw.rho_limit.values
+        err = np.abs(_solved_at(d, 0.001, mu) - sim) / sim
+        out[f"max_rel_err_{system}"] = float(np.nanmax(err))
+        flags.append(bool(np.all(err <= 0.03)))
+    return out, _verdict(flags)
+
+
+def fig6_closer_to_full_mid_eps(d: ClaimInputs) -> tuple[dict, str]:
+    out, flags = {}, []
+    for eps in (0.005, 0.02):
+        sf, ss = d.sweep("full", eps), d.sweep("slow", eps)
+        if sf is None or ss is None:
+            flags.append(False)
+            continue
+        mu = sf.mu.values
+        pred = _solved_at(d, eps, mu)
+        df = float(np.nanmean(np.abs(pred - sf.rho_limit.values)))
+        ds_ = float(np.nanmean(np.abs(pred - np.interp(mu, ss.mu.values, ss.rho_limit.values))))
+        out[f"eps{eps:g}"] = {"mean_dist_full": df, "mean_dist_slow": ds_}
+        flags.append(df < ds_)
+    return out, _verdict(flags)
+
+
+def fig6_no_interior_max_eps01(d: ClaimInputs) -> tuple[dict, str]:
+    lim = d["limits"]
+    k = int(np.argmin(np.abs(lim.eps.values - 0.1)))
+    y = lim.rho_eps_U.values[k]
+    n = y.size
+    tail = y[int(0.9 * n):]
+    argmax = int(np.nanargmax(y))
+    return ({"argmax_mu": float(lim.mu.values[argmax]), "mu_max_grid": float(lim.mu.values[-1])},
+            _verdict([argmax == n - 1 and bool(np.all(np.diff(tail) > 0))]))
+
+
+def fig6_asymptotic_deteriorates(d: ClaimInputs) -> tuple[dict, str]:
+    lim = d["limits"]
+    ms = float(lim.mu_star)
+    mask = np.abs(lim.mu.values - ms) >= 0.03
+    out = {}
+    for eps in (0.001, 0.1):
+        k = int(np.argmin(np.abs(lim.eps.values - eps)))
+        sol, asy = lim.rho_eps_U.values[k][mask], lim.rho_eps_U_asym.values[k][mask]
+        out[f"max_rel_dev_eps{eps:g}"] = float(np.nanmax(np.abs(asy - sol) / np.abs(sol)))
+    return out, _verdict([out["max_rel_dev_eps0.001"] <= 0.03, out["max_rel_dev_eps0.1"] >= 0.5])
+
+
+def fig6_full_below_slow(d: ClaimInputs) -> tuple[dict, str]:
+    below, gaps = [], []
+    for sf in d["sweeps"]:
+        if sf.attrs["system"] != "full":
+            continue
+        ss = d.sweep("slow", float(sf.attrs["eps"]))
+        if ss is None:
+            continue
+        slow = np.interp(sf.mu.values, ss.mu.values, ss.rho_limit.values)
+        full = sf.rho_limit.values
+        below.extend((full < slow).tolist())
+        gaps.extend(((slow - full) / slow).tolist())
+    if not below:
+        return {"note": "no paired sweeps"}, "not_reproduced"
+    frac = float(np.mean(below))
+    med = float(np.nanmedian(gaps))
+    return {"fraction_full_below": frac, "median_rel_gap": med, "n_points": len(below)}, \
+        _verdict([frac >= 0.7, 0 < med <= 0.15])
+
+
+def fig8_asymptotic_qualitative(d: ClaimInputs) -> tuple[dict, str]:
+    od = d["optimal_damping"]
+    sel = od.eps.values <= 0.04
+    num, asy = od.mu_eps_opt.values[sel], od.mu_eps_opt_asym.values[sel]
+    m0 = float(od.mu0_opt)
+    dev = float(np.max(np.abs(asy - num)))
+    inc = bool(num[-1] > m0 and asy[-1] > m0 and np.all(np.diff(asy) > 0))
+    return {"max_abs_dev": dev, "mu0_opt": m0}, _verdict([inc, dev <= 0.05])
+
+
+def fig8_numeric_to_bound(d: ClaimInputs) -> tuple[dict, str]:
+    od = d["optimal_damping"]
+    sel = od.eps.values >= 0.06
+    num, asy = od.mu_eps_opt.values[sel], od.mu_eps_opt_asym.values[sel]
+    dev = float(np.max(np.abs(num - MU_MAX)))
+    grows = bool(np.all(np.diff(asy) > 0) and asy[-1] > MU_MAX)
+    return {"max_dev_from_bound": dev, "asym_at_eps_max": float(asy[-1])}, _verdict([dev <= 2e-3, grows])
+
+
+def eps23_exponent(d: ClaimInputs) -> tuple[dict, str]:
+    js = d["jump_scaling"]
+    p = float(js.attrs["exponent_jump"])
+    return {"exponent": p, "eps_range": [float(js.eps.min()), float(js.eps.max())]}, \
+        _verdict([abs(p - 2 / 3) <= 0.05])
+
+
+MEASURES: dict[str, Callable[[ClaimInputs], tuple[dict, str]]] = {
+    "hopf_point": hopf_point,
+    "fold_jacobian_eigenvalues": fold_jacobian_eigenvalues,
+    "airy_zeros": airy_zeros_claim,
+    "mu_star_below_bound": mu_star_below_bound,
+    "zeroth_order_alpha_independent": zeroth_order_alpha_independent,
+    "fig4_regimes": fig4_regimes,
+    "fig5_relaxation_oscillations": fig5_relaxation_oscillations,
+    "fig5_airy_agreement": fig5_airy_agreement,
+    "fig5_rinf_better_than_rLF": fig5_rinf_better_than_rLF,
+    "fig6_zeroth_order_inaccurate": fig6_zeroth_order_inaccurate,
+    "fig6_solved_very_good_eps0001": fig6_solved_very_good_eps0001,
+    "fig6_closer_to_full_mid_eps": fig6_closer_to_full_mid_eps,
+    "fig6_no_interior_max_eps01": fig6_no_interior_max_eps01,
+    "fig6_asymptotic_deteriorates": fig6_asymptotic_deteriorates,
+    "fig6_full_below_slow": fig6_full_below_slow,
+    "fig8_asymptotic_qualitative": fig8_asymptotic_qualitative,
+    "fig8_numeric_to_bound": fig8_numeric_to_bound,
+    "eps23_exponent": eps23_exponent,
+}
+
+FIGURE_OF = {
+    "fig4": "figures/fig04_full_system_regimes.pdf",
+    "fig5": "figures/fig05_slow_flow_scaling_law.pdf",
+    "fig6": "figures/fig06_mitigation_limits.pdf",
+    "fig8": "figures/fig08_optimal_damping.pdf",
+}
+
+
+def evaluate_claims(registry: list[dict[str, Any]], inputs: ClaimInputs) -> list[dict[str, Any]]:
+    """Measure every claim; a measuring error is reported as ``not_reproduced`` with the error."""
+    out = []
+    for c in registry:
+        try:
+            measured, verdict = MEASURES[c["id"]](inputs)
+        except (KeyError, ValueError, ParameterError) as err:
+            measured, verdict = {"error": f"{type(err).__name__}: {err}"}, "not_reproduced"
+        fig = next((v for k, v in FIGURE_OF.items() if c["id"].startswith(k + "_")), None)
+        out.append({
+            "id": c["id"], "source": c["source"], "statement": c["statement"],
+            "measure": c["measure"], "measured": to_jsonable(measured),
+            "criterion": c["criterion"], "why": c["why"], "verdict": verdict,
+            "expected_verdict": c["expected_verdict"], "figure": fig,
+        })
+    return out
+
+
+def write_report(results: list[dict[str, Any]], json_path: str | Path, md_path: str | Path,
+                 profile: str = "full") -> None:
+    """Write ``claims.json`` and the human report ``REPORT.md`` (atomically)."""
+    import os
+
+    def atomic(path: Path, text: str) -> None:
+        tmp = path.with_name(f".{path.name}.tmp")
+        tmp.write_text(text)
+        os.replace(tmp, path)
+
+    atomic(Path(json_path), json.dumps(results, indent=2) + "\n")
+    n_ok = sum(r["verdict"] == r["expected_verdict"] for r in results)
+    lines = [
+        "# Reproduction report: Bergeot (2021), JSV 503:116109",
+        "",
+        f"Generated by the pipeline (`{profile}` configuration). Each claim of the paper is",
+        "measured by code (`src/nes_repro/claims.py`, registry `config/claims.yaml`); criteria",
+        "were fixed before the measurement. Errata found on the way: [docs/errata.md](docs/errata.md).",
+        "",
+        f"**{n_ok} of {len(results)} verdicts match the registry's expectation.**",
+        "",
+        "| claim | source | verdict | expected |",
+        "|---|---|---|---|",
+    ]
+    for r in results:
+        mark = "" if r["verdict"] == r["expected_verdict"] else " (!)"
+        lines.append(f"| `{r['id']}` | {r['source']} | **{r['verdict']}**{mark} | {r['expected_verdict']} |")
+    lines.append("")
+    for r in results:
+        lines += [
+            f"## `{r['id']}` ({r['source']})",
+            "",
+            f"> {r['statement']}",
+            "",
+            f"- measured by: {r['measure']}",
+            f"- criterion: {r['criterion']} ({r['why']})",
+            f"- our numbers: `{json.dumps(r['measured'])}`",
+            f"- verdict: **{r['verdict']}** (expected: {r['expected_verdict']})",
+        ]
+        if r["figure"]:
+            lines.append(f"- figure: [{r['figure']}]({r['figure']})")
+        lines.append("")
+    atomic(Path(md_path), "\n".join(lines))

@@ -1,0 +1,189 @@
+"""Mitigation-limit search: synthetic oracles, protocol invariances, slow vs full, CLI."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from nes_repro.cli import main
+from nes_repro.limits import (
+    FullOrderOracle,
+    LimitSettings,
+    ScipyFullOrderOracle,
+    mitigation_limit,
+    reachable_rho_max,
+    search_limit,
+)
+from nes_repro.model import ParameterError, wing_nes, wing_primary
+from nes_repro.reduction import reduce_system
+from nes_repro.scaling import rho_eps_U
+from nes_repro.slowflow import rho0_U
+
+
+class Threshold:
+    """Synthetic oracle: harmful above `limit` except on `holes` (harmless islands)."""
+
+    def __init__(self, limit, holes=()):
+        self.limit, self.holes, self.calls = limit, holes, 0
+
+    def __call__(self, rhos):
+        self.calls += len(rhos)
+        return np.array([r > self.limit and not any(a < r < b for a, b in self.holes)
+                         for r in rhos])
+
+
+# ------------------------------------------------------------------ search logic
+
+
+@pytest.mark.parametrize("k", [1, 2, 5])
+def test_search_finds_a_threshold_to_tolerance(k):
+    st = LimitSettings(points_per_round=k, n_verify=6)
+    out = search_limit(Threshold(1.2345), 0.1, 3.0, st)
+    assert out["rho_limit"] <= 1.2345 < out["rho_harmful"]
+    assert out["rho_harmful"] - out["rho_limit"] <= st.rtol * out["rho_limit"]
+    assert not out["non_monotone"]
+
+
+def test_search_flags_interleaving_and_reports_the_band():
+    oracle = Threshold(1.0, holes=[(1.03, 1.05)])
+    out = search_limit(oracle, 0.1, 3.0, LimitSettings(n_scan=30, n_verify=40))
+    assert out["non_monotone"]
+    lo, hi = out["band"]
+    assert lo == pytest.approx(1.0, rel=2e-2) and 1.03 < hi < 1.05
+    # the bisection answer is path dependent but always inside the band
+    assert lo - 2e-3 <= out["rho_limit"] <= hi
+
+
+def test_search_extends_the_range_and_gives_up_cleanly():
+    out = search_limit(Threshold(7.0), 0.1, 2.0, LimitSettings())
+    assert out["rho_limit"] <= 7.0 < out["rho_harmful"]
+    assert "no harmful" in out["message"]
+    out = search_limit(Threshold(0.05), 1.0, 2.0, LimitSettings())
+    assert out["rho_limit"] <= 0.05 < out["rho_harmful"]
+    out = search_limit(Threshold(1e9), 0.1, 1.0, LimitSettings(max_extend=1))
+    assert math.isnan(out["rho_limit"]) and "no harmless" in out["message"]
+
+
+def test_settings_validation():
+    with pytest.raises(ParameterError, match="rtol"):
+        LimitSettings(rtol=0)
+    with pytest.raises(ParameterError, match="n_scan"):
+        LimitSettings(n_scan=2)
+    with pytest.raises(ParameterError, match="rho_min"):
+        LimitSettings(rho_min=2.0, rho_max=1.0)
+    with pytest.raises(ParameterError, match="variant"):
+        LimitSettings(variant="polar")
+
+
+# ------------------------------------------------------------------ wing, eps = 0.005
+
+
+@pytest.fixture(scope="module")
+def wing5():
+    primary = wing_primary()
+    nes = wing_nes(0.005, 0.25)
+    return primary, nes, reduce_system(primary, nes)
+
+
+@pytest.fixture(scope="module")
+def base_limits(wing5):
+    primary, nes, red = wing5
+    return {s: mitigation_limit(s, primary, nes, LimitSettings(), red) for s in ("slow", "full")}
+
+
+VARIATIONS = {
+    "horizon x2": dict(t_end=200.0),
+    "initial perturbation x2": dict(r0=2e-3),
+    "bound x2": dict(bound_factor=10.0),
+    "step / 2": dict(dt=0.025),
+}
+
+
+@pytest.mark.parametrize("system", ["slow", "full"])
+@pytest.mark.parametrize("change", list(VARIATIONS))
+def test_limit_invariant_under_protocol_changes(wing5, base_limits, system, change):
+    """Doubling horizon, perturbation and bound or halving dt moves the limit < tolerance."""
+    primary, nes, red = wing5
+    base = base_limits[system]
+    other = mitigation_limit(system, primary, nes, LimitSettings(**VARIATIONS[change]), red)
+    assert abs(other.rho_limit - base.rho_limit) <= base.tolerance
+    assert not other.non_monotone
+
+
+def test_limits_are_consistent_with_the_theory(wing5, base_limits):
+    primary, nes, red = wing5
+    slow, full = base_limits["slow"], base_limits["full"]
+    for res in (slow, full):
+        assert res.rho_harmful - res.rho_limit <= res.tolerance
+        assert res.tolerance == pytest.approx(1e-3 * res.rho_limit)
+        assert res.theta_limit == pytest.approx(red.sigma(res.rho_limit))
+        assert not res.non_monotone
+    # full order slightly below the slow flow (section 6.2), both below rho^U_0 and
+    # within a few percent of rho^U_eps (eq:defNewrhoml)
+    assert full.rho_limit < slow.rho_limit < rho0_U(red.a, red.b, red.mu)
+    r_eps = rho_eps_U(red.a, red.b, red.mu, red.alpha, red.eps)
+    assert abs(slow.rho_limit / r_eps - 1) < 0.05
+    assert abs(full.rho_limit / r_eps - 1) < 0.05
+
+
+def test_scipy_reference_oracle_agrees_with_the_engine():
+    primary = wing_primary()
+    nes = wing_nes(0.02, 0.25)
+    red = reduce_system(primary, nes)
+    st = LimitSettings(t_end=20.0)
+    rhos = [1.2, 2.6]
+    eng = FullOrderOracle(primary, nes, red, st)(rhos)
+    ref = ScipyFullOrderOracle(primary, nes, red, st)(rhos)
+    np.testing.assert_array_equal(eng, ref)
+    np.testing.assert_array_equal(eng, [False, True])
+
+
+def test_full_order_range_is_capped_at_the_reachable_rho():
+    primary = wing_primary()
+    nes = wing_nes(0.1, 0.25)
+    red = reduce_system(primary, nes)
+    rmax, th = reachable_rho_max(red)
+    assert 3.3 < rmax < 3.6 and 1.7 < th < 2.1
+    res = mitigation_limit("full", primary, nes, LimitSettings(n_verify=0), red)
+    assert "capped" in res.message
+    assert 0.9 < res.rho_limit < 1.3
+
+
+@pytest.mark.slow
+def test_large_eps_interleaving_is_flagged():
+    """eps = 0.1, zeta_h = 0.1: harmless and harmful rho interleave over a band (numerics.md)."""
+    primary = wing_primary()
+    nes = wing_nes(0.1, 0.1)
+    red = reduce_system(primary, nes)
+    res = mitigation_limit("slow", primary, nes, LimitSettings(n_verify=64,
+                                                               verify_width=0.1), red)
+    assert res.non_monotone
+    assert res.band[1] - res.band[0] > res.tolerance
+
+
+# ------------------------------------------------------------------ CLI
+
+
+def test_limit_cli_json_contract(capsys):
+    code = main(["limit", "slow", "--eps", "0.005", "--zeta-h", "0.25", "--json"])
+    assert code == 0
+    d = json.loads(capsys.readouterr().out)
+    for key in ("rho_limit", "theta_limit", "n_simulations", "wall_s", "tolerance"):
+        assert key in d
+    assert d["rho_limit"] == pytest.approx(2.2859, rel=2e-3)
+    assert d["n_simulations"] > 10 and d["tolerance"] > 0
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["--eps", "0"], "--eps"),
+    (["--zeta-h", "0.6"], "--zeta-h"),
+    (["--rtol", "-1"], "--rtol"),
+    (["--n-scan", "2"], "--n-scan"),
+    (["--rho-min", "3", "--rho-max", "1"], "--rho-min"),
+    (["--bound-factor", "0.5"], "--bound-factor"),
+])
+def test_limit_cli_bad_input(capsys, argv, needle):
+    assert main(["limit", "slow", *argv]) == 2
+    err = capsys.readouterr().err
+    assert needle in err and len(err.strip().splitlines()) == 1
