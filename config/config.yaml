@@ -25,7 +25,7 @@ fig02:                    # eq:slowRealSlow3 vs eq:q1vAi1, Fig. 2
   eps_hat: 0.01
   q0: -1.0
   v0: -0.5
-  v_end: 0.06             # integrate until v reaches this (past the singularity at 2.338 eps_hat^(2/3) = 0.0504)
+  v_end: 0.15             # integrate past the singularity at 2.33811 eps_hat^(2/3) = 0.1085
   dt: 0.01                # RK4 step in the normal form's fast time v/eps_hat
 
 fig04:                    # eq:airfiolnodim with cubic primary, Fig. 4
@@ -56,14 +56,20 @@ fig06:                    # eq:laidNES, eq:defNewrhoml, eq:mitlimEps and simulat
   n_mu_sim: 15
   mu_margin: 0.001        # grids stay in [1e-3, 1 - 1e-3] / sqrt(3)
   systems: [slow, full]
-  search:
-    rel_tol: 0.001        # bisection tolerance on rho (relative)
-    n_scan: 12            # coarse scan points
-    horizon_tau: 40.0     # slow-time horizon of each simulation
-    bound_factor: 10.0    # harmful when r > bound_factor * r_RF... see docs/engine.md
-    r_init: 0.01          # initial modal amplitude (small perturbation)
+  search:                 # nes_repro.limits.LimitSettings (docs/engine.md)
+    rtol: 0.001           # final bracket width <= rtol * rho_limit
+    n_scan: 16            # coarse scan points
+    n_verify: 8           # verification scan around the limit (non-monotone bands)
+    t_end: 100.0          # horizon in slow time tau
+    bound_factor: 5.0     # harmful when |r| > bound_factor * r^LF
+    r0: 0.001             # initial |phi1| (small perturbation of the trivial solution)
     dt_slow: 0.05         # RK4 step, slow flow (fast time T)
-    dt_full: 0.05         # RK4 step, full-order (wing time t)
+    dt_full: 0.05         # RK4 step, full-order system (wing time t)
+
+jump_scaling:             # the eps^(2/3) law of section 5.2, measured (not in the paper)
+  zeta_h: 0.25
+  rho: 1.8                # fixed rho (Fig. 5's Theta = 0.95 gives rho = 1.85 at eps = 0.005)
+  eps: [0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01]
 
 fig07:                    # eq:rhodef, Fig. 7
   eps: [0.001, 0.005, 0.02, 0.1]

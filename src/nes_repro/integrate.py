@@ -62,13 +62,14 @@ class IntegrationError(RuntimeError):
 
 
 @njit(cache=True, inline="always")
-def _amp(P: np.ndarray, row: int, y: np.ndarray) -> float:  # pragma: no cover - compiled
+def _amp2(P: np.ndarray, row: int, y: np.ndarray) -> float:  # pragma: no cover - compiled
+    """Squared amplitude ``(P[row].y)^2 + (P[row+1].y)^2``."""
     u = 0.0
     v = 0.0
     for j in range(y.shape[0]):
         u += P[row, j] * y[j]
         v += P[row + 1, j] * y[j]
-    return math.sqrt(u * u + v * v)
+    return u * u + v * v
 
 
 @njit(cache=True, parallel=True)
@@ -89,28 +90,30 @@ def _rk4_batch(
         k4 = np.empty(ns)
         tmp = np.empty(ns)
         peak = np.zeros(ns)
-        r = _amp(P, 0, y)
-        s = _amp(P, 2, y)
+        # amplitudes are handled squared inside the loop (sqrt only when stored)
+        r2 = _amp2(P, 0, y)
+        s2 = _amp2(P, 2, y)
         # sample 0
         out_t[b, 0] = 0.0
         for j in range(ns):
             out_y[b, 0, j] = y[j]
             out_peak[b, 0, j] = abs(y[j])
-        out_amp[b, 0, 0] = r
-        out_amp[b, 0, 1] = s
-        out_envmax[b, 0, 0] = r
-        out_envmax[b, 0, 1] = s
+        out_amp[b, 0, 0] = math.sqrt(r2)
+        out_amp[b, 0, 1] = math.sqrt(s2)
+        out_envmax[b, 0, 0] = math.sqrt(r2)
+        out_envmax[b, 0, 1] = math.sqrt(s2)
         k = 1
         # windows are closed: [t_(k-1), t_k]; start each with the sample's own values
-        wr = r
-        wsm = s
+        wr2 = r2
+        ws2 = s2
         for j in range(ns):
             peak[j] = abs(y[j])
-        rmax = r
+        rmax2 = r2
         st = 0
         nstep = n_steps[b]
         dec = decim[b]
         bnd = bound[b]
+        bnd2 = bnd * bnd
         last = 0
         for i in range(nstep):
             rhs_kernel(kind, y, p, k1)
@@ -130,18 +133,18 @@ def _rk4_batch(
                 a = abs(y[j])
                 if a > peak[j]:
                     peak[j] = a
-            r = _amp(P, 0, y)
-            s = _amp(P, 2, y)
-            if r > wr:
-                wr = r
-            if s > wsm:
-                wsm = s
-            if r > rmax:
-                rmax = r
+            r2 = _amp2(P, 0, y)
+            s2 = _amp2(P, 2, y)
+            if r2 > wr2:
+                wr2 = r2
+            if s2 > ws2:
+                ws2 = s2
+            if r2 > rmax2:
+                rmax2 = r2
             last = i + 1
-            if r > bnd:
+            if r2 > bnd2:
                 st = 1
-            elif not math.isfinite(tot) or not math.isfinite(r):
+            elif not math.isfinite(tot) or not math.isfinite(r2):
                 st = 2
             if st != 0 or (i + 1) % dec == 0:
                 out_t[b, k] = (i + 1) * h
@@ -149,19 +152,19 @@ def _rk4_batch(
                     out_y[b, k, j] = y[j]
                     out_peak[b, k, j] = peak[j]
                     peak[j] = abs(y[j])
-                out_amp[b, k, 0] = r
-                out_amp[b, k, 1] = s
-                out_envmax[b, k, 0] = wr
-                out_envmax[b, k, 1] = wsm
-                wr = r
-                wsm = s
+                out_amp[b, k, 0] = math.sqrt(r2)
+                out_amp[b, k, 1] = math.sqrt(s2)
+                out_envmax[b, k, 0] = math.sqrt(wr2)
+                out_envmax[b, k, 1] = math.sqrt(ws2)
+                wr2 = r2
+                ws2 = s2
                 k += 1
             if st != 0:
                 break
         status[b] = st
         t_stop[b] = last * h
         n_valid[b] = k
-        r_max[b] = rmax
+        r_max[b] = math.sqrt(rmax2)
 
 
 @dataclass(frozen=True, eq=False)

@@ -110,7 +110,6 @@ FULL_ORDER = 3
 #: Power of eps carried by the primary's cubic terms in the rescaled equations.
 cubic_eps_power = 2
 
-_FULL_HEADER = 6  # N, eps, eta, k, nes_on, scale
 
 
 def _finite(name: str, value: float) -> float:
@@ -187,13 +186,14 @@ def rhs_kernel(kind: int, y: np.ndarray, p: np.ndarray, out: np.ndarray) -> None
         out[0] = sc * (q * q + y[1])
         out[1] = sc * eh
     else:
-        n = int(p[0])
+        n = (y.shape[0] - 2) // 2
         eps = p[1]
         eta = p[2]
         k = p[3]
         nes_on = p[4]
         sc = p[5]
-        oC = 6
+        cubic_on = p[6]
+        oC = 7
         oK = oC + n * n
         oB = oK + n * n
         oA = oB + n
@@ -214,9 +214,11 @@ def rhs_kernel(kind: int, y: np.ndarray, p: np.ndarray, out: np.ndarray) -> None
         for i in range(n):
             acc = -eps * p[oB + i] * hdd
             for j in range(n):
-                xj = y[j]
-                acc -= p[oC + i * n + j] * y[n + j] + p[oK + i * n + j] * xj
-                acc -= p[oG + i * n + j] * xj * xj * xj
+                acc -= p[oC + i * n + j] * y[n + j] + p[oK + i * n + j] * y[j]
+            if cubic_on != 0.0:
+                for j in range(n):
+                    xj = y[j]
+                    acc -= p[oG + i * n + j] * xj * xj * xj
             out[i] = sc * y[n + i]
             out[n + i] = sc * acc
 
@@ -226,6 +228,14 @@ def _py_rhs(kind: int, p: np.ndarray, y: np.ndarray) -> np.ndarray:
     out = np.empty_like(y)
     rhs_kernel(kind, y, p, out)
     return out
+
+
+def _params(system, time: str) -> np.ndarray:
+    """``system.param_vector(time)``, packed once per instance and time unit."""
+    cache = system.__dict__.setdefault("_param_cache", {})
+    if time not in cache:
+        cache[time] = system.param_vector(time)
+    return cache[time]
 
 
 # --------------------------------------------------------------------------------------
@@ -338,7 +348,7 @@ class SlowFlowSystem:
 
     def rhs(self, t: float, y: np.ndarray, time: str = "fast") -> np.ndarray:
         """``dy/dT`` (or ``dy/dtau`` with ``time="slow"``) for scipy; ``t`` is unused."""
-        return _py_rhs(self.kind, self.param_vector(time), y)
+        return _py_rhs(self.kind, _params(self, time), y)
 
     def initial_state(self, r0: float, s0: float = 0.0, delta0: float = 0.0) -> np.ndarray:
         """State with ``phi1 = r0 e^{j phase1}``, ``phi2 = s0 e^{j (phase1 + delta0)}``."""
@@ -437,7 +447,7 @@ class NormalFormSystem:
         return P
 
     def rhs(self, t: float, y: np.ndarray, time: str = "fast") -> np.ndarray:
-        return _py_rhs(NORMAL_FORM, self.param_vector(time), y)
+        return _py_rhs(NORMAL_FORM, _params(self, time), y)
 
     def initial_state(self, q0: float = -1.0, v0: float = -0.5) -> np.ndarray:
         """``(q0, v0)``; the defaults are those of the figure of section 5.2."""
@@ -605,7 +615,7 @@ class FullOrderSystem:
         )
 
     def param_vector(self, time: str = "fast") -> np.ndarray:
-        """``[N, eps, eta, k, nes_on, scale, C, K, B, A, G]`` (matrices row-major).
+        """``[N, eps, eta, k, nes_on, scale, cubic_on, C, K, B, A, G]`` (row-major).
 
         ``time="fast"`` is the native time ``t``; ``time="slow"`` is ``tau = eps omega t``.
         """
@@ -617,6 +627,7 @@ class FullOrderSystem:
             self.k,
             1.0 if self.with_nes else 0.0,
             sc,
+            1.0 if self.nonlinear else 0.0,
         ]
         return np.concatenate(
             [np.array(head), self.C.ravel(), self.K.ravel(), self.B, self.A, self.G.ravel()]
@@ -647,7 +658,7 @@ class FullOrderSystem:
         return P
 
     def rhs(self, t: float, y: np.ndarray, time: str = "fast") -> np.ndarray:
-        return _py_rhs(FULL_ORDER, self.param_vector(time), y)
+        return _py_rhs(FULL_ORDER, _params(self, time), y)
 
     def amplitudes(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Slow-flow amplitudes ``(r, s)`` of states ``y[..., n_state]``."""

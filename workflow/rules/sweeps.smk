@@ -55,3 +55,16 @@ rule limit_sweep:
     threads: 1
     script:
         "../scripts/limit_sweep.py"
+
+
+rule jump_scaling:
+    input:
+        ENGINE_SRC,
+    output:
+        "results/sims/jump_scaling.nc",
+    log:
+        "logs/jump_scaling.log",
+    benchmark:
+        "benchmarks/results/jump_scaling.tsv"
+    script:
+        "../scripts/jump_scaling.py"

@@ -95,14 +95,27 @@ properties:
       search:
         type: object
         additionalProperties: false
+        required: [rtol, n_scan, n_verify, t_end, bound_factor, r0, dt_slow, dt_full]
         properties:
-          rel_tol: {$ref: "#/definitions/pos"}
+          rtol: {$ref: "#/definitions/pos"}
           n_scan: {type: integer, minimum: 3}
-          horizon_tau: {$ref: "#/definitions/pos"}
+          n_verify: {type: integer, minimum: 0}
+          t_end: {$ref: "#/definitions/pos"}
           bound_factor: {type: number, exclusiveMinimum: 1}
-          r_init: {$ref: "#/definitions/pos"}
+          r0: {$ref: "#/definitions/pos"}
           dt_slow: {$ref: "#/definitions/pos"}
           dt_full: {$ref: "#/definitions/pos"}
+  jump_scaling:
+    type: object
+    additionalProperties: false
+    required: [zeta_h, rho, eps]
+    properties:
+      zeta_h: {$ref: "#/definitions/pos"}
+      rho: {type: number}
+      eps:
+        type: array
+        minItems: 3
+        items: {$ref: "#/definitions/eps"}
   fig07:
     type: object
     additionalProperties: false
@@ -119,4 +132,4 @@ properties:
       eps_min: {$ref: "#/definitions/eps"}
       eps_max: {$ref: "#/definitions/eps"}
       n_eps: {type: integer, minimum: 2}
-required: [wing, nes, fig01, fig02, fig04, fig05, fig06, fig07, fig08]
+required: [wing, nes, fig01, fig02, fig04, fig05, fig06, jump_scaling, fig07, fig08]

@@ -1,0 +1,12 @@
+"""Fig. 4 data: full-order wing (with primary cubic terms) with and without NES."""
+from nes_repro.pipeline import logged, nes_from_config, wing_from_config, write_with_provenance
+from nes_repro.sweeps import regimes_dataset
+
+cfg = snakemake.config  # noqa: F821
+with logged(snakemake.log[0]) as log:  # noqa: F821
+    p = cfg["fig04"]
+    primary = wing_from_config(cfg, xi_x=p["xi_x"], xi_phi=p["xi_phi"])
+    nes = nes_from_config(cfg, p["eps"], p["zeta_h"], xi_h=p["xi_h"])
+    ds = regimes_dataset(primary, nes, p["thetas"], p["t_end"], p["dt"], p["x0"])
+    log.info("regimes: %s", list(ds.regime.values))
+    write_with_provenance(ds, snakemake.output[0], cfg, "fig04", "eq:airfiolnodim")  # noqa: F821

@@ -1,0 +1,29 @@
+"""Fig. 6 dots: numerical mitigation limits over mu for one (system, eps) chunk."""
+from nes_repro.analytics import mu_grid
+from nes_repro.limits import LimitSettings
+from nes_repro.pipeline import logged, nes_from_config, wing_from_config, write_with_provenance
+from nes_repro.reduction import critical_eigenpair, hopf_point, reduce_system
+
+cfg = snakemake.config  # noqa: F821
+system = snakemake.wildcards.system  # noqa: F821
+eps = float(snakemake.wildcards.eps)  # noqa: F821
+with logged(snakemake.log[0]) as log:  # noqa: F821
+    from nes_repro.sweeps import limit_sweep_dataset
+
+    p = cfg["fig06"]
+    s = p["search"]
+    settings = LimitSettings(t_end=s["t_end"], r0=s["r0"], bound_factor=s["bound_factor"],
+                             dt=s["dt_slow"] if system == "slow" else s["dt_full"],
+                             rtol=s["rtol"], n_scan=s["n_scan"], n_verify=s["n_verify"])
+    primary = wing_from_config(cfg)
+    th = hopf_point(primary)
+    omega = critical_eigenpair(primary, th)[0].imag
+
+    def nes_for_mu(mu):
+        nes = nes_from_config(cfg, eps, mu * omega)
+        return nes, reduce_system(primary, nes, th)
+
+    ds = limit_sweep_dataset(system, primary, nes_for_mu, mu_grid(p["n_mu_sim"], p["mu_margin"]),
+                             settings, progress=False)
+    log.info("%s eps=%g limits: %s", system, eps, ds.rho_limit.values)
+    write_with_provenance(ds, snakemake.output[0], cfg, "fig06", "eq:slowRealSlow2 / eq:airfiolnodim2a")  # noqa: F821
