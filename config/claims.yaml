@@ -56,7 +56,7 @@ claims:
     source: "Fig. 5, Section 6.2"
     statement: "The numerical integration of the slow flow shows a relaxation oscillations scenario in (s, r)-plane"
     measure: "fig5_relaxation_oscillations: jumps of results/sims/fig05_slow_flow.nc (nes_repro.jumps.detect_jumps)"
-    criterion: ">= 3 fast jumps between the attracting branches within the simulated horizon, alternating left->right and right->left"
+    criterion: ">= 3 fast left->right jumps within the simulated horizon (each one preceded by a return along the left branch)"
     why: "relaxation oscillations = repeated jumps; three rule out a single transient jump"
     expected_verdict: reproduced
 

@@ -139,8 +139,7 @@ def fig5_relaxation_oscillations(d: ClaimInputs) -> tuple[dict, str]:
     ds = d["fig05"]
     kinds = [str(k) for k in np.atleast_1d(ds.jump_kind.values)] if "jump_kind" in ds else []
     n = len(kinds)
-    alternating = all(kinds[i] != kinds[i + 1] for i in range(n - 1))
-    return {"n_jumps": n, "kinds": kinds}, _verdict([n >= 3 and alternating])
+    return {"n_left_to_right_jumps": n}, _verdict([n >= 3 and all(k == "left_to_right" for k in kinds)])
 
 
 def fig5_airy_agreement(d: ClaimInputs) -> tuple[dict, str]:

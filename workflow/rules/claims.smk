@@ -1,2 +1,28 @@
-# Stage 5: the reproduction check (issue 5). Filled in when the claims registry lands.
-CLAIMS_OUTPUTS = []
+# Stage 5: the reproduction check: every claim of the registry measured on the intermediates.
+
+CLAIMS_OUTPUTS = ["results/claims.json", "REPORT.md"]
+
+
+rule claims:
+    input:
+        CORE_SRC,
+        f"{PKG}/claims.py",
+        registry="config/claims.yaml",
+        model="results/model/wing_reduction.nc",
+        limits="results/analytics/mitigation_limits.nc",
+        optimal_damping="results/analytics/optimal_damping.nc",
+        law05="results/analytics/scaling_law_fig05.nc",
+        fig04="results/sims/fig04_regimes.nc",
+        fig05="results/sims/fig05_slow_flow.nc",
+        jump_scaling="results/sims/jump_scaling.nc",
+        sweeps=SWEEP_FILES,
+        figures=expand("figures/{fig}.pdf", fig=FIGURES),
+    output:
+        json="results/claims.json",
+        report="REPORT.md",
+    log:
+        "logs/claims.log",
+    benchmark:
+        "benchmarks/results/claims.tsv"
+    script:
+        "../scripts/claims.py"
