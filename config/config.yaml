@@ -51,9 +51,10 @@ fig05:                    # eq:slowRealSlow2 and eq:srAi1, Fig. 5
 
 fig06:                    # eq:laidNES, eq:defNewrhoml, eq:mitlimEps and simulations, Fig. 6
   eps: [0.001, 0.005, 0.02, 0.1]
-  zeta_h_for_alpha: 0.25  # only alpha = xi_h/omega^2 matters; mu is swept
   n_mu_analytic: 200
   n_mu_sim: 15
+  mu_min_sim: 0.05        # simulated mu >> eps: the fast subsystem attracts at rate ~mu/2, the
+                          # slow flow drifts at rate ~eps; below that the time scales do not separate
   mu_margin: 0.001        # grids stay in [1e-3, 1 - 1e-3] / sqrt(3)
   systems: [slow, full]
   search:                 # nes_repro.limits.LimitSettings (docs/engine.md)

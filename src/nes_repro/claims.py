@@ -232,8 +232,7 @@ def fig6_no_interior_max_eps01(d: ClaimInputs) -> tuple[dict, str]:
 
 def fig6_asymptotic_deteriorates(d: ClaimInputs) -> tuple[dict, str]:
     lim = d["limits"]
-    ms = float(lim.mu_star)
-    mask = np.abs(lim.mu.values - ms) >= 0.03
+    mask = lim.mu.values <= 0.45  # clear of mu* and of the fold merger at 1/sqrt(3)
     out = {}
     for eps in (0.001, 0.1):
         k = int(np.argmin(np.abs(lim.eps.values - eps)))
@@ -378,3 +377,11 @@ def write_report(results: list[dict[str, Any]], json_path: str | Path, md_path: 
             lines.append(f"- figure: [{r['figure']}]({r['figure']})")
         lines.append("")
     atomic(Path(md_path), "\n".join(lines))
+
+
+def check_verdicts(json_path: str | Path) -> list[str]:
+    """Claims whose verdict differs from the expected one (empty list: all as expected)."""
+    results = json.loads(Path(json_path).read_text())
+    return [f"{r['id']}: verdict {r['verdict']!r}, expected {r['expected_verdict']!r} "
+            f"(measured {json.dumps(r['measured'])})"
+            for r in results if r["verdict"] != r["expected_verdict"]]

@@ -111,6 +111,21 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_check_claims(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from .claims import check_verdicts
+
+    if not Path(args.file).is_file():
+        raise ParameterError(f"claims file {args.file!r} does not exist (run the pipeline first)")
+    bad = check_verdicts(args.file)
+    for line in bad:
+        print(f"claim mismatch: {line}", file=sys.stderr)
+    n = len(__import__("json").loads(Path(args.file).read_text()))
+    print(f"claims: {n - len(bad)} passed, {len(bad)} failed")
+    return 1 if bad else 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The ``nes-repro`` argument parser with every subcommand registered."""
     parser = _Parser(prog="nes-repro", description=__doc__.splitlines()[0])
@@ -121,6 +136,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("predict", help="every analytic prediction at one point (wing)")
     add_wing_options(p)
     p.set_defaults(func=_cmd_predict)
+    c = sub.add_parser("check-claims", help="fail unless every claim has its expected verdict")
+    c.add_argument("file", nargs="?", default="results/claims.json")
+    c.set_defaults(func=_cmd_check_claims)
     try:
         from .engine_cli import add_limit_parser, add_simulate_parser
     except ImportError:  # pragma: no cover - engine not installed in this tree

@@ -124,6 +124,14 @@ def predict(
             warnings.append("no operating point (theta or rho) given: rho-dependent values are null")
 
     out["mu0_opt"] = _clean(mu0_opt(a, b))
+    if out["mu0_opt"] is None:
+        from .slowflow import mu0_opt_numeric
+
+        out["mu0_opt"] = mu0_opt_numeric(a, b)
+        warnings.append(
+            f"eq:muopt0 has no real value for b_I={b.imag:.4g} <= 0 (docs/errata.md E14); "
+            "mu0_opt is the numeric maximiser of rho^U_0"
+        )
     ms = mu_star(a, b)
     out["mu_star"] = _clean(ms)
     if folds_ok:
@@ -149,6 +157,11 @@ def predict(
             warnings.append(
                 "rho^U_eps(mu) has no interior maximum: mu_eps_opt is the upper end of the "
                 "search interval, 1/sqrt(3) (1 - 1e-3)"
+            )
+        elif out["mu_eps_opt"] is not None and out["mu_eps_opt"] <= 1.5e-3 * MU_MAX:
+            warnings.append(
+                "rho^U_eps(mu) has no interior maximum: mu_eps_opt is the lower end of the "
+                "search interval, 1e-3/sqrt(3)"
             )
     else:
         out["mu_eps_opt"] = out["mu_eps_opt_asym"] = None

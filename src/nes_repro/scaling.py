@@ -383,8 +383,9 @@ def mu_eps_opt(
     """Numeric optimal damping ``mu^opt_eps``: maximiser of ``rho^U_eps(mu)``.
 
     Grid search on ``(mu_margin, MU_MAX (1 - mu_margin))`` then bounded refinement.
-    When the maximum is at the upper end of the grid (no interior maximum, as for large
-    eps) the returned value is the grid's upper end, ``MU_MAX (1 - mu_margin)``.
+    When the maximum is at an end of the grid (no interior maximum: the upper end for
+    large eps, the lower end for an attachment that makes rho^U_eps decrease with mu) the
+    returned value is that end of the grid; callers compare it with the ends.
     """
     hi_mu = MU_MAX * (1 - mu_margin)
     grid = np.linspace(mu_margin, hi_mu, n_grid)
@@ -392,8 +393,8 @@ def mu_eps_opt(
     if not np.any(np.isfinite(vals)):
         return math.nan
     k = int(np.nanargmax(vals))
-    if k == n_grid - 1:
-        return float(hi_mu)
+    if k in (0, n_grid - 1):
+        return float(grid[k])
     lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
     res = minimize_scalar(
         lambda m: -rho_eps_U(a, b, m, alpha, eps), bounds=(lo, hi), method="bounded",

@@ -81,12 +81,11 @@ properties:
   fig06:
     type: object
     additionalProperties: false
-    required: [eps, zeta_h_for_alpha, n_mu_analytic, n_mu_sim, mu_margin, systems, search]
     properties:
       eps: {$ref: "#/definitions/epslist"}
-      zeta_h_for_alpha: {$ref: "#/definitions/pos"}
       n_mu_analytic: {type: integer, minimum: 2}
       n_mu_sim: {type: integer, minimum: 1}
+      mu_min_sim: {$ref: "#/definitions/mu"}
       mu_margin: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5}
       systems:
         type: array

@@ -1,5 +1,7 @@
 """Fig. 6 dots: numerical mitigation limits over mu for one (system, eps) chunk."""
-from nes_repro.analytics import mu_grid
+import numpy as np
+
+from nes_repro.slowflow import MU_MAX
 from nes_repro.limits import LimitSettings
 from nes_repro.pipeline import logged, nes_from_config, wing_from_config, write_with_provenance
 from nes_repro.reduction import critical_eigenpair, hopf_point, reduce_system
@@ -23,7 +25,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
         nes = nes_from_config(cfg, eps, mu * omega)
         return nes, reduce_system(primary, nes, th)
 
-    ds = limit_sweep_dataset(system, primary, nes_for_mu, mu_grid(p["n_mu_sim"], p["mu_margin"]),
-                             settings, progress=False)
+    mus = np.linspace(p["mu_min_sim"], (1 - p["mu_margin"]) * MU_MAX, p["n_mu_sim"])
+    ds = limit_sweep_dataset(system, primary, nes_for_mu, mus, settings, progress=False)
     log.info("%s eps=%g limits: %s", system, eps, ds.rho_limit.values)
     write_with_provenance(ds, snakemake.output[0], cfg, "fig06", "eq:slowRealSlow2 / eq:airfiolnodim2a")  # noqa: F821
