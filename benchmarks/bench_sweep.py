@@ -7,12 +7,14 @@ one process:
 * with the engine oracle (compiled RK4 batch kernel, dt = 0.05);
 * with a plain per-simulation loop over ``scipy.integrate.solve_ivp`` (RK45,
   rtol = 1e-8, atol = 1e-10, terminal event on the bound,
-  :class:`nes_repro.limits.ScipyFullOrderOracle`), given the compiled right-hand side
-  with its parameters packed once per system (so the reference is not slowed down by a
-  Python right-hand side: the ratio measures the integrators, not the vector field).
+  :class:`nes_repro.limits.ScipyFullOrderOracle`) on a plain numpy right-hand side
+  (``--rhs compiled`` gives scipy the engine's compiled vector field instead, which
+  isolates the integrators from the cost of the right-hand side).
 
-Full mode: eps = 0.005, five values of mu.  ``--quick``: one mu and a coarser scan
-(well under 5 minutes).  Both end with the line
+Full mode: eps = 0.005, five values of mu (0.1 ... 0.5), 16-point scan, bisection.
+``--quick``: one mu (0.3) and an 8-point scan (about 2 minutes).
+``--points-per-round k`` refines with k simulations per round on both sides (the
+engine runs them in one parallel batch, scipy in its loop).  Both end with the line
 ``speedup: <ratio>x, max |delta rho|: <value>``.
 
 Usage::
@@ -46,6 +48,10 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="one mu, coarse scan (< 5 min)")
     ap.add_argument("--eps", type=float, default=0.005)
+    ap.add_argument("--points-per-round", type=int, default=1,
+                    help="simulations per refinement round, for both (1 = bisection)")
+    ap.add_argument("--rhs", choices=("numpy", "compiled"), default="numpy",
+                    help="right-hand side given to solve_ivp (default numpy)")
     ap.add_argument("--json", default=None, help="write the results to this JSON file")
     args = ap.parse_args(argv)
 
@@ -54,11 +60,12 @@ def main(argv=None) -> int:
     omega = critical_eigenpair(primary, th)[0].imag
     if args.quick:
         mus = [0.3]
-        settings = LimitSettings(n_scan=8, n_verify=0)
+        settings = LimitSettings(n_scan=8, n_verify=0, points_per_round=args.points_per_round)
     else:
         mus = [0.1, 0.2, 0.3, 0.4, 0.5]
-        settings = LimitSettings(n_verify=0)
-    print(f"# eps={args.eps}, mu={mus}, settings={settings}", flush=True)
+        settings = LimitSettings(n_verify=0, points_per_round=args.points_per_round)
+    print(f"# eps={args.eps}, mu={mus}, scipy rhs={args.rhs}, settings={settings}",
+          flush=True)
     print(f"# python {platform.python_version()}, {os.cpu_count()} cpu(s)", flush=True)
 
     rows = []
@@ -70,7 +77,7 @@ def main(argv=None) -> int:
         t0 = time.perf_counter()
         eng = mitigation_limit("full", primary, nes, settings, red, progress=False)
         te = time.perf_counter() - t0
-        oracle = ScipyFullOrderOracle(primary, nes, red, settings)
+        oracle = ScipyFullOrderOracle(primary, nes, red, settings, rhs=args.rhs)
         t0 = time.perf_counter()
         ref = mitigation_limit("full", primary, nes, settings, red, progress=False,
                                oracle=oracle)
@@ -91,7 +98,8 @@ def main(argv=None) -> int:
     print(f"scipy  wall time: {t_ref:.1f} s")
     if args.json:
         with open(args.json, "w") as fh:
-            json.dump(dict(eps=args.eps, quick=args.quick, rows=rows, wall_engine_s=t_eng,
+            json.dump(dict(eps=args.eps, quick=args.quick, rhs=args.rhs, rows=rows,
+                           points_per_round=args.points_per_round, wall_engine_s=t_eng,
                            wall_scipy_s=t_ref, speedup=speed, max_delta_rho=dmax,
                            settings=str(settings)), fh, indent=2)
     print(f"speedup: {speed:.0f}x, max |delta rho|: {dmax:.3g}")

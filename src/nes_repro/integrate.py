@@ -72,7 +72,7 @@ def _amp2(P: np.ndarray, row: int, y: np.ndarray) -> float:  # pragma: no cover 
     return u * u + v * v
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, parallel=True, fastmath={"contract"})
 def _rk4_batch(
     kind, params, proj, y0, dt, n_steps, decim, bound,
     out_t, out_y, out_amp, out_envmax, out_peak, status, t_stop, n_valid, r_max,

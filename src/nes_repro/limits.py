@@ -58,6 +58,7 @@ __all__ = [
     "SlowFlowOracle",
     "FullOrderOracle",
     "ScipyFullOrderOracle",
+    "numpy_full_order_rhs",
     "search_limit",
     "default_range",
     "reachable_rho_max",
@@ -278,20 +279,48 @@ class FullOrderOracle(_OracleBase):
         return res.status == BLOWUP
 
 
+def numpy_full_order_rhs(sys_: FullOrderSystem) -> Callable[[float, np.ndarray], np.ndarray]:
+    """Plain numpy right-hand side of a linear-primary :class:`FullOrderSystem`.
+
+    The straightforward implementation a user would write for ``solve_ivp``
+    (matrix-vector products on the model matrices; eq:systprotec4), independent of the
+    compiled kernel.
+    """
+    if sys_.nonlinear or not sys_.with_nes:
+        raise ParameterError("numpy_full_order_rhs covers the linear primary with its NES")
+    n = sys_.n_dof
+    C, K, B, A = sys_.C, sys_.K, sys_.B, sys_.A
+    eps, eta, k = sys_.eps, sys_.eta, sys_.k
+
+    def rhs(t: float, y: np.ndarray) -> np.ndarray:
+        x, xd, h, hd = y[:n], y[n:2 * n], y[2 * n], y[2 * n + 1]
+        w = h - A @ x
+        wd = hd - A @ xd
+        hdd = -eta * wd - k * w**3
+        xdd = -C @ xd - K @ x - eps * B * hdd
+        return np.concatenate((xd, xdd, (hd, hdd)))
+
+    return rhs
+
+
 class ScipyFullOrderOracle(FullOrderOracle):
     """Reference oracle: a plain loop of scipy ``solve_ivp`` runs (benchmark only).
 
     Same systems, initial conditions, horizon and bound as :class:`FullOrderOracle`;
     ``method`` (default RK45) with ``rtol`` and ``atol``, and a terminal event on
-    ``|r| = bound``.
+    ``|r| = bound``.  ``rhs="numpy"`` (default) integrates
+    :func:`numpy_full_order_rhs`; ``rhs="compiled"`` the compiled vector field of the
+    engine (isolates the integrator from the cost of the right-hand side).
     """
 
     system = "scipy"
 
     def __init__(self, primary, nes, red, settings, method: str = "RK45",
-                 rtol: float = 1e-8, atol: float = 1e-10) -> None:
+                 rtol: float = 1e-8, atol: float = 1e-10, rhs: str = "numpy") -> None:
         super().__init__(primary, nes, red, settings)
-        self.method, self.rtol, self.atol = method, rtol, atol
+        if rhs not in ("numpy", "compiled"):
+            raise ParameterError(f"rhs must be 'numpy' or 'compiled', got {rhs!r}")
+        self.method, self.rtol, self.atol, self.rhs = method, rtol, atol, rhs
 
     def __call__(self, rhos: Sequence[float]) -> np.ndarray:
         from scipy.integrate import solve_ivp
@@ -301,6 +330,7 @@ class ScipyFullOrderOracle(FullOrderOracle):
         for sys_ in self.systems(rhos):
             P = sys_.projections()
             bound = self.bound
+            fun = numpy_full_order_rhs(sys_) if self.rhs == "numpy" else sys_.rhs
 
             def event(t, y, P=P, bound=bound):
                 z = P[:2] @ y
@@ -309,7 +339,7 @@ class ScipyFullOrderOracle(FullOrderOracle):
             event.terminal = True
             event.direction = 1
             t_end = st.t_end / sys_.slow_time_factor
-            sol = solve_ivp(sys_.rhs, (0.0, t_end), sys_.initial_state(st.r0),
+            sol = solve_ivp(fun, (0.0, t_end), sys_.initial_state(st.r0),
                             method=self.method, rtol=self.rtol, atol=self.atol,
                             events=event)
             self.n_simulations += 1
@@ -438,26 +468,35 @@ def search_limit(
         bar.close()
 
 
-def reachable_rho_max(red: ModalReduction, n_grid: int = 801) -> tuple[float, float]:
+def reachable_rho_max(red: ModalReduction, n_grid: int = 161) -> tuple[float, float]:
     """Largest rho reached along the eigenvalue curve past the Hopf point.
 
     ``rho(sigma) = Re lambda_1(sigma) / (eps omega)`` is not monotone over the whole
-    range (for the wing it peaks near Theta = 2 and then decreases), so the full-order
+    range (for the wing it peaks near Theta = 1.9 and then decreases), so the full-order
     search must stay below its first maximum.  The curve is sampled on
     ``[sigma_Hopf, sigma_Hopf + 4 span]`` (the range searched by
-    :func:`nes_repro.reduction.sigma_of_rho`).
+    :func:`nes_repro.reduction.sigma_of_rho`) and the first local maximum refined by
+    bounded scalar minimisation.
 
     Returns
     -------
     (rho_max, sigma_at_max) : tuple of float
     """
+    from scipy.optimize import minimize_scalar
+
     lo, hi = red.primary.sigma_range
     span = max(hi - lo, 1.0)
     grid = red.sigma_hopf + np.linspace(0.0, 4.0 * span, n_grid)[1:]
-    vals = np.array([growth_rate(red.primary, g) for g in grid]) / (red.eps * red.omega)
+    scale = 1.0 / (red.eps * red.omega)
+    vals = np.array([growth_rate(red.primary, g) for g in grid]) * scale
     dec = np.flatnonzero(np.diff(vals) < 0)
-    k = int(dec[0]) if dec.size else vals.size - 1
-    return float(vals[k]), float(grid[k])
+    if dec.size == 0:
+        return float(vals[-1]), float(grid[-1])
+    k = int(dec[0])  # first local maximum of the sampled curve, refined in its cell
+    a, b = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
+    res = minimize_scalar(lambda g: -growth_rate(red.primary, g), bounds=(a, b),
+                          method="bounded", options={"xatol": 1e-8})
+    return float(-res.fun * scale), float(res.x)
 
 
 def default_range(red: ModalReduction, settings: LimitSettings) -> tuple[float, float]:

@@ -135,7 +135,7 @@ def _time_scale(time: str, eps: float) -> float:
 # --------------------------------------------------------------------------------------
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", fastmath={"contract"})
 def rhs_kernel(kind: int, y: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover - compiled
     """Evaluate the vector field of system ``kind`` at ``y`` into ``out``.
 

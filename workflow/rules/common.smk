@@ -18,7 +18,7 @@ FIGURES = [
 
 PKG = "src/nes_repro"
 # Library modules each stage depends on: editing a formula reruns what uses it.
-CORE_SRC = [f"{PKG}/{m}.py" for m in ("__init__", "model", "reduction", "slowflow", "scaling", "analytics", "io")]
+CORE_SRC = [f"{PKG}/{m}.py" for m in ("__init__", "model", "reduction", "slowflow", "scaling", "analytics", "io", "pipeline")]
 ENGINE_SRC = CORE_SRC + [f"{PKG}/{m}.py" for m in ("systems", "integrate", "regimes", "limits", "jumps", "sweeps")]
 STYLE_SRC = [f"{PKG}/figures/__init__.py", f"{PKG}/figures/_style.py"]
 

@@ -1,0 +1,120 @@
+"""The pipeline's structure: schema, rules, DAG, profiles, CI wrapper."""
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import jsonschema
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = shutil.which("snakemake")
+
+
+def _schema():
+    return yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+
+
+def _merge(a, b):
+    out = dict(a)
+    for k, v in b.items():
+        out[k] = _merge(a[k], v) if isinstance(v, dict) and isinstance(a.get(k), dict) else v
+    return out
+
+
+def test_configs_validate_against_schema():
+    cfg = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    jsonschema.validate(cfg, _schema())
+    quick = _merge(cfg, yaml.safe_load((ROOT / "config/quick.yaml").read_text()))
+    jsonschema.validate(quick, _schema())
+
+
+@pytest.mark.parametrize("patch", [{"bogus_key": 1}, {"fig06": {"eps": "abc"}},
+                                   {"nes": {"m_h": -1.0, "delta": -0.8, "xi_h": 5.0, "coupling": "lagrangian"}},
+                                   {"fig01": {"mu": 0.6, "alpha": 5.0, "n_s": 100}}])
+def test_schema_rejects_bad_config(patch):
+    cfg = _merge(yaml.safe_load((ROOT / "config/config.yaml").read_text()), patch)
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(cfg, _schema())
+
+
+def _rules():
+    text = "\n".join(p.read_text() for p in sorted((ROOT / "workflow/rules").glob("*.smk")))
+    blocks = re.split(r"\nrule (\w+):", "\n" + text)
+    return dict(zip(blocks[1::2], blocks[2::2]))
+
+
+def test_every_rule_has_log_and_benchmark_and_no_run_block():
+    rules = _rules()
+    assert len(rules) >= 15
+    for name, body in rules.items():
+        if name == "all":
+            continue
+        assert "    log:" in body, name
+        assert "    benchmark:" in body, name
+        assert "    run:" not in body, name
+        assert "    script:" in body, name
+
+
+def test_one_script_per_figure_named_like_the_figure():
+    from nes_repro.figures import FIGURES
+
+    rules = _rules()
+    for fig in FIGURES:
+        assert (ROOT / "workflow/scripts" / f"{fig}.py").is_file()
+        assert (ROOT / "src/nes_repro/figures" / f"{fig}.py").is_file()
+        assert f'"figures/{fig}.pdf"' in rules[fig]
+
+
+needs_snakemake = pytest.mark.skipif(SNAKEMAKE is None, reason="snakemake not installed")
+
+
+def _dry(*args):
+    return subprocess.run([SNAKEMAKE, "-n", "--forceall", *args], cwd=ROOT, capture_output=True,
+                          text=True, timeout=120)
+
+
+@needs_snakemake
+def test_dry_run_builds_whole_dag():
+    res = _dry()
+    assert res.returncode == 0, res.stderr[-2000:]
+    for rule in ("limit_sweep", "claims", "fig06_mitigation_limits", "fig04_runs"):
+        assert rule in res.stdout
+
+
+@needs_snakemake
+def test_unknown_config_key_fails_before_any_job():
+    res = subprocess.run([SNAKEMAKE, "-n", "--config", "bogus_key=1"], cwd=ROOT,
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode != 0
+    assert "bogus_key" in res.stdout + res.stderr
+
+
+@needs_snakemake
+def test_one_figure_needs_only_its_chain():
+    res = _dry("figures/fig05_slow_flow_scaling_law.pdf")
+    assert res.returncode == 0, res.stderr[-2000:]
+    jobs = set(re.findall(r"^(?:local)?rule (\w+):", res.stdout, flags=re.M))
+    assert jobs == {"fig05_slow_flow", "scaling_law", "critical_manifold",
+                    "fig05_slow_flow_scaling_law"}, jobs
+
+
+@needs_snakemake
+def test_slurm_profile_dry_run():
+    res = _dry("--profile", "profiles/slurm")
+    assert res.returncode == 0, (res.stdout + res.stderr)[-2000:]
+
+
+def test_github_workflow_wraps_ci_run():
+    wf = yaml.safe_load((ROOT / ".github/workflows/reproduce.yml").read_text())
+    steps = wf["jobs"]["reproduce"]["steps"]
+    runs = [s.get("run", "") for s in steps]
+    assert "bash .ci/run" in runs
+    upload = [s for s in steps if "upload-artifact" in s.get("uses", "")][0]
+    for item in ("REPORT.md", "claims.json", "figures/*.pdf"):
+        assert item in upload["with"]["path"]
+    ci = (ROOT / ".ci/run").read_text()
+    assert "scripts/test.sh" in ci
+    readme = (ROOT / "README.md").read_text()
+    assert "bash scripts/test.sh" in readme
