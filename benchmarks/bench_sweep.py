@@ -1,8 +1,9 @@
 """Benchmark: full-order mitigation-limit search, engine vs a plain scipy loop.
 
 Runs the *same* search (:func:`nes_repro.limits.mitigation_limit`: identical scan grid,
-bisection, horizon, initial condition and amplitude bound) twice per value of mu, in
-one process:
+bisection, horizon, initial condition and amplitude bound) with two oracles per value of
+mu, in one process (the engine search is timed as the median of 3 repetitions, after a
+warm-up that loads the compiled kernel; the scipy search once):
 
 * with the engine oracle (compiled RK4 batch kernel, dt = 0.05);
 * with a plain per-simulation loop over ``scipy.integrate.solve_ivp`` (RK45,
@@ -74,9 +75,12 @@ def main(argv=None) -> int:
         nes = wing_nes(args.eps, mu * omega)
         red = reduce_system(primary, nes, th)
         _warm_up(primary, nes, red)
-        t0 = time.perf_counter()
-        eng = mitigation_limit("full", primary, nes, settings, red, progress=False)
-        te = time.perf_counter() - t0
+        walls = []
+        for _ in range(3):  # median of 3: the engine run is short and noise-sensitive
+            t0 = time.perf_counter()
+            eng = mitigation_limit("full", primary, nes, settings, red, progress=False)
+            walls.append(time.perf_counter() - t0)
+        te = sorted(walls)[1]
         oracle = ScipyFullOrderOracle(primary, nes, red, settings, rhs=args.rhs)
         t0 = time.perf_counter()
         ref = mitigation_limit("full", primary, nes, settings, red, progress=False,

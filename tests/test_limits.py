@@ -150,7 +150,6 @@ def test_full_order_range_is_capped_at_the_reachable_rho():
     assert 0.9 < res.rho_limit < 1.3
 
 
-@pytest.mark.slow
 def test_large_eps_interleaving_is_flagged():
     """eps = 0.1, zeta_h = 0.1: harmless and harmful rho interleave over a band (numerics.md)."""
     primary = wing_primary()

@@ -77,6 +77,14 @@ def _rk4_batch(
     kind, params, proj, y0, dt, n_steps, decim, bound,
     out_t, out_y, out_amp, out_envmax, out_peak, status, t_stop, n_valid, r_max,
 ):  # pragma: no cover - compiled
+    """RK4 over the batch (see the module docstring); fills the ``out_*`` arrays in place.
+
+    Inputs: ``kind`` (int), ``params (nb, npar)``, ``proj (nb, 4, ns)``, ``y0 (nb, ns)``,
+    ``dt (nb,)``, ``n_steps (nb,)``, ``decim (nb,)``, ``bound (nb,)``.  Outputs:
+    ``out_t (nb, n_out)``, ``out_y``/``out_peak (nb, n_out, ns)``,
+    ``out_amp``/``out_envmax (nb, n_out, 2)``, ``status``, ``t_stop``, ``n_valid``,
+    ``r_max (nb,)``.
+    """
     nb = y0.shape[0]
     ns = y0.shape[1]
     for b in prange(nb):
@@ -247,7 +255,7 @@ def _as_batch(name: str, value, n: int, dtype) -> np.ndarray:
         arr = np.full(n, arr, dtype=dtype)
     if arr.shape != (n,):
         raise ParameterError(f"{name} must be a scalar or have {n} entries, got shape {arr.shape}")
-    return np.ascontiguousarray(arr)
+    return np.require(arr, dtype, ("C", "A", "W"))
 
 
 def integrate_batch(
@@ -290,15 +298,18 @@ def integrate_batch(
         On inconsistent shapes, non-finite inputs, ``dt <= 0``, ``n_steps < 1`` or
         ``decim < 1``.
     """
-    y0 = np.ascontiguousarray(np.atleast_2d(np.asarray(y0, dtype=float)))
+    # one compiled specialisation: every array C-contiguous, aligned and writeable
+    # (a read-only broadcast view would otherwise trigger a second compilation)
+    req = ("C", "A", "W")
+    y0 = np.require(np.atleast_2d(np.asarray(y0, dtype=float)), float, req)
     nb, ns = y0.shape
-    params = np.ascontiguousarray(np.atleast_2d(np.asarray(params, dtype=float)))
+    params = np.require(np.atleast_2d(np.asarray(params, dtype=float)), float, req)
     if params.shape[0] != nb:
         raise ParameterError(f"params has {params.shape[0]} rows, y0 has {nb}")
     proj = np.asarray(proj, dtype=float)
     if proj.ndim == 2:
         proj = np.broadcast_to(proj, (nb,) + proj.shape)
-    proj = np.ascontiguousarray(proj)
+    proj = np.require(proj, float, req)
     if proj.shape != (nb, 4, ns):
         raise ParameterError(f"proj must have shape {(nb, 4, ns)}, got {proj.shape}")
     for name, arr in (("y0", y0), ("params", params), ("proj", proj)):

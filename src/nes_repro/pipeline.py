@@ -23,6 +23,7 @@ __all__ = [
     "reduction_from_config",
     "write_with_provenance",
     "logged",
+    "model_coefficients",
 ]
 
 
@@ -45,6 +46,14 @@ def reduction_from_config(cfg: dict[str, Any], eps: float, zeta_h: float,
     """Wing + NES of the config reduced at its Hopf point."""
     primary = wing_from_config(cfg, xi_x, xi_phi)
     return reduce_system(primary, nes_from_config(cfg, eps, zeta_h, xi_h), hopf_point(primary))
+
+
+def model_coefficients(model: xr.Dataset, cfg: dict[str, Any]) -> tuple[complex, complex, float, float]:
+    """``(a, b, omega, alpha)`` from the model intermediate (alpha = xi_h/omega^2, eq:parammualp)."""
+    omega = float(model.omega)
+    a = complex(float(model.a_re), float(model.a_im))
+    b = complex(float(model.b_re), float(model.b_im))
+    return a, b, omega, cfg["nes"]["xi_h"] / omega**2
 
 
 def write_with_provenance(ds: xr.Dataset, path: str, cfg: dict[str, Any],

@@ -3,14 +3,11 @@ import numpy as np
 
 from nes_repro.analytics import optimal_damping_dataset
 from nes_repro.io import read_dataset
-from nes_repro.pipeline import logged, write_with_provenance
+from nes_repro.pipeline import logged, model_coefficients, write_with_provenance
 
 cfg = snakemake.config  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821
-    m = read_dataset(snakemake.input.model)  # noqa: F821
-    a = complex(float(m.a_re), float(m.a_im))
-    b = complex(float(m.b_re), float(m.b_im))
-    alpha = cfg["nes"]["xi_h"] / float(m.omega) ** 2
+    a, b, _, alpha = model_coefficients(read_dataset(snakemake.input.model), cfg)  # noqa: F821
     p = cfg["fig08"]
     # half log-spaced (small eps, where mu^opt moves as eps^(2/3)), half linear (Fig. 8 axis)
     n = p["n_eps"]
