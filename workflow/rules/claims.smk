@@ -18,8 +18,8 @@ rule claims:
         sweeps=SWEEP_FILES,
         figures=expand("figures/{fig}.pdf", fig=FIGURES),
     output:
-        json="results/claims.json",
-        report="REPORT.md",
+        json=report("results/claims.json", category="Claims"),
+        report=report("REPORT.md", category="Claims"),
     log:
         "logs/claims.log",
     benchmark:

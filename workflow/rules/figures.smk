@@ -6,7 +6,7 @@ rule fig01_critical_manifold:
         fig_src("fig01_critical_manifold"),
         cm="results/analytics/critical_manifold_fig01.nc",
     output:
-        "figures/fig01_critical_manifold.pdf",
+        report("figures/fig01_critical_manifold.pdf", category="Figures"),
     log:
         "logs/fig01_critical_manifold.log",
     benchmark:
@@ -20,7 +20,7 @@ rule fig02_normal_form:
         fig_src("fig02_normal_form"),
         nf="results/sims/normal_form.nc",
     output:
-        "figures/fig02_normal_form.pdf",
+        report("figures/fig02_normal_form.pdf", category="Figures"),
     log:
         "logs/fig02_normal_form.log",
     benchmark:
@@ -33,7 +33,7 @@ rule fig03_wing_sketch:
     input:
         fig_src("fig03_wing_sketch"),
     output:
-        "figures/fig03_wing_sketch.pdf",
+        report("figures/fig03_wing_sketch.pdf", category="Figures"),
     log:
         "logs/fig03_wing_sketch.log",
     benchmark:
@@ -47,7 +47,7 @@ rule fig04_full_system_regimes:
         fig_src("fig04_full_system_regimes"),
         runs="results/sims/fig04_regimes.nc",
     output:
-        "figures/fig04_full_system_regimes.pdf",
+        report("figures/fig04_full_system_regimes.pdf", category="Figures"),
     log:
         "logs/fig04_full_system_regimes.log",
     benchmark:
@@ -63,7 +63,7 @@ rule fig05_slow_flow_scaling_law:
         law="results/analytics/scaling_law_fig05.nc",
         cm="results/analytics/critical_manifold_fig05.nc",
     output:
-        "figures/fig05_slow_flow_scaling_law.pdf",
+        report("figures/fig05_slow_flow_scaling_law.pdf", category="Figures"),
     log:
         "logs/fig05_slow_flow_scaling_law.log",
     benchmark:
@@ -78,7 +78,7 @@ rule fig06_mitigation_limits:
         limits="results/analytics/mitigation_limits.nc",
         sweeps=SWEEP_FILES,
     output:
-        "figures/fig06_mitigation_limits.pdf",
+        report("figures/fig06_mitigation_limits.pdf", category="Figures"),
     log:
         "logs/fig06_mitigation_limits.log",
     benchmark:
@@ -92,7 +92,7 @@ rule fig07_theta_vs_rho:
         fig_src("fig07_theta_vs_rho"),
         tr="results/analytics/theta_rho.nc",
     output:
-        "figures/fig07_theta_vs_rho.pdf",
+        report("figures/fig07_theta_vs_rho.pdf", category="Figures"),
     log:
         "logs/fig07_theta_vs_rho.log",
     benchmark:
@@ -106,7 +106,7 @@ rule fig08_optimal_damping:
         fig_src("fig08_optimal_damping"),
         od="results/analytics/optimal_damping.nc",
     output:
-        "figures/fig08_optimal_damping.pdf",
+        report("figures/fig08_optimal_damping.pdf", category="Figures"),
     log:
         "logs/fig08_optimal_damping.log",
     benchmark:
