@@ -19,16 +19,10 @@ from typing import Any
 
 import numpy as np
 
+from .cli import _num, require as _require
 from .model import ParameterError, WingParameters
 
 __all__ = ["add_simulate_parser", "add_limit_parser", "run_simulate", "run_limit"]
-
-
-def _num(value: str) -> float:
-    try:
-        return float(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"invalid number: {value!r}") from None
 
 
 def _int(value: str) -> int:
@@ -36,18 +30,6 @@ def _int(value: str) -> int:
         return int(value)
     except ValueError:
         raise argparse.ArgumentTypeError(f"invalid integer: {value!r}") from None
-
-
-def _require(name: str, value: float | None, *, positive: bool = False,
-             nonnegative: bool = False) -> None:
-    if value is None:
-        return
-    if not math.isfinite(value):
-        raise ParameterError(f"{name} must be finite, got {value}")
-    if positive and value <= 0:
-        raise ParameterError(f"{name} must be > 0, got {value}")
-    if nonnegative and value < 0:
-        raise ParameterError(f"{name} must be >= 0, got {value}")
 
 
 def _wing_options(p: argparse.ArgumentParser, operating_point: bool = True) -> None:

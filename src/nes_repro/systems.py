@@ -77,6 +77,7 @@ from typing import Literal, Union
 import numpy as np
 from numba import njit
 
+from .model import _finite  # noqa: F401  (shared validation)
 from .model import (
     NES,
     ParameterError,
@@ -110,16 +111,6 @@ FULL_ORDER = 3
 #: Power of eps carried by the primary's cubic terms in the rescaled equations.
 cubic_eps_power = 2
 
-
-
-def _finite(name: str, value: float) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ParameterError(f"{name} must be a number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ParameterError(f"{name} must be finite, got {value!r}")
-    return v
 
 
 def _time_scale(time: str, eps: float) -> float:

@@ -1,7 +1,11 @@
 # Shared definitions: config validation, figure list, library sources per stage.
-import glob
+import os
 
 from snakemake.utils import validate
+
+# Jobs run side by side (--cores 2, or on a cluster); the engine's numba kernels are
+# parallel over a batch, so give each job one thread unless the user says otherwise.
+os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 validate(config, schema="../schemas/config.schema.yaml")
 
