@@ -8,6 +8,8 @@ rule critical_manifold:
         "results/analytics/critical_manifold_{which}.nc",
     wildcard_constraints:
         which="fig01|fig05",
+    params:
+        cfg=lambda w: cfg_of("wing", "nes", w.which),
     log:
         "logs/critical_manifold_{which}.log",
     benchmark:
@@ -22,6 +24,8 @@ rule analytic_limits:
         model="results/model/wing_reduction.nc",
     output:
         "results/analytics/mitigation_limits.nc",
+    params:
+        cfg=cfg_of("nes", "fig06"),
     log:
         "logs/analytic_limits.log",
     benchmark:
@@ -36,6 +40,8 @@ rule theta_rho:
         model="results/model/wing_reduction.nc",
     output:
         "results/analytics/theta_rho.nc",
+    params:
+        cfg=cfg_of("wing", "fig07"),
     log:
         "logs/theta_rho.log",
     benchmark:
@@ -50,6 +56,8 @@ rule optimal_damping:
         model="results/model/wing_reduction.nc",
     output:
         "results/analytics/optimal_damping.nc",
+    params:
+        cfg=cfg_of("nes", "fig06", "fig08"),
     log:
         "logs/optimal_damping.log",
     benchmark:
@@ -63,6 +71,8 @@ rule scaling_law:
         CORE_SRC,
     output:
         "results/analytics/scaling_law_fig05.nc",
+    params:
+        cfg=cfg_of("wing", "nes", "fig05"),
     log:
         "logs/scaling_law.log",
     benchmark:

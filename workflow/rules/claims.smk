@@ -20,6 +20,8 @@ rule claims:
     output:
         json=report("results/claims.json", category="Claims"),
         report=report("REPORT.md", category="Claims"),
+    params:
+        cfg=cfg_of(*config.keys()),
     log:
         "logs/claims.log",
     benchmark:

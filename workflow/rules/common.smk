@@ -1,4 +1,5 @@
 # Shared definitions: config validation, figure list, library sources per stage.
+import json
 import os
 
 from snakemake.utils import validate
@@ -40,3 +41,8 @@ SWEEP_FILES = [
     for system in config["fig06"]["systems"]
     for e in config["fig06"]["eps"]
 ]
+
+
+def cfg_of(*sections):
+    """The config sections a rule reads, as a params value: editing them reruns the rule."""
+    return json.dumps({s: config[s] for s in sections}, sort_keys=True)

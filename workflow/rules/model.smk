@@ -6,6 +6,8 @@ rule model:
         CORE_SRC,
     output:
         "results/model/wing_reduction.nc",
+    params:
+        cfg=cfg_of("wing", "nes"),
     log:
         "logs/model.log",
     benchmark:

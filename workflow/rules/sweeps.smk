@@ -6,6 +6,8 @@ rule normal_form:
         ENGINE_SRC,
     output:
         "results/sims/normal_form.nc",
+    params:
+        cfg=cfg_of("fig02"),
     log:
         "logs/normal_form.log",
     benchmark:
@@ -19,6 +21,8 @@ rule fig04_runs:
         ENGINE_SRC,
     output:
         "results/sims/fig04_regimes.nc",
+    params:
+        cfg=cfg_of("wing", "nes", "fig04"),
     log:
         "logs/fig04_runs.log",
     benchmark:
@@ -32,6 +36,8 @@ rule fig05_slow_flow:
         ENGINE_SRC,
     output:
         "results/sims/fig05_slow_flow.nc",
+    params:
+        cfg=cfg_of("wing", "nes", "fig05"),
     log:
         "logs/fig05_slow_flow.log",
     benchmark:
@@ -48,6 +54,8 @@ rule limit_sweep:
         "results/sweeps/limits_{system}_eps{eps}.nc",
     wildcard_constraints:
         system="slow|full",
+    params:
+        cfg=cfg_of("wing", "nes", "fig06"),
     log:
         "logs/limit_sweep_{system}_eps{eps}.log",
     benchmark:
@@ -62,6 +70,8 @@ rule jump_scaling:
         ENGINE_SRC,
     output:
         "results/sims/jump_scaling.nc",
+    params:
+        cfg=cfg_of("wing", "nes", "jump_scaling"),
     log:
         "logs/jump_scaling.log",
     benchmark:

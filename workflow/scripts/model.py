@@ -8,14 +8,15 @@ from nes_repro.reduction import critical_eigenpair
 
 cfg = snakemake.config  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821
-    f5 = cfg["fig05"]
-    red = reduction_from_config(cfg, eps=f5["eps"], zeta_h=f5["zeta_h"])
-    ds = reduction_dataset(red)
+    # a, b, omega and the Hopf point do not depend on eps or zeta_h: reduce with nominal
+    # values and keep only the eps/zeta-independent quantities
+    red = reduction_from_config(cfg, eps=1.0, zeta_h=0.0)
+    ds = reduction_dataset(red).drop_vars(["mu", "alpha", "eps"])
     theta = np.linspace(0.8, 1.6, 161)
     lam = np.array([critical_eigenpair(red.primary, t)[0] for t in theta])
     ds = ds.assign_coords(theta=xr.Variable(("theta",), theta, {"units": "1", "long_name": "Theta"}))
     ds["lambda1_re"] = xr.Variable(("theta",), lam.real, {"units": "1", "long_name": "Re lambda_1"})
     ds["lambda1_im"] = xr.Variable(("theta",), lam.imag, {"units": "1", "long_name": "Im lambda_1"})
-    ds.attrs["note"] = "a, b, omega, sigma_hopf are independent of eps and zeta_h; mu, alpha are for fig05"
+    ds.attrs["note"] = "a, b, omega, sigma_hopf are independent of eps and zeta_h"
     log.info("Theta_Hopf=%.6f omega=%.6f a=%s b=%s", red.sigma_hopf, red.omega, red.a, red.b)
     write_with_provenance(ds, snakemake.output[0], cfg, "wing", "eq:rhodef, eq:matA, eq:slowcomplex2, eq:parammualp")  # noqa: F821
