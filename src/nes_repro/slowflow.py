@@ -9,8 +9,6 @@ numeric counterpart that the tests compare it with.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
@@ -18,7 +16,6 @@ from .model import ParameterError
 
 __all__ = [
     "MU_MAX",
-    "SlowFlowParameters",
     "check_mu",
     "critical_manifold",
     "critical_manifold_derivative",
@@ -44,42 +41,6 @@ __all__ = [
 
 #: Upper bound of mu for the existence of fold points (eq:rocond).
 MU_MAX = 1.0 / math.sqrt(3.0)
-
-
-@dataclass(frozen=True)
-class SlowFlowParameters:
-    """Parameters of the slow flow eq:slowcomplex2 / eq:slowReal.
-
-    Attributes
-    ----------
-    a, b : complex
-        Slow-flow coefficients.
-    mu, alpha : float
-        NES damping and stiffness (eq:parammualp).
-    eps : float
-        Small parameter.
-    rho : float
-        Generalised bifurcation parameter (eq:rhodef).
-    """
-
-    a: complex
-    b: complex
-    mu: float
-    alpha: float
-    eps: float
-    rho: float
-
-    def __post_init__(self) -> None:
-        for name in ("mu", "alpha", "eps", "rho"):
-            v = float(getattr(self, name))
-            if not math.isfinite(v):
-                raise ParameterError(f"{name} must be finite, got {v!r}")
-        if self.mu < 0:
-            raise ParameterError(f"mu must be >= 0, got {self.mu!r}")
-        if self.alpha <= 0:
-            raise ParameterError(f"alpha must be > 0, got {self.alpha!r}")
-        if self.eps <= 0:
-            raise ParameterError(f"eps must be > 0, got {self.eps!r}")
 
 
 def check_mu(mu: float) -> float:
