@@ -41,7 +41,7 @@ def make_figure(traj: xr.Dataset, law: xr.Dataset, cm: xr.Dataset) -> Figure:
     ax.set_xlabel(r"$s$")
     ax.set_ylabel(r"$r$")
     ax.set_title("(a)", fontsize=10)
-    ax.legend(fontsize=7, loc="upper left")
+    ax.legend(fontsize=7, loc="lower right")
     sel = traj.sel(tau=slice(0, traj.attrs["tau_cycle_end"]))
     bx.plot(sel.tau, sel.s, color=BLUE, lw=1.3, label=r"$s(\tau)$")
     bx.plot(sel.tau, sel.r, color=GREEN, lw=1.3, label=r"$r(\tau)$")
