@@ -48,7 +48,7 @@ __all__ = [
 ]
 
 
-def _var(data, dims, units: str, long_name: str, equation: str = "") -> xr.Variable:
+def _var(data, dims, units: str = "1", long_name: str = "", equation: str = "") -> xr.Variable:
     attrs = {"units": units, "long_name": long_name}
     if equation:
         attrs["equation"] = equation
@@ -212,14 +212,10 @@ def optimal_damping_dataset(a: complex, b: complex, alpha: float, eps_values,
 
 
 def normal_form_reference(eps_hat: float, v: np.ndarray) -> dict[str, np.ndarray]:
-    """Airy law and the lines of Fig. 2: first zero, first singularity, M_0 branches."""
+    """Airy law ``q_a*(v)`` on ``v`` and the lines of Fig. 2: its first zero and singularity."""
     z0, zi = airy_zeros()
-    v = np.asarray(v, dtype=float)
-    neg = np.where(v <= 0, v, np.nan)
     return {
-        "q_star": airy_law_qa(v, eps_hat),
+        "q_star": airy_law_qa(np.asarray(v, dtype=float), eps_hat),
         "v_zero": z0 * eps_hat ** (2 / 3),
         "v_sing": zi * eps_hat ** (2 / 3),
-        "attracting": -np.sqrt(-neg),
-        "repelling": np.sqrt(-neg),
     }

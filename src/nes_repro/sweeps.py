@@ -12,6 +12,7 @@ from typing import Sequence
 import numpy as np
 import xarray as xr
 
+from .analytics import _var as _v
 from .analytics import normal_form_reference
 from .integrate import simulate
 from .jumps import detect_jumps, measure_jump_scaling
@@ -30,13 +31,6 @@ __all__ = [
 ]
 
 
-def _v(data, dims, units="1", long_name="", equation=""):
-    attrs = {"units": units, "long_name": long_name}
-    if equation:
-        attrs["equation"] = equation
-    return xr.Variable(dims, np.asarray(data), attrs=attrs)
-
-
 def normal_form_dataset(eps_hat: float, q0: float, v0: float, v_end: float,
                         dt: float = 0.01, n_law: int = 800) -> xr.Dataset:
     """Integrate eq:slowRealSlow3 from ``(q0, v0)`` up to ``v_end`` and the Airy law (Fig. 2).
@@ -51,8 +45,8 @@ def normal_form_dataset(eps_hat: float, q0: float, v0: float, v_end: float,
                    sample_dt=(v_end - v0) / 4000, bound=50.0, time="slow")
     run = res.run(0)
     q, v = run["y"][:, 0], run["y"][:, 1]
-    ref = normal_form_reference(eps_hat, np.linspace(v0, v_end, n_law))
-    v_law = np.linspace(v0, ref["v_sing"], n_law)[:-1]
+    v_sing = normal_form_reference(eps_hat, [])["v_sing"]
+    v_law = np.linspace(v0, v_sing, n_law)[:-1]  # up to the first singularity of q_a*
     law = normal_form_reference(eps_hat, v_law)
     return xr.Dataset(
         {
@@ -60,8 +54,8 @@ def normal_form_dataset(eps_hat: float, q0: float, v0: float, v_end: float,
             "q_star": _v(law["q_star"], ("v_law",), "1", "q_a*(v), Airy law", "eq:q1vAi1"),
         },
         coords={"v": _v(v, ("v",), "1", "v"), "v_law": _v(v_law, ("v_law",), "1", "v")},
-        attrs={"eps_hat": eps_hat, "q0": q0, "v0": v0, "dt": dt, "v_zero": ref["v_zero"],
-               "v_sing": ref["v_sing"], "status": int(res.status[0])},
+        attrs={"eps_hat": eps_hat, "q0": q0, "v0": v0, "dt": dt, "v_zero": law["v_zero"],
+               "v_sing": law["v_sing"], "status": int(res.status[0])},
     )
 
 
