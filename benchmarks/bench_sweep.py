@@ -1,6 +1,6 @@
 """Benchmark: full-order mitigation-limit search, engine vs a plain scipy loop.
 
-Runs the *same* search (:func:`nes_repro.limits.mitigation_limit`: identical scan grid,
+Runs the *same* search (:func:`nes_repro.simulate.limits.mitigation_limit`: identical scan grid,
 bisection, horizon, initial condition and amplitude bound) with two oracles per value of
 mu, in one process (the engine search is timed as the median of 3 repetitions, after a
 warm-up that loads the compiled kernel; the scipy search once):
@@ -8,7 +8,7 @@ warm-up that loads the compiled kernel; the scipy search once):
 * with the engine oracle (compiled RK4 batch kernel, dt = 0.05);
 * with a plain per-simulation loop over ``scipy.integrate.solve_ivp`` (RK45,
   rtol = 1e-8, atol = 1e-10, terminal event on the bound,
-  :class:`nes_repro.limits.ScipyFullOrderOracle`) on a plain numpy right-hand side
+  :class:`scipy_baseline.ScipyFullOrderOracle`) on a plain numpy right-hand side
   (``--rhs compiled`` gives scipy the engine's compiled vector field instead, which
   isolates the integrators from the cost of the right-hand side).
 
@@ -32,14 +32,17 @@ import platform
 import sys
 import time
 
-from nes_repro.integrate import simulate
-from nes_repro.limits import LimitSettings, ScipyFullOrderOracle, mitigation_limit
-from nes_repro.model import wing_nes, wing_primary
-from nes_repro.reduction import critical_eigenpair, hopf_point, reduce_system
+from scipy_baseline import ScipyFullOrderOracle
+
+from nes_repro.model.wing import wing_nes, wing_primary
+from nes_repro.simulate.integrate import simulate
+from nes_repro.simulate.limit_search import LimitSettings
+from nes_repro.simulate.limits import mitigation_limit
+from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 
 
 def _warm_up(primary, nes, red) -> None:
-    from nes_repro.systems import full_order_system
+    from nes_repro.simulate.full_order import full_order_system
 
     s = full_order_system(primary, nes, red.sigma(1.0), red)
     simulate(s, s.initial_state(1e-3), t_end=0.1)

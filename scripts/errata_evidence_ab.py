@@ -8,8 +8,11 @@ Run: python scripts/errata_evidence_ab.py  (about 1 minute).
 """
 import numpy as np
 from scipy.integrate import solve_ivp
-from nes_repro.model import *
-from nes_repro.reduction import *
+
+from nes_repro.model.structure import coupling_vector, mass_normalised_matrices
+from nes_repro.model.wing import wing_nes, wing_primary
+from nes_repro.theory.reduction import hopf_point, printed_a_b, reduce_system
+
 eps=0.005; zeta=0.25
 p=wing_primary(); th=hopf_point(p)
 nes=wing_nes(eps,zeta); red=reduce_system(p,nes,th)
@@ -48,6 +51,7 @@ def cross(rr, lev=0.15):
     i=np.flatnonzero(rr>lev); return tau[i[0]] if i.size else None
 print('full cross', cross(r))
 from scipy.ndimage import uniform_filter1d
+
 rf=uniform_filter1d(r, 200)
 for name,(a,b) in {'validated':(red.a,red.b),'printed':(ap,bp)}.items():
     rs=slow(a,b); print(name,'cross',cross(rs),'rms(r-rfull)',np.sqrt(np.mean((rs-rf)**2)), 'max|.|', np.max(np.abs(rs-rf)))

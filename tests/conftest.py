@@ -1,7 +1,13 @@
+import sys
+from pathlib import Path
+
 import pytest
 
-from nes_repro.model import wing_nes, wing_primary
-from nes_repro.reduction import hopf_point, reduce_system
+# the scipy baseline of the engine benchmark lives with the benchmark, not in the library
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+
+from nes_repro.model.wing import wing_nes, wing_primary
+from nes_repro.theory.reduction import hopf_point, reduce_system
 
 
 @pytest.fixture(scope="session")

@@ -4,8 +4,8 @@ import sys
 
 import pytest
 
-from nes_repro.cli import main
-from nes_repro.predict import PREDICTION_KEYS
+from nes_repro.cli.main import main
+from nes_repro.theory.predict import PREDICTION_KEYS
 
 
 def run_cli(capsys, *argv):

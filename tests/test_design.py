@@ -9,13 +9,21 @@ import pathlib
 import numpy as np
 import pytest
 
-from nes_repro.cli import main
-from nes_repro.design import DEFAULT_MU_RANGE, DESIGN_KEYS, DesignError, design, design_structure
-from nes_repro.model import ParameterError, wing_nes, wing_primary
-from nes_repro.reduction import reduce_system, rho_of_sigma
-from nes_repro.scaling import mu_eps_opt, rho_eps_U
-from nes_repro.slowflow import MU_MAX, mu0_opt
-from nes_repro.structure_io import load_structure, structure_from_arrays
+from nes_repro.cli.main import main
+from nes_repro.design.optimise import (
+    DEFAULT_MU_RANGE,
+    DESIGN_KEYS,
+    DesignError,
+    design,
+    design_structure,
+)
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure_arrays import structure_from_arrays
+from nes_repro.model.structure_file import load_structure
+from nes_repro.model.wing import wing_nes, wing_primary
+from nes_repro.theory.reduction import reduce_system, rho_of_sigma
+from nes_repro.theory.scaling_law import mu_eps_opt, rho_eps_U
+from nes_repro.theory.zeroth_order import MU_MAX, mu0_opt
 
 SYSTEMS = pathlib.Path(__file__).resolve().parents[1] / "config" / "systems"
 EPS = 0.005

@@ -3,10 +3,10 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from nes_repro import analytics
 from nes_repro.figures import FIGURES, _style
-from nes_repro.model import wing_nes, wing_primary
-from nes_repro.reduction import reduce_system
+from nes_repro.model.wing import wing_nes, wing_primary
+from nes_repro.pipeline import analytics
+from nes_repro.theory.reduction import reduce_system
 
 
 @pytest.fixture(scope="module")
@@ -33,7 +33,11 @@ def test_fig01_deterministic_pdf(tmp_path):
 
 
 def test_fig06_fig07_fig08(red):
-    from nes_repro.figures import fig06_mitigation_limits, fig07_theta_vs_rho, fig08_optimal_damping
+    from nes_repro.figures import (
+        fig06_mitigation_limits,
+        fig07_theta_vs_rho,
+        fig08_optimal_damping,
+    )
 
     lim = analytics.analytic_limits_dataset(red.a, red.b, red.alpha, [0.005, 0.1], n_mu=12)
     sweep = xr.Dataset({"rho_limit": ("mu", [1.8, 2.2]), "rho_lo": ("mu", [1.79, 2.1]),
@@ -50,7 +54,10 @@ def test_fig06_fig07_fig08(red):
 
 def test_fig02_and_fig05_from_engine(red):
     from nes_repro.figures import fig02_normal_form, fig05_slow_flow_scaling_law
-    from nes_repro.sweeps import normal_form_dataset, slow_flow_trajectory_dataset
+    from nes_repro.pipeline.sweeps import (
+        normal_form_dataset,
+        slow_flow_trajectory_dataset,
+    )
 
     nf = normal_form_dataset(0.01, -1.0, -0.5, 0.15, dt=0.02)
     assert nf.q.size > 100 and np.isfinite(nf.q_star).all()

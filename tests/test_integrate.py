@@ -7,18 +7,14 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from nes_repro.integrate import (
-    BLOWUP,
-    COMPLETED,
-    NONFINITE,
-    IntegrationError,
-    integrate_batch,
-    simulate,
-)
-from nes_repro.model import ParameterError, WingParameters, wing_nes, wing_primary
-from nes_repro.reduction import reduce_system
-from nes_repro.scaling import airy_zeros
-from nes_repro.systems import NormalFormSystem, SlowFlowSystem, full_order_system
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.wing import WingParameters, wing_nes, wing_primary
+from nes_repro.simulate.full_order import full_order_system
+from nes_repro.simulate.integrate import IntegrationError, integrate_batch, simulate
+from nes_repro.simulate.rk4 import BLOWUP, COMPLETED, NONFINITE
+from nes_repro.simulate.slow_flow import NormalFormSystem, SlowFlowSystem
+from nes_repro.theory.centre_manifold import airy_zeros
+from nes_repro.theory.reduction import reduce_system
 
 
 def _reference(sys, y0, t):

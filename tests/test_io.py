@@ -8,9 +8,9 @@ import pytest
 import xarray as xr
 
 import nes_repro
-from nes_repro.cli import main
-from nes_repro.io import git_commit, read_dataset, to_jsonable, write_dataset
-from nes_repro.model import ParameterError
+from nes_repro.cli.main import main
+from nes_repro.model.errors import ParameterError
+from nes_repro.pipeline.io import git_commit, read_dataset, to_jsonable, write_dataset
 
 
 def small_ds():

@@ -3,12 +3,12 @@
 import numpy as np
 import pytest
 
-from nes_repro.integrate import simulate
-from nes_repro.jumps import detect_jumps, fit_power_law, measure_jump_scaling
-from nes_repro.model import ParameterError
-from nes_repro.scaling import fold_scaling
-from nes_repro.slowflow import critical_manifold, fold_points
-from nes_repro.systems import SlowFlowSystem
+from nes_repro.model.errors import ParameterError
+from nes_repro.simulate.integrate import simulate
+from nes_repro.simulate.jumps import detect_jumps, fit_power_law, measure_jump_scaling
+from nes_repro.simulate.slow_flow import SlowFlowSystem
+from nes_repro.theory.scaling_law import fold_scaling
+from nes_repro.theory.zeroth_order import critical_manifold, fold_points
 
 RHO = 1.845  # Theta = 0.95 at eps = 0.005 (Fig. 5), zeta_h = 0.25
 EPS = np.logspace(-4, -2, 9)

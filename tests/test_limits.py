@@ -5,20 +5,16 @@ import math
 
 import numpy as np
 import pytest
+from scipy_baseline import ScipyFullOrderOracle
 
-from nes_repro.cli import main
-from nes_repro.limits import (
-    FullOrderOracle,
-    LimitSettings,
-    ScipyFullOrderOracle,
-    mitigation_limit,
-    reachable_rho_max,
-    search_limit,
-)
-from nes_repro.model import ParameterError, wing_nes, wing_primary
-from nes_repro.reduction import reduce_system
-from nes_repro.scaling import rho_eps_U
-from nes_repro.slowflow import rho0_U
+from nes_repro.cli.main import main
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.wing import wing_nes, wing_primary
+from nes_repro.simulate.limit_search import FullOrderOracle, LimitSettings, search_limit
+from nes_repro.simulate.limits import mitigation_limit, reachable_rho_max
+from nes_repro.theory.reduction import reduce_system
+from nes_repro.theory.scaling_law import rho_eps_U
+from nes_repro.theory.zeroth_order import rho0_U
 
 
 class Threshold:

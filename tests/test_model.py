@@ -1,16 +1,14 @@
 import numpy as np
 import pytest
 
-from nes_repro.model import (
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure import (
     NES,
-    ParameterError,
     PrimaryStructure,
-    WingParameters,
     coupling_vector,
     state_matrix,
-    wing_nes,
-    wing_primary,
 )
+from nes_repro.model.wing import WingParameters, wing_nes
 
 
 def test_wing_matrices_match_eq_matex(wing):

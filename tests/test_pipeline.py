@@ -5,11 +5,19 @@ from pathlib import Path
 import pytest
 import yaml
 
-from nes_repro.analytics import analytic_limits_dataset, critical_manifold_dataset, mu_grid
-from nes_repro.io import read_dataset
-from nes_repro.model import ParameterError
-from nes_repro.pipeline import model_coefficients, reduction_from_config, write_with_provenance
-from nes_repro.analytics import reduction_dataset
+from nes_repro.model.errors import ParameterError
+from nes_repro.pipeline.analytics import (
+    analytic_limits_dataset,
+    critical_manifold_dataset,
+    mu_grid,
+    reduction_dataset,
+)
+from nes_repro.pipeline.config import (
+    model_coefficients,
+    reduction_from_config,
+    write_with_provenance,
+)
+from nes_repro.pipeline.io import read_dataset
 
 ROOT = Path(__file__).resolve().parents[1]
 CFG = yaml.safe_load((ROOT / "config/config.yaml").read_text())

@@ -1,14 +1,14 @@
 import numpy as np
 import pytest
 
-from nes_repro.model import PrimaryStructure, ParameterError, wing_nes, wing_primary
-from nes_repro.reduction import (
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure import PrimaryStructure
+from nes_repro.theory.reduction import (
     coupling_matrices,
     critical_eigenpair,
     growth_rate,
     hopf_point,
     printed_a_b,
-    reduce_system,
 )
 
 
@@ -21,7 +21,7 @@ def test_hopf_point_of_the_wing(theta_hopf, wing):
 
 def test_biorthogonality_plain_transpose(wing, theta_hopf):
     lam, r1, l1 = critical_eigenpair(wing, theta_hopf)
-    from nes_repro.model import state_matrix
+    from nes_repro.model.structure import state_matrix
 
     D = state_matrix(wing, theta_hopf)
     assert lam.imag > 0
@@ -39,7 +39,7 @@ def test_a_b_independent_of_eigenvector_scaling(wing_red):
     c = 0.3 - 2.1j
     r1, l1 = c * red.r1, red.l1 / c
     n = red.primary.n_dof
-    from nes_repro.model import mass_normalised_matrices
+    from nes_repro.model.structure import mass_normalised_matrices
 
     C, K = mass_normalised_matrices(red.primary, red.sigma_hopf)
     kappa = (red.nes.A @ K @ r1[:n] + red.nes.A @ C @ r1[n:]) / red.omega**2

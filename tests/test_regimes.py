@@ -5,10 +5,11 @@ import math
 import numpy as np
 import pytest
 
-from nes_repro.integrate import simulate
-from nes_repro.model import ParameterError, WingParameters, wing_nes, wing_primary
-from nes_repro.reduction import reduce_system
-from nes_repro.regimes import (
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.wing import WingParameters, wing_nes, wing_primary
+from nes_repro.simulate.full_order import full_order_system
+from nes_repro.simulate.integrate import simulate
+from nes_repro.simulate.regimes import (
     REGIMES,
     RegimeCriteria,
     classify_response,
@@ -16,7 +17,8 @@ from nes_repro.regimes import (
     count_cycles,
     modulation_depth,
 )
-from nes_repro.systems import SlowFlowSystem, full_order_system
+from nes_repro.simulate.slow_flow import SlowFlowSystem
+from nes_repro.theory.reduction import reduce_system
 
 TAU = np.linspace(0.0, 200.0, 4001)
 

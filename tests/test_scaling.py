@@ -5,24 +5,32 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.optimize import minimize_scalar
 
-from nes_repro.model import ParameterError
-from nes_repro.scaling import (
-    airy_law_qa,
-    airy_law_s,
+from nes_repro.model.errors import ParameterError
+from nes_repro.theory.centre_manifold import (
     airy_zeros,
     centre_manifold_coefficients,
     centre_manifold_coefficients_numeric,
     centre_manifold_coefficients_printed,
-    drho_dmu,
     fold_jacobian,
     fold_jacobian_printed,
+)
+from nes_repro.theory.scaling_law import (
+    airy_law_qa,
+    airy_law_s,
+    drho_dmu,
     fold_scaling,
     mu_eps_opt,
     mu_eps_opt_asymptotic,
     rho_eps_U,
     rho_eps_U_asymptotic,
 )
-from nes_repro.slowflow import MU_MAX, critical_manifold, fixed_points, mu0_opt, rho0_U
+from nes_repro.theory.zeroth_order import (
+    MU_MAX,
+    critical_manifold,
+    fixed_points,
+    mu0_opt,
+    rho0_U,
+)
 
 MUS = [0.05, 0.2, 0.3014, 0.45, 0.55]
 

@@ -4,15 +4,16 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq, minimize_scalar
 
-from nes_repro.model import ParameterError
-from nes_repro.slowflow import (
+from nes_repro.model.errors import ParameterError
+from nes_repro.theory.centre_manifold import fast_rhs
+from nes_repro.theory.zeroth_order import (
     MU_MAX,
     critical_manifold,
     critical_manifold_derivative,
     critical_manifold_phase,
+    f_on_manifold,
     fixed_point_stability,
     fixed_points,
-    f_on_manifold,
     fold_points,
     is_attracting,
     left_fold,
@@ -27,7 +28,6 @@ from nes_repro.slowflow import (
     s_down,
     s_up,
 )
-from nes_repro.scaling import fast_rhs
 
 MUS = [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]
 

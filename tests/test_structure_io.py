@@ -9,17 +9,20 @@ import numpy as np
 import pytest
 import yaml
 
-from nes_repro.model import ParameterError, wing_nes
-from nes_repro.reduction import hopf_point, reduce_system
-from nes_repro.structure_io import (
-    load_structure,
-    parse_polynomial,
-    parse_structure,
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.polynomial import parse_polynomial
+from nes_repro.model.structure_arrays import (
     polynomial_from_callable,
     structure_from_arrays,
-    structure_schema,
-    structure_to_dict,
 )
+from nes_repro.model.structure_file import (
+    load_structure,
+    parse_structure,
+    structure_schema,
+)
+from nes_repro.model.structure_spec import structure_to_dict
+from nes_repro.model.wing import wing_nes
+from nes_repro.theory.reduction import hopf_point, reduce_system
 
 SYSTEMS = pathlib.Path(__file__).resolve().parents[1] / "config" / "systems"
 WING_YAML = SYSTEMS / "wing.yaml"

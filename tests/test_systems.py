@@ -7,25 +7,22 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from nes_repro.integrate import simulate
-from nes_repro.jumps import detect_jumps
-from nes_repro.model import (
-    ParameterError,
-    WingParameters,
-    coupling_vector,
-    mass_normalised_matrices,
-    wing_nes,
-    wing_primary,
-)
-from nes_repro.reduction import reduce_system
-from nes_repro.systems import (
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure import coupling_vector, mass_normalised_matrices
+from nes_repro.model.wing import WingParameters, wing_nes, wing_primary
+from nes_repro.simulate.full_order import (
     FullOrderSystem,
-    NormalFormSystem,
-    SlowFlowSystem,
     cubic_eps_power,
     full_order_system,
+)
+from nes_repro.simulate.integrate import simulate
+from nes_repro.simulate.jumps import detect_jumps
+from nes_repro.simulate.slow_flow import (
+    NormalFormSystem,
+    SlowFlowSystem,
     slow_flow_polar_rhs,
 )
+from nes_repro.theory.reduction import reduce_system
 
 RNG = np.random.default_rng(12345)
 

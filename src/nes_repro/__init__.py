@@ -1,6 +1,19 @@
-"""nes-repro: replication of Bergeot (2021), JSV 503:116109, and an NES design tool."""
+"""nes-repro: replication of Bergeot (2021), JSV 503:116109, and an NES design tool.
+
+Layers (imports only downward; ``tests/test_layers.py`` enforces it)::
+
+    model -> theory -> simulate -> {pipeline, figures, claims, design} -> cli
+
+The user-facing API is re-exported here and imported on first use, so that
+``import nes_repro`` stays cheap (the engine's numba kernels load only when needed)::
+
+    import nes_repro as nr
+    red = nr.reduce_system(nr.wing_primary(), nr.wing_nes(0.005, 0.25), nr.hopf_point(nr.wing_primary()))
+    nr.predict(red.a, red.b, red.mu, red.alpha, eps=0.005)
+"""
 
 import hashlib
+import importlib
 import os
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
@@ -13,11 +26,11 @@ except PackageNotFoundError:  # running from a source tree without installation
 
 def _engine_cache_dir() -> str:
     # numba's on-disk cache is keyed on the file of the cached function only, so an edit of
-    # the right-hand sides in systems.py would silently reuse a stale compiled kernel.
-    # Keying the cache directory on a hash of every engine source avoids that.
-    here = Path(__file__).parent
+    # the right-hand sides would silently reuse a stale compiled kernel that inlined them.
+    # Keying the cache directory on a hash of every compiled source avoids that.
+    here = Path(__file__).parent / "simulate"
     h = hashlib.sha256()
-    for name in ("systems.py", "integrate.py"):
+    for name in ("rhs.py", "rk4.py"):
         try:
             h.update((here / name).read_bytes())
         except OSError:
@@ -28,4 +41,40 @@ def _engine_cache_dir() -> str:
 
 os.environ.setdefault("NUMBA_CACHE_DIR", _engine_cache_dir())
 
-__all__ = ["__version__"]
+#: public name -> module that defines it (imported lazily by :func:`__getattr__`)
+_API = {
+    "ParameterError": "nes_repro.model.errors",
+    "PrimaryStructure": "nes_repro.model.structure",
+    "NES": "nes_repro.model.structure",
+    "WingParameters": "nes_repro.model.wing",
+    "wing_primary": "nes_repro.model.wing",
+    "wing_nes": "nes_repro.model.wing",
+    "StructureSpec": "nes_repro.model.structure_spec",
+    "load_structure": "nes_repro.model.structure_file",
+    "structure_from_arrays": "nes_repro.model.structure_arrays",
+    "ModalReduction": "nes_repro.theory.reduction",
+    "hopf_point": "nes_repro.theory.reduction",
+    "reduce_system": "nes_repro.theory.reduction",
+    "predict": "nes_repro.theory.predict",
+    "LimitSettings": "nes_repro.simulate.limit_search",
+    "mitigation_limit": "nes_repro.simulate.limits",
+    "simulate": "nes_repro.simulate.integrate",
+    "design": "nes_repro.design.optimise",
+    "design_structure": "nes_repro.design.optimise",
+}
+
+__all__ = ["__version__", *_API]
+
+
+def __getattr__(name: str):
+    try:
+        module = _API[name]
+    except KeyError:
+        raise AttributeError(f"module 'nes_repro' has no attribute {name!r}") from None
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(__all__)

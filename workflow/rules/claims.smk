@@ -5,8 +5,7 @@ CLAIMS_OUTPUTS = ["results/claims.json", "REPORT.md"]
 
 rule claims:
     input:
-        CORE_SRC,
-        f"{PKG}/claims.py",
+        CLAIMS_SRC,
         registry="config/claims.yaml",
         model="results/model/wing_reduction.nc",
         limits="results/analytics/mitigation_limits.nc",

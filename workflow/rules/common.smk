@@ -1,6 +1,7 @@
 # Shared definitions: config validation, figure list, library sources per stage.
 import json
 import os
+from pathlib import Path
 
 from snakemake.utils import validate
 
@@ -23,8 +24,14 @@ FIGURES = [
 
 PKG = "src/nes_repro"
 # Library modules each stage depends on: editing a formula reruns what uses it.
-CORE_SRC = [f"{PKG}/{m}.py" for m in ("__init__", "model", "reduction", "slowflow", "scaling", "analytics", "io", "pipeline")]
-ENGINE_SRC = CORE_SRC + [f"{PKG}/{m}.py" for m in ("systems", "integrate", "regimes", "limits", "jumps", "sweeps")]
+def _src(*subpackages):
+    return sorted(str(p) for sub in subpackages for p in Path(PKG, sub).glob("*.py"))
+
+
+# Library sources each stage depends on (whole layers): editing a formula reruns what uses it.
+CORE_SRC = [f"{PKG}/__init__.py", f"{PKG}/_atomic.py"] + _src("model", "theory", "pipeline")
+ENGINE_SRC = CORE_SRC + _src("simulate")
+CLAIMS_SRC = ENGINE_SRC + _src("claims")
 STYLE_SRC = [f"{PKG}/figures/__init__.py", f"{PKG}/figures/_style.py"]
 
 

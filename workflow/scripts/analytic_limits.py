@@ -1,7 +1,7 @@
 """Fig. 6 lines: zeroth-order, solved and asymptotic eps-corrected mitigation limits."""
-from nes_repro.analytics import analytic_limits_dataset
-from nes_repro.io import read_dataset
-from nes_repro.pipeline import logged, model_coefficients, write_with_provenance
+from nes_repro.pipeline.analytics import analytic_limits_dataset
+from nes_repro.pipeline.config import logged, model_coefficients, write_with_provenance
+from nes_repro.pipeline.io import read_dataset
 
 cfg = snakemake.config  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821

@@ -1,6 +1,10 @@
 """Critical manifold H(s) (eq:RealCMa): Fig. 1 (mu, alpha from config) or Fig. 5 (the wing)."""
-from nes_repro.analytics import critical_manifold_dataset
-from nes_repro.pipeline import logged, reduction_from_config, write_with_provenance
+from nes_repro.pipeline.analytics import critical_manifold_dataset
+from nes_repro.pipeline.config import (
+    logged,
+    reduction_from_config,
+    write_with_provenance,
+)
 
 cfg = snakemake.config  # noqa: F821
 which = snakemake.wildcards.which  # noqa: F821

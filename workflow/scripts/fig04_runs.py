@@ -1,6 +1,11 @@
 """Fig. 4 data: full-order wing (with primary cubic terms) with and without NES."""
-from nes_repro.pipeline import logged, nes_from_config, wing_from_config, write_with_provenance
-from nes_repro.sweeps import regimes_dataset
+from nes_repro.pipeline.config import (
+    logged,
+    nes_from_config,
+    wing_from_config,
+    write_with_provenance,
+)
+from nes_repro.pipeline.sweeps import regimes_dataset
 
 cfg = snakemake.config  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821

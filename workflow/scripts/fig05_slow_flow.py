@@ -1,6 +1,10 @@
 """Fig. 5 data: slow-flow trajectory (eq:slowRealSlow2) from (s, r) = (0.15, 0.04)."""
-from nes_repro.pipeline import logged, reduction_from_config, write_with_provenance
-from nes_repro.sweeps import slow_flow_trajectory_dataset
+from nes_repro.pipeline.config import (
+    logged,
+    reduction_from_config,
+    write_with_provenance,
+)
+from nes_repro.pipeline.sweeps import slow_flow_trajectory_dataset
 
 cfg = snakemake.config  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821

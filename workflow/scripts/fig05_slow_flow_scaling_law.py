@@ -1,8 +1,8 @@
 """Figure script: fig05_slow_flow_scaling_law.pdf (trajectory, Airy law, critical manifold)."""
 from nes_repro.figures._style import save_pdf
 from nes_repro.figures.fig05_slow_flow_scaling_law import make_figure
-from nes_repro.io import read_dataset
-from nes_repro.pipeline import logged
+from nes_repro.pipeline.config import logged
+from nes_repro.pipeline.io import read_dataset
 
 with logged(snakemake.log[0]):  # noqa: F821
     inp = snakemake.input  # noqa: F821

@@ -1,8 +1,8 @@
 """Figure script: fig08_optimal_damping.pdf from its declared inputs (see workflow/rules/figures.smk)."""
 from nes_repro.figures._style import save_pdf
 from nes_repro.figures.fig08_optimal_damping import make_figure
-from nes_repro.io import read_dataset
-from nes_repro.pipeline import logged
+from nes_repro.pipeline.config import logged
+from nes_repro.pipeline.io import read_dataset
 
 with logged(snakemake.log[0]):  # noqa: F821
     fig = make_figure(read_dataset(snakemake.input.od))  # noqa: F821

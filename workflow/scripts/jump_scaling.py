@@ -1,6 +1,10 @@
-"""The eps^(2/3) law measured: first-jump position over eps (nes_repro.jumps)."""
-from nes_repro.pipeline import logged, reduction_from_config, write_with_provenance
-from nes_repro.sweeps import jump_scaling_dataset
+"""The eps^(2/3) law measured: first-jump position over eps (nes_repro.simulate.jumps)."""
+from nes_repro.pipeline.config import (
+    logged,
+    reduction_from_config,
+    write_with_provenance,
+)
+from nes_repro.pipeline.sweeps import jump_scaling_dataset
 
 cfg = snakemake.config  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821

@@ -1,16 +1,21 @@
 """Fig. 6 dots: numerical mitigation limits over mu for one (system, eps) chunk."""
 import numpy as np
 
-from nes_repro.slowflow import MU_MAX
-from nes_repro.limits import LimitSettings
-from nes_repro.pipeline import logged, nes_from_config, wing_from_config, write_with_provenance
-from nes_repro.reduction import critical_eigenpair, hopf_point, reduce_system
+from nes_repro.pipeline.config import (
+    logged,
+    nes_from_config,
+    wing_from_config,
+    write_with_provenance,
+)
+from nes_repro.simulate.limit_search import LimitSettings
+from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
+from nes_repro.theory.zeroth_order import MU_MAX
 
 cfg = snakemake.config  # noqa: F821
 system = snakemake.wildcards.system  # noqa: F821
 eps = float(snakemake.wildcards.eps)  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821
-    from nes_repro.sweeps import limit_sweep_dataset
+    from nes_repro.pipeline.sweeps import limit_sweep_dataset
 
     p = cfg["fig06"]
     s = p["search"]

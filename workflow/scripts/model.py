@@ -2,9 +2,13 @@
 import numpy as np
 import xarray as xr
 
-from nes_repro.analytics import reduction_dataset
-from nes_repro.pipeline import logged, reduction_from_config, write_with_provenance
-from nes_repro.reduction import critical_eigenpair
+from nes_repro.pipeline.analytics import reduction_dataset
+from nes_repro.pipeline.config import (
+    logged,
+    reduction_from_config,
+    write_with_provenance,
+)
+from nes_repro.theory.reduction import critical_eigenpair
 
 cfg = snakemake.config  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821

@@ -1,6 +1,6 @@
 """Fig. 2 data: RK4 integration of the normal form eq:slowRealSlow3 and the Airy law."""
-from nes_repro.pipeline import logged, write_with_provenance
-from nes_repro.sweeps import normal_form_dataset
+from nes_repro.pipeline.config import logged, write_with_provenance
+from nes_repro.pipeline.sweeps import normal_form_dataset
 
 cfg = snakemake.config  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821

@@ -1,9 +1,9 @@
 """Fig. 8 data: mu^opt against eps (eq:muopt0, eq:drho1 + eq:defNewrhomlc, eq:muoptEpsAs)."""
 import numpy as np
 
-from nes_repro.analytics import optimal_damping_dataset
-from nes_repro.io import read_dataset
-from nes_repro.pipeline import logged, model_coefficients, write_with_provenance
+from nes_repro.pipeline.analytics import optimal_damping_dataset
+from nes_repro.pipeline.config import logged, model_coefficients, write_with_provenance
+from nes_repro.pipeline.io import read_dataset
 
 cfg = snakemake.config  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821

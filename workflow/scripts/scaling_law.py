@@ -1,6 +1,10 @@
 """Fig. 5 data: Airy scaling law s*(r) near the left fold (eq:srAi1) and r^LF, r^inf."""
-from nes_repro.analytics import airy_law_dataset
-from nes_repro.pipeline import logged, reduction_from_config, write_with_provenance
+from nes_repro.pipeline.analytics import airy_law_dataset
+from nes_repro.pipeline.config import (
+    logged,
+    reduction_from_config,
+    write_with_provenance,
+)
 
 cfg = snakemake.config  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821

@@ -1,7 +1,7 @@
 """Fig. 7 data: Theta(rho) for each eps (eq:rhodef)."""
-from nes_repro.analytics import theta_rho_dataset
-from nes_repro.io import read_dataset
-from nes_repro.pipeline import logged, wing_from_config, write_with_provenance
+from nes_repro.pipeline.analytics import theta_rho_dataset
+from nes_repro.pipeline.config import logged, wing_from_config, write_with_provenance
+from nes_repro.pipeline.io import read_dataset
 
 cfg = snakemake.config  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821

@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
-
 from matplotlib.figure import Figure
+
+from nes_repro._atomic import atomic_write
 
 #: Colours named in the captions.
 BLUE = "tab:blue"
@@ -27,14 +26,5 @@ def new_figure(width: float, height: float) -> Figure:
 
 def save_pdf(fig: Figure, path: str) -> None:
     """Write ``fig`` to ``path`` atomically (temp file + rename) with fixed metadata."""
-    directory = os.path.dirname(os.path.abspath(path))
-    os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(suffix=".pdf", dir=directory)
-    os.close(fd)
-    try:
-        fig.savefig(tmp, format="pdf", metadata=PDF_METADATA)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    atomic_write(path, lambda tmp: fig.savefig(tmp, format="pdf", metadata=PDF_METADATA),
+                 make_parents=True)

@@ -15,7 +15,7 @@ def make_figure(cm: xr.Dataset) -> Figure:
     Parameters
     ----------
     cm : xarray.Dataset
-        From :func:`nes_repro.analytics.critical_manifold_dataset`.
+        From :func:`nes_repro.pipeline.analytics.critical_manifold_dataset`.
     """
     fig = new_figure(5.0, 3.6)
     ax = fig.add_subplot()

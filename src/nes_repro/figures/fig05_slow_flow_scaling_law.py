@@ -18,9 +18,9 @@ def make_figure(traj: xr.Dataset, law: xr.Dataset, cm: xr.Dataset) -> Figure:
         Slow-flow trajectory, coordinate ``tau``, variables ``s``, ``r``; attr
         ``tau_cycle_end`` (end of the first relaxation cycle).
     law : xarray.Dataset
-        From :func:`nes_repro.analytics.airy_law_dataset`.
+        From :func:`nes_repro.pipeline.analytics.airy_law_dataset`.
     cm : xarray.Dataset
-        Critical manifold, from :func:`nes_repro.analytics.critical_manifold_dataset`.
+        Critical manifold, from :func:`nes_repro.pipeline.analytics.critical_manifold_dataset`.
     """
     fig = new_figure(8.0, 3.8)
     gs = fig.add_gridspec(1, 2, width_ratios=[1.35, 1])

@@ -17,7 +17,7 @@ def make_figure(limits: xr.Dataset, sweeps: Sequence[xr.Dataset] = ()) -> Figure
     Parameters
     ----------
     limits : xarray.Dataset
-        From :func:`nes_repro.analytics.analytic_limits_dataset`.
+        From :func:`nes_repro.pipeline.analytics.analytic_limits_dataset`.
     sweeps : sequence of xarray.Dataset
         Simulated limits, one dataset per (system, eps) with coordinate ``mu`` and
         variables ``rho_limit``, ``rho_lo``, ``rho_hi`` (attrs ``system``, ``eps``).

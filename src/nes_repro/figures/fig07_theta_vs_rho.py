@@ -14,7 +14,7 @@ def make_figure(tr: xr.Dataset) -> Figure:
     Parameters
     ----------
     tr : xarray.Dataset
-        From :func:`nes_repro.analytics.theta_rho_dataset`.
+        From :func:`nes_repro.pipeline.analytics.theta_rho_dataset`.
     """
     n = tr.sizes["eps"]
     fig = new_figure(7.0, 5.2)

@@ -15,7 +15,7 @@ def make_figure(od: xr.Dataset) -> Figure:
     Parameters
     ----------
     od : xarray.Dataset
-        From :func:`nes_repro.analytics.optimal_damping_dataset`.
+        From :func:`nes_repro.pipeline.analytics.optimal_damping_dataset`.
     """
     fig = new_figure(5.2, 3.8)
     ax = fig.add_subplot()

@@ -1,0 +1,1 @@
+"""The reproduction check: claims registry, measuring functions, report."""

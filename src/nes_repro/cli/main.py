@@ -1,0 +1,63 @@
+"""Command line: ``nes-repro predict | simulate | limit | design``.
+
+Errors in the input exit with status 2 and one line on stderr naming the option and
+its value; no traceback.
+"""
+
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Sequence
+
+from nes_repro.cli.check_claims import _cmd_check_claims
+from nes_repro.cli.common import _Parser, add_wing_options
+from nes_repro.cli.predict import _cmd_predict
+from nes_repro.model.errors import ParameterError
+
+__all__ = [
+    "main",
+    "build_parser",
+]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``nes-repro`` argument parser with every subcommand registered."""
+    parser = _Parser(prog="nes-repro", description=__doc__.splitlines()[0])
+    from nes_repro import __version__
+
+    parser.add_argument("--version", action="version", version=f"nes-repro {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    p = sub.add_parser("predict", help="every analytic prediction at one point (wing)")
+    add_wing_options(p)
+    p.set_defaults(func=_cmd_predict)
+    c = sub.add_parser("check-claims", help="fail unless every claim has its expected verdict")
+    c.add_argument("file", nargs="?", default="results/claims.json")
+    c.set_defaults(func=_cmd_check_claims)
+    try:
+        from nes_repro.cli.limit import add_limit_parser
+        from nes_repro.cli.simulate import add_simulate_parser
+    except ImportError:  # pragma: no cover - engine not installed in this tree
+        pass
+    else:
+        add_simulate_parser(sub)
+        add_limit_parser(sub)
+    try:
+        from nes_repro.cli.design import add_design_parser
+    except ImportError:  # pragma: no cover
+        pass
+    else:
+        add_design_parser(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``nes-repro`` console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except ParameterError as err:
+        print(f"nes-repro: error: {err}", file=sys.stderr)
+        return 2

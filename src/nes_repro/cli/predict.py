@@ -1,0 +1,22 @@
+"""``nes-repro predict``: every analytic prediction of one operating point.
+"""
+
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from nes_repro.cli.common import _print_table, wing_from_args
+
+
+def _cmd_predict(args: argparse.Namespace) -> int:
+    from nes_repro.theory.predict import predict
+
+    primary, nes, red = wing_from_args(args)
+    out = predict(primary, nes, sigma=args.theta, rho=args.rho, reduction=red)
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        _print_table(out)
+    return 0

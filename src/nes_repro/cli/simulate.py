@@ -1,0 +1,285 @@
+"""``nes-repro simulate {slow,normal-form,full}`` and ``nes-repro limit {slow,full}``.
+
+Registered on the main parser by :func:`add_simulate_parser` and
+:func:`add_limit_parser`; each leaf parser sets ``func``.  Bad input raises
+:class:`~nes_repro.model.errors.ParameterError` naming the option and its value (the main
+entry point prints it on one line and exits with status 2).
+
+Time options (``--t-end``, ``--sample-dt``) are in slow time ``tau = eps omega t`` for
+the slow flow and the full-order system, and in the normal form's own slow time.
+"""
+
+
+from __future__ import annotations
+
+import argparse
+import math
+from typing import Any
+
+import numpy as np
+
+from nes_repro.cli.common import (
+    _common_sim_options,
+    _emit,
+    _num,
+    _operating_point,
+    _wing,
+    _wing_options,
+)
+from nes_repro.cli.common import require as _require
+from nes_repro.model.errors import ParameterError
+
+__all__ = [
+    "add_simulate_parser",
+    "run_simulate",
+]
+
+
+def add_simulate_parser(subparsers) -> argparse.ArgumentParser:
+    """Register ``simulate {slow,normal-form,full}`` on ``subparsers``.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The ``simulate`` parser.
+    """
+    sim = subparsers.add_parser(
+        "simulate", help="integrate one run (slow flow, normal form, full-order wing)",
+        description="Integrate one run and write it to netCDF (--out) / print a summary.",
+    )
+    sub = sim.add_subparsers(dest="system", required=True,
+                             parser_class=type(sim))
+    # slow flow
+    p = sub.add_parser("slow", help="complex slow flow eq:slowcomplex2 / eq:slowRealSlow2")
+    _wing_options(p)
+    _common_sim_options(p, 200.0)
+    p.add_argument("--variant", choices=("complex", "radial"), default="complex",
+                   help="complex slow flow or eq:slowRealSlow2 (default complex)")
+    p.add_argument("--r0", type=_num, default=1e-3, help="initial |phi1| (default 1e-3)")
+    p.add_argument("--s0", type=_num, default=0.0, help="initial |phi2| (default 0)")
+    p.add_argument("--bound-factor", type=_num, default=5.0,
+                   help="harmful when |r| > factor * r^LF (default 5)")
+    p.set_defaults(func=run_simulate)
+    # normal form
+    p = sub.add_parser("normal-form", help="normal form eq:slowRealSlow3")
+    _wing_options(p)
+    _common_sim_options(p, 1.0)
+    p.add_argument("--eps-hat", type=_num, default=None,
+                   help="eps_hat of eq:vepsh (default: from the wing at --theta/--rho)")
+    p.add_argument("--q0", type=_num, default=-1.0, help="initial q (default -1)")
+    p.add_argument("--v0", type=_num, default=-0.5, help="initial v (default -0.5)")
+    p.add_argument("--q-bound", type=_num, default=1e3,
+                   help="stop when |q| exceeds this bound (default 1e3)")
+    p.set_defaults(func=run_simulate)
+    # full order
+    p = sub.add_parser("full", help="full-order rescaled wing + NES (eq:airfiolnodim2a)")
+    _wing_options(p)
+    _common_sim_options(p, 200.0)
+    p.add_argument("--xi-x", type=_num, default=0.0,
+                   help="rescaled cubic heave stiffness xi_x (default 0: linear primary)")
+    p.add_argument("--xi-phi", type=_num, default=0.0,
+                   help="rescaled cubic pitch stiffness xi_phi (default 0)")
+    p.add_argument("--r0", type=_num, default=1e-3,
+                   help="initial modal amplitude |phi1| (default 1e-3)")
+    p.add_argument("--bound-factor", type=_num, default=5.0,
+                   help="linear primary: harmful when |r| > factor * r^LF (default 5)")
+    p.add_argument("--no-nes", action="store_true", help="simulate the primary without NES")
+    p.set_defaults(func=run_simulate)
+    return sim
+
+
+def _sim_slow(args, primary, nes, red):
+    from nes_repro.simulate.integrate import simulate
+    from nes_repro.simulate.regimes import classify_run
+    from nes_repro.simulate.slow_flow import SlowFlowSystem
+    from nes_repro.theory.zeroth_order import MU_MAX, fold_points
+
+    theta, rho = _operating_point(args, red)
+    _require("--r0", args.r0, positive=True)
+    _require("--s0", args.s0, nonnegative=True)
+    _require("--bound-factor", args.bound_factor, positive=True)
+    sys_ = SlowFlowSystem.from_reduction(red, rho, args.variant)
+    r_scale = fold_points(red.mu, red.alpha)["r_LF"] if 0 < red.mu < MU_MAX else 1.0
+    bound = args.bound_factor * max(r_scale, args.r0, args.s0)
+    res = simulate(sys_, sys_.initial_state(args.r0, args.s0), t_end=args.t_end, dt=args.dt,
+                   sample_dt=args.sample_dt or args.t_end / 4000, bound=bound)
+    run = res.run(0)
+    reg = classify_run(res)
+    y = run["y"]
+    data = {
+        "phi1": ("time", y[:, 0] + 1j * y[:, 1]),
+        "phi2": ("time", y[:, 2] + 1j * y[:, 3]),
+    }
+    equation = "eq:slowcomplex2 (sign of eq:slowReal)" if args.variant == "complex" \
+        else "eq:slowRealSlow2 (Cartesian, phase of phi1 frozen)"
+    return res, run, reg, data, equation, dict(theta=theta, rho=rho, bound=bound,
+                                               variant=args.variant, r0=args.r0, s0=args.s0)
+
+
+def _sim_normal_form(args, primary, nes, red):
+    from nes_repro.simulate.integrate import simulate
+    from nes_repro.simulate.rk4 import BLOWUP
+    from nes_repro.simulate.slow_flow import NormalFormSystem
+    from nes_repro.theory.centre_manifold import airy_zeros
+    from nes_repro.theory.scaling_law import fold_scaling
+
+    extra: dict[str, Any] = {}
+    if args.eps_hat is not None:
+        _require("--eps-hat", args.eps_hat, positive=True)
+        eps_hat = float(args.eps_hat)
+    else:
+        theta, rho = _operating_point(args, red)
+        fs = fold_scaling(rho, red.a, red.b, red.mu, red.alpha, red.eps)
+        if not (math.isfinite(fs.eps_hat) and fs.eps_hat > 0):
+            raise ParameterError(
+                f"f^LF = {fs.f_LF:.4g} <= 0 at rho={rho:g}: eps_hat undefined; give --eps-hat"
+            )
+        eps_hat = fs.eps_hat
+        extra.update(theta=theta, rho=rho, f_LF=fs.f_LF, a1=fs.a1, a2=fs.a2)
+    _require("--q0", args.q0)
+    _require("--v0", args.v0)
+    _require("--q-bound", args.q_bound, positive=True)
+    if abs(args.q0) >= args.q_bound:
+        raise ParameterError(f"--q0 {args.q0} is beyond --q-bound {args.q_bound}")
+    sys_ = NormalFormSystem(eps_hat)
+    res = simulate(sys_, sys_.initial_state(args.q0, args.v0), t_end=args.t_end, dt=args.dt,
+                   sample_dt=args.sample_dt or args.t_end / 4000, bound=args.q_bound)
+    run = res.run(0)
+    y = run["y"]
+    data = {"q": ("time", y[:, 0]), "v": ("time", y[:, 1])}
+    z_ai = airy_zeros()[1]
+    extra.update(eps_hat=eps_hat, q0=args.q0, v0=args.v0, q_bound=args.q_bound,
+                 v_blowup=float(y[-1, 1]) if res.status[0] == BLOWUP else None,
+                 v_blowup_airy=z_ai * eps_hat ** (2.0 / 3.0))
+    return res, run, None, data, "eq:slowRealSlow3", extra
+
+
+def _sim_full(args, primary, nes, red):
+    from nes_repro.simulate.full_order import FullOrderSystem
+    from nes_repro.simulate.integrate import simulate
+    from nes_repro.simulate.regimes import classify_run
+    from nes_repro.theory.zeroth_order import MU_MAX, fold_points
+
+    theta, rho = _operating_point(args, red)
+    _require("--r0", args.r0, positive=True)
+    _require("--bound-factor", args.bound_factor, positive=True)
+    nonlinear = primary.cubic is not None
+    with_nes = not args.no_nes
+    r_scale = fold_points(red.mu, red.alpha)["r_LF"] if 0 < red.mu < MU_MAX else 1.0
+    # nonlinear primary: the LCO is bounded, the bound only guards against divergence
+    bound = 1e3 / math.sqrt(red.eps) if nonlinear else args.bound_factor * max(r_scale, args.r0)
+    systems = [FullOrderSystem.from_model(primary, nes, theta, red, with_nes=with_nes)]
+    if nonlinear and with_nes:  # no-NES reference for the LCO criterion (Fig. 4)
+        systems.append(FullOrderSystem.from_model(primary, nes, theta, red, with_nes=False))
+    y0 = np.array([s.initial_state(args.r0) for s in systems])
+    fast_period_tau = 2 * math.pi * red.eps
+    sample_dt = args.sample_dt or max(args.t_end / 4000, fast_period_tau)
+    res = simulate(systems, y0, t_end=args.t_end, dt=args.dt, sample_dt=sample_dt, bound=bound)
+    ref_amp = None
+    extra: dict[str, Any] = dict(theta=theta, rho=rho, bound=bound, with_nes=with_nes,
+                                 nonlinear=nonlinear, xi_x=getattr(args, "xi_x", 0.0),
+                                 xi_phi=getattr(args, "xi_phi", 0.0), r0=args.r0)
+    if len(systems) == 2:
+        ref = classify_run(res, 1)
+        ref_amp = ref.r_mean
+        extra["r_mean_without_nes"] = ref_amp
+    reg = classify_run(res, 0, reference_amplitude=ref_amp)
+    run = res.run(0)
+    y = run["y"]
+    n = primary.n_dof
+    data: dict[str, Any] = {}
+    for j, name in enumerate(primary.dof_names):
+        data[name] = ("time", y[:, j])
+        data[f"d{name}"] = ("time", y[:, n + j])
+        data[f"{name}_env"] = ("time", run["peak"][:, j])
+    data["h"] = ("time", y[:, 2 * n])
+    data["dh"] = ("time", y[:, 2 * n + 1])
+    if len(systems) == 2:
+        ref_run = res.run(1)
+        m = min(len(ref_run["t"]), len(run["t"]))
+        for j, name in enumerate(primary.dof_names):
+            col = np.full(len(run["t"]), np.nan)
+            col[:m] = ref_run["y"][:m, j]
+            data[f"{name}_without_nes"] = ("time", col)
+        col = np.full(len(run["t"]), np.nan)
+        col[:m] = ref_run["r_env"][:m]
+        data["r_env_without_nes"] = ("time", col)
+    eq = "eq:airfiolnodim2a" + (" + eps^2 M^-1 (xi o x^3) (eq:airfiolnodim)" if nonlinear else "")
+    if not with_nes:
+        eq += ", without NES"
+    return res, run, reg, data, eq, extra
+
+
+def run_simulate(args: argparse.Namespace) -> int:
+    """``func`` of ``simulate {slow,normal-form,full}``."""
+    import xarray as xr
+
+    from nes_repro.simulate.rk4 import BLOWUP
+
+    _require("--t-end", args.t_end, positive=True)
+    _require("--dt", args.dt, positive=True)
+    _require("--sample-dt", args.sample_dt, positive=True)
+    if args.out:
+        from pathlib import Path
+
+        parent = Path(args.out).parent
+        if not parent.is_dir():
+            raise ParameterError(f"--out {args.out}: directory {str(parent)!r} does not exist")
+    primary, nes, red = _wing(args)
+    handler = {"slow": _sim_slow, "normal-form": _sim_normal_form, "full": _sim_full}[
+        args.system]
+    res, run, reg, data, equation, extra = handler(args, primary, nes, red)
+    params = {
+        "system": args.system, "eps": red.eps, "zeta_h": nes.damping, "mu": red.mu,
+        "xi_h": nes.stiffness, "alpha": red.alpha, "m_h": nes.mass, "delta": args.delta,
+        "coupling": args.coupling, "t_end": args.t_end, "dt": args.dt,
+        "theta_hopf": red.sigma_hopf, "omega": red.omega,
+        "a": [red.a.real, red.a.imag], "b": [red.b.real, red.b.imag],
+    }
+    params.update(extra)
+    status = int(res.status[0])
+    summary: dict[str, Any] = {
+        "system": args.system,
+        "regime": reg.regime if reg is not None else None,
+        "converged": reg.converged if reg is not None else None,
+        "reason": reg.reason if reg is not None else "normal form: no regime (jump only)",
+        "blew_up": status == BLOWUP,
+        "t_stop": float(run["tau"][-1]),
+        "r_max": float(res.r_max[0]),
+        "r_final": float(run["r"][-1]),
+        "s_final": float(run["s"][-1]),
+        "n_samples": int(len(run["t"])),
+        "wall_s": float(res.wall_s),
+        "parameters": params,
+    }
+    if args.system == "normal-form":
+        summary["v_blowup"] = extra["v_blowup"]
+        summary["v_blowup_airy"] = extra["v_blowup_airy"]
+    if args.out:
+        ds = xr.Dataset(
+            {
+                "r": ("time", run["r"]),
+                "s": ("time", run["s"]),
+                "r_env": ("time", run["r_env"]),
+                "s_env": ("time", run["s_env"]),
+                **{k: v for k, v in data.items() if not np.iscomplexobj(v[1])},
+            },
+            coords={"time": run["t"], "tau": ("time", run["tau"])},
+        )
+        for k, v in data.items():
+            if np.iscomplexobj(v[1]):
+                ds[f"{k}_re"] = ("time", v[1].real)
+                ds[f"{k}_im"] = ("time", v[1].imag)
+        ds.attrs["regime"] = summary["regime"] or "none"
+        ds.attrs["summary"] = {k: v for k, v in summary.items() if k != "parameters"}
+        if reg is not None:
+            ds.attrs["regime_details"] = reg.to_dict()
+        units = {"time": {"slow": "T (fast time, omega t)", "normal-form": "sigma = tau/eps_hat",
+                          "full": "t (wing time)"}[args.system], "tau": "tau (slow time)"}
+        from nes_repro.pipeline.io import write_dataset
+
+        write_dataset(ds, args.out, parameters=params, equation=equation, units=units)
+        summary["out"] = str(args.out)
+    _emit(summary, args.json)
+    return 0
+

@@ -1,0 +1,1 @@
+"""NES design for any unstable structure: optimiser, full-order validation, report writers."""

@@ -1,0 +1,1 @@
+"""Model layer: primary structures, NES, the paper's wing, structure files (lowest layer)."""

@@ -1,0 +1,143 @@
+"""Exact polynomial expressions in the bifurcation parameter, for structure files.
+
+:func:`parse_polynomial` expands an expression string in ``sigma`` and named constants
+(``+ - * / **``, parentheses; division by constants only) into polynomial coefficients
+in increasing powers, walking Python's ``ast`` (no ``eval``).
+"""
+
+
+from __future__ import annotations
+
+import ast
+from typing import Mapping
+
+import numpy as np
+
+from nes_repro.model.errors import ParameterError
+
+__all__ = [
+    "parse_polynomial",
+    "MAX_DEGREE",
+]
+
+#: Highest power of sigma accepted in an entry (guards against ``Theta**1000``).
+MAX_DEGREE = 12
+
+
+# --------------------------------------------------------------------------------------
+# Polynomial expressions
+# --------------------------------------------------------------------------------------
+
+
+def _trim(c: np.ndarray) -> np.ndarray:
+    c = np.asarray(c, dtype=float)
+    nz = np.flatnonzero(c != 0.0)
+    return c[: nz[-1] + 1] if nz.size else np.zeros(1)
+
+
+def _padd(p: np.ndarray, q: np.ndarray, sign: float = 1.0) -> np.ndarray:
+    n = max(p.size, q.size)
+    out = np.zeros(n)
+    out[: p.size] += p
+    out[: q.size] += sign * q
+    return out
+
+
+def _pmul(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    return np.convolve(p, q)
+
+
+def parse_polynomial(
+    expr: str, parameter: str, constants: Mapping[str, float] | None = None,
+    where: str = "expression",
+) -> np.ndarray:
+    """Expand an expression string into polynomial coefficients in increasing powers.
+
+    Parameters
+    ----------
+    expr : str
+        E.g. ``"r_phi**2 - eta*gamma*Theta**2"``.  Allowed: numbers, the parameter name,
+        the constants, ``+ - * / **`` and parentheses.  Powers must be integers in
+        ``[0, MAX_DEGREE]``; division only by a constant.
+    parameter : str
+        Name of sigma.
+    constants : mapping, optional
+        Named numbers.
+    where : str
+        Key used in error messages.
+
+    Returns
+    -------
+    (d + 1,) float array
+        ``c`` with ``expr = sum_k c[k] sigma^k``.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``where`` and the expression, for a syntax error, an unknown name or an
+        unsupported operation.
+    """
+    consts = dict(constants or {})
+    text = expr.strip()
+
+    def fail(why: str) -> ParameterError:
+        return ParameterError(f"{where}: {why} in expression {expr!r}")
+
+    if "^" in text:
+        raise fail("'^' is not a power operator (use **)")
+    try:
+        tree = ast.parse(text, mode="eval")
+    except SyntaxError:
+        raise fail("syntax error") from None
+
+    def walk(node: ast.AST) -> np.ndarray:
+        if isinstance(node, ast.Expression):
+            return walk(node.body)
+        if isinstance(node, ast.Constant):
+            if isinstance(node.value, bool) or not isinstance(node.value, (int, float)):
+                raise fail(f"unsupported constant {node.value!r}")
+            return np.array([float(node.value)])
+        if isinstance(node, ast.Name):
+            if node.id == parameter:
+                return np.array([0.0, 1.0])
+            if node.id in consts:
+                return np.array([float(consts[node.id])])
+            known = ", ".join([parameter, *sorted(consts)])
+            raise fail(f"unknown name {node.id!r} (known: {known})")
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+            v = walk(node.operand)
+            return -v if isinstance(node.op, ast.USub) else v
+        if isinstance(node, ast.BinOp):
+            lhs, rhs = walk(node.left), walk(node.right)
+            if isinstance(node.op, ast.Add):
+                return _padd(lhs, rhs)
+            if isinstance(node.op, ast.Sub):
+                return _padd(lhs, rhs, -1.0)
+            if isinstance(node.op, ast.Mult):
+                return _pmul(lhs, rhs)
+            if isinstance(node.op, ast.Div):
+                r = _trim(rhs)
+                if r.size > 1:
+                    raise fail(f"division by a polynomial in {parameter}")
+                if r[0] == 0.0:
+                    raise fail("division by zero")
+                return lhs / r[0]
+            if isinstance(node.op, ast.Pow):
+                e = _trim(rhs)
+                if e.size > 1:
+                    raise fail(f"exponent depends on {parameter}")
+                k = e[0]
+                if not (float(k).is_integer() and 0 <= k <= MAX_DEGREE):
+                    raise fail(f"exponent {k!r} is not an integer in [0, {MAX_DEGREE}]")
+                out = np.array([1.0])
+                for _ in range(int(k)):
+                    out = _pmul(out, lhs)
+                return out
+        raise fail(f"unsupported syntax {type(node).__name__}")
+
+    coeffs = _trim(walk(tree))
+    if not np.all(np.isfinite(coeffs)):
+        raise fail("non-finite coefficient")
+    if coeffs.size - 1 > MAX_DEGREE:
+        raise fail(f"degree {coeffs.size - 1} exceeds {MAX_DEGREE}")
+    return coeffs

@@ -1,0 +1,198 @@
+"""The result type of structure files: :class:`StructureSpec` (primary structure + NES attachment).
+"""
+
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.polynomial import _trim
+from nes_repro.model.structure import NES, PrimaryStructure
+
+__all__ = [
+    "StructureSpec",
+    "structure_to_dict",
+    "check_mu_range",
+]
+
+
+# --------------------------------------------------------------------------------------
+# Result type
+# --------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class StructureSpec:
+    """A primary structure with its NES attachment, as read from a structure file.
+
+    Attributes
+    ----------
+    primary : PrimaryStructure
+        ``M~``, ``C~(sigma)``, ``K~(sigma)`` (polynomial coefficients), cubic terms, sigma
+        name and range.
+    A : (N,) array
+        Row influence vector, ``w = h - A x``.
+    B_tilde : (N,) array
+        Column influence vector of the NES force on the primary.
+    m_h : float
+        Default rescaled NES mass (``m~_h = eps m_h``).
+    xi_h : float
+        Default NES cubic stiffness ``k_h``.
+    mu_range : (float, float) or None
+        Default search interval of ``mu`` (None: the whole of ``(0, 1/sqrt 3)``).
+    description : str
+    source : str
+        File the structure was read from (``"<python>"`` for the Python API).
+    constants : mapping
+        Named constants of the file (read-only).
+    """
+
+    primary: PrimaryStructure
+    A: np.ndarray
+    B_tilde: np.ndarray
+    m_h: float = 1.0
+    xi_h: float = 1.0
+    mu_range: tuple[float, float] | None = None
+    description: str = ""
+    source: str = "<python>"
+    constants: Mapping[str, float] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "constants", MappingProxyType(dict(self.constants)))
+
+    @property
+    def name(self) -> str:
+        """Name of the structure (``primary.name``)."""
+        return self.primary.name
+
+    def nes(self, eps: float, damping: float, m_h: float | None = None,
+            xi_h: float | None = None) -> NES:
+        """The NES with this attachment.
+
+        Parameters
+        ----------
+        eps : float
+            Small parameter.
+        damping : float
+            ``eta_h = c_h / m_h`` (``zeta_h`` of the wing).
+        m_h, xi_h : float, optional
+            Override the file's defaults.
+        """
+        return NES(
+            eps=eps,
+            mass=self.m_h if m_h is None else m_h,
+            damping=damping,
+            stiffness=self.xi_h if xi_h is None else xi_h,
+            A=self.A,
+            B_tilde=self.B_tilde,
+        )
+
+
+def _trim_matrix(coeffs: Sequence[np.ndarray]) -> tuple[np.ndarray, ...]:
+    nz = [k for k, c in enumerate(coeffs) if np.any(c != 0.0)]
+    return tuple(coeffs[: (nz[-1] + 1 if nz else 1)])
+
+
+def _check_mass(mass: np.ndarray) -> None:
+    if not np.allclose(mass, mass.T, rtol=1e-12, atol=0.0):
+        i, j = np.unravel_index(np.argmax(np.abs(mass - mass.T)), mass.shape)
+        raise ParameterError(
+            f"mass: must be symmetric, got mass[{i}][{j}]={float(mass[i, j])!r} != "
+            f"mass[{j}][{i}]={float(mass[j, i])!r}"
+        )
+    ev = np.linalg.eigvalsh(mass)
+    if ev[0] <= 1e-12 * max(1.0, abs(ev[-1])):
+        raise ParameterError(
+            f"mass: must be positive definite (non-physical), smallest eigenvalue {ev[0]:.6g}"
+        )
+
+
+def check_mu_range(value: Any, name: str = "mu_range") -> tuple[float, float]:
+    """Validate a search interval of ``mu`` strictly inside ``(0, 1/sqrt 3)``.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``name`` and the value.
+    """
+    from nes_repro.theory.zeroth_order import MU_MAX
+
+    try:
+        lo, hi = (float(v) for v in value)
+    except (TypeError, ValueError):
+        raise ParameterError(f"{name}: expected [lo, hi], got {value!r}") from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and 0.0 < lo < hi < MU_MAX):
+        raise ParameterError(
+            f"{name}: expected 0 < lo < hi < 1/sqrt(3)={MU_MAX:.6f} (eq:rocond), "
+            f"got [{value[0]!r}, {value[1]!r}]"
+        )
+    return lo, hi
+
+
+def _make_spec(primary: PrimaryStructure, A: Any, B_tilde: Any, *, m_h: float, xi_h: float,
+               mu_range: tuple[float, float] | None, description: str, source: str,
+               constants: Mapping[str, float] | None = None) -> StructureSpec:
+    n = primary.n_dof
+    vecs = []
+    for key, v in (("A", A), ("B_tilde", B_tilde)):
+        arr = np.asarray(v, dtype=float).reshape(-1)
+        if arr.shape != (n,):
+            raise ParameterError(f"nes.{key}: has {arr.size} entries, expected {n}")
+        if not np.all(np.isfinite(arr)):
+            raise ParameterError(f"nes.{key}: has non-finite entries: {arr.tolist()}")
+        if not np.any(arr != 0.0):
+            raise ParameterError(f"nes.{key}: is zero: the NES is not attached to the structure")
+        vecs.append(arr)
+    for key, v in (("m_h", m_h), ("xi_h", xi_h)):
+        if not (math.isfinite(v) and v > 0):
+            raise ParameterError(f"nes.{key}: must be > 0, got {v!r}")
+    if primary.cubic is not None and not np.all(np.isfinite(primary.cubic)):
+        raise ParameterError("cubic: has non-finite entries")
+    return StructureSpec(
+        primary=primary, A=vecs[0], B_tilde=vecs[1], m_h=float(m_h), xi_h=float(xi_h),
+        mu_range=mu_range, description=description, source=source,
+        constants=dict(constants or {}),
+    )
+
+
+def structure_to_dict(spec: StructureSpec) -> dict[str, Any]:
+    """Plain-data form of ``spec`` that :func:`parse_structure` reads back.
+
+    Matrix entries are written as coefficient lists (numbers for constant entries).
+    """
+    p = spec.primary
+
+    def mat(coeffs: Sequence[np.ndarray]) -> list[list[Any]]:
+        n = p.n_dof
+        out = []
+        for i in range(n):
+            row = []
+            for j in range(n):
+                c = _trim(np.array([ck[i, j] for ck in coeffs]))
+                row.append(float(c[0]) if c.size == 1 else [float(x) for x in c])
+            out.append(row)
+        return out
+
+    d: dict[str, Any] = {
+        "name": p.name,
+        "parameter": {"name": p.parameter_name, "range": [float(v) for v in p.sigma_range]},
+        "dofs": list(p.dof_names),
+        "mass": [[float(x) for x in row] for row in p.mass],
+        "damping": mat(p.damping),
+        "stiffness": mat(p.stiffness),
+        "nes": {"A": spec.A.tolist(), "B_tilde": spec.B_tilde.tolist(),
+                "m_h": spec.m_h, "xi_h": spec.xi_h},
+    }
+    if spec.description:
+        d["description"] = spec.description
+    if p.cubic is not None:
+        d["cubic"] = [float(x) for x in p.cubic]
+    if spec.mu_range is not None:
+        d["nes"]["mu_range"] = list(spec.mu_range)
+    return d

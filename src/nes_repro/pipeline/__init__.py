@@ -1,0 +1,1 @@
+"""Pipeline products: the datasets the workflow writes, netCDF I/O and config glue."""

@@ -1,0 +1,396 @@
+"""Numerical mitigation limits: coarse scan + bisection on harmless/harmful (section 4.5).
+
+Definition (sec:predzero): starting from a small perturbation of the trivial solution,
+the mitigation limit is the value of rho separating harmless responses (complete
+suppression, periodic, SMR) from harmful ones.  For the linear-primary systems searched
+here -- the slow flow eq:slowRealSlow2 (or the complex slow flow) and the full-order
+system eq:airfiolnodim2a without the primary's cubic terms -- harmful means unbounded
+growth, detected by the integrator's early stop when ``|r| > bound_factor * r^LF``.
+
+Protocol (all of it in :class:`LimitSettings`, documented defaults)
+-------------------------------------------------------------------
+* initial condition: slow flow ``phi1 = r0`` (real), ``phi2 = s0``; full order: the
+  critical mode with ``|phi1(0)| = r0`` and the NES moving with the primary
+  (:meth:`~nes_repro.simulate.full_order.FullOrderSystem.initial_state`); ``r0 = 1e-3``;
+* horizon ``t_end = 100`` slow-time units ``tau`` (harmful runs escape within a few
+  relaxation cycles: tau < 6 at eps = 0.005, tau < 40 at eps = 0.1, measured);
+* amplitude bound ``5 r^LF`` (relaxation cycles stay below ``r^inf ~ 1.2 r^LF``);
+* RK4 step 0.05 in fast time.
+The tests show that doubling the horizon, doubling ``r0``, doubling the bound and
+halving the step leave the limit unchanged within the tolerance.
+
+Search
+------
+1. coarse scan of ``n_scan`` points on ``[rho_min, rho_max]`` (default
+   ``[0.05, 1.5] x rho*_0``, the zeroth-order limit eq:laidNES), extended upward if
+   nothing is harmful and downward if everything is;
+2. refinement of the *first* harmless -> harmful transition of the scan by bisection
+   (or k-section with ``points_per_round`` parallel simulations per round) until the
+   bracket ``(rho_limit, rho_harmful)`` is narrower than ``rtol * rho_limit``;
+3. a verification scan of ``n_verify`` points on
+   ``[rho_limit (1 - verify_width), rho_harmful (1 + verify_width)]``.
+Any harmless value above a harmful one (in the scan, a refinement round or the
+verification) sets ``non_monotone``; ``band = (lowest harmful, highest harmless)`` is the
+interleaving band that Fig. 6 draws as an error bar when it is wider than the tolerance.
+The returned ``rho_limit`` is always the last harmless value of the refined first
+transition (path-independent given the scan grid).
+"""
+
+
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import asdict, dataclass
+from typing import Callable, Sequence
+
+import numpy as np
+
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure import NES, PrimaryStructure
+from nes_repro.simulate.full_order import FullOrderSystem
+from nes_repro.simulate.integrate import simulate
+from nes_repro.simulate.rk4 import BLOWUP, NONFINITE
+from nes_repro.simulate.slow_flow import SlowFlowSystem
+from nes_repro.theory.reduction import ModalReduction
+from nes_repro.theory.zeroth_order import check_mu, fold_points
+
+__all__ = [
+    "LimitSettings",
+    "LimitResult",
+    "SlowFlowOracle",
+    "FullOrderOracle",
+    "search_limit",
+]
+
+
+@dataclass(frozen=True)
+class LimitSettings:
+    """Protocol of a mitigation-limit search (see the module docstring).
+
+    Attributes
+    ----------
+    t_end : float
+        Horizon in slow time ``tau = eps omega t``.
+    r0, s0 : float
+        Initial ``|phi1|`` and (slow flow only) ``|phi2|``.
+    bound_factor : float
+        Harmful when ``|r| > bound_factor * r^LF``.
+    dt : float
+        RK4 step in the native fast time (``T`` slow flow, ``t`` full order).
+    rtol : float
+        Relative tolerance on rho: final bracket width ``<= rtol * rho_limit``.
+    n_scan : int
+        Points of the coarse scan.
+    rho_min, rho_max : float, optional
+        Scan range (default ``[0.05, 1.5] x rho*_0``).
+    n_verify : int
+        Points of the verification scan (0 disables it).
+    verify_width : float
+        Relative half-width of the verification scan.
+    points_per_round : int
+        Simulations per refinement round (1 = bisection).
+    variant : {"radial", "complex"}
+        Slow-flow variant (``"radial"`` = eq:slowRealSlow2, as in Fig. 6).
+    max_extend : int
+        Maximum number of range extensions of the coarse scan.
+    """
+
+    t_end: float = 100.0
+    r0: float = 1e-3
+    s0: float = 0.0
+    bound_factor: float = 5.0
+    dt: float = 0.05
+    rtol: float = 1e-3
+    n_scan: int = 16
+    rho_min: float | None = None
+    rho_max: float | None = None
+    n_verify: int = 8
+    verify_width: float = 0.05
+    points_per_round: int = 1
+    variant: str = "radial"
+    max_extend: int = 4
+
+    def __post_init__(self) -> None:
+        for name in ("t_end", "r0", "bound_factor", "dt", "rtol", "verify_width"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ParameterError(f"{name} must be a finite number > 0, got {v!r}")
+        if not (math.isfinite(self.s0) and self.s0 >= 0):
+            raise ParameterError(f"s0 must be >= 0, got {self.s0!r}")
+        if self.bound_factor <= 1:
+            raise ParameterError(f"bound_factor must be > 1, got {self.bound_factor!r}")
+        if self.n_scan < 3:
+            raise ParameterError(f"n_scan must be >= 3, got {self.n_scan!r}")
+        if self.n_verify < 0 or self.points_per_round < 1 or self.max_extend < 0:
+            raise ParameterError("n_verify >= 0, points_per_round >= 1, max_extend >= 0 required")
+        if self.variant not in ("radial", "complex"):
+            raise ParameterError(f"variant must be 'radial' or 'complex', got {self.variant!r}")
+        for name in ("rho_min", "rho_max"):
+            v = getattr(self, name)
+            if v is not None and not math.isfinite(v):
+                raise ParameterError(f"{name} must be finite, got {v!r}")
+        if (self.rho_min is not None and self.rho_max is not None
+                and not self.rho_min < self.rho_max):
+            raise ParameterError(
+                f"rho_min must be < rho_max, got {self.rho_min!r} >= {self.rho_max!r}")
+
+
+@dataclass(frozen=True)
+class LimitResult:
+    """Outcome of :func:`mitigation_limit` / :func:`search_limit`.
+
+    Attributes
+    ----------
+    rho_limit : float
+        Last harmless rho of the refined first transition (nan if none found).
+    rho_harmful : float
+        First harmful rho of that bracket.
+    theta_limit : float
+        Physical parameter at ``rho_limit`` (nan when no reduction is attached).
+    tolerance : float
+        Absolute tolerance ``rtol * rho_limit`` reached by the bracket.
+    non_monotone : bool
+        A harmless value was found above a harmful one.
+    band : (float, float)
+        ``(lowest harmful, highest harmless)`` rho seen.
+    n_simulations : int
+    wall_s : float
+    scan_rho, scan_harmful : tuples
+        All simulated points, in order of simulation.
+    system : str
+        ``"slow"``, ``"full"`` or ``"scipy"``.
+    eps, mu : float
+    settings : LimitSettings
+    message : str
+        Diagnostics (range extensions, no transition found, ...).
+    """
+
+    rho_limit: float
+    rho_harmful: float
+    theta_limit: float
+    tolerance: float
+    non_monotone: bool
+    band: tuple[float, float]
+    n_simulations: int
+    wall_s: float
+    scan_rho: tuple[float, ...]
+    scan_harmful: tuple[bool, ...]
+    system: str
+    eps: float
+    mu: float
+    settings: LimitSettings
+    message: str = ""
+
+    def to_dict(self) -> dict:
+        """JSON-serialisable dict (the CLI keys plus the diagnostics)."""
+        d = asdict(self)
+        d["settings"] = asdict(self.settings)
+        d["band"] = list(self.band)
+        d["scan_rho"] = list(self.scan_rho)
+        d["scan_harmful"] = [bool(h) for h in self.scan_harmful]
+        return d
+
+
+# --------------------------------------------------------------------------------------
+# Oracles: rho values -> harmful flags
+# --------------------------------------------------------------------------------------
+
+
+class _OracleBase:
+    """Common state of the harmful/harmless oracles."""
+
+    system = "?"
+
+    def __init__(self, red: ModalReduction, settings: LimitSettings) -> None:
+        check_mu(red.mu)
+        self.red = red
+        self.settings = settings
+        self.r_LF = fold_points(red.mu, red.alpha)["r_LF"]
+        self.bound = settings.bound_factor * max(self.r_LF, settings.r0)
+        self.n_simulations = 0
+        self.n_nonfinite = 0
+
+    def theta(self, rho: float) -> float:
+        """Physical parameter at ``rho``."""
+        return self.red.sigma(rho)
+
+
+class SlowFlowOracle(_OracleBase):
+    """Harmful flags of the slow flow (batch engine).
+
+    The slow flow uses the coefficients ``a, b`` of the reduction and the settings'
+    ``variant``; the horizon is ``t_end`` slow-time units.
+    """
+
+    system = "slow"
+
+    def __call__(self, rhos: Sequence[float]) -> np.ndarray:
+        st = self.settings
+        systems = [SlowFlowSystem.from_reduction(self.red, float(r), st.variant) for r in rhos]
+        y0 = systems[0].initial_state(st.r0, st.s0)
+        res = simulate(systems, y0, t_end=st.t_end, dt=st.dt, sample_dt=st.t_end,
+                       bound=self.bound, raise_on_nonfinite=False)
+        self.n_simulations += len(systems)
+        self.n_nonfinite += int(np.sum(res.status == NONFINITE))
+        if np.any(res.status == NONFINITE):
+            raise ParameterError(
+                f"slow flow became non-finite below the bound for rho={list(rhos)}; reduce dt"
+            )
+        return res.status == BLOWUP
+
+
+class FullOrderOracle(_OracleBase):
+    """Harmful flags of the full-order linear-primary system (batch engine).
+
+    Each rho is mapped to the physical parameter by ``red.sigma``; the primary's cubic
+    terms are not included (harmful = unbounded growth).
+    """
+
+    system = "full"
+
+    def __init__(self, primary: PrimaryStructure, nes: NES, red: ModalReduction,
+                 settings: LimitSettings) -> None:
+        super().__init__(red, settings)
+        self.primary = primary
+        self.nes = nes
+
+    def systems(self, rhos: Sequence[float]) -> list[FullOrderSystem]:
+        return [
+            FullOrderSystem.from_model(self.primary, self.nes, self.theta(float(r)),
+                                       self.red, with_nes=True, nonlinear=False)
+            for r in rhos
+        ]
+
+    def __call__(self, rhos: Sequence[float]) -> np.ndarray:
+        st = self.settings
+        systems = self.systems(rhos)
+        y0 = np.array([s.initial_state(st.r0) for s in systems])
+        res = simulate(systems, y0, t_end=st.t_end, dt=st.dt, sample_dt=st.t_end,
+                       bound=self.bound, raise_on_nonfinite=False)
+        self.n_simulations += len(systems)
+        if np.any(res.status == NONFINITE):
+            raise ParameterError(
+                f"full-order system became non-finite below the bound for rho={list(rhos)}; "
+                "reduce dt"
+            )
+        return res.status == BLOWUP
+
+
+# --------------------------------------------------------------------------------------
+# Search
+# --------------------------------------------------------------------------------------
+
+
+class _Progress:
+    def __init__(self, enabled: bool | None, desc: str) -> None:
+        if enabled is None:
+            enabled = sys.stderr.isatty()
+        self.bar = None
+        if enabled:
+            from tqdm import tqdm
+
+            self.bar = tqdm(desc=desc, unit="sim", file=sys.stderr, leave=False)
+
+    def update(self, n: int) -> None:
+        if self.bar is not None:
+            self.bar.update(n)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def search_limit(
+    oracle: Callable[[Sequence[float]], np.ndarray],
+    rho_min: float,
+    rho_max: float,
+    settings: LimitSettings,
+    progress: bool | None = None,
+) -> dict:
+    """Scan + refine the first harmless -> harmful transition of ``oracle``.
+
+    Parameters
+    ----------
+    oracle : callable
+        ``oracle(rhos) -> bool array`` (True = harmful); called with batches.
+    rho_min, rho_max : float
+        Initial scan range.
+    settings : LimitSettings
+    progress : bool, optional
+        tqdm progress bar (default: only when stderr is a terminal).
+
+    Returns
+    -------
+    dict
+        ``rho_limit, rho_harmful, non_monotone, band, scan_rho, scan_harmful,
+        n_simulations, message``.
+    """
+    if not (math.isfinite(rho_min) and math.isfinite(rho_max) and rho_min < rho_max):
+        raise ParameterError(f"invalid scan range [{rho_min}, {rho_max}]")
+    bar = _Progress(progress, "mitigation limit")
+    seen_r: list[float] = []
+    seen_h: list[bool] = []
+    messages: list[str] = []
+
+    def run(rhos) -> np.ndarray:
+        rhos = [float(r) for r in rhos]
+        h = np.asarray(oracle(rhos), dtype=bool)
+        seen_r.extend(rhos)
+        seen_h.extend(bool(x) for x in h)
+        bar.update(len(rhos))
+        return h
+
+    try:
+        lo, hi = float(rho_min), float(rho_max)
+        for ext in range(settings.max_extend + 1):
+            grid = np.linspace(lo, hi, settings.n_scan)
+            harm = run(grid)
+            if harm.any() and not harm[0]:
+                break
+            if not harm.any():
+                messages.append(f"no harmful rho in [{lo:.6g}, {hi:.6g}]")
+                lo, hi = hi, hi + 2.0 * (hi - lo)
+            else:  # harmful already at the lower end
+                messages.append(f"harmful at the lower end rho={lo:.6g}")
+                span = hi - lo
+                hi = lo
+                lo = lo - span if lo - span > 0 else lo / 4.0
+        else:
+            return dict(rho_limit=math.nan, rho_harmful=math.nan, non_monotone=False,
+                        band=(math.nan, math.nan), scan_rho=tuple(seen_r),
+                        scan_harmful=tuple(seen_h), message="; ".join(messages)
+                        + "; no harmless -> harmful transition found")
+        i1 = int(np.argmax(harm))
+        non_monotone = bool(np.any(~harm[i1:]))
+        b_lo, b_hi = float(grid[i1 - 1]), float(grid[i1])
+        k = settings.points_per_round
+        while b_hi - b_lo > settings.rtol * abs(b_lo):
+            pts = np.linspace(b_lo, b_hi, k + 2)[1:-1]
+            h = run(pts)
+            if not h.any():
+                b_lo = float(pts[-1])
+                continue
+            j = int(np.argmax(h))
+            if np.any(~h[j:]):
+                non_monotone = True
+            b_hi = float(pts[j])
+            if j > 0:
+                b_lo = float(pts[j - 1])
+        if settings.n_verify > 0:
+            w = settings.verify_width
+            pts = np.linspace(b_lo * (1 - w), b_hi * (1 + w), settings.n_verify)
+            h = run(pts)
+            if np.any(h & (pts <= b_lo)) or np.any(~h & (pts >= b_hi)):
+                non_monotone = True
+        R = np.array(seen_r)
+        H = np.array(seen_h)
+        band = (float(R[H].min()), float(R[~H].max())) if H.any() and (~H).any() else (
+            math.nan, math.nan)
+        if band[1] > band[0]:
+            non_monotone = True
+        return dict(rho_limit=b_lo, rho_harmful=b_hi, non_monotone=non_monotone, band=band,
+                    scan_rho=tuple(seen_r), scan_harmful=tuple(seen_h),
+                    message="; ".join(messages))
+    finally:
+        bar.close()

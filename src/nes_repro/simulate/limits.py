@@ -1,0 +1,151 @@
+"""Mitigation limit of one operating point: search range from the reduction, then the search.
+
+:func:`mitigation_limit` sizes the rho range from the eigenvalue curve
+(:func:`reachable_rho_max`, :func:`default_range`) and runs
+:func:`nes_repro.simulate.limit_search.search_limit` with the engine oracle.
+"""
+
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import replace
+
+import numpy as np
+
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure import NES, PrimaryStructure
+from nes_repro.simulate.limit_search import (
+    FullOrderOracle,
+    LimitResult,
+    LimitSettings,
+    SlowFlowOracle,
+    _OracleBase,
+    search_limit,
+)
+from nes_repro.theory.reduction import ModalReduction, growth_rate, reduce_system
+from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order
+
+__all__ = [
+    "default_range",
+    "reachable_rho_max",
+    "mitigation_limit",
+]
+
+
+def reachable_rho_max(red: ModalReduction, n_grid: int = 161) -> tuple[float, float]:
+    """Largest rho reached along the eigenvalue curve past the Hopf point.
+
+    ``rho(sigma) = Re lambda_1(sigma) / (eps omega)`` is not monotone over the whole
+    range (for the wing it peaks near Theta = 1.9 and then decreases), so the full-order
+    search must stay below its first maximum.  The curve is sampled on
+    ``[sigma_Hopf, sigma_Hopf + 4 span]`` (the range searched by
+    :func:`nes_repro.theory.reduction.sigma_of_rho`) and the first local maximum refined by
+    bounded scalar minimisation.
+
+    Returns
+    -------
+    (rho_max, sigma_at_max) : tuple of float
+    """
+    from scipy.optimize import minimize_scalar
+
+    lo, hi = red.primary.sigma_range
+    span = max(hi - lo, 1.0)
+    grid = red.sigma_hopf + np.linspace(0.0, 4.0 * span, n_grid)[1:]
+    scale = 1.0 / (red.eps * red.omega)
+    vals = np.array([growth_rate(red.primary, g) for g in grid]) * scale
+    dec = np.flatnonzero(np.diff(vals) < 0)
+    if dec.size == 0:
+        return float(vals[-1]), float(grid[-1])
+    k = int(dec[0])  # first local maximum of the sampled curve, refined in its cell
+    a, b = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
+    res = minimize_scalar(lambda g: -growth_rate(red.primary, g), bounds=(a, b),
+                          method="bounded", options={"xatol": 1e-8})
+    return float(-res.fun * scale), float(res.x)
+
+
+def default_range(red: ModalReduction, settings: LimitSettings) -> tuple[float, float]:
+    """Scan range: settings' ``rho_min/rho_max`` or ``[0.05, 1.5] x rho*_0``."""
+    ref = mitigation_limit_zeroth_order(red.a, red.b, red.mu)
+    if not (math.isfinite(ref) and ref > 0):
+        ref = 1.0
+    lo = settings.rho_min if settings.rho_min is not None else 0.05 * ref
+    hi = settings.rho_max if settings.rho_max is not None else 1.5 * ref
+    if not lo < hi:
+        raise ParameterError(f"scan range [{lo}, {hi}] is empty")
+    return lo, hi
+
+
+def mitigation_limit(
+    system: str,
+    primary: PrimaryStructure,
+    nes: NES,
+    settings: LimitSettings = LimitSettings(),
+    reduction: ModalReduction | None = None,
+    progress: bool | None = None,
+    oracle: _OracleBase | None = None,
+) -> LimitResult:
+    """Numerical mitigation limit of the slow flow or the full-order system.
+
+    Parameters
+    ----------
+    system : {"slow", "full"}
+        ``"slow"``: slow flow (``settings.variant``) with the reduction's ``a, b``;
+        ``"full"``: the rescaled linear primary + NES (eq:airfiolnodim2a).
+    primary, nes : model objects
+        ``nes.eps`` and ``nes.damping`` fix eps and mu.
+    settings : LimitSettings
+    reduction : ModalReduction, optional
+    progress : bool, optional
+        Progress bar (default: only on a terminal).
+    oracle : optional
+        Replace the engine oracle (the benchmark passes :class:`ScipyFullOrderOracle`).
+
+    Returns
+    -------
+    LimitResult
+    """
+    red = reduction if reduction is not None else reduce_system(primary, nes)
+    if oracle is None:
+        if system == "slow":
+            oracle = SlowFlowOracle(red, settings)
+        elif system == "full":
+            oracle = FullOrderOracle(primary, nes, red, settings)
+        else:
+            raise ParameterError(f"system must be 'slow' or 'full', got {system!r}")
+    lo, hi = default_range(red, settings)
+    note = ""
+    if getattr(oracle, "system", system) in ("full", "scipy"):
+        rmax, smax = reachable_rho_max(red)
+        if hi > 0.99 * rmax:
+            hi = 0.99 * rmax
+            note = (f"scan capped at 0.99 x the largest reachable rho={rmax:.6g} "
+                    f"({red.primary.parameter_name}={smax:.4g})")
+            if not lo < hi:
+                raise ParameterError(f"scan range empty after capping at rho={hi:.6g}")
+    t0 = time.perf_counter()
+    out = search_limit(oracle, lo, hi, replace(settings, max_extend=0) if note else settings,
+                       progress=progress)
+    if note:
+        out["message"] = "; ".join(m for m in (note, out["message"]) if m)
+    wall = time.perf_counter() - t0
+    rho_lim = out["rho_limit"]
+    theta = red.sigma(rho_lim) if math.isfinite(rho_lim) else math.nan
+    return LimitResult(
+        rho_limit=rho_lim,
+        rho_harmful=out["rho_harmful"],
+        theta_limit=theta,
+        tolerance=settings.rtol * abs(rho_lim) if math.isfinite(rho_lim) else math.nan,
+        non_monotone=out["non_monotone"],
+        band=out["band"],
+        n_simulations=len(out["scan_rho"]),
+        wall_s=wall,
+        scan_rho=out["scan_rho"],
+        scan_harmful=out["scan_harmful"],
+        system=getattr(oracle, "system", system),
+        eps=red.eps,
+        mu=red.mu,
+        settings=settings,
+        message=out["message"],
+    )

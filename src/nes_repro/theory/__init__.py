@@ -1,0 +1,1 @@
+"""Theory layer: modal reduction, zeroth-order slow flow, scaling law, one-point predictions."""

@@ -1,0 +1,300 @@
+"""Centre-manifold reduction at the left fold, the Airy scaling law and the
+eps-corrected mitigation limit (section 5).
+
+Conventions: the fast variables are ``t = (s, Delta)``; ``g1, g2`` are the right-hand
+sides of eq:slowRealSlow2 (``eps s' = g1``, ``eps Delta' = g2``).  The right null vector
+``r_a`` of the fold Jacobian is normalised as in the paper, ``r_a = (2 J_12 / mu, 1)``
+(Delta component 1; the choice that reproduces the printed eq:aa), and ``l_a`` by
+``l_a^T r_a = 1``.  Physical results (``K^0``, ``K^inf``, ``r^inf``, ``s*(r)``) only depend
+on the product ``a1 a2`` and are independent of this choice.
+"""
+
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq, minimize_scalar
+from scipy.special import airy
+
+from nes_repro.model.errors import ParameterError
+from nes_repro.theory.centre_manifold import (
+    _fold_state,
+    airy_zeros,
+    centre_manifold_coefficients,
+)
+from nes_repro.theory.zeroth_order import (
+    MU_MAX,
+    check_mu,
+    critical_manifold,
+    critical_manifold_derivative,
+    fixed_points,
+    fold_points,
+    mu0_opt,
+    rho0_U,
+    rho_S,
+)
+
+__all__ = [
+    "FoldScaling",
+    "fold_scaling",
+    "airy_law_qa",
+    "airy_law_s",
+    "rho_eps_U",
+    "rho_eps_U_asymptotic",
+    "mu_eps_opt",
+    "mu_eps_opt_asymptotic",
+    "drho_dmu",
+]
+
+
+@dataclass(frozen=True)
+class FoldScaling:
+    """Scaling-law quantities at the left fold for one ``(rho, mu, alpha, eps)``.
+
+    Attributes
+    ----------
+    s_LF, r_LF, Delta_LF : float
+        Left fold point (eq:rNrm).
+    a1, a2 : float
+        Centre-manifold coefficients (eq:aa), ``r_a = (., 1)``.
+    r_a : tuple of float
+        Right null vector of the fold Jacobian.
+    f_LF : float
+        ``f(r^LF, s^LF, Delta^LF)``; depends on rho.
+    eps_hat : float
+        ``eps f^LF a2 / a1^2`` (eq:vepsh).
+    K0, Kinf : float
+        ``r^0 = r^LF + K^0 eps^(2/3)``, ``r^inf = r^LF + K^inf eps^(2/3)`` (eq:rinfty).
+    r0, r_inf : float
+    """
+
+    rho: float
+    mu: float
+    alpha: float
+    eps: float
+    s_LF: float
+    r_LF: float
+    Delta_LF: float
+    a1: float
+    a2: float
+    r_a: tuple[float, float]
+    f_LF: float
+    eps_hat: float
+    K0: float
+    Kinf: float
+    r0: float
+    r_inf: float
+
+
+def _f(r, s, D, rho, a: complex, b: complex):
+    return (rho - a.real) * r - (b.real * np.cos(D) - b.imag * np.sin(D)) * s
+
+
+def _K(f_LF: float, a1: float, a2: float, z: float) -> float:
+    if f_LF <= 0:
+        return math.nan
+    return z * (a1 / a2) * (f_LF * a2 / a1**2) ** (2.0 / 3.0)
+
+
+def fold_scaling(
+    rho: float, a: complex, b: complex, mu: float, alpha: float, eps: float
+) -> FoldScaling:
+    """Centre-manifold and Airy-law quantities at the left fold.
+
+    ``K`` values are ``nan`` when ``f^LF <= 0`` (the slow flow does not reach the fold
+    from below: a stable fixed point on the left branch or a folded singularity).
+
+    References
+    ----------
+    eq:Jacf, eq:aa, eq:vepsh, eq:0Aip, eq:0Ai, eq:rinfty.
+    """
+    check_mu(mu)
+    if not (eps > 0 and math.isfinite(eps)):
+        raise ParameterError(f"eps must be > 0, got {eps!r}")
+    r_LF, s_LF, D_LF = _fold_state(mu, alpha)
+    a1, a2, r_a = centre_manifold_coefficients(mu, alpha)
+    f_LF = float(_f(r_LF, s_LF, D_LF, rho, a, b))
+    z_aip, z_ai = airy_zeros()
+    K0 = _K(f_LF, a1, a2, z_aip)
+    Kinf = _K(f_LF, a1, a2, z_ai)
+    e23 = eps ** (2.0 / 3.0)
+    return FoldScaling(
+        rho=float(rho), mu=float(mu), alpha=float(alpha), eps=float(eps),
+        s_LF=s_LF, r_LF=r_LF, Delta_LF=D_LF, a1=a1, a2=a2,
+        r_a=(float(r_a[0]), float(r_a[1])), f_LF=f_LF,
+        eps_hat=eps * f_LF * a2 / a1**2,
+        K0=K0, Kinf=Kinf, r0=r_LF + K0 * e23, r_inf=r_LF + Kinf * e23,
+    )
+
+
+def airy_law_qa(v, eps_hat: float):
+    """``q_a*(v) = eps_hat^(1/3) Ai'(-eps_hat^(-2/3) v) / Ai(-eps_hat^(-2/3) v)`` (eq:q1vAi1).
+
+    Exact solution of eq:slowRealSlow3 tending to the attracting branch ``-sqrt(-v)``
+    as ``v -> -inf``; singular at ``v = 2.33811 eps_hat^(2/3)``.  Values past the first
+    singularity are ``nan``.
+    """
+    if not eps_hat > 0:
+        raise ParameterError(f"eps_hat must be > 0, got {eps_hat!r}")
+    v = np.asarray(v, dtype=float)
+    x = -(eps_hat ** (-2.0 / 3.0)) * v
+    ai, aip, _, _ = airy(x)
+    out = eps_hat ** (1.0 / 3.0) * aip / ai
+    _, z_ai = airy_zeros()
+    return np.where(v < z_ai * eps_hat ** (2.0 / 3.0), out, np.nan)
+
+
+def airy_law_s(r, fs: FoldScaling):
+    """``s*(r)`` near the left fold (eq:srAi1)."""
+    v = fs.a2 / fs.a1 * (np.asarray(r, dtype=float) - fs.r_LF)
+    return fs.s_LF + fs.r_a[0] * airy_law_qa(v, fs.eps_hat)
+
+
+def _s_e2(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
+    return fixed_points(rho, a, b, mu, alpha)[1]
+
+
+def rho_eps_U(
+    a: complex, b: complex, mu: float, alpha: float, eps: float, xtol: float = 1e-12
+) -> float:
+    """``rho^U_eps``: root of ``H(s^e_2(rho)) = r^LF + K^inf(rho) eps^(2/3)`` (eq:defNewrhoml).
+
+    rho appears on both sides (through ``f^LF`` in ``K^inf``).  The residual is negative at
+    ``rho^U_0`` (or just below ``rho^S`` when ``mu > mu*``) and grows as rho decreases
+    (``s^e_2`` moves up the right branch); the bracket is grown downward from there in
+    steps of ``0.02 (1 + |rho^U_0|)`` and refined with Brent's method.
+
+    Returns ``nan`` (no limit) when no bracket exists before ``f^LF`` vanishes.
+    """
+    check_mu(mu)
+    fp = fold_points(mu, alpha)
+    rS = rho_S(a, b, mu)
+    e23 = eps ** (2.0 / 3.0)
+
+    def F(rho: float) -> float:
+        s2 = _s_e2(rho, a, b, mu, alpha)
+        fs = fold_scaling(rho, a, b, mu, alpha, eps)
+        if not (math.isfinite(s2) and math.isfinite(fs.Kinf)):
+            return math.nan
+        return float(critical_manifold(s2, mu, alpha)) - fp["r_LF"] - fs.Kinf * e23
+
+    hi = min(rho0_U(a, b, mu), rS - 1e-10 * max(1.0, abs(rS)))
+    F_hi = F(hi)
+    if not math.isfinite(F_hi) or F_hi > 0:
+        # just below rho^S the merged fixed point can sit low on the right branch
+        hi = rS - 1e-10 * max(1.0, abs(rS))
+        F_hi = F(hi)
+    if not math.isfinite(F_hi):
+        return math.nan
+    if F_hi > 0:
+        return float(hi)
+    step = 0.02 * (1.0 + abs(hi))
+    lo = hi
+    for _ in range(2000):
+        lo_new = lo - step
+        F_lo = F(lo_new)
+        if not math.isfinite(F_lo):
+            return math.nan
+        if F_lo > 0:
+            return float(brentq(F, lo_new, lo, xtol=xtol))
+        lo = lo_new
+    return math.nan
+
+
+def rho_eps_U_asymptotic(
+    a: complex, b: complex, mu: float, alpha: float, eps: float, h: float = 1e-6
+) -> float:
+    """First-order expansion in ``nu = eps^(2/3)`` of ``rho^U_eps`` (eq:mitlimEps).
+
+    ``rho^U_0 + eps^(2/3) K^inf(rho^U_0) / (H'(s^e_2) d_rho s^e_2)`` at ``rho = rho^U_0``;
+    ``d_rho s^e_2`` by a centred difference of step ``h``.
+    """
+    check_mu(mu)
+    r0 = rho0_U(a, b, mu)
+    s2 = _s_e2(r0, a, b, mu, alpha)
+    ds = (_s_e2(r0 + h, a, b, mu, alpha) - _s_e2(r0 - h, a, b, mu, alpha)) / (2 * h)
+    fs = fold_scaling(r0, a, b, mu, alpha, eps)
+    dH = float(critical_manifold_derivative(s2, mu, alpha))
+    return r0 + eps ** (2.0 / 3.0) * fs.Kinf / (dH * ds)
+
+
+def _rho1(a, b, mu, alpha):
+    # the O(nu) coefficient of eq:mitlimEps
+    return (rho_eps_U_asymptotic(a, b, mu, alpha, 1.0) - rho0_U(a, b, mu))
+
+
+def mu_eps_opt(
+    a: complex, b: complex, alpha: float, eps: float, mu_margin: float = 1e-3,
+    n_grid: int = 60,
+) -> float:
+    """Numeric optimal damping ``mu^opt_eps``: maximiser of ``rho^U_eps(mu)``.
+
+    Grid search on ``(mu_margin, MU_MAX (1 - mu_margin))`` then bounded refinement.
+    When the maximum is at an end of the grid (no interior maximum: the upper end for
+    large eps, the lower end for an attachment that makes rho^U_eps decrease with mu) the
+    returned value is that end of the grid; callers compare it with the ends.
+    """
+    hi_mu = MU_MAX * (1 - mu_margin)
+    grid = np.linspace(mu_margin, hi_mu, n_grid)
+    vals = np.array([rho_eps_U(a, b, m, alpha, eps) for m in grid])
+    if not np.any(np.isfinite(vals)):
+        return math.nan
+    k = int(np.nanargmax(vals))
+    if k in (0, n_grid - 1):
+        return float(grid[k])
+    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
+    res = minimize_scalar(
+        lambda m: -rho_eps_U(a, b, m, alpha, eps), bounds=(lo, hi), method="bounded",
+        options={"xatol": 1e-9},
+    )
+    return float(res.x)
+
+
+def mu_eps_opt_asymptotic(
+    a: complex, b: complex, alpha: float, eps: float, h: float = 1e-4
+) -> float:
+    """Asymptotic optimal damping (eq:muoptEpsAs, with the sign derived here).
+
+    Maximising ``rho^U_0(mu) + nu rho_1(mu)`` with ``mu = mu^opt_0 + nu mu_1`` gives
+    ``mu_1 = -rho_1'(mu^opt_0) / rho^U_0''(mu^opt_0)``; the printed formula has ``+``
+    (docs/errata.md).  Derivatives by centred differences of step ``h``.
+    """
+    m0 = mu0_opt(a, b)
+    d1 = (_rho1(a, b, m0 + h, alpha) - _rho1(a, b, m0 - h, alpha)) / (2 * h)
+    d2 = (rho0_U(a, b, m0 + h) - 2 * rho0_U(a, b, m0) + rho0_U(a, b, m0 - h)) / h**2
+    return m0 - eps ** (2.0 / 3.0) * d1 / d2
+
+
+def drho_dmu(
+    a: complex, b: complex, mu: float, alpha: float, eps: float, h: float = 1e-6
+) -> float:
+    """Slope ``d rho^U_eps / d mu`` by implicit differentiation of eq:defNewrhoml.
+
+    With ``F(rho, mu) = f1(rho, mu) - f2(mu) - f3(rho, mu)`` (``f1 = H(s^e_2)``,
+    ``f2 = H(s^LF)``, ``f3 = K^inf eps^(2/3)``), ``d rho/d mu = -F_mu / F_rho``, i.e.
+    ``(d_mu f2 + d_mu f3 - d_mu f1) / (d_rho f1 - d_rho f3)``.  The printed eq:drho1 has
+    ``d_mu`` in the denominator (docs/errata.md).  Partial derivatives by centred
+    differences of step ``h``.
+    """
+    rho = rho_eps_U(a, b, mu, alpha, eps)
+    e23 = eps ** (2.0 / 3.0)
+
+    def f1(r, m):
+        return float(critical_manifold(_s_e2(r, a, b, m, alpha), m, alpha))
+
+    def f2(m):
+        return fold_points(m, alpha)["r_LF"]
+
+    def f3(r, m):
+        return fold_scaling(r, a, b, m, alpha, eps).Kinf * e23
+
+    d = lambda g: (g(+h) - g(-h)) / (2 * h)  # noqa: E731
+    f1_mu = d(lambda x: f1(rho, mu + x))
+    f3_mu = d(lambda x: f3(rho, mu + x))
+    f2_mu = d(lambda x: f2(mu + x))
+    f1_rho = d(lambda x: f1(rho + x, mu))
+    f3_rho = d(lambda x: f3(rho + x, mu))
+    return (f2_mu + f3_mu - f1_mu) / (f1_rho - f3_rho)
