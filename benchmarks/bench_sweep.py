@@ -52,10 +52,18 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="one mu, coarse scan (< 5 min)")
     ap.add_argument("--eps", type=float, default=0.005)
-    ap.add_argument("--points-per-round", type=int, default=1,
-                    help="simulations per refinement round, for both (1 = bisection)")
-    ap.add_argument("--rhs", choices=("numpy", "compiled"), default="numpy",
-                    help="right-hand side given to solve_ivp (default numpy)")
+    ap.add_argument(
+        "--points-per-round",
+        type=int,
+        default=1,
+        help="simulations per refinement round, for both (1 = bisection)",
+    )
+    ap.add_argument(
+        "--rhs",
+        choices=("numpy", "compiled"),
+        default="numpy",
+        help="right-hand side given to solve_ivp (default numpy)",
+    )
     ap.add_argument("--json", default=None, help="write the results to this JSON file")
     args = ap.parse_args(argv)
 
@@ -68,8 +76,7 @@ def main(argv=None) -> int:
     else:
         mus = [0.1, 0.2, 0.3, 0.4, 0.5]
         settings = LimitSettings(n_verify=0, points_per_round=args.points_per_round)
-    print(f"# eps={args.eps}, mu={mus}, scipy rhs={args.rhs}, settings={settings}",
-          flush=True)
+    print(f"# eps={args.eps}, mu={mus}, scipy rhs={args.rhs}, settings={settings}", flush=True)
     print(f"# python {platform.python_version()}, {os.cpu_count()} cpu(s)", flush=True)
 
     rows = []
@@ -86,29 +93,52 @@ def main(argv=None) -> int:
         te = sorted(walls)[1]
         oracle = ScipyFullOrderOracle(primary, nes, red, settings, rhs=args.rhs)
         t0 = time.perf_counter()
-        ref = mitigation_limit("full", primary, nes, settings, red, progress=False,
-                               oracle=oracle)
+        ref = mitigation_limit("full", primary, nes, settings, red, progress=False, oracle=oracle)
         tr = time.perf_counter() - t0
         t_eng += te
         t_ref += tr
         d = abs(eng.rho_limit - ref.rho_limit)
-        rows.append(dict(mu=mu, rho_engine=eng.rho_limit, rho_scipy=ref.rho_limit,
-                         delta_rho=d, tolerance=eng.tolerance,
-                         n_sim_engine=eng.n_simulations, n_sim_scipy=ref.n_simulations,
-                         wall_engine_s=te, wall_scipy_s=tr))
-        print(f"mu={mu:.3f}  engine rho={eng.rho_limit:.6f} ({eng.n_simulations} sims, "
-              f"{te:.2f} s)  scipy rho={ref.rho_limit:.6f} ({ref.n_simulations} sims, "
-              f"{tr:.1f} s)  |delta|={d:.2e}  tol={eng.tolerance:.2e}", flush=True)
+        rows.append(
+            dict(
+                mu=mu,
+                rho_engine=eng.rho_limit,
+                rho_scipy=ref.rho_limit,
+                delta_rho=d,
+                tolerance=eng.tolerance,
+                n_sim_engine=eng.n_simulations,
+                n_sim_scipy=ref.n_simulations,
+                wall_engine_s=te,
+                wall_scipy_s=tr,
+            )
+        )
+        print(
+            f"mu={mu:.3f}  engine rho={eng.rho_limit:.6f} ({eng.n_simulations} sims, "
+            f"{te:.2f} s)  scipy rho={ref.rho_limit:.6f} ({ref.n_simulations} sims, "
+            f"{tr:.1f} s)  |delta|={d:.2e}  tol={eng.tolerance:.2e}",
+            flush=True,
+        )
     speed = t_ref / t_eng
     dmax = max(r["delta_rho"] for r in rows)
     print(f"engine wall time: {t_eng:.2f} s")
     print(f"scipy  wall time: {t_ref:.1f} s")
     if args.json:
         with open(args.json, "w") as fh:
-            json.dump(dict(eps=args.eps, quick=args.quick, rhs=args.rhs, rows=rows,
-                           points_per_round=args.points_per_round, wall_engine_s=t_eng,
-                           wall_scipy_s=t_ref, speedup=speed, max_delta_rho=dmax,
-                           settings=str(settings)), fh, indent=2)
+            json.dump(
+                dict(
+                    eps=args.eps,
+                    quick=args.quick,
+                    rhs=args.rhs,
+                    rows=rows,
+                    points_per_round=args.points_per_round,
+                    wall_engine_s=t_eng,
+                    wall_scipy_s=t_ref,
+                    speedup=speed,
+                    max_delta_rho=dmax,
+                    settings=str(settings),
+                ),
+                fh,
+                indent=2,
+            )
     print(f"speedup: {speed:.0f}x, max |delta rho|: {dmax:.3g}")
     return 0
 

@@ -4,11 +4,10 @@ Not part of the library: :mod:`benchmarks.bench_sweep` measures the engine again
 ``tests/test_limits.py`` checks that both give the same verdicts.
 """
 
-
 from __future__ import annotations
 
 import math
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -36,7 +35,7 @@ def numpy_full_order_rhs(sys_: FullOrderSystem) -> Callable[[float, np.ndarray],
     eps, eta, k = sys_.eps, sys_.eta, sys_.k
 
     def rhs(t: float, y: np.ndarray) -> np.ndarray:
-        x, xd, h, hd = y[:n], y[n:2 * n], y[2 * n], y[2 * n + 1]
+        x, xd, h, hd = y[:n], y[n : 2 * n], y[2 * n], y[2 * n + 1]
         w = h - A @ x
         wd = hd - A @ xd
         hdd = -eta * wd - k * w**3
@@ -58,8 +57,17 @@ class ScipyFullOrderOracle(FullOrderOracle):
 
     system = "scipy"
 
-    def __init__(self, primary, nes, red, settings, method: str = "RK45",
-                 rtol: float = 1e-8, atol: float = 1e-10, rhs: str = "numpy") -> None:
+    def __init__(
+        self,
+        primary,
+        nes,
+        red,
+        settings,
+        method: str = "RK45",
+        rtol: float = 1e-8,
+        atol: float = 1e-10,
+        rhs: str = "numpy",
+    ) -> None:
         super().__init__(primary, nes, red, settings)
         if rhs not in ("numpy", "compiled"):
             raise ParameterError(f"rhs must be 'numpy' or 'compiled', got {rhs!r}")
@@ -82,9 +90,15 @@ class ScipyFullOrderOracle(FullOrderOracle):
             event.terminal = True
             event.direction = 1
             t_end = st.t_end / sys_.slow_time_factor
-            sol = solve_ivp(fun, (0.0, t_end), sys_.initial_state(st.r0),
-                            method=self.method, rtol=self.rtol, atol=self.atol,
-                            events=event)
+            sol = solve_ivp(
+                fun,
+                (0.0, t_end),
+                sys_.initial_state(st.r0),
+                method=self.method,
+                rtol=self.rtol,
+                atol=self.atol,
+                events=event,
+            )
             self.n_simulations += 1
             if sol.status < 0:
                 raise ParameterError(f"solve_ivp failed: {sol.message}")

@@ -17,16 +17,27 @@ def test_registry_is_complete_and_valid():
     ids = {c["id"] for c in reg}
     assert ids == set(measures.MEASURES)
     # the claims the issue requires
-    for needed in ("hopf_point", "fold_jacobian_eigenvalues", "airy_zeros", "mu_star_below_bound",
-                   "zeroth_order_alpha_independent", "fig4_regimes", "fig5_airy_agreement",
-                   "fig5_rinf_better_than_rLF", "fig6_no_interior_max_eps01", "eps23_exponent"):
+    for needed in (
+        "hopf_point",
+        "fold_jacobian_eigenvalues",
+        "airy_zeros",
+        "mu_star_below_bound",
+        "zeroth_order_alpha_independent",
+        "fig4_regimes",
+        "fig5_airy_agreement",
+        "fig5_rinf_better_than_rLF",
+        "fig6_no_interior_max_eps01",
+        "eps23_exponent",
+    ):
         assert needed in ids
 
 
 def test_registry_rejects_bad_entries(tmp_path):
     p = tmp_path / "c.yaml"
-    p.write_text("claims:\n  - id: nope\n    source: x\n    statement: x\n    measure: x\n"
-                 "    criterion: x\n    why: x\n    expected_verdict: reproduced\n")
+    p.write_text(
+        "claims:\n  - id: nope\n    source: x\n    statement: x\n    measure: x\n"
+        "    criterion: x\n    why: x\n    expected_verdict: reproduced\n"
+    )
     with pytest.raises(ParameterError, match="measuring function"):
         report.load_registry(p)
     p.write_text("claims:\n  - id: hopf_point\n")
@@ -35,8 +46,11 @@ def test_registry_rejects_bad_entries(tmp_path):
 
 
 def _sweep(path, system, eps, mu, rho):
-    ds = xr.Dataset({"rho_limit": ("mu", np.asarray(rho, float))}, coords={"mu": np.asarray(mu, float)},
-                    attrs={"system": system, "eps": eps})
+    ds = xr.Dataset(
+        {"rho_limit": ("mu", np.asarray(rho, float))},
+        coords={"mu": np.asarray(mu, float)},
+        attrs={"system": system, "eps": eps},
+    )
     write_dataset(ds, path)
     return str(path)
 
@@ -54,8 +68,9 @@ def test_full_below_slow_measure_can_fail(tmp_path):
 
 def test_fig4_measure_detects_wrong_regime(tmp_path):
     def make(regs):
-        ds = xr.Dataset({"regime": ("theta", np.array(regs, dtype=object))},
-                        coords={"theta": [0.94, 0.945, 0.97, 0.98]})
+        ds = xr.Dataset(
+            {"regime": ("theta", np.array(regs, dtype=object))}, coords={"theta": [0.94, 0.945, 0.97, 0.98]}
+        )
         p = tmp_path / f"{len(regs)}{regs[1]}.nc"
         write_dataset(ds, p)
         return registry.ClaimInputs({"fig04": str(p)})
@@ -68,12 +83,30 @@ def test_fig4_measure_detects_wrong_regime(tmp_path):
 
 def test_report_and_check(tmp_path):
     results = [
-        {"id": "a", "source": "s", "statement": "x", "measure": "m", "measured": {"v": 1},
-         "criterion": "c", "why": "w", "verdict": "reproduced", "expected_verdict": "reproduced",
-         "figure": None},
-        {"id": "b", "source": "s", "statement": "y", "measure": "m", "measured": {"v": 2},
-         "criterion": "c", "why": "w", "verdict": "partly", "expected_verdict": "reproduced",
-         "figure": "figures/x.pdf"},
+        {
+            "id": "a",
+            "source": "s",
+            "statement": "x",
+            "measure": "m",
+            "measured": {"v": 1},
+            "criterion": "c",
+            "why": "w",
+            "verdict": "reproduced",
+            "expected_verdict": "reproduced",
+            "figure": None,
+        },
+        {
+            "id": "b",
+            "source": "s",
+            "statement": "y",
+            "measure": "m",
+            "measured": {"v": 2},
+            "criterion": "c",
+            "why": "w",
+            "verdict": "partly",
+            "expected_verdict": "reproduced",
+            "figure": "figures/x.pdf",
+        },
     ]
     report.write_report(results, tmp_path / "c.json", tmp_path / "R.md")
     assert json.loads((tmp_path / "c.json").read_text())[1]["verdict"] == "partly"
@@ -92,6 +125,10 @@ def test_analytic_claims_on_the_model(tmp_path):
     p = tmp_path / "m.nc"
     write_dataset(reduction_dataset(red), p)
     d = registry.ClaimInputs({"model": str(p)})
-    for f in (measures.hopf_point, measures.fold_jacobian_eigenvalues, measures.airy_zeros_claim,
-              measures.zeroth_order_alpha_independent):
+    for f in (
+        measures.hopf_point,
+        measures.fold_jacobian_eigenvalues,
+        measures.airy_zeros_claim,
+        measures.zeroth_order_alpha_independent,
+    ):
         assert f(d)[1] == "reproduced"

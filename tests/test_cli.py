@@ -50,8 +50,14 @@ def test_predict_beyond_rho_S_has_no_fixed_points(capsys):
 
 @pytest.mark.parametrize(
     "argv, needle",
-    [(["--eps", "0"], "--eps"), (["--eps", "-0.1"], "--eps"), (["--zeta-h", "-1"], "--zeta-h"),
-     (["--xi-h", "nan"], "--xi-h"), (["--mh", "0"], "--mh"), (["--eps", "abc"], "--eps")],
+    [
+        (["--eps", "0"], "--eps"),
+        (["--eps", "-0.1"], "--eps"),
+        (["--zeta-h", "-1"], "--zeta-h"),
+        (["--xi-h", "nan"], "--xi-h"),
+        (["--mh", "0"], "--mh"),
+        (["--eps", "abc"], "--eps"),
+    ],
 )
 def test_predict_bad_input_exits_2_one_line(capsys, argv, needle):
     with pytest.raises(SystemExit) as exc:
@@ -64,6 +70,7 @@ def test_predict_bad_input_exits_2_one_line(capsys, argv, needle):
 
 
 def test_console_script_installed():
-    res = subprocess.run([sys.executable, "-m", "nes_repro.cli", "predict", "--eps", "-1"],
-                         capture_output=True, text=True)
+    res = subprocess.run(
+        [sys.executable, "-m", "nes_repro.cli", "predict", "--eps", "-1"], capture_output=True, text=True
+    )
     assert res.returncode == 2 and "--eps" in res.stderr and "Traceback" not in res.stderr

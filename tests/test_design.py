@@ -66,8 +66,7 @@ def test_wing_optimum_matches_the_core_optimisers(wing_design, wing_red):
     assert d["mu0_opt"] == pytest.approx(mu0_opt(a, b), abs=1e-6)  # closed form eq:muopt0
     assert d["mu_eps_opt"] == pytest.approx(mu_eps_opt(a, b, alpha, EPS), abs=1e-6)
     assert d["mu_design"] == d["mu_eps_opt"]
-    assert d["rho_eps_U_max"] == pytest.approx(rho_eps_U(a, b, d["mu_eps_opt"], alpha, EPS),
-                                               rel=1e-12)
+    assert d["rho_eps_U_max"] == pytest.approx(rho_eps_U(a, b, d["mu_eps_opt"], alpha, EPS), rel=1e-12)
     # the maximum is a maximum of the curve
     assert d["rho_eps_U_max"] >= max(x for x in d["curve"]["rho_eps"] if x is not None) - 1e-12
     # eps-correction lowers the limit; mu_eps_opt > mu0_opt (Fig. 8)
@@ -80,7 +79,8 @@ def test_wing_optimum_matches_the_core_optimisers(wing_design, wing_red):
 def test_wing_physical_values(wing_design, wing):
     d = wing_design
     assert rho_of_sigma(wing, d["sigma_limit"], EPS, d["omega"]) == pytest.approx(
-        d["rho_eps_U_max"], rel=1e-9)
+        d["rho_eps_U_max"], rel=1e-9
+    )
     assert d["sigma_margin"] == pytest.approx(d["sigma_limit"] - d["sigma_hopf"], rel=1e-14)
     assert 0 < d["sigma_margin"] < d["sigma0_limit"] - d["sigma_hopf"]
     assert d["sigma_margin_percent"] == pytest.approx(100 * d["sigma_margin"] / d["sigma_hopf"])
@@ -99,7 +99,8 @@ def test_limit_in_rho_does_not_depend_on_the_nes_stiffness(wing_spec, wing_desig
     assert d["rho_eps_U_max"] == pytest.approx(wing_design["rho_eps_U_max"], rel=1e-8)
     assert d["mu_eps_opt"] == pytest.approx(wing_design["mu_eps_opt"], abs=1e-6)
     assert d["at_optimum"]["s_LF"] == pytest.approx(
-        wing_design["at_optimum"]["s_LF"] * math.sqrt(wing_design["alpha"] / d["alpha"]))
+        wing_design["at_optimum"]["s_LF"] * math.sqrt(wing_design["alpha"] / d["alpha"])
+    )
 
 
 def test_python_api_accepts_plain_arrays(wing_design):
@@ -116,15 +117,26 @@ def test_python_api_accepts_plain_arrays(wing_design):
 
 def vdp(m=2.0, k=8.0, c0=0.1, A=1.0, Bt=1.0, m_h=1.0):
     return structure_from_arrays(
-        [[m]], [np.array([[c0]]), np.array([[-1.0]])], [[k]], [A], [Bt],
-        sigma_range=(0.0, 0.5), name="vdp", m_h=m_h, xi_h=4.0,
+        [[m]],
+        [np.array([[c0]]), np.array([[-1.0]])],
+        [[k]],
+        [A],
+        [Bt],
+        sigma_range=(0.0, 0.5),
+        name="vdp",
+        m_h=m_h,
+        xi_h=4.0,
     )
 
 
 @pytest.mark.parametrize(
     "m, k, c0, A, Bt, m_h",
-    [(2.0, 8.0, 0.1, 1.0, 1.0, 1.0), (1.0, 1.0, 0.02, 1.0, 1.0, 1.0),
-     (0.5, 3.0, 0.3, 2.0, 0.5, 1.7), (3.0, 0.7, 0.05, -1.0, -1.0, 0.4)],
+    [
+        (2.0, 8.0, 0.1, 1.0, 1.0, 1.0),
+        (1.0, 1.0, 0.02, 1.0, 1.0, 1.0),
+        (0.5, 3.0, 0.3, 2.0, 0.5, 1.7),
+        (3.0, 0.7, 0.05, -1.0, -1.0, 0.4),
+    ],
 )
 def test_van_der_pol_hand_derivation(m, k, c0, A, Bt, m_h):
     spec = vdp(m, k, c0, A, Bt, m_h)
@@ -152,8 +164,7 @@ def test_van_der_pol_design():
     d = design_structure(spec, EPS)
     m, c0, omega = 2.0, 0.1, 2.0
     # rho is linear in sigma: the sigma limit follows by hand from rho_eps_U_max
-    assert d["sigma_limit"] == pytest.approx(c0 + 2 * m * EPS * omega * d["rho_eps_U_max"],
-                                             abs=1e-10)
+    assert d["sigma_limit"] == pytest.approx(c0 + 2 * m * EPS * omega * d["rho_eps_U_max"], abs=1e-10)
     # b real: rho^S = |b|/mu touches rho^U_0 at mu* = 1/2 exactly (docs/design.md)
     assert d["mu_star"] == pytest.approx(0.5, abs=1e-6)
     # the closed form eq:muopt0 is undefined for b_I = 0; the numeric optimum is used
@@ -170,16 +181,16 @@ def test_van_der_pol_design():
 
 
 def test_divergence_is_not_a_hopf_bifurcation():
-    spec = structure_from_arrays([[1.0]], [[0.1]], [np.array([[1.0]]), np.array([[-1.0]])],
-                                 [1.0], [1.0], name="div")
+    spec = structure_from_arrays(
+        [[1.0]], [[0.1]], [np.array([[1.0]]), np.array([[-1.0]])], [1.0], [1.0], name="div"
+    )
     with pytest.raises(DesignError, match="real eigenvalue .divergence., not a Hopf"):
         design(spec.primary, spec.A, spec.B_tilde, EPS)
 
 
 def test_two_modes_at_once_are_refused():
     C = [np.diag([0.1, 0.1]), np.diag([-1.0, -1.0])]
-    spec = structure_from_arrays(np.eye(2), C, np.diag([1.0, 1.0]), [1.0, 1.0], [1.0, 1.0],
-                                 name="twin")
+    spec = structure_from_arrays(np.eye(2), C, np.diag([1.0, 1.0]), [1.0, 1.0], [1.0, 1.0], name="twin")
     with pytest.raises(DesignError, match="two oscillatory modes become unstable together"):
         design(spec.primary, spec.A, spec.B_tilde, EPS)
 
@@ -239,9 +250,14 @@ def test_restricted_mu_range_reports_the_end(wing_spec):
 
 @pytest.mark.parametrize(
     "kwargs, needle",
-    [({"eps": 0.0}, "eps"), ({"eps": float("nan")}, "eps"), ({"m_h": -1.0}, "m_h"),
-     ({"xi_h": 0.0}, "xi_h"), ({"mu_range": (0.1, 0.6)}, "mu_range"),
-     ({"mu_range": (0.3, 0.2)}, "mu_range")],
+    [
+        ({"eps": 0.0}, "eps"),
+        ({"eps": float("nan")}, "eps"),
+        ({"m_h": -1.0}, "m_h"),
+        ({"xi_h": 0.0}, "xi_h"),
+        ({"mu_range": (0.1, 0.6)}, "mu_range"),
+        ({"mu_range": (0.3, 0.2)}, "mu_range"),
+    ],
 )
 def test_bad_arguments(wing, kwargs, needle):
     args = dict(eps=EPS)
@@ -286,8 +302,7 @@ def test_chain3_full_order_validation():
 
 
 def test_boundary_optimum_is_validated_at_the_boundary_adjacent_mu(wing):
-    d = design(wing, [1.0, -1.0], [1.0, -1.0], EPS, xi_h=5.0, n_mu=21, validate=True,
-               validate_mu=())
+    d = design(wing, [1.0, -1.0], [1.0, -1.0], EPS, xi_h=5.0, n_mu=21, validate=True, validate_mu=())
     v = d["validation"]
     assert v["mu"] == DEFAULT_MU_RANGE[1]
     assert any("boundary-adjacent" in n for n in v["notes"])
@@ -306,12 +321,33 @@ def run(capsys, *argv):
 
 
 def test_cli_design_json_and_files(capsys, tmp_path, wing_design):
-    code, out, err = run(capsys, "design", "--system", str(SYSTEMS / "wing.yaml"), "--eps",
-                         "0.005", "--json", "--out", str(tmp_path))
+    code, out, err = run(
+        capsys,
+        "design",
+        "--system",
+        str(SYSTEMS / "wing.yaml"),
+        "--eps",
+        "0.005",
+        "--json",
+        "--out",
+        str(tmp_path),
+    )
     assert code == 0, err
     d = json.loads(out)
-    for k in ("theta_hopf", "omega", "a_re", "a_im", "b_re", "b_im", "mu0_opt", "mu_eps_opt",
-              "rho_eps_U_max", "sigma_limit", "zeta_h", "sigma_margin"):
+    for k in (
+        "theta_hopf",
+        "omega",
+        "a_re",
+        "a_im",
+        "b_re",
+        "b_im",
+        "mu0_opt",
+        "mu_eps_opt",
+        "rho_eps_U_max",
+        "sigma_limit",
+        "zeta_h",
+        "sigma_margin",
+    ):
         assert d[k] == pytest.approx(wing_design[k], rel=1e-9), k
     assert d["validated"] is False and "rho_limit_sim" not in d
     saved = json.loads((tmp_path / "design_wing.json").read_text())
@@ -324,16 +360,33 @@ def test_cli_design_json_and_files(capsys, tmp_path, wing_design):
 def test_cli_pdf_is_deterministic(capsys, tmp_path):
     paths = []
     for sub in ("a", "b"):
-        code, _, _ = run(capsys, "design", "--system", str(SYSTEMS / "van_der_pol.yaml"),
-                         "--eps", "0.01", "--out", str(tmp_path / sub))
+        code, _, _ = run(
+            capsys,
+            "design",
+            "--system",
+            str(SYSTEMS / "van_der_pol.yaml"),
+            "--eps",
+            "0.01",
+            "--out",
+            str(tmp_path / sub),
+        )
         assert code == 0
         paths.append(tmp_path / sub / "design_van_der_pol.pdf")
     assert paths[0].read_bytes() == paths[1].read_bytes()
 
 
 def test_cli_design_validate_van_der_pol(capsys, tmp_path):
-    code, out, err = run(capsys, "design", "--system", str(SYSTEMS / "van_der_pol.yaml"),
-                         "--eps", "0.005", "--validate", "--out", str(tmp_path))
+    code, out, err = run(
+        capsys,
+        "design",
+        "--system",
+        str(SYSTEMS / "van_der_pol.yaml"),
+        "--eps",
+        "0.005",
+        "--validate",
+        "--out",
+        str(tmp_path),
+    )
     assert code == 0, err
     assert "confirmed" in out and "sigma_limit_sim" in out
     d = json.loads((tmp_path / "design_van_der_pol.json").read_text())
@@ -341,8 +394,18 @@ def test_cli_design_validate_van_der_pol(capsys, tmp_path):
 
 
 def test_cli_done_when_wing_validate(capsys, tmp_path):
-    code, out, err = run(capsys, "design", "--system", str(SYSTEMS / "wing.yaml"), "--eps",
-                         "0.005", "--validate", "--json", "--out", str(tmp_path))
+    code, out, err = run(
+        capsys,
+        "design",
+        "--system",
+        str(SYSTEMS / "wing.yaml"),
+        "--eps",
+        "0.005",
+        "--validate",
+        "--json",
+        "--out",
+        str(tmp_path),
+    )
     assert code == 0, err
     d = json.loads(out)
     assert d["theta_hopf"] == pytest.approx(0.933046, abs=5e-7)
@@ -351,14 +414,18 @@ def test_cli_done_when_wing_validate(capsys, tmp_path):
 
 @pytest.mark.parametrize(
     "argv, needle",
-    [(["--eps", "0"], "--eps"), (["--eps", "abc"], "--eps"), (["--eps", "-1"], "--eps"),
-     (["--eps", "0.005", "--mu-range", "0.1", "0.9"], "--mu-range"),
-     (["--eps", "0.005", "--xi-h", "0"], "--xi-h"), (["--eps", "0.005", "--mh", "nan"], "--mh")],
+    [
+        (["--eps", "0"], "--eps"),
+        (["--eps", "abc"], "--eps"),
+        (["--eps", "-1"], "--eps"),
+        (["--eps", "0.005", "--mu-range", "0.1", "0.9"], "--mu-range"),
+        (["--eps", "0.005", "--xi-h", "0"], "--xi-h"),
+        (["--eps", "0.005", "--mh", "nan"], "--mh"),
+    ],
 )
 def test_cli_bad_options_exit_2_one_line(capsys, tmp_path, argv, needle):
     try:
-        code = main(["design", "--system", str(SYSTEMS / "wing.yaml"), "--out",
-                     str(tmp_path), *argv])
+        code = main(["design", "--system", str(SYSTEMS / "wing.yaml"), "--out", str(tmp_path), *argv])
     except SystemExit as exc:  # argparse type errors
         code = exc.code
     err = capsys.readouterr().err
@@ -369,10 +436,15 @@ def test_cli_bad_options_exit_2_one_line(capsys, tmp_path, argv, needle):
 
 @pytest.mark.parametrize(
     "text, needle",
-    [("mass: [[1]]\n", "missing required key"),
-     ("name: [\n", "invalid YAML"),
-     ("parameter: {name: s, range: [0, 1]}\nmass: [[1]]\ndamping: [[0.1]]\n"
-      "stiffness: [['1 - s']]\nnes: {A: [1], B_tilde: [1]}\n", "not a Hopf bifurcation")],
+    [
+        ("mass: [[1]]\n", "missing required key"),
+        ("name: [\n", "invalid YAML"),
+        (
+            "parameter: {name: s, range: [0, 1]}\nmass: [[1]]\ndamping: [[0.1]]\n"
+            "stiffness: [['1 - s']]\nnes: {A: [1], B_tilde: [1]}\n",
+            "not a Hopf bifurcation",
+        ),
+    ],
 )
 def test_cli_bad_structure_exit_2_one_line(capsys, tmp_path, text, needle):
     f = tmp_path / "bad.yaml"

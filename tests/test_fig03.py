@@ -13,11 +13,24 @@ from matplotlib.text import Text
 from nes_repro.figures.fig03_wing_sketch import main, make_figure
 
 REQUIRED_LABELS = {
-    "$z$", r"$\varphi$", "$y$", "$U$", "$e$", "$d$",
-    "$K_z$", "$K_z^{NL}$", "$C_z$",
-    r"$K_\varphi$", r"$K_\varphi^{NL}$", r"$C_\varphi$",
-    "$K_y^{NL}$", "$C_y$", "$m_y$",
-    "A", "B", "G",
+    "$z$",
+    r"$\varphi$",
+    "$y$",
+    "$U$",
+    "$e$",
+    "$d$",
+    "$K_z$",
+    "$K_z^{NL}$",
+    "$C_z$",
+    r"$K_\varphi$",
+    r"$K_\varphi^{NL}$",
+    r"$C_\varphi$",
+    "$K_y^{NL}$",
+    "$C_y$",
+    "$m_y$",
+    "A",
+    "B",
+    "G",
 }
 
 
@@ -75,6 +88,8 @@ def test_pdf_is_byte_identical(tmp_path):
     env = {**os.environ, "PYTHONHASHSEED": "12345", "SOURCE_DATE_EPOCH": "0"}
     subprocess.run(
         [sys.executable, "-m", "nes_repro.figures.fig03_wing_sketch", str(third)],
-        check=True, env=env, cwd=tmp_path,
+        check=True,
+        env=env,
+        cwd=tmp_path,
     )
     assert third.read_bytes() == first.read_bytes()

@@ -1,4 +1,5 @@
 """Each figure module turns small datasets into a Figure with labelled axes; PDFs are deterministic."""
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -40,9 +41,11 @@ def test_fig06_fig07_fig08(red):
     )
 
     lim = analytics.analytic_limits_dataset(red.a, red.b, red.alpha, [0.005, 0.1], n_mu=12)
-    sweep = xr.Dataset({"rho_limit": ("mu", [1.8, 2.2]), "rho_lo": ("mu", [1.79, 2.1]),
-                        "rho_hi": ("mu", [1.81, 2.3])}, coords={"mu": [0.2, 0.4]},
-                       attrs={"system": "full", "eps": 0.005})
+    sweep = xr.Dataset(
+        {"rho_limit": ("mu", [1.8, 2.2]), "rho_lo": ("mu", [1.79, 2.1]), "rho_hi": ("mu", [1.81, 2.3])},
+        coords={"mu": [0.2, 0.4]},
+        attrs={"system": "full", "eps": 0.005},
+    )
     fig = fig06_mitigation_limits.make_figure(lim, [sweep])
     assert len([a for a in fig.axes if a.get_visible()]) == 2
     assert all(lbl == ("$\\mu$", "mitigation limit $\\rho$") for lbl in _labels(fig))
@@ -74,10 +77,14 @@ def test_fig04_titles_carry_regimes():
     from nes_repro.figures.fig04_full_system_regimes import make_figure
 
     t = np.linspace(0, 10, 50)
-    ds = xr.Dataset({"x_nes": (("theta", "t"), np.zeros((2, 50))),
-                     "x_bare": (("theta", "t"), np.ones((2, 50))),
-                     "regime": ("theta", np.array(["periodic", "smr"], dtype=object))},
-                    coords={"theta": [0.945, 0.97], "t": t})
+    ds = xr.Dataset(
+        {
+            "x_nes": (("theta", "t"), np.zeros((2, 50))),
+            "x_bare": (("theta", "t"), np.ones((2, 50))),
+            "regime": ("theta", np.array(["periodic", "smr"], dtype=object)),
+        },
+        coords={"theta": [0.945, 0.97], "t": t},
+    )
     fig = make_figure(ds)
     titles = [a.get_title() for a in fig.axes if a.get_visible()]
     assert "periodic response" in titles[0] and "SMR" in titles[1]

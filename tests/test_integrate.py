@@ -18,8 +18,7 @@ from nes_repro.theory.reduction import reduce_system
 
 
 def _reference(sys, y0, t):
-    sol = solve_ivp(sys.rhs, (0, t[-1]), y0, method="DOP853", rtol=1e-10, atol=1e-12,
-                    t_eval=t)
+    sol = solve_ivp(sys.rhs, (0, t[-1]), y0, method="DOP853", rtol=1e-10, atol=1e-12, t_eval=t)
     assert sol.success
     return sol.y.T
 
@@ -69,8 +68,7 @@ def test_rk4_agrees_with_dop853_and_converges(name):
 
 
 def test_early_stop_on_bound_matches_scipy_event():
-    sys = SlowFlowSystem.from_reduction(reduce_system(wing_primary(), wing_nes(0.005, 0.25)),
-                                        3.0, "radial")
+    sys = SlowFlowSystem.from_reduction(reduce_system(wing_primary(), wing_nes(0.005, 0.25)), 3.0, "radial")
     y0 = sys.initial_state(1e-3)
     bound = 5 * 0.182
     res = simulate(sys, y0, t_end=50, dt=0.05, bound=bound)
@@ -82,8 +80,7 @@ def test_early_stop_on_bound_matches_scipy_event():
         return math.hypot(y[0], y[1]) - bound
 
     ev.terminal = True
-    sol = solve_ivp(sys.rhs, (0, 50 / sys.eps), y0, method="DOP853", rtol=1e-10, atol=1e-12,
-                    events=ev)
+    sol = solve_ivp(sys.rhs, (0, 50 / sys.eps), y0, method="DOP853", rtol=1e-10, atol=1e-12, events=ev)
     assert sol.status == 1
     assert res.t_stop[0] == pytest.approx(sol.t_events[0][0], abs=0.05 + 1e-9)
 
@@ -94,10 +91,9 @@ def test_window_envelope_is_max_over_the_window():
     coarse = simulate(sys, y0, t_end=T, dt=0.05, sample_dt=1.0, time="fast").run(0)
     # sample k of the coarse run covers the closed window of fine steps (k-1)*20 .. k*20
     n = len(coarse["t"]) - 1
-    r_fine = np.array([fine["r"][20 * (k - 1): 20 * k + 1].max() for k in range(1, n + 1)])
+    r_fine = np.array([fine["r"][20 * (k - 1) : 20 * k + 1].max() for k in range(1, n + 1)])
     np.testing.assert_array_equal(coarse["r_env"][1:], r_fine)
-    peak_fine = np.array([np.abs(fine["y"][20 * (k - 1): 20 * k + 1]).max(axis=0)
-                          for k in range(1, n + 1)])
+    peak_fine = np.array([np.abs(fine["y"][20 * (k - 1) : 20 * k + 1]).max(axis=0) for k in range(1, n + 1)])
     np.testing.assert_array_equal(coarse["peak"][1:], peak_fine)
     assert np.all(coarse["r_env"] >= coarse["r"])
     np.testing.assert_array_equal(coarse["y"][1:], fine["y"][20::20])
@@ -105,8 +101,7 @@ def test_window_envelope_is_max_over_the_window():
 
 def test_batch_is_deterministic_and_independent_of_composition():
     sys, y0, T = CASES["slow_complex"]
-    other = SlowFlowSystem.from_reduction(
-        reduce_system(wing_primary(), wing_nes(0.005, 0.25)), 0.5)
+    other = SlowFlowSystem.from_reduction(reduce_system(wing_primary(), wing_nes(0.005, 0.25)), 0.5)
     single = simulate(sys, y0, t_end=T, sample_dt=1.0, time="fast")
     batch = simulate([other, sys, other], y0, t_end=[T / 2, T, T], sample_dt=1.0, time="fast")
     again = simulate([other, sys, other], y0, t_end=[T / 2, T, T], sample_dt=1.0, time="fast")
@@ -114,7 +109,7 @@ def test_batch_is_deterministic_and_independent_of_composition():
     np.testing.assert_array_equal(single.y[0, :n], batch.y[1, :n])
     np.testing.assert_array_equal(batch.y, again.y)
     assert batch.n_valid[0] < batch.n_valid[1]  # per-run horizons
-    assert np.isnan(batch.t[0, batch.n_valid[0]:]).all()
+    assert np.isnan(batch.t[0, batch.n_valid[0] :]).all()
 
 
 def test_nonfinite_is_reported_clearly():
@@ -122,8 +117,7 @@ def test_nonfinite_is_reported_clearly():
     y0 = np.array([-1.0, -0.5])
     with pytest.raises(IntegrationError, match="reduce dt"):
         simulate(sys, y0, t_end=100.0, dt=0.05, time="fast", bound=np.inf)
-    res = simulate(sys, y0, t_end=100.0, dt=0.05, time="fast", bound=np.inf,
-                   raise_on_nonfinite=False)
+    res = simulate(sys, y0, t_end=100.0, dt=0.05, time="fast", bound=np.inf, raise_on_nonfinite=False)
     assert res.status[0] == NONFINITE
 
 
@@ -151,8 +145,7 @@ def test_envelope_converges_under_step_halving():
     y0 = sys.initial_state(1e-3)
     # sample every 24 time units (a multiple of both steps), 30 slow-time units
     t_end = 30.0 / sys.slow_time_factor
-    runs = [simulate(sys, y0, t_end=t_end, dt=dt, sample_dt=24.0, time="fast").run(0)
-            for dt in (0.05, 0.025)]
+    runs = [simulate(sys, y0, t_end=t_end, dt=dt, sample_dt=24.0, time="fast").run(0) for dt in (0.05, 0.025)]
     np.testing.assert_allclose(runs[0]["t"][:100], runs[1]["t"][:100])
     m = min(len(runs[0]["r_env"]), len(runs[1]["r_env"]))
     assert np.max(np.abs(runs[0]["r_env"][:m] - runs[1]["r_env"][:m])) < 1e-5
@@ -174,5 +167,4 @@ def test_bad_input_raises():
     with pytest.raises(ParameterError, match="bound"):
         simulate(sys, y0, t_end=T, bound=-1.0)
     with pytest.raises(ParameterError, match="decim"):
-        integrate_batch(sys.kind, sys.param_vector()[None], sys.projections(), y0[None],
-                        0.05, 10, 0)
+        integrate_batch(sys.kind, sys.param_vector()[None], sys.projections(), y0[None], 0.05, 10, 0)

@@ -20,14 +20,17 @@ def small_ds():
 
 def test_round_trip_with_provenance(tmp_path):
     path = tmp_path / "run.nc"
-    params = {"eps": 0.01, "flag": True, "nan": float("nan"), "a": [1.0, 2.0],
-              "c": complex(1, 2)}
-    write_dataset(small_ds(), path, parameters=params, equation="eq:slowReal",
-                  units={"time": "T", "r": "1"})
+    params = {"eps": 0.01, "flag": True, "nan": float("nan"), "a": [1.0, 2.0], "c": complex(1, 2)}
+    write_dataset(small_ds(), path, parameters=params, equation="eq:slowReal", units={"time": "T", "r": "1"})
     ds = read_dataset(path)
     np.testing.assert_array_equal(ds.r.values, small_ds().r.values)
-    assert ds.attrs["parameters"] == {"eps": 0.01, "flag": True, "nan": None,
-                                      "a": [1.0, 2.0], "c": {"re": 1.0, "im": 2.0}}
+    assert ds.attrs["parameters"] == {
+        "eps": 0.01,
+        "flag": True,
+        "nan": None,
+        "a": [1.0, 2.0],
+        "c": {"re": 1.0, "im": 2.0},
+    }
     assert ds.attrs["equation"] == "eq:slowReal"
     assert ds.attrs["nes_repro_version"] == nes_repro.__version__
     assert "git_commit" in ds.attrs and "created" in ds.attrs
@@ -82,19 +85,43 @@ def test_git_commit_reads_loose_packed_and_detached(tmp_path):
 
 def test_to_jsonable():
     assert to_jsonable({"a": np.float64(1.5), "b": np.array([1, 2]), "c": (np.inf,)}) == {
-        "a": 1.5, "b": [1, 2], "c": [None]}
+        "a": 1.5,
+        "b": [1, 2],
+        "c": [None],
+    }
 
 
 # ------------------------------------------------------------------ simulate CLI
 
 
-@pytest.mark.parametrize("argv, regime", [
-    (["slow", "--theta", "0.95"], "smr"),
-    (["slow", "--rho", "0.3", "--variant", "radial"], "complete_suppression"),
-    (["full", "--theta", "0.945", "--eps", "0.01", "--zeta-h", "0.3", "--xi-h", "4",
-      "--xi-x", "4", "--xi-phi", "8", "--t-end", "200"], "periodic"),
-    (["full", "--rho", "3.0", "--t-end", "50"], "no_mitigation"),
-])
+@pytest.mark.parametrize(
+    "argv, regime",
+    [
+        (["slow", "--theta", "0.95"], "smr"),
+        (["slow", "--rho", "0.3", "--variant", "radial"], "complete_suppression"),
+        (
+            [
+                "full",
+                "--theta",
+                "0.945",
+                "--eps",
+                "0.01",
+                "--zeta-h",
+                "0.3",
+                "--xi-h",
+                "4",
+                "--xi-x",
+                "4",
+                "--xi-phi",
+                "8",
+                "--t-end",
+                "200",
+            ],
+            "periodic",
+        ),
+        (["full", "--rho", "3.0", "--t-end", "50"], "no_mitigation"),
+    ],
+)
 def test_simulate_json_and_netcdf(tmp_path, capsys, argv, regime):
     out = tmp_path / "run.nc"
     assert main(["simulate", *argv, "--json", "--out", str(out)]) == 0
@@ -109,23 +136,25 @@ def test_simulate_json_and_netcdf(tmp_path, capsys, argv, regime):
 
 
 def test_simulate_normal_form_reports_the_airy_blowup(capsys):
-    assert main(["simulate", "normal-form", "--eps-hat", "0.01", "--dt", "0.005",
-                 "--json"]) == 0
+    assert main(["simulate", "normal-form", "--eps-hat", "0.01", "--dt", "0.005", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["blew_up"] and d["regime"] is None
     assert d["v_blowup"] == pytest.approx(d["v_blowup_airy"], rel=2e-3)
 
 
-@pytest.mark.parametrize("argv, needle", [
-    (["slow"], "--theta"),
-    (["slow", "--theta", "0.95", "--t-end", "-1"], "--t-end"),
-    (["full", "--theta", "0.95", "--dt", "0"], "--dt"),
-    (["full", "--theta", "0.95", "--xi-x", "-1"], "--xi-x"),
-    (["slow", "--rho", "1e6"], "--rho"),
-    (["slow", "--theta", "0.95", "--out", "/nonexistent/dir/a.nc"], "--out"),
-    (["normal-form", "--eps-hat", "-2"], "--eps-hat"),
-    (["normal-form", "--theta", "0.94"], "eps_hat"),
-])
+@pytest.mark.parametrize(
+    "argv, needle",
+    [
+        (["slow"], "--theta"),
+        (["slow", "--theta", "0.95", "--t-end", "-1"], "--t-end"),
+        (["full", "--theta", "0.95", "--dt", "0"], "--dt"),
+        (["full", "--theta", "0.95", "--xi-x", "-1"], "--xi-x"),
+        (["slow", "--rho", "1e6"], "--rho"),
+        (["slow", "--theta", "0.95", "--out", "/nonexistent/dir/a.nc"], "--out"),
+        (["normal-form", "--eps-hat", "-2"], "--eps-hat"),
+        (["normal-form", "--theta", "0.94"], "eps_hat"),
+    ],
+)
 def test_simulate_bad_input_exits_2(capsys, argv, needle):
     assert main(["simulate", *argv]) == 2
     err = capsys.readouterr().err

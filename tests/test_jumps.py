@@ -32,8 +32,7 @@ def test_detected_jumps_are_left_to_right_and_ordered(wing_red):
         assert fp["r_LF"] < e.r_jump < e.r_mid
         assert abs(e.r_land - e.r_mid) < 0.01  # r barely moves during the fast jump
         assert e.s_land > fp["s_RF"]
-        assert critical_manifold(e.s_land, red.mu, red.alpha) == pytest.approx(e.r_land,
-                                                                               abs=1e-3)
+        assert critical_manifold(e.s_land, red.mu, red.alpha) == pytest.approx(e.r_land, abs=1e-3)
     # jumps leave near r^0 of the Airy law (eq:0Aip)
     fs = fold_scaling(RHO, red.a, red.b, red.mu, red.alpha, red.eps)
     assert np.mean([e.r_jump for e in ev]) == pytest.approx(fs.r0, rel=0.01)
@@ -51,8 +50,7 @@ def test_jump_point_matches_the_airy_prediction(scaling_radial):
     """r_jump - r^LF against K^0 eps^(2/3) (eq:0Aip): < 2 % at eps <= 1e-3."""
     js = scaling_radial
     small = js.eps <= 1e-3
-    np.testing.assert_allclose((js.r_jump - js.r_LF)[small], (js.r0_pred - js.r_LF)[small],
-                               rtol=0.02)
+    np.testing.assert_allclose((js.r_jump - js.r_LF)[small], (js.r0_pred - js.r_LF)[small], rtol=0.02)
 
 
 def test_landing_is_better_estimated_by_r_inf_than_by_r_LF(scaling_radial):
@@ -77,7 +75,7 @@ def test_exponent_is_converged_in_dt(wing_red, scaling_radial):
 
 def test_fit_power_law_recovers_a_known_law():
     x = np.logspace(-4, -2, 7)
-    fit = fit_power_law(x, 0.3 * x ** 0.7)
+    fit = fit_power_law(x, 0.3 * x**0.7)
     assert fit.exponent == pytest.approx(0.7, abs=1e-12)
     assert fit.prefactor == pytest.approx(0.3, rel=1e-10)
     with pytest.raises(ParameterError):

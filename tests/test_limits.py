@@ -25,8 +25,7 @@ class Threshold:
 
     def __call__(self, rhos):
         self.calls += len(rhos)
-        return np.array([r > self.limit and not any(a < r < b for a, b in self.holes)
-                         for r in rhos])
+        return np.array([r > self.limit and not any(a < r < b for a, b in self.holes) for r in rhos])
 
 
 # ------------------------------------------------------------------ search logic
@@ -151,8 +150,7 @@ def test_large_eps_interleaving_is_flagged():
     primary = wing_primary()
     nes = wing_nes(0.1, 0.1)
     red = reduce_system(primary, nes)
-    res = mitigation_limit("slow", primary, nes, LimitSettings(n_verify=64,
-                                                               verify_width=0.1), red)
+    res = mitigation_limit("slow", primary, nes, LimitSettings(n_verify=64, verify_width=0.1), red)
     assert res.non_monotone
     assert res.band[1] - res.band[0] > res.tolerance
 
@@ -170,14 +168,17 @@ def test_limit_cli_json_contract(capsys):
     assert d["n_simulations"] > 10 and d["tolerance"] > 0
 
 
-@pytest.mark.parametrize("argv, needle", [
-    (["--eps", "0"], "--eps"),
-    (["--zeta-h", "0.6"], "--zeta-h"),
-    (["--rtol", "-1"], "--rtol"),
-    (["--n-scan", "2"], "--n-scan"),
-    (["--rho-min", "3", "--rho-max", "1"], "--rho-min"),
-    (["--bound-factor", "0.5"], "--bound-factor"),
-])
+@pytest.mark.parametrize(
+    "argv, needle",
+    [
+        (["--eps", "0"], "--eps"),
+        (["--zeta-h", "0.6"], "--zeta-h"),
+        (["--rtol", "-1"], "--rtol"),
+        (["--n-scan", "2"], "--n-scan"),
+        (["--rho-min", "3", "--rho-max", "1"], "--rho-min"),
+        (["--bound-factor", "0.5"], "--bound-factor"),
+    ],
+)
 def test_limit_cli_bad_input(capsys, argv, needle):
     assert main(["limit", "slow", *argv]) == 2
     err = capsys.readouterr().err

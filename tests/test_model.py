@@ -43,8 +43,13 @@ def test_coupling_conventions(wing):
 
 @pytest.mark.parametrize(
     "kwargs, name",
-    [({"eps": 0.0}, "eps"), ({"eps": -1.0}, "eps"), ({"zeta_h": -0.1}, "zeta_h"),
-     ({"xi_h": 0.0}, "xi_h"), ({"m_h": float("nan")}, "m_h")],
+    [
+        ({"eps": 0.0}, "eps"),
+        ({"eps": -1.0}, "eps"),
+        ({"zeta_h": -0.1}, "zeta_h"),
+        ({"xi_h": 0.0}, "xi_h"),
+        ({"m_h": float("nan")}, "m_h"),
+    ],
 )
 def test_nonphysical_nes_rejected_with_name(kwargs, name):
     args = {"eps": 0.01, "zeta_h": 0.3} | kwargs

@@ -1,4 +1,5 @@
 """Config -> model glue and the provenance of the pipeline intermediates."""
+
 import json
 from pathlib import Path
 

@@ -80,15 +80,19 @@ def test_omega_equals_imaginary_part_at_hopf(wing_red, wing):
 
 def test_non_hopf_and_stable_systems_rejected():
     stable = PrimaryStructure(
-        mass=np.eye(1), damping=(np.array([[0.1]]),), stiffness=(np.array([[1.0]]),),
+        mass=np.eye(1),
+        damping=(np.array([[0.1]]),),
+        stiffness=(np.array([[1.0]]),),
         sigma_range=(0.0, 1.0),
     )
     with pytest.raises(ParameterError, match="no instability"):
         hopf_point(stable)
     # divergence: stiffness 1 - 2 sigma crosses zero, a real eigenvalue goes unstable
     divergence = PrimaryStructure(
-        mass=np.eye(1), damping=(np.array([[0.1]]),),
-        stiffness=(np.array([[1.0]]), np.array([[-2.0]])), sigma_range=(0.0, 1.0),
+        mass=np.eye(1),
+        damping=(np.array([[0.1]]),),
+        stiffness=(np.array([[1.0]]), np.array([[-2.0]])),
+        sigma_range=(0.0, 1.0),
     )
     with pytest.raises(ParameterError, match="not a Hopf"):
         hopf_point(divergence)

@@ -143,11 +143,9 @@ def fig4_regimes(t_end, r0, dt=0.05):
     primary = wing_primary(WingParameters(xi_x=4, xi_phi=8))
     nes = wing_nes(eps, 0.3, xi_h=4, m_h=1, delta=-0.8)
     red = reduce_system(primary, nes)
-    systems = [full_order_system(primary, nes, th, red, with_nes=w)
-               for th in FIG4 for w in (True, False)]
+    systems = [full_order_system(primary, nes, th, red, with_nes=w) for th in FIG4 for w in (True, False)]
     y0 = np.array([s.initial_state(r0) for s in systems])
-    res = simulate(systems, y0, t_end=t_end, dt=dt, sample_dt=2 * 2 * math.pi * eps,
-                   bound=1e4)
+    res = simulate(systems, y0, t_end=t_end, dt=dt, sample_dt=2 * 2 * math.pi * eps, bound=1e4)
     out = {}
     for k, th in enumerate(FIG4):
         ref = classify_run(res, 2 * k + 1)
@@ -162,8 +160,7 @@ def test_fig4_four_regimes():
     assert all(c.converged for c in got.values())
 
 
-@pytest.mark.parametrize("t_end, r0, dt", [(800.0, 1e-2, 0.05), (400.0, 1e-3, 0.05),
-                                           (400.0, 1e-2, 0.025)])
+@pytest.mark.parametrize("t_end, r0, dt", [(800.0, 1e-2, 0.05), (400.0, 1e-3, 0.05), (400.0, 1e-2, 0.025)])
 def test_fig4_regimes_do_not_depend_on_horizon_ic_or_step(t_end, r0, dt):
     got = fig4_regimes(t_end, r0, dt)
     assert {th: c.regime for th, c in got.items()} == FIG4

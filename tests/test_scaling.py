@@ -62,7 +62,7 @@ def test_centre_manifold_coefficients(mu):
 
 
 def test_K_constants_do_not_depend_on_normalisation():
-    mu, alpha, eps, f = 0.3, 7.27, 0.005, 0.2
+    mu, alpha, f = 0.3, 7.27, 0.2
     z0, zi = airy_zeros()
     out = []
     for c in (1.0, -2.5, 0.1):
@@ -104,8 +104,15 @@ def test_normal_form_integration_converges_to_airy_law():
     # Fig. 2 set-up: q(0) = -1, v(0) = -0.5, eps_hat = 0.01; the integrated trajectory
     # is attracted to the Ai solution exponentially fast.
     eh = 0.01
-    sol = solve_ivp(lambda t, y: [(y[0] ** 2 + y[1]) / eh, 1.0], (0, 0.5 + 2.0 * eh ** (2 / 3)),
-                    [-1.0, -0.5], method="DOP853", rtol=1e-10, atol=1e-12, dense_output=True)
+    sol = solve_ivp(
+        lambda t, y: [(y[0] ** 2 + y[1]) / eh, 1.0],
+        (0, 0.5 + 2.0 * eh ** (2 / 3)),
+        [-1.0, -0.5],
+        method="DOP853",
+        rtol=1e-10,
+        atol=1e-12,
+        dense_output=True,
+    )
     v = np.linspace(-0.2, 1.5 * eh ** (2 / 3), 50)
     q = sol.sol(v + 0.5)[0]
     np.testing.assert_allclose(q, airy_law_qa(v, eh), atol=1e-6)
@@ -152,10 +159,13 @@ def test_mu_eps_opt_asymptotic_sign(wing_red):
     red = wing_red
     a, b, alpha = red.a, red.b, red.alpha
     eps = 1e-5
-    nu = eps ** (2 / 3)
     # maximise the asymptotic limit rho0 + nu rho1 directly
-    res = minimize_scalar(lambda m: -rho_eps_U_asymptotic(a, b, m, alpha, eps),
-                          bounds=(0.2, 0.5), method="bounded", options={"xatol": 1e-10})
+    res = minimize_scalar(
+        lambda m: -rho_eps_U_asymptotic(a, b, m, alpha, eps),
+        bounds=(0.2, 0.5),
+        method="bounded",
+        options={"xatol": 1e-10},
+    )
     m0 = mu0_opt(a, b)
     m_asym = mu_eps_opt_asymptotic(a, b, alpha, eps)
     assert (m_asym - m0) == pytest.approx(res.x - m0, rel=0.05)

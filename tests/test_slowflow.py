@@ -35,8 +35,13 @@ MUS = [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]
 @pytest.mark.parametrize("mu", MUS)
 def test_folds_are_roots_of_H_prime(mu):
     alpha = 5.0
-    H = lambda s: critical_manifold(s, mu, alpha)
-    dH = lambda s: critical_manifold_derivative(s, mu, alpha)
+
+    def H(s):
+        return critical_manifold(s, mu, alpha)
+
+    def dH(s):
+        return critical_manifold_derivative(s, mu, alpha)
+
     sLF, sRF = left_fold(mu, alpha), right_fold(mu, alpha)
     s_mid = math.sqrt(8 / (9 * alpha))  # X = 2/3 lies between the folds, where H' < 0
     assert brentq(dH, 1e-6, s_mid, xtol=1e-14) == pytest.approx(sLF, rel=1e-10)
@@ -50,7 +55,10 @@ def test_folds_are_roots_of_H_prime(mu):
 @pytest.mark.parametrize("mu", MUS)
 def test_s_up_and_s_down_are_horizontal_projections(mu):
     alpha = 5.0
-    H = lambda s: float(critical_manifold(s, mu, alpha))
+
+    def H(s):
+        return float(critical_manifold(s, mu, alpha))
+
     sLF, sRF = left_fold(mu, alpha), right_fold(mu, alpha)
     sU = brentq(lambda s: H(s) - H(sLF), sRF, 5.0, xtol=1e-14)
     sD = brentq(lambda s: H(s) - H(sRF), 1e-9, sLF, xtol=1e-14)
@@ -77,10 +85,14 @@ def test_attracting_where_H_increasing():
         r = float(critical_manifold(s, mu, alpha))
         d = float(critical_manifold_phase(s, mu, alpha))
         h = 1e-7
-        J = np.column_stack([
-            (np.array(fast_rhs(r, s + h, d, mu, alpha)) - np.array(fast_rhs(r, s - h, d, mu, alpha))) / (2 * h),
-            (np.array(fast_rhs(r, s, d + h, mu, alpha)) - np.array(fast_rhs(r, s, d - h, mu, alpha))) / (2 * h),
-        ])
+        J = np.column_stack(
+            [
+                (np.array(fast_rhs(r, s + h, d, mu, alpha)) - np.array(fast_rhs(r, s - h, d, mu, alpha)))
+                / (2 * h),
+                (np.array(fast_rhs(r, s, d + h, mu, alpha)) - np.array(fast_rhs(r, s, d - h, mu, alpha)))
+                / (2 * h),
+            ]
+        )
         stable = bool(np.all(np.linalg.eigvals(J).real < 0))
         assert stable == expected
         assert bool(is_attracting(s, mu, alpha)) == expected

@@ -52,10 +52,10 @@ def test_wing_yaml_reproduces_wing_primary(wing):
     assert p.sigma_range == wing.sigma_range
     np.testing.assert_array_equal(p.mass, wing.mass)
     for theta in (0.0, 0.5, 0.933, 1.7):
-        np.testing.assert_allclose(p.damping_matrix(theta), wing.damping_matrix(theta),
-                                   rtol=0, atol=1e-15)
-        np.testing.assert_allclose(p.stiffness_matrix(theta), wing.stiffness_matrix(theta),
-                                   rtol=0, atol=1e-15)
+        np.testing.assert_allclose(p.damping_matrix(theta), wing.damping_matrix(theta), rtol=0, atol=1e-15)
+        np.testing.assert_allclose(
+            p.stiffness_matrix(theta), wing.stiffness_matrix(theta), rtol=0, atol=1e-15
+        )
     ref_nes = wing_nes(0.005, 0.25)
     np.testing.assert_array_equal(spec.A, ref_nes.A)
     np.testing.assert_array_equal(spec.B_tilde, ref_nes.B_tilde)
@@ -180,8 +180,11 @@ def test_structure_from_arrays_with_callables_reproduces_the_wing(wing):
         p.mass,
         lambda th: p.damping_matrix(th),
         lambda th: p.stiffness_matrix(th),
-        [1.0, 0.8], [1.0, 0.8],
-        parameter_name="Theta", sigma_range=(0.0, 2.0), name="wing_cb",
+        [1.0, 0.8],
+        [1.0, 0.8],
+        parameter_name="Theta",
+        sigma_range=(0.0, 2.0),
+        name="wing_cb",
     )
     assert len(spec.primary.damping) == 2 and len(spec.primary.stiffness) == 3
     for k, c in enumerate(spec.primary.stiffness):
@@ -190,8 +193,9 @@ def test_structure_from_arrays_with_callables_reproduces_the_wing(wing):
 
 
 def test_structure_from_arrays_with_coefficients_is_exact(wing):
-    spec = structure_from_arrays(wing.mass, wing.damping, wing.stiffness, [1, 0.8], [1, 0.8],
-                                 parameter_name="Theta")
+    spec = structure_from_arrays(
+        wing.mass, wing.damping, wing.stiffness, [1, 0.8], [1, 0.8], parameter_name="Theta"
+    )
     assert hopf_point(spec.primary) == hopf_point(wing)
 
 

@@ -49,8 +49,7 @@ def test_cartesian_field_equals_polar_form(wing_red, variant):
         rho = RNG.uniform(-1, 4)
         phase1 = th1 if variant == "radial" else 0.0
         sys = SlowFlowSystem.from_reduction(wing_red, rho, variant, phase1=phase1)
-        y = np.array([r * math.cos(th1), r * math.sin(th1),
-                      s * math.cos(th1 + D), s * math.sin(th1 + D)])
+        y = np.array([r * math.cos(th1), r * math.sin(th1), s * math.cos(th1 + D), s * math.sin(th1 + D)])
         got = polar_from_cartesian_rate(sys, y)
         want = slow_flow_polar_rhs(0.0, np.array([r, s, D]), sys)
         np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-13)
@@ -63,8 +62,12 @@ def test_printed_one_over_r_is_a_typo(wing_red):
     y = np.array([r, 0.0, s * math.cos(D), s * math.sin(D)])
     got = polar_from_cartesian_rate(sys, y)[2]
     a, b, eps = sys.a, sys.b, sys.eps
-    printed = (0.375 * sys.alpha * s**2 - 0.5 + r * math.sin(D) / (2 * s)
-               + eps * (a.imag + (b.imag * math.cos(D) + b.real * math.sin(D)) / r))
+    printed = (
+        0.375 * sys.alpha * s**2
+        - 0.5
+        + r * math.sin(D) / (2 * s)
+        + eps * (a.imag + (b.imag * math.cos(D) + b.real * math.sin(D)) / r)
+    )
     assert abs(got - printed) > 1e-3
 
 
@@ -102,8 +105,7 @@ def test_slow_time_is_fast_time_over_eps(wing_red):
     y = sys.initial_state(0.1, 0.2, 0.5)
     np.testing.assert_allclose(sys.rhs(0, y, time="slow"), sys.rhs(0, y) / sys.eps)
     nf = NormalFormSystem(0.01)
-    np.testing.assert_allclose(nf.rhs(0, np.array([-1.0, -0.5]), time="slow"),
-                               [(1 - 0.5) / 0.01, 1.0])
+    np.testing.assert_allclose(nf.rhs(0, np.array([-1.0, -0.5]), time="slow"), [(1 - 0.5) / 0.01, 1.0])
 
 
 def numpy_full_rhs(primary, nes, sigma, y, with_nes=True, cubic=True):
@@ -111,7 +113,7 @@ def numpy_full_rhs(primary, nes, sigma, y, with_nes=True, cubic=True):
     C, K = mass_normalised_matrices(primary, sigma)
     B = coupling_vector(primary, nes)
     n = primary.n_dof
-    x, xd, h, hd = y[:n], y[n:2 * n], y[2 * n], y[2 * n + 1]
+    x, xd, h, hd = y[:n], y[n : 2 * n], y[2 * n], y[2 * n + 1]
     w = h - nes.A @ x
     wd = hd - nes.A @ xd
     hdd = -nes.damping * wd - nes.stiffness * w**3 if with_nes else 0.0
@@ -129,9 +131,9 @@ def test_full_order_rhs_matches_numpy(with_nes, cubic):
     sys = full_order_system(primary, nes, 0.97, with_nes=with_nes, nonlinear=cubic)
     for _ in range(20):
         y = RNG.normal(size=6)
-        np.testing.assert_allclose(sys.rhs(0, y), numpy_full_rhs(primary, nes, 0.97, y,
-                                                                 with_nes, cubic),
-                                   rtol=1e-13, atol=1e-13)
+        np.testing.assert_allclose(
+            sys.rhs(0, y), numpy_full_rhs(primary, nes, 0.97, y, with_nes, cubic), rtol=1e-13, atol=1e-13
+        )
 
 
 def test_cubic_eps_power_from_the_unscaled_wing():
@@ -154,10 +156,16 @@ def test_cubic_eps_power_from_the_unscaled_wing():
         w = h - x + delta * ph  # h - A x, A = (1, -delta)
         wd = hd - xd + delta * phd
         hdd = -(eps * zeta * wd + xi_h * w**3) / eps  # m~_h h'' = -zeta~ w' - xi~_h w^3
-        f1 = -(p.Omega**2 * x + p.zeta_x * xd + p.gamma * th * (th * ph + xd)
-               + eps * p.xi_x * x**3 + eps * hdd)
-        f2 = -(p.r_phi**2 * ph + p.zeta_phi * phd - p.eta * p.gamma * th * (th * ph + xd)
-               + eps * p.xi_phi * ph**3 - delta * eps * hdd)
+        f1 = -(
+            p.Omega**2 * x + p.zeta_x * xd + p.gamma * th * (th * ph + xd) + eps * p.xi_x * x**3 + eps * hdd
+        )
+        f2 = -(
+            p.r_phi**2 * ph
+            + p.zeta_phi * phd
+            - p.eta * p.gamma * th * (th * ph + xd)
+            + eps * p.xi_phi * ph**3
+            - delta * eps * hdd
+        )
         acc = np.linalg.solve(M, [f1, f2])
         return [xd, phd, acc[0], acc[1], hd, hdd]
 
@@ -169,8 +177,9 @@ def test_cubic_eps_power_from_the_unscaled_wing():
     b = solve_ivp(tilde, (0, T), math.sqrt(eps) * y0, **kw).y / math.sqrt(eps)
     np.testing.assert_allclose(a, b, rtol=1e-7, atol=1e-8)
     # and with eps^1 (a wrong power) the trajectories separate
-    wrong = FullOrderSystem(sys.C, sys.K, sys.B, sys.A, sys.eta, sys.k, sys.eps,
-                            sys.G / eps, True, sys.omega, sys.kappa, sys.l1)
+    wrong = FullOrderSystem(
+        sys.C, sys.K, sys.B, sys.A, sys.eta, sys.k, sys.eps, sys.G / eps, True, sys.omega, sys.kappa, sys.l1
+    )
     c = solve_ivp(wrong.rhs, (0, T), y0, **kw).y
     assert np.max(np.abs(c - b)) > 1e-2
 
@@ -223,8 +232,9 @@ def _paired_runs(rho, t_end):
     nes = wing_nes(EPS_V, 0.25)
     red = reduce_system(primary, nes)
     full = full_order_system(primary, nes, red.sigma(rho), red)
-    rf = simulate(full, full.initial_state(0.05), t_end=t_end,
-                  sample_dt=2 * math.pi * EPS_V, bound=10.0).run(0)
+    rf = simulate(full, full.initial_state(0.05), t_end=t_end, sample_dt=2 * math.pi * EPS_V, bound=10.0).run(
+        0
+    )
     phi1, phi2 = full.slow_flow_phases(rf["y"][:1], rf["t"][:1])
     slow = SlowFlowSystem.from_reduction(red, rho)
     y0 = np.array([phi1[0].real, phi1[0].imag, phi2[0].real, phi2[0].imag])
@@ -259,7 +269,8 @@ def test_slow_flow_tracks_full_order_relaxation():
     assert period_f == pytest.approx(period_s, rel=tol)
     for key in ("r_jump", "r_land"):
         assert np.mean([getattr(e, key) for e in ef[1:]]) == pytest.approx(
-            np.mean([getattr(e, key) for e in es[1:]]), rel=tol)
+            np.mean([getattr(e, key) for e in es[1:]]), rel=tol
+        )
     lf, ls = rf["tau"] > 10, rs["tau"] > 10
     assert rf["r"][lf].max() == pytest.approx(rs["r"][ls].max(), rel=tol)
     assert rf["r"][lf].min() == pytest.approx(rs["r"][ls].min(), rel=tol)

@@ -1,4 +1,5 @@
 """The pipeline's structure: schema, rules, DAG, profiles, CI wrapper."""
+
 import re
 import shutil
 import subprocess
@@ -30,9 +31,15 @@ def test_configs_validate_against_schema():
     jsonschema.validate(quick, _schema())
 
 
-@pytest.mark.parametrize("patch", [{"bogus_key": 1}, {"fig06": {"eps": "abc"}},
-                                   {"nes": {"m_h": -1.0, "delta": -0.8, "xi_h": 5.0, "coupling": "lagrangian"}},
-                                   {"fig01": {"mu": 0.6, "alpha": 5.0, "n_s": 100}}])
+@pytest.mark.parametrize(
+    "patch",
+    [
+        {"bogus_key": 1},
+        {"fig06": {"eps": "abc"}},
+        {"nes": {"m_h": -1.0, "delta": -0.8, "xi_h": 5.0, "coupling": "lagrangian"}},
+        {"fig01": {"mu": 0.6, "alpha": 5.0, "n_s": 100}},
+    ],
+)
 def test_schema_rejects_bad_config(patch):
     cfg = _merge(yaml.safe_load((ROOT / "config/config.yaml").read_text()), patch)
     with pytest.raises(jsonschema.ValidationError):
@@ -71,8 +78,9 @@ needs_snakemake = pytest.mark.skipif(SNAKEMAKE is None, reason="snakemake not in
 
 
 def _dry(*args):
-    return subprocess.run([SNAKEMAKE, "-n", "--forceall", *args], cwd=ROOT, capture_output=True,
-                          text=True, timeout=120)
+    return subprocess.run(
+        [SNAKEMAKE, "-n", "--forceall", *args], cwd=ROOT, capture_output=True, text=True, timeout=120
+    )
 
 
 @needs_snakemake
@@ -85,8 +93,9 @@ def test_dry_run_builds_whole_dag():
 
 @needs_snakemake
 def test_unknown_config_key_fails_before_any_job():
-    res = subprocess.run([SNAKEMAKE, "-n", "--config", "bogus_key=1"], cwd=ROOT,
-                         capture_output=True, text=True, timeout=120)
+    res = subprocess.run(
+        [SNAKEMAKE, "-n", "--config", "bogus_key=1"], cwd=ROOT, capture_output=True, text=True, timeout=120
+    )
     assert res.returncode != 0
     assert "bogus_key" in res.stdout + res.stderr
 
@@ -96,8 +105,9 @@ def test_one_figure_needs_only_its_chain():
     res = _dry("figures/fig05_slow_flow_scaling_law.pdf")
     assert res.returncode == 0, res.stderr[-2000:]
     jobs = set(re.findall(r"^(?:local)?rule (\w+):", res.stdout, flags=re.M))
-    assert jobs == {"fig05_slow_flow", "scaling_law", "critical_manifold",
-                    "fig05_slow_flow_scaling_law"}, jobs
+    assert jobs == {"fig05_slow_flow", "scaling_law", "critical_manifold", "fig05_slow_flow_scaling_law"}, (
+        jobs
+    )
 
 
 @needs_snakemake

@@ -13,8 +13,9 @@ from collections.abc import Callable
 from pathlib import Path
 
 
-def atomic_write(path: str | os.PathLike, write: Callable[[str], None], *,
-                 make_parents: bool = False) -> Path:
+def atomic_write(
+    path: str | os.PathLike, write: Callable[[str], None], *, make_parents: bool = False
+) -> Path:
     """Call ``write(tmp)`` on a temporary path, then move it onto ``path``.
 
     Parameters

@@ -1,4 +1,5 @@
 """Fig. 6 lines: zeroth-order, solved and asymptotic eps-corrected mitigation limits."""
+
 from nes_repro.pipeline.analytics import analytic_limits_dataset
 from nes_repro.pipeline.config import logged, model_coefficients, write_with_provenance
 from nes_repro.pipeline.io import read_dataset

@@ -1,7 +1,7 @@
 """Reproduction check: measure every claim of config/claims.yaml, write claims.json + REPORT.md."""
+
 from nes_repro.claims.registry import ClaimInputs
-from nes_repro.claims.report import load_registry
-from nes_repro.claims.report import evaluate_claims, write_report
+from nes_repro.claims.report import evaluate_claims, load_registry, write_report
 from nes_repro.pipeline.config import logged
 
 with logged(snakemake.log[0]) as log:  # noqa: F821

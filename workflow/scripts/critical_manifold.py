@@ -1,4 +1,5 @@
 """Critical manifold H(s) (eq:RealCMa): Fig. 1 (mu, alpha from config) or Fig. 5 (the wing)."""
+
 from nes_repro.pipeline.analytics import critical_manifold_dataset
 from nes_repro.pipeline.config import (
     logged,

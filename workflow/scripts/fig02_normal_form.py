@@ -1,4 +1,5 @@
 """Figure script: fig02_normal_form.pdf from results/sims/normal_form.nc."""
+
 from nes_repro.figures._style import save_pdf
 from nes_repro.figures.fig02_normal_form import make_figure
 from nes_repro.pipeline.config import logged

@@ -1,4 +1,5 @@
 """Figure script: fig03_wing_sketch.pdf (drawn programmatically, no data)."""
+
 from nes_repro.figures._style import save_pdf
 from nes_repro.figures.fig03_wing_sketch import make_figure
 from nes_repro.pipeline.config import logged

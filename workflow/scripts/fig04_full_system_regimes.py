@@ -1,4 +1,5 @@
 """Figure script: fig04_full_system_regimes.pdf from results/sims/fig04_regimes.nc."""
+
 from nes_repro.figures._style import save_pdf
 from nes_repro.figures.fig04_full_system_regimes import make_figure
 from nes_repro.pipeline.config import logged

@@ -1,4 +1,5 @@
 """Fig. 4 data: full-order wing (with primary cubic terms) with and without NES."""
+
 from nes_repro.pipeline.config import (
     logged,
     nes_from_config,

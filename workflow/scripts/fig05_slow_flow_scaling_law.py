@@ -1,4 +1,5 @@
 """Figure script: fig05_slow_flow_scaling_law.pdf (trajectory, Airy law, critical manifold)."""
+
 from nes_repro.figures._style import save_pdf
 from nes_repro.figures.fig05_slow_flow_scaling_law import make_figure
 from nes_repro.pipeline.config import logged

@@ -1,4 +1,5 @@
 """Figure script: fig06_mitigation_limits.pdf from the analytic limits and every sweep chunk."""
+
 from nes_repro.figures._style import save_pdf
 from nes_repro.figures.fig06_mitigation_limits import make_figure
 from nes_repro.pipeline.config import logged

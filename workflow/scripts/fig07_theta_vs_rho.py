@@ -1,4 +1,5 @@
 """Figure script: fig07_theta_vs_rho.pdf from its declared inputs (see workflow/rules/figures.smk)."""
+
 from nes_repro.figures._style import save_pdf
 from nes_repro.figures.fig07_theta_vs_rho import make_figure
 from nes_repro.pipeline.config import logged

@@ -1,4 +1,5 @@
 """The eps^(2/3) law measured: first-jump position over eps (nes_repro.simulate.jumps)."""
+
 from nes_repro.pipeline.config import (
     logged,
     reduction_from_config,

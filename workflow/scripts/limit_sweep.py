@@ -1,4 +1,5 @@
 """Fig. 6 dots: numerical mitigation limits over mu for one (system, eps) chunk."""
+
 import numpy as np
 
 from nes_repro.pipeline.config import (
@@ -19,9 +20,15 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
 
     p = cfg["fig06"]
     s = p["search"]
-    settings = LimitSettings(t_end=s["t_end"], r0=s["r0"], bound_factor=s["bound_factor"],
-                             dt=s["dt_slow"] if system == "slow" else s["dt_full"],
-                             rtol=s["rtol"], n_scan=s["n_scan"], n_verify=s["n_verify"])
+    settings = LimitSettings(
+        t_end=s["t_end"],
+        r0=s["r0"],
+        bound_factor=s["bound_factor"],
+        dt=s["dt_slow"] if system == "slow" else s["dt_full"],
+        rtol=s["rtol"],
+        n_scan=s["n_scan"],
+        n_verify=s["n_verify"],
+    )
     primary = wing_from_config(cfg)
     th = hopf_point(primary)
     omega = critical_eigenpair(primary, th)[0].imag

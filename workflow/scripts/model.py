@@ -1,4 +1,5 @@
 """Model set-up: Hopf point, omega, a, b of the wing (a, b do not depend on eps, zeta_h)."""
+
 import numpy as np
 import xarray as xr
 
@@ -23,4 +24,6 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
     ds["lambda1_im"] = xr.Variable(("theta",), lam.imag, {"units": "1", "long_name": "Im lambda_1"})
     ds.attrs["note"] = "a, b, omega, sigma_hopf are independent of eps and zeta_h"
     log.info("Theta_Hopf=%.6f omega=%.6f a=%s b=%s", red.sigma_hopf, red.omega, red.a, red.b)
-    write_with_provenance(ds, snakemake.output[0], cfg, "wing", "eq:rhodef, eq:matA, eq:slowcomplex2, eq:parammualp")  # noqa: F821
+    write_with_provenance(
+        ds, snakemake.output[0], cfg, "wing", "eq:rhodef, eq:matA, eq:slowcomplex2, eq:parammualp"
+    )  # noqa: F821

@@ -1,4 +1,5 @@
 """Fig. 2 data: RK4 integration of the normal form eq:slowRealSlow3 and the Airy law."""
+
 from nes_repro.pipeline.config import logged, write_with_provenance
 from nes_repro.pipeline.sweeps import normal_form_dataset
 

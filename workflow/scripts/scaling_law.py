@@ -1,4 +1,5 @@
 """Fig. 5 data: Airy scaling law s*(r) near the left fold (eq:srAi1) and r^LF, r^inf."""
+
 from nes_repro.pipeline.analytics import airy_law_dataset
 from nes_repro.pipeline.config import (
     logged,

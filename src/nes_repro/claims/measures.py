@@ -4,11 +4,10 @@ Each function takes the :class:`~nes_repro.claims.registry.ClaimInputs` and retu
 measured numbers and a verdict (``reproduced``, ``partly`` or ``not_reproduced``).
 """
 
-
 from __future__ import annotations
 
 import math
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 
@@ -41,8 +40,10 @@ def fold_jacobian_eigenvalues(d: ClaimInputs) -> tuple[dict, str]:
 
 def airy_zeros_claim(d: ClaimInputs) -> tuple[dict, str]:
     zp, z = airy_zeros()
-    return ({"Ai_prime_zero": zp, "Ai_zero": z, "paper": [1.01879, 2.33810]},
-            _verdict([abs(zp - 1.01879) <= 1e-5, abs(z - 2.33810) <= 1e-5]))
+    return (
+        {"Ai_prime_zero": zp, "Ai_zero": z, "paper": [1.01879, 2.33810]},
+        _verdict([abs(zp - 1.01879) <= 1e-5, abs(z - 2.33810) <= 1e-5]),
+    )
 
 
 def mu_star_below_bound(d: ClaimInputs) -> tuple[dict, str]:
@@ -95,8 +96,15 @@ def fig5_airy_agreement(d: ClaimInputs) -> tuple[dict, str]:
     s_traj = np.interp(grid, r, s)
     s_law = np.interp(grid, law.r.values, law.s_star.values)
     err = float(np.max(np.abs(s_traj - s_law)))
-    return ({"max_abs_ds": err, "threshold": 0.05 * sLF, "r_range": [float(grid.min()), float(grid.max())],
-             "n_points": int(grid.size)}, _verdict([grid.size >= 20 and err <= 0.05 * sLF]))
+    return (
+        {
+            "max_abs_ds": err,
+            "threshold": 0.05 * sLF,
+            "r_range": [float(grid.min()), float(grid.max())],
+            "n_points": int(grid.size),
+        },
+        _verdict([grid.size >= 20 and err <= 0.05 * sLF]),
+    )
 
 
 def fig5_rinf_better_than_rLF(d: ClaimInputs) -> tuple[dict, str]:
@@ -104,8 +112,16 @@ def fig5_rinf_better_than_rLF(d: ClaimInputs) -> tuple[dict, str]:
     r_land = float(tr.attrs["r_land_first"])
     e_inf = abs(r_land - float(law.r_inf))
     e_lf = abs(r_land - float(law.r_LF))
-    return ({"r_land": r_land, "r_inf": float(law.r_inf), "r_LF": float(law.r_LF),
-             "err_rinf": e_inf, "err_rLF": e_lf}, _verdict([e_inf < e_lf]))
+    return (
+        {
+            "r_land": r_land,
+            "r_inf": float(law.r_inf),
+            "r_LF": float(law.r_LF),
+            "err_rinf": e_inf,
+            "err_rLF": e_lf,
+        },
+        _verdict([e_inf < e_lf]),
+    )
 
 
 def _solved_at(d: ClaimInputs, eps: float, mu: np.ndarray) -> np.ndarray:
@@ -161,10 +177,12 @@ def fig6_no_interior_max_eps01(d: ClaimInputs) -> tuple[dict, str]:
     k = int(np.argmin(np.abs(lim.eps.values - 0.1)))
     y = lim.rho_eps_U.values[k]
     n = y.size
-    tail = y[int(0.9 * n):]
+    tail = y[int(0.9 * n) :]
     argmax = int(np.nanargmax(y))
-    return ({"argmax_mu": float(lim.mu.values[argmax]), "mu_max_grid": float(lim.mu.values[-1])},
-            _verdict([argmax == n - 1 and bool(np.all(np.diff(tail) > 0))]))
+    return (
+        {"argmax_mu": float(lim.mu.values[argmax]), "mu_max_grid": float(lim.mu.values[-1])},
+        _verdict([argmax == n - 1 and bool(np.all(np.diff(tail) > 0))]),
+    )
 
 
 def fig6_asymptotic_deteriorates(d: ClaimInputs) -> tuple[dict, str]:
@@ -194,8 +212,9 @@ def fig6_full_below_slow(d: ClaimInputs) -> tuple[dict, str]:
         return {"note": "no paired sweeps"}, "not_reproduced"
     frac = float(np.mean(below))
     med = float(np.nanmedian(gaps))
-    return {"fraction_full_below": frac, "median_rel_gap": med, "n_points": len(below)}, \
-        _verdict([frac >= 0.7, 0 < med <= 0.15])
+    return {"fraction_full_below": frac, "median_rel_gap": med, "n_points": len(below)}, _verdict(
+        [frac >= 0.7, 0 < med <= 0.15]
+    )
 
 
 def fig8_asymptotic_qualitative(d: ClaimInputs) -> tuple[dict, str]:
@@ -220,8 +239,9 @@ def fig8_numeric_to_bound(d: ClaimInputs) -> tuple[dict, str]:
 def eps23_exponent(d: ClaimInputs) -> tuple[dict, str]:
     js = d["jump_scaling"]
     p = float(js.attrs["exponent_jump"])
-    return {"exponent": p, "eps_range": [float(js.eps.min()), float(js.eps.max())]}, \
-        _verdict([abs(p - 2 / 3) <= 0.05])
+    return {"exponent": p, "eps_range": [float(js.eps.min()), float(js.eps.max())]}, _verdict(
+        [abs(p - 2 / 3) <= 0.05]
+    )
 
 
 MEASURES: dict[str, Callable[[ClaimInputs], tuple[dict, str]]] = {

@@ -6,12 +6,12 @@ pipeline intermediates it needs (through :class:`ClaimInputs`) and returns the m
 numbers and a verdict: ``reproduced``, ``partly`` or ``not_reproduced``.
 """
 
-
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Mapping
+from typing import Any
 
 import xarray as xr
 
@@ -39,7 +39,9 @@ class ClaimInputs:
     def __getitem__(self, key: str) -> Any:
         if key not in self._cache:
             p = self.paths[key]
-            self._cache[key] = [read_dataset(x) for x in p] if isinstance(p, (list, tuple)) else read_dataset(p)
+            self._cache[key] = (
+                [read_dataset(x) for x in p] if isinstance(p, (list, tuple)) else read_dataset(p)
+            )
         return self._cache[key]
 
     def sweep(self, system: str, eps: float) -> xr.Dataset | None:

@@ -1,6 +1,4 @@
-"""Evaluate the registry, write ``results/claims.json`` and ``REPORT.md``, and check verdicts.
-"""
-
+"""Evaluate the registry, write ``results/claims.json`` and ``REPORT.md``, and check verdicts."""
 
 from __future__ import annotations
 
@@ -30,7 +28,6 @@ FIGURE_OF = {
 }
 
 
-
 def load_registry(path: str | Path) -> list[dict[str, Any]]:
     """Read and validate the claims registry."""
     with open(path) as fh:
@@ -43,7 +40,9 @@ def load_registry(path: str | Path) -> list[dict[str, Any]]:
         if missing:
             raise ParameterError(f"{path}: claim {c.get('id')!r} lacks {missing}")
         if c["expected_verdict"] not in VERDICTS:
-            raise ParameterError(f"claim {c['id']}: expected_verdict {c['expected_verdict']!r} not in {VERDICTS}")
+            raise ParameterError(
+                f"claim {c['id']}: expected_verdict {c['expected_verdict']!r} not in {VERDICTS}"
+            )
         if c["id"] in seen:
             raise ParameterError(f"duplicate claim id {c['id']!r}")
         if c["id"] not in MEASURES:
@@ -61,17 +60,26 @@ def evaluate_claims(registry: list[dict[str, Any]], inputs: ClaimInputs) -> list
         except (KeyError, ValueError, ParameterError) as err:
             measured, verdict = {"error": f"{type(err).__name__}: {err}"}, "not_reproduced"
         fig = next((v for k, v in FIGURE_OF.items() if c["id"].startswith(k + "_")), None)
-        out.append({
-            "id": c["id"], "source": c["source"], "statement": c["statement"],
-            "measure": c["measure"], "measured": to_jsonable(measured),
-            "criterion": c["criterion"], "why": c["why"], "verdict": verdict,
-            "expected_verdict": c["expected_verdict"], "figure": fig,
-        })
+        out.append(
+            {
+                "id": c["id"],
+                "source": c["source"],
+                "statement": c["statement"],
+                "measure": c["measure"],
+                "measured": to_jsonable(measured),
+                "criterion": c["criterion"],
+                "why": c["why"],
+                "verdict": verdict,
+                "expected_verdict": c["expected_verdict"],
+                "figure": fig,
+            }
+        )
     return out
 
 
-def write_report(results: list[dict[str, Any]], json_path: str | Path, md_path: str | Path,
-                 profile: str = "full") -> None:
+def write_report(
+    results: list[dict[str, Any]], json_path: str | Path, md_path: str | Path, profile: str = "full"
+) -> None:
     """Write ``claims.json`` and the human report ``REPORT.md`` (atomically)."""
     atomic_write_text(Path(json_path), json.dumps(results, indent=2) + "\n")
     n_ok = sum(r["verdict"] == r["expected_verdict"] for r in results)
@@ -111,6 +119,9 @@ def write_report(results: list[dict[str, Any]], json_path: str | Path, md_path: 
 def check_verdicts(json_path: str | Path) -> list[str]:
     """Claims whose verdict differs from the expected one (empty list: all as expected)."""
     results = json.loads(Path(json_path).read_text())
-    return [f"{r['id']}: verdict {r['verdict']!r}, expected {r['expected_verdict']!r} "
-            f"(measured {json.dumps(r['measured'])})"
-            for r in results if r["verdict"] != r["expected_verdict"]]
+    return [
+        f"{r['id']}: verdict {r['verdict']!r}, expected {r['expected_verdict']!r} "
+        f"(measured {json.dumps(r['measured'])})"
+        for r in results
+        if r["verdict"] != r["expected_verdict"]
+    ]

@@ -1,6 +1,4 @@
-"""``nes-repro check-claims``: compare the claims' verdicts with the registry's expectation.
-"""
-
+"""``nes-repro check-claims``: compare the claims' verdicts with the registry's expectation."""
 
 from __future__ import annotations
 

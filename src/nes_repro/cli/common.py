@@ -25,8 +25,7 @@ def _num(value: str) -> float:
         raise argparse.ArgumentTypeError(f"invalid number: {value!r}") from None
 
 
-def require(name: str, value: float | None, *, positive: bool = False,
-            nonnegative: bool = False) -> None:
+def require(name: str, value: float | None, *, positive: bool = False, nonnegative: bool = False) -> None:
     """Raise :class:`ParameterError` naming the option ``name`` if ``value`` is bad."""
     if value is None:
         return
@@ -47,8 +46,12 @@ def add_wing_options(p: argparse.ArgumentParser, *, operating_point: bool = True
     p.add_argument("--xi-h", type=_num, default=5.0, help="NES cubic stiffness (default 5)")
     p.add_argument("--delta", type=_num, default=-0.8, help="NES offset (default -0.8)")
     p.add_argument("--mh", type=_num, default=1.0, help="rescaled NES mass (default 1)")
-    p.add_argument("--coupling", choices=("lagrangian", "paper_eq"), default="lagrangian",
-                   help="sign of the NES force in the pitch equation (docs/errata.md)")
+    p.add_argument(
+        "--coupling",
+        choices=("lagrangian", "paper_eq"),
+        default="lagrangian",
+        help="sign of the NES force in the pitch equation (docs/errata.md)",
+    )
     if operating_point:
         h = p.add_mutually_exclusive_group()
         h.add_argument("--theta", type=_num, default=None, help="reduced flow speed Theta")
@@ -77,8 +80,7 @@ def wing_from_args(args: argparse.Namespace, params: WingParameters | None = Non
         zeta = args.mu * critical_eigenpair(primary, th)[0].imag
     if zeta is None:
         zeta = 0.25
-    nes = wing_nes(args.eps, zeta, xi_h=args.xi_h, m_h=args.mh, delta=args.delta,
-                   coupling=args.coupling)
+    nes = wing_nes(args.eps, zeta, xi_h=args.xi_h, m_h=args.mh, delta=args.delta, coupling=args.coupling)
     return primary, nes, reduce_system(primary, nes, th)
 
 
@@ -92,6 +94,7 @@ def _print_table(d: dict[str, Any]) -> None:
     for w in d.get("warnings", []):
         print(f"warning: {w}")
 
+
 def _int(value: str) -> int:
     try:
         return int(value)
@@ -100,14 +103,10 @@ def _int(value: str) -> int:
 
 
 def _wing_options(p: argparse.ArgumentParser, operating_point: bool = True) -> None:
-    from nes_repro.cli.common import add_wing_options
-
     add_wing_options(p, operating_point=operating_point)
 
 
 def _wing(args: argparse.Namespace):
-    from nes_repro.cli.common import wing_from_args
-
     xi_x = getattr(args, "xi_x", 0.0)
     xi_phi = getattr(args, "xi_phi", 0.0)
     require("--xi-x", xi_x, nonnegative=True)
@@ -152,10 +151,12 @@ def _emit(summary: dict[str, Any], as_json: bool) -> None:
 
 
 def _common_sim_options(p: argparse.ArgumentParser, t_end: float) -> None:
-    p.add_argument("--t-end", type=_num, default=t_end,
-                   help=f"horizon in slow time tau (default {t_end:g})")
-    p.add_argument("--dt", type=_num, default=0.05,
-                   help="RK4 step in the native fast time (default 0.05)")
-    p.add_argument("--sample-dt", type=_num, default=None,
-                   help="output sampling interval in slow time (default: ~4000 samples)")
+    p.add_argument("--t-end", type=_num, default=t_end, help=f"horizon in slow time tau (default {t_end:g})")
+    p.add_argument("--dt", type=_num, default=0.05, help="RK4 step in the native fast time (default 0.05)")
+    p.add_argument(
+        "--sample-dt",
+        type=_num,
+        default=None,
+        help="output sampling interval in slow time (default: ~4000 samples)",
+    )
     p.add_argument("--out", default=None, metavar="FILE.nc", help="write the run to netCDF")

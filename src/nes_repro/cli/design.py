@@ -1,6 +1,4 @@
-"""``nes-repro design``: the argparse parser, the printed summary and the command.
-"""
-
+"""``nes-repro design``: the argparse parser, the printed summary and the command."""
 
 from __future__ import annotations
 
@@ -9,6 +7,7 @@ import json
 import os
 from typing import Any
 
+from nes_repro.cli.common import _num, require
 from nes_repro.design.optimise import design_structure
 from nes_repro.design.report import _complex_str, write_design_json, write_design_pdf
 from nes_repro.model.structure_file import load_structure
@@ -27,19 +26,30 @@ __all__ = [
 def _print_summary(r: dict[str, Any]) -> None:
     p = r["parameter_name"]
     rows = [
-        (f"{p}_Hopf", r["sigma_hopf"]), ("omega", r["omega"]),
-        ("a", _complex_str(r["a_re"], r["a_im"])), ("b", _complex_str(r["b_re"], r["b_im"])),
-        ("mu_star", r["mu_star"]), ("mu0_opt", r["mu0_opt"]), ("rho0_U_max", r["rho0_U_max"]),
-        (f"{p}0_limit", r["sigma0_limit"]), ("mu_eps_opt", r["mu_eps_opt"]),
-        ("optimum", r["optimum"]), ("mu_design", r["mu_design"]),
-        ("rho_eps_U_max", r["rho_eps_U_max"]), (f"{p}_limit", r["sigma_limit"]),
-        (f"{p}_margin", r["sigma_margin"]), ("margin_percent", r["sigma_margin_percent"]),
-        ("zeta_h", r["zeta_h"]), ("c_h_tilde", r["c_h_tilde"]),
+        (f"{p}_Hopf", r["sigma_hopf"]),
+        ("omega", r["omega"]),
+        ("a", _complex_str(r["a_re"], r["a_im"])),
+        ("b", _complex_str(r["b_re"], r["b_im"])),
+        ("mu_star", r["mu_star"]),
+        ("mu0_opt", r["mu0_opt"]),
+        ("rho0_U_max", r["rho0_U_max"]),
+        (f"{p}0_limit", r["sigma0_limit"]),
+        ("mu_eps_opt", r["mu_eps_opt"]),
+        ("optimum", r["optimum"]),
+        ("mu_design", r["mu_design"]),
+        ("rho_eps_U_max", r["rho_eps_U_max"]),
+        (f"{p}_limit", r["sigma_limit"]),
+        (f"{p}_margin", r["sigma_margin"]),
+        ("margin_percent", r["sigma_margin_percent"]),
+        ("zeta_h", r["zeta_h"]),
+        ("c_h_tilde", r["c_h_tilde"]),
     ]
     if r.get("validated"):
-        rows += [("rho_limit_sim", r.get("rho_limit_sim")),
-                 (f"{p}_limit_sim", r.get("sigma_limit_sim")),
-                 ("verdict", (r.get("validation") or {}).get("verdict"))]
+        rows += [
+            ("rho_limit_sim", r.get("rho_limit_sim")),
+            (f"{p}_limit_sim", r.get("sigma_limit_sim")),
+            ("verdict", (r.get("validation") or {}).get("verdict")),
+        ]
     for k, v in rows:
         if isinstance(v, float):
             v = f"{v:.10g}"
@@ -49,8 +59,6 @@ def _print_summary(r: dict[str, Any]) -> None:
 
 
 def _cmd_design(args: argparse.Namespace) -> int:
-    from nes_repro.cli.common import require
-
     require("--eps", args.eps, positive=True)
     require("--xi-h", args.xi_h, positive=True)
     require("--mh", args.mh, positive=True)
@@ -58,8 +66,9 @@ def _cmd_design(args: argparse.Namespace) -> int:
     if args.mu_range is not None:
         mu_range = check_mu_range(args.mu_range, "--mu-range")
     spec = load_structure(args.system)
-    result = design_structure(spec, args.eps, m_h=args.mh, xi_h=args.xi_h,
-                              mu_range=mu_range, validate=args.validate)
+    result = design_structure(
+        spec, args.eps, m_h=args.mh, xi_h=args.xi_h, mu_range=mu_range, validate=args.validate
+    )
     stem = f"design_{spec.name}"
     json_path = os.path.join(args.out, stem + ".json")
     pdf_path = os.path.join(args.out, stem + ".pdf")
@@ -76,28 +85,42 @@ def _cmd_design(args: argparse.Namespace) -> int:
 
 def add_design_parser(subparsers: Any) -> argparse.ArgumentParser:
     """Register ``nes-repro design`` on an argparse subparsers object."""
-    from nes_repro.cli.common import _num
-
     p = subparsers.add_parser(
         "design",
         help="optimal NES for a structure file (Hopf point, a, b, mu_opt, limits)",
         description="Design the NES of a structure file: Hopf point, slow-flow "
-                    "coefficients, zeroth-order and eps-corrected mitigation limits against "
-                    "mu, optimal NES damping; --validate adds full-order simulations.",
+        "coefficients, zeroth-order and eps-corrected mitigation limits against "
+        "mu, optimal NES damping; --validate adds full-order simulations.",
     )
-    p.add_argument("--system", required=True, metavar="FILE",
-                   help="structure YAML (see docs/design.md, config/systems/)")
+    p.add_argument(
+        "--system", required=True, metavar="FILE", help="structure YAML (see docs/design.md, config/systems/)"
+    )
     p.add_argument("--eps", required=True, type=_num, metavar="E", help="small parameter")
-    p.add_argument("--mu-range", nargs=2, type=_num, metavar=("LO", "HI"), default=None,
-                   help="search interval of mu inside (0, 1/sqrt(3))")
-    p.add_argument("--xi-h", type=_num, default=None,
-                   help="NES cubic stiffness k_h (default: the file's nes.xi_h)")
-    p.add_argument("--mh", type=_num, default=None,
-                   help="rescaled NES mass m_h (default: the file's nes.m_h)")
-    p.add_argument("--validate", action="store_true",
-                   help="full-order simulations of the mitigation limit at the optimum")
+    p.add_argument(
+        "--mu-range",
+        nargs=2,
+        type=_num,
+        metavar=("LO", "HI"),
+        default=None,
+        help="search interval of mu inside (0, 1/sqrt(3))",
+    )
+    p.add_argument(
+        "--xi-h", type=_num, default=None, help="NES cubic stiffness k_h (default: the file's nes.xi_h)"
+    )
+    p.add_argument(
+        "--mh", type=_num, default=None, help="rescaled NES mass m_h (default: the file's nes.m_h)"
+    )
+    p.add_argument(
+        "--validate",
+        action="store_true",
+        help="full-order simulations of the mitigation limit at the optimum",
+    )
     p.add_argument("--json", action="store_true", help="print the JSON result")
-    p.add_argument("--out", default=os.path.join("results", "design"), metavar="DIR",
-                   help="output directory of design_<name>.pdf/.json (default results/design)")
+    p.add_argument(
+        "--out",
+        default=os.path.join("results", "design"),
+        metavar="DIR",
+        help="output directory of design_<name>.pdf/.json (default results/design)",
+    )
     p.set_defaults(func=_cmd_design)
     return p

@@ -4,7 +4,6 @@ Time options are in slow time ``tau = eps omega t``; bad input raises
 :class:`~nes_repro.model.errors.ParameterError` (exit status 2, one line).
 """
 
-
 from __future__ import annotations
 
 import argparse
@@ -36,36 +35,61 @@ def add_limit_parser(subparsers) -> argparse.ArgumentParser:
 
     d = LimitSettings()
     lim = subparsers.add_parser(
-        "limit", help="numerical mitigation limit (scan + bisection)",
+        "limit",
+        help="numerical mitigation limit (scan + bisection)",
         description="Largest harmless rho from a small perturbation of the trivial solution.",
     )
     sub = lim.add_subparsers(dest="system", required=True, parser_class=type(lim))
-    for name, helptext in (("slow", "slow flow (eq:slowRealSlow2 by default)"),
-                           ("full", "full-order linear wing + NES (eq:airfiolnodim2a)")):
+    for name, helptext in (
+        ("slow", "slow flow (eq:slowRealSlow2 by default)"),
+        ("full", "full-order linear wing + NES (eq:airfiolnodim2a)"),
+    ):
         p = sub.add_parser(name, help=helptext)
         _wing_options(p, operating_point=False)
-        p.add_argument("--rtol", type=_num, default=d.rtol,
-                       help=f"relative tolerance on rho (default {d.rtol:g})")
-        p.add_argument("--t-end", type=_num, default=d.t_end,
-                       help=f"horizon in slow time tau (default {d.t_end:g})")
-        p.add_argument("--r0", type=_num, default=d.r0,
-                       help=f"initial |phi1| (default {d.r0:g})")
-        p.add_argument("--bound-factor", type=_num, default=d.bound_factor,
-                       help=f"harmful when |r| > factor * r^LF (default {d.bound_factor:g})")
+        p.add_argument(
+            "--rtol", type=_num, default=d.rtol, help=f"relative tolerance on rho (default {d.rtol:g})"
+        )
+        p.add_argument(
+            "--t-end", type=_num, default=d.t_end, help=f"horizon in slow time tau (default {d.t_end:g})"
+        )
+        p.add_argument("--r0", type=_num, default=d.r0, help=f"initial |phi1| (default {d.r0:g})")
+        p.add_argument(
+            "--bound-factor",
+            type=_num,
+            default=d.bound_factor,
+            help=f"harmful when |r| > factor * r^LF (default {d.bound_factor:g})",
+        )
         p.add_argument("--dt", type=_num, default=d.dt, help=f"RK4 step (default {d.dt:g})")
-        p.add_argument("--n-scan", type=_int, default=d.n_scan,
-                       help=f"coarse-scan points (default {d.n_scan})")
-        p.add_argument("--n-verify", type=_int, default=d.n_verify,
-                       help=f"verification-scan points (default {d.n_verify})")
-        p.add_argument("--points-per-round", type=_int, default=d.points_per_round,
-                       help="parallel simulations per refinement round (default 1)")
+        p.add_argument(
+            "--n-scan", type=_int, default=d.n_scan, help=f"coarse-scan points (default {d.n_scan})"
+        )
+        p.add_argument(
+            "--n-verify",
+            type=_int,
+            default=d.n_verify,
+            help=f"verification-scan points (default {d.n_verify})",
+        )
+        p.add_argument(
+            "--points-per-round",
+            type=_int,
+            default=d.points_per_round,
+            help="parallel simulations per refinement round (default 1)",
+        )
         p.add_argument("--rho-min", type=_num, default=None, help="scan start")
         p.add_argument("--rho-max", type=_num, default=None, help="scan end")
         if name == "slow":
-            p.add_argument("--variant", choices=("radial", "complex"), default=d.variant,
-                           help="slow-flow variant (default radial = eq:slowRealSlow2)")
-        p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
-                       help="progress bar (default: only on a terminal)")
+            p.add_argument(
+                "--variant",
+                choices=("radial", "complex"),
+                default=d.variant,
+                help="slow-flow variant (default radial = eq:slowRealSlow2)",
+            )
+        p.add_argument(
+            "--progress",
+            action=argparse.BooleanOptionalAction,
+            default=None,
+            help="progress bar (default: only on a terminal)",
+        )
         p.set_defaults(func=run_limit)
     return lim
 
@@ -76,8 +100,7 @@ def run_limit(args: argparse.Namespace) -> int:
     from nes_repro.simulate.limits import mitigation_limit
     from nes_repro.theory.zeroth_order import MU_MAX
 
-    for opt, val in (("--rtol", args.rtol), ("--t-end", args.t_end), ("--r0", args.r0),
-                     ("--dt", args.dt)):
+    for opt, val in (("--rtol", args.rtol), ("--t-end", args.t_end), ("--r0", args.r0), ("--dt", args.dt)):
         _require(opt, val, positive=True)
     _require("--bound-factor", args.bound_factor, positive=True)
     if args.bound_factor <= 1:
@@ -103,9 +126,16 @@ def run_limit(args: argparse.Namespace) -> int:
             "no relaxation oscillations to bound the response (eq:rocond)"
         )
     settings = LimitSettings(
-        t_end=args.t_end, r0=args.r0, bound_factor=args.bound_factor, dt=args.dt,
-        rtol=args.rtol, n_scan=args.n_scan, n_verify=args.n_verify,
-        points_per_round=args.points_per_round, rho_min=args.rho_min, rho_max=args.rho_max,
+        t_end=args.t_end,
+        r0=args.r0,
+        bound_factor=args.bound_factor,
+        dt=args.dt,
+        rtol=args.rtol,
+        n_scan=args.n_scan,
+        n_verify=args.n_verify,
+        points_per_round=args.points_per_round,
+        rho_min=args.rho_min,
+        rho_max=args.rho_max,
         variant=getattr(args, "variant", "radial"),
     )
     res = mitigation_limit(args.system, primary, nes, settings, red, progress=args.progress)

@@ -4,12 +4,11 @@ Errors in the input exit with status 2 and one line on stderr naming the option 
 its value; no traceback.
 """
 
-
 from __future__ import annotations
 
 import argparse
 import sys
-from typing import Sequence
+from collections.abc import Sequence
 
 from nes_repro.cli.check_claims import _cmd_check_claims
 from nes_repro.cli.common import _Parser, add_wing_options

@@ -1,6 +1,4 @@
-"""``nes-repro predict``: every analytic prediction of one operating point.
-"""
-
+"""``nes-repro predict``: every analytic prediction of one operating point."""
 
 from __future__ import annotations
 

@@ -9,7 +9,6 @@ Time options (``--t-end``, ``--sample-dt``) are in slow time ``tau = eps omega t
 the slow flow and the full-order system, and in the normal form's own slow time.
 """
 
-
 from __future__ import annotations
 
 import argparse
@@ -44,45 +43,61 @@ def add_simulate_parser(subparsers) -> argparse.ArgumentParser:
         The ``simulate`` parser.
     """
     sim = subparsers.add_parser(
-        "simulate", help="integrate one run (slow flow, normal form, full-order wing)",
+        "simulate",
+        help="integrate one run (slow flow, normal form, full-order wing)",
         description="Integrate one run and write it to netCDF (--out) / print a summary.",
     )
-    sub = sim.add_subparsers(dest="system", required=True,
-                             parser_class=type(sim))
+    sub = sim.add_subparsers(dest="system", required=True, parser_class=type(sim))
     # slow flow
     p = sub.add_parser("slow", help="complex slow flow eq:slowcomplex2 / eq:slowRealSlow2")
     _wing_options(p)
     _common_sim_options(p, 200.0)
-    p.add_argument("--variant", choices=("complex", "radial"), default="complex",
-                   help="complex slow flow or eq:slowRealSlow2 (default complex)")
+    p.add_argument(
+        "--variant",
+        choices=("complex", "radial"),
+        default="complex",
+        help="complex slow flow or eq:slowRealSlow2 (default complex)",
+    )
     p.add_argument("--r0", type=_num, default=1e-3, help="initial |phi1| (default 1e-3)")
     p.add_argument("--s0", type=_num, default=0.0, help="initial |phi2| (default 0)")
-    p.add_argument("--bound-factor", type=_num, default=5.0,
-                   help="harmful when |r| > factor * r^LF (default 5)")
+    p.add_argument(
+        "--bound-factor", type=_num, default=5.0, help="harmful when |r| > factor * r^LF (default 5)"
+    )
     p.set_defaults(func=run_simulate)
     # normal form
     p = sub.add_parser("normal-form", help="normal form eq:slowRealSlow3")
     _wing_options(p)
     _common_sim_options(p, 1.0)
-    p.add_argument("--eps-hat", type=_num, default=None,
-                   help="eps_hat of eq:vepsh (default: from the wing at --theta/--rho)")
+    p.add_argument(
+        "--eps-hat",
+        type=_num,
+        default=None,
+        help="eps_hat of eq:vepsh (default: from the wing at --theta/--rho)",
+    )
     p.add_argument("--q0", type=_num, default=-1.0, help="initial q (default -1)")
     p.add_argument("--v0", type=_num, default=-0.5, help="initial v (default -0.5)")
-    p.add_argument("--q-bound", type=_num, default=1e3,
-                   help="stop when |q| exceeds this bound (default 1e3)")
+    p.add_argument("--q-bound", type=_num, default=1e3, help="stop when |q| exceeds this bound (default 1e3)")
     p.set_defaults(func=run_simulate)
     # full order
     p = sub.add_parser("full", help="full-order rescaled wing + NES (eq:airfiolnodim2a)")
     _wing_options(p)
     _common_sim_options(p, 200.0)
-    p.add_argument("--xi-x", type=_num, default=0.0,
-                   help="rescaled cubic heave stiffness xi_x (default 0: linear primary)")
-    p.add_argument("--xi-phi", type=_num, default=0.0,
-                   help="rescaled cubic pitch stiffness xi_phi (default 0)")
-    p.add_argument("--r0", type=_num, default=1e-3,
-                   help="initial modal amplitude |phi1| (default 1e-3)")
-    p.add_argument("--bound-factor", type=_num, default=5.0,
-                   help="linear primary: harmful when |r| > factor * r^LF (default 5)")
+    p.add_argument(
+        "--xi-x",
+        type=_num,
+        default=0.0,
+        help="rescaled cubic heave stiffness xi_x (default 0: linear primary)",
+    )
+    p.add_argument(
+        "--xi-phi", type=_num, default=0.0, help="rescaled cubic pitch stiffness xi_phi (default 0)"
+    )
+    p.add_argument("--r0", type=_num, default=1e-3, help="initial modal amplitude |phi1| (default 1e-3)")
+    p.add_argument(
+        "--bound-factor",
+        type=_num,
+        default=5.0,
+        help="linear primary: harmful when |r| > factor * r^LF (default 5)",
+    )
     p.add_argument("--no-nes", action="store_true", help="simulate the primary without NES")
     p.set_defaults(func=run_simulate)
     return sim
@@ -101,8 +116,14 @@ def _sim_slow(args, primary, nes, red):
     sys_ = SlowFlowSystem.from_reduction(red, rho, args.variant)
     r_scale = fold_points(red.mu, red.alpha)["r_LF"] if 0 < red.mu < MU_MAX else 1.0
     bound = args.bound_factor * max(r_scale, args.r0, args.s0)
-    res = simulate(sys_, sys_.initial_state(args.r0, args.s0), t_end=args.t_end, dt=args.dt,
-                   sample_dt=args.sample_dt or args.t_end / 4000, bound=bound)
+    res = simulate(
+        sys_,
+        sys_.initial_state(args.r0, args.s0),
+        t_end=args.t_end,
+        dt=args.dt,
+        sample_dt=args.sample_dt or args.t_end / 4000,
+        bound=bound,
+    )
     run = res.run(0)
     reg = classify_run(res)
     y = run["y"]
@@ -110,10 +131,19 @@ def _sim_slow(args, primary, nes, red):
         "phi1": ("time", y[:, 0] + 1j * y[:, 1]),
         "phi2": ("time", y[:, 2] + 1j * y[:, 3]),
     }
-    equation = "eq:slowcomplex2 (sign of eq:slowReal)" if args.variant == "complex" \
+    equation = (
+        "eq:slowcomplex2 (sign of eq:slowReal)"
+        if args.variant == "complex"
         else "eq:slowRealSlow2 (Cartesian, phase of phi1 frozen)"
-    return res, run, reg, data, equation, dict(theta=theta, rho=rho, bound=bound,
-                                               variant=args.variant, r0=args.r0, s0=args.s0)
+    )
+    return (
+        res,
+        run,
+        reg,
+        data,
+        equation,
+        dict(theta=theta, rho=rho, bound=bound, variant=args.variant, r0=args.r0, s0=args.s0),
+    )
 
 
 def _sim_normal_form(args, primary, nes, red):
@@ -142,15 +172,26 @@ def _sim_normal_form(args, primary, nes, red):
     if abs(args.q0) >= args.q_bound:
         raise ParameterError(f"--q0 {args.q0} is beyond --q-bound {args.q_bound}")
     sys_ = NormalFormSystem(eps_hat)
-    res = simulate(sys_, sys_.initial_state(args.q0, args.v0), t_end=args.t_end, dt=args.dt,
-                   sample_dt=args.sample_dt or args.t_end / 4000, bound=args.q_bound)
+    res = simulate(
+        sys_,
+        sys_.initial_state(args.q0, args.v0),
+        t_end=args.t_end,
+        dt=args.dt,
+        sample_dt=args.sample_dt or args.t_end / 4000,
+        bound=args.q_bound,
+    )
     run = res.run(0)
     y = run["y"]
     data = {"q": ("time", y[:, 0]), "v": ("time", y[:, 1])}
     z_ai = airy_zeros()[1]
-    extra.update(eps_hat=eps_hat, q0=args.q0, v0=args.v0, q_bound=args.q_bound,
-                 v_blowup=float(y[-1, 1]) if res.status[0] == BLOWUP else None,
-                 v_blowup_airy=z_ai * eps_hat ** (2.0 / 3.0))
+    extra.update(
+        eps_hat=eps_hat,
+        q0=args.q0,
+        v0=args.v0,
+        q_bound=args.q_bound,
+        v_blowup=float(y[-1, 1]) if res.status[0] == BLOWUP else None,
+        v_blowup_airy=z_ai * eps_hat ** (2.0 / 3.0),
+    )
     return res, run, None, data, "eq:slowRealSlow3", extra
 
 
@@ -176,9 +217,16 @@ def _sim_full(args, primary, nes, red):
     sample_dt = args.sample_dt or max(args.t_end / 4000, fast_period_tau)
     res = simulate(systems, y0, t_end=args.t_end, dt=args.dt, sample_dt=sample_dt, bound=bound)
     ref_amp = None
-    extra: dict[str, Any] = dict(theta=theta, rho=rho, bound=bound, with_nes=with_nes,
-                                 nonlinear=nonlinear, xi_x=getattr(args, "xi_x", 0.0),
-                                 xi_phi=getattr(args, "xi_phi", 0.0), r0=args.r0)
+    extra: dict[str, Any] = dict(
+        theta=theta,
+        rho=rho,
+        bound=bound,
+        with_nes=with_nes,
+        nonlinear=nonlinear,
+        xi_x=getattr(args, "xi_x", 0.0),
+        xi_phi=getattr(args, "xi_phi", 0.0),
+        r0=args.r0,
+    )
     if len(systems) == 2:
         ref = classify_run(res, 1)
         ref_amp = ref.r_mean
@@ -226,15 +274,24 @@ def run_simulate(args: argparse.Namespace) -> int:
         if not parent.is_dir():
             raise ParameterError(f"--out {args.out}: directory {str(parent)!r} does not exist")
     primary, nes, red = _wing(args)
-    handler = {"slow": _sim_slow, "normal-form": _sim_normal_form, "full": _sim_full}[
-        args.system]
+    handler = {"slow": _sim_slow, "normal-form": _sim_normal_form, "full": _sim_full}[args.system]
     res, run, reg, data, equation, extra = handler(args, primary, nes, red)
     params = {
-        "system": args.system, "eps": red.eps, "zeta_h": nes.damping, "mu": red.mu,
-        "xi_h": nes.stiffness, "alpha": red.alpha, "m_h": nes.mass, "delta": args.delta,
-        "coupling": args.coupling, "t_end": args.t_end, "dt": args.dt,
-        "theta_hopf": red.sigma_hopf, "omega": red.omega,
-        "a": [red.a.real, red.a.imag], "b": [red.b.real, red.b.imag],
+        "system": args.system,
+        "eps": red.eps,
+        "zeta_h": nes.damping,
+        "mu": red.mu,
+        "xi_h": nes.stiffness,
+        "alpha": red.alpha,
+        "m_h": nes.mass,
+        "delta": args.delta,
+        "coupling": args.coupling,
+        "t_end": args.t_end,
+        "dt": args.dt,
+        "theta_hopf": red.sigma_hopf,
+        "omega": red.omega,
+        "a": [red.a.real, red.a.imag],
+        "b": [red.b.real, red.b.imag],
     }
     params.update(extra)
     status = int(res.status[0])
@@ -274,12 +331,17 @@ def run_simulate(args: argparse.Namespace) -> int:
         ds.attrs["summary"] = {k: v for k, v in summary.items() if k != "parameters"}
         if reg is not None:
             ds.attrs["regime_details"] = reg.to_dict()
-        units = {"time": {"slow": "T (fast time, omega t)", "normal-form": "sigma = tau/eps_hat",
-                          "full": "t (wing time)"}[args.system], "tau": "tau (slow time)"}
+        units = {
+            "time": {
+                "slow": "T (fast time, omega t)",
+                "normal-form": "sigma = tau/eps_hat",
+                "full": "t (wing time)",
+            }[args.system],
+            "tau": "tau (slow time)",
+        }
         from nes_repro.pipeline.io import write_dataset
 
         write_dataset(ds, args.out, parameters=params, equation=equation, units=units)
         summary["out"] = str(args.out)
     _emit(summary, args.json)
     return 0
-

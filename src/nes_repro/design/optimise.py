@@ -31,15 +31,15 @@ is not an error: ``mu_eps_opt`` is then ``None``, ``optimum == "boundary"``, a w
 so, and the boundary-adjacent ``mu_design`` is the value reported and validated.
 """
 
-
 from __future__ import annotations
 
 import math
-from typing import Any, Callable, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
+from nes_repro.design.maximise import _boundary_message, _maximise
 from nes_repro.design.report import _complex_str
 from nes_repro.design.validate import _f, _sigma, _validate
 from nes_repro.model.errors import ParameterError, check_positive
@@ -75,88 +75,48 @@ DEFAULT_MU_RANGE = (1e-3, MU_MAX * (1.0 - 1e-3))
 
 #: Keys always present in the result of :func:`design` (values may be ``None``).
 DESIGN_KEYS = (
-    "system", "parameter_name", "n_dof", "eps", "m_h", "xi_h", "alpha",
-    "sigma_hopf", "theta_hopf", "omega", "growth_slope", "a_re", "a_im", "b_re", "b_im",
-    "mu_range", "mu_star", "mu0_opt", "mu0_opt_closed_form", "rho0_U_max", "sigma0_limit",
-    "mu_eps_opt", "mu_eps_opt_asym", "optimum", "mu_design", "rho_eps_U_max",
-    "sigma_limit", "sigma_margin", "sigma_margin_percent", "zeta_h", "c_h_tilde",
-    "m_h_tilde", "k_h_tilde", "at_optimum", "curve", "validated", "warnings",
+    "system",
+    "parameter_name",
+    "n_dof",
+    "eps",
+    "m_h",
+    "xi_h",
+    "alpha",
+    "sigma_hopf",
+    "theta_hopf",
+    "omega",
+    "growth_slope",
+    "a_re",
+    "a_im",
+    "b_re",
+    "b_im",
+    "mu_range",
+    "mu_star",
+    "mu0_opt",
+    "mu0_opt_closed_form",
+    "rho0_U_max",
+    "sigma0_limit",
+    "mu_eps_opt",
+    "mu_eps_opt_asym",
+    "optimum",
+    "mu_design",
+    "rho_eps_U_max",
+    "sigma_limit",
+    "sigma_margin",
+    "sigma_margin_percent",
+    "zeta_h",
+    "c_h_tilde",
+    "m_h_tilde",
+    "k_h_tilde",
+    "at_optimum",
+    "curve",
+    "validated",
+    "warnings",
 )
 
 
 class DesignError(ParameterError):
     """The structure or the NES admits no meaningful design; the message says why."""
-
-
-def _maximise(
-    f: Callable[[float], float], lo: float, hi: float, n_grid: int
-) -> tuple[float, float, str, np.ndarray, np.ndarray]:
-    """Maximise ``f`` on ``[lo, hi]``: grid search, then bounded Brent refinement.
-
-    ``f`` may be ``nan`` where it is undefined; the maximum is searched on the finite
-    values.
-
-    Returns
-    -------
-    x, f(x), where, grid, values
-        ``where`` is ``"interior"``, ``"upper"`` / ``"lower"`` (maximum at an end of the
-        interval, ``f`` still increasing towards it), ``"upper_domain"`` /
-        ``"lower_domain"`` (maximum next to values of mu where ``f`` is undefined) or
-        ``"none"`` (``f`` undefined on the whole grid).
-    """
-    grid = np.linspace(lo, hi, n_grid)
-    vals = np.array([f(x) for x in grid], dtype=float)
-    fin = np.isfinite(vals)
-    if not np.any(fin):
-        return math.nan, math.nan, "none", grid, vals
-    k = int(np.nanargmax(vals))
-    h = 1e-7 * (hi - lo)
-    if k == n_grid - 1 and not f(hi - h) > vals[k]:
-        return hi, float(vals[k]), "upper", grid, vals
-    if k == 0 and not f(lo + h) > vals[k]:
-        return lo, float(vals[k]), "lower", grid, vals
-    if k < n_grid - 1 and not fin[k + 1]:
-        return float(grid[k]), float(vals[k]), "upper_domain", grid, vals
-    if k > 0 and not fin[k - 1]:
-        return float(grid[k]), float(vals[k]), "lower_domain", grid, vals
-    a_, b_ = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
-    res = minimize_scalar(lambda x: -f(x), bounds=(a_, b_), method="bounded",
-                          options={"xatol": 1e-10})
-    x = float(res.x)
-    fx = f(x)
-    if not fx >= vals[k]:
-        x, fx = float(grid[k]), float(vals[k])
-    return x, float(fx), "interior", grid, vals
-
-
-def _boundary_message(where: str, x: float, lo: float, hi: float, order: str,
-                      default: bool, a_re: float) -> str:
-    rng = f"[{lo:.6g}, {hi:.6g}]"
-    if where == "upper":
-        if default:
-            return (
-                f"{order}: no interior optimum: the mitigation limit still increases at "
-                f"mu={hi:.6g}, next to 1/sqrt(3)={MU_MAX:.6f} (mu^opt would need "
-                "mu >= 1/sqrt(3), where the critical manifold has no folds, eq:rocond); "
-                "the boundary-adjacent mu is used"
-            )
-        return (f"{order}: maximum at the upper end mu={hi:.6g} of the mu range {rng}; "
-                "widen the range")
-    if where == "lower":
-        if default:
-            return (
-                f"{order}: no interior optimum: the mitigation limit decreases with mu from "
-                f"mu={lo:.6g} on; the NES acts through its added mass (a_R={a_re:.4g}) and "
-                "its damping only reduces the limit; the boundary-adjacent mu is used"
-            )
-        return (f"{order}: maximum at the lower end mu={lo:.6g} of the mu range {rng}; "
-                "widen the range")
-    side = "above" if where == "upper_domain" else "below"
-    return (
-        f"{order}: maximum at mu={x:.6g}, next to values of mu ({side}) where "
-        "eq:defNewrhoml has no root (f^LF <= 0: the slow flow does not reach the fold); "
-        "no interior optimum of the eps-corrected limit"
-    )
 
 
 def design(
@@ -264,8 +224,7 @@ def design(
             "(A, B~)"
         )
     if where0 != "interior":
-        warnings.append(_boundary_message(where0, mu0, lo, hi, "zeroth order",
-                                          default_range, a.real))
+        warnings.append(_boundary_message(where0, mu0, lo, hi, "zeroth order", default_range, a.real))
     elif not math.isfinite(mu0_cf):
         warnings.append(
             "the closed form eq:muopt0 is undefined for this b "
@@ -284,8 +243,7 @@ def design(
             f"apply); zeroth order alone gives rho^U_0={rho0_max:.4g} at mu={mu0:.4g}"
         )
     if where != "interior":
-        warnings.append(_boundary_message(where, mu_opt, lo, hi, "eps-corrected",
-                                          default_range, a.real))
+        warnings.append(_boundary_message(where, mu_opt, lo, hi, "eps-corrected", default_range, a.real))
     if not rho_max > 0:
         raise DesignError(
             f"{name}: no mitigation: the best eps-corrected limit rho^U_eps={rho_max:.4g} "
@@ -296,36 +254,58 @@ def design(
     ms = mu_star(a, b)
 
     # 3. physical values at the design point
-    nes_opt = NES(eps=eps, mass=m_h, damping=mu_design * omega, stiffness=xi_h, A=A,
-                  B_tilde=B_tilde)
+    nes_opt = NES(eps=eps, mass=m_h, damping=mu_design * omega, stiffness=xi_h, A=A, B_tilde=B_tilde)
     red_opt = reduce_system(primary, nes_opt, sigma_h)
     sig_lim = _sigma(red, rho_max, warnings)
     sig0_lim = _sigma(red, rho0_max, warnings) if math.isfinite(rho0_max) else None
     pred = predict(primary, nes_opt, rho=rho_max, reduction=red_opt, with_optimum=False)
-    at_opt = {k: pred.get(k) for k in (
-        "mu", "rho", "sigma", "s_LF", "r_LF", "s_U", "rho_S", "rho0_U", "rho0_star",
-        "a1", "a2", "f_LF", "Kinf", "r_inf", "eps_hat", "rho_eps_U", "rho_eps_U_asym",
-    )}
+    at_opt = {
+        k: pred.get(k)
+        for k in (
+            "mu",
+            "rho",
+            "sigma",
+            "s_LF",
+            "r_LF",
+            "s_U",
+            "rho_S",
+            "rho0_U",
+            "rho0_star",
+            "a1",
+            "a2",
+            "f_LF",
+            "Kinf",
+            "r_inf",
+            "eps_hat",
+            "rho_eps_U",
+            "rho_eps_U_asym",
+        )
+    }
     for w in pred.get("warnings", []):
         warnings.append(f"at the optimum: {w}")
     try:
         mu_asym = mu_eps_opt_asymptotic(a, b, alpha, eps) if where0 == "interior" else None
     except ParameterError:
         mu_asym = None
-    sigma_curve0 = [_f(_sigma(red, r, warnings)) if math.isfinite(r) else None
-                    for r in rho0_grid]
-    sigma_curve = [_f(_sigma(red, r, warnings)) if math.isfinite(r) else None
-                   for r in rho_eps_grid]
+    sigma_curve0 = [_f(_sigma(red, r, warnings)) if math.isfinite(r) else None for r in rho0_grid]
+    sigma_curve = [_f(_sigma(red, r, warnings)) if math.isfinite(r) else None for r in rho_eps_grid]
     margin = None if sig_lim is None else sig_lim - sigma_h
     out: dict[str, Any] = {
         "system": name,
         "parameter_name": pname,
         "n_dof": n,
-        "eps": eps, "m_h": m_h, "xi_h": xi_h, "alpha": alpha,
-        "sigma_hopf": sigma_h, "theta_hopf": sigma_h,
+        "eps": eps,
+        "m_h": m_h,
+        "xi_h": xi_h,
+        "alpha": alpha,
+        "sigma_hopf": sigma_h,
+        "theta_hopf": sigma_h,
         "omega": omega,
         "growth_slope": slope,
-        "a_re": a.real, "a_im": a.imag, "b_re": b.real, "b_im": b.imag,
+        "a_re": a.real,
+        "a_im": a.imag,
+        "b_re": b.real,
+        "b_im": b.imag,
         "mu_range": [lo, hi],
         "mu_star": _f(ms),
         "mu0_opt": _f(mu0) if where0 == "interior" else None,
@@ -359,26 +339,44 @@ def design(
         "warnings": warnings,
     }
     if validate:
-        out.update(_validate(primary, red, out, nes_opt,
-                             None if validate_mu is None else list(validate_mu),
-                             validation_options or {}))
+        out.update(
+            _validate(
+                primary,
+                red,
+                out,
+                nes_opt,
+                None if validate_mu is None else list(validate_mu),
+                validation_options or {},
+            )
+        )
         out["validated"] = True
     return out
 
 
-def design_structure(spec: StructureSpec, eps: float, *, m_h: float | None = None,
-                     xi_h: float | None = None, mu_range: tuple[float, float] | None = None,
-                     validate: bool = False, **kwargs: Any) -> dict[str, Any]:
+def design_structure(
+    spec: StructureSpec,
+    eps: float,
+    *,
+    m_h: float | None = None,
+    xi_h: float | None = None,
+    mu_range: tuple[float, float] | None = None,
+    validate: bool = False,
+    **kwargs: Any,
+) -> dict[str, Any]:
     """:func:`design` for a :class:`~nes_repro.model.structure_spec.StructureSpec`.
 
     ``m_h``, ``xi_h`` and ``mu_range`` default to the values of the structure file.
     """
     out = design(
-        spec.primary, spec.A, spec.B_tilde, eps,
+        spec.primary,
+        spec.A,
+        spec.B_tilde,
+        eps,
         m_h=spec.m_h if m_h is None else m_h,
         xi_h=spec.xi_h if xi_h is None else xi_h,
         mu_range=spec.mu_range if mu_range is None else mu_range,
-        validate=validate, **kwargs,
+        validate=validate,
+        **kwargs,
     )
     out["source"] = spec.source
     return out

@@ -1,6 +1,4 @@
-"""Writers of a design result: JSON (stable keys) and a one-page PDF report.
-"""
-
+"""Writers of a design result: JSON (stable keys) and a one-page PDF report."""
 
 from __future__ import annotations
 
@@ -23,12 +21,12 @@ __all__ = [
 # --------------------------------------------------------------------------------------
 
 #: Metadata that make the PDF byte-identical between runs.
-PDF_METADATA = {"CreationDate": None, "ModDate": None, "Producer": None,
-                "Creator": "nes-repro design"}
+PDF_METADATA = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": "nes-repro design"}
 
 
 def write_design_json(result: dict[str, Any], path: str) -> None:
     """Write ``result`` as indented JSON (atomically)."""
+
     def w(tmp: str) -> None:
         with open(tmp, "w", encoding="utf-8") as fh:
             json.dump(result, fh, indent=2)
@@ -73,7 +71,8 @@ def write_design_pdf(result: dict[str, Any], path: str) -> None:
     ax_t.axis("off")
     fig.suptitle(
         f"NES design for '{r['system']}' ({r['n_dof']} DOF), eps = {r['eps']:g}, "
-        f"m_h = {r['m_h']:g}, xi_h = {r['xi_h']:g}", fontsize=13,
+        f"m_h = {r['m_h']:g}, xi_h = {r['xi_h']:g}",
+        fontsize=13,
     )
     val = r.get("validation") or {}
     pts = val.get("points", [])
@@ -81,22 +80,35 @@ def write_design_pdf(result: dict[str, Any], path: str) -> None:
         (ax_r, "rho0", "rho_eps", r"$\rho$", 0.0),
         (ax_s, "sigma0", "sigma_eps", f"{p}", r["sigma_hopf"]),
     ):
-        ax.axhline(ref, color="0.55", lw=0.9, ls=":",
-                   label=f"bare structure: Hopf point ({p} = {r['sigma_hopf']:.5g})")
-        ax.plot(mu, arr(k0), color="tab:blue", ls="--", lw=1.6,
-                label="zeroth order (eq:laidNES)")
-        ax.plot(mu, arr(ke), color="tab:red", lw=2.0,
-                label=r"$\epsilon$-corrected (eq:defNewrhoml)")
+        ax.axhline(
+            ref,
+            color="0.55",
+            lw=0.9,
+            ls=":",
+            label=f"bare structure: Hopf point ({p} = {r['sigma_hopf']:.5g})",
+        )
+        ax.plot(mu, arr(k0), color="tab:blue", ls="--", lw=1.6, label="zeroth order (eq:laidNES)")
+        ax.plot(mu, arr(ke), color="tab:red", lw=2.0, label=r"$\epsilon$-corrected (eq:defNewrhoml)")
         key_y = "rho" if ax is ax_r else "sigma"
         if r.get("mu0_opt") is not None:
             y0 = r["rho0_U_max"] if ax is ax_r else r["sigma0_limit"]
             if y0 is not None:
-                ax.plot([r["mu0_opt"]], [y0], "o", color="tab:blue", ms=6, mfc="white",
-                        label=rf"$\mu^{{opt}}_0$ = {r['mu0_opt']:.4f}")
+                ax.plot(
+                    [r["mu0_opt"]],
+                    [y0],
+                    "o",
+                    color="tab:blue",
+                    ms=6,
+                    mfc="white",
+                    label=rf"$\mu^{{opt}}_0$ = {r['mu0_opt']:.4f}",
+                )
         yd = r["rho_eps_U_max"] if ax is ax_r else r["sigma_limit"]
         if yd is not None:
-            lab = (rf"$\mu^{{opt}}_\epsilon$ = {r['mu_design']:.4f}" if r["optimum"] == "interior"
-                   else rf"boundary $\mu$ = {r['mu_design']:.4f} (no interior optimum)")
+            lab = (
+                rf"$\mu^{{opt}}_\epsilon$ = {r['mu_design']:.4f}"
+                if r["optimum"] == "interior"
+                else rf"boundary $\mu$ = {r['mu_design']:.4f} (no interior optimum)"
+            )
             ax.plot([r["mu_design"]], [yd], "o", color="tab:red", ms=7, label=lab)
         first = True
         for pt in pts:
@@ -107,24 +119,44 @@ def write_design_pdf(result: dict[str, Any], path: str) -> None:
             yerr = None
             if lo_ is not None and hi_ is not None:
                 yerr = [[max(y - lo_, 0.0)], [max(hi_ - y, 0.0)]]
-            ax.errorbar([pt["mu"]], [y], yerr=yerr, fmt="s", color="k", ms=6, capsize=3,
-                        label="full-order simulation" if first else None, zorder=5)
+            ax.errorbar(
+                [pt["mu"]],
+                [y],
+                yerr=yerr,
+                fmt="s",
+                color="k",
+                ms=6,
+                capsize=3,
+                label="full-order simulation" if first else None,
+                zorder=5,
+            )
             first = False
         if r.get("mu_star") is not None:
             ax.axvline(r["mu_star"], color="0.3", lw=0.8, ls="-.")
-            ax.annotate(r"$\mu^*$", (r["mu_star"], 0.97), xycoords=("data", "axes fraction"),
-                        xytext=(3, 0), textcoords="offset points", fontsize=10)
+            ax.annotate(
+                r"$\mu^*$",
+                (r["mu_star"], 0.97),
+                xycoords=("data", "axes fraction"),
+                xytext=(3, 0),
+                textcoords="offset points",
+                fontsize=10,
+            )
         ax.axvline(MU_MAX, color="0.3", lw=0.8)
-        ax.annotate(r"$1/\sqrt{3}$", (MU_MAX, 0.90), xycoords=("data", "axes fraction"),
-                    xytext=(-30, 0), textcoords="offset points", fontsize=10, va="top")
+        ax.annotate(
+            r"$1/\sqrt{3}$",
+            (MU_MAX, 0.90),
+            xycoords=("data", "axes fraction"),
+            xytext=(-30, 0),
+            textcoords="offset points",
+            fontsize=10,
+            va="top",
+        )
         ax.set_xlim(0.0, MU_MAX * 1.01)
         ax.set_xlabel(r"NES damping $\mu = \eta_h / \omega$")
-        ax.set_ylabel(f"mitigation limit ({unit})" if ax is ax_r else
-                      f"mitigation limit ({p})")
+        ax.set_ylabel(f"mitigation limit ({unit})" if ax is ax_r else f"mitigation limit ({p})")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="lower right")
-    ax_r.set_title(r"generalised bifurcation parameter $\rho = \lambda_R / (\epsilon\omega)$",
-                   fontsize=10)
+    ax_r.set_title(r"generalised bifurcation parameter $\rho = \lambda_R / (\epsilon\omega)$", fontsize=10)
     ax_s.set_title(f"physical parameter {p}", fontsize=10)
 
     col1 = [
@@ -139,8 +171,11 @@ def write_design_pdf(result: dict[str, Any], path: str) -> None:
         "mitigation limit",
         f"  zeroth order: mu0_opt = {_fmt(r['mu0_opt'], '.5f')}",
         f"    rho0 = {_fmt(r['rho0_U_max'], '.4f')},  {p} = {_fmt(r['sigma0_limit'], '.5f')}",
-        (f"  eps-corrected: mu_eps_opt = {r['mu_design']:.5f}" if r["optimum"] == "interior"
-         else f"  eps-corrected: boundary mu = {r['mu_design']:.5f}"),
+        (
+            f"  eps-corrected: mu_eps_opt = {r['mu_design']:.5f}"
+            if r["optimum"] == "interior"
+            else f"  eps-corrected: boundary mu = {r['mu_design']:.5f}"
+        ),
         f"    rho_eps = {r['rho_eps_U_max']:.4f},  {p} = {_fmt(r['sigma_limit'], '.5f')}",
         f"    margin over Hopf: {_fmt(r['sigma_margin'], '.5f')}"
         f" ({_fmt(r['sigma_margin_percent'], '.3g')} %)",
@@ -163,8 +198,16 @@ def write_design_pdf(result: dict[str, Any], path: str) -> None:
         f"  mu* = {_fmt(r['mu_star'], '.4f')}",
     ]
     for x, col in ((0.0, col1), (0.30, col2), (0.66, col3)):
-        ax_t.text(x, 1.0, "\n".join(col), family="monospace", fontsize=9, va="top",
-                  transform=ax_t.transAxes, linespacing=1.35)
+        ax_t.text(
+            x,
+            1.0,
+            "\n".join(col),
+            family="monospace",
+            fontsize=9,
+            va="top",
+            transform=ax_t.transAxes,
+            linespacing=1.35,
+        )
     notes = list(r.get("warnings", []))[:3]
     if notes:
         import textwrap
@@ -172,11 +215,11 @@ def write_design_pdf(result: dict[str, Any], path: str) -> None:
         lines = []
         for w in notes:
             lines += textwrap.wrap("note: " + w, 170)
-        ax_t.text(0.0, 0.0, "\n".join(lines[:6]), fontsize=7.5, va="bottom", color="0.25",
-                  transform=ax_t.transAxes)
+        ax_t.text(
+            0.0, 0.0, "\n".join(lines[:6]), fontsize=7.5, va="bottom", color="0.25", transform=ax_t.transAxes
+        )
 
     def w(tmp: str) -> None:
-        fig.savefig(tmp, format="pdf", metadata={**PDF_METADATA,
-                                                 "Title": f"NES design: {r['system']}"})
+        fig.savefig(tmp, format="pdf", metadata={**PDF_METADATA, "Title": f"NES design: {r['system']}"})
 
     atomic_write(path, w, make_parents=True)

@@ -1,11 +1,10 @@
-"""Full-order validation of a design: the simulated mitigation limit next to the predicted one.
-"""
-
+"""Full-order validation of a design: the simulated mitigation limit next to the predicted one."""
 
 from __future__ import annotations
 
 import math
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -23,7 +22,10 @@ __all__ = [
 
 #: Keys added by ``validate=True``.
 VALIDATION_KEYS = (
-    "rho_limit_sim", "sigma_limit_sim", "rho_limit_sim_bracket", "sigma_limit_sim_bracket",
+    "rho_limit_sim",
+    "sigma_limit_sim",
+    "rho_limit_sim_bracket",
+    "sigma_limit_sim_bracket",
     "validation",
 )
 
@@ -68,12 +70,19 @@ def auto_validation_mu(lo: float, hi: float, mu_design: float, n: int = 4) -> li
     return [float(m) for m in pts if abs(m - mu_design) > (hi - lo) / 20.0]
 
 
-def _simulated_limit(primary: PrimaryStructure, red: ModalReduction, mu: float,
-                     nes0: NES, settings: Any) -> dict[str, Any]:
+def _simulated_limit(
+    primary: PrimaryStructure, red: ModalReduction, mu: float, nes0: NES, settings: Any
+) -> dict[str, Any]:
     from nes_repro.simulate.limits import mitigation_limit
 
-    nes = NES(eps=nes0.eps, mass=nes0.mass, damping=mu * red.omega,
-              stiffness=nes0.stiffness, A=nes0.A, B_tilde=nes0.B_tilde)
+    nes = NES(
+        eps=nes0.eps,
+        mass=nes0.mass,
+        damping=mu * red.omega,
+        stiffness=nes0.stiffness,
+        A=nes0.A,
+        B_tilde=nes0.B_tilde,
+    )
     red_mu = reduce_system(primary, nes, red.sigma_hopf)
     res = mitigation_limit("full", primary, nes, settings, red_mu, progress=False)
     warnings: list[str] = []
@@ -97,9 +106,14 @@ def _simulated_limit(primary: PrimaryStructure, red: ModalReduction, mu: float,
     }
 
 
-def _validate(primary: PrimaryStructure, red: ModalReduction, out: dict[str, Any],
-              nes_opt: NES, extra_mu: Sequence[float] | None,
-              options: dict[str, Any]) -> dict[str, Any]:
+def _validate(
+    primary: PrimaryStructure,
+    red: ModalReduction,
+    out: dict[str, Any],
+    nes_opt: NES,
+    extra_mu: Sequence[float] | None,
+    options: dict[str, Any],
+) -> dict[str, Any]:
     """Full-order mitigation limits at ``mu_design`` (and ``extra_mu``), side by side."""
     from nes_repro.simulate.limit_search import LimitSettings
 
@@ -116,8 +130,7 @@ def _validate(primary: PrimaryStructure, red: ModalReduction, out: dict[str, Any
     for m in extra_mu:
         check_mu_range((m / 2, m), "validate_mu")  # 0 < m < 1/sqrt(3)
     main = _simulated_limit(primary, red, mu_d, nes_opt, settings)
-    points = [main] + [_simulated_limit(primary, red, float(m), nes_opt, settings)
-                       for m in extra_mu]
+    points = [main] + [_simulated_limit(primary, red, float(m), nes_opt, settings) for m in extra_mu]
     points.sort(key=lambda p: p["mu"])
     rho_p = out["rho_eps_U_max"]
     rho_s = main["rho"]
@@ -125,26 +138,35 @@ def _validate(primary: PrimaryStructure, red: ModalReduction, out: dict[str, Any
     if out["optimum"] != "interior":
         notes.append(f"no interior optimum: validated at the boundary-adjacent mu={mu_d:.6g}")
     if main["non_monotone"]:
-        notes.append("harmless and harmful values of rho interleave (band "
-                     f"{main['band']}): the limit is the first transition")
+        notes.append(
+            "harmless and harmful values of rho interleave (band "
+            f"{main['band']}): the limit is the first transition"
+        )
     if rho_s is None:
         verdict, dev, mdev = "inconclusive", None, None
-        notes.append("the full-order search found no harmless -> harmful transition: "
-                     + main["message"])
+        notes.append("the full-order search found no harmless -> harmful transition: " + main["message"])
     else:
         dev = (rho_s - rho_p) / rho_p
-        side = ("conservative: the NES does better than predicted" if dev >= 0 else
-                "non-conservative: the NES does worse than predicted")
-        verdict = (f"confirmed (|deviation| = {abs(dev):.1%} <= {tol:.0%})" if abs(dev) <= tol
-                   else f"refuted (deviation {dev:+.1%}, {side})")
+        side = (
+            "conservative: the NES does better than predicted"
+            if dev >= 0
+            else "non-conservative: the NES does worse than predicted"
+        )
+        verdict = (
+            f"confirmed (|deviation| = {abs(dev):.1%} <= {tol:.0%})"
+            if abs(dev) <= tol
+            else f"refuted (deviation {dev:+.1%}, {side})"
+        )
         mdev = None
         if main["sigma"] is not None and out["sigma_margin"]:
             mdev = (main["sigma"] - out["sigma_hopf"]) / out["sigma_margin"] - 1.0
     sim_pts = [p for p in points if p["rho"] is not None]
     best = max(sim_pts, key=lambda p: p["rho"]) if sim_pts else None
     if best is not None and best["mu"] != mu_d and rho_s is not None and best["rho"] > rho_s:
-        notes.append(f"among the simulated points the best is mu={best['mu']:.4g} "
-                     f"(rho={best['rho']:.4g} > {rho_s:.4g} at mu_design)")
+        notes.append(
+            f"among the simulated points the best is mu={best['mu']:.4g} "
+            f"(rho={best['rho']:.4g} > {rho_s:.4g} at mu_design)"
+        )
     val = {
         "mu": mu_d,
         "rho_predicted": rho_p,
@@ -153,16 +175,16 @@ def _validate(primary: PrimaryStructure, red: ModalReduction, out: dict[str, Any
         "sigma_predicted": out["sigma_limit"],
         "sigma_simulated": main["sigma"],
         "sigma_margin_predicted": out["sigma_margin"],
-        "sigma_margin_simulated": (None if main["sigma"] is None
-                                   else main["sigma"] - out["sigma_hopf"]),
+        "sigma_margin_simulated": (None if main["sigma"] is None else main["sigma"] - out["sigma_hopf"]),
         "margin_relative_deviation": _f(mdev),
         "tolerance": tol,
         "verdict": verdict,
         "conservative": None if dev is None else bool(dev >= 0),
         "non_monotone": main["non_monotone"],
         "notes": notes,
-        "best_simulated": None if best is None else {"mu": best["mu"], "rho": best["rho"],
-                                                     "sigma": best["sigma"]},
+        "best_simulated": None
+        if best is None
+        else {"mu": best["mu"], "rho": best["rho"], "sigma": best["sigma"]},
         "points": points,
         "system": "full-order (linear primary + NES, eq:systprotec4), nes_repro.simulate.limits",
     }

@@ -26,5 +26,4 @@ def new_figure(width: float, height: float) -> Figure:
 
 def save_pdf(fig: Figure, path: str) -> None:
     """Write ``fig`` to ``path`` atomically (temp file + rename) with fixed metadata."""
-    atomic_write(path, lambda tmp: fig.savefig(tmp, format="pdf", metadata=PDF_METADATA),
-                 make_parents=True)
+    atomic_write(path, lambda tmp: fig.savefig(tmp, format="pdf", metadata=PDF_METADATA), make_parents=True)

@@ -22,23 +22,28 @@ def make_figure(cm: xr.Dataset) -> Figure:
     s, r = cm["s"].values, cm["r"].values
     att = cm["attracting"].values.astype(bool)
     ax.plot(s, np.where(att, r, np.nan), color=BLACK, lw=1.8, label=r"attracting ($d_sH>0$)")
-    ax.plot(s, np.where(~att, r, np.nan), color=GRAY, lw=1.8, ls="--",
-            label=r"repelling ($d_sH<0$)")
+    ax.plot(s, np.where(~att, r, np.nan), color=GRAY, lw=1.8, ls="--", label=r"repelling ($d_sH<0$)")
     sLF, sRF, sD, sU = (float(cm[k]) for k in ("s_LF", "s_RF", "s_D", "s_U"))
     rLF, rRF = float(cm["r_LF"]), float(cm["r_RF"])
     ax.plot([sLF, sRF], [rLF, rRF], "o", color="tab:red", ms=6, zorder=5, label="fold points")
-    ax.plot([sD, sU], [rRF, rLF], "s", mfc="white", color="tab:blue", ms=6, zorder=5,
-            label=r"$s^D$, $s^U$")
+    ax.plot([sD, sU], [rRF, rLF], "s", mfc="white", color="tab:blue", ms=6, zorder=5, label=r"$s^D$, $s^U$")
     ax.hlines([rLF], sLF, sU, colors="tab:red", linestyles=":", lw=1)
     ax.hlines([rRF], sD, sRF, colors="tab:red", linestyles=":", lw=1)
-    for x, y, txt, dy in ((sLF, rLF, r"$(s^{LF}, r^{LF})$", 8), (sRF, rRF, r"$(s^{RF}, r^{RF})$", -14),
-                          (sD, rRF, r"$s^{D}$", 8), (sU, rLF, r"$s^{U}$", -14)):
+    for x, y, txt, dy in (
+        (sLF, rLF, r"$(s^{LF}, r^{LF})$", 8),
+        (sRF, rRF, r"$(s^{RF}, r^{RF})$", -14),
+        (sD, rRF, r"$s^{D}$", 8),
+        (sU, rLF, r"$s^{U}$", -14),
+    ):
         ax.annotate(txt, (x, y), textcoords="offset points", xytext=(4, dy), fontsize=9)
     ax.set_xlabel(r"$s$")
     ax.set_ylabel(r"$r = H(s)$")
     ax.set_xlim(0, s[-1])
     ax.set_ylim(0, None)
-    ax.set_title(rf"Critical manifold $\mathcal{{M}}_0$, $\mu={cm.attrs['mu']:g}$, "
-                 rf"$\alpha={cm.attrs['alpha']:g}$", fontsize=10)
+    ax.set_title(
+        rf"Critical manifold $\mathcal{{M}}_0$, $\mu={cm.attrs['mu']:g}$, "
+        rf"$\alpha={cm.attrs['alpha']:g}$",
+        fontsize=10,
+    )
     ax.legend(fontsize=8, loc="upper left")
     return fig

@@ -40,8 +40,10 @@ def make_figure(nf: xr.Dataset) -> Figure:
     ax.set_ylim(float(nf.v.min()), max(float(nf.v.max()), 1.3 * vs))
     ax.set_xlabel(r"$q_a$")
     ax.set_ylabel(r"$v$")
-    ax.set_title(rf"$\hat\epsilon={nf.attrs['eps_hat']:g}$, $(q_a, v)(0)=({nf.attrs['q0']:g}, {nf.attrs['v0']:g})$",
-                 fontsize=10)
+    ax.set_title(
+        rf"$\hat\epsilon={nf.attrs['eps_hat']:g}$, $(q_a, v)(0)=({nf.attrs['q0']:g}, {nf.attrs['v0']:g})$",
+        fontsize=10,
+    )
     ax.legend(fontsize=7, loc="lower right")
     ax.grid(alpha=0.3)
     return fig

@@ -83,9 +83,7 @@ def _naca00xx(thickness: float = 0.12, n: int = 201) -> tuple[np.ndarray, np.nda
 def _half_thickness(x: np.ndarray | float, thickness: float = 0.12) -> np.ndarray:
     """NACA 00xx half thickness at abscissa ``x`` (closed trailing edge)."""
     xc = np.clip(np.asarray(x, dtype=float) / _CHORD, 0.0, 1.0)
-    poly = (
-        0.2969 * np.sqrt(xc) - 0.1260 * xc - 0.3516 * xc**2 + 0.2843 * xc**3 - 0.1036 * xc**4
-    )
+    poly = 0.2969 * np.sqrt(xc) - 0.1260 * xc - 0.3516 * xc**2 + 0.2843 * xc**3 - 0.1036 * xc**4
     return 5.0 * thickness * _CHORD * poly
 
 
@@ -102,9 +100,7 @@ def _straight(p0: Sequence[float], p1: Sequence[float]) -> tuple[_Mapper, float]
     return mapper, length
 
 
-def _arc(
-    center: Sequence[float], radius: float, deg0: float, deg1: float
-) -> tuple[_Mapper, float]:
+def _arc(center: Sequence[float], radius: float, deg0: float, deg1: float) -> tuple[_Mapper, float]:
     """Map local (s, n) coordinates onto a circular arc (n is radial)."""
     th0, th1 = np.radians(deg0), np.radians(deg1)
     sign = np.sign(th1 - th0)
@@ -175,8 +171,7 @@ def _arrow(
     zorder: float = 4.0,
 ) -> None:
     """Straight arrow ``start -> end``, or an arrow along ``path``."""
-    kw = {"arrowstyle": style, "mutation_scale": scale, "lw": lw, "color": color,
-          "zorder": zorder}
+    kw = {"arrowstyle": style, "mutation_scale": scale, "lw": lw, "color": color, "zorder": zorder}
     if path is not None:
         patch = FancyArrowPatch(path=path, **kw)
     else:
@@ -234,11 +229,9 @@ def make_figure() -> Figure:
     # --- wing section, chord line and points A, B, G
     xw, yw = _naca00xx()
     ax.add_patch(
-        Polygon(np.column_stack([xw, yw]), closed=True, facecolor="0.9", edgecolor="k",
-                lw=1.4, zorder=2)
+        Polygon(np.column_stack([xw, yw]), closed=True, facecolor="0.9", edgecolor="k", lw=1.4, zorder=2)
     )
-    ax.plot([0.0, _CHORD], [0.0, 0.0], color="0.45", lw=0.6, ls=(0, (8, 2, 1.5, 2)),
-            zorder=3)
+    ax.plot([0.0, _CHORD], [0.0, 0.0], color="0.45", lw=0.6, ls=(0, (8, 2, 1.5, 2)), zorder=3)
     ax.add_patch(Circle((_X_A, 0.0), 0.045, color="k", zorder=6))
     _cg_symbol(ax, _X_G, 0.0)
     ax.text(_X_A + 0.07, -0.04, "A", ha="left", va="top", zorder=7, **_TEXT_KW)
@@ -250,8 +243,7 @@ def make_figure() -> Figure:
     _ground(ax, _X_B - 0.75, _X_B + 0.75, _Y_CEIL)
     _spring(ax, _straight((x_kz, _Y_CARRIAGE), (x_kz, _Y_CEIL)), n_peaks=7, amp=0.1)
     _dashpot(ax, _straight((x_cz, _Y_CEIL), (x_cz, _Y_CARRIAGE)))
-    ax.plot([x_kz, x_cz], [_Y_CARRIAGE, _Y_CARRIAGE], color="k", lw=2.0,
-            solid_capstyle="round")
+    ax.plot([x_kz, x_cz], [_Y_CARRIAGE, _Y_CARRIAGE], color="k", lw=2.0, solid_capstyle="round")
     y_mid = 0.5 * (_Y_CARRIAGE + _Y_CEIL)
     ax.text(x_kz - 0.2, y_mid + 0.02, "$K_z$", ha="right", va="bottom", **_TEXT_KW)
     ax.text(x_kz - 0.2, y_mid - 0.02, "$K_z^{NL}$", ha="right", va="top", **_TEXT_KW)
@@ -268,8 +260,7 @@ def make_figure() -> Figure:
     ax.plot([_X_B, _X_B], [_Y_CARRIAGE, 0.0], color="k", lw=2.0, zorder=4)
     _joint(ax, _X_B, y_top)
     deg_k, deg_c = 148.0, 32.0  # ends of the arcs, on the upper surface
-    _spring(ax, _arc((_X_B, 0.0), _R_TORSION, 90.0, deg_k), n_peaks=5, amp=0.09,
-            lead=0.1)
+    _spring(ax, _arc((_X_B, 0.0), _R_TORSION, 90.0, deg_k), n_peaks=5, amp=0.09, lead=0.1)
     _dashpot(ax, _arc((_X_B, 0.0), _R_TORSION, 90.0, deg_c), width=0.22)
     for deg in (deg_k, deg_c):  # short rigid stubs down to the wing surface
         xe = _X_B + _R_TORSION * np.cos(np.radians(deg))
@@ -277,8 +268,9 @@ def make_figure() -> Figure:
         ys = float(_half_thickness(xe))
         ax.plot([xe, xe], [ye, ys], color="k", lw=_LW)
         _joint(ax, xe, ys)
-    ax.add_patch(Circle((_X_B, 0.0), 0.065, facecolor="w", edgecolor="k", lw=1.2,
-                        zorder=6))  # pin at the elastic axis
+    ax.add_patch(
+        Circle((_X_B, 0.0), 0.065, facecolor="w", edgecolor="k", lw=1.2, zorder=6)
+    )  # pin at the elastic axis
     xk = _X_B + (_R_TORSION + 0.28) * np.cos(np.radians(130.0))
     yk = (_R_TORSION + 0.28) * np.sin(np.radians(130.0))
     ax.text(xk, yk + 0.02, r"$K_\varphi$", ha="right", va="bottom", **_TEXT_KW)
@@ -291,11 +283,15 @@ def make_figure() -> Figure:
     # passing behind the section
     r_phi = 1.62
     th = np.radians(np.linspace(199.0, 161.0, 40))
-    _arrow(ax, None, path=Path(np.column_stack([_X_B + r_phi * np.cos(th),
-                                                r_phi * np.sin(th)])), zorder=1.0)
-    ax.text(_X_B + r_phi * np.cos(np.radians(158.0)) - 0.08,
-            r_phi * np.sin(np.radians(158.0)) + 0.08, r"$\varphi$", ha="right",
-            va="bottom", **_TEXT_KW)
+    _arrow(ax, None, path=Path(np.column_stack([_X_B + r_phi * np.cos(th), r_phi * np.sin(th)])), zorder=1.0)
+    ax.text(
+        _X_B + r_phi * np.cos(np.radians(158.0)) - 0.08,
+        r_phi * np.sin(np.radians(158.0)) + 0.08,
+        r"$\varphi$",
+        ha="right",
+        va="bottom",
+        **_TEXT_KW,
+    )
 
     # --- dimensions e (A from B) and d (NES from B)
     _extension(ax, _X_A, 0.0, _Y_DIM - 0.12)
@@ -308,15 +304,21 @@ def make_figure() -> Figure:
     x_ky, x_cy = _X_NES - 0.3, _X_NES + 0.3
     ax.plot([_X_NES, _X_NES], [y_low, _Y_NES_BAR], color="k", lw=_LW)
     _joint(ax, _X_NES, y_low)
-    ax.plot([x_ky, x_cy], [_Y_NES_BAR, _Y_NES_BAR], color="k", lw=2.0,
-            solid_capstyle="round")
-    _spring(ax, _straight((x_ky, _Y_NES_BAR), (x_ky, _Y_NES_MASS)), n_peaks=5, amp=0.1,
-            lead=0.14)
+    ax.plot([x_ky, x_cy], [_Y_NES_BAR, _Y_NES_BAR], color="k", lw=2.0, solid_capstyle="round")
+    _spring(ax, _straight((x_ky, _Y_NES_BAR), (x_ky, _Y_NES_MASS)), n_peaks=5, amp=0.1, lead=0.14)
     _dashpot(ax, _straight((x_cy, _Y_NES_BAR), (x_cy, _Y_NES_MASS)), width=0.22)
-    ax.add_patch(Rectangle((_X_NES - 0.5, _Y_NES_MASS - _H_NES_MASS), 1.0, _H_NES_MASS,
-                           facecolor="#d6e4f2", edgecolor="k", lw=1.2, zorder=3))
-    ax.text(_X_NES, _Y_NES_MASS - 0.5 * _H_NES_MASS, "$m_y$", ha="center",
-            va="center", zorder=4, **_TEXT_KW)
+    ax.add_patch(
+        Rectangle(
+            (_X_NES - 0.5, _Y_NES_MASS - _H_NES_MASS),
+            1.0,
+            _H_NES_MASS,
+            facecolor="#d6e4f2",
+            edgecolor="k",
+            lw=1.2,
+            zorder=3,
+        )
+    )
+    ax.text(_X_NES, _Y_NES_MASS - 0.5 * _H_NES_MASS, "$m_y$", ha="center", va="center", zorder=4, **_TEXT_KW)
     y_nes_mid = 0.5 * (_Y_NES_BAR + _Y_NES_MASS)
     ax.text(x_ky - 0.2, y_nes_mid, "$K_y^{NL}$", ha="right", va="center", **_TEXT_KW)
     ax.text(x_cy + 0.22, y_nes_mid, "$C_y$", ha="left", va="center", **_TEXT_KW)
@@ -355,8 +357,7 @@ def main(out: str) -> None:
     fig = make_figure()
     fig.savefig(
         out,
-        metadata={"CreationDate": None, "ModDate": None, "Producer": None,
-                  "Creator": "nes-repro"},
+        metadata={"CreationDate": None, "ModDate": None, "Producer": None, "Creator": "nes-repro"},
     )
 
 

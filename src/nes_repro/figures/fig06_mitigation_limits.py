@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import xarray as xr
@@ -34,10 +34,10 @@ def make_figure(limits: xr.Dataset, sweeps: Sequence[xr.Dataset] = ()) -> Figure
             continue
         e = float(limits.eps[k])
         ax.plot(mu, limits.rho0_star, color=BLUE, lw=1.5, label=r"$\rho^*_0$ (zeroth order)")
-        ax.plot(mu, limits.rho_eps_U.isel(eps=k), color=GREEN, lw=1.8,
-                label=r"$\rho^U_\epsilon$ solved")
-        ax.plot(mu, limits.rho_eps_U_asym.isel(eps=k), color=ORANGE, lw=1.5,
-                label=r"$\rho^U_\epsilon$ asymptotic")
+        ax.plot(mu, limits.rho_eps_U.isel(eps=k), color=GREEN, lw=1.8, label=r"$\rho^U_\epsilon$ solved")
+        ax.plot(
+            mu, limits.rho_eps_U_asym.isel(eps=k), color=ORANGE, lw=1.5, label=r"$\rho^U_\epsilon$ asymptotic"
+        )
         lo_y = []
         for sw in sweeps:
             if not np.isclose(float(sw.attrs["eps"]), e):
@@ -47,8 +47,19 @@ def make_figure(limits: xr.Dataset, sweeps: Sequence[xr.Dataset] = ()) -> Figure
             y = sw.rho_limit.values
             lo, hi = sw.rho_lo.values, sw.rho_hi.values
             yerr = np.vstack([y - lo, hi - y])
-            ax.errorbar(sw.mu, y, yerr=yerr, fmt="o", ms=4 if full else 5, color=color,
-                        mfc=color, elinewidth=0.8, capsize=2, label=lab, zorder=4 if full else 3)
+            ax.errorbar(
+                sw.mu,
+                y,
+                yerr=yerr,
+                fmt="o",
+                ms=4 if full else 5,
+                color=color,
+                mfc=color,
+                elinewidth=0.8,
+                capsize=2,
+                label=lab,
+                zorder=4 if full else 3,
+            )
             lo_y.append(np.nanmin(lo))
         top = max(np.nanmax(limits.rho0_star), np.nanmax(limits.rho_eps_U.isel(eps=k)))
         bottom = min([0.0] + [v for v in lo_y if np.isfinite(v)])

@@ -20,12 +20,23 @@ def make_figure(od: xr.Dataset) -> Figure:
     fig = new_figure(5.2, 3.8)
     ax = fig.add_subplot()
     eps = od.eps.values
-    ax.plot(eps, np.full_like(eps, float(od.mu0_opt)), color=BLUE, lw=1.6,
-            label=r"$\mu^{opt}_0$ (eq. muopt0)")
-    ax.plot(eps, od.mu_eps_opt, color=GREEN, lw=1.8,
-            label=r"$\mu^{opt}_\epsilon$: max of solved $\rho^U_\epsilon$")
-    ax.plot(eps, od.mu_eps_opt_asym, color=ORANGE, lw=1.6,
-            label=r"$\mu^{opt}_\epsilon$ asymptotic (eq. muoptEpsAs)")
+    ax.plot(
+        eps, np.full_like(eps, float(od.mu0_opt)), color=BLUE, lw=1.6, label=r"$\mu^{opt}_0$ (eq. muopt0)"
+    )
+    ax.plot(
+        eps,
+        od.mu_eps_opt,
+        color=GREEN,
+        lw=1.8,
+        label=r"$\mu^{opt}_\epsilon$: max of solved $\rho^U_\epsilon$",
+    )
+    ax.plot(
+        eps,
+        od.mu_eps_opt_asym,
+        color=ORANGE,
+        lw=1.6,
+        label=r"$\mu^{opt}_\epsilon$ asymptotic (eq. muoptEpsAs)",
+    )
     ax.axhline(od.attrs["mu_max"], color="0.4", ls="--", lw=1, label=r"$1/\sqrt{3}$")
     ax.set_xlabel(r"$\epsilon$")
     ax.set_ylabel(r"$\mu^{opt}$")

@@ -4,7 +4,6 @@ Every bad input of the library raises :class:`ParameterError` (a ``ValueError``)
 one-line message that names the value; the command line turns it into exit status 2.
 """
 
-
 from __future__ import annotations
 
 import math

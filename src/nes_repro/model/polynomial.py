@@ -5,11 +5,10 @@
 in increasing powers, walking Python's ``ast`` (no ``eval``).
 """
 
-
 from __future__ import annotations
 
 import ast
-from typing import Mapping
+from collections.abc import Mapping
 
 import numpy as np
 
@@ -48,7 +47,9 @@ def _pmul(p: np.ndarray, q: np.ndarray) -> np.ndarray:
 
 
 def parse_polynomial(
-    expr: str, parameter: str, constants: Mapping[str, float] | None = None,
+    expr: str,
+    parameter: str,
+    constants: Mapping[str, float] | None = None,
     where: str = "expression",
 ) -> np.ndarray:
     """Expand an expression string into polynomial coefficients in increasing powers.

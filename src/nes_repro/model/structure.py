@@ -13,16 +13,19 @@ coupled system is eq:systprotec4::
     h'' + eta_h (h' - A x') + k_h (h - A x)^3 = 0,  B = m_h M^-1 B~.
 """
 
-
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Sequence
 
 import numpy as np
 
 from nes_repro.model.errors import ParameterError, check_nonnegative, check_positive
+
+#: Upper bound of the NES damping ``mu = eta_h / omega`` for which the critical manifold of the
+#: purely cubic NES has its two fold points (eq:rocond); a property of the NES alone.
+MU_MAX = 1.0 / math.sqrt(3.0)
 
 __all__ = [
     "PrimaryStructure",
@@ -88,9 +91,7 @@ class PrimaryStructure:
                 raise ParameterError(f"{label} needs at least one coefficient matrix")
             for c in coeffs:
                 if c.shape != (n, n):
-                    raise ParameterError(
-                        f"{label} coefficient has shape {c.shape}, expected {(n, n)}"
-                    )
+                    raise ParameterError(f"{label} coefficient has shape {c.shape}, expected {(n, n)}")
                 if not np.all(np.isfinite(c)):
                     raise ParameterError(f"{label} matrix has non-finite entries")
         object.__setattr__(self, "mass", m)
@@ -169,9 +170,7 @@ class NES:
 # --------------------------------------------------------------------------------------
 
 
-def mass_normalised_matrices(
-    primary: PrimaryStructure, sigma: float
-) -> tuple[np.ndarray, np.ndarray]:
+def mass_normalised_matrices(primary: PrimaryStructure, sigma: float) -> tuple[np.ndarray, np.ndarray]:
     """``C = M~^-1 C~(sigma)`` and ``K = M~^-1 K~(sigma)`` (eq:systprotec4)."""
     minv = np.linalg.inv(primary.mass)
     return minv @ primary.damping_matrix(sigma), minv @ primary.stiffness_matrix(sigma)
@@ -180,9 +179,7 @@ def mass_normalised_matrices(
 def coupling_vector(primary: PrimaryStructure, nes: NES) -> np.ndarray:
     """``B = m_h M~^-1 B~`` (eq:systprotec4)."""
     if nes.A.shape[0] != primary.n_dof:
-        raise ParameterError(
-            f"NES vectors have {nes.A.shape[0]} entries, primary has {primary.n_dof} DOFs"
-        )
+        raise ParameterError(f"NES vectors have {nes.A.shape[0]} entries, primary has {primary.n_dof} DOFs")
     return nes.mass * np.linalg.solve(primary.mass, nes.B_tilde)
 
 

@@ -1,11 +1,10 @@
-"""Structures given from Python: coefficient matrices, constant arrays or callables of sigma.
-"""
-
+"""Structures given from Python: coefficient matrices, constant arrays or callables of sigma."""
 
 from __future__ import annotations
 
 import math
-from typing import Any, Callable, Sequence, Union
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -23,7 +22,7 @@ __all__ = [
     "polynomial_from_callable",
 ]
 
-MatrixInput = Union[np.ndarray, Sequence[np.ndarray], Callable[[float], np.ndarray]]
+MatrixInput = np.ndarray | Sequence[np.ndarray] | Callable[[float], np.ndarray]
 
 
 # --------------------------------------------------------------------------------------
@@ -32,8 +31,12 @@ MatrixInput = Union[np.ndarray, Sequence[np.ndarray], Callable[[float], np.ndarr
 
 
 def polynomial_from_callable(
-    fn: Callable[[float], Any], n: int, sigma_range: tuple[float, float],
-    max_degree: int = 8, rtol: float = 1e-10, key: str = "matrix",
+    fn: Callable[[float], Any],
+    n: int,
+    sigma_range: tuple[float, float],
+    max_degree: int = 8,
+    rtol: float = 1e-10,
+    key: str = "matrix",
 ) -> tuple[np.ndarray, ...]:
     """Coefficient matrices of a matrix-valued polynomial given as a callable.
 
@@ -82,8 +85,9 @@ def polynomial_from_callable(
     )
 
 
-def _as_coeffs(value: MatrixInput, n: int, sigma_range: tuple[float, float], key: str,
-               max_degree: int) -> tuple[np.ndarray, ...]:
+def _as_coeffs(
+    value: MatrixInput, n: int, sigma_range: tuple[float, float], key: str, max_degree: int
+) -> tuple[np.ndarray, ...]:
     if callable(value):
         return polynomial_from_callable(value, n, sigma_range, max_degree, key=key)
     if isinstance(value, np.ndarray) and value.ndim == 2:
@@ -155,14 +159,19 @@ def structure_from_arrays(
     for key, coeffs in (("damping", C), ("stiffness", K)):
         for c in coeffs:
             if np.shape(c) != (n, n):
-                raise ParameterError(
-                    f"{key}: coefficient has shape {np.shape(c)}, expected {(n, n)}"
-                )
+                raise ParameterError(f"{key}: coefficient has shape {np.shape(c)}, expected {(n, n)}")
     if mu_range is not None:
         mu_range = check_mu_range(mu_range)
     primary = PrimaryStructure(
-        mass=m, damping=C, stiffness=K, cubic=cubic, parameter_name=parameter_name,
-        sigma_range=(lo, hi), dof_names=tuple(dof_names), name=name,
+        mass=m,
+        damping=C,
+        stiffness=K,
+        cubic=cubic,
+        parameter_name=parameter_name,
+        sigma_range=(lo, hi),
+        dof_names=tuple(dof_names),
+        name=name,
     )
-    return _make_spec(primary, A, B_tilde, m_h=m_h, xi_h=xi_h, mu_range=mu_range,
-                      description="", source="<python>")
+    return _make_spec(
+        primary, A, B_tilde, m_h=m_h, xi_h=xi_h, mu_range=mu_range, description="", source="<python>"
+    )

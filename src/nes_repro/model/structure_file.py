@@ -26,14 +26,14 @@ The same structure can be given directly from Python with :func:`structure_from_
 (coefficient matrices, constant arrays or callables ``sigma -> (N, N) array``).
 """
 
-
 from __future__ import annotations
 
 import math
 import os
 import re
+from collections.abc import Mapping, Sequence
 from importlib import resources
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import yaml
@@ -56,8 +56,7 @@ __all__ = [
 ]
 
 
-def _entry_coeffs(value: Any, parameter: str, consts: Mapping[str, float], where: str
-                  ) -> np.ndarray:
+def _entry_coeffs(value: Any, parameter: str, consts: Mapping[str, float], where: str) -> np.ndarray:
     if isinstance(value, bool):
         raise ParameterError(f"{where}: expected a number, got {value!r}")
     if isinstance(value, (int, float)):
@@ -73,18 +72,14 @@ def _entry_coeffs(value: Any, parameter: str, consts: Mapping[str, float], where
         out = []
         for k, c in enumerate(value):
             if isinstance(c, bool) or not isinstance(c, (int, float)):
-                raise ParameterError(
-                    f"{where}[{k}]: polynomial coefficients must be numbers, got {c!r}"
-                )
+                raise ParameterError(f"{where}[{k}]: polynomial coefficients must be numbers, got {c!r}")
             if not math.isfinite(float(c)):
                 raise ParameterError(f"{where}[{k}]: must be finite, got {c!r}")
             out.append(float(c))
         if len(out) - 1 > MAX_DEGREE:
             raise ParameterError(f"{where}: degree {len(out) - 1} exceeds {MAX_DEGREE}")
         return np.array(out)
-    raise ParameterError(
-        f"{where}: expected a number, a coefficient list or an expression, got {value!r}"
-    )
+    raise ParameterError(f"{where}: expected a number, a coefficient list or an expression, got {value!r}")
 
 
 def _constant(value: Any, parameter: str, consts: Mapping[str, float], where: str) -> float:
@@ -94,8 +89,9 @@ def _constant(value: Any, parameter: str, consts: Mapping[str, float], where: st
     return float(c[0])
 
 
-def _matrix_coeffs(rows: Any, n: int | None, parameter: str, consts: Mapping[str, float],
-                   key: str) -> tuple[np.ndarray, ...]:
+def _matrix_coeffs(
+    rows: Any, n: int | None, parameter: str, consts: Mapping[str, float], key: str
+) -> tuple[np.ndarray, ...]:
     """Coefficient matrices ``(C_0, ..., C_d)`` of a matrix given entry by entry."""
     if not isinstance(rows, (list, tuple)) or not rows:
         raise ParameterError(f"{key}: expected a list of rows, got {rows!r}")
@@ -108,12 +104,9 @@ def _matrix_coeffs(rows: Any, n: int | None, parameter: str, consts: Mapping[str
             raise ParameterError(f"{key}[{i}]: expected a row (list), got {row!r}")
         if len(row) != n_rows:
             raise ParameterError(
-                f"{key}[{i}]: row has {len(row)} entries, expected {n_rows} "
-                "(matrices are square)"
+                f"{key}[{i}]: row has {len(row)} entries, expected {n_rows} (matrices are square)"
             )
-        entries.append([
-            _entry_coeffs(v, parameter, consts, f"{key}[{i}][{j}]") for j, v in enumerate(row)
-        ])
+        entries.append([_entry_coeffs(v, parameter, consts, f"{key}[{i}][{j}]") for j, v in enumerate(row)])
     degree = max(c.size for row in entries for c in row) - 1
     out = np.zeros((degree + 1, n_rows, n_rows))
     for i, row in enumerate(entries):
@@ -189,8 +182,10 @@ def _schema_error_message(err) -> str:
     if v in ("minItems", "maxItems") and err.validator_value == 2 and where.endswith("range"):
         return f"{where}: expected [lo, hi], got {err.instance!r}"
     if v == "oneOf":
-        return (f"{where}: expected a number, a list of coefficients or an expression "
-                f"string, got {err.instance!r}")
+        return (
+            f"{where}: expected a number, a list of coefficients or an expression "
+            f"string, got {err.instance!r}"
+        )
     if v == "exclusiveMinimum":
         return f"{where}: must be > {err.validator_value}, got {err.instance!r}"
     if v == "pattern":
@@ -202,8 +197,9 @@ def _validate_schema(data: Any) -> None:
     import jsonschema
 
     validator = jsonschema.Draft202012Validator(structure_schema())
-    errors = sorted(validator.iter_errors(data),
-                    key=lambda e: (len(list(e.absolute_path)), str(list(e.absolute_path))))
+    errors = sorted(
+        validator.iter_errors(data), key=lambda e: (len(list(e.absolute_path)), str(list(e.absolute_path)))
+    )
     if errors:
         raise ParameterError(_schema_error_message(errors[0]))
 
@@ -249,8 +245,7 @@ def load_structure(path: str | os.PathLike[str]) -> StructureSpec:
         raise ParameterError(f"{path}: {err}") from None
 
 
-def parse_structure(data: Any, source: str = "<dict>", default_name: str = "structure"
-                    ) -> StructureSpec:
+def parse_structure(data: Any, source: str = "<dict>", default_name: str = "structure") -> StructureSpec:
     """Validate and convert the parsed content of a structure file.
 
     Parameters
@@ -306,21 +301,29 @@ def parse_structure(data: Any, source: str = "<dict>", default_name: str = "stru
         vec = nes[key]
         if len(vec) != n:
             raise ParameterError(f"nes.{key}: has {len(vec)} entries, expected {n} (N from mass)")
-        vecs[key] = np.array(
-            [_constant(v, pname, consts, f"nes.{key}[{i}]") for i, v in enumerate(vec)]
-        )
+        vecs[key] = np.array([_constant(v, pname, consts, f"nes.{key}[{i}]") for i, v in enumerate(vec)])
     mu_range = None
     if "mu_range" in nes:
         mu_range = check_mu_range(nes["mu_range"], "nes.mu_range")
     spec = dict(
-        mass=mass, damping=damping, stiffness=stiffness, cubic=cubic,
-        parameter_name=pname, sigma_range=(lo, hi), dof_names=dofs,
+        mass=mass,
+        damping=damping,
+        stiffness=stiffness,
+        cubic=cubic,
+        parameter_name=pname,
+        sigma_range=(lo, hi),
+        dof_names=dofs,
         name=str(data.get("name", default_name)),
     )
     primary = PrimaryStructure(**spec)
     return _make_spec(
-        primary, vecs["A"], vecs["B_tilde"], m_h=float(nes.get("m_h", 1.0)),
-        xi_h=float(nes.get("xi_h", 1.0)), mu_range=mu_range,
-        description=str(data.get("description", "")).strip(), source=source,
+        primary,
+        vecs["A"],
+        vecs["B_tilde"],
+        m_h=float(nes.get("m_h", 1.0)),
+        xi_h=float(nes.get("xi_h", 1.0)),
+        mu_range=mu_range,
+        description=str(data.get("description", "")).strip(),
+        source=source,
         constants=consts,
     )

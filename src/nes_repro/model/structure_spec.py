@@ -1,19 +1,18 @@
-"""The result type of structure files: :class:`StructureSpec` (primary structure + NES attachment).
-"""
-
+"""The result type of structure files: :class:`StructureSpec` (primary structure + NES attachment)."""
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from types import MappingProxyType
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.polynomial import _trim
-from nes_repro.model.structure import NES, PrimaryStructure
+from nes_repro.model.structure import MU_MAX, NES, PrimaryStructure
 
 __all__ = [
     "StructureSpec",
@@ -71,8 +70,7 @@ class StructureSpec:
         """Name of the structure (``primary.name``)."""
         return self.primary.name
 
-    def nes(self, eps: float, damping: float, m_h: float | None = None,
-            xi_h: float | None = None) -> NES:
+    def nes(self, eps: float, damping: float, m_h: float | None = None, xi_h: float | None = None) -> NES:
         """The NES with this attachment.
 
         Parameters
@@ -121,8 +119,6 @@ def check_mu_range(value: Any, name: str = "mu_range") -> tuple[float, float]:
     ParameterError
         Naming ``name`` and the value.
     """
-    from nes_repro.theory.zeroth_order import MU_MAX
-
     try:
         lo, hi = (float(v) for v in value)
     except (TypeError, ValueError):
@@ -135,9 +131,18 @@ def check_mu_range(value: Any, name: str = "mu_range") -> tuple[float, float]:
     return lo, hi
 
 
-def _make_spec(primary: PrimaryStructure, A: Any, B_tilde: Any, *, m_h: float, xi_h: float,
-               mu_range: tuple[float, float] | None, description: str, source: str,
-               constants: Mapping[str, float] | None = None) -> StructureSpec:
+def _make_spec(
+    primary: PrimaryStructure,
+    A: Any,
+    B_tilde: Any,
+    *,
+    m_h: float,
+    xi_h: float,
+    mu_range: tuple[float, float] | None,
+    description: str,
+    source: str,
+    constants: Mapping[str, float] | None = None,
+) -> StructureSpec:
     n = primary.n_dof
     vecs = []
     for key, v in (("A", A), ("B_tilde", B_tilde)):
@@ -155,8 +160,14 @@ def _make_spec(primary: PrimaryStructure, A: Any, B_tilde: Any, *, m_h: float, x
     if primary.cubic is not None and not np.all(np.isfinite(primary.cubic)):
         raise ParameterError("cubic: has non-finite entries")
     return StructureSpec(
-        primary=primary, A=vecs[0], B_tilde=vecs[1], m_h=float(m_h), xi_h=float(xi_h),
-        mu_range=mu_range, description=description, source=source,
+        primary=primary,
+        A=vecs[0],
+        B_tilde=vecs[1],
+        m_h=float(m_h),
+        xi_h=float(xi_h),
+        mu_range=mu_range,
+        description=description,
+        source=source,
         constants=dict(constants or {}),
     )
 
@@ -186,8 +197,7 @@ def structure_to_dict(spec: StructureSpec) -> dict[str, Any]:
         "mass": [[float(x) for x in row] for row in p.mass],
         "damping": mat(p.damping),
         "stiffness": mat(p.stiffness),
-        "nes": {"A": spec.A.tolist(), "B_tilde": spec.B_tilde.tolist(),
-                "m_h": spec.m_h, "xi_h": spec.xi_h},
+        "nes": {"A": spec.A.tolist(), "B_tilde": spec.B_tilde.tolist(), "m_h": spec.m_h, "xi_h": spec.xi_h},
     }
     if spec.description:
         d["description"] = spec.description

@@ -4,7 +4,6 @@ One instance of the generic :class:`~nes_repro.model.structure.PrimaryStructure`
 coupling convention of the pitch equation is discussed in docs/errata.md (E1).
 """
 
-
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -60,9 +59,7 @@ class WingParameters:
         _finite("s_phi", self.s_phi)
         _finite("eta", self.eta)
         if self.s_phi**2 >= self.r_phi**2:
-            raise ParameterError(
-                f"mass matrix not positive definite: s_phi^2={self.s_phi**2} >= r_phi^2"
-            )
+            raise ParameterError(f"mass matrix not positive definite: s_phi^2={self.s_phi**2} >= r_phi^2")
 
 
 def wing_primary(params: WingParameters | None = None) -> PrimaryStructure:
@@ -125,9 +122,7 @@ def wing_nes(
         Sign of the NES force in the pitch equation, see :data:`COUPLING_CONVENTIONS`.
     """
     if coupling not in COUPLING_CONVENTIONS:
-        raise ParameterError(
-            f"coupling must be one of {COUPLING_CONVENTIONS}, got {coupling!r}"
-        )
+        raise ParameterError(f"coupling must be one of {COUPLING_CONVENTIONS}, got {coupling!r}")
     d = _finite("delta", delta)
     A = np.array([1.0, -d])
     B = np.array([1.0, -d]) if coupling == "lagrangian" else np.array([1.0, d])

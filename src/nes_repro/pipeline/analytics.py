@@ -6,7 +6,6 @@ they implement.  Provenance attrs (package version, git commit, config) are adde
 :func:`nes_repro.pipeline.io.write_dataset`.
 """
 
-
 from __future__ import annotations
 
 import math
@@ -85,8 +84,9 @@ def reduction_dataset(red: ModalReduction) -> xr.Dataset:
     return ds
 
 
-def critical_manifold_dataset(mu: float, alpha: float, n_s: int = 600,
-                              s_max_factor: float = 1.35) -> xr.Dataset:
+def critical_manifold_dataset(
+    mu: float, alpha: float, n_s: int = 600, s_max_factor: float = 1.35
+) -> xr.Dataset:
     """``H(s)`` with its attracting mask and the points s^LF, s^RF, s^D, s^U (Fig. 1).
 
     ``s`` runs over ``[0, s_max_factor * s^U]``.
@@ -96,8 +96,11 @@ def critical_manifold_dataset(mu: float, alpha: float, n_s: int = 600,
     ds = xr.Dataset(
         {
             "r": _var(critical_manifold(s, mu, alpha), ("s",), "1", "r = H(s)", "eq:RealCMa"),
-            "attracting": xr.Variable(("s",), is_attracting(s, mu, alpha).astype("i1"),
-                                      attrs={"long_name": "1 where d_s H > 0 (attracting)"}),
+            "attracting": xr.Variable(
+                ("s",),
+                is_attracting(s, mu, alpha).astype("i1"),
+                attrs={"long_name": "1 where d_s H > 0 (attracting)"},
+            ),
         },
         coords={"s": _var(s, ("s",), "1", "NES amplitude s")},
     )
@@ -107,8 +110,7 @@ def critical_manifold_dataset(mu: float, alpha: float, n_s: int = 600,
     return ds
 
 
-def airy_law_dataset(red: ModalReduction, rho: float, n_r: int = 800,
-                     r_span: float = 0.12) -> xr.Dataset:
+def airy_law_dataset(red: ModalReduction, rho: float, n_r: int = 800, r_span: float = 0.12) -> xr.Dataset:
     """Scaling law ``s*(r)`` near the left fold (eq:srAi1) and r^LF, r^0, r^inf (Fig. 5a)."""
     fs = fold_scaling(rho, red.a, red.b, red.mu, red.alpha, red.eps)
     if not math.isfinite(fs.Kinf):
@@ -124,8 +126,9 @@ def airy_law_dataset(red: ModalReduction, rho: float, n_r: int = 800,
     return ds
 
 
-def analytic_limits_dataset(a: complex, b: complex, alpha: float, eps_values,
-                            n_mu: int = 200, mu_margin: float = 1e-3) -> xr.Dataset:
+def analytic_limits_dataset(
+    a: complex, b: complex, alpha: float, eps_values, n_mu: int = 200, mu_margin: float = 1e-3
+) -> xr.Dataset:
     """Predicted mitigation limits against (eps, mu) (Fig. 6 lines).
 
     Variables: ``rho0_star`` (eq:laidNES), ``rho_eps_U`` (solved eq:defNewrhoml),
@@ -158,8 +161,14 @@ def analytic_limits_dataset(a: complex, b: complex, alpha: float, eps_values,
     return ds
 
 
-def theta_rho_dataset(primary: PrimaryStructure, omega: float, sigma_hopf: float,
-                      eps_values, rho_max: float = 4.0, n_rho: int = 200) -> xr.Dataset:
+def theta_rho_dataset(
+    primary: PrimaryStructure,
+    omega: float,
+    sigma_hopf: float,
+    eps_values,
+    rho_max: float = 4.0,
+    n_rho: int = 200,
+) -> xr.Dataset:
     """Physical parameter against rho (Fig. 7): ``sigma(rho)`` for each eps (eq:rhodef)."""
     from nes_repro.theory.reduction import sigma_of_rho
 
@@ -174,9 +183,7 @@ def theta_rho_dataset(primary: PrimaryStructure, omega: float, sigma_hopf: float
 
     sig = np.array([[inv(r, e) for r in rhos] for e in eps_values])
     if np.isnan(sig[-1, -1]):
-        raise ParameterError(
-            f"rho_max={rho_max} is not reached for eps={eps_values[-1]}: lower rho_max"
-        )
+        raise ParameterError(f"rho_max={rho_max} is not reached for eps={eps_values[-1]}: lower rho_max")
     # consistency: rho(sigma(rho)) = rho
     back = growth_rate(primary, float(sig[-1, -1])) / (eps_values[-1] * omega)
     if not math.isclose(back, rhos[-1], rel_tol=1e-8, abs_tol=1e-10):
@@ -191,22 +198,27 @@ def theta_rho_dataset(primary: PrimaryStructure, omega: float, sigma_hopf: float
     )
 
 
-def optimal_damping_dataset(a: complex, b: complex, alpha: float, eps_values,
-                            mu_margin: float = 1e-3, n_grid: int = 60) -> xr.Dataset:
+def optimal_damping_dataset(
+    a: complex, b: complex, alpha: float, eps_values, mu_margin: float = 1e-3, n_grid: int = 60
+) -> xr.Dataset:
     """Optimal NES damping against eps (Fig. 8): mu^opt_0, numeric mu^opt_eps, eq:muoptEpsAs."""
     eps_values = np.asarray(eps_values, dtype=float)
-    num = np.array([mu_eps_opt(a, b, alpha, e, mu_margin=mu_margin, n_grid=n_grid)
-                    for e in eps_values])
+    num = np.array([mu_eps_opt(a, b, alpha, e, mu_margin=mu_margin, n_grid=n_grid) for e in eps_values])
     asym = np.array([mu_eps_opt_asymptotic(a, b, alpha, e) for e in eps_values])
     return xr.Dataset(
         {
             "mu0_opt": _var(mu0_opt(a, b), (), "1", "mu^opt_0", "eq:muopt0"),
-            "mu_eps_opt": _var(num, ("eps",), "1", "numeric maximiser of rho^U_eps",
-                               "eq:defNewrhoml, eq:drho1"),
-            "mu_eps_opt_asym": _var(asym, ("eps",), "1", "asymptotic mu^opt_eps",
-                                    "eq:muoptEpsAs (sign corrected)"),
-            "at_boundary": xr.Variable(("eps",), (num >= (1 - 1.5 * mu_margin) * MU_MAX).astype("i1"),
-                                       attrs={"long_name": "1 where rho^U_eps has no interior maximum"}),
+            "mu_eps_opt": _var(
+                num, ("eps",), "1", "numeric maximiser of rho^U_eps", "eq:defNewrhoml, eq:drho1"
+            ),
+            "mu_eps_opt_asym": _var(
+                asym, ("eps",), "1", "asymptotic mu^opt_eps", "eq:muoptEpsAs (sign corrected)"
+            ),
+            "at_boundary": xr.Variable(
+                ("eps",),
+                (num >= (1 - 1.5 * mu_margin) * MU_MAX).astype("i1"),
+                attrs={"long_name": "1 where rho^U_eps has no interior maximum"},
+            ),
         },
         coords={"eps": _var(eps_values, ("eps",), "1", "small parameter eps")},
         attrs={"alpha": alpha, "mu_margin": mu_margin, "mu_max": MU_MAX},

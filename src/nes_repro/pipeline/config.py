@@ -4,14 +4,14 @@ The library never imports Snakemake; ``workflow/scripts/*.py`` parse the snakema
 and call these helpers.  Everything here is a plain function of the config dict.
 """
 
-
 from __future__ import annotations
 
 import contextlib
 import json
 import logging
 import sys
-from typing import Any, Iterator
+from collections.abc import Iterator
+from typing import Any
 
 import xarray as xr
 
@@ -34,17 +34,27 @@ def wing_from_config(cfg: dict[str, Any], xi_x: float = 0.0, xi_phi: float = 0.0
     return wing_primary(WingParameters(**cfg["wing"], xi_x=xi_x, xi_phi=xi_phi))
 
 
-def nes_from_config(cfg: dict[str, Any], eps: float, zeta_h: float,
-                    xi_h: float | None = None) -> NES:
+def nes_from_config(cfg: dict[str, Any], eps: float, zeta_h: float, xi_h: float | None = None) -> NES:
     """The NES of ``cfg["nes"]`` (eq:NESpar) with the given eps and zeta_h."""
     n = cfg["nes"]
-    return wing_nes(eps, zeta_h, xi_h=n["xi_h"] if xi_h is None else xi_h, m_h=n["m_h"],
-                    delta=n["delta"], coupling=n["coupling"])
+    return wing_nes(
+        eps,
+        zeta_h,
+        xi_h=n["xi_h"] if xi_h is None else xi_h,
+        m_h=n["m_h"],
+        delta=n["delta"],
+        coupling=n["coupling"],
+    )
 
 
-def reduction_from_config(cfg: dict[str, Any], eps: float, zeta_h: float,
-                          xi_h: float | None = None, xi_x: float = 0.0,
-                          xi_phi: float = 0.0) -> ModalReduction:
+def reduction_from_config(
+    cfg: dict[str, Any],
+    eps: float,
+    zeta_h: float,
+    xi_h: float | None = None,
+    xi_x: float = 0.0,
+    xi_phi: float = 0.0,
+) -> ModalReduction:
     """Wing + NES of the config reduced at its Hopf point."""
     primary = wing_from_config(cfg, xi_x, xi_phi)
     return reduce_system(primary, nes_from_config(cfg, eps, zeta_h, xi_h), hopf_point(primary))
@@ -58,8 +68,9 @@ def model_coefficients(model: xr.Dataset, cfg: dict[str, Any]) -> tuple[complex,
     return a, b, omega, cfg["nes"]["xi_h"] / omega**2
 
 
-def write_with_provenance(ds: xr.Dataset, path: str, cfg: dict[str, Any],
-                          section: str | None = None, equation: str | None = None) -> None:
+def write_with_provenance(
+    ds: xr.Dataset, path: str, cfg: dict[str, Any], section: str | None = None, equation: str | None = None
+) -> None:
     """Attach the config (as JSON) and write ``ds`` atomically to netCDF.
 
     Parameters

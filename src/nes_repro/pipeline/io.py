@@ -17,15 +17,15 @@ types, ``None``, booleans) are serialised to JSON strings; :func:`read_dataset` 
 the JSON attributes listed in :data:`JSON_ATTRS` back into Python objects.
 """
 
-
 from __future__ import annotations
 
 import json
 import math
 import os
-from datetime import datetime, timezone
+from collections.abc import Mapping
+from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 import xarray as xr
@@ -176,7 +176,7 @@ def write_dataset(
     attrs.setdefault("equation", "unspecified")
     attrs["nes_repro_version"] = __version__
     attrs["git_commit"] = git_commit() or "unknown"
-    attrs["created"] = datetime.now(timezone.utc).isoformat(timespec="seconds")
+    attrs["created"] = datetime.now(UTC).isoformat(timespec="seconds")
     out.attrs = {k: _attr_value(v) for k, v in attrs.items()}
     units = dict(units or {})
     for name in list(out.data_vars) + list(out.coords):

@@ -4,11 +4,10 @@ Thin builders over the engine (:mod:`nes_repro.simulate.integrate`, :mod:`nes_re
 :mod:`nes_repro.simulate.limits`, :mod:`nes_repro.simulate.jumps`) returning self-describing datasets.
 """
 
-
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import xarray as xr
@@ -35,8 +34,9 @@ __all__ = [
 ]
 
 
-def normal_form_dataset(eps_hat: float, q0: float, v0: float, v_end: float,
-                        dt: float = 0.01, n_law: int = 800) -> xr.Dataset:
+def normal_form_dataset(
+    eps_hat: float, q0: float, v0: float, v_end: float, dt: float = 0.01, n_law: int = 800
+) -> xr.Dataset:
     """Integrate eq:slowRealSlow3 from ``(q0, v0)`` up to ``v_end`` and the Airy law (Fig. 2).
 
     The run stops early when ``|q|`` exceeds 50 (the trajectory has left to infinity
@@ -45,8 +45,15 @@ def normal_form_dataset(eps_hat: float, q0: float, v0: float, v_end: float,
     if not v_end > v0:
         raise ParameterError(f"v_end={v_end} must exceed v0={v0}")
     sys_ = NormalFormSystem(eps_hat)
-    res = simulate(sys_, sys_.initial_state(q0, v0), t_end=v_end - v0, dt=dt,
-                   sample_dt=(v_end - v0) / 4000, bound=50.0, time="slow")
+    res = simulate(
+        sys_,
+        sys_.initial_state(q0, v0),
+        t_end=v_end - v0,
+        dt=dt,
+        sample_dt=(v_end - v0) / 4000,
+        bound=50.0,
+        time="slow",
+    )
     run = res.run(0)
     q, v = run["y"][:, 0], run["y"][:, 1]
     v_sing = normal_form_reference(eps_hat, [])["v_sing"]
@@ -58,13 +65,27 @@ def normal_form_dataset(eps_hat: float, q0: float, v0: float, v_end: float,
             "q_star": _v(law["q_star"], ("v_law",), "1", "q_a*(v), Airy law", "eq:q1vAi1"),
         },
         coords={"v": _v(v, ("v",), "1", "v"), "v_law": _v(v_law, ("v_law",), "1", "v")},
-        attrs={"eps_hat": eps_hat, "q0": q0, "v0": v0, "dt": dt, "v_zero": law["v_zero"],
-               "v_sing": law["v_sing"], "status": int(res.status[0])},
+        attrs={
+            "eps_hat": eps_hat,
+            "q0": q0,
+            "v0": v0,
+            "dt": dt,
+            "v_zero": law["v_zero"],
+            "v_sing": law["v_sing"],
+            "status": int(res.status[0]),
+        },
     )
 
 
-def regimes_dataset(primary: PrimaryStructure, nes: NES, thetas: Sequence[float],
-                    t_end: float, dt: float, x0: float, n_out: int = 6000) -> xr.Dataset:
+def regimes_dataset(
+    primary: PrimaryStructure,
+    nes: NES,
+    thetas: Sequence[float],
+    t_end: float,
+    dt: float,
+    x0: float,
+    n_out: int = 6000,
+) -> xr.Dataset:
     """Full-order runs with and without the NES and their regimes (Fig. 4).
 
     Each run starts from heave ``x(0) = x0`` (rescaled), everything else at rest, and is
@@ -98,20 +119,39 @@ def regimes_dataset(primary: PrimaryStructure, nes: NES, thetas: Sequence[float]
         {
             "x_nes": _v(x_nes, ("theta", "t"), "1", "heave x with NES", "eq:airfiolnodim"),
             "x_bare": _v(x_bare, ("theta", "t"), "1", "heave x without NES", "eq:airfiolnodim"),
-            "regime": xr.Variable(("theta",), np.array(regimes, dtype=object),
-                                  attrs={"long_name": "detected regime (nes_repro.simulate.regimes)"}),
+            "regime": xr.Variable(
+                ("theta",),
+                np.array(regimes, dtype=object),
+                attrs={"long_name": "detected regime (nes_repro.simulate.regimes)"},
+            ),
             "regime_detail": xr.Variable(("theta",), np.array(details, dtype=object)),
         },
-        coords={"theta": _v(thetas, ("theta",), "1", "reduced flow speed Theta"),
-                "t": _v(t, ("t",), "1", "dimensionless wing time")},
-        attrs={"eps": nes.eps, "zeta_h": nes.damping, "xi_h": nes.stiffness,
-               "dt": dt, "t_end": t_end, "x0": x0},
+        coords={
+            "theta": _v(thetas, ("theta",), "1", "reduced flow speed Theta"),
+            "t": _v(t, ("t",), "1", "dimensionless wing time"),
+        },
+        attrs={
+            "eps": nes.eps,
+            "zeta_h": nes.damping,
+            "xi_h": nes.stiffness,
+            "dt": dt,
+            "t_end": t_end,
+            "x0": x0,
+        },
     )
 
 
-def slow_flow_trajectory_dataset(red: ModalReduction, rho: float, s0: float, r0: float,
-                                 delta0: float, tau_end: float, dt: float,
-                                 variant: str = "radial", n_out: int = 20000) -> xr.Dataset:
+def slow_flow_trajectory_dataset(
+    red: ModalReduction,
+    rho: float,
+    s0: float,
+    r0: float,
+    delta0: float,
+    tau_end: float,
+    dt: float,
+    variant: str = "radial",
+    n_out: int = 20000,
+) -> xr.Dataset:
     """eq:slowRealSlow2 from ``(s, r, Delta) = (s0, r0, delta0)`` and its jumps (Fig. 5).
 
     Attributes record the first landing on the left branch, the first jump and the
@@ -119,8 +159,9 @@ def slow_flow_trajectory_dataset(red: ModalReduction, rho: float, s0: float, r0:
     :func:`nes_repro.simulate.jumps.detect_jumps`.
     """
     sf = SlowFlowSystem.from_reduction(red, rho, variant=variant)
-    res = simulate(sf, sf.initial_state(r0, s0, delta0), t_end=tau_end, dt=dt,
-                   sample_dt=tau_end / n_out, time="slow")
+    res = simulate(
+        sf, sf.initial_state(r0, s0, delta0), t_end=tau_end, dt=dt, sample_dt=tau_end / n_out, time="slow"
+    )
     run = res.run(0)
     tau, r, s = run["tau"], np.abs(run["r"]), run["s"]
     jumps = detect_jumps(tau, r, s, red.mu, red.alpha)
@@ -139,16 +180,32 @@ def slow_flow_trajectory_dataset(red: ModalReduction, rho: float, s0: float, r0:
             "tau_jump": _v([j.tau_jump for j in jumps], ("jump",), "1", "slow time of the jump"),
         },
         coords={"tau": _v(tau, ("tau",), "1", "slow time tau = eps T")},
-        attrs={"rho": rho, "mu": red.mu, "alpha": red.alpha, "eps": red.eps, "variant": variant,
-               "dt": dt, "s0": s0, "r0": r0, "delta0": delta0,
-               "tau_first_landing_left": float(tau[i_land]),
-               "tau_first_jump": first.tau_jump, "r_land_first": first.r_land,
-               "tau_cycle_end": float(jumps[1].tau_jump if len(jumps) > 1 else tau[-1])},
+        attrs={
+            "rho": rho,
+            "mu": red.mu,
+            "alpha": red.alpha,
+            "eps": red.eps,
+            "variant": variant,
+            "dt": dt,
+            "s0": s0,
+            "r0": r0,
+            "delta0": delta0,
+            "tau_first_landing_left": float(tau[i_land]),
+            "tau_first_jump": first.tau_jump,
+            "r_land_first": first.r_land,
+            "tau_cycle_end": float(jumps[1].tau_jump if len(jumps) > 1 else tau[-1]),
+        },
     )
 
 
-def limit_sweep_dataset(system: str, primary: PrimaryStructure, nes_for_mu, mus: Sequence[float],
-                        settings: LimitSettings, progress: bool | None = None) -> xr.Dataset:
+def limit_sweep_dataset(
+    system: str,
+    primary: PrimaryStructure,
+    nes_for_mu,
+    mus: Sequence[float],
+    settings: LimitSettings,
+    progress: bool | None = None,
+) -> xr.Dataset:
     """Numerical mitigation limits over mu for one (system, eps) chunk (Fig. 6 dots).
 
     Parameters
@@ -163,8 +220,7 @@ def limit_sweep_dataset(system: str, primary: PrimaryStructure, nes_for_mu, mus:
     rows = []
     for m in mus:
         nes, red = nes_for_mu(float(m))
-        rows.append(mitigation_limit(system, primary, nes, settings, reduction=red,
-                                     progress=progress))
+        rows.append(mitigation_limit(system, primary, nes, settings, reduction=red, progress=progress))
     mus = np.asarray(mus, dtype=float)
     f = lambda name: np.array([getattr(r, name) for r in rows], dtype=float)  # noqa: E731
     # LimitResult.band = (lowest harmful, highest harmless); the uncertain band is
@@ -184,13 +240,17 @@ def limit_sweep_dataset(system: str, primary: PrimaryStructure, nes_for_mu, mus:
             "wall_s": _v(f("wall_s"), ("mu",), "s", "wall time of the search"),
         },
         coords={"mu": _v(mus, ("mu",), "1", "NES damping mu", "eq:parammualp")},
-        attrs={"system": system, "eps": float(rows[0].eps) if rows else math.nan,
-               "search": {k: getattr(settings, k) for k in settings.__dataclass_fields__}},
+        attrs={
+            "system": system,
+            "eps": float(rows[0].eps) if rows else math.nan,
+            "search": {k: getattr(settings, k) for k in settings.__dataclass_fields__},
+        },
     )
 
 
-def jump_scaling_dataset(red: ModalReduction, rho: float, eps_values: Sequence[float],
-                         **kwargs) -> xr.Dataset:
+def jump_scaling_dataset(
+    red: ModalReduction, rho: float, eps_values: Sequence[float], **kwargs
+) -> xr.Dataset:
     """First-jump positions over eps and the fitted exponents (the eps^(2/3) law)."""
     js = measure_jump_scaling(red.a, red.b, red.mu, red.alpha, rho, eps_values, **kwargs)
     return xr.Dataset(
@@ -202,7 +262,14 @@ def jump_scaling_dataset(red: ModalReduction, rho: float, eps_values: Sequence[f
             "rinf_pred": _v(js.rinf_pred, ("eps",), "1", "r^inf (Airy law)", "eq:rinfty"),
         },
         coords={"eps": _v(js.eps, ("eps",), "1", "small parameter eps")},
-        attrs={"r_LF": js.r_LF, "rho": rho, "mu": red.mu, "alpha": red.alpha,
-               "exponent_jump": js.fit_jump.exponent, "exponent_mid": js.fit_mid.exponent,
-               "variant": js.variant, "dt": js.dt},
+        attrs={
+            "r_LF": js.r_LF,
+            "rho": rho,
+            "mu": red.mu,
+            "alpha": red.alpha,
+            "exponent_jump": js.fit_jump.exponent,
+            "exponent_mid": js.fit_mid.exponent,
+            "variant": js.variant,
+            "dt": js.dt,
+        },
     )

@@ -3,12 +3,10 @@ optionally with the primary's cubic stiffnesses and optionally without the NES, 
 for the compiled kernel of :mod:`nes_repro.simulate.rhs`.
 """
 
-
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Union
 
 import numpy as np
 
@@ -143,7 +141,7 @@ class FullOrderSystem:
         reduction: ModalReduction | None = None,
         with_nes: bool = True,
         nonlinear: bool | None = None,
-    ) -> "FullOrderSystem":
+    ) -> FullOrderSystem:
         """Build the rescaled system at ``sigma`` from the model layer.
 
         Parameters
@@ -292,4 +290,4 @@ def full_order_system(
     return FullOrderSystem.from_model(primary, nes, sigma, reduction, with_nes, nonlinear)
 
 
-System = Union[SlowFlowSystem, NormalFormSystem, FullOrderSystem]
+System = SlowFlowSystem | NormalFormSystem | FullOrderSystem

@@ -4,12 +4,11 @@ The compiled kernel is :func:`nes_repro.simulate.rk4._rk4_batch`; this module ch
 inputs, sizes the output arrays and wraps the results.
 """
 
-
 from __future__ import annotations
 
 import time as _time
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 
@@ -194,14 +193,40 @@ def integrate_batch(
     r_max = np.zeros(nb)
     t0 = _time.perf_counter()
     _rk4_batch(
-        int(kind), params, proj, y0, dt, n_steps, decim, bound,
-        out_t, out_y, out_amp, out_env, out_peak, status, t_stop, n_valid, r_max,
+        int(kind),
+        params,
+        proj,
+        y0,
+        dt,
+        n_steps,
+        decim,
+        bound,
+        out_t,
+        out_y,
+        out_amp,
+        out_env,
+        out_peak,
+        status,
+        t_stop,
+        n_valid,
+        r_max,
     )
     wall = _time.perf_counter() - t0
     return BatchResult(
-        t=out_t, y=out_y, amp=out_amp, env=out_env, peak=out_peak, status=status,
-        t_stop=t_stop, n_valid=n_valid, r_max=r_max, dt=dt, bound=bound,
-        slow_time_factor=stf, wall_s=wall, kind=int(kind),
+        t=out_t,
+        y=out_y,
+        amp=out_amp,
+        env=out_env,
+        peak=out_peak,
+        status=status,
+        t_stop=t_stop,
+        n_valid=n_valid,
+        r_max=r_max,
+        dt=dt,
+        bound=bound,
+        slow_time_factor=stf,
+        wall_s=wall,
+        kind=int(kind),
     )
 
 
@@ -284,9 +309,7 @@ def simulate(
         decim = np.maximum(1, np.round(sdt * conv / dt)).astype(np.int64)
     params = np.array([s.param_vector() for s in systems])
     proj = np.array([s.projections() for s in systems])
-    res = integrate_batch(
-        systems[0].kind, params, proj, y0, dt, n_steps, decim, bound, stf
-    )
+    res = integrate_batch(systems[0].kind, params, proj, y0, dt, n_steps, decim, bound, stf)
     if raise_on_nonfinite and np.any(res.status == NONFINITE):
         b = int(np.flatnonzero(res.status == NONFINITE)[0])
         raise IntegrationError(

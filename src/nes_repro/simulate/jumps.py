@@ -26,12 +26,11 @@ All crossings are located by linear interpolation between samples.  The exponent
 fit in log-log coordinates (:func:`fit_power_law`).
 """
 
-
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 
@@ -68,9 +67,7 @@ def _cross(t: np.ndarray, x: np.ndarray, g: np.ndarray, i: int) -> tuple[float, 
     return t[i] + w * (t[i + 1] - t[i]), x[i] + w * (x[i + 1] - x[i])
 
 
-def detect_jumps(
-    tau: np.ndarray, r: np.ndarray, s: np.ndarray, mu: float, alpha: float
-) -> list[JumpEvent]:
+def detect_jumps(tau: np.ndarray, r: np.ndarray, s: np.ndarray, mu: float, alpha: float) -> list[JumpEvent]:
     """All left-to-right jumps of a slow-flow trajectory (see the module docstring).
 
     Parameters
@@ -280,9 +277,18 @@ def measure_jump_scaling(
     rj, rm, rd = np.array(rj), np.array(rm), np.array(rd)
     r_LF = fp["r_LF"]
     return JumpScaling(
-        eps=eps_values, r_jump=rj, r_mid=rm, r_land=rd, r_LF=r_LF,
-        r0_pred=np.array(p0), rinf_pred=np.array(pinf),
+        eps=eps_values,
+        r_jump=rj,
+        r_mid=rm,
+        r_land=rd,
+        r_LF=r_LF,
+        r0_pred=np.array(p0),
+        rinf_pred=np.array(pinf),
         fit_jump=fit_power_law(eps_values, rj - r_LF),
         fit_mid=fit_power_law(eps_values, rm - r_LF),
-        rho=float(rho), mu=float(mu), alpha=float(alpha), variant=variant, dt=float(dt),
+        rho=float(rho),
+        mu=float(mu),
+        alpha=float(alpha),
+        variant=variant,
+        dt=float(dt),
     )

@@ -36,13 +36,12 @@ The returned ``rho_limit`` is always the last harmless value of the refined firs
 transition (path-independent given the scan grid).
 """
 
-
 from __future__ import annotations
 
 import math
 import sys
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
-from typing import Callable, Sequence
 
 import numpy as np
 
@@ -130,10 +129,8 @@ class LimitSettings:
             v = getattr(self, name)
             if v is not None and not math.isfinite(v):
                 raise ParameterError(f"{name} must be finite, got {v!r}")
-        if (self.rho_min is not None and self.rho_max is not None
-                and not self.rho_min < self.rho_max):
-            raise ParameterError(
-                f"rho_min must be < rho_max, got {self.rho_min!r} >= {self.rho_max!r}")
+        if self.rho_min is not None and self.rho_max is not None and not self.rho_min < self.rho_max:
+            raise ParameterError(f"rho_min must be < rho_max, got {self.rho_min!r} >= {self.rho_max!r}")
 
 
 @dataclass(frozen=True)
@@ -229,8 +226,15 @@ class SlowFlowOracle(_OracleBase):
         st = self.settings
         systems = [SlowFlowSystem.from_reduction(self.red, float(r), st.variant) for r in rhos]
         y0 = systems[0].initial_state(st.r0, st.s0)
-        res = simulate(systems, y0, t_end=st.t_end, dt=st.dt, sample_dt=st.t_end,
-                       bound=self.bound, raise_on_nonfinite=False)
+        res = simulate(
+            systems,
+            y0,
+            t_end=st.t_end,
+            dt=st.dt,
+            sample_dt=st.t_end,
+            bound=self.bound,
+            raise_on_nonfinite=False,
+        )
         self.n_simulations += len(systems)
         self.n_nonfinite += int(np.sum(res.status == NONFINITE))
         if np.any(res.status == NONFINITE):
@@ -249,16 +253,18 @@ class FullOrderOracle(_OracleBase):
 
     system = "full"
 
-    def __init__(self, primary: PrimaryStructure, nes: NES, red: ModalReduction,
-                 settings: LimitSettings) -> None:
+    def __init__(
+        self, primary: PrimaryStructure, nes: NES, red: ModalReduction, settings: LimitSettings
+    ) -> None:
         super().__init__(red, settings)
         self.primary = primary
         self.nes = nes
 
     def systems(self, rhos: Sequence[float]) -> list[FullOrderSystem]:
         return [
-            FullOrderSystem.from_model(self.primary, self.nes, self.theta(float(r)),
-                                       self.red, with_nes=True, nonlinear=False)
+            FullOrderSystem.from_model(
+                self.primary, self.nes, self.theta(float(r)), self.red, with_nes=True, nonlinear=False
+            )
             for r in rhos
         ]
 
@@ -266,13 +272,19 @@ class FullOrderOracle(_OracleBase):
         st = self.settings
         systems = self.systems(rhos)
         y0 = np.array([s.initial_state(st.r0) for s in systems])
-        res = simulate(systems, y0, t_end=st.t_end, dt=st.dt, sample_dt=st.t_end,
-                       bound=self.bound, raise_on_nonfinite=False)
+        res = simulate(
+            systems,
+            y0,
+            t_end=st.t_end,
+            dt=st.dt,
+            sample_dt=st.t_end,
+            bound=self.bound,
+            raise_on_nonfinite=False,
+        )
         self.n_simulations += len(systems)
         if np.any(res.status == NONFINITE):
             raise ParameterError(
-                f"full-order system became non-finite below the bound for rho={list(rhos)}; "
-                "reduce dt"
+                f"full-order system became non-finite below the bound for rho={list(rhos)}; reduce dt"
             )
         return res.status == BLOWUP
 
@@ -343,7 +355,7 @@ def search_limit(
 
     try:
         lo, hi = float(rho_min), float(rho_max)
-        for ext in range(settings.max_extend + 1):
+        for _ext in range(settings.max_extend + 1):
             grid = np.linspace(lo, hi, settings.n_scan)
             harm = run(grid)
             if harm.any() and not harm[0]:
@@ -357,10 +369,15 @@ def search_limit(
                 hi = lo
                 lo = lo - span if lo - span > 0 else lo / 4.0
         else:
-            return dict(rho_limit=math.nan, rho_harmful=math.nan, non_monotone=False,
-                        band=(math.nan, math.nan), scan_rho=tuple(seen_r),
-                        scan_harmful=tuple(seen_h), message="; ".join(messages)
-                        + "; no harmless -> harmful transition found")
+            return dict(
+                rho_limit=math.nan,
+                rho_harmful=math.nan,
+                non_monotone=False,
+                band=(math.nan, math.nan),
+                scan_rho=tuple(seen_r),
+                scan_harmful=tuple(seen_h),
+                message="; ".join(messages) + "; no harmless -> harmful transition found",
+            )
         i1 = int(np.argmax(harm))
         non_monotone = bool(np.any(~harm[i1:]))
         b_lo, b_hi = float(grid[i1 - 1]), float(grid[i1])
@@ -385,12 +402,17 @@ def search_limit(
                 non_monotone = True
         R = np.array(seen_r)
         H = np.array(seen_h)
-        band = (float(R[H].min()), float(R[~H].max())) if H.any() and (~H).any() else (
-            math.nan, math.nan)
+        band = (float(R[H].min()), float(R[~H].max())) if H.any() and (~H).any() else (math.nan, math.nan)
         if band[1] > band[0]:
             non_monotone = True
-        return dict(rho_limit=b_lo, rho_harmful=b_hi, non_monotone=non_monotone, band=band,
-                    scan_rho=tuple(seen_r), scan_harmful=tuple(seen_h),
-                    message="; ".join(messages))
+        return dict(
+            rho_limit=b_lo,
+            rho_harmful=b_hi,
+            non_monotone=non_monotone,
+            band=band,
+            scan_rho=tuple(seen_r),
+            scan_harmful=tuple(seen_h),
+            message="; ".join(messages),
+        )
     finally:
         bar.close()

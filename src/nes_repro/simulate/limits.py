@@ -5,7 +5,6 @@
 :func:`nes_repro.simulate.limit_search.search_limit` with the engine oracle.
 """
 
-
 from __future__ import annotations
 
 import math
@@ -60,8 +59,9 @@ def reachable_rho_max(red: ModalReduction, n_grid: int = 161) -> tuple[float, fl
         return float(vals[-1]), float(grid[-1])
     k = int(dec[0])  # first local maximum of the sampled curve, refined in its cell
     a, b = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
-    res = minimize_scalar(lambda g: -growth_rate(red.primary, g), bounds=(a, b),
-                          method="bounded", options={"xatol": 1e-8})
+    res = minimize_scalar(
+        lambda g: -growth_rate(red.primary, g), bounds=(a, b), method="bounded", options={"xatol": 1e-8}
+    )
     return float(-res.fun * scale), float(res.x)
 
 
@@ -120,13 +120,16 @@ def mitigation_limit(
         rmax, smax = reachable_rho_max(red)
         if hi > 0.99 * rmax:
             hi = 0.99 * rmax
-            note = (f"scan capped at 0.99 x the largest reachable rho={rmax:.6g} "
-                    f"({red.primary.parameter_name}={smax:.4g})")
+            note = (
+                f"scan capped at 0.99 x the largest reachable rho={rmax:.6g} "
+                f"({red.primary.parameter_name}={smax:.4g})"
+            )
             if not lo < hi:
                 raise ParameterError(f"scan range empty after capping at rho={hi:.6g}")
     t0 = time.perf_counter()
-    out = search_limit(oracle, lo, hi, replace(settings, max_extend=0) if note else settings,
-                       progress=progress)
+    out = search_limit(
+        oracle, lo, hi, replace(settings, max_extend=0) if note else settings, progress=progress
+    )
     if note:
         out["message"] = "; ".join(m for m in (note, out["message"]) if m)
     wall = time.perf_counter() - t0

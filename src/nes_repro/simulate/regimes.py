@@ -50,7 +50,6 @@ envelopes ``r_env, s_env`` of :class:`~nes_repro.simulate.integrate.BatchResult`
 once per fast period, so that the harmonic ripple of ``s`` is removed.
 """
 
-
 from __future__ import annotations
 
 import math
@@ -92,8 +91,14 @@ class RegimeCriteria:
     zero_fraction: float = 1e-3
 
     def __post_init__(self) -> None:
-        for name in ("window_fraction", "small_fraction", "decay_ratio",
-                     "periodic_modulation", "lco_fraction", "zero_fraction"):
+        for name in (
+            "window_fraction",
+            "small_fraction",
+            "decay_ratio",
+            "periodic_modulation",
+            "lco_fraction",
+            "zero_fraction",
+        ):
             v = getattr(self, name)
             if not (0.0 < v < 1.0):
                 raise ParameterError(f"{name} must be in (0, 1), got {v!r}")
@@ -243,14 +248,26 @@ def classify_response(
     nan = math.nan
 
     def result(regime, reason, converged, **kw):
-        base = dict(r_mean=nan, r_max_window=nan, modulation_r=nan, modulation_s=nan,
-                    n_cycles=0, cycle_period=nan, jump_fraction=nan, decay_ratio=nan)
+        base = dict(
+            r_mean=nan,
+            r_max_window=nan,
+            modulation_r=nan,
+            modulation_s=nan,
+            n_cycles=0,
+            cycle_period=nan,
+            jump_fraction=nan,
+            decay_ratio=nan,
+        )
         base.update(kw)
         return RegimeResult(regime=regime, reason=reason, converged=converged, **base)
 
     if blew_up:
-        return result("no_mitigation", "amplitude bound exceeded (unbounded growth)", True,
-                      r_max_window=float(np.max(r)) if r.size else nan)
+        return result(
+            "no_mitigation",
+            "amplitude bound exceeded (unbounded growth)",
+            True,
+            r_max_window=float(np.max(r)) if r.size else nan,
+        )
     if tau.size < 12:
         raise ParameterError(f"need at least 12 finite samples to classify, got {tau.size}")
     t_end = tau[-1]
@@ -268,9 +285,16 @@ def classify_response(
         n_cyc, period, jump = count_cycles(tw, sw)
     else:  # a constant envelope has no cycles (its ripple is not counted)
         n_cyc, period, jump = 0, nan, nan
-    stats = dict(r_mean=float(np.mean(rw)), r_max_window=float(np.max(rw)),
-                 modulation_r=m_r, modulation_s=m_s, n_cycles=n_cyc, cycle_period=period,
-                 jump_fraction=jump, decay_ratio=decay)
+    stats = dict(
+        r_mean=float(np.mean(rw)),
+        r_max_window=float(np.max(rw)),
+        modulation_r=m_r,
+        modulation_s=m_s,
+        n_cycles=n_cyc,
+        cycle_period=period,
+        jump_fraction=jump,
+        decay_ratio=decay,
+    )
 
     if reference_amplitude is not None:
         if not (reference_amplitude > 0 and math.isfinite(reference_amplitude)):
@@ -279,24 +303,29 @@ def classify_response(
             return result(
                 "no_mitigation",
                 f"LCO at {stats['r_mean'] / reference_amplitude:.2f} x the no-NES amplitude",
-                True, **stats)
+                True,
+                **stats,
+            )
     r_peak = float(np.max(rest))
     if A3 <= criteria.zero_fraction * r_peak:
-        return result("complete_suppression", "r is at rest (below the zero fraction of its peak)",
-                      True, **stats)
+        return result(
+            "complete_suppression", "r is at rest (below the zero fraction of its peak)", True, **stats
+        )
     if A3 <= criteria.decay_ratio * A1:
         if A3 <= criteria.small_fraction * r_peak:
-            return result("complete_suppression",
-                          "r decays and is below the small fraction of its peak", True,
-                          **stats)
+            return result(
+                "complete_suppression", "r decays and is below the small fraction of its peak", True, **stats
+            )
         if n_cyc == 0 and A3 < A2 < A1 and math.log(A3 / A2) <= 0.5 * math.log(A2 / A1):
             # exponential (not slowing) decay, not yet small
-            return result("complete_suppression",
-                          "r still decaying exponentially at the end of the horizon", False,
-                          **stats)
+            return result(
+                "complete_suppression",
+                "r still decaying exponentially at the end of the horizon",
+                False,
+                **stats,
+            )
     if G3 >= criteria.growth_ratio * G1 and n_cyc == 0:
-        return result("no_mitigation", "r still growing at the end of the horizon", False,
-                      **stats)
+        return result("no_mitigation", "r still growing at the end of the horizon", False, **stats)
     modulation = max(m_r, m_s)
     if modulation < criteria.periodic_modulation:
         return result("periodic", "constant envelope", True, **stats)
@@ -304,8 +333,12 @@ def classify_response(
     m1 = max(modulation_depth(rw[:half]), modulation_depth(sw[:half]))
     m2 = max(modulation_depth(rw[half:]), modulation_depth(sw[half:]))
     if m2 < 0.5 * m1:
-        return result("periodic", "modulation dying out (converging to a periodic response)",
-                      m2 < criteria.periodic_modulation, **stats)
+        return result(
+            "periodic",
+            "modulation dying out (converging to a periodic response)",
+            m2 < criteria.periodic_modulation,
+            **stats,
+        )
     if n_cyc >= criteria.min_cycles:
         kind = "relaxation" if (math.isfinite(jump) and jump < 0.25) else "smooth"
         return result("smr", f"sustained {kind} modulation, {n_cyc} cycles", True, **stats)
@@ -336,6 +369,11 @@ def classify_run(
         n = (run["peak"].shape[1] - 2) // 2
         rest = np.max(run["peak"][1:, :n], axis=1)
     return classify_response(
-        run["tau"][1:], run["r_env"][1:], run["s_env"][1:], blew_up=(st == BLOWUP),
-        reference_amplitude=reference_amplitude, rest_amplitude=rest, criteria=criteria,
+        run["tau"][1:],
+        run["r_env"][1:],
+        run["s_env"][1:],
+        blew_up=(st == BLOWUP),
+        reference_amplitude=reference_amplitude,
+        rest_amplitude=rest,
+        criteria=criteria,
     )

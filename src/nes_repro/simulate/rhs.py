@@ -68,7 +68,6 @@ system (the mapping of section 2.2 / 3.1)::
 (``phi1 = -2 kappa q1 e^{-jT}`` and ``psi = dw/dT + j w = phi2 e^{jT}``).
 """
 
-
 from __future__ import annotations
 
 import numpy as np
@@ -91,7 +90,6 @@ NORMAL_FORM = 2
 FULL_ORDER = 3
 
 
-
 def _time_scale(time: str, eps: float) -> float:
     if time == "fast":
         return 1.0
@@ -106,7 +104,9 @@ def _time_scale(time: str, eps: float) -> float:
 
 
 @njit(cache=True, inline="always", fastmath={"contract"})
-def rhs_kernel(kind: int, y: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover - compiled
+def rhs_kernel(
+    kind: int, y: np.ndarray, p: np.ndarray, out: np.ndarray
+) -> None:  # pragma: no cover - compiled
     """Evaluate the vector field of system ``kind`` at ``y`` into ``out``.
 
     Parameters

@@ -26,7 +26,6 @@ Everything is deterministic (no shared state between runs; results do not depend
 number of threads).
 """
 
-
 from __future__ import annotations
 
 import math
@@ -63,8 +62,23 @@ def _amp2(P: np.ndarray, row: int, y: np.ndarray) -> float:  # pragma: no cover 
 
 @njit(cache=True, parallel=True, fastmath={"contract"})
 def _rk4_batch(
-    kind, params, proj, y0, dt, n_steps, decim, bound,
-    out_t, out_y, out_amp, out_envmax, out_peak, status, t_stop, n_valid, r_max,
+    kind,
+    params,
+    proj,
+    y0,
+    dt,
+    n_steps,
+    decim,
+    bound,
+    out_t,
+    out_y,
+    out_amp,
+    out_envmax,
+    out_peak,
+    status,
+    t_stop,
+    n_valid,
+    r_max,
 ):  # pragma: no cover - compiled
     """RK4 over the batch (see the module docstring); fills the ``out_*`` arrays in place.
 

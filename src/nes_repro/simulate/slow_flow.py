@@ -3,7 +3,6 @@ and of the normal form eq:slowRealSlow3, packed for the compiled kernel of
 :mod:`nes_repro.simulate.rhs`.
 """
 
-
 from __future__ import annotations
 
 import math
@@ -89,14 +88,12 @@ class SlowFlowSystem:
         if self.alpha <= 0:
             raise ParameterError(f"alpha must be > 0, got {self.alpha!r}")
         if self.variant not in ("complex", "radial"):
-            raise ParameterError(
-                f"variant must be 'complex' or 'radial', got {self.variant!r}"
-            )
+            raise ParameterError(f"variant must be 'complex' or 'radial', got {self.variant!r}")
 
     @classmethod
     def from_reduction(
         cls, red: ModalReduction, rho: float, variant: str = "complex", phase1: float = 0.0
-    ) -> "SlowFlowSystem":
+    ) -> SlowFlowSystem:
         """Slow flow of a :class:`~nes_repro.theory.reduction.ModalReduction` at ``rho``."""
         return cls(red.a, red.b, red.mu, red.alpha, red.eps, rho, variant, phase1)
 
@@ -161,9 +158,7 @@ class SlowFlowSystem:
         return np.hypot(y[..., 0], y[..., 1]), np.hypot(y[..., 2], y[..., 3])
 
 
-def slow_flow_polar_rhs(
-    t: float, y: np.ndarray, sys: SlowFlowSystem, time: str = "fast"
-) -> np.ndarray:
+def slow_flow_polar_rhs(t: float, y: np.ndarray, sys: SlowFlowSystem, time: str = "fast") -> np.ndarray:
     """Polar form eq:slowReal of the slow flow, ``y = (r, s, Delta)``.
 
     ``r' = eps f``, ``s' = g1 = -(mu s + r cos D)/2``,

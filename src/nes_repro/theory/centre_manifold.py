@@ -6,7 +6,6 @@ manifold through it, ``r - r^LF = a1 q_a^2 + ...`` in the paper's normalisation
 Only the product ``a1 a2`` is physical (docs/errata.md E8).
 """
 
-
 from __future__ import annotations
 
 import math

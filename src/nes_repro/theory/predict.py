@@ -4,7 +4,6 @@ This is the single place that chains reduction -> zeroth order -> scaling law; t
 command line (``nes-repro predict``), the pipeline and the design tool all call it.
 """
 
-
 from __future__ import annotations
 
 import math
@@ -39,10 +38,38 @@ __all__ = [
 
 #: Stable JSON contract of ``nes-repro predict --json`` (more keys may be added).
 PREDICTION_KEYS = (
-    "theta_hopf", "omega", "a_re", "a_im", "b_re", "b_im", "mu", "alpha", "rho",
-    "s_LF", "r_LF", "s_RF", "r_RF", "s_D", "s_U", "s_e1", "s_e2", "rho_S", "rho0_U",
-    "rho0_star", "mu_star", "mu0_opt", "a1", "a2", "f_LF", "K0", "Kinf", "r_inf",
-    "rho_eps_U", "rho_eps_U_asym", "mu_eps_opt", "warnings",
+    "theta_hopf",
+    "omega",
+    "a_re",
+    "a_im",
+    "b_re",
+    "b_im",
+    "mu",
+    "alpha",
+    "rho",
+    "s_LF",
+    "r_LF",
+    "s_RF",
+    "r_RF",
+    "s_D",
+    "s_U",
+    "s_e1",
+    "s_e2",
+    "rho_S",
+    "rho0_U",
+    "rho0_star",
+    "mu_star",
+    "mu0_opt",
+    "a1",
+    "a2",
+    "f_LF",
+    "K0",
+    "Kinf",
+    "r_inf",
+    "rho_eps_U",
+    "rho_eps_U_asym",
+    "mu_eps_opt",
+    "warnings",
 )
 
 
@@ -94,9 +121,16 @@ def predict(
         "sigma_hopf": red.sigma_hopf,
         "parameter_name": primary.parameter_name,
         "omega": red.omega,
-        "a_re": a.real, "a_im": a.imag, "b_re": b.real, "b_im": b.imag,
-        "eps": eps, "mu": mu, "alpha": alpha,
-        "rho": rho, "theta": sigma, "sigma": sigma,
+        "a_re": a.real,
+        "a_im": a.imag,
+        "b_re": b.real,
+        "b_im": b.imag,
+        "eps": eps,
+        "mu": mu,
+        "alpha": alpha,
+        "rho": rho,
+        "theta": sigma,
+        "sigma": sigma,
     }
     keys_fold = ("s_LF", "r_LF", "s_RF", "r_RF", "s_D", "s_U")
     folds_ok = 0 < mu < MU_MAX
@@ -114,15 +148,9 @@ def predict(
         s1, s2 = fixed_points(rho, a, b, mu, alpha)
         out["s_e1"], out["s_e2"] = _clean(s1), _clean(s2)
         if not math.isfinite(s1) and not math.isfinite(s2):
-            warnings.append(
-                f"rho={rho:.6g} > rho^S={out['rho_S']:.6g}: no nontrivial fixed point (eq:exPF)"
-            )
-        out["s_e1_stability"] = (
-            fixed_point_stability(s1, rho, a, b, mu, alpha) if math.isfinite(s1) else None
-        )
-        out["s_e2_stability"] = (
-            fixed_point_stability(s2, rho, a, b, mu, alpha) if math.isfinite(s2) else None
-        )
+            warnings.append(f"rho={rho:.6g} > rho^S={out['rho_S']:.6g}: no nontrivial fixed point (eq:exPF)")
+        out["s_e1_stability"] = fixed_point_stability(s1, rho, a, b, mu, alpha) if math.isfinite(s1) else None
+        out["s_e2_stability"] = fixed_point_stability(s2, rho, a, b, mu, alpha) if math.isfinite(s2) else None
     else:
         out.update({"s_e1": None, "s_e2": None, "s_e1_stability": None, "s_e2_stability": None})
         if rho is None:

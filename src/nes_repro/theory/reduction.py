@@ -18,7 +18,6 @@ the sign convention fixed by the printed real form eq:slowReal, with::
 The printed definitions (without the ``1/omega`` factors) are in :func:`printed_a_b`.
 """
 
-
 from __future__ import annotations
 
 import math
@@ -49,9 +48,7 @@ __all__ = [
 ]
 
 
-def critical_eigenpair(
-    primary: PrimaryStructure, sigma: float
-) -> tuple[complex, np.ndarray, np.ndarray]:
+def critical_eigenpair(primary: PrimaryStructure, sigma: float) -> tuple[complex, np.ndarray, np.ndarray]:
     """Critical eigenvalue and biorthogonal right/left eigenvectors of ``D(sigma)``.
 
     The critical eigenvalue ``lambda_1`` is the one with the largest real part among
@@ -73,9 +70,7 @@ def critical_eigenpair(
     lam, R = np.linalg.eig(D)
     upper = np.flatnonzero(lam.imag > 1e-12)
     if upper.size == 0:
-        raise ParameterError(
-            f"{primary.parameter_name}={sigma}: the state matrix has no oscillatory mode"
-        )
+        raise ParameterError(f"{primary.parameter_name}={sigma}: the state matrix has no oscillatory mode")
     i = upper[np.argmax(lam.real[upper])]
     Lt = np.linalg.inv(R)
     return complex(lam[i]), R[:, i].copy(), Lt[i, :].copy()
@@ -198,9 +193,7 @@ class ModalReduction:
         return sigma_of_rho(self.primary, rho, self.nes.eps, self.omega, self.sigma_hopf)
 
 
-def reduce_system(
-    primary: PrimaryStructure, nes: NES, sigma_hopf: float | None = None
-) -> ModalReduction:
+def reduce_system(primary: PrimaryStructure, nes: NES, sigma_hopf: float | None = None) -> ModalReduction:
     """Biorthogonal single-mode reduction at the Hopf point and the coefficients a, b.
 
     Parameters
@@ -255,11 +248,7 @@ def printed_a_b(red: ModalReduction) -> tuple[complex, complex]:
     C, K = mass_normalised_matrices(red.primary, red.sigma_hopf)
     A = red.nes.A
     a = -(red.l1 @ D1 @ red.r1)
-    b = (
-        (-1j * (red.l1 @ D2) + red.l1 @ D3)
-        * (A @ K @ red.r1[:n] + A @ C @ red.r1[n:])
-        / red.omega**2
-    )
+    b = (-1j * (red.l1 @ D2) + red.l1 @ D3) * (A @ K @ red.r1[:n] + A @ C @ red.r1[n:]) / red.omega**2
     return complex(a), complex(b)
 
 
@@ -310,6 +299,5 @@ def sigma_of_rho(
         a_ = b_
         step *= 1.6
     raise ParameterError(
-        f"rho={rho} is not reached by {primary.parameter_name} near the Hopf point "
-        f"(eps={eps})"
+        f"rho={rho} is not reached by {primary.parameter_name} near the Hopf point (eps={eps})"
     )

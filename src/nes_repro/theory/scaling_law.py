@@ -9,7 +9,6 @@ sides of eq:slowRealSlow2 (``eps s' = g1``, ``eps Delta' = g2``).  The right nul
 on the product ``a1 a2`` and are independent of this choice.
 """
 
-
 from __future__ import annotations
 
 import math
@@ -99,9 +98,7 @@ def _K(f_LF: float, a1: float, a2: float, z: float) -> float:
     return z * (a1 / a2) * (f_LF * a2 / a1**2) ** (2.0 / 3.0)
 
 
-def fold_scaling(
-    rho: float, a: complex, b: complex, mu: float, alpha: float, eps: float
-) -> FoldScaling:
+def fold_scaling(rho: float, a: complex, b: complex, mu: float, alpha: float, eps: float) -> FoldScaling:
     """Centre-manifold and Airy-law quantities at the left fold.
 
     ``K`` values are ``nan`` when ``f^LF <= 0`` (the slow flow does not reach the fold
@@ -122,11 +119,22 @@ def fold_scaling(
     Kinf = _K(f_LF, a1, a2, z_ai)
     e23 = eps ** (2.0 / 3.0)
     return FoldScaling(
-        rho=float(rho), mu=float(mu), alpha=float(alpha), eps=float(eps),
-        s_LF=s_LF, r_LF=r_LF, Delta_LF=D_LF, a1=a1, a2=a2,
-        r_a=(float(r_a[0]), float(r_a[1])), f_LF=f_LF,
+        rho=float(rho),
+        mu=float(mu),
+        alpha=float(alpha),
+        eps=float(eps),
+        s_LF=s_LF,
+        r_LF=r_LF,
+        Delta_LF=D_LF,
+        a1=a1,
+        a2=a2,
+        r_a=(float(r_a[0]), float(r_a[1])),
+        f_LF=f_LF,
         eps_hat=eps * f_LF * a2 / a1**2,
-        K0=K0, Kinf=Kinf, r0=r_LF + K0 * e23, r_inf=r_LF + Kinf * e23,
+        K0=K0,
+        Kinf=Kinf,
+        r0=r_LF + K0 * e23,
+        r_inf=r_LF + Kinf * e23,
     )
 
 
@@ -157,9 +165,7 @@ def _s_e2(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
     return fixed_points(rho, a, b, mu, alpha)[1]
 
 
-def rho_eps_U(
-    a: complex, b: complex, mu: float, alpha: float, eps: float, xtol: float = 1e-12
-) -> float:
+def rho_eps_U(a: complex, b: complex, mu: float, alpha: float, eps: float, xtol: float = 1e-12) -> float:
     """``rho^U_eps``: root of ``H(s^e_2(rho)) = r^LF + K^inf(rho) eps^(2/3)`` (eq:defNewrhoml).
 
     rho appears on both sides (through ``f^LF`` in ``K^inf``).  The residual is negative at
@@ -223,11 +229,15 @@ def rho_eps_U_asymptotic(
 
 def _rho1(a, b, mu, alpha):
     # the O(nu) coefficient of eq:mitlimEps
-    return (rho_eps_U_asymptotic(a, b, mu, alpha, 1.0) - rho0_U(a, b, mu))
+    return rho_eps_U_asymptotic(a, b, mu, alpha, 1.0) - rho0_U(a, b, mu)
 
 
 def mu_eps_opt(
-    a: complex, b: complex, alpha: float, eps: float, mu_margin: float = 1e-3,
+    a: complex,
+    b: complex,
+    alpha: float,
+    eps: float,
+    mu_margin: float = 1e-3,
     n_grid: int = 60,
 ) -> float:
     """Numeric optimal damping ``mu^opt_eps``: maximiser of ``rho^U_eps(mu)``.
@@ -247,15 +257,15 @@ def mu_eps_opt(
         return float(grid[k])
     lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
     res = minimize_scalar(
-        lambda m: -rho_eps_U(a, b, m, alpha, eps), bounds=(lo, hi), method="bounded",
+        lambda m: -rho_eps_U(a, b, m, alpha, eps),
+        bounds=(lo, hi),
+        method="bounded",
         options={"xatol": 1e-9},
     )
     return float(res.x)
 
 
-def mu_eps_opt_asymptotic(
-    a: complex, b: complex, alpha: float, eps: float, h: float = 1e-4
-) -> float:
+def mu_eps_opt_asymptotic(a: complex, b: complex, alpha: float, eps: float, h: float = 1e-4) -> float:
     """Asymptotic optimal damping (eq:muoptEpsAs, with the sign derived here).
 
     Maximising ``rho^U_0(mu) + nu rho_1(mu)`` with ``mu = mu^opt_0 + nu mu_1`` gives
@@ -268,9 +278,7 @@ def mu_eps_opt_asymptotic(
     return m0 - eps ** (2.0 / 3.0) * d1 / d2
 
 
-def drho_dmu(
-    a: complex, b: complex, mu: float, alpha: float, eps: float, h: float = 1e-6
-) -> float:
+def drho_dmu(a: complex, b: complex, mu: float, alpha: float, eps: float, h: float = 1e-6) -> float:
     """Slope ``d rho^U_eps / d mu`` by implicit differentiation of eq:defNewrhoml.
 
     With ``F(rho, mu) = f1(rho, mu) - f2(mu) - f3(rho, mu)`` (``f1 = H(s^e_2)``,

@@ -6,7 +6,6 @@ generalised bifurcation parameter ``rho``.  Closed forms follow the paper; each 
 numeric counterpart that the tests compare it with.
 """
 
-
 from __future__ import annotations
 
 import math
@@ -15,6 +14,7 @@ import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure import MU_MAX
 
 __all__ = [
     "MU_MAX",
@@ -42,7 +42,6 @@ __all__ = [
 ]
 
 #: Upper bound of mu for the existence of fold points (eq:rocond).
-MU_MAX = 1.0 / math.sqrt(3.0)
 
 
 def check_mu(mu: float) -> float:
@@ -142,9 +141,7 @@ def f_on_manifold(s, rho: float, a: complex, b: complex, mu: float, alpha: float
     return (rho - a.real) * r - (b.real * np.cos(d) - b.imag * np.sin(d)) * s
 
 
-def fixed_points(
-    rho: float, a: complex, b: complex, mu: float, alpha: float
-) -> tuple[float, float]:
+def fixed_points(rho: float, a: complex, b: complex, mu: float, alpha: float) -> tuple[float, float]:
     """Nontrivial fixed points ``s^e_1 < s^e_2`` of the slow subsystem (eq:eqPFSF).
 
     Returns ``(nan, nan)`` where they do not exist (complex, beyond ``rho^S``); a root
@@ -171,10 +168,9 @@ def fixed_point_stability(
     ``"stable"`` where ``d_s (f_s / H')`` < 0, ``"unstable"`` otherwise; computed by a
     centred finite difference of relative step ``h``.
     """
+
     def F(x):
-        return f_on_manifold(x, rho, a, b, mu, alpha) / critical_manifold_derivative(
-            x, mu, alpha
-        )
+        return f_on_manifold(x, rho, a, b, mu, alpha) / critical_manifold_derivative(x, mu, alpha)
 
     d = (F(s * (1 + h)) - F(s * (1 - h))) / (2 * s * h)
     return "stable" if d < 0 else "unstable"
@@ -193,11 +189,7 @@ def rho0_U(a: complex, b: complex, mu: float) -> float:
     S = math.sqrt(1.0 - 3.0 * mu**2)
     bR, bI = b.real, b.imag
     d = (mu**2 + 1.0) ** 2
-    return (
-        a.real
-        + (2 * S * bI + bI - (2 * S + 7) * mu**2 * bI) / d
-        + (3 * mu**2 - 4 * S - 5) * mu * bR / d
-    )
+    return a.real + (2 * S * bI + bI - (2 * S + 7) * mu**2 * bI) / d + (3 * mu**2 - 4 * S - 5) * mu * bR / d
 
 
 def rho0_U_numeric(a: complex, b: complex, mu: float, alpha: float, n_scan: int = 400) -> float:
@@ -277,9 +269,7 @@ def mu0_opt(a: complex, b: complex) -> float:
     if P <= 0:
         return math.nan
     sqP = math.sqrt(P)
-    inner = -B * c - 2 * B * bR**2 + 2 * bI**2 * bR**2 - (
-        2 * bI * bR * mod2 * (8 * bI**2 + 9 * bR**2) / sqP
-    )
+    inner = -B * c - 2 * B * bR**2 + 2 * bI**2 * bR**2 - (2 * bI * bR * mod2 * (8 * bI**2 + 9 * bR**2) / sqP)
     if inner < 0:
         return math.nan
     return -(bR * bI + sqP - math.sqrt(inner)) / B
@@ -292,7 +282,9 @@ def mu0_opt_numeric(a: complex, b: complex) -> float:
     k = int(np.argmax(vals))
     lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
     res = minimize_scalar(
-        lambda m: -rho0_U(a, b, m), bounds=(lo, hi), method="bounded",
+        lambda m: -rho0_U(a, b, m),
+        bounds=(lo, hi),
+        method="bounded",
         options={"xatol": 1e-12},
     )
     return float(res.x)

@@ -1,0 +1,144 @@
+"""The layer rule of docs/architecture.md: imports only go downward, and there is no cycle.
+
+Every ``import`` / ``from ... import`` of the package (module level and inside functions) is
+read with ``ast``; the top-level ``nes_repro/__init__.py`` is the facade (its re-exports are
+lazy, by name) and is not checked.
+"""
+
+import ast
+from collections import defaultdict
+from pathlib import Path
+
+import pytest
+
+PKG = Path(__file__).resolve().parents[1] / "src" / "nes_repro"
+MAX_LINES = 420
+
+#: rank of each subpackage: a module may import its own subpackage or a lower rank only
+#: (products share a rank: they may use each other, without cycles)
+RANK = {
+    "_root": 0,
+    "_atomic": 0,
+    "model": 1,
+    "theory": 2,
+    "simulate": 3,
+    "pipeline": 4,
+    "figures": 4,
+    "claims": 4,
+    "design": 4,
+    "cli": 5,
+}
+
+
+def _modules():
+    for path in sorted(PKG.rglob("*.py")):
+        rel = path.relative_to(PKG.parent).with_suffix("")
+        name = ".".join(rel.parts)
+        if name.endswith(".__init__"):
+            name = name[: -len(".__init__")]
+        yield name, path
+
+
+def _imports(name: str, path: Path) -> set[str]:
+    tree = ast.parse(path.read_text())
+    out = set()
+    pkg = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out |= {a.name for a in node.names if a.name.startswith("nes_repro")}
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = pkg.rsplit(".", node.level - 1)[0] if node.level > 1 else pkg
+                mod = f"{base}.{node.module}" if node.module else base
+            else:
+                mod = node.module or ""
+            if mod.startswith("nes_repro"):
+                out.add(mod)
+    return out
+
+
+def _layer(module: str) -> str | None:
+    parts = module.split(".")
+    # the package root holds only __version__ and the lazy facade: any layer may read it
+    return parts[1] if len(parts) > 1 else "_root"
+
+
+GRAPH = {name: _imports(name, path) for name, path in _modules() if name != "nes_repro"}
+
+
+def test_every_subpackage_has_a_rank():
+    layers = {_layer(m) for m in GRAPH}
+    assert layers <= set(RANK), layers - set(RANK)
+
+
+@pytest.mark.parametrize("module", sorted(GRAPH))
+def test_imports_only_go_downward(module):
+    me = _layer(module)
+    upward = [
+        m
+        for m in GRAPH[module]
+        if _layer(m) is None
+        or (_layer(m) != me and RANK[_layer(m)] >= RANK[me] and not (RANK[_layer(m)] == RANK[me] == 4))
+    ]
+    assert not upward, f"{module} imports {upward} (layer {me!r}, rank {RANK[me]})"
+
+
+def _find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
+    colour: dict[str, int] = defaultdict(int)
+    stack: list[str] = []
+
+    def visit(u):
+        colour[u] = 1
+        stack.append(u)
+        for v in sorted(graph.get(u, ())):
+            if colour[v] == 1:
+                return stack[stack.index(v) :] + [v]
+            if colour[v] == 0:
+                found = visit(v)
+                if found:
+                    return found
+        stack.pop()
+        colour[u] = 2
+        return None
+
+    for u in sorted(graph):
+        if colour[u] == 0:
+            found = visit(u)
+            if found:
+                return found
+    return None
+
+
+def test_no_module_import_cycle():
+    graph = {m: {d for d in deps if d in GRAPH} for m, deps in GRAPH.items()}
+    assert _find_cycle(graph) is None, _find_cycle(graph)
+
+
+def test_no_subpackage_cycle():
+    graph: dict[str, set[str]] = defaultdict(set)
+    for m, deps in GRAPH.items():
+        for d in deps:
+            if _layer(d) and _layer(d) != _layer(m):
+                graph[_layer(m)].add(_layer(d))
+    assert _find_cycle(graph) is None, _find_cycle(graph)
+
+
+def test_cycle_finder_finds_a_cycle():
+    assert _find_cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
+    assert _find_cycle({"a": {"b"}, "b": set()}) is None
+
+
+@pytest.mark.parametrize("module", sorted(GRAPH))
+def test_module_size(module):
+    path = dict(_modules())[module]
+    n = len(path.read_text().splitlines())
+    assert n <= MAX_LINES, f"{path.name}: {n} lines (one concern per module, about 400 at most)"
+
+
+def test_library_never_imports_snakemake():
+    for name, path in _modules():
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.Import, ast.ImportFrom)):
+                mods = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module or ""]
+                assert not any(m.split(".")[0] == "snakemake" for m in mods), name
