@@ -9,6 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 top=$(pwd)
 python3 -m pip install --quiet --disable-pip-version-check -e ".[test]"
+ruff check .
+ruff format --check .
 python3 -m pytest -q
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
