@@ -1,14 +1,21 @@
 # pre-commit install   (then every commit runs these; `pre-commit run --all-files` by hand)
-# The same ruff version as the test extra of pyproject.toml, so a hook and CI agree.
+# Local hooks run the versions pinned in the lock file (pip install -r requirements.lock), so a
+# hook and CI agree and no hook environment is downloaded.
 repos:
-  - repo: https://github.com/astral-sh/ruff-pre-commit
-    rev: v0.17.5
+  - repo: local
     hooks:
       - id: ruff
-        args: [--fix]
+        name: ruff (lint)
+        entry: ruff check --fix
+        language: system
+        types_or: [python]
       - id: ruff-format
-  - repo: https://github.com/snakemake/snakefmt
-    rev: v0.11.2
-    hooks:
+        name: ruff (format)
+        entry: ruff format
+        language: system
+        types_or: [python]
       - id: snakefmt
+        name: snakefmt (Snakefile and workflow/rules)
+        entry: snakefmt
+        language: system
         files: ^(Snakefile|workflow/rules/.*\.smk)$

@@ -7,7 +7,8 @@
 * every netCDF file under ``results/``: the same files, the same variables and coordinates
   with the same dimensions, dtypes and values (exactly, or within ``--rtol``/``--atol``), the
   same variable attributes and the same global attributes except those that record *when* and
-  *from which commit* a file was made (``created``, ``git_commit``);
+  *from which commit* a file was made (``created``, ``git_commit``); wall-clock timings
+  (``wall_s``) are measurements of the run, not results, and are skipped;
 * ``results/claims.json`` (and any other JSON under ``results/``): equal after parsing;
 * every PDF under ``figures/``: byte-identical (the figures are written with fixed metadata);
 * ``REPORT.md``: identical text.
@@ -27,6 +28,8 @@ import xarray as xr
 
 #: attributes that legitimately differ between two runs of the same code and inputs
 VOLATILE_ATTRS = ("created", "git_commit")
+#: variables that measure the run itself (wall-clock seconds), not its results
+VOLATILE_VARS = ("wall_s",)
 
 
 def _root(p: Path) -> Path:
@@ -56,7 +59,7 @@ def compare_netcdf(fa: Path, fb: Path, rtol: float = 0.0, atol: float = 0.0) -> 
         names_b = set(b.variables)
         for n in sorted(names_a ^ names_b):
             out.append(f"variable {n!r} only in {'A' if n in names_a else 'B'}")
-        for n in sorted(names_a & names_b):
+        for n in sorted((names_a & names_b) - set(VOLATILE_VARS)):
             if not _values_equal(a[n], b[n], rtol, atol):
                 if a[n].shape == b[n].shape and a[n].dtype.kind in "fc":
                     d = np.nanmax(np.abs(a[n].values - b[n].values)) if a[n].size else 0.0
