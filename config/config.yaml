@@ -81,3 +81,25 @@ fig08:                    # eq:muopt0, eq:drho1, eq:muoptEpsAs, Fig. 8
   eps_min: 0.0001
   eps_max: 0.1
   n_eps: 40
+
+atlas:                    # validity atlas over (eps, mu), beyond the paper: `snakemake --cores 2 atlas`
+  eps_min: 0.0005
+  eps_max: 0.2
+  n_eps: 24               # log-spaced, 3 significant digits (file-name tags are exact)
+  mu_min: 0.05            # mu >> eps as in fig06 (time-scale separation)
+  n_mu: 20                # equispaced up to (1 - mu_margin) / sqrt(3)
+  mu_margin: 0.001
+  systems: [slow, full]
+  search:                 # same protocol as fig06 (nes_repro.simulate.limit_search.LimitSettings)
+    rtol: 0.001
+    n_scan: 16
+    n_verify: 8
+    t_end: 100.0
+    bound_factor: 5.0
+    r0: 0.001
+    dt_slow: 0.05
+    dt_full: 0.05
+  claims:                 # measured laws (config/claims_atlas.yaml)
+    fit_mu: [0.15, 0.3, 0.45]   # fixed mu of the exponent fits (nearest grid point)
+    fit_eps_max: 0.2            # fit on every atlas eps up to this value
+    tolerance: 0.05             # "within 5 %" of the solved law

@@ -8,3 +8,8 @@ fig07:
   n_rho: 60
 fig08:
   n_eps: 16
+atlas:                    # `snakemake --profile profiles/quick atlas`: 4 eps x 4 mu, same code
+  eps_min: 0.002
+  eps_max: 0.2
+  n_eps: 4
+  n_mu: 4

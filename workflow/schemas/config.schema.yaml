@@ -131,4 +131,44 @@ properties:
       eps_min: {$ref: "#/definitions/eps"}
       eps_max: {$ref: "#/definitions/eps"}
       n_eps: {type: integer, minimum: 2}
-required: [wing, nes, fig01, fig02, fig04, fig05, fig06, jump_scaling, fig07, fig08]
+  atlas:
+    type: object
+    additionalProperties: false
+    required: [eps_min, eps_max, n_eps, mu_min, n_mu, mu_margin, systems, search, claims]
+    properties:
+      eps_min: {$ref: "#/definitions/eps"}
+      eps_max: {$ref: "#/definitions/eps"}
+      n_eps: {type: integer, minimum: 2}
+      mu_min: {$ref: "#/definitions/mu"}
+      n_mu: {type: integer, minimum: 3}
+      mu_margin: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5}
+      systems:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [slow, full]}
+      search:
+        type: object
+        additionalProperties: false
+        required: [rtol, n_scan, n_verify, t_end, bound_factor, r0, dt_slow, dt_full]
+        properties:
+          rtol: {$ref: "#/definitions/pos"}
+          n_scan: {type: integer, minimum: 3}
+          n_verify: {type: integer, minimum: 0}
+          t_end: {$ref: "#/definitions/pos"}
+          bound_factor: {type: number, exclusiveMinimum: 1}
+          r0: {$ref: "#/definitions/pos"}
+          dt_slow: {$ref: "#/definitions/pos"}
+          dt_full: {$ref: "#/definitions/pos"}
+      claims:
+        type: object
+        additionalProperties: false
+        required: [fit_mu, fit_eps_max, tolerance]
+        properties:
+          fit_mu:
+            type: array
+            minItems: 1
+            items: {$ref: "#/definitions/mu"}
+          fit_eps_max: {$ref: "#/definitions/eps"}
+          tolerance: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+required: [wing, nes, fig01, fig02, fig04, fig05, fig06, jump_scaling, fig07, fig08, atlas]

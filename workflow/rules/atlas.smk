@@ -1,0 +1,103 @@
+# Validity atlas over (eps, mu), beyond the paper: `snakemake --cores 2 atlas` (not part of `all`).
+# One job per (system, eps) so that a cluster spreads the searches; the merge adds the
+# predictions, the relative errors with their uncertainty and the optimal-mu curves.
+from nes_repro.pipeline.atlas import atlas_eps_grid
+from nes_repro.pipeline.atlas import eps_tag as atlas_eps_tag
+
+ATLAS_EPS = atlas_eps_grid(config["atlas"]["eps_min"], config["atlas"]["eps_max"], config["atlas"]["n_eps"])
+ATLAS_CHUNKS = [
+    f"results/atlas/limits_{system}_eps{atlas_eps_tag(e)}.nc"
+    for system in config["atlas"]["systems"]
+    for e in ATLAS_EPS
+]
+ATLAS_FIGURES = ["atlas_error_maps", "atlas_limits"]
+ATLAS_OUTPUTS = (
+    [f"figures/{f}.pdf" for f in ATLAS_FIGURES]
+    + [f"figures/data/{f}.csv" for f in ATLAS_FIGURES]
+    + ["results/atlas/claims.json", "results/atlas/REPORT_atlas.md"]
+)
+ATLAS_SRC = CORE_SRC + [f"{PKG}/pipeline/atlas.py"]
+
+
+rule atlas_chunk:
+    input:
+        ENGINE_SRC,
+    output:
+        "results/atlas/limits_{system}_eps{eps}.nc",
+    wildcard_constraints:
+        system="slow|full",
+    params:
+        cfg=cfg_of("wing", "nes", "atlas"),
+    log:
+        "logs/atlas_chunk_{system}_eps{eps}.log",
+    benchmark:
+        "benchmarks/results/atlas_chunk_{system}_eps{eps}.tsv"
+    threads: 1
+    script:
+        "../scripts/atlas_chunk.py"
+
+
+rule atlas_merge:
+    input:
+        ATLAS_SRC,
+        model="results/model/wing_reduction.nc",
+        chunks=ATLAS_CHUNKS,
+    output:
+        "results/atlas/atlas.nc",
+    params:
+        cfg=cfg_of("wing", "nes", "atlas"),
+    log:
+        "logs/atlas_merge.log",
+    benchmark:
+        "benchmarks/results/atlas_merge.tsv"
+    script:
+        "../scripts/atlas_merge.py"
+
+
+rule atlas_error_maps:
+    input:
+        fig_src("atlas_error_maps"),
+        atlas="results/atlas/atlas.nc",
+    output:
+        pdf=report("figures/atlas_error_maps.pdf", category="Atlas"),
+        csv="figures/data/atlas_error_maps.csv",
+    log:
+        "logs/atlas_error_maps.log",
+    benchmark:
+        "benchmarks/results/atlas_error_maps.tsv"
+    script:
+        "../scripts/atlas_error_maps.py"
+
+
+rule atlas_limits:
+    input:
+        fig_src("atlas_limits"),
+        atlas="results/atlas/atlas.nc",
+    output:
+        pdf=report("figures/atlas_limits.pdf", category="Atlas"),
+        csv="figures/data/atlas_limits.csv",
+    log:
+        "logs/atlas_limits.log",
+    benchmark:
+        "benchmarks/results/atlas_limits.tsv"
+    script:
+        "../scripts/atlas_limits.py"
+
+
+rule atlas_claims:
+    input:
+        CORE_SRC + [f"{PKG}/claims/atlas.py"],
+        registry="config/claims_atlas.yaml",
+        atlas="results/atlas/atlas.nc",
+        figures=[f"figures/{f}.pdf" for f in ATLAS_FIGURES],
+    output:
+        json=report("results/atlas/claims.json", category="Atlas"),
+        report=report("results/atlas/REPORT_atlas.md", category="Atlas"),
+    params:
+        cfg=cfg_of("atlas"),
+    log:
+        "logs/atlas_claims.log",
+    benchmark:
+        "benchmarks/results/atlas_claims.tsv"
+    script:
+        "../scripts/atlas_claims.py"
