@@ -15,7 +15,7 @@ claims:
   - id: fold_jacobian_eigenvalues
     source: "eq:Jacf"
     statement: "[the Jacobian at the left fold] has two real eigenvalues lambda_a = 0 and lambda_b = -mu"
-    measure: "fold_jacobian_eigenvalues: eigenvalues of nes_repro.scaling.fold_jacobian (own derivatives) on 25 mu in (0, 1/sqrt 3), alpha of the wing"
+    measure: "fold_jacobian_eigenvalues: eigenvalues of nes_repro.theory.centre_manifold.fold_jacobian (own derivatives) on 25 mu in (0, 1/sqrt 3), alpha of the wing"
     criterion: "max |lambda - {0, -mu}| <= 1e-10 at every mu"
     why: "exact result; 1e-10 is far above round-off (1e-15) and far below any formula error"
     expected_verdict: reproduced
@@ -47,7 +47,7 @@ claims:
   - id: fig4_regimes
     source: "Fig. 4"
     statement: "Theta = 0.94, 0.945, 0.97 and 0.98 corresponding respectively to complete suppression, mitigation through a periodic regime, mitigation through a SMR and finally no mitigation"
-    measure: "fig4_regimes: regime variable of results/sims/fig04_regimes.nc (nes_repro.regimes, criteria in docs/regimes.md)"
+    measure: "fig4_regimes: regime variable of results/sims/fig04_regimes.nc (nes_repro.simulate.regimes, criteria in docs/regimes.md)"
     criterion: "the four detected regimes equal the four stated ones, in order"
     why: "categorical claim"
     expected_verdict: reproduced
@@ -55,7 +55,7 @@ claims:
   - id: fig5_relaxation_oscillations
     source: "Fig. 5, Section 6.2"
     statement: "The numerical integration of the slow flow shows a relaxation oscillations scenario in (s, r)-plane"
-    measure: "fig5_relaxation_oscillations: jumps of results/sims/fig05_slow_flow.nc (nes_repro.jumps.detect_jumps)"
+    measure: "fig5_relaxation_oscillations: jumps of results/sims/fig05_slow_flow.nc (nes_repro.simulate.jumps.detect_jumps)"
     criterion: ">= 3 fast left->right jumps within the simulated horizon (each one preceded by a return along the left branch)"
     why: "relaxation oscillations = repeated jumps; three rule out a single transient jump"
     expected_verdict: reproduced
@@ -71,7 +71,7 @@ claims:
   - id: fig5_rinf_better_than_rLF
     source: "Fig. 5, Section 6.2"
     statement: "choosing r^inf as the ordinate of the point of intersection between the trajectory of the slow flow and the right attracting branch of M_0 is a more accurate approximation than choosing r^LF"
-    measure: "fig5_rinf_better_than_rLF: landing r of the first left->right jump (nes_repro.jumps) vs r^inf and r^LF"
+    measure: "fig5_rinf_better_than_rLF: landing r of the first left->right jump (nes_repro.simulate.jumps) vs r^inf and r^LF"
     criterion: "|r_land - r^inf| < |r_land - r^LF|"
     why: "the statement is a comparison"
     expected_verdict: reproduced

@@ -57,7 +57,7 @@ fig06:                    # eq:laidNES, eq:defNewrhoml, eq:mitlimEps and simulat
                           # slow flow drifts at rate ~eps; below that the time scales do not separate
   mu_margin: 0.001        # grids stay in [1e-3, 1 - 1e-3] / sqrt(3)
   systems: [slow, full]
-  search:                 # nes_repro.limits.LimitSettings (docs/engine.md)
+  search:                 # nes_repro.simulate.limit_search.LimitSettings (docs/engine.md)
     rtol: 0.001           # final bracket width <= rtol * rho_limit
     n_scan: 16            # coarse scan points
     n_verify: 8           # verification scan around the limit (non-monotone bands)
