@@ -20,7 +20,7 @@ from nes_repro.simulate.full_order import FullOrderSystem
 from nes_repro.simulate.integrate import simulate
 from nes_repro.simulate.jumps import detect_jumps, measure_jump_scaling
 from nes_repro.simulate.limit_search import LimitSettings
-from nes_repro.simulate.limits import mitigation_limit
+from nes_repro.simulate.limits import mitigation_limit, theory_seed
 from nes_repro.simulate.regimes import classify_run
 from nes_repro.simulate.slow_flow import NormalFormSystem, SlowFlowSystem
 from nes_repro.theory.reduction import ModalReduction, reduce_system
@@ -216,11 +216,27 @@ def limit_sweep_dataset(
         ``mu -> (NES, ModalReduction)``.
     mus : sequence of float
     settings : LimitSettings
+
+    Notes
+    -----
+    With ``settings.seeded`` each search starts from the previous mu's limit times the
+    ratio of the theory's ``rho^U_eps`` at the two mu (the first from ``rho^U_eps``
+    alone); the search grid is fixed (:mod:`nes_repro.simulate.seeded_search`), so for a
+    monotone transition the limits do not depend on the seeds, hence not on how the mu
+    values are split into jobs.
     """
     rows = []
+    prev = None  # (limit, theory) of the previous mu: seeds the next search
     for m in mus:
         nes, red = nes_for_mu(float(m))
-        rows.append(mitigation_limit(system, primary, nes, settings, reduction=red, progress=progress))
+        theory = theory_seed(red) if settings.seeded else None
+        seed = theory
+        if prev is not None and math.isfinite(prev[0]):
+            # the previous limit, carried along the theory's trend when both exist
+            seed = prev[0] * theory / prev[1] if theory is not None and prev[1] is not None else prev[0]
+        res = mitigation_limit(system, primary, nes, settings, reduction=red, progress=progress, seed=seed)
+        rows.append(res)
+        prev = (res.rho_limit, theory)
     mus = np.asarray(mus, dtype=float)
     f = lambda name: np.array([getattr(r, name) for r in rows], dtype=float)  # noqa: E731
     # LimitResult.band = (lowest harmful, highest harmless); the uncertain band is

@@ -46,13 +46,8 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from nes_repro.model.errors import ParameterError
-from nes_repro.model.structure import NES, PrimaryStructure
-from nes_repro.simulate.full_order import FullOrderSystem
-from nes_repro.simulate.integrate import simulate
-from nes_repro.simulate.rk4 import BLOWUP, NONFINITE
-from nes_repro.simulate.slow_flow import SlowFlowSystem
-from nes_repro.theory.reduction import ModalReduction
-from nes_repro.theory.zeroth_order import check_mu, fold_points
+from nes_repro.simulate.oracles import FullOrderOracle, SlowFlowOracle, _OracleBase  # noqa: F401
+from nes_repro.simulate.seeded_search import seeded_bracket
 
 __all__ = [
     "LimitSettings",
@@ -93,6 +88,12 @@ class LimitSettings:
         Slow-flow variant (``"radial"`` = eq:slowRealSlow2, as in Fig. 6).
     max_extend : int
         Maximum number of range extensions of the coarse scan.
+    seeded : bool
+        Use the seed given to :func:`search_limit` (theory or neighbouring limit, see
+        :mod:`nes_repro.simulate.seeded_search`) instead of the coarse scan; False
+        restores the unseeded scan + bisection.
+    seed_width : float
+        Relative half-width of the first seeded bracket.
     """
 
     t_end: float = 100.0
@@ -109,9 +110,11 @@ class LimitSettings:
     points_per_round: int = 1
     variant: str = "radial"
     max_extend: int = 4
+    seeded: bool = True
+    seed_width: float = 0.02
 
     def __post_init__(self) -> None:
-        for name in ("t_end", "r0", "bound_factor", "dt", "rtol", "verify_width"):
+        for name in ("t_end", "r0", "bound_factor", "dt", "rtol", "verify_width", "seed_width"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
                 raise ParameterError(f"{name} must be a finite number > 0, got {v!r}")
@@ -190,106 +193,6 @@ class LimitResult:
 
 
 # --------------------------------------------------------------------------------------
-# Oracles: rho values -> harmful flags
-# --------------------------------------------------------------------------------------
-
-
-class _OracleBase:
-    """Common state of the harmful/harmless oracles."""
-
-    system = "?"
-
-    def __init__(self, red: ModalReduction, settings: LimitSettings) -> None:
-        check_mu(red.mu)
-        self.red = red
-        self.settings = settings
-        self.r_LF = fold_points(red.mu, red.alpha)["r_LF"]
-        self.bound = settings.bound_factor * max(self.r_LF, settings.r0)
-        self.n_simulations = 0
-        self.n_nonfinite = 0
-
-    def theta(self, rho: float) -> float:
-        """Physical parameter at ``rho``."""
-        return self.red.sigma(rho)
-
-
-class SlowFlowOracle(_OracleBase):
-    """Harmful flags of the slow flow (batch engine).
-
-    The slow flow uses the coefficients ``a, b`` of the reduction and the settings'
-    ``variant``; the horizon is ``t_end`` slow-time units.
-    """
-
-    system = "slow"
-
-    def __call__(self, rhos: Sequence[float]) -> np.ndarray:
-        st = self.settings
-        systems = [SlowFlowSystem.from_reduction(self.red, float(r), st.variant) for r in rhos]
-        y0 = systems[0].initial_state(st.r0, st.s0)
-        res = simulate(
-            systems,
-            y0,
-            t_end=st.t_end,
-            dt=st.dt,
-            sample_dt=st.t_end,
-            bound=self.bound,
-            raise_on_nonfinite=False,
-        )
-        self.n_simulations += len(systems)
-        self.n_nonfinite += int(np.sum(res.status == NONFINITE))
-        if np.any(res.status == NONFINITE):
-            raise ParameterError(
-                f"slow flow became non-finite below the bound for rho={list(rhos)}; reduce dt"
-            )
-        return res.status == BLOWUP
-
-
-class FullOrderOracle(_OracleBase):
-    """Harmful flags of the full-order linear-primary system (batch engine).
-
-    Each rho is mapped to the physical parameter by ``red.sigma``; the primary's cubic
-    terms are not included (harmful = unbounded growth).
-    """
-
-    system = "full"
-
-    def __init__(
-        self, primary: PrimaryStructure, nes: NES, red: ModalReduction, settings: LimitSettings
-    ) -> None:
-        super().__init__(red, settings)
-        self.primary = primary
-        self.nes = nes
-
-    def systems(self, rhos: Sequence[float]) -> list[FullOrderSystem]:
-        return [
-            FullOrderSystem.from_model(
-                self.primary, self.nes, self.theta(float(r)), self.red, with_nes=True, nonlinear=False
-            )
-            for r in rhos
-        ]
-
-    def __call__(self, rhos: Sequence[float]) -> np.ndarray:
-        st = self.settings
-        systems = self.systems(rhos)
-        y0 = np.array([s.initial_state(st.r0) for s in systems])
-        res = simulate(
-            systems,
-            y0,
-            t_end=st.t_end,
-            dt=st.dt,
-            sample_dt=st.t_end,
-            bound=self.bound,
-            raise_on_nonfinite=False,
-        )
-        self.n_simulations += len(systems)
-        if np.any(res.status == NONFINITE):
-            raise ParameterError(
-                f"full-order system became non-finite below the bound for rho={list(rhos)}; reduce dt"
-            )
-        return res.status == BLOWUP
-
-
-# --------------------------------------------------------------------------------------
 # Search
 # --------------------------------------------------------------------------------------
 
@@ -319,18 +222,24 @@ def search_limit(
     rho_max: float,
     settings: LimitSettings,
     progress: bool | None = None,
+    seed: float | None = None,
 ) -> dict:
-    """Scan + refine the first harmless -> harmful transition of ``oracle``.
+    """Bracket the harmless -> harmful transition of ``oracle``, then verify it.
 
     Parameters
     ----------
     oracle : callable
         ``oracle(rhos) -> bool array`` (True = harmful); called with batches.
     rho_min, rho_max : float
-        Initial scan range.
+        Initial scan range (seeded: the range the seeded bracket may explore, with
+        ``rho_max`` extended as the scan would be when ``max_extend > 0``).
     settings : LimitSettings
     progress : bool, optional
         tqdm progress bar (default: only when stderr is a terminal).
+    seed : float, optional
+        Guess of the limit; used when ``settings.seeded`` and finite > 0
+        (:func:`nes_repro.simulate.seeded_search.seeded_bracket`); the coarse scan
+        is the fallback when the seeded bracket finds no transition.
 
     Returns
     -------
@@ -354,21 +263,17 @@ def search_limit(
         return h
 
     try:
-        lo, hi = float(rho_min), float(rho_max)
-        for _ext in range(settings.max_extend + 1):
-            grid = np.linspace(lo, hi, settings.n_scan)
-            harm = run(grid)
-            if harm.any() and not harm[0]:
-                break
-            if not harm.any():
-                messages.append(f"no harmful rho in [{lo:.6g}, {hi:.6g}]")
-                lo, hi = hi, hi + 2.0 * (hi - lo)
-            else:  # harmful already at the lower end
-                messages.append(f"harmful at the lower end rho={lo:.6g}")
-                span = hi - lo
-                hi = lo
-                lo = lo - span if lo - span > 0 else lo / 4.0
-        else:
+        found = None
+        if settings.seeded and seed is not None and math.isfinite(seed) and seed > 0 and rho_min > 0:
+            top = rho_max * 3.0**settings.max_extend
+            found = seeded_bracket(
+                run, seed, rho_min, top, settings.rtol, settings.seed_width, settings.points_per_round
+            )
+            if found is None:
+                messages.append(f"no transition near the seed rho={seed:.6g}; coarse scan")
+        if found is None:
+            found = _scan_bracket(run, rho_min, rho_max, settings, messages)
+        if found is None:
             return dict(
                 rho_limit=math.nan,
                 rho_harmful=math.nan,
@@ -378,22 +283,7 @@ def search_limit(
                 scan_harmful=tuple(seen_h),
                 message="; ".join(messages) + "; no harmless -> harmful transition found",
             )
-        i1 = int(np.argmax(harm))
-        non_monotone = bool(np.any(~harm[i1:]))
-        b_lo, b_hi = float(grid[i1 - 1]), float(grid[i1])
-        k = settings.points_per_round
-        while b_hi - b_lo > settings.rtol * abs(b_lo):
-            pts = np.linspace(b_lo, b_hi, k + 2)[1:-1]
-            h = run(pts)
-            if not h.any():
-                b_lo = float(pts[-1])
-                continue
-            j = int(np.argmax(h))
-            if np.any(~h[j:]):
-                non_monotone = True
-            b_hi = float(pts[j])
-            if j > 0:
-                b_lo = float(pts[j - 1])
+        b_lo, b_hi, non_monotone = found
         if settings.n_verify > 0:
             w = settings.verify_width
             pts = np.linspace(b_lo * (1 - w), b_hi * (1 + w), settings.n_verify)
@@ -416,3 +306,43 @@ def search_limit(
         )
     finally:
         bar.close()
+
+
+def _scan_bracket(run, rho_min: float, rho_max: float, settings: LimitSettings, messages: list):
+    """Unseeded coarse scan (with range extensions) + k-section of its first transition.
+
+    Returns ``(b_lo, b_hi, non_monotone)`` or None if no transition was found.
+    """
+    lo, hi = float(rho_min), float(rho_max)
+    for _ext in range(settings.max_extend + 1):
+        grid = np.linspace(lo, hi, settings.n_scan)
+        harm = run(grid)
+        if harm.any() and not harm[0]:
+            break
+        if not harm.any():
+            messages.append(f"no harmful rho in [{lo:.6g}, {hi:.6g}]")
+            lo, hi = hi, hi + 2.0 * (hi - lo)
+        else:  # harmful already at the lower end
+            messages.append(f"harmful at the lower end rho={lo:.6g}")
+            span = hi - lo
+            hi = lo
+            lo = lo - span if lo - span > 0 else lo / 4.0
+    else:
+        return None
+    i1 = int(np.argmax(harm))
+    non_monotone = bool(np.any(~harm[i1:]))
+    b_lo, b_hi = float(grid[i1 - 1]), float(grid[i1])
+    k = settings.points_per_round
+    while b_hi - b_lo > settings.rtol * abs(b_lo):
+        pts = np.linspace(b_lo, b_hi, k + 2)[1:-1]
+        h = run(pts)
+        if not h.any():
+            b_lo = float(pts[-1])
+            continue
+        j = int(np.argmax(h))
+        if np.any(~h[j:]):
+            non_monotone = True
+        b_hi = float(pts[j])
+        if j > 0:
+            b_lo = float(pts[j - 1])
+    return b_lo, b_hi, non_monotone

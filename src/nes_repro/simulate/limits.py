@@ -24,12 +24,14 @@ from nes_repro.simulate.limit_search import (
     search_limit,
 )
 from nes_repro.theory.reduction import ModalReduction, growth_rate, reduce_system
+from nes_repro.theory.scaling_law import rho_eps_U
 from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order
 
 __all__ = [
     "default_range",
     "reachable_rho_max",
     "mitigation_limit",
+    "theory_seed",
 ]
 
 
@@ -77,6 +79,19 @@ def default_range(red: ModalReduction, settings: LimitSettings) -> tuple[float, 
     return lo, hi
 
 
+def theory_seed(red: ModalReduction) -> float | None:
+    """Seed of a limit search: ``rho^U_eps`` (eq:defNewrhoml) of the reduction.
+
+    ``None`` where the law has no root for this structure (e.g. no bracket before
+    ``f^LF`` vanishes) or fails to evaluate: the search then scans.
+    """
+    try:
+        v = rho_eps_U(red.a, red.b, red.mu, red.alpha, red.eps)
+    except (ParameterError, ValueError, ArithmeticError):
+        return None
+    return float(v) if v is not None and math.isfinite(v) and v > 0 else None
+
+
 def mitigation_limit(
     system: str,
     primary: PrimaryStructure,
@@ -85,6 +100,7 @@ def mitigation_limit(
     reduction: ModalReduction | None = None,
     progress: bool | None = None,
     oracle: _OracleBase | None = None,
+    seed: float | None = None,
 ) -> LimitResult:
     """Numerical mitigation limit of the slow flow or the full-order system.
 
@@ -101,6 +117,9 @@ def mitigation_limit(
         Progress bar (default: only on a terminal).
     oracle : optional
         Replace the engine oracle (the benchmark passes :class:`ScipyFullOrderOracle`).
+    seed : float, optional
+        Guess of the limit for the seeded search (``settings.seeded``); default
+        :func:`theory_seed` (``rho^U_eps``).  A sweep passes its neighbour's limit.
 
     Returns
     -------
@@ -127,8 +146,15 @@ def mitigation_limit(
             if not lo < hi:
                 raise ParameterError(f"scan range empty after capping at rho={hi:.6g}")
     t0 = time.perf_counter()
+    if settings.seeded and seed is None:
+        seed = theory_seed(red)
     out = search_limit(
-        oracle, lo, hi, replace(settings, max_extend=0) if note else settings, progress=progress
+        oracle,
+        lo,
+        hi,
+        replace(settings, max_extend=0) if note else settings,
+        progress=progress,
+        seed=seed,
     )
     if note:
         out["message"] = "; ".join(m for m in (note, out["message"]) if m)

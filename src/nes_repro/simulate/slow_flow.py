@@ -26,6 +26,8 @@ __all__ = [
     "SlowFlowSystem",
     "NormalFormSystem",
     "slow_flow_polar_rhs",
+    "fast_jacobian_radius",
+    "rk4_step_limit",
 ]
 
 
@@ -244,3 +246,52 @@ class NormalFormSystem:
     def amplitudes(y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         y = np.asarray(y)
         return np.abs(y[..., 0]), np.abs(y[..., 1])
+
+
+# --------------------------------------------------------------------------------------
+# Admissible RK4 step of the slow flow
+# --------------------------------------------------------------------------------------
+
+#: Radius of the largest left half-disc inside the RK4 stability region
+#: ``|1 + z + z^2/2 + z^3/6 + z^4/24| <= 1`` (computed: 2.6156 at arg z = 0.68 pi;
+#: 2.785 on the negative real axis, 2 sqrt 2 on the imaginary axis).
+RK4_HALF_DISC = 2.6156
+
+
+def fast_jacobian_radius(s, mu: float, alpha: float):
+    """Spectral radius of the fast (``phi2``) block of the slow-flow Jacobian, fast time ``T``.
+
+    Linearising ``dphi2/dT = -phi1/2 - (mu + j) phi2/2 + j c |phi2|^2 phi2``
+    (``c = 3 alpha/8``) at ``|phi2| = s`` gives
+    ``d(dphi2) = A dphi2 + B conj(dphi2)`` with ``A = -mu/2 + j (2 c s^2 - 1/2)`` and
+    ``|B| = c s^2``, hence the eigenvalues
+    ``lambda = -mu/2 +- sqrt(c^2 s^4 - (2 c s^2 - 1/2)^2)``.  The ``phi1`` block is
+    ``O(eps)``, so these are the eigenvalues of the whole slow flow up to ``O(eps)``.
+    """
+    s = np.asarray(s, dtype=float)
+    c = 0.375 * alpha
+    disc = (c * s * s) ** 2 - (2.0 * c * s * s - 0.5) ** 2
+    root = np.sqrt(np.abs(disc))
+    # real pair: |lambda| = mu/2 + root; complex pair: |lambda|^2 = mu^2/4 + root^2
+    return np.where(disc >= 0, 0.5 * mu + root, np.sqrt(0.25 * mu * mu + root * root))
+
+
+def rk4_step_limit(mu: float, alpha: float, r_max: float, n_grid: int = 2001) -> float:
+    """Largest RK4 step (fast time ``T``) stable for the slow flow up to ``|phi1| = r_max``.
+
+    The fast variable relaxes towards the critical manifold ``r = H(s)`` (eq:RealCMa) at a
+    rate set by the NES (``mu/2``) and rotates at the detuning ``2 c s^2 - 1/2``; neither
+    depends on eps, so the step is bounded in ``T`` whatever eps (the horizon in ``T`` is
+    ``1/eps`` times the slow-time one).  ``s`` is bounded by the largest root of
+    ``H(s) = r_max`` (the run stops at the amplitude bound); the step limit is
+    ``RK4_HALF_DISC / max |lambda|`` over ``[0, s_max]`` (:func:`fast_jacobian_radius`).
+    """
+    if not (np.isfinite(r_max) and r_max > 0):
+        raise ParameterError(f"r_max must be finite and > 0, got {r_max!r}")
+    # H(s) >= 3 alpha s^3/4 - s for large s: s_max below the root of that cubic bound
+    s_hi = 1.0 + (4.0 * (r_max + 1.0) / (3.0 * alpha)) ** (1.0 / 3.0)
+    s = np.linspace(0.0, s_hi, n_grid)
+    H = s * np.sqrt(mu**2 + (1.0 - 0.75 * alpha * s**2) ** 2)
+    s_max = float(s[np.flatnonzero(H <= r_max)[-1]]) + s_hi / (n_grid - 1)
+    grid = np.linspace(0.0, s_max, n_grid)
+    return float(RK4_HALF_DISC / np.max(fast_jacobian_radius(grid, mu, alpha)))

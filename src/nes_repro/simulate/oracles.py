@@ -1,0 +1,133 @@
+"""Harmful/harmless oracles of the mitigation-limit search: rho values -> harmful flags.
+
+One batch of rho values is one call of the compiled engine
+(:func:`nes_repro.simulate.integrate.simulate`); harmful = early stop on the amplitude
+bound (``status == BLOWUP``).  The protocol (horizon, bound, step, initial condition) is
+that of :class:`nes_repro.simulate.limit_search.LimitSettings`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure import NES, PrimaryStructure
+from nes_repro.simulate.full_order import FullOrderSystem
+from nes_repro.simulate.integrate import simulate
+from nes_repro.simulate.rk4 import BLOWUP, NONFINITE
+from nes_repro.simulate.slow_flow import SlowFlowSystem, rk4_step_limit
+from nes_repro.theory.reduction import ModalReduction
+from nes_repro.theory.zeroth_order import check_mu, fold_points
+
+if TYPE_CHECKING:  # pragma: no cover
+    from nes_repro.simulate.limit_search import LimitSettings
+
+__all__ = ["SlowFlowOracle", "FullOrderOracle"]
+
+
+class _OracleBase:
+    """Common state of the harmful/harmless oracles."""
+
+    system = "?"
+
+    def __init__(self, red: ModalReduction, settings: LimitSettings) -> None:
+        check_mu(red.mu)
+        self.red = red
+        self.settings = settings
+        self.r_LF = fold_points(red.mu, red.alpha)["r_LF"]
+        self.bound = settings.bound_factor * max(self.r_LF, settings.r0)
+        self.n_simulations = 0
+        self.n_nonfinite = 0
+
+    def theta(self, rho: float) -> float:
+        """Physical parameter at ``rho``."""
+        return self.red.sigma(rho)
+
+
+class SlowFlowOracle(_OracleBase):
+    """Harmful flags of the slow flow (batch engine).
+
+    The slow flow uses the coefficients ``a, b`` of the reduction and the settings'
+    ``variant``; the horizon is ``t_end`` slow-time units.
+    """
+
+    system = "slow"
+
+    def __init__(self, red: ModalReduction, settings: LimitSettings) -> None:
+        super().__init__(red, settings)
+        # the fast variable phi2 sets the admissible step, not eps (docs/engine.md)
+        self.dt_max = rk4_step_limit(red.mu, red.alpha, self.bound)
+        if settings.dt > self.dt_max:
+            raise ParameterError(
+                f"slow-flow dt={settings.dt:g} exceeds the RK4 stability limit "
+                f"{self.dt_max:.3g} (fast time T) of the NES variable at mu={red.mu:.4g}"
+            )
+
+    def __call__(self, rhos: Sequence[float]) -> np.ndarray:
+        st = self.settings
+        systems = [SlowFlowSystem.from_reduction(self.red, float(r), st.variant) for r in rhos]
+        y0 = systems[0].initial_state(st.r0, st.s0)
+        res = simulate(
+            systems,
+            y0,
+            t_end=st.t_end,
+            dt=st.dt,
+            sample_dt=st.t_end,
+            bound=self.bound,
+            raise_on_nonfinite=False,
+        )
+        self.n_simulations += len(systems)
+        self.n_nonfinite += int(np.sum(res.status == NONFINITE))
+        if np.any(res.status == NONFINITE):
+            raise ParameterError(
+                f"slow flow became non-finite below the bound for rho={list(rhos)}; reduce dt"
+            )
+        return res.status == BLOWUP
+
+
+class FullOrderOracle(_OracleBase):
+    """Harmful flags of the full-order linear-primary system (batch engine).
+
+    Each rho is mapped to the physical parameter by ``red.sigma``; the primary's cubic
+    terms are not included (harmful = unbounded growth).
+    """
+
+    system = "full"
+
+    def __init__(
+        self, primary: PrimaryStructure, nes: NES, red: ModalReduction, settings: LimitSettings
+    ) -> None:
+        super().__init__(red, settings)
+        self.primary = primary
+        self.nes = nes
+
+    def systems(self, rhos: Sequence[float]) -> list[FullOrderSystem]:
+        return [
+            FullOrderSystem.from_model(
+                self.primary, self.nes, self.theta(float(r)), self.red, with_nes=True, nonlinear=False
+            )
+            for r in rhos
+        ]
+
+    def __call__(self, rhos: Sequence[float]) -> np.ndarray:
+        st = self.settings
+        systems = self.systems(rhos)
+        y0 = np.array([s.initial_state(st.r0) for s in systems])
+        res = simulate(
+            systems,
+            y0,
+            t_end=st.t_end,
+            dt=st.dt,
+            sample_dt=st.t_end,
+            bound=self.bound,
+            raise_on_nonfinite=False,
+        )
+        self.n_simulations += len(systems)
+        if np.any(res.status == NONFINITE):
+            raise ParameterError(
+                f"full-order system became non-finite below the bound for rho={list(rhos)}; reduce dt"
+            )
+        return res.status == BLOWUP
