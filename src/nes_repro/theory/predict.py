@@ -2,21 +2,35 @@
 
 This is the single place that chains reduction -> zeroth order -> scaling law; the
 command line (``nes-repro predict``), the pipeline and the design tool all call it.
+
+Each quantity is computed on its own: one that does not exist for this structure (no
+folds, ``b_I <= 0`` for eq:muopt0, ``f^LF <= 0``, ...) is ``None`` with its reason in
+``reasons[key]`` (and in ``warnings``), and never stops the others.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
+
+import numpy as np
 
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.theory.reduction import ModalReduction, reduce_system
+from nes_repro.theory.roots import (
+    Root,
+    rho_f_zero,
+    solve_mu0_opt,
+    solve_mu_star,
+    solve_rho0_U,
+    solve_rho_eps_U,
+)
 from nes_repro.theory.scaling_law import (
     fold_scaling,
     mu_eps_opt,
     mu_eps_opt_asymptotic,
-    rho_eps_U,
     rho_eps_U_asymptotic,
 )
 from nes_repro.theory.zeroth_order import (
@@ -24,10 +38,7 @@ from nes_repro.theory.zeroth_order import (
     fixed_point_stability,
     fixed_points,
     fold_points,
-    mitigation_limit_zeroth_order,
     mu0_opt,
-    mu_star,
-    rho0_U,
     rho_S,
 )
 
@@ -72,11 +83,59 @@ PREDICTION_KEYS = (
     "warnings",
 )
 
+#: Signature of the check of the paper's limit mechanism (issue 9, item 6): given the
+#: reduction and ``rho^U_0`` it returns ``(applies, reason)``; ``applies`` is ``None`` when
+#: it cannot tell.
+MechanismCheck = Callable[[ModalReduction, float], tuple[bool | None, str]]
 
-def _clean(x: Any) -> Any:
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    return x
+_NUMERIC_ERRORS = (ParameterError, ArithmeticError, ValueError, np.linalg.LinAlgError)
+
+
+class _Collector:
+    """Values and the reason of every null."""
+
+    def __init__(self) -> None:
+        self.out: dict[str, Any] = {}
+        self.reasons: dict[str, str] = {}
+        self.notes: list[str] = []
+
+    def put(self, key: str, value: Any, reason: str | None = None) -> None:
+        if isinstance(value, (float, np.floating)):
+            value = float(value)
+            if not math.isfinite(value):
+                value = None
+        self.out[key] = value
+        if value is None:
+            self.reasons[key] = reason or "not computed"
+
+    def null(self, keys, reason: str) -> None:
+        for k in keys:
+            self.put(k, None, reason)
+
+    def root(self, key: str, r: Root) -> None:
+        self.put(key, r.value if r.ok else None, r.reason)
+
+    def guarded(self, keys, fn) -> None:
+        """``fn()`` returns the values of ``keys``; a numerical failure nulls them all."""
+        try:
+            vals = fn()
+        except _NUMERIC_ERRORS as err:
+            self.null(keys, f"numerical failure: {err}")
+            return
+        for k, v in zip(keys, vals):
+            if isinstance(v, tuple):
+                self.put(k, *v)
+            else:
+                self.put(k, v)
+
+
+def _warnings(reasons: dict[str, str], silent: set[str]) -> list[str]:
+    """One warning per distinct reason, naming the keys it nulls."""
+    by_reason: dict[str, list[str]] = {}
+    for k, r in reasons.items():
+        if k not in silent:
+            by_reason.setdefault(r, []).append(k)
+    return [f"{', '.join(ks)}: {r}" for r, ks in by_reason.items()]
 
 
 def predict(
@@ -86,6 +145,7 @@ def predict(
     rho: float | None = None,
     reduction: ModalReduction | None = None,
     with_optimum: bool = True,
+    mechanism: MechanismCheck | None = None,
 ) -> dict[str, Any]:
     """All zeroth-order and scaling-law predictions at one point.
 
@@ -99,120 +159,248 @@ def predict(
         Precomputed reduction.
     with_optimum : bool
         Also compute ``mu_eps_opt`` (a maximisation over mu, ~0.1 s).
+    mechanism : callable, optional
+        :data:`MechanismCheck` deciding whether the paper's limit mechanism holds
+        (``paper_mechanism``); without it ``paper_mechanism`` is null, "not assessed".
 
     Returns
     -------
     dict
         Keys :data:`PREDICTION_KEYS` plus ``theta`` / ``sigma``, ``eps``, ``s_e1_stability``,
-        ``K0``, ``r0``, ``eps_hat``, ``mu_eps_opt_asym``, ``rho_eps_U_theta``.
-        Missing quantities are ``None`` with a reason in ``warnings``.
+        ``s_e2_stability``, ``K0``, ``r0``, ``eps_hat``, ``mu_eps_opt_asym``,
+        ``rho_eps_U_theta``, ``rho_f0`` (the ``f^LF = 0`` point), ``rho0_limit``,
+        ``rho0_U_branch``, ``paper_mechanism``, ``reasons``.  A quantity that does not
+        exist is ``None``; ``reasons[key]`` names the condition, and ``warnings`` repeats the
+        reasons about this structure.
+
+    Raises
+    ------
+    ParameterError
+        Bad input only (both ``sigma`` and ``rho``, a non-finite operating point).
     """
     if sigma is not None and rho is not None:
         raise ParameterError("give either sigma (theta) or rho, not both")
+    for name, v in (("sigma", sigma), ("rho", rho)):
+        if v is not None and not math.isfinite(float(v)):
+            raise ParameterError(f"{name} must be finite, got {v!r}")
     red = reduction or reduce_system(primary, nes)
     a, b, mu, alpha, eps = red.a, red.b, red.mu, red.alpha, red.eps
-    warnings: list[str] = []
-    if sigma is not None:
-        rho = red.rho(sigma)
-    elif rho is not None:
-        sigma = red.sigma(rho)
-    out: dict[str, Any] = {
-        "theta_hopf": red.sigma_hopf,
-        "sigma_hopf": red.sigma_hopf,
-        "parameter_name": primary.parameter_name,
-        "omega": red.omega,
-        "a_re": a.real,
-        "a_im": a.imag,
-        "b_re": b.real,
-        "b_im": b.imag,
-        "eps": eps,
-        "mu": mu,
-        "alpha": alpha,
-        "rho": rho,
-        "theta": sigma,
-        "sigma": sigma,
-    }
+    c = _Collector()
+    put = c.put
+    for k, v in (
+        ("theta_hopf", red.sigma_hopf),
+        ("sigma_hopf", red.sigma_hopf),
+        ("parameter_name", primary.parameter_name),
+        ("omega", red.omega),
+        ("a_re", a.real),
+        ("a_im", a.imag),
+        ("b_re", b.real),
+        ("b_im", b.imag),
+        ("eps", eps),
+        ("mu", mu),
+        ("alpha", alpha),
+    ):
+        put(k, v)
+    silent = {"paper_mechanism"}
+    try:
+        if sigma is not None:
+            rho = red.rho(sigma)
+        elif rho is not None:
+            sigma = red.sigma(rho)
+    except ParameterError as err:
+        c.null(("theta", "sigma"), str(err))
+    no_op = "no operating point (theta or rho) given: rho-dependent values are null"
+    put("rho", rho, no_op)
+    if "sigma" not in c.out:
+        put("theta", sigma, no_op)
+        put("sigma", sigma, no_op)
+
+    folds = 0 < mu < MU_MAX
+    no_folds = (
+        f"mu={mu:.6g} >= 1/sqrt(3)={MU_MAX:.6f} (or <= 0): the critical manifold has no fold "
+        "points (eq:rocond)"
+    )
     keys_fold = ("s_LF", "r_LF", "s_RF", "r_RF", "s_D", "s_U")
-    folds_ok = 0 < mu < MU_MAX
-    if folds_ok:
-        fp = fold_points(mu, alpha)
-        out.update({k: fp[k] for k in keys_fold})
+    if folds:
+        c.guarded(keys_fold, lambda: [fold_points(mu, alpha)[k] for k in keys_fold])
     else:
-        out.update({k: None for k in keys_fold})
-        warnings.append(
-            f"mu={mu:.6g} >= 1/sqrt(3)={MU_MAX:.6f} (or <= 0): the critical manifold has "
-            "no fold points (eq:rocond); fold, scaling-law and limit quantities are null"
-        )
-    out["rho_S"] = rho_S(a, b, mu) if mu > 0 else None
-    if rho is not None and mu > 0:
-        s1, s2 = fixed_points(rho, a, b, mu, alpha)
-        out["s_e1"], out["s_e2"] = _clean(s1), _clean(s2)
-        if not math.isfinite(s1) and not math.isfinite(s2):
-            warnings.append(f"rho={rho:.6g} > rho^S={out['rho_S']:.6g}: no nontrivial fixed point (eq:exPF)")
-        out["s_e1_stability"] = fixed_point_stability(s1, rho, a, b, mu, alpha) if math.isfinite(s1) else None
-        out["s_e2_stability"] = fixed_point_stability(s2, rho, a, b, mu, alpha) if math.isfinite(s2) else None
+        c.null(keys_fold, no_folds)
+    if mu > 0:
+        c.guarded(("rho_S",), lambda: [rho_S(a, b, mu)])
     else:
-        out.update({"s_e1": None, "s_e2": None, "s_e1_stability": None, "s_e2_stability": None})
-        if rho is None:
-            warnings.append("no operating point (theta or rho) given: rho-dependent values are null")
+        c.null(("rho_S",), f"mu={mu:.6g} <= 0: rho^S (eq:exPF) needs NES damping")
+    _fixed_points(c, rho, a, b, mu, alpha, no_op)
 
-    out["mu0_opt"] = _clean(mu0_opt(a, b))
-    if out["mu0_opt"] is None:
-        from nes_repro.theory.zeroth_order import mu0_opt_numeric
-
-        out["mu0_opt"] = mu0_opt_numeric(a, b)
-        warnings.append(
-            f"eq:muopt0 has no real value for b_I={b.imag:.4g} <= 0 (docs/errata.md E14); "
-            "mu0_opt is the numeric maximiser of rho^U_0"
+    # zeroth order: each quantity alone
+    ms = solve_mu_star(a, b)
+    c.root("mu_star", ms)
+    m0 = solve_mu0_opt(a, b)
+    c.root("mu0_opt", m0)
+    m_cf = mu0_opt(a, b)
+    if not math.isfinite(m_cf) and m0.ok:
+        c.notes.append(
+            f"eq:muopt0 has no real value for b_I={b.imag:.4g} (docs/errata.md E14); mu0_opt is "
+            "the root of the stationary equation d rho^U_0/d mu = 0"
         )
-    ms = mu_star(a, b)
-    out["mu_star"] = _clean(ms)
-    if folds_ok:
-        out["rho0_U"] = rho0_U(a, b, mu)
-        out["rho0_star"] = mitigation_limit_zeroth_order(a, b, mu)
-        out["rho_eps_U"] = _clean(rho_eps_U(a, b, mu, alpha, eps))
-        out["rho_eps_U_asym"] = _clean(rho_eps_U_asymptotic(a, b, mu, alpha, eps))
-        if out["rho_eps_U"] is None:
-            warnings.append("eq:defNewrhoml has no root: rho^U_eps is null")
-        else:
+    if m0.ok and ms.ok and m0.value >= ms.value:
+        c.notes.append(f"mu0_opt={m0.value:.6g} >= mu*={ms.value:.6g}: the paper assumes mu0_opt < mu*")
+    if folds:
+        r0 = solve_rho0_U(a, b, mu, alpha)
+        c.root("rho0_U", r0)
+        put("rho0_U_branch", r0.kind if r0.ok else None, r0.reason)
+        if r0.reason:
+            c.notes.append(r0.reason)
+        c.guarded(("rho_f0",), lambda: [rho_f_zero(a, b, mu, alpha)])
+        c.guarded(("rho0_star", "rho0_limit"), lambda: _zeroth_limits(c, a, b, mu, alpha, r0, ms))
+        re = solve_rho_eps_U(a, b, mu, alpha, eps)
+        c.root("rho_eps_U", re)
+        if re.ok and re.reason:
+            c.notes.append(f"rho_eps_U: {re.reason}")
+        c.guarded(("rho_eps_U_asym",), lambda: _asym(a, b, mu, alpha, eps, c))
+        if re.ok:
             try:
-                out["rho_eps_U_theta"] = red.sigma(out["rho_eps_U"])
+                put("rho_eps_U_theta", red.sigma(re.value))
             except ParameterError as err:
-                out["rho_eps_U_theta"] = None
-                warnings.append(str(err))
-    else:
-        out.update({"rho0_U": None, "rho0_star": None, "rho_eps_U": None, "rho_eps_U_asym": None})
-    out.setdefault("rho_eps_U_theta", None)
-    if with_optimum:
-        out["mu_eps_opt"] = _clean(mu_eps_opt(a, b, alpha, eps))
-        out["mu_eps_opt_asym"] = _clean(mu_eps_opt_asymptotic(a, b, alpha, eps))
-        if out["mu_eps_opt"] is not None and out["mu_eps_opt"] >= MU_MAX * (1 - 1.5e-3):
-            warnings.append(
-                "rho^U_eps(mu) has no interior maximum: mu_eps_opt is the upper end of the "
-                "search interval, 1/sqrt(3) (1 - 1e-3)"
-            )
-        elif out["mu_eps_opt"] is not None and out["mu_eps_opt"] <= 1.5e-3 * MU_MAX:
-            warnings.append(
-                "rho^U_eps(mu) has no interior maximum: mu_eps_opt is the lower end of the "
-                "search interval, 1e-3/sqrt(3)"
-            )
-    else:
-        out["mu_eps_opt"] = out["mu_eps_opt_asym"] = None
-
-    scal = ("a1", "a2", "f_LF", "K0", "Kinf", "r0", "r_inf", "eps_hat")
-    if folds_ok:
-        fs = fold_scaling(rho if rho is not None else math.nan, a, b, mu, alpha, eps)
-        out["a1"], out["a2"] = fs.a1, fs.a2
-        if rho is not None:
-            out.update({k: _clean(getattr(fs, k)) for k in scal[2:]})
-            if fs.f_LF <= 0:
-                warnings.append(
-                    f"f^LF={fs.f_LF:.4g} <= 0 at rho={rho:.6g}: the slow flow does not reach "
-                    "the left fold; K0, Kinf, r_inf are null"
-                )
+                put("rho_eps_U_theta", None, str(err))
         else:
-            out.update({k: None for k in scal[2:]})
+            put("rho_eps_U_theta", None, "rho_eps_U is null")
     else:
-        out.update({k: None for k in scal})
-    out["warnings"] = warnings
-    return {k: _clean(v) for k, v in out.items()}
+        c.null(
+            ("rho0_U", "rho0_U_branch", "rho_f0", "rho0_star", "rho0_limit", "rho_eps_U")
+            + ("rho_eps_U_asym", "rho_eps_U_theta"),
+            no_folds,
+        )
+    if mechanism is None or not c.out.get("rho0_U"):
+        put("paper_mechanism", None, "not assessed (no mechanism check given to predict)")
+    else:
+        c.guarded(("paper_mechanism",), lambda: _mechanism(mechanism, red, c.out["rho0_U"]))
+        silent.discard("paper_mechanism")
+
+    if with_optimum:
+        c.guarded(("mu_eps_opt",), lambda: _mu_eps_opt(a, b, alpha, eps, c))
+        c.guarded(("mu_eps_opt_asym",), lambda: _mu_eps_asym(a, b, alpha, eps, m0))
+    else:
+        c.null(("mu_eps_opt", "mu_eps_opt_asym"), "not computed (with_optimum=False)")
+        silent |= {"mu_eps_opt", "mu_eps_opt_asym"}
+
+    _scaling(c, rho, a, b, mu, alpha, eps, folds, no_folds, no_op)
+    out = c.out
+    out["reasons"] = dict(c.reasons)
+    out["warnings"] = _warnings(c.reasons, silent) + c.notes
+    return out
+
+
+def _fixed_points(c: _Collector, rho, a, b, mu, alpha, no_op: str) -> None:
+    keys = ("s_e1", "s_e2", "s_e1_stability", "s_e2_stability")
+    if rho is None:
+        c.null(keys, no_op)
+        return
+    if not mu > 0:
+        c.null(keys, f"mu={mu:.6g} <= 0: the critical manifold has no fold and eq:eqPFSF needs mu > 0")
+        return
+    s1, s2 = fixed_points(rho, a, b, mu, alpha)
+    rS = rho_S(a, b, mu)
+    if not (math.isfinite(s1) or math.isfinite(s2)):
+        if rho > rS:
+            why = f"rho={rho:.6g} > rho^S={rS:.6g}: no nontrivial fixed point (eq:exPF)"
+        else:
+            why = f"rho={rho:.6g}: the roots of eq:eqPFSF are complex or have s^2 <= 0 (no fixed point)"
+        c.null(keys, why)
+        return
+    one = "only one root of eq:eqPFSF has s^2 > 0 (reported as s_e1)"
+    c.put("s_e1", s1, one)
+    c.put("s_e2", s2, one)
+    for k, s in (("s_e1_stability", s1), ("s_e2_stability", s2)):
+        if math.isfinite(s):
+            c.guarded((k,), lambda s=s: [fixed_point_stability(s, rho, a, b, mu, alpha)])
+        else:
+            c.put(k, None, one)
+
+
+def _zeroth_limits(c: _Collector, a, b, mu, alpha, r0: Root, ms: Root):
+    """``rho^*_0`` (eq:laidNES) and the zeroth-order limit with the f^LF and a_R conditions."""
+    rS = rho_S(a, b, mu)
+    if not r0.ok:
+        return [(None, "rho0_U is null"), (None, "rho0_U is null")]
+    star = rS if (ms.ok and mu > ms.value) else min(r0.value, rS)
+    rf = rho_f_zero(a, b, mu, alpha)
+    lim = max(star, rf, a.real)
+    if lim > star:
+        cause = "f^LF <= 0 (a stable fixed point on the left branch)" if rf >= a.real else "rho <= a_R"
+        c.notes.append(
+            f"rho0_limit: {cause} up to rho={lim:.6g} > rho^*_0={star:.6g}: no trajectory reaches "
+            "the unbounded branch before; the zeroth-order limit is that point, not eq:laidNES"
+        )
+    return [star, lim]
+
+
+def _asym(a, b, mu, alpha, eps, c: _Collector):
+    fs = fold_scaling(c.out["rho0_U"], a, b, mu, alpha, eps)
+    if not fs.f_LF > 0:
+        return [(None, f"f^LF={fs.f_LF:.4g} <= 0 at rho^U_0: K^inf (eq:rinfty) does not exist there")]
+    if c.out.get("rho0_U_branch") == "s_e1":
+        c.notes.append(
+            "rho_eps_U_asym: mu > mu*, eq:mitlimEps expands around rho^U_0 where s^U is s^e_1, "
+            "not the limit rho^S"
+        )
+    return [rho_eps_U_asymptotic(a, b, mu, alpha, eps)]
+
+
+def _mu_eps_opt(a, b, alpha, eps, c: _Collector):
+    m = mu_eps_opt(a, b, alpha, eps)
+    if not math.isfinite(m):
+        return [(None, "eq:defNewrhoml has no root for any mu in (1e-3, 1/sqrt(3)(1 - 1e-3))")]
+    if m >= MU_MAX * (1 - 1.5e-3):
+        c.notes.append(
+            "rho^U_eps(mu) has no interior maximum: mu_eps_opt is the upper end of the "
+            "search interval, 1/sqrt(3) (1 - 1e-3)"
+        )
+    elif m <= 1.5e-3 * MU_MAX:
+        c.notes.append(
+            "rho^U_eps(mu) has no interior maximum: mu_eps_opt is the lower end of the "
+            "search interval, 1e-3/sqrt(3)"
+        )
+    return [m]
+
+
+def _mu_eps_asym(a, b, alpha, eps, m0: Root):
+    if not m0.ok:
+        return [(None, f"needs mu0_opt: {m0.reason}")]
+    v = mu_eps_opt_asymptotic(a, b, alpha, eps)
+    if math.isfinite(v) and not 0 < v < MU_MAX:
+        return [(None, f"eq:muoptEpsAs gives mu={v:.6g}, outside (0, 1/sqrt(3)) where the folds exist")]
+    return [(v, "eq:muoptEpsAs: the finite differences around mu0_opt are undefined")]
+
+
+def _mechanism(check: MechanismCheck, red: ModalReduction, r0: float):
+    applies, reason = check(red, r0)
+    return [(applies, reason)]
+
+
+def _scaling(c: _Collector, rho, a, b, mu, alpha, eps, folds: bool, no_folds: str, no_op: str) -> None:
+    keys = ("f_LF", "K0", "Kinf", "r0", "r_inf", "eps_hat")
+    if not folds:
+        c.null(("a1", "a2") + keys, no_folds)
+        return
+    c.guarded(("a1", "a2"), lambda: _a1a2(a, b, mu, alpha, eps))
+    if rho is None:
+        c.null(keys, no_op)
+        return
+    try:
+        fs = fold_scaling(rho, a, b, mu, alpha, eps)
+    except _NUMERIC_ERRORS as err:
+        c.null(keys, f"numerical failure: {err}")
+        return
+    c.put("f_LF", fs.f_LF)
+    c.put("eps_hat", fs.eps_hat)
+    why = (
+        f"f^LF={fs.f_LF:.4g} <= 0 at rho={rho:.6g}: the slow flow does not reach the left fold "
+        "(eq:rinfty needs f^LF > 0)"
+    )
+    for k in ("K0", "Kinf", "r0", "r_inf"):
+        c.put(k, getattr(fs, k), why)
+
+
+def _a1a2(a, b, mu, alpha, eps):
+    fs = fold_scaling(0.0, a, b, mu, alpha, eps)
+    return [fs.a1, fs.a2]

@@ -15,7 +15,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
+from scipy.optimize import minimize_scalar
 from scipy.special import airy
 
 from nes_repro.model.errors import ParameterError
@@ -24,6 +24,7 @@ from nes_repro.theory.centre_manifold import (
     airy_zeros,
     centre_manifold_coefficients,
 )
+from nes_repro.theory.roots import solve_mu0_opt, solve_rho_eps_U
 from nes_repro.theory.zeroth_order import (
     MU_MAX,
     check_mu,
@@ -31,9 +32,7 @@ from nes_repro.theory.zeroth_order import (
     critical_manifold_derivative,
     fixed_points,
     fold_points,
-    mu0_opt,
     rho0_U,
-    rho_S,
 )
 
 __all__ = [
@@ -168,46 +167,19 @@ def _s_e2(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
 def rho_eps_U(a: complex, b: complex, mu: float, alpha: float, eps: float, xtol: float = 1e-12) -> float:
     """``rho^U_eps``: root of ``H(s^e_2(rho)) = r^LF + K^inf(rho) eps^(2/3)`` (eq:defNewrhoml).
 
-    rho appears on both sides (through ``f^LF`` in ``K^inf``).  The residual is negative at
-    ``rho^U_0`` (or just below ``rho^S`` when ``mu > mu*``) and grows as rho decreases
-    (``s^e_2`` moves up the right branch); the bracket is grown downward from there in
-    steps of ``0.02 (1 + |rho^U_0|)`` and refined with Brent's method.
+    rho appears on both sides (through ``f^LF`` in ``K^inf``).  The bracket is built from
+    the special points of the slow flow (``f^LF = 0``, ``a_R``, ``rho^U_0``, ``rho^S``) with a
+    dense sign scan, the root refined by Brent's method and checked by substitution:
+    :func:`nes_repro.theory.roots.solve_rho_eps_U`, which also gives the reason when there
+    is no root.  Just below ``rho^S`` when ``s^e_2`` stays above the landing point up to
+    ``rho^S`` (the fixed points vanish first, eq:exPF).
 
-    Returns ``nan`` (no limit) when no bracket exists before ``f^LF`` vanishes.
+    Returns ``nan`` when eq:defNewrhoml has no root on the domain.
     """
     check_mu(mu)
-    fp = fold_points(mu, alpha)
-    rS = rho_S(a, b, mu)
-    e23 = eps ** (2.0 / 3.0)
-
-    def F(rho: float) -> float:
-        s2 = _s_e2(rho, a, b, mu, alpha)
-        fs = fold_scaling(rho, a, b, mu, alpha, eps)
-        if not (math.isfinite(s2) and math.isfinite(fs.Kinf)):
-            return math.nan
-        return float(critical_manifold(s2, mu, alpha)) - fp["r_LF"] - fs.Kinf * e23
-
-    hi = min(rho0_U(a, b, mu), rS - 1e-10 * max(1.0, abs(rS)))
-    F_hi = F(hi)
-    if not math.isfinite(F_hi) or F_hi > 0:
-        # just below rho^S the merged fixed point can sit low on the right branch
-        hi = rS - 1e-10 * max(1.0, abs(rS))
-        F_hi = F(hi)
-    if not math.isfinite(F_hi):
-        return math.nan
-    if F_hi > 0:
-        return float(hi)
-    step = 0.02 * (1.0 + abs(hi))
-    lo = hi
-    for _ in range(2000):
-        lo_new = lo - step
-        F_lo = F(lo_new)
-        if not math.isfinite(F_lo):
-            return math.nan
-        if F_lo > 0:
-            return float(brentq(F, lo_new, lo, xtol=xtol))
-        lo = lo_new
-    return math.nan
+    if not (eps > 0 and math.isfinite(eps)):
+        raise ParameterError(f"eps must be > 0, got {eps!r}")
+    return solve_rho_eps_U(a, b, mu, alpha, eps, xtol=xtol).value
 
 
 def rho_eps_U_asymptotic(
@@ -265,14 +237,24 @@ def mu_eps_opt(
     return float(res.x)
 
 
+def _mu0(a: complex, b: complex) -> float:
+    # eq:muopt0 where it is the maximiser (b_I > 0), else the root of the stationary equation
+    return solve_mu0_opt(a, b).value
+
+
 def mu_eps_opt_asymptotic(a: complex, b: complex, alpha: float, eps: float, h: float = 1e-4) -> float:
     """Asymptotic optimal damping (eq:muoptEpsAs, with the sign derived here).
 
     Maximising ``rho^U_0(mu) + nu rho_1(mu)`` with ``mu = mu^opt_0 + nu mu_1`` gives
     ``mu_1 = -rho_1'(mu^opt_0) / rho^U_0''(mu^opt_0)``; the printed formula has ``+``
-    (docs/errata.md).  Derivatives by centred differences of step ``h``.
+    (docs/errata.md).  Derivatives by centred differences of step ``h``.  ``mu^opt_0`` is
+    eq:muopt0 where it is the maximiser, else the numeric root of the stationary equation
+    (:func:`nes_repro.theory.roots.solve_mu0_opt`; eq:muopt0 is not real for ``b_I <= 0``);
+    ``nan`` when ``rho^U_0(mu)`` has no interior maximum.
     """
-    m0 = mu0_opt(a, b)
+    m0 = _mu0(a, b)
+    if not (math.isfinite(m0) and h < m0 < MU_MAX - h):
+        return math.nan
     d1 = (_rho1(a, b, m0 + h, alpha) - _rho1(a, b, m0 - h, alpha)) / (2 * h)
     d2 = (rho0_U(a, b, m0 + h) - 2 * rho0_U(a, b, m0) + rho0_U(a, b, m0 - h)) / h**2
     return m0 - eps ** (2.0 / 3.0) * d1 / d2

@@ -35,6 +35,7 @@ __all__ = [
     "rho0_U",
     "rho0_U_numeric",
     "mu_star",
+    "mu_star_numeric",
     "mitigation_limit_zeroth_order",
     "mu0_opt",
     "mu0_opt_numeric",
@@ -222,8 +223,20 @@ def _touch_or_cross(a: complex, b: complex, grid: np.ndarray) -> np.ndarray:
     return np.array([rho0_U(a, b, m) - rho_S(a, b, m) for m in grid])
 
 
-def mu_star(a: complex, b: complex, n_grid: int = 2000, margin: float = 1e-9) -> float:
-    """``mu*``: ``rho^U_0(mu) = rho^S(mu)`` (section 4.5).
+def mu_star(a: complex, b: complex) -> float:
+    """``mu*``: ``rho^U_0(mu) = rho^S(mu)`` (section 4.5), closed form.
+
+    See :func:`nes_repro.theory.roots.solve_mu_star` (derivation, existence condition
+    ``b_I / (|b| - b_R) > -1/sqrt(3)``, the reason when it does not exist).  ``nan`` when
+    there is no mu* in ``(0, 1/sqrt 3)``.
+    """
+    from nes_repro.theory.roots import solve_mu_star
+
+    return solve_mu_star(a, b).value
+
+
+def mu_star_numeric(a: complex, b: complex, n_grid: int = 2000, margin: float = 1e-9) -> float:
+    """``mu*`` numerically, independent of the closed form (for the tests).
 
     The two curves touch rather than cross (``rho^U_0 <= rho^S`` wherever ``s^e_2``
     exists, with equality at a single mu), so the difference does not change sign; mu* is
