@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# The README's test command. On a fresh machine it installs the package (pinned ranges of
-# pyproject.toml, test extra), runs the test suite, then the quick-profile pipeline and the
-# reproduction check (every claim must have the verdict recorded in config/claims.yaml).
+# The README's test command. On a fresh machine it installs the locked environment
+# (scripts/install.sh: requirements.lock, then the package), lints (ruff check, ruff format
+# --check), runs the test suite, then the quick-profile pipeline and the reproduction check
+# (every claim must have the verdict recorded in config/claims.yaml).
 # The quick pipeline runs in a scratch copy of the tree so that it never overwrites the
 # full-configuration results/ and figures/ of the main job; its report, claims and PDFs
 # are copied to ci-artifacts/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 top=$(pwd)
-python3 -m pip install --quiet --disable-pip-version-check -e ".[test]"
+bash scripts/install.sh
 ruff check .
 ruff format --check .
 python3 -m pytest -q
