@@ -1,0 +1,335 @@
+"""When the paper's limit mechanism holds, and what sets the limit when it does not.
+
+The mitigation limit of the paper (eq:laidNES and its eps correction eq:defNewrhoml) is the
+rho at which the trajectory that leaves the left fold lands on the right attracting branch
+of the critical manifold *beyond* the large-amplitude fixed point ``s^e_2``.  Three things
+must hold for that picture (derivation and evidence: docs/mechanism.md):
+
+1. ``s^e_2`` is a **threshold** of the reduced flow ``H'(s) s' = f_s(s)`` (eq:SysAsAno12)
+   on the right branch: it lies on the attracting branch (``s^e_2 > s^RF``) and is
+   *unstable* there (the paper's "largest unstable fixed point"), so that below it the
+   flow runs down to the right fold (SMR) and above it to infinity.  A *stable*
+   ``s^e_2`` would trap the trajectory instead.
+2. The trajectory **reaches the left fold**: ``f^LF(rho) > 0``.  ``f^LF`` is affine in rho
+   and vanishes at the folded singularity ``rho^F`` (:func:`rho_fold_singular`), where the
+   fixed point ``s^e_1`` crosses the fold.  Below ``rho^F`` the trajectory is caught by
+   ``s^e_1`` on the left branch (periodic mitigation) however far ``s^e_2`` has moved, so
+   if ``rho^F > rho^*_0`` the zeroth-order limit is ``rho^F``, not ``rho^U_0``
+   (:func:`zeroth_order_limit`).
+3. The fold passage is of **Airy type**: the scaling law eq:rinfty assumes ``f`` constant
+   along the passage.  Keeping its first variation ``f_q`` along the fold direction gives
+   the canard-point normal form ``eps_hat Q' = Q^2 + V``, ``V' = 1 + (f_q/f^LF) Q``; over
+   the Airy inner scale ``Q ~ eps_hat^(1/3)`` the neglected term is
+   ``kappa = |f_q| |eps a2/a1^2|^(1/3) / (f^LF)^(2/3)`` (:func:`fold_passage_kappa`).
+   The eps correction is an asymptotic statement for ``kappa -> 0``; at ``kappa >~ 1``
+   (``f^LF`` small next to ``eps^(1/2)``, i.e. rho within ``O(eps^(1/2))`` of ``rho^F``) the
+   passage is a canard and eq:defNewrhoml does not describe the limit.
+
+:func:`check_mechanism` evaluates the three conditions, names the ones that fail and
+gives the zeroth-order limit that applies.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from scipy.optimize import brentq
+
+from nes_repro.theory.centre_manifold import _fold_state, centre_manifold_coefficients
+from nes_repro.theory.zeroth_order import (
+    check_mu,
+    critical_manifold_derivative,
+    f_on_manifold,
+    fixed_points,
+    fold_points,
+    mitigation_limit_zeroth_order,
+    rho0_U,
+    rho_S,
+)
+
+__all__ = [
+    "KAPPA_MAX",
+    "MechanismCheck",
+    "check_mechanism",
+    "fold_passage_kappa",
+    "fold_slope",
+    "reduced_flow",
+    "rho_fold_singular",
+    "rho_fold_singular_numeric",
+    "s_e2_is_threshold",
+    "zeroth_order_limit",
+]
+
+#: Largest fold-passage parameter for which the Airy scaling law (and so rho^U_eps) is
+#: taken to describe the limit: the neglected term equals the kept one at kappa = 1.
+KAPPA_MAX = 1.0
+
+
+def _f_LF(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
+    r, s, d = _fold_state(mu, alpha)
+    return (rho - a.real) * r - (b.real * math.cos(d) - b.imag * math.sin(d)) * s
+
+
+def _s_e2(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
+    # The larger root of eq:eqPFSF.  When only one root has s^2 > 0 it is the larger one,
+    # s^e_2 (zeroth_order.fixed_points returns it in the s^e_1 slot).
+    roots = [x for x in fixed_points(rho, a, b, mu, alpha) if math.isfinite(x)]
+    return max(roots) if roots else math.nan
+
+
+def rho_fold_singular(a: complex, b: complex, mu: float, alpha: float) -> float:
+    """``rho^F``: the slow flow stops at the left fold, ``f(r^LF, s^LF, Delta^LF) = 0``.
+
+    ``f^LF = (rho - a_R) r^LF - (b_R cos Delta^LF - b_I sin Delta^LF) s^LF`` (eq:slowReal)
+    is affine in rho, so
+
+        rho^F = a_R + (b_R cos Delta^LF - b_I sin Delta^LF) s^LF / r^LF.
+
+    At ``rho^F`` the fixed point ``s^e_1`` (or ``s^e_2``) sits on the fold: a folded
+    singularity (section 4.3).  ``alpha`` cancels (``s^LF/r^LF`` does not depend on it).
+    """
+    check_mu(mu)
+    r, s, d = _fold_state(mu, alpha)
+    return a.real + (b.real * math.cos(d) - b.imag * math.sin(d)) * s / r
+
+
+def rho_fold_singular_numeric(a: complex, b: complex, mu: float, alpha: float) -> float:
+    """``rho^F`` as the rho where a fixed point of eq:eqPFSF equals ``s^LF`` (Brent).
+
+    Independent of the closed form: ``s^e_1(rho) - s^LF`` (and ``s^e_2``) are scanned over
+    ``(rho^S - 40 (1 + |rho^S|), rho^S)``, each sign change refined and kept only if the
+    residual vanishes there.  ``nan`` if neither fixed point crosses the fold.
+    """
+    check_mu(mu)
+    sLF = fold_points(mu, alpha)["s_LF"]
+    rS = rho_S(a, b, mu)
+    span = 40.0 * (1.0 + abs(rS))
+    n = 4001
+    grid = [rS - span + span * k / (n - 1) for k in range(n - 1)]
+    for idx in (0, 1):
+
+        def g(rho: float, idx: int = idx) -> float:
+            return fixed_points(rho, a, b, mu, alpha)[idx] - sLF
+
+        vals = [g(x) for x in grid]
+        for i in range(len(grid) - 1):
+            v0, v1 = vals[i], vals[i + 1]
+            if math.isfinite(v0) and math.isfinite(v1) and v0 * v1 <= 0:
+                root = float(brentq(g, grid[i], grid[i + 1], xtol=1e-13))
+                # a sign change across the point where s^e_1 appears (s^2 = 0) is a jump
+                # of the sorted pair, not a crossing: keep only true roots
+                if abs(g(root)) < 1e-9 * max(1.0, sLF):
+                    return root
+    return math.nan
+
+
+def fold_slope(a: complex, b: complex, mu: float, alpha: float) -> float:
+    """``f_q``: derivative of ``f`` along the fold direction ``r_a`` at the left fold.
+
+    ``f_q = d_s f r_a[0] + d_Delta f r_a[1]`` at ``(r^LF, s^LF, Delta^LF)``, with
+    ``d_s f = -(b_R cos Delta - b_I sin Delta)`` and
+    ``d_Delta f = (b_R sin Delta + b_I cos Delta) s``; independent of rho.  It depends on the
+    normalisation of ``r_a`` like ``a1`` does; :func:`fold_passage_kappa` does not.
+    """
+    check_mu(mu)
+    _, s, d = _fold_state(mu, alpha)
+    _, _, r_a = centre_manifold_coefficients(mu, alpha)
+    fs = -(b.real * math.cos(d) - b.imag * math.sin(d))
+    fd = (b.real * math.sin(d) + b.imag * math.cos(d)) * s
+    return float(fs * r_a[0] + fd * r_a[1])
+
+
+def fold_passage_kappa(rho: float, a: complex, b: complex, mu: float, alpha: float, eps: float) -> float:
+    """Fold-passage parameter ``kappa = |f_q| |eps a2 / a1^2|^(1/3) / (f^LF)^(2/3)``.
+
+    Derivation (docs/mechanism.md): with ``eps q' = a1 q^2 + a2 (r - r^LF)`` and
+    ``r' = f^LF + f_q q``, the scaling of eq:vepsh gives ``eps_hat Q' = Q^2 + V``,
+    ``V' = 1 + (f_q / f^LF) Q``; in the Airy inner region ``Q ~ eps_hat^(1/3)`` the second
+    term is ``kappa``.  Invariant under ``r_a -> c r_a`` (``a1 -> c a1``, ``a2 -> a2 / c``,
+    ``f_q -> c f_q``).  ``inf`` where ``f^LF <= 0``.
+    """
+    check_mu(mu)
+    fLF = _f_LF(rho, a, b, mu, alpha)
+    if not fLF > 0:
+        return math.inf
+    a1, a2, _ = centre_manifold_coefficients(mu, alpha)
+    fq = fold_slope(a, b, mu, alpha)
+    return abs(fq) * abs(eps * a2 / a1**2) ** (1.0 / 3.0) / fLF ** (2.0 / 3.0)
+
+
+def reduced_flow(s, rho: float, a: complex, b: complex, mu: float, alpha: float):
+    """``s' = f_s(s) / H'(s)`` on the critical manifold (eq:SysAsAno12), in slow time."""
+    return f_on_manifold(s, rho, a, b, mu, alpha) / critical_manifold_derivative(s, mu, alpha)
+
+
+def s_e2_is_threshold(rho: float, a: complex, b: complex, mu: float, alpha: float) -> tuple[bool, str]:
+    """Whether ``s^e_2`` separates SMR from escape on the right branch at ``rho``.
+
+    True when ``s^e_2`` exists, lies on the right attracting branch (``s^e_2 > s^RF``) and
+    the reduced flow :func:`reduced_flow` is negative just below it and positive just above
+    it (an unstable fixed point; sign test at ``s^e_2 (1 -+ 1e-4)``).  Returns the flag and
+    the reason when it is False.
+    """
+    s2 = _s_e2(rho, a, b, mu, alpha)
+    if not math.isfinite(s2):
+        return False, f"s^e_2 does not exist at rho={rho:.6g} (rho^S={rho_S(a, b, mu):.6g})"
+    sRF = fold_points(mu, alpha)["s_RF"]
+    if s2 <= sRF:
+        return False, f"s^e_2={s2:.6g} is not on the right attracting branch (s^RF={sRF:.6g})"
+    lo = float(reduced_flow(s2 * (1 - 1e-4), rho, a, b, mu, alpha))
+    hi = float(reduced_flow(s2 * (1 + 1e-4), rho, a, b, mu, alpha))
+    if lo < 0 < hi:
+        return True, ""
+    if lo > 0 > hi:
+        return False, f"s^e_2={s2:.6g} is stable at rho={rho:.6g}: it traps the trajectory"
+    return False, f"s^e_2={s2:.6g} is a degenerate fixed point at rho={rho:.6g}"
+
+
+def zeroth_order_limit(a: complex, b: complex, mu: float, alpha: float) -> tuple[float, str, str]:
+    """Zeroth-order mitigation limit including the folded-singularity case.
+
+    ``max(rho^*_0, rho^F)``: eq:laidNES when the trajectory reaches the fold there
+    (``rho^F < rho^*_0``); otherwise ``rho^F``, below which ``s^e_1`` holds the trajectory
+    on the left branch and above which it jumps from the fold to ``s^U``.  ``rho^F`` is a
+    limit only if the jump then escapes: ``s^e_2(rho^F)`` is a threshold below ``s^U``,
+    or does not exist while ``rho^F > a_R`` (unbounded growth at large amplitude).
+
+    Returns
+    -------
+    (rho, branch, reason) : (float, str, str)
+        ``branch`` is ``"rho0_U"``, ``"rho_S"`` (eq:laidNES), ``"rho_F"`` or ``"none"``
+        (``rho = nan``, ``reason`` says why).
+    """
+    r_star = mitigation_limit_zeroth_order(a, b, mu)
+    r_F = rho_fold_singular(a, b, mu, alpha)
+    if r_F <= r_star:
+        rU = rho0_U(a, b, mu)
+        branch = "rho0_U" if math.isclose(r_star, rU, rel_tol=1e-12, abs_tol=1e-14) else "rho_S"
+        return r_star, branch, ""
+    s2 = _s_e2(r_F, a, b, mu, alpha)
+    sU = fold_points(mu, alpha)["s_U"]
+    if not math.isfinite(s2):
+        if r_F > a.real:
+            return r_F, "rho_F", ""
+        return math.nan, "none", f"no s^e_2 and rho^F={r_F:.6g} <= a_R: the large-amplitude flow decays"
+    ok, why = s_e2_is_threshold(r_F, a, b, mu, alpha)
+    if not ok:
+        return math.nan, "none", why + " (rho^F)"
+    if s2 >= sU:
+        return math.nan, "none", f"s^e_2={s2:.6g} >= s^U={sU:.6g} at rho^F={r_F:.6g}: the jump lands below it"
+    return r_F, "rho_F", ""
+
+
+@dataclass(frozen=True)
+class MechanismCheck:
+    """Outcome of :func:`check_mechanism`.
+
+    Attributes
+    ----------
+    applies : bool
+        All conditions hold: eq:laidNES / eq:defNewrhoml describe the limit.
+    conditions : dict of str to bool
+        ``"s_e2_threshold"``, ``"fold_reached"``, ``"airy_passage"``.
+    reasons : list of str
+        One line per failed condition, each starting with
+        ``"paper mechanism does not apply: "``.
+    rho_F, kappa, rho_ref : float
+        Folded-singularity rho, fold-passage parameter and the rho it was evaluated at.
+    rho0_limit : float
+        Zeroth-order limit of :func:`zeroth_order_limit`; ``rho0_branch`` names its branch
+        (``nan`` and ``"none"`` when it is not established, with a reason).
+    """
+
+    applies: bool
+    conditions: dict[str, bool]
+    reasons: list[str]
+    rho_F: float
+    kappa: float
+    rho_ref: float
+    rho0_limit: float
+    rho0_branch: str
+    extra: dict[str, float] = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict (non-finite floats as ``None``)."""
+
+        def c(x):
+            return x if not isinstance(x, float) or math.isfinite(x) else None
+
+        return {
+            "mechanism_applies": self.applies,
+            "mechanism_conditions": dict(self.conditions),
+            "mechanism_reasons": list(self.reasons),
+            "rho_F": c(self.rho_F),
+            "kappa_fold": c(self.kappa),
+            "kappa_rho": c(self.rho_ref),
+            "rho0_limit": c(self.rho0_limit),
+            "rho0_branch": self.rho0_branch,
+        }
+
+
+def check_mechanism(
+    a: complex,
+    b: complex,
+    mu: float,
+    alpha: float,
+    eps: float,
+    rho_pred: float | None = None,
+    kappa_max: float = KAPPA_MAX,
+) -> MechanismCheck:
+    """Check the three conditions of the paper's limit mechanism (module docstring).
+
+    Parameters
+    ----------
+    a, b, mu, alpha, eps : slow-flow coefficients and small parameter
+    rho_pred : float, optional
+        The predicted limit at which the fold passage is judged (``rho^U_eps``); defaults to
+        the zeroth-order limit eq:laidNES.
+    kappa_max : float
+        Threshold on :func:`fold_passage_kappa`.
+    """
+    check_mu(mu)
+    r_star = mitigation_limit_zeroth_order(a, b, mu)
+    r_F = rho_fold_singular(a, b, mu, alpha)
+    lim0, branch, why0 = zeroth_order_limit(a, b, mu, alpha)
+    reasons: list[str] = []
+    if why0:
+        reasons.append("no zeroth-order limit: " + why0)
+    cond: dict[str, bool] = {}
+    pre = "paper mechanism does not apply: "
+    if not math.isclose(r_star, rho0_U(a, b, mu), rel_tol=1e-12, abs_tol=1e-14):
+        cond["s_e2_threshold"] = True  # eq:laidNESb: the limit is where s^e_2 vanishes
+    else:
+        ok, why = s_e2_is_threshold(r_star, a, b, mu, alpha)
+        cond["s_e2_threshold"] = ok
+        if not ok:
+            reasons.append(pre + why + " (rho^U_0)")
+    fLF = _f_LF(r_star, a, b, mu, alpha)
+    cond["fold_reached"] = fLF > 0
+    if not cond["fold_reached"]:
+        reasons.append(
+            pre + f"f^LF={fLF:.4g} <= 0 at rho^*_0={r_star:.6g}: the slow flow stops at s^e_1 "
+            f"before the left fold up to the folded singularity rho^F={r_F:.6g}, the "
+            "zeroth-order limit"
+        )
+    rho_ref = rho_pred if rho_pred is not None and math.isfinite(rho_pred) else r_star
+    kap = fold_passage_kappa(rho_ref, a, b, mu, alpha, eps)
+    cond["airy_passage"] = kap <= kappa_max
+    if not cond["airy_passage"] and cond["fold_reached"]:
+        reasons.append(
+            pre + f"fold passage parameter kappa={kap:.3g} > {kappa_max:g} at rho={rho_ref:.6g} "
+            f"(f^LF small: rho^F={r_F:.6g} is within O(eps^1/2) of the limit); the passage is "
+            "a canard, not the Airy law of eq:rinfty; use the simulated limit"
+        )
+    return MechanismCheck(
+        applies=all(cond.values()),
+        conditions=cond,
+        reasons=reasons,
+        rho_F=r_F,
+        kappa=kap,
+        rho_ref=rho_ref,
+        rho0_limit=lim0,
+        rho0_branch=branch,
+        extra={"f_LF": fLF},
+    )

@@ -1,0 +1,193 @@
+"""Conditions of the paper's limit mechanism (nes_repro.theory.mechanism, docs/mechanism.md)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from nes_repro.model.wing import wing_nes, wing_primary
+from nes_repro.simulate.limit_search import LimitSettings
+from nes_repro.simulate.limits import mitigation_limit
+from nes_repro.theory.centre_manifold import centre_manifold_coefficients_numeric
+from nes_repro.theory.mechanism import (
+    KAPPA_MAX,
+    check_mechanism,
+    fold_passage_kappa,
+    fold_slope,
+    reduced_flow,
+    rho_fold_singular,
+    rho_fold_singular_numeric,
+    s_e2_is_threshold,
+    zeroth_order_limit,
+)
+from nes_repro.theory.reduction import reduce_system
+from nes_repro.theory.scaling_law import fold_scaling
+from nes_repro.theory.zeroth_order import (
+    critical_manifold,
+    critical_manifold_phase,
+    fixed_points,
+    fold_points,
+    mitigation_limit_zeroth_order,
+    rho0_U,
+)
+
+OMEGA = 0.8293607061639237  # Im lambda_1 of the wing at its Hopf point (only sets mu here)
+
+#: (delta, m_h, xi_h, mu): the paper's NES, the placement of issue 9, and two placements
+#: whose folded singularity lies above rho^U_0 (found by a random scan, docs/mechanism.md).
+PLACEMENTS = {
+    "paper": (-0.8, 1.0, 5.0, 0.25 / OMEGA),
+    "issue9": (0.5, 2.0, 3.0, 0.3 / OMEGA),
+    "fold_A": (-1.381, 1.821, 5.134, 0.081),
+    "fold_B": (1.066, 2.653, 8.889, 0.286),
+    "trap": (0.424, 2.632, 6.336, 0.180),
+}
+
+
+def _red(name, eps=0.005):
+    d, mh, xi, mu = PLACEMENTS[name]
+    primary = wing_primary()
+    nes = wing_nes(eps, mu * OMEGA, xi_h=xi, m_h=mh, delta=d)
+    return primary, nes, reduce_system(primary, nes)
+
+
+def _coeffs(red):
+    return red.a, red.b, red.mu, red.alpha
+
+
+@pytest.mark.parametrize("name", list(PLACEMENTS))
+def test_rho_F_closed_form_matches_fixed_point_crossing(name):
+    a, b, mu, alpha = _coeffs(_red(name)[2])
+    rF = rho_fold_singular(a, b, mu, alpha)
+    assert rho_fold_singular_numeric(a, b, mu, alpha) == pytest.approx(rF, rel=1e-9)
+    # and f^LF of the scaling-law module (an independent evaluation) vanishes there
+    assert abs(fold_scaling(rF, a, b, mu, alpha, 0.005).f_LF) < 1e-12
+    assert fold_scaling(rF + 0.01, a, b, mu, alpha, 0.005).f_LF > 0
+
+
+def test_rho_F_does_not_depend_on_alpha():
+    a, b, mu, alpha = _coeffs(_red("issue9")[2])
+    assert rho_fold_singular(a, b, mu, 3.7 * alpha) == pytest.approx(
+        rho_fold_singular(a, b, mu, alpha), rel=1e-12
+    )
+
+
+@pytest.mark.parametrize("name", ["paper", "issue9", "fold_B"])
+def test_kappa_is_normalisation_free_and_scales_as_eps_one_third(name):
+    a, b, mu, alpha = _coeffs(_red(name)[2])
+    rho = rho_fold_singular(a, b, mu, alpha) + 0.3
+    k = fold_passage_kappa(rho, a, b, mu, alpha, 1e-3)
+    fp = fold_points(mu, alpha)
+    fLF = float(fold_scaling(rho, a, b, mu, alpha, 1e-3).f_LF)
+    s0, d0, h = fp["s_LF"], fp["Delta_LF"], 1e-6
+    for second in (1.0, -2.5):
+        # numeric centre manifold with another r_a normalisation, f_q by differences of f
+        a1, a2, r_a = centre_manifold_coefficients_numeric(mu, alpha, r_a_second=second)
+
+        def f(q, r_a=r_a):
+            s, d = s0 + q * r_a[0], d0 + q * r_a[1]
+            return (rho - a.real) * fp["r_LF"] - (b.real * math.cos(d) - b.imag * math.sin(d)) * s
+
+        fq = (f(h) - f(-h)) / (2 * h)
+        k_num = abs(fq) * abs(1e-3 * a2 / a1**2) ** (1 / 3) / fLF ** (2 / 3)
+        assert k_num == pytest.approx(k, rel=1e-5)
+    assert fold_passage_kappa(rho, a, b, mu, alpha, 8e-3) == pytest.approx(2 * k, rel=1e-12)
+    assert math.isinf(fold_passage_kappa(rho - 0.6, a, b, mu, alpha, 1e-3))
+    assert fold_slope(a, b, mu, alpha) < 0  # the slow drift decreases past the fold
+
+
+@pytest.mark.parametrize("name", ["paper", "issue9"])
+def test_s_e2_is_an_unstable_threshold_of_the_reduced_flow(name):
+    # The paper's "largest unstable fixed point": below it the flow on the right branch runs
+    # down to the right fold (SMR), above it to infinity.  This holds on the placement of
+    # issue 9 too, so stability of s^e_2 is not what breaks the mechanism there.
+    a, b, mu, alpha = _coeffs(_red(name)[2])
+    rho = rho0_U(a, b, mu)
+    ok, why = s_e2_is_threshold(rho, a, b, mu, alpha)
+    assert ok, why
+    s2 = fixed_points(rho, a, b, mu, alpha)[1]
+    sRF = fold_points(mu, alpha)["s_RF"]
+    below = np.linspace(sRF * 1.001, s2 * 0.999, 50)
+    above = np.linspace(s2 * 1.001, 3 * s2, 50)
+    assert np.all(reduced_flow(below, rho, a, b, mu, alpha) < 0)
+    assert np.all(reduced_flow(above, rho, a, b, mu, alpha) > 0)
+
+
+def test_stable_s_e2_is_reported():
+    # placement "trap" (random scan): rho^U_0 = -0.888 < a_R = -0.797, so the large-amplitude
+    # flow decays there and s^e_2 attracts instead of separating
+    a, b, mu, alpha = _coeffs(_red("trap")[2])
+    rho = rho0_U(a, b, mu)
+    assert rho < a.real
+    ok, why = s_e2_is_threshold(rho, a, b, mu, alpha)
+    assert not ok and "is stable" in why
+    s2 = fixed_points(rho, a, b, mu, alpha)[1]
+    assert reduced_flow(s2 * 0.99, rho, a, b, mu, alpha) > 0 > reduced_flow(s2 * 1.01, rho, a, b, mu, alpha)
+    chk = check_mechanism(a, b, mu, alpha, 0.005)
+    assert not chk.conditions["s_e2_threshold"]
+    assert any("is stable" in r for r in chk.reasons)
+    # the folded singularity is far above, and there s^e_2 is a threshold below s^U
+    assert chk.rho0_branch == "rho_F" and chk.rho0_limit == rho_fold_singular(a, b, mu, alpha)
+
+
+def test_reduced_flow_is_the_slow_flow_on_the_manifold():
+    # s' from r' = f and r = H(s): compare with the slow-flow vector field at eps -> 0
+    from nes_repro.theory.zeroth_order import critical_manifold_derivative, f_on_manifold
+
+    a, b, mu, alpha = _coeffs(_red("issue9")[2])
+    s = np.array([0.2, 0.6, 0.9])
+    rho = 1.3
+    expect = f_on_manifold(s, rho, a, b, mu, alpha) / critical_manifold_derivative(s, mu, alpha)
+    assert np.allclose(reduced_flow(s, rho, a, b, mu, alpha), expect)
+    assert np.all(np.isfinite(critical_manifold(s, mu, alpha)))
+    assert np.all(np.cos(critical_manifold_phase(s, mu, alpha)) < 0)
+
+
+def test_paper_wing_satisfies_every_condition():
+    a, b, mu, alpha = _coeffs(_red("paper")[2])
+    chk = check_mechanism(a, b, mu, alpha, 0.005)
+    assert chk.applies and not chk.reasons
+    assert chk.rho0_branch == "rho0_U"
+    assert chk.rho0_limit == pytest.approx(mitigation_limit_zeroth_order(a, b, mu))
+    assert chk.kappa < KAPPA_MAX
+
+
+def test_issue9_placement_fails_the_fold_passage_condition():
+    a, b, mu, alpha = _coeffs(_red("issue9")[2])
+    chk = check_mechanism(a, b, mu, alpha, 0.01)
+    assert chk.conditions == {"s_e2_threshold": True, "fold_reached": True, "airy_passage": False}
+    assert not chk.applies
+    assert len(chk.reasons) == 1 and chk.reasons[0].startswith("paper mechanism does not apply: ")
+    assert chk.kappa > 5
+    d = chk.to_dict()
+    assert d["mechanism_applies"] is False and d["rho0_branch"] == "rho0_U"
+
+
+@pytest.mark.parametrize("name", ["fold_A", "fold_B"])
+def test_folded_singularity_above_rho0U_sets_the_zeroth_order_limit(name):
+    a, b, mu, alpha = _coeffs(_red(name)[2])
+    rF = rho_fold_singular(a, b, mu, alpha)
+    assert rF > mitigation_limit_zeroth_order(a, b, mu)
+    lim, branch, why = zeroth_order_limit(a, b, mu, alpha)
+    assert branch == "rho_F" and lim == rF and why == ""
+    chk = check_mechanism(a, b, mu, alpha, 0.005)
+    assert not chk.conditions["fold_reached"] and not chk.applies
+    assert chk.rho0_limit == rF
+    # between rho^U_0 and rho^F the trajectory is held by s^e_1 on the left branch
+    rho = 0.5 * (rho0_U(a, b, mu) + rF)
+    s1 = fixed_points(rho, a, b, mu, alpha)[0]
+    assert s1 < fold_points(mu, alpha)["s_LF"]
+    assert reduced_flow(s1 * 0.99, rho, a, b, mu, alpha) > 0 > reduced_flow(s1 * 1.01, rho, a, b, mu, alpha)
+
+
+@pytest.mark.slow
+def test_slow_flow_limit_tends_to_rho_F_not_rho0U():
+    # fold_A: rho^U_0 = 1.511, rho^F = 1.760; simulated slow-flow limit at eps = 3e-4
+    # (t_end = 30, rtol = 2e-3; 1.767 measured, 3.7 s) is within 1 % of rho^F
+    primary, nes, red = _red("fold_A", eps=3e-4)
+    a, b, mu, alpha = _coeffs(red)
+    rF = rho_fold_singular(a, b, mu, alpha)
+    st = LimitSettings(t_end=30.0, rtol=2e-3, n_verify=0, rho_min=0.6, rho_max=3.6, n_scan=13)
+    res = mitigation_limit("slow", primary, nes, st, red, progress=False)
+    assert abs(res.rho_limit / rF - 1) < 0.01
+    assert res.rho_limit > 1.1 * rho0_U(a, b, mu)
