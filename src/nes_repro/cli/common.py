@@ -25,8 +25,28 @@ def _num(value: str) -> float:
         raise argparse.ArgumentTypeError(f"invalid number: {value!r}") from None
 
 
-def require(name: str, value: float | None, *, positive: bool = False, nonnegative: bool = False) -> None:
-    """Raise :class:`ParameterError` naming the option ``name`` if ``value`` is bad."""
+#: Largest magnitude accepted for a rescaled (dimensionless, O(1)) model parameter, and
+#: the smallest for one that must be > 0: beyond them the fold amplitudes (~ 1/sqrt(xi_h))
+#: and the coefficients b (~ m_h) overflow in double precision
+#: (``predict --xi-h 1e-300`` overflowed in s**3, ``--mh 1e300`` in b_I**2).
+MAGNITUDE_MAX = 1e12
+MAGNITUDE_MIN = 1e-12
+
+
+def require(
+    name: str,
+    value: float | None,
+    *,
+    positive: bool = False,
+    nonnegative: bool = False,
+    magnitude: bool = False,
+    below: float | None = None,
+) -> None:
+    """Raise :class:`ParameterError` naming the option ``name`` if ``value`` is bad.
+
+    ``magnitude``: ``|value| <= MAGNITUDE_MAX`` and, if ``positive``,
+    ``value >= MAGNITUDE_MIN``; ``below``: ``value < below``.
+    """
     if value is None:
         return
     if not math.isfinite(value):
@@ -35,6 +55,35 @@ def require(name: str, value: float | None, *, positive: bool = False, nonnegati
         raise ParameterError(f"{name} must be > 0, got {value}")
     if nonnegative and value < 0:
         raise ParameterError(f"{name} must be >= 0, got {value}")
+    if below is not None and value >= below:
+        raise ParameterError(f"{name} must be < {below:g}, got {value}")
+    if magnitude:
+        if abs(value) > MAGNITUDE_MAX:
+            raise ParameterError(f"{name} {value} is out of range: |{name}| must be <= {MAGNITUDE_MAX:g}")
+        if positive and value < MAGNITUDE_MIN:
+            raise ParameterError(f"{name} {value} is out of range: {name} must be >= {MAGNITUDE_MIN:g}")
+
+
+def check_theta(primary, theta: float, option: str = "--theta") -> None:
+    """Raise :class:`ParameterError` unless ``theta`` is a physical flow speed of ``primary``.
+
+    The reduced flow speed is >= 0 and the state matrix must be finite there (at
+    ``--theta 1e308`` it overflows and numpy's eigenvalue solver fails).
+    """
+    import numpy as np
+
+    from nes_repro.model.structure import state_matrix
+
+    require(option, theta, nonnegative=True)
+    with np.errstate(all="ignore"):
+        try:
+            ok = bool(np.all(np.isfinite(np.linalg.eigvals(state_matrix(primary, theta)))))
+        except (np.linalg.LinAlgError, ValueError, OverflowError, ZeroDivisionError):
+            ok = False
+    if not ok:
+        raise ParameterError(
+            f"{option} {theta}: the eigenvalues of the structure are not finite there (overflow)"
+        )
 
 
 def add_wing_options(p: argparse.ArgumentParser, *, operating_point: bool = True) -> None:
@@ -63,15 +112,17 @@ def wing_from_args(args: argparse.Namespace, params: WingParameters | None = Non
     """Build (primary, nes, reduction) of the wing from parsed options."""
     from nes_repro.theory.reduction import hopf_point, reduce_system
 
-    require("--eps", args.eps, positive=True)
-    require("--xi-h", args.xi_h, positive=True)
-    require("--mh", args.mh, positive=True)
-    require("--delta", args.delta)
-    require("--zeta-h", args.zeta_h, nonnegative=True)
-    require("--mu", args.mu, positive=True)
+    require("--eps", args.eps, positive=True, below=1.0)
+    require("--xi-h", args.xi_h, positive=True, magnitude=True)
+    require("--mh", args.mh, positive=True, magnitude=True)
+    require("--delta", args.delta, magnitude=True)
+    require("--zeta-h", args.zeta_h, nonnegative=True, magnitude=True)
+    require("--mu", args.mu, positive=True, magnitude=True)
     for opt in ("theta", "rho"):
         require(f"--{opt}", getattr(args, opt, None))
     primary = wing_primary(params)
+    if getattr(args, "theta", None) is not None:
+        check_theta(primary, args.theta)
     th = hopf_point(primary)
     zeta = args.zeta_h
     if args.mu is not None:
@@ -109,8 +160,8 @@ def _wing_options(p: argparse.ArgumentParser, operating_point: bool = True) -> N
 def _wing(args: argparse.Namespace):
     xi_x = getattr(args, "xi_x", 0.0)
     xi_phi = getattr(args, "xi_phi", 0.0)
-    require("--xi-x", xi_x, nonnegative=True)
-    require("--xi-phi", xi_phi, nonnegative=True)
+    require("--xi-x", xi_x, nonnegative=True, magnitude=True)
+    require("--xi-phi", xi_phi, nonnegative=True, magnitude=True)
     params = WingParameters(xi_x=xi_x, xi_phi=xi_phi)
     return wing_from_args(args, params)
 
@@ -160,3 +211,13 @@ def _common_sim_options(p: argparse.ArgumentParser, t_end: float) -> None:
         help="output sampling interval in slow time (default: ~4000 samples)",
     )
     p.add_argument("--out", default=None, metavar="FILE.nc", help="write the run to netCDF")
+    add_force_option(p)
+
+
+def add_force_option(p: argparse.ArgumentParser) -> None:
+    """``--force``: run even when the work estimate exceeds 10 minutes (simulate.cost)."""
+    p.add_argument(
+        "--force",
+        action="store_true",
+        help="run even if the work estimate (RK4 steps x simulations x cost per step) exceeds 10 minutes",
+    )

@@ -7,7 +7,7 @@ import json
 import os
 from typing import Any
 
-from nes_repro.cli.common import _num, require
+from nes_repro.cli.common import _num, add_force_option, require
 from nes_repro.design.optimise import design_structure
 from nes_repro.design.report import _complex_str, write_design_json, write_design_pdf
 from nes_repro.model.structure_file import load_structure
@@ -59,15 +59,21 @@ def _print_summary(r: dict[str, Any]) -> None:
 
 
 def _cmd_design(args: argparse.Namespace) -> int:
-    require("--eps", args.eps, positive=True)
-    require("--xi-h", args.xi_h, positive=True)
-    require("--mh", args.mh, positive=True)
+    require("--eps", args.eps, positive=True, below=1.0)
+    require("--xi-h", args.xi_h, positive=True, magnitude=True)
+    require("--mh", args.mh, positive=True, magnitude=True)
     mu_range = None
     if args.mu_range is not None:
         mu_range = check_mu_range(args.mu_range, "--mu-range")
     spec = load_structure(args.system)
     result = design_structure(
-        spec, args.eps, m_h=args.mh, xi_h=args.xi_h, mu_range=mu_range, validate=args.validate
+        spec,
+        args.eps,
+        m_h=args.mh,
+        xi_h=args.xi_h,
+        mu_range=mu_range,
+        validate=args.validate,
+        validation_options={"force": args.force, "progress": args.progress},
     )
     stem = f"design_{spec.name}"
     json_path = os.path.join(args.out, stem + ".json")
@@ -115,6 +121,13 @@ def add_design_parser(subparsers: Any) -> argparse.ArgumentParser:
         action="store_true",
         help="full-order simulations of the mitigation limit at the optimum",
     )
+    p.add_argument(
+        "--progress",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="--validate: progress bar on stderr (default: only on a terminal)",
+    )
+    add_force_option(p)
     p.add_argument("--json", action="store_true", help="print the JSON result")
     p.add_argument(
         "--out",

@@ -8,14 +8,18 @@ from __future__ import annotations
 
 import argparse
 
-from nes_repro.cli.common import _emit, _int, _num, _wing, _wing_options
+from nes_repro.cli.common import _emit, _int, _num, _wing, _wing_options, add_force_option
 from nes_repro.cli.common import require as _require
+from nes_repro.cli.simulate import DT_MAX
 from nes_repro.model.errors import ParameterError
 
 __all__ = [
     "add_limit_parser",
     "run_limit",
 ]
+
+#: Smallest ``--rtol``: the search grid in rho must stay resolvable in double precision.
+RTOL_MIN = 1e-10
 
 
 # --------------------------------------------------------------------------------------
@@ -90,8 +94,34 @@ def add_limit_parser(subparsers) -> argparse.ArgumentParser:
             default=None,
             help="progress bar (default: only on a terminal)",
         )
+        add_force_option(p)
         p.set_defaults(func=run_limit)
     return lim
+
+
+def _check_scan_range(args: argparse.Namespace, red) -> None:
+    """One of ``--rho-min``/``--rho-max`` against the default other end (named in the error)."""
+    from nes_repro.simulate.limit_search import LimitSettings
+    from nes_repro.simulate.limits import default_range
+
+    if args.rho_min is None and args.rho_max is None:
+        return
+    lo, hi = default_range(red, LimitSettings(rho_min=None, rho_max=None))
+    if args.rho_min is not None and args.rho_max is None and args.rho_min >= hi:
+        raise ParameterError(f"--rho-min {args.rho_min} must be < the default scan end rho={hi:.6g}")
+    if args.rho_max is not None and args.rho_min is None and args.rho_max <= lo:
+        raise ParameterError(f"--rho-max {args.rho_max} must be > the default scan start rho={lo:.6g}")
+
+
+def _guard(args: argparse.Namespace, settings, red, n_dof: int) -> None:
+    """Refuse (one line, exit 2) a search estimated above 10 minutes unless ``--force``."""
+    from nes_repro.simulate.cost import check_work, estimate_limit
+    from nes_repro.simulate.limits import default_range
+
+    lo, hi = default_range(red, settings)
+    stf = red.eps if args.system == "slow" else red.eps * red.omega
+    est = estimate_limit(args.system, settings, lo, hi, stf, n_dof=n_dof, values={"--eps": args.eps})
+    check_work(est, force=args.force)
 
 
 def run_limit(args: argparse.Namespace) -> int:
@@ -107,17 +137,22 @@ def run_limit(args: argparse.Namespace) -> int:
         raise ParameterError(f"--bound-factor must be > 1, got {args.bound_factor}")
     if args.rtol >= 0.5:
         raise ParameterError(f"--rtol must be < 0.5, got {args.rtol}")
+    if args.rtol < RTOL_MIN:
+        raise ParameterError(f"--rtol {args.rtol} is below the resolvable {RTOL_MIN:g} (double precision)")
+    if args.dt > DT_MAX:
+        raise ParameterError(f"--dt {args.dt} is too large: the RK4 step must be <= {DT_MAX:g}")
     if args.n_scan < 3:
         raise ParameterError(f"--n-scan must be >= 3, got {args.n_scan}")
     if args.n_verify < 0:
         raise ParameterError(f"--n-verify must be >= 0, got {args.n_verify}")
     if args.points_per_round < 1:
         raise ParameterError(f"--points-per-round must be >= 1, got {args.points_per_round}")
-    _require("--rho-min", args.rho_min)
-    _require("--rho-max", args.rho_max)
+    _require("--rho-min", args.rho_min, magnitude=True)
+    _require("--rho-max", args.rho_max, magnitude=True)
     if args.rho_min is not None and args.rho_max is not None and args.rho_min >= args.rho_max:
         raise ParameterError(f"--rho-min {args.rho_min} must be < --rho-max {args.rho_max}")
     primary, nes, red = _wing(args)
+    _check_scan_range(args, red)
     if not 0 < red.mu < MU_MAX:
         opt = "--mu" if args.mu is not None else "--zeta-h"
         val = args.mu if args.mu is not None else nes.damping
@@ -138,6 +173,7 @@ def run_limit(args: argparse.Namespace) -> int:
         rho_max=args.rho_max,
         variant=getattr(args, "variant", "radial"),
     )
+    _guard(args, settings, red, primary.n_dof)
     res = mitigation_limit(args.system, primary, nes, settings, red, progress=args.progress)
     out = res.to_dict()
     summary = {

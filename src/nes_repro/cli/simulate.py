@@ -33,6 +33,42 @@ __all__ = [
     "run_simulate",
 ]
 
+#: Largest RK4 step accepted (native fast time, where the fast period is ~2 pi): beyond
+#: it the fixed-step RK4 is no longer a resolved integration of the fast oscillation.
+DT_MAX = 1.0
+
+#: Defaults of the options that set the work of ``simulate`` (for naming the driver).
+_DEFAULT_T_END = {"slow": 200.0, "normal-form": 1.0, "full": 200.0}
+
+
+def _guard(args: argparse.Namespace, systems: list, n_dof: int = 2) -> None:
+    """Refuse (one line, exit 2) a run estimated above 10 minutes unless ``--force``.
+
+    See :mod:`nes_repro.simulate.cost`; also refuses a ``--sample-dt`` that would store
+    more samples than fit in memory.
+    """
+    from nes_repro.simulate.cost import check_samples, check_work, estimate_runs
+
+    stf = float(systems[0].slow_time_factor)
+    defaults = {"--t-end": _DEFAULT_T_END[args.system], "--dt": 0.05}
+    values = {"--t-end": args.t_end, "--dt": args.dt}
+    if args.system == "normal-form" and getattr(args, "eps_hat", None) is not None:
+        defaults["--eps-hat"], values["--eps-hat"] = 0.01, args.eps_hat
+    else:
+        defaults["--eps"], values["--eps"] = 0.005, args.eps
+    est = estimate_runs(
+        args.system,
+        t_end=args.t_end,
+        dt=args.dt,
+        slow_time_factor=stf,
+        n_runs=len(systems),
+        n_dof=n_dof,
+        defaults=defaults,
+        values=values,
+    )
+    check_work(est, force=args.force)
+    check_samples(est.steps_per_run, args.t_end, args.sample_dt)
+
 
 def add_simulate_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``simulate {slow,normal-form,full}`` on ``subparsers``.
@@ -110,12 +146,13 @@ def _sim_slow(args, primary, nes, red):
     from nes_repro.theory.zeroth_order import MU_MAX, fold_points
 
     theta, rho = _operating_point(args, red)
-    _require("--r0", args.r0, positive=True)
-    _require("--s0", args.s0, nonnegative=True)
+    _require("--r0", args.r0, positive=True, magnitude=True)
+    _require("--s0", args.s0, nonnegative=True, magnitude=True)
     _require("--bound-factor", args.bound_factor, positive=True)
     sys_ = SlowFlowSystem.from_reduction(red, rho, args.variant)
     r_scale = fold_points(red.mu, red.alpha)["r_LF"] if 0 < red.mu < MU_MAX else 1.0
     bound = args.bound_factor * max(r_scale, args.r0, args.s0)
+    _guard(args, [sys_])
     res = simulate(
         sys_,
         sys_.initial_state(args.r0, args.s0),
@@ -155,7 +192,7 @@ def _sim_normal_form(args, primary, nes, red):
 
     extra: dict[str, Any] = {}
     if args.eps_hat is not None:
-        _require("--eps-hat", args.eps_hat, positive=True)
+        _require("--eps-hat", args.eps_hat, positive=True, below=1.0)
         eps_hat = float(args.eps_hat)
     else:
         theta, rho = _operating_point(args, red)
@@ -167,11 +204,12 @@ def _sim_normal_form(args, primary, nes, red):
         eps_hat = fs.eps_hat
         extra.update(theta=theta, rho=rho, f_LF=fs.f_LF, a1=fs.a1, a2=fs.a2)
     _require("--q0", args.q0)
-    _require("--v0", args.v0)
-    _require("--q-bound", args.q_bound, positive=True)
+    _require("--v0", args.v0, magnitude=True)
+    _require("--q-bound", args.q_bound, positive=True, magnitude=True)
     if abs(args.q0) >= args.q_bound:
         raise ParameterError(f"--q0 {args.q0} is beyond --q-bound {args.q_bound}")
     sys_ = NormalFormSystem(eps_hat)
+    _guard(args, [sys_])
     res = simulate(
         sys_,
         sys_.initial_state(args.q0, args.v0),
@@ -202,7 +240,7 @@ def _sim_full(args, primary, nes, red):
     from nes_repro.theory.zeroth_order import MU_MAX, fold_points
 
     theta, rho = _operating_point(args, red)
-    _require("--r0", args.r0, positive=True)
+    _require("--r0", args.r0, positive=True, magnitude=True)
     _require("--bound-factor", args.bound_factor, positive=True)
     nonlinear = primary.cubic is not None
     with_nes = not args.no_nes
@@ -212,6 +250,7 @@ def _sim_full(args, primary, nes, red):
     systems = [FullOrderSystem.from_model(primary, nes, theta, red, with_nes=with_nes)]
     if nonlinear and with_nes:  # no-NES reference for the LCO criterion (Fig. 4)
         systems.append(FullOrderSystem.from_model(primary, nes, theta, red, with_nes=False))
+    _guard(args, systems, primary.n_dof)
     y0 = np.array([s.initial_state(args.r0) for s in systems])
     fast_period_tau = 2 * math.pi * red.eps
     sample_dt = args.sample_dt or max(args.t_end / 4000, fast_period_tau)
@@ -262,10 +301,16 @@ def run_simulate(args: argparse.Namespace) -> int:
     """``func`` of ``simulate {slow,normal-form,full}``."""
     import xarray as xr
 
+    from nes_repro.simulate.integrate import IntegrationError
     from nes_repro.simulate.rk4 import BLOWUP
 
     _require("--t-end", args.t_end, positive=True)
     _require("--dt", args.dt, positive=True)
+    if args.dt > DT_MAX:
+        raise ParameterError(
+            f"--dt {args.dt} is too large: the RK4 step must be <= {DT_MAX:g} "
+            "(fast oscillations of period ~2 pi in fast time)"
+        )
     _require("--sample-dt", args.sample_dt, positive=True)
     if args.out:
         from pathlib import Path
@@ -275,7 +320,10 @@ def run_simulate(args: argparse.Namespace) -> int:
             raise ParameterError(f"--out {args.out}: directory {str(parent)!r} does not exist")
     primary, nes, red = _wing(args)
     handler = {"slow": _sim_slow, "normal-form": _sim_normal_form, "full": _sim_full}[args.system]
-    res, run, reg, data, equation, extra = handler(args, primary, nes, red)
+    try:
+        res, run, reg, data, equation, extra = handler(args, primary, nes, red)
+    except IntegrationError as err:
+        raise ParameterError(f"--dt {args.dt}: {err}") from None
     params = {
         "system": args.system,
         "eps": red.eps,

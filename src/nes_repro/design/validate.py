@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import math
+import sys
 from collections.abc import Sequence
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -71,7 +73,12 @@ def auto_validation_mu(lo: float, hi: float, mu_design: float, n: int = 4) -> li
 
 
 def _simulated_limit(
-    primary: PrimaryStructure, red: ModalReduction, mu: float, nes0: NES, settings: Any
+    primary: PrimaryStructure,
+    red: ModalReduction,
+    mu: float,
+    nes0: NES,
+    settings: Any,
+    progress: bool | None = False,
 ) -> dict[str, Any]:
     from nes_repro.simulate.limits import mitigation_limit
 
@@ -84,7 +91,7 @@ def _simulated_limit(
         B_tilde=nes0.B_tilde,
     )
     red_mu = reduce_system(primary, nes, red.sigma_hopf)
-    res = mitigation_limit("full", primary, nes, settings, red_mu, progress=False)
+    res = mitigation_limit("full", primary, nes, settings, red_mu, progress=progress)
     warnings: list[str] = []
     rho_l, rho_h = res.rho_limit, res.rho_harmful
     s_l = _sigma(red_mu, rho_l, warnings) if math.isfinite(rho_l) else None
@@ -106,6 +113,65 @@ def _simulated_limit(
     }
 
 
+def _check_validation_work(
+    primary: PrimaryStructure, red: ModalReduction, settings: Any, n_searches: int, force: bool
+) -> None:
+    """Refuse (one line) a validation estimated above 10 minutes unless ``force``.
+
+    :mod:`nes_repro.simulate.cost`: ``n_searches`` full-order searches of
+    :func:`~nes_repro.simulate.cost.limit_simulations` runs each, over ``t_end`` with
+    ``dt``; the bisection count depends only on the relative range, so the default
+    range ``[0.05, 1.5] x rho*_0`` is taken as ``[0.05, 1.5]``.
+    """
+    from nes_repro.simulate.cost import check_work, estimate_limit
+
+    lo = settings.rho_min if settings.rho_min is not None else 0.05
+    hi = settings.rho_max if settings.rho_max is not None else 1.5
+    est = estimate_limit(
+        "full",
+        settings,
+        lo,
+        hi,
+        red.eps * red.omega,
+        n_dof=primary.n_dof,
+        n_searches=n_searches,
+        values={"--eps": red.eps},
+    )
+    if est.driver != "--eps":  # the other drivers are validation_options of design()
+        key = {"--t-end": "t_end", "--dt": "dt"}.get(est.driver, "n_scan/n_verify/rtol")
+        est = replace(est, driver=f"validation_options {key}", driver_value=None)
+    check_work(est, force=force)
+
+
+class _Bar:
+    """tqdm bar over the validation points on stderr (a no-op when disabled)."""
+
+    def __init__(self, enabled: bool, total: int) -> None:
+        self.enabled = enabled
+        self.bar = None
+        if enabled:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, desc="design --validate", unit="limit", file=sys.stderr)
+
+    def set_postfix_str(self, s: str) -> None:
+        if self.bar is not None:
+            self.bar.set_postfix_str(s)
+
+    def update(self, n: int) -> None:
+        if self.bar is not None:
+            self.bar.update(n)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def _progress_bar(progress: bool | None, total: int) -> _Bar:
+    """Progress over the validation points (default: only when stderr is a terminal)."""
+    return _Bar(sys.stderr.isatty() if progress is None else bool(progress), total)
+
+
 def _validate(
     primary: PrimaryStructure,
     red: ModalReduction,
@@ -114,11 +180,19 @@ def _validate(
     extra_mu: Sequence[float] | None,
     options: dict[str, Any],
 ) -> dict[str, Any]:
-    """Full-order mitigation limits at ``mu_design`` (and ``extra_mu``), side by side."""
+    """Full-order mitigation limits at ``mu_design`` (and ``extra_mu``), side by side.
+
+    ``options`` holds :class:`~nes_repro.simulate.limit_search.LimitSettings` fields and
+    ``tolerance`` (of the verdict), ``force`` (run even when the work estimate of
+    :mod:`nes_repro.simulate.cost` exceeds 10 minutes) and ``progress`` (tqdm bar on
+    stderr over the points and each search; default: only on a terminal).
+    """
     from nes_repro.simulate.limit_search import LimitSettings
 
     opts = dict(options)
     tol = float(opts.pop("tolerance", VALIDATION_TOLERANCE))
+    force = bool(opts.pop("force", False))
+    progress = opts.pop("progress", None)
     try:
         settings = LimitSettings(**opts)
     except TypeError as err:
@@ -129,8 +203,17 @@ def _validate(
         extra_mu = auto_validation_mu(lo, hi, mu_d)
     for m in extra_mu:
         check_mu_range((m / 2, m), "validate_mu")  # 0 < m < 1/sqrt(3)
-    main = _simulated_limit(primary, red, mu_d, nes_opt, settings)
-    points = [main] + [_simulated_limit(primary, red, float(m), nes_opt, settings) for m in extra_mu]
+    _check_validation_work(primary, red, settings, 1 + len(extra_mu), force)
+    bar = _progress_bar(progress, 1 + len(extra_mu))
+    points = []
+    try:
+        for m in [mu_d, *extra_mu]:
+            bar.set_postfix_str(f"mu={float(m):.4g}")
+            points.append(_simulated_limit(primary, red, float(m), nes_opt, settings, progress=bar.enabled))
+            bar.update(1)
+    finally:
+        bar.close()
+    main = points[0]
     points.sort(key=lambda p: p["mu"])
     rho_p = out["rho_eps_U_max"]
     rho_s = main["rho"]

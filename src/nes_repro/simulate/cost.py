@@ -1,0 +1,298 @@
+"""Work estimate of a run before it starts, and the refusal of runs that would take hours.
+
+A fixed-step RK4 run of horizon ``t_end`` (slow time ``tau``) with step ``dt`` (native
+fast time) takes ``t_end / (f dt)`` steps, where ``tau = f t`` is the system's slow-time
+factor: ``f = eps`` for the slow flow (fast time ``T = omega t``), ``f = eps omega`` for
+the full-order system (wing time ``t``), ``f = eps_hat`` for the normal form
+(eq:vepsh).  The work is therefore proportional to ``1/eps``, to the horizon and to
+``1/dt``; at ``eps = 1e-9`` a default ``limit full`` is ~10^6 times the default run.
+
+The estimated wall time is
+
+    n_runs x steps per run x cost of one RK4 step of the compiled kernel,
+
+an upper bound: every run is counted over its whole horizon (harmful runs stop early
+at the amplitude bound) and on one thread (the kernel runs a batch in parallel when
+``NUMBA_NUM_THREADS > 1``).  The cost per step is a documented constant, not a timing
+taken at start, so the refusal is immediate and deterministic.
+
+Measured here (``benchmarks/step_cost.py`` re-measures and prints the ratio to these
+constants): 2 cores shared by other jobs (load ~2.3), ``NUMBA_NUM_THREADS=1``, 2e6 steps
+of one run, 2026-12-15: complex slow flow 66-77 ns, radial slow flow 73-118 ns,
+full-order with N = 1, 2, 3 primary DOF 72, 99-117, 202 ns per step.  The constants
+below round these up: :data:`SLOW_STEP_S` for the slow flow and the normal form, and
+``FULL_STEP_S[0] + FULL_STEP_S[1] N^2`` for the full-order system (the N x N
+mass/damping/stiffness products dominate as N grows).
+
+A run estimated above :data:`MAX_SECONDS` (10 minutes) is refused with a one-line
+:class:`~nes_repro.model.errors.ParameterError` naming the estimate and the option that
+drives it, unless ``force`` is set.  Independently, a run that would store more than
+:data:`MAX_SAMPLES` output samples is refused (``force`` or not): its arrays would not
+fit in memory.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+from nes_repro.model.errors import ParameterError
+
+__all__ = [
+    "FULL_STEP_S",
+    "MAX_SAMPLES",
+    "MAX_SECONDS",
+    "SLOW_STEP_S",
+    "WorkEstimate",
+    "bisection_rounds",
+    "check_samples",
+    "check_work",
+    "estimate_limit",
+    "estimate_runs",
+    "limit_simulations",
+    "step_cost_s",
+    "steps_per_run",
+]
+
+#: Seconds per RK4 step of the slow flow (either variant) and of the normal form.
+SLOW_STEP_S = 120e-9
+#: Seconds per RK4 step of the full-order system: ``FULL_STEP_S[0] + FULL_STEP_S[1] N^2``.
+FULL_STEP_S = (60e-9, 16e-9)
+#: Runs estimated above this wall time (seconds) are refused unless forced.
+MAX_SECONDS = 600.0
+#: Largest number of stored output samples of one run (memory guard, not forceable).
+MAX_SAMPLES = 1_000_000
+
+
+def step_cost_s(system: str, n_dof: int = 2) -> float:
+    """Documented cost (s) of one RK4 step of ``system`` with ``n_dof`` primary DOF.
+
+    Parameters
+    ----------
+    system : {"slow", "normal-form", "full"}
+    n_dof : int
+        Number of DOF of the primary structure (full-order system only).
+    """
+    if system in ("slow", "normal-form"):
+        return SLOW_STEP_S
+    if system == "full":
+        if n_dof < 1:
+            raise ParameterError(f"n_dof must be >= 1, got {n_dof!r}")
+        return FULL_STEP_S[0] + FULL_STEP_S[1] * n_dof**2
+    raise ParameterError(f"system must be 'slow', 'normal-form' or 'full', got {system!r}")
+
+
+def steps_per_run(t_end: float, dt: float, slow_time_factor: float) -> float:
+    """RK4 steps of one run: ``t_end / (slow_time_factor dt)`` (a float: it may be huge).
+
+    ``t_end`` is in slow time ``tau``, ``dt`` in the native fast time and
+    ``tau = slow_time_factor * t`` (``eps`` slow flow, ``eps omega`` full order,
+    ``eps_hat`` normal form).
+    """
+    for name, v in (("t_end", t_end), ("dt", dt), ("slow_time_factor", slow_time_factor)):
+        if not (math.isfinite(v) and v > 0):
+            raise ParameterError(f"{name} must be finite and > 0, got {v!r}")
+    return max(1.0, t_end / (slow_time_factor * dt))
+
+
+def bisection_rounds(lo: float, hi: float, n_scan: int, rtol: float, points_per_round: int = 1) -> int:
+    """Refinement rounds of :func:`~nes_repro.simulate.limit_search.search_limit`.
+
+    The first transition is bracketed by one cell ``(hi - lo)/(n_scan - 1)`` of the scan
+    and each round divides the bracket by ``points_per_round + 1`` until it is narrower
+    than ``rtol`` times its lower end, taken as the middle of the range ``(lo + hi)/2``
+    (the transition is not known beforehand).
+    """
+    cell = (hi - lo) / (n_scan - 1)
+    target = rtol * 0.5 * (lo + hi)
+    if not (cell > 0 and target > 0):
+        raise ParameterError(f"invalid scan range [{lo}, {hi}] or rtol={rtol!r}")
+    if cell <= target:
+        return 0
+    return math.ceil(math.log(cell / target) / math.log(points_per_round + 1))
+
+
+def limit_simulations(settings, lo: float, hi: float) -> int:
+    """Simulations of one limit search: scan + refinement rounds + verification scan.
+
+    Range extensions of the scan (when the range holds no transition) are not counted;
+    each adds ``n_scan`` simulations.
+    """
+    rounds = bisection_rounds(lo, hi, settings.n_scan, settings.rtol, settings.points_per_round)
+    return settings.n_scan + rounds * settings.points_per_round + settings.n_verify
+
+
+@dataclass(frozen=True)
+class WorkEstimate:
+    """Estimated work of a command.
+
+    Attributes
+    ----------
+    n_runs : int
+        Simulations (each over its whole horizon).
+    steps_per_run : float
+        RK4 steps of one simulation.
+    step_s : float
+        Cost of one step (s), :func:`step_cost_s`.
+    formula : str
+        How ``steps_per_run`` follows from the options (for the message).
+    driver : str
+        The option that drives the estimate (named in the refusal).
+    driver_value : float, optional
+        Its value.
+    """
+
+    n_runs: int
+    steps_per_run: float
+    step_s: float
+    formula: str = "t_end/(eps dt)"
+    driver: str = "--eps"
+    driver_value: float | None = None
+
+    @property
+    def seconds(self) -> float:
+        """Estimated wall time (one thread, every run over its whole horizon)."""
+        return self.n_runs * self.steps_per_run * self.step_s
+
+    def describe(self) -> str:
+        """``~T: n runs x steps RK4 steps (formula) x cost/step``."""
+        return (
+            f"~{_duration(self.seconds)} here: {self.n_runs} simulation(s) x "
+            f"{self.steps_per_run:.3g} RK4 steps ({self.formula}) x {self.step_s * 1e9:.0f} ns/step"
+        )
+
+
+def _duration(s: float) -> str:
+    if not math.isfinite(s):
+        return "forever"
+    if s < 120:
+        return f"{s:.0f} s"
+    if s < 7200:
+        return f"{s / 60:.0f} min"
+    if s < 2 * 86400:
+        return f"{s / 3600:.1f} h"
+    if s < 2 * 3.156e7:
+        return f"{s / 86400:.0f} days"
+    return f"{s / 3.156e7:.2g} years"
+
+
+def _driver(ratios: dict[str, float]) -> str:
+    """The option whose value is furthest (in the costly direction) from its default."""
+    return max(ratios, key=lambda k: ratios[k])
+
+
+def estimate_runs(
+    system: str,
+    *,
+    t_end: float,
+    dt: float,
+    slow_time_factor: float,
+    n_runs: int = 1,
+    n_dof: int = 2,
+    defaults: dict[str, float] | None = None,
+    values: dict[str, float] | None = None,
+) -> WorkEstimate:
+    """Work of ``n_runs`` runs of ``system`` with the same horizon and step.
+
+    Parameters
+    ----------
+    system : {"slow", "normal-form", "full"}
+    t_end, dt, slow_time_factor : float
+        See :func:`steps_per_run`.
+    n_runs, n_dof : int
+    defaults, values : dict, optional
+        Default and actual value of the options that set the work, keyed by option name
+        (``{"--eps": 0.005, "--t-end": 200, "--dt": 0.05}``); the option with the largest
+        cost ratio ``value/default`` (``default/value`` for ``--eps``, ``--dt`` and
+        ``--eps-hat``, which make runs longer as they shrink) is the named driver.
+    """
+    steps = steps_per_run(t_end, dt, slow_time_factor)
+    formula = {
+        "slow": "t_end/(eps dt)",
+        "full": "t_end/(eps omega dt)",
+        "normal-form": "t_end/(eps_hat dt)",
+    }.get(system, "t_end/(f dt)")
+    driver = "--eps"
+    values = values or {}
+    if defaults:
+        inverse = ("--eps", "--dt", "--eps-hat", "--rtol")
+        ratios = {}
+        for k, d in defaults.items():
+            v = values.get(k)
+            if v is None or not (v > 0 and d > 0):
+                continue
+            ratios[k] = d / v if k in inverse else v / d
+        if ratios:
+            driver = _driver(ratios)
+    return WorkEstimate(n_runs, steps, step_cost_s(system, n_dof), formula, driver, values.get(driver))
+
+
+def estimate_limit(
+    system: str,
+    settings,
+    lo: float,
+    hi: float,
+    slow_time_factor: float,
+    n_dof: int = 2,
+    n_searches: int = 1,
+    values: dict[str, float] | None = None,
+) -> WorkEstimate:
+    """Work of ``n_searches`` limit searches of ``system`` on the scan range ``[lo, hi]``.
+
+    ``settings`` is a :class:`~nes_repro.simulate.limit_search.LimitSettings`;
+    ``values`` the actual ``--eps`` (the other drivers are read from ``settings`` and
+    compared with the defaults of :class:`LimitSettings`).
+    """
+    from nes_repro.simulate.limit_search import LimitSettings
+
+    d = LimitSettings()
+    n = n_searches * limit_simulations(settings, lo, hi)
+    n_default = limit_simulations(d, lo, hi)
+    defaults = {"--t-end": d.t_end, "--dt": d.dt, "--n-scan": float(n_default), "--eps": 0.005}
+    vals = {"--t-end": settings.t_end, "--dt": settings.dt, "--n-scan": float(n / n_searches)}
+    vals.update(values or {})
+    est = estimate_runs(
+        system,
+        t_end=settings.t_end,
+        dt=settings.dt,
+        slow_time_factor=slow_time_factor,
+        n_runs=n,
+        n_dof=n_dof,
+        defaults=defaults,
+        values=vals,
+    )
+    if est.driver == "--n-scan":  # the count of simulations: scan, verification or rtol
+        est = replace(est, driver="--n-scan/--n-verify/--rtol", driver_value=None)
+    return est
+
+
+def check_work(estimate: WorkEstimate, force: bool = False, max_seconds: float = MAX_SECONDS) -> None:
+    """Raise :class:`ParameterError` if ``estimate`` exceeds ``max_seconds`` and not ``force``.
+
+    The one-line message names the estimate, the option that drives it and ``--force``.
+    """
+    if force or estimate.seconds <= max_seconds:
+        return
+    opt = estimate.driver
+    named = opt if estimate.driver_value is None else f"{opt} {estimate.driver_value:g}"
+    raise ParameterError(
+        f"{named} makes this run too long: {estimate.describe()}, over the "
+        f"{max_seconds / 60:.0f}-minute limit; change {opt} or pass --force"
+    )
+
+
+def check_samples(n_steps: float, t_end: float, sample_dt: float | None, option: str = "--sample-dt") -> None:
+    """Raise :class:`ParameterError` if a run would store more than :data:`MAX_SAMPLES` samples.
+
+    The kernel stores one sample every ``max(1, round(sample_dt/(f dt)))`` steps, so the
+    count is ``min(n_steps, t_end/sample_dt)``; ``sample_dt=None`` is the default of
+    the command (a few thousand samples).
+    """
+    if sample_dt is None:
+        return
+    n = min(n_steps, t_end / sample_dt)
+    if n > MAX_SAMPLES:
+        raise ParameterError(
+            f"{option} {sample_dt:g} would store {n:.3g} samples (> {MAX_SAMPLES:.0e}): "
+            f"raise {option} to at least {t_end / MAX_SAMPLES:.3g}"
+        )
