@@ -217,12 +217,18 @@ def test_anti_reciprocal_coupling_cannot_mitigate():
         design(spec.primary, spec.A, spec.B_tilde, EPS)
 
 
-def test_nes_at_the_chain_tip_is_refused():
+def test_nes_at_the_chain_tip_has_no_eps_corrected_limit():
     # at the tip the NES mass destabilises (a_R < 0): rho^U_0 <= 0.05 and the
-    # eps-corrected law has no root for any mu
+    # eps-corrected law has no root for any mu (f^LF changes sign above rho^U_0): not an
+    # input error (issue 9): the eps quantities are null with the reason, the design
+    # point is the zeroth-order optimum
     spec = load_structure(SYSTEMS / "chain3.yaml")
-    with pytest.raises(DesignError, match="eq:defNewrhoml has no root.*zeroth order alone"):
-        design(spec.primary, [1, 1, 1], [1, 1, 1], EPS)
+    d = design(spec.primary, [1, 1, 1], [1, 1, 1], EPS)
+    assert d["optimum"] == "zeroth_order" and d["rho_eps_U_max"] is None and d["sigma_limit"] is None
+    assert d["mu_design"] == pytest.approx(DEFAULT_MU_RANGE[1])
+    assert "f^LF changing sign" in d["reasons"]["rho_eps_U_max"]
+    assert any("eq:defNewrhoml has no root for any mu" in w for w in d["warnings"])
+    assert d["rho0_U_max"] == pytest.approx(0.04505, abs=1e-4)
 
 
 def test_printed_coupling_sign_has_its_optimum_at_mu_to_zero(wing):

@@ -16,5 +16,6 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(out, indent=2))
     else:
-        _print_table(out)
+        # the reasons are repeated in the warnings printed after the table
+        _print_table({k: v for k, v in out.items() if k != "reasons"})
     return 0

@@ -22,10 +22,15 @@ The mitigation limit in rho units does not depend on the NES stiffness ``k_h``: 
 flow is invariant under ``phi -> phi / sqrt(alpha)``, so ``xi_h`` only sets the amplitude of
 the mitigated regimes (``s, r ~ 1 / sqrt(alpha)``), and it enters the full-order runs.
 
-Every failure that would otherwise give a wrong number raises :class:`DesignError` (a
+A structure that cannot be designed raises :class:`DesignError` (a
 :class:`~nes_repro.model.errors.ParameterError`, so the command line exits with status 2 and one
-line): the first instability is not a Hopf bifurcation or involves two modes, the NES
-does not see the unstable mode, or no mu gives a mitigation limit beyond the Hopf point.
+line naming the cause): the first instability is not a Hopf bifurcation or involves two
+modes, the NES does not see the unstable mode, or no mu gives a mitigation limit beyond
+the Hopf point.  A quantity that does not exist for this structure is ``None`` with a
+warning naming the condition: eq:muopt0 for ``b_I <= 0``, ``mu*`` when ``rho^U_0 < rho^S``
+for every mu, and the eps-corrected limit when eq:defNewrhoml has no root for any mu
+(``f^LF`` changes sign above the landing-point condition): the design then falls back on
+the zeroth-order optimum (``optimum == "zeroth_order"``, ``rho_eps_U_max`` null).
 An optimum at the end of the mu range (no interior maximum, e.g. ``mu^opt >= 1/sqrt(3)``)
 is not an error: ``mu_eps_opt`` is then ``None``, ``optimum == "boundary"``, a warning says
 so, and the boundary-adjacent ``mu_design`` is the value reported and validated.
@@ -40,6 +45,7 @@ from typing import Any
 import numpy as np
 
 from nes_repro.design.maximise import _boundary_message, _maximise
+from nes_repro.design.reasons import _null_reasons
 from nes_repro.design.report import _complex_str
 from nes_repro.design.validate import _f, _sigma, _validate
 from nes_repro.model.errors import ParameterError, check_positive
@@ -51,6 +57,7 @@ from nes_repro.theory.reduction import (
     hopf_point,
     reduce_system,
 )
+from nes_repro.theory.roots import solve_rho_eps_U
 from nes_repro.theory.scaling_law import mu_eps_opt_asymptotic, rho_eps_U
 from nes_repro.theory.zeroth_order import (
     MU_MAX,
@@ -236,15 +243,20 @@ def design(
             f"closed form eq:muopt0 gives mu={mu0_cf:.8g}, the numeric maximiser of "
             f"rho^U_0 is {mu0:.8g}; the numeric value is used"
         )
-    if where == "none":
-        raise DesignError(
-            f"{name}: eq:defNewrhoml has no root for any mu in [{lo:.6g}, {hi:.6g}] "
-            "(f^LF <= 0 below the zeroth-order limit: the eps-corrected scaling law does not "
-            f"apply); zeroth order alone gives rho^U_0={rho0_max:.4g} at mu={mu0:.4g}"
+    eps_law = where != "none"
+    if not eps_law:
+        # not an input error: the eps-corrected law has no root for this structure; the
+        # design falls back on the zeroth-order optimum and says why
+        why = solve_rho_eps_U(a, b, float(mu0), alpha, eps).reason
+        warnings.append(
+            f"rho_eps_U_max, sigma_limit, mu_eps_opt: eq:defNewrhoml has no root for any mu in "
+            f"[{lo:.6g}, {hi:.6g}] (at mu={mu0:.4g}: {why}); the design point is the "
+            f"zeroth-order optimum, rho^U_0={rho0_max:.4g} at mu={mu0:.4g}"
         )
-    if where != "interior":
+        mu_opt, rho_max = float(mu0), math.nan
+    elif where != "interior":
         warnings.append(_boundary_message(where, mu_opt, lo, hi, "eps-corrected", default_range, a.real))
-    if not rho_max > 0:
+    if eps_law and not rho_max > 0:
         raise DesignError(
             f"{name}: no mitigation: the best eps-corrected limit rho^U_eps={rho_max:.4g} "
             f"(at mu={mu_opt:.4g}) is not beyond the Hopf point (rho <= 0); a_R="
@@ -256,9 +268,9 @@ def design(
     # 3. physical values at the design point
     nes_opt = NES(eps=eps, mass=m_h, damping=mu_design * omega, stiffness=xi_h, A=A, B_tilde=B_tilde)
     red_opt = reduce_system(primary, nes_opt, sigma_h)
-    sig_lim = _sigma(red, rho_max, warnings)
+    sig_lim = _sigma(red, rho_max, warnings) if eps_law else None
     sig0_lim = _sigma(red, rho0_max, warnings) if math.isfinite(rho0_max) else None
-    pred = predict(primary, nes_opt, rho=rho_max, reduction=red_opt, with_optimum=False)
+    pred = predict(primary, nes_opt, rho=rho_max if eps_law else None, reduction=red_opt, with_optimum=False)
     at_opt = {
         k: pred.get(k)
         for k in (
@@ -279,10 +291,15 @@ def design(
             "eps_hat",
             "rho_eps_U",
             "rho_eps_U_asym",
+            "rho_f0",
+            "rho0_limit",
+            "rho0_U_branch",
+            "paper_mechanism",
         )
     }
     for w in pred.get("warnings", []):
-        warnings.append(f"at the optimum: {w}")
+        if eps_law or "no operating point" not in w:
+            warnings.append(f"at the optimum: {w}")
     try:
         mu_asym = mu_eps_opt_asymptotic(a, b, alpha, eps) if where0 == "interior" else None
     except ParameterError:
@@ -314,9 +331,9 @@ def design(
         "sigma0_limit": _f(sig0_lim),
         "mu_eps_opt": mu_design if where == "interior" else None,
         "mu_eps_opt_asym": _f(mu_asym),
-        "optimum": "interior" if where == "interior" else "boundary",
+        "optimum": "interior" if where == "interior" else ("boundary" if eps_law else "zeroth_order"),
         "mu_design": mu_design,
-        "rho_eps_U_max": rho_max,
+        "rho_eps_U_max": _f(rho_max),
         "sigma_limit": _f(sig_lim),
         "sigma_margin": _f(margin),
         "sigma_margin_percent": (
@@ -338,12 +355,18 @@ def design(
         "validated": False,
         "warnings": warnings,
     }
+    out["reasons"] = _null_reasons(out, warnings, a, b)
     if validate:
+        ref = out
+        if not eps_law:
+            # compare the simulation with the zeroth-order prediction, and say so
+            ref = dict(out, rho_eps_U_max=_f(rho0_max), sigma_limit=_f(sig0_lim))
+            warnings.append("validation: compared with the zeroth-order limit rho^U_0 (no eps-corrected one)")
         out.update(
             _validate(
                 primary,
                 red,
-                out,
+                ref,
                 nes_opt,
                 None if validate_mu is None else list(validate_mu),
                 validation_options or {},

@@ -29,9 +29,11 @@ from nes_repro.model.structure import MU_MAX
 from nes_repro.theory.centre_manifold import airy_zeros, centre_manifold_coefficients
 from nes_repro.theory.zeroth_order import (
     critical_manifold,
+    f_on_manifold,
     fixed_points,
     fold_points,
     mu0_opt,
+    mu_star_closed_form,
     rho0_U,
     rho_S,
     s_up,
@@ -156,31 +158,14 @@ def _touch_D(mu, b: complex):
 
 
 def solve_mu_star(a: complex, b: complex) -> Root:
-    """``mu*``: ``rho^U_0(mu) = rho^S(mu)`` (section 4.5), closed form.
+    """``mu*``: ``rho^U_0(mu) = rho^S(mu)`` (section 4.5), closed form
+    (:func:`nes_repro.theory.zeroth_order.mu_star_closed_form`, derivation there).
 
-    At ``rho^S`` the fixed points are the double root ``Y_d = -k mu``,
-    ``k = b_I / (|b| - b_R)``; ``rho^U_0 = rho^S`` iff ``Y_U = (1 - 2 S)/3 = Y_d``
-    (``S = sqrt(1 - 3 mu^2)``), i.e. ``(3k^2 + 4) mu^2 + 2 k mu - 1 = 0`` on ``1 + 3 k mu >= 0``:
-    ``mu* = (2 sqrt(1 + k^2) - k) / (3 k^2 + 4)``.  It lies in ``(0, 1/sqrt 3)`` iff
-    ``k > -1/sqrt(3)`` (``mu* < 1/2`` for ``b_I > 0``, ``mu* > 1/2`` for ``b_I < 0``).
     Residual: ``(rho^U_0 - rho^S) / (1 + |rho^S|)`` at ``mu*``.
     """
-    den = abs(b) - b.real
-    if not den > 1e-14 * max(abs(b), 1e-300):
-        return _none(
-            f"b={b.real:.4g}{b.imag:+.4g}j is real and positive: rho^S = a_R for every mu, "
-            "rho^U_0 = rho^S has no isolated solution"
-        )
-    k = b.imag / den
-    if not k > -1.0 / math.sqrt(3.0):
-        return _none(
-            f"b_I/(|b| - b_R)={k:.4g} <= -1/sqrt(3): rho^U_0 < rho^S for every mu in "
-            "(0, 1/sqrt(3)) (mu* would be >= 1/sqrt(3)); the zeroth-order limit is rho^U_0 "
-            "throughout"
-        )
-    m = (2.0 * math.sqrt(1.0 + k * k) - k) / (3.0 * k * k + 4.0)
-    if not 0.0 < m < MU_MAX:
-        return _none(f"mu*={m:.6g} is not inside (0, 1/sqrt(3))")
+    m, why = mu_star_closed_form(b)
+    if why:
+        return _none(why)
     rs = rho_S(a, b, m)
     return Root(m, (rho0_U(a, b, m) - rs) / (1.0 + abs(rs)))
 
@@ -270,13 +255,14 @@ class _EpsResidual:
 
 
 def _check_substitution(root: float, a, b, mu, alpha, eps) -> float:
-    """Residual of eq:defNewrhoml through the scalar path (eq:eqPFSF, fold_scaling)."""
-    from nes_repro.theory.scaling_law import fold_scaling
-
+    """Residual of eq:defNewrhoml through the scalar path (eq:eqPFSF, f on the manifold, eq:aa)."""
     s1, s2 = fixed_points(root, a, b, mu, alpha)
     s = np.nanmax([s1, s2]) if (math.isfinite(s1) or math.isfinite(s2)) else math.nan
-    fs = fold_scaling(root, a, b, mu, alpha, eps)
-    return float(critical_manifold(s, mu, alpha)) - fs.r_inf
+    fp = fold_points(mu, alpha)
+    f_lf = float(f_on_manifold(fp["s_LF"], root, a, b, mu, alpha))
+    a1, a2, _ = centre_manifold_coefficients(mu, alpha)
+    kinf = airy_zeros()[1] * (a1 / a2) * (f_lf * a2 / a1**2) ** (2.0 / 3.0) if f_lf > 0 else math.nan
+    return float(critical_manifold(s, mu, alpha)) - fp["r_LF"] - kinf * eps ** (2.0 / 3.0)
 
 
 def solve_rho_eps_U(

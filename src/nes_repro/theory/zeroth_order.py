@@ -36,6 +36,7 @@ __all__ = [
     "rho0_U_numeric",
     "mu_star",
     "mu_star_numeric",
+    "mu_star_closed_form",
     "mitigation_limit_zeroth_order",
     "mu0_opt",
     "mu0_opt_numeric",
@@ -230,9 +231,35 @@ def mu_star(a: complex, b: complex) -> float:
     ``b_I / (|b| - b_R) > -1/sqrt(3)``, the reason when it does not exist).  ``nan`` when
     there is no mu* in ``(0, 1/sqrt 3)``.
     """
-    from nes_repro.theory.roots import solve_mu_star
+    return mu_star_closed_form(b)[0]
 
-    return solve_mu_star(a, b).value
+
+def mu_star_closed_form(b: complex) -> tuple[float, str | None]:
+    """``(mu*, reason)``: ``mu* = (2 sqrt(1 + k^2) - k) / (3 k^2 + 4)``, ``k = b_I / (|b| - b_R)``.
+
+    At ``rho^S`` the fixed points are the double root ``Y_d = -k mu`` of the quadratic in
+    ``Y = 1 - 3 alpha s^2/4``; ``rho^U_0 = rho^S`` iff ``Y_U = (1 - 2 S)/3 = Y_d``
+    (``S = sqrt(1 - 3 mu^2)``), i.e. ``(3k^2 + 4) mu^2 + 2 k mu - 1 = 0`` with ``1 + 3 k mu >= 0``.
+    In ``(0, 1/sqrt 3)`` iff ``k > -1/sqrt(3)``; ``mu* < 1/2`` for ``b_I > 0``, ``> 1/2`` for
+    ``b_I < 0``.  ``(nan, reason)`` when there is no such mu.
+    """
+    den = abs(b) - b.real
+    if not den > 1e-14 * max(abs(b), 1e-300):
+        return math.nan, (
+            f"b={b.real:.4g}{b.imag:+.4g}j is real and positive: rho^S = a_R for every mu, "
+            "rho^U_0 = rho^S has no isolated solution"
+        )
+    k = b.imag / den
+    if not k > -1.0 / math.sqrt(3.0):
+        return math.nan, (
+            f"b_I/(|b| - b_R)={k:.4g} <= -1/sqrt(3): rho^U_0 < rho^S for every mu in "
+            "(0, 1/sqrt(3)) (mu* would be >= 1/sqrt(3)); the zeroth-order limit is rho^U_0 "
+            "throughout"
+        )
+    m = (2.0 * math.sqrt(1.0 + k * k) - k) / (3.0 * k * k + 4.0)
+    if not 0.0 < m < MU_MAX:
+        return math.nan, f"mu*={m:.6g} is not inside (0, 1/sqrt(3))"
+    return m, None
 
 
 def mu_star_numeric(a: complex, b: complex, n_grid: int = 2000, margin: float = 1e-9) -> float:
