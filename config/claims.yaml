@@ -1,149 +1,745 @@
-# Claims registry: every statement of Bergeot (2021) that the pipeline can decide.
-# Each claim: id, source, the paper's words, how it is measured (function in
-# src/nes_repro/claims.py and the intermediates it reads), the criterion, and the
-# expected verdict. Criteria for qualitative phrases were fixed from physics and numerics
-# BEFORE looking at the measured values; the reason is given in `why`.
+# Claims registry: every checkable statement of Sections 3-5 of Bergeot (2021), JSV 503:116109.
+#
+# The paper is numbered: 1 Introduction, 2 Equations of the model, 3 zeroth-order approximation,
+# 4 scaling law, 5 application to the wing, 6 conclusion. Each claim gives its section, the
+# equation/figure labels it speaks of and the line of the sentence in
+# /work/shared/paper/bergeot-2021-nes-scaling-law.tex (tests/test_claims_registry.py checks that
+# the line lies in that section and that the labels occur in the LaTeX).
+#
+# Fields: statement (the paper's words), measure (function of src/nes_repro/claims/ and what it
+# reads), evidence (keys of nes_repro.claims.registry.INPUT_FILES), criterion (the test made at
+# every point), band (the numerical uncertainty of the measured quantity at a point), why (the
+# reason for the threshold, fixed from physics and numerics before measuring), verdict_rule (the
+# one rule below, repeated next to each claim), expected_verdict (what the full configuration
+# gives; the CI guard `nes-repro check-claims` fails when a verdict differs), and where the quick
+# profile (4 simulated mu, coarser analytic grids) decides differently, expected_verdict_quick
+# with the reason in `note`.
+#
+# Expected verdicts of claims that existed before the pointwise judgement (issue 11) changed only
+# where the pointwise criterion changes them; the note says so. Claims added by the
+# sentence-by-sentence pass record the verdict their first full-config measurement gave, with
+# the criterion fixed before that measurement.
+#
+# A point "holds" when the whole uncertainty band of the measured quantity satisfies the
+# criterion, "fails" when the whole band violates it, and is "undecided" otherwise.
+verdict_rule: &rule >-
+  judged at every point, each measured number with its uncertainty band; a point counts for or
+  against only where the band lies entirely on one side of the threshold, otherwise it is
+  undecided. reproduced = holds at every decided point; partly = holds at a strict majority of
+  the decided points, the exceptions listed; not_reproduced = fails at half or more of the
+  decided points; undecided = no decided point. Where a sentence names several eps, each eps is
+  a claim of its own.
+
 claims:
-  - id: hopf_point
-    source: "Section 6.1"
-    statement: "the aircraft wing model undergoes an Hopf bifurcation at Theta_Hopf = 0.933"
-    measure: "hopf_point: sigma_hopf of results/model/wing_reduction.nc (root of Re lambda_1)"
-    criterion: "|Theta_Hopf - 0.933| <= 5e-4 (the paper rounds to 3 decimals)"
-    why: "half a unit of the last printed digit"
+  # ---------------------------------------------------------------- Section 3: zeroth order
+  - id: attracting_where_H_increasing
+    section: "3.2"
+    labels: "eq:fastsubsys, eq:RealCM, fig:CM0"
+    tex_line: 479
+    statement: "a fixed point of (eq:fastsubsys) is stable if d_sH(s) > 0 and unstable if d_sH(s) < 0 [...] the fold points connect attracting parts to repelling part of the critical manifold"
+    measure: "attracting_where_H_increasing: eigenvalues of the fast-subsystem Jacobian (centred differences of g1, g2 in s and Delta, step 1e-7) at 300 points of M_0 for each of 11 mu in [0.05, 0.55], alpha of the wing, against the sign of d_sH"
+    evidence: [model, limits]
+    criterion: "attracting (both eigenvalues Re < 0) exactly where d_sH > 0, at every sample with |d_sH| >= 1e-3"
+    band: "categorical; samples with |d_sH| < 1e-3 (the folds) are left out, where the finite-difference Jacobian cannot decide"
+    why: "exact statement; the printed follow-up 'd_sH < 0 defines the attracting zone' is reversed (docs/errata.md E6), so the first sentence is the one checked"
+    verdict_rule: *rule
     expected_verdict: reproduced
 
-  - id: fold_jacobian_eigenvalues
-    source: "eq:Jacf"
-    statement: "[the Jacobian at the left fold] has two real eigenvalues lambda_a = 0 and lambda_b = -mu"
-    measure: "fold_jacobian_eigenvalues: eigenvalues of nes_repro.theory.centre_manifold.fold_jacobian (own derivatives) on 25 mu in (0, 1/sqrt 3), alpha of the wing"
-    criterion: "max |lambda - {0, -mu}| <= 1e-10 at every mu"
-    why: "exact result; 1e-10 is far above round-off (1e-15) and far below any formula error"
+  - id: folds_eq_rNrm
+    section: "3.2"
+    labels: "eq:rNrm, eq:rocond"
+    tex_line: 481
+    statement: "the local extrema of H (i.e. d_sH(s) = 0) occur at s^LF = 2/(3 sqrt alpha) sqrt(2 - sqrt(1 - 3 mu^2)) and s^RF = 2/(3 sqrt alpha) sqrt(2 + sqrt(1 - 3 mu^2)) [...] s^LF and s^RF are the abscissa of a maximum and the minimum of H"
+    measure: "folds_eq_rNrm: zeros of d_sH by scan (4001 points) and Brent (xtol 1e-15), type from the sign change of d_sH, for alpha in {5, alpha of the wing} and 11 mu in [0.05, 0.55]"
+    evidence: [model, limits]
+    criterion: "exactly two extrema, a maximum then a minimum, each within 1e-9 (relative to s^LF) of eq:rNrm"
+    band: "none: Brent to 1e-15, 6 orders below the threshold"
+    why: "exact closed form; 1e-9 is far above round-off and far below any formula error"
+    verdict_rule: *rule
     expected_verdict: reproduced
 
-  - id: airy_zeros
-    source: "eq:0Aip, eq:0Ai"
-    statement: "q_a*(v) = 0 for v = 1.01879 eps_hat^(2/3) and q_a* -> infinity for v = 2.33810 eps_hat^(2/3)"
-    measure: "airy_zeros: first zeros of Ai' and Ai from scipy.special.ai_zeros"
-    criterion: "|computed - printed| <= 1e-5 for both"
-    why: "one unit of the last printed digit (the paper truncates 2.338107 to 2.33810)"
+  - id: no_extrema_beyond_bound
+    section: "3.2"
+    labels: "eq:rocond"
+    tex_line: 495
+    statement: "When the condition (eq:rocond) [mu < 1/sqrt(3)] is not satisfied the function H no longer has local extrema"
+    measure: "no_extrema_beyond_bound: minimum of d_sH over 4001 s in (0, 2/sqrt alpha] for mu in {1.001/sqrt 3, 0.6, 0.7, 0.8, 1.0, 1.5}"
+    evidence: [model, limits]
+    criterion: "min_s d_sH > 0 at every mu (H strictly increasing)"
+    band: "none: closed-form derivative"
+    why: "no extremum <=> d_sH keeps its sign; d_sH(0) = sqrt(1 + mu^2) > 0"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: projections_eq_N2
+    section: "3.2"
+    labels: "eq:N2, fig:CM0"
+    tex_line: 497
+    statement: "The two scalars s^D and s^U, which are the horizontal projection of the fold points on the critical manifold, are defined by H(s^RF) = H(s^D) and H(s^LF) = H(s^U)"
+    measure: "projections_eq_N2: H at the closed forms of s^D, s^U (nes_repro.theory.zeroth_order.s_down, s_up) against r^RF, r^LF, and the order s^D < s^LF < s^RF < s^U, 11 mu in [0.05, 0.55]"
+    evidence: [model, limits]
+    criterion: "|H(s^U) - r^LF| and |H(s^D) - r^RF| <= 1e-10 r^LF, with the order s^D < s^LF < s^RF < s^U, at every mu"
+    band: "none: round-off"
+    why: "exact definition; the printed eq:N2 body is not in the LaTeX source, so our closed forms are checked against the defining equations"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fixed_points_closed_form
+    section: "3.3"
+    labels: "eqPFSF, eqPFSFb, eq:SysAsAno12"
+    tex_line: 526
+    statement: "Solving f_s(s) = 0 gives two fixed points (in addition to the trivial solution) whose analytical expressions are [eqPFSF] with s^e_1 < s^e_2"
+    measure: "fixed_points_closed_form: nonzero roots of f(H(s), s, Delta(s)) by scan (6001 points) and Brent against eqPFSF, 11 mu x 3 rho below rho^S"
+    evidence: [model, limits]
+    criterion: "exactly two nonzero roots, each within 1e-9 (relative) of eqPFSF"
+    band: "none: Brent to 1e-15"
+    why: "exact closed form"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: rho_S_existence
+    section: "3.3"
+    labels: "eq:exPF"
+    tex_line: 538
+    statement: "Both fixed points s^e_1 and s^e_2 no longer exist when they become complex for rho^S = (2 mu a_R + sqrt(b_I^2 + b_R^2) - b_R)/(2 mu)"
+    measure: "rho_S_existence: number of nonzero roots of f on M_0 (scan + Brent) at rho^S (1 -+ 1e-3 (1 + |rho^S|)) for 11 mu"
+    evidence: [model, limits]
+    criterion: "two roots just below rho^S, none just above, at every mu"
+    band: "categorical; the offset 1e-3 (1 + |rho^S|) keeps the merging roots apart on the scan"
+    why: "the statement is existence on either side of rho^S"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: complete_suppression_negligible
+    section: "3.4"
+    labels: "sec:respregimes, eq:slowReal"
+    tex_line: 551
+    statement: "In general, because a light mass and a small damping are considered for the NES, this stabilization effect [complete suppression] is negligible, in term of bifurcation parameter range, compared to the mitigation effects"
+    measure: "complete_suppression_negligible: rho_T, the largest rho at which the trivial solution of eq:slowcomplex2 is linearly stable (bisection to 1e-10), against the full-order mitigation limit, at every simulated (eps, mu) of Fig. 6"
+    evidence: [model, sweeps]
+    criterion: "rho_T / rho_limit < 0.1 (the suppressed range is under a tenth of the mitigated range; rho is linear in Theta near Theta_Hopf, so the ratio is the same in Theta)"
+    band: "rho_limit in its sweep band [rho_lo, rho_hi]; rho_T to 1e-10"
+    why: "'negligible compared to' = an order of magnitude smaller"
+    note: "rho_T tends to a_R - Re(b/(mu + j)) = O(1) as eps -> 0, comparable with the limit for the wing's mu (0.05-0.58 is not a small NES damping). Cross-check with Fig. 4 (eps = 0.01, zeta_h = 0.3): rho_T = 0.408 is Theta = 0.9406, between the complete suppression seen at 0.94 and the periodic regime at 0.945, i.e. 18 % of the mitigated Theta range. The general statement does not hold for this wing."
+    verdict_rule: *rule
+    expected_verdict: not_reproduced
+
+  - id: rho10_closed_form
+    section: "3.5"
+    labels: "eq:rho10, eq:N2, eqPFSFb"
+    tex_line: 567
+    statement: "From eq:N2, eqPFSFb the solution of s^e_2 = s^U is derived as [eq:rho10]"
+    measure: "rho10_closed_form: eq:rho10 against rho0_U_numeric (Brent to 1e-13 on s^e_2(rho) = s^U), 10 mu in [0.05, 0.95 mu*]"
+    evidence: [model, limits]
+    criterion: "relative deviation <= 1e-8 at every mu"
+    band: "none: Brent to 1e-13"
+    why: "exact closed form"
+    verdict_rule: *rule
     expected_verdict: reproduced
 
   - id: mu_star_below_bound
-    source: "Section 4.5, eq:laidNES"
+    section: "3.5"
+    labels: "eq:laidNES"
+    tex_line: 580
     statement: "mu* the special value of mu solution of rho^U_0 = rho^S which is in general smaller than 1/sqrt(3)"
-    measure: "mu_star_below_bound: mu_star of results/analytics/mitigation_limits.nc (double root, see docs/errata.md E11)"
-    criterion: "0 < mu* < 1/sqrt(3) and |rho^U_0(mu*) - rho^S(mu*)| <= 1e-6"
+    measure: "mu_star_below_bound: mu_star of the analytic dataset (double root, docs/errata.md E11) and the residual there"
+    evidence: [model, limits]
+    criterion: "0 < mu* < 1/sqrt(3), and |rho^U_0(mu*) - rho^S(mu*)| <= 1e-6"
+    band: "none: the touching point is located to 1e-12"
     why: "the curves touch: the residual at the touching point is at root-finder accuracy"
+    verdict_rule: *rule
     expected_verdict: reproduced
 
   - id: zeroth_order_alpha_independent
-    source: "Section 4.5"
+    section: "3.5"
+    labels: "eq:laidNES"
+    tex_line: 582
     statement: "within the zeroth-order approximation, the mitigation limit does not depend on the nonlinear parameter alpha of the NES"
-    measure: "zeroth_order_alpha_independent: rho^U_0 by root finding on s^e_2 = s^U for alpha in {1, 7.27, 40} at 5 mu < mu*"
-    criterion: "max relative spread over alpha <= 1e-9"
-    why: "exact statement; root-finder tolerance is 1e-13"
+    measure: "zeroth_order_alpha_independent: rho^U_0 by root finding on s^e_2 = s^U for alpha in {1, 7.27, 40} at 5 mu in [0.05, 0.45]"
+    evidence: [model]
+    criterion: "relative spread over alpha <= 1e-9 at every mu"
+    band: "none: Brent to 1e-13"
+    why: "exact statement"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: muopt0_closed_form
+    section: "3.5"
+    labels: "eq:muopt0, eq:rho10"
+    tex_line: 582
+    statement: "assuming that mu_0^opt < mu*, mu_0^opt is the solution of d_mu rho^U_0 = 0. Solving the latter equation yields [eq:muopt0]"
+    measure: "muopt0_closed_form: eq:muopt0 (nes_repro.theory.zeroth_order.mu0_opt) against the numeric maximiser of rho^U_0, and mu* - mu0_opt"
+    evidence: [model, limits]
+    criterion: "|eq:muopt0 - argmax| <= 1e-6 and mu0_opt < mu*"
+    band: "none: bounded Brent to 1e-9"
+    why: "exact closed form (valid for b_I > 0, docs/errata.md E14; the wing has b_I > 0)"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  # ---------------------------------------------------------------- Section 4: scaling law
+  - id: eps23_exponent
+    section: "4"
+    labels: "sec:scallaw, eq:srAi1, eq:rinfty"
+    tex_line: 604
+    statement: "the trajectory still passes through the region near these fold points but with a nontrivial scaling behavior involving the fractional exponents 1/3 and 2/3"
+    measure: "eps23_exponent: log-log slope of (r_jump - r^LF) over eps in [1e-4, 1e-2] (7 slow-flow runs at rho = 1.8) from the jump-scaling dataset, with its standard error"
+    evidence: [jump_scaling]
+    criterion: "|exponent - 2/3| <= 0.05"
+    band: "the fit's +-2 standard errors"
+    why: "a log-log fit over two decades; 0.05 separates 2/3 from 1/2 and 1 (the regular-perturbation exponents)"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fold_jacobian_eigenvalues
+    section: "4.1"
+    labels: "eq:Jacf"
+    tex_line: 634
+    statement: "[the Jacobian at the left fold] has two real eigenvalues lambda_a = 0 and lambda_b = -mu"
+    measure: "fold_jacobian_eigenvalues: eigenvalues of nes_repro.theory.centre_manifold.fold_jacobian (own derivatives) on 25 mu in (0, 1/sqrt 3), alpha of the wing"
+    evidence: [model, limits]
+    criterion: "max |lambda - {0, -mu}| <= 1e-10 at every mu"
+    band: "none: round-off (1e-15)"
+    why: "exact result; 1e-10 is far above round-off and far below any formula error"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: aa_closed_form
+    section: "4.1"
+    labels: "eq:aa, eq:slowRealSlow3"
+    tex_line: 693
+    statement: "G_1 ~ a1 q_a^2 + a2 u with a1 = [...] and a2 = [...] (eq:aa)"
+    measure: "aa_closed_form: eq:aa against the independent numeric tangent-space reduction (centre_manifold_coefficients_numeric, r_a = (., 1), docs/errata.md E8), Richardson-extrapolated over the difference steps h = 1e-4 and 5e-5, 11 mu"
+    evidence: [model, limits]
+    criterion: "relative deviation of a1 and a2 <= 1e-4 at every mu"
+    band: "the size of the Richardson correction (the error estimate of the h = 5e-5 second differences)"
+    why: "a formula error is O(1); second differences are accurate to ~1e-6 (truncation h^2 against round-off 1e-16/h^2), so 1e-4 is above the numerics and far below any formula error"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fig2_numerical_matches_airy
+    section: "4.2"
+    labels: "eq:q1vAi1, eq:slowRealSlow3, fig:NormSNBifEx"
+    tex_line: 740
+    statement: "Note that from (eq:slowRealSlow3) to (eq:q1vAi1) no asymptotic approach has been used [Fig. 2: the direct numerical integration of eq:slowRealSlow3 compared to the analytical solution q_a*]"
+    measure: "fig2_numerical_matches_airy: the RK4 run of the normal form (dt = 0.01 in v/eps_hat) at 25 samples of v from v0 + 0.1 to halfway between the first zero and the singularity, against eq:q1vAi1 evaluated there"
+    evidence: [normal_form]
+    criterion: "|q - q*| / max(|q*|, eps_hat^(1/3)) <= 1e-3 at every sample"
+    band: "none: the samples are RK4 nodes (no interpolation); RK4 error at this step is ~1e-7"
+    why: "an exact solution must match the integration to its accuracy once the transient from q0 = -1 (decay e^-14 by v0 + 0.1) is gone; 1e-3 is a visible tenth of a line width"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: airy_zeros
+    section: "4.2"
+    labels: "eq:0Aip, eq:0Ai"
+    tex_line: 742
+    statement: "q_a*(v) = 0 for v = 1.01879 eps_hat^(2/3) and q_a* -> infinity for v = 2.33810 eps_hat^(2/3)"
+    measure: "airy_zeros: first zeros of Ai' and Ai from scipy.special.ai_zeros"
+    evidence: []
+    criterion: "|computed - printed| <= 1e-5 for both"
+    band: "none: tabulated to 1e-15"
+    why: "one unit of the last printed digit (the paper truncates 2.338107 to 2.33810)"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fig2_first_zero
+    section: "4.2"
+    labels: "eq:0Aip, fig:NormSNBifEx"
+    tex_line: 744
+    statement: "q_a*(v) = 0 for v = 1.01879 x eps_hat^(2/3) [Fig. 2: the first zero of q_a*(v), against the numerical integration]"
+    measure: "fig2_first_zero: first upward zero crossing of the integrated q (linear interpolation between output samples) against 1.01879 eps_hat^(2/3)"
+    evidence: [normal_form]
+    criterion: "relative error <= 1e-3"
+    band: "the interpolation error bound dv^2 |q''| / (8 |q'|) of the crossing"
+    why: "the numerical solution is the exact one to RK4 accuracy (previous claim), so the zero must sit at the Airy value to within the sampling"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fig2_singularity
+    section: "4.2"
+    labels: "eq:0Ai, fig:NormSNBifEx"
+    tex_line: 749
+    statement: "q_a*(v) -> infinity for v = 2.33810 x eps_hat^(2/3) [Fig. 2: the first singularity, against the numerical integration]"
+    measure: "fig2_singularity: v at which the integration stops on |q| > 50 (status attribute), against 2.33810 eps_hat^(2/3)"
+    evidence: [normal_form]
+    criterion: "the run escapes and 0 < (v_sing - v_escape)/v_sing < 0.01"
+    band: "|q| = 50 is crossed between the last two output samples: [v(-2), v(-1)]"
+    why: "q ~ eps_hat/(v_sing - v) near the pole, so |q| = 50 is reached eps_hat/50 = 0.2 % before it; 1 % leaves room for the sampling"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: r0_crossing
+    section: "4.2"
+    labels: "eq:srAi1, eq:0Aip"
+    tex_line: 771
+    statement: "Two particular values of r can be deduced from (eq:srAi1): the value at which s*(r) = s^LF, denoted r^0 [...] r^0 = r^LF + K^0 eps^(2/3)"
+    measure: "r0_crossing: r where the slow-flow trajectory crosses s = s^LF on its first approach (r_jump of the jump-scaling runs) against r^0 (r0_pred), 7 eps in [1e-4, 1e-2]"
+    evidence: [jump_scaling]
+    criterion: "|r_cross - r^0| <= 0.05 (r^0 - r^LF) at every eps"
+    band: "none recorded: the crossing is interpolated between output samples of a smooth approach (dt as in the dataset)"
+    why: "the law predicts the O(eps^(2/3)) offset; 5 % of that offset is a sharp test of its coefficient K^0"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: landing_after_rinf
+    section: "4.3"
+    labels: "defNewrhoml, eq:rinfty"
+    tex_line: 797
+    statement: "one can assume that when the trajectory reaches the right attracting par of M_0, the limit value r^inf has already been reached"
+    measure: "landing_after_rinf: r on reaching the right branch (r_land) against r^inf, for the 5 jumps of the Fig. 5 run and the 7 jump-scaling runs"
+    evidence: [fig05, law05, jump_scaling]
+    criterion: "(r_land - r^inf)/(r^inf - r^LF) > 0 at every jump"
+    band: "none recorded (landing interpolated between output samples)"
+    why: "the assumption is an inequality"
+    note: "The trajectory lands below r^inf at every eps (r_land - r^LF is 69-85 % of r^inf - r^LF): the assumption behind eq:defNewrhoml does not hold literally; r^inf is still the better of the two ordinates (fig5_rinf_better_than_rLF)."
+    verdict_rule: *rule
+    expected_verdict: not_reproduced
+
+  - id: fig6_limit_is_rho_eps_U
+    section: "4.3"
+    labels: "defNewrhoml, eq:exPF, eq:rocond"
+    tex_line: 807
+    statement: "Except for very small values of eps for which rho^U_eps ~ rho^U_0 [...], the special value of mu solution of rho^U_eps = rho^S is in general larger than 1/sqrt(3) [...] Therefore, we consider here that the mitigation limit is directly rho^U_eps"
+    measure: "fig6_limit_is_rho_eps_U: min over the analytic mu grid of (rho^S - rho^U_eps)/rho^S, at each eps of Fig. 6"
+    evidence: [limits]
+    criterion: "> 1e-8 at every eps (rho^U_eps stays below rho^S on (0, 1/sqrt 3): no crossing inside the interval)"
+    band: "none: root tolerance 1e-12; the solver caps rho^U_eps at rho^S (1 - 1e-10), which this threshold counts as a crossing"
+    why: "mu*_eps > 1/sqrt 3 <=> no crossing in the interval; judged on the grid points (n_mu_analytic)"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: mitlimEps_first_order
+    section: "4.3"
+    labels: "eq:mitlimEps, eq:powerser, eq:MethNaive1"
+    tex_line: 843
+    statement: "Finally, to a first approximation, one has the following asymptotic expression for rho^U_eps [eq:mitlimEps]"
+    measure: "mitlimEps_first_order: at eps = 1e-6, |eq:mitlimEps - solved eq:defNewrhoml| relative to the correction |solved - rho^U_0|, 8 mu in [0.05, mu* - 0.05]"
+    evidence: [model, limits]
+    criterion: "<= 0.05 at every mu (the first-order term captures 95 % of the correction as eps -> 0)"
+    band: "none: root tolerance 1e-12 against corrections of ~1e-4"
+    why: "a first-order expansion must capture the correction to O(nu) relative as nu = eps^(2/3) -> 0 (here 1e-4); mu < mu* - 0.05 keeps clear of the divergence at mu* and of the branch mu > mu* where rho^U_0 is not the limit"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: rho_eps_eps23
+    section: "4.3"
+    labels: "eq:mitlimEps, eq:powerser"
+    tex_line: 849
+    statement: "except at mu = mu* and for sufficiently small values of eps, the expression (eq:mitlimEps) shows again a nontrivial eps-dependence stating that rho^U_eps is a O(eps^(2/3))-perturbation of rho^U_0"
+    measure: "rho_eps_eps23: log-log slope of |rho^U_eps - rho^U_0| (solved eq:defNewrhoml) over eps in {1e-7, 1e-6, 1e-5}, 8 mu in [0.05, mu* - 0.05]"
+    evidence: [model, limits]
+    criterion: "|slope - 2/3| <= 0.05 at every mu"
+    band: "none: root tolerance 1e-12 against differences >= 1e-5"
+    why: "as eps_23_exponent; 'sufficiently small' eps: three decades below 1e-4"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fig8_eps23
+    section: "4.3"
+    labels: "eq:muoptEpsAs, eq:muopt0"
+    tex_line: 856
+    statement: "if eps is sufficiently small, mu^opt_eps is a O(eps^(2/3))-perturbation of mu^opt_0"
+    measure: "fig8_eps23: log-log slope of mu^opt_eps - mu^opt_0 over the Fig. 8 eps <= 1e-3 (optimal-damping dataset), with its standard error"
+    evidence: [optimal_damping]
+    criterion: "|slope - 2/3| <= 0.1"
+    band: "the fit's +-2 standard errors"
+    why: "a fit over one decade of a maximiser located to 1e-9: looser than the two-decade jump fit"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  # ---------------------------------------------------------------- Section 5: the wing
+  - id: hopf_point
+    section: "5.1"
+    labels: "eq:airfoilpar, eq:airfiolnodim2a"
+    tex_line: 962
+    statement: "With the parameters (eq:airfoilpar), the aircraft wing model undergoes an Hopf bifurcation at Theta^wo_Hopf = 0.933"
+    measure: "hopf_point: sigma_hopf of the model dataset (root of Re lambda_1, xtol 1e-13)"
+    evidence: [model]
+    criterion: "|Theta_Hopf - 0.933| < 5e-4"
+    band: "none: root to 1e-13"
+    why: "half a unit of the last printed digit"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: hopf_transversal
+    section: "5.1"
+    labels: "eq:airfiolnodim2a, eq:rhodef"
+    tex_line: 962
+    statement: "[at Theta_Hopf] the real part of the first eigenvalue of (eq:airfiolnodim2a) vanishes, i.e. Re(lambda_1) = 0, and then becomes positive"
+    measure: "hopf_transversal: lambda1_re of the model dataset at every grid Theta within 0.1 of Theta_Hopf"
+    evidence: [model]
+    criterion: "sign(Theta - Theta_Hopf) Re lambda_1 > 0 at every grid Theta"
+    band: "none: eigenvalues to round-off"
+    why: "the statement is a sign change"
+    verdict_rule: *rule
     expected_verdict: reproduced
 
   - id: fig4_regimes
-    source: "Fig. 4"
+    section: "5.1"
+    labels: "fig:pFlutterExSimu, eq:airfiolnodim"
+    tex_line: 981
     statement: "Theta = 0.94, 0.945, 0.97 and 0.98 corresponding respectively to complete suppression, mitigation through a periodic regime, mitigation through a SMR and finally no mitigation"
-    measure: "fig4_regimes: regime variable of results/sims/fig04_regimes.nc (nes_repro.simulate.regimes, criteria in docs/regimes.md)"
-    criterion: "the four detected regimes equal the four stated ones, in order"
-    why: "categorical claim"
+    measure: "fig4_regimes: regime of each full-order run of the Fig. 4 dataset (nes_repro.simulate.regimes, criteria in docs/regimes.md)"
+    evidence: [fig04]
+    criterion: "detected regime = stated regime at each Theta"
+    band: "categorical"
+    why: "categorical claim; each Theta is a point"
+    verdict_rule: *rule
     expected_verdict: reproduced
 
   - id: fig5_relaxation_oscillations
-    source: "Fig. 5, Section 6.2"
+    section: "5.2"
+    labels: "fig:pExAirfoil, eq:slowRealSlow2"
+    tex_line: 991
     statement: "The numerical integration of the slow flow shows a relaxation oscillations scenario in (s, r)-plane"
-    measure: "fig5_relaxation_oscillations: jumps of results/sims/fig05_slow_flow.nc (nes_repro.simulate.jumps.detect_jumps)"
-    criterion: ">= 3 fast left->right jumps within the simulated horizon (each one preceded by a return along the left branch)"
+    measure: "fig5_relaxation_oscillations: jumps of the Fig. 5 run (nes_repro.simulate.jumps.detect_jumps)"
+    evidence: [fig05]
+    criterion: "every detected jump is a fast left -> right jump, and there are >= 3 of them"
+    band: "categorical"
     why: "relaxation oscillations = repeated jumps; three rule out a single transient jump"
+    verdict_rule: *rule
     expected_verdict: reproduced
 
   - id: fig5_airy_agreement
-    source: "Fig. 5, Section 6.2"
+    section: "5.2"
+    labels: "fig:pExAirfoil, eq:srAi1"
+    tex_line: 993
     statement: "The figure reveals a good agreement between the numerical simulation of the slow flow and its analytical scaling law in the neighborhood of the left fold point"
-    measure: "fig5_airy_agreement: on the first approach to the left fold, s of the trajectory interpolated at r in [r^LF - 0.03, r^0] against s*(r) of results/analytics/scaling_law_fig05.nc"
-    criterion: "max |s_traj - s*| <= 0.05 s^LF"
+    measure: "fig5_airy_agreement: on the first approach to the left fold, s of the trajectory interpolated at 30 r in [r^LF - 0.03, r^0] against s*(r) of the Fig. 5 scaling-law dataset"
+    evidence: [fig05, law05]
+    criterion: "|s_traj - s*| <= 0.05 s^LF at every r"
+    band: "none: 20000 output samples, interpolation error << 1e-4 s^LF"
     why: "'good' = within 5 % of the fold abscissa, well below the O(eps^(1/3)) = 17 % departure of the trajectory from M_0 that the law is meant to capture"
+    note: "Judged at each r since issue 11 (before: the maximum over r against the same threshold); verdict unchanged."
+    verdict_rule: *rule
     expected_verdict: reproduced
 
   - id: fig5_rinf_better_than_rLF
-    source: "Fig. 5, Section 6.2"
+    section: "5.2"
+    labels: "fig:pExAirfoil, eq:rinfty"
+    tex_line: 993
     statement: "choosing r^inf as the ordinate of the point of intersection between the trajectory of the slow flow and the right attracting branch of M_0 is a more accurate approximation than choosing r^LF"
-    measure: "fig5_rinf_better_than_rLF: landing r of the first left->right jump (nes_repro.simulate.jumps) vs r^inf and r^LF"
-    criterion: "|r_land - r^inf| < |r_land - r^LF|"
-    why: "the statement is a comparison"
+    measure: "fig5_rinf_better_than_rLF: landing r of each left -> right jump of the Fig. 5 run against r^inf and r^LF"
+    evidence: [fig05, law05]
+    criterion: "|r_land - r^inf| - |r_land - r^LF| < 0 at every jump"
+    band: "none recorded (landing interpolated between output samples)"
+    why: "the statement is a comparison; every jump of Fig. 5 is a point (before issue 11: the first only)"
+    verdict_rule: *rule
     expected_verdict: reproduced
 
-  - id: fig6_zeroth_order_inaccurate
-    source: "Fig. 6, Section 6.2"
-    statement: "the zeroth-order approximation gives an inaccurate prediction, even for the smallest value of eps = 0.001"
-    measure: "fig6_zeroth_order_inaccurate: rho^*_0 at the simulated mu vs the full-order limits at eps = 0.001"
-    criterion: "mean relative error >= 3 %, and at least twice that of the solved rho^U_eps"
-    why: "3 % is three times the 1e-3 search tolerance plus the slow-flow/full-order gap; 'inaccurate' is relative to the new prediction"
+  - id: fig7_hopf_origin
+    section: "5.2"
+    labels: "fig:prho, eq:rhodef"
+    tex_line: 1003
+    statement: "To relate these results to the physical bifurcation parameter Theta, the latter is plotted with respect to the generalized bifurcation parameter rho in Fig. 7 [rho = lambda_R/(eps omega) starts at Theta_Hopf]"
+    measure: "fig7_hopf_origin: Theta at rho = 0 of each Fig. 7 curve against Theta_Hopf"
+    evidence: [theta_rho]
+    criterion: "|Theta(rho = 0) - Theta_Hopf| <= 1e-9 at every eps"
+    band: "none: root to 1e-13"
+    why: "by eq:rhodef rho = 0 is Re lambda_1 = 0"
+    verdict_rule: *rule
     expected_verdict: reproduced
+
+  - id: fig7_monotone
+    section: "5.2"
+    labels: "fig:prho, eq:rhodef"
+    tex_line: 1003
+    statement: "[Fig. 7 relates the limits in rho to Theta: the map rho -> Theta is one to one over the plotted range]"
+    measure: "fig7_monotone: smallest increment of Theta along each Fig. 7 curve (rho in [0, rho_max])"
+    evidence: [theta_rho]
+    criterion: "min d Theta > 0 at every eps"
+    band: "none: roots to 1e-13"
+    why: "a limit in rho maps to a single Theta only if Theta(rho) is monotone"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fig7_eps_order
+    section: "5.2"
+    labels: "fig:prho, eq:rhodef"
+    tex_line: 1003
+    statement: "[Fig. 7: for the same values of eps as in Fig. 6, the same rho is a larger Theta at larger eps, since lambda_R = eps omega rho]"
+    measure: "fig7_eps_order: at every rho > 0 of the Fig. 7 grid, the smallest increase of Theta from one eps to the next"
+    evidence: [theta_rho]
+    criterion: "> 0 at every rho"
+    band: "none: roots to 1e-13"
+    why: "eq:rhodef with lambda_R increasing in Theta (hopf_transversal)"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+  - id: fig6_zeroth_order_inaccurate
+    section: "5.2"
+    labels: "fig:MitigLim, eq:laidNES"
+    tex_line: 1005
+    statement: "First, in Fig. 6, one can see that the zeroth-order approximation gives an inaccurate prediction, even for the smallest value of eps = 0.001"
+    measure: "fig6_zeroth_order_inaccurate: rho^*_0 (eq:laidNES) at each simulated mu against the slow-flow and the full-order limit at eps = 0.001"
+    evidence: [model, sweeps]
+    criterion: "relative error > 3 % at every (system, mu)"
+    band: "each simulated limit lies in [rho_lo, rho_hi] of its sweep (search bracket widened to the non-monotone band); the relative error's band is its range over that interval; rho^*_0 is a closed form"
+    why: "3 % is the accuracy called 'very good' in the next sentence (three times the 1e-3 search tolerance plus the slow-flow/full-order gap)"
+    note: "Verdict changed by the pointwise criterion (issue 11): the mean error (4.9 %) passed; point by point the zeroth order is within 3 % where it switches to rho^S (mu > mu*: 0.50-0.58 on the slow flow, 0.54-0.58 on the full order) and at mu = 0.05 on the slow flow."
+    verdict_rule: *rule
+    expected_verdict: partly
 
   - id: fig6_solved_very_good_eps0001
-    source: "Fig. 6, Section 6.2"
-    statement: "solving eq:defNewrhoml provides a very good prediction of the mitigation limits measured on numerical simulations [eps = 0.001]"
-    measure: "fig6_solved_very_good_eps0001: rho^U_eps (interpolated at the simulated mu) vs slow-flow and full-order limits at eps = 0.001"
-    criterion: "relative error <= 3 % at every simulated mu, for both systems"
+    section: "5.2"
+    labels: "fig:MitigLim, defNewrhoml"
+    tex_line: 1005
+    statement: "Moreover, one observes that, on the contrary, solving (eq:defNewrhoml) provides a very good prediction of the mitigation limits measured on numerical simulations [eps = 0.001]"
+    measure: "fig6_solved_very_good_eps0001: rho^U_eps evaluated at each simulated mu against the slow-flow and the full-order limit at eps = 0.001"
+    evidence: [model, limits, sweeps]
+    criterion: "relative error < 3 % at every (system, mu)"
+    band: "as fig6_zeroth_order_inaccurate; rho^U_eps to 1e-12"
     why: "'very good' = within the same 3 % used to call the zeroth order inaccurate"
+    note: "The closest point is the full order at mu = 0.05 (2.57 %, margin 0.43 percentage points)."
+    verdict_rule: *rule
     expected_verdict: reproduced
 
-  - id: fig6_closer_to_full_mid_eps
-    source: "Fig. 6, Section 6.2"
-    statement: "For eps = 0.005 and 0.02, this theoretical prediction is closer to the mitigation limits obtained from numerical simulations of the full order system than to those measured on numerical integrations of the approximated slow flow"
-    measure: "fig6_closer_to_full_mid_eps: mean |rho^U_eps - rho_full| vs mean |rho^U_eps - rho_slow| over the simulated mu"
-    criterion: "mean distance to full-order < mean distance to slow flow, at both eps"
+  - id: fig6_closer_to_full_eps0005
+    section: "5.2"
+    labels: "fig:MitigLim, defNewrhoml, eq:airfiolnodim, eq:slowRealSlow2"
+    tex_line: 1005
+    statement: "For the two following values of eps (0.005 and 0.02), these theoretical prediction is closer to the mitigation limits obtained from numerical simulations of the full order system than to those measured on numerical integrations of the approximated slow flow [eps = 0.005]"
+    measure: "fig6_closer_to_full_eps0005: d_full - d_slow at each simulated mu, d = |rho^U_eps - rho_sim|, eps = 0.005"
+    evidence: [model, limits, sweeps]
+    criterion: "d_full - d_slow < 0 at every mu"
+    band: "d over the limit's band: from the distance to the interval (0 inside it) to the distance to its far end; the difference's band combines both"
     why: "the statement is a comparison"
+    note: "Replaces fig6_closer_to_full_mid_eps, which was decided on the mean distance over mu at both eps together (0.034 vs 0.065 at eps = 0.005: reproduced). Judged per eps and per mu (issue 11) the prediction is closer to the slow flow at the smallest mu (0.05-0.125): partly."
+    verdict_rule: *rule
+    expected_verdict: partly
+
+  - id: fig6_closer_to_full_eps002
+    section: "5.2"
+    labels: "fig:MitigLim, defNewrhoml, eq:airfiolnodim, eq:slowRealSlow2"
+    tex_line: 1005
+    statement: "For the two following values of eps (0.005 and 0.02), these theoretical prediction is closer to the mitigation limits obtained from numerical simulations of the full order system than to those measured on numerical integrations of the approximated slow flow [eps = 0.02]"
+    measure: "fig6_closer_to_full_eps002: as fig6_closer_to_full_eps0005 at eps = 0.02"
+    evidence: [model, limits, sweeps]
+    criterion: "d_full - d_slow < 0 at every mu"
+    band: "as fig6_closer_to_full_eps0005"
+    why: "the statement is a comparison"
+    note: "Replaces fig6_closer_to_full_mid_eps (mean distance, reproduced). Per mu (issue 11) it fails at the smallest mu and next to 1/sqrt(3): partly."
+    verdict_rule: *rule
+    expected_verdict: partly
+
+  - id: fig6_full_below_slow
+    section: "5.2"
+    labels: "fig:MitigLim, eq:airfiolnodim, eq:slowRealSlow2"
+    tex_line: 1005
+    statement: "in general, in these kind of unstable systems coupled to NES, the mitigation limits measured on the full order system are slightly smaller than those measured on the slow flow [smaller]"
+    measure: "fig6_full_below_slow: full-order minus slow-flow limit at each simulated (eps, mu)"
+    evidence: [sweeps]
+    criterion: "full - slow < 0 at every (eps, mu)"
+    band: "full in its band, slow in its band: [full_lo - slow_hi, full_hi - slow_lo]"
+    why: "'smaller' is a comparison at each point; 'slightly' is the next claim"
+    note: "Before issue 11 one claim with 'full < slow at >= 70 % of the points and median gap in (0, 15 %]'; now the direction and the size are judged separately at every point. This half holds everywhere."
+    verdict_rule: *rule
     expected_verdict: reproduced
+
+  - id: fig6_full_slightly_below_slow
+    section: "5.2"
+    labels: "fig:MitigLim, eq:airfiolnodim, eq:slowRealSlow2"
+    tex_line: 1005
+    statement: "in general, in these kind of unstable systems coupled to NES, the mitigation limits measured on the full order system are slightly smaller than those measured on the slow flow [slightly]"
+    measure: "fig6_full_slightly_below_slow: (slow - full)/slow at each simulated (eps, mu)"
+    evidence: [sweeps]
+    criterion: "(slow - full)/slow < 0.15 at every (eps, mu)"
+    band: "range of (s - f)/s over f and s in their bands"
+    why: "'slightly' = a gap small against the limit itself (the registry's 15 % since before issue 11)"
+    note: "Split from fig6_full_below_slow by issue 11 (its median gap passed). Point by point the gap exceeds 15 % at every mu of eps = 0.1 (up to 43 %) and next to 1/sqrt(3) at eps = 0.02: partly."
+    verdict_rule: *rule
+    expected_verdict: partly
+
+  - id: fig6_below_slow_as_eps_grows
+    section: "5.2"
+    labels: "fig:MitigLim, defNewrhoml, eq:slowRealSlow2"
+    tex_line: 1005
+    statement: "Here, when eps increases the prediction depreciates becoming smaller than mitigation limits obtained from numerical simulations of (eq:slowRealSlow2) [...]"
+    measure: "fig6_below_slow_as_eps_grows: rho^U_eps minus the slow-flow limit at each simulated mu, eps = 0.005 and 0.02 (the eps after 0.001; eps = 0.1 is the next sentence)"
+    evidence: [model, limits, sweeps]
+    criterion: "pred - slow < 0 at every (eps, mu)"
+    band: "[pred - slow_hi, pred - slow_lo]"
+    why: "the statement is a comparison"
+    verdict_rule: *rule
+    expected_verdict: partly
+
+  - id: fig6_depreciates_with_eps
+    section: "5.2"
+    labels: "fig:MitigLim, defNewrhoml, eq:slowRealSlow2"
+    tex_line: 1005
+    statement: "Here, when eps increases the prediction depreciates [...] (relative to the slow flow it is derived from)"
+    measure: "fig6_depreciates_with_eps: growth of |rho^U_eps - slow|/slow from eps = 0.001 to 0.005 and from 0.005 to 0.02, at each simulated mu"
+    evidence: [model, limits, sweeps]
+    criterion: "error(eps_2) - error(eps_1) > 0 at every (step, mu)"
+    band: "both errors over their limits' bands"
+    why: "'depreciates' = the prediction's error against the model it is derived from grows"
+    verdict_rule: *rule
+    expected_verdict: partly
+
+  - id: fig6_closer_to_full_as_eps_grows
+    section: "5.2"
+    labels: "fig:MitigLim, defNewrhoml, eq:airfiolnodim"
+    tex_line: 1005
+    statement: "Here, when eps increases the prediction [...] getting closer to those measured on full order system (eq:airfiolnodim)"
+    measure: "fig6_closer_to_full_as_eps_grows: position t = (slow - pred)/(slow - full) of rho^U_eps between the two simulated limits (0 on the slow flow, 1 on the full order), its growth from eps = 0.001 to 0.005 and from 0.005 to 0.02, at each mu"
+    evidence: [model, limits, sweeps]
+    criterion: "t(eps_2) - t(eps_1) > 0 at every (step, mu)"
+    band: "t over the corners of the slow and full bands"
+    why: "'getting closer' = moving from the slow-flow limits toward the full-order ones"
+    verdict_rule: *rule
+    expected_verdict: partly
+
+  - id: fig6_eps01_depreciates_again
+    section: "5.2"
+    labels: "fig:MitigLim, defNewrhoml"
+    tex_line: 1005
+    statement: "For the largest value eps = 0.1, the theoretical mitigation limit obtained solving (eq:defNewrhoml) (in green on the figure) depreciates again"
+    measure: "fig6_eps01_depreciates_again: growth of |rho^U_eps - sim|/sim from eps = 0.02 to 0.1 at each (system, mu)"
+    evidence: [model, limits, sweeps]
+    criterion: "error(0.1) - error(0.02) > 0 at every (system, mu)"
+    band: "both errors over their limits' bands (the eps = 0.1 limits carry wide non-monotone bands)"
+    why: "as fig6_depreciates_with_eps, against both simulated systems of the figure"
+    verdict_rule: *rule
+    expected_verdict: partly
+
+  - id: fig6_eps01_qualitative
+    section: "5.2"
+    labels: "fig:MitigLim, defNewrhoml"
+    tex_line: 1005
+    statement: "[at eps = 0.1 the prediction] depreciates again but it is still satisfactory in a qualitative point of view"
+    measure: "fig6_eps01_qualitative: between consecutive simulated mu, the sign of the slope of rho^U_eps against the change of the simulated limit, eps = 0.1, both systems"
+    evidence: [model, limits, sweeps]
+    criterion: "sign(d pred) x d sim > 0 on every mu interval (the prediction rises and falls with the simulations)"
+    band: "d sim over the two limits' bands: [lo_2 - hi_1, hi_2 - lo_1]"
+    why: "'qualitatively' = the same trend in mu, whatever the size of the error"
+    verdict_rule: *rule
+    expected_verdict: partly
 
   - id: fig6_no_interior_max_eps01
-    source: "Fig. 6, Section 6.2"
-    statement: "[at eps = 0.1] the theoretical prediction (in green) no longer has a local maximum and the optimal value of mu is equal to 1/sqrt(3)"
-    measure: "fig6_no_interior_max_eps01: argmax of rho^U_eps over the mu grid of results/analytics/mitigation_limits.nc at eps = 0.1"
-    criterion: "rho^U_eps is increasing on the last 10 % of the grid and the argmax is the last grid point (mu = (1 - 1e-3)/sqrt 3)"
-    why: "the grid stops 1e-3 short of 1/sqrt(3), where the folds merge"
+    section: "5.2"
+    labels: "fig:MitigLim, defNewrhoml, eq:rocond"
+    tex_line: 1005
+    statement: "Moreover one can see that the theoretical prediction (in green) no longer has a local maximum and the optimal value of mu is equal to 1/sqrt(3)"
+    measure: "fig6_no_interior_max_eps01: increments of rho^U_eps along the analytic mu grid at eps = 0.1"
+    evidence: [limits]
+    criterion: "d rho^U_eps > 0 on every grid interval (increasing up to the last point, (1 - 1e-3)/sqrt 3)"
+    band: "none: root tolerance 1e-12 against increments >= 1e-3"
+    why: "no local maximum and argmax at the end <=> increasing on the whole grid; the grid stops 1e-3 short of 1/sqrt(3), where the folds merge"
+    note: "Judged on every grid interval since issue 11 (before: the last 10 % and the argmax); verdict unchanged."
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fig6_interior_max_smaller_eps
+    section: "5.2"
+    labels: "fig:MitigLim, defNewrhoml"
+    tex_line: 1005
+    statement: "[eps = 0.1:] the theoretical prediction (in green) no longer has a local maximum [i.e. at the smaller eps of Fig. 6 it has one]"
+    measure: "fig6_interior_max_smaller_eps: maximum of rho^U_eps over the analytic grid minus the larger of its end values, eps = 0.001, 0.005, 0.02"
+    evidence: [limits]
+    criterion: "> 0 at every eps (an interior maximum)"
+    band: "none: root tolerance 1e-12"
+    why: "'no longer' says the curves at smaller eps have a local maximum"
+    verdict_rule: *rule
     expected_verdict: reproduced
 
   - id: fig6_asymptotic_deteriorates
-    source: "Fig. 6, Section 6.2"
-    statement: "the prediction provided by eq:mitlimEps deteriorates enormously for large values of eps"
-    measure: "fig6_asymptotic_deteriorates: max over mu <= 0.45 of |asym - solved| / solved at eps = 0.001 and 0.1"
-    criterion: "<= 3 % at eps = 0.001 and >= 50 % at eps = 0.1"
-    why: "'enormously' = an error an order of magnitude beyond the 3 % accuracy scale. The expansion has two singular points: mu* (series divergent, section 5.3) and mu -> 1/sqrt(3), where K^inf ~ (a1 a2)^(-1/3) diverges as the folds merge (docs/errata.md E13). A first version excluding only |mu - mu*| < 0.03 measured 24.5 % at eps = 0.001, all of it from mu > 0.52; the comparison is therefore made on mu <= 0.45, clear of both."
-    expected_verdict: reproduced
-
-  - id: fig6_full_below_slow
-    source: "Fig. 6, Section 6.2"
-    statement: "in general, in these kind of unstable systems coupled to NES, the mitigation limits measured on the full order system are slightly smaller than those measured on the slow flow"
-    measure: "fig6_full_below_slow: full-order vs slow-flow simulated limits at each (eps, mu)"
-    criterion: "full < slow at >= 70 % of the points and the median relative gap (slow - full)/slow is in (0, 15 %]"
-    why: "'in general' = a clear majority; 'slightly' = a gap small against the limit itself"
-    expected_verdict: reproduced
+    section: "5.2"
+    labels: "fig:MitigLim, eq:mitlimEps, eq:powerser"
+    tex_line: 1007
+    statement: "Finally, the prediction provided by (eq:mitlimEps) deteriorates enormously for large values of eps"
+    measure: "fig6_asymptotic_deteriorates: |eq:mitlimEps - solved eq:defNewrhoml| / solved at each analytic grid mu <= 0.45, eps = 0.001 (reference) and 0.1"
+    evidence: [limits]
+    criterion: "< 3 % at every mu for eps = 0.001 and > 50 % at every mu for eps = 0.1"
+    band: "none: both analytic (root tolerance 1e-12, centred difference 1e-6)"
+    why: "'enormously' = an error an order of magnitude beyond the 3 % accuracy scale. The expansion has two singular points: mu* (series divergent, Section 4.3) and mu -> 1/sqrt(3), where K^inf ~ (a1 a2)^(-1/3) diverges as the folds merge (docs/errata.md E13); the comparison is made on mu <= 0.45, clear of both."
+    note: "Verdict changed by the pointwise criterion (issue 11): the maximum over mu passed (>= 50 % somewhere); at eps = 0.1 the deviation is below 50 % for mu < 0.1 (11 % at mu = 0.05): partly."
+    verdict_rule: *rule
+    expected_verdict: partly
 
   - id: fig8_asymptotic_qualitative
-    source: "Fig. 8, Section 6.2"
-    statement: "the asymptotic expression is here able to describe qualitatively the evolution of mu^opt with respect to the perturbation parameter eps for eps <~ 0.04"
-    measure: "fig8_asymptotic_qualitative: mu_eps_opt and mu_eps_opt_asym of results/analytics/optimal_damping.nc for eps <= 0.04"
-    criterion: "both increase with eps from mu^opt_0 and |asym - numeric| <= 0.05 for every eps <= 0.04"
-    why: "'qualitatively' = same trend, within 10 % of mu^opt_0 ~ 0.38"
+    section: "5.2"
+    labels: "fig:pmuOpt, eq:muoptEpsAs, eq:drho1"
+    tex_line: 1023
+    statement: "We can also see that the asymptotic expression is here able to describe qualitatively the evolution of mu^opt with respect to the perturbation parameter eps for eps <~ 0.04"
+    measure: "fig8_asymptotic_qualitative: mu_eps_opt and mu_eps_opt_asym of the optimal-damping dataset at every eps <= 0.04: their distance, and the growth of each between consecutive eps"
+    evidence: [optimal_damping]
+    criterion: "|asym - numeric| < 0.05 at every eps, and both increase between consecutive eps"
+    band: "none: maximiser to 1e-9, asymptotic formula by differences of step 1e-4 (error ~1e-8)"
+    why: "'qualitatively' = same trend, within 13 % of mu^opt_0 ~ 0.38"
+    note: "Judged at every eps since issue 11 (before: the maximum and the end values); verdict unchanged."
+    verdict_rule: *rule
     expected_verdict: reproduced
 
   - id: fig8_numeric_to_bound
-    source: "Fig. 8, Section 6.2"
-    statement: "For eps >~ 0.04, the prediction obtained from eq:drho1 and eq:defNewrhomlc tends to 1/sqrt(3) whereas the prediction given by eq:muoptEpsAs continues to grow"
-    measure: "fig8_numeric_to_bound: the same dataset for eps >= 0.06"
-    criterion: "numeric mu^opt_eps within 2e-3 of 1/sqrt(3) for every eps >= 0.06 and the asymptotic one strictly increasing there, exceeding 1/sqrt(3) at eps = 0.1"
+    section: "5.2"
+    labels: "fig:pmuOpt, eq:drho1, defNewrhomlc, eq:muoptEpsAs"
+    tex_line: 1023
+    statement: "For eps >~ 0.04, the prediction obtained from (eq:drho1, defNewrhomlc) tends to 1/sqrt(3) whereas the prediction given by (eq:muoptEpsAs) continues to grow"
+    measure: "fig8_numeric_to_bound: the same dataset at every eps >= 0.06"
+    evidence: [optimal_damping]
+    criterion: "numeric mu^opt_eps within 2e-3 of 1/sqrt(3) at every eps >= 0.06; the asymptotic one increasing between consecutive eps and beyond 1/sqrt(3) at eps = 0.1"
+    band: "none: maximiser to 1e-9"
     why: "2e-3 = the grid margin (1e-3 of 1/sqrt 3) plus the optimiser's tolerance; 0.06 leaves room for the '~' in 0.04"
+    verdict_rule: *rule
     expected_verdict: reproduced
 
-  - id: eps23_exponent
-    source: "Section 5.2 (derived, not measured in the paper)"
-    statement: "the trajectory passes through the region near these fold points with a nontrivial scaling behavior involving the fractional exponents 1/3 and 2/3"
-    measure: "eps23_exponent: fitted exponent of (r_jump - r^LF) over eps in [1e-4, 1e-2] from results/sims/jump_scaling.nc"
-    criterion: "|exponent - 2/3| <= 0.05"
-    why: "the issue's stated tolerance; a log-log fit over two decades"
-    expected_verdict: reproduced
+unchecked:
+  - section: "3"
+    tex_line: 326
+    statement: "the coefficients are evaluated at sigma_Hopf, except lambda_R; lambda_R/omega is O(eps)"
+    reason: "a modelling assumption, not a result; its consequences are in the slow-flow against full-order comparisons of Fig. 6"
+  - section: "3.1"
+    tex_line: 339
+    statement: "TET appears in the vicinity of the 1:1 resonance between two nonlinear modes [...] called 1:1 resonance capture"
+    reason: "a result of the cited literature; the pipeline does not compute nonlinear modes"
+  - section: "3.1"
+    tex_line: 377
+    statement: "[footnote] These terms [O(eps) in eq:slowcomplexb] do not affect qualitatively the dynamic behavior of the slow flow"
+    reason: "the pipeline integrates only the simplified slow flow eq:slowRealSlow2; a slow flow keeping the O(eps) terms of eq:slowcomplexb is not implemented, so the two cannot be compared (the full-order runs keep them: their gap to the slow flow is fig6_full_below_slow)"
+  - section: "3.1"
+    tex_line: 413
+    statement: "eq:slowReal appears as a (2, 1)-fast-slow system where s and Delta are the fast variables and r the slow variable"
+    reason: "a structural description of the equations (the eps in front of r'), not a measurable statement"
+  - section: "3.3"
+    tex_line: 515
+    statement: "the fixed points of the slow flow [...] can be approximated by those of the slow subsystem [...] within this approximation, the fixed points are necessarily located on the critical manifold"
+    reason: "needs the fixed points of the eps > 0 slow flow, which the pipeline does not compute (it simulates trajectories)"
+  - section: "3.3"
+    tex_line: 545
+    statement: "Folded singularities are hints of particular solutions of such fast-slow systems, called canard cycles [...] not investigated in this paper"
+    reason: "not investigated in the paper"
+  - section: "3.4"
+    tex_line: 551
+    statement: "four scenarios are possible [...] harmful situation [...] a limit cycle with an amplitude close to that of the system without NES"
+    reason: "classification from the literature; the occurrence of the four regimes on the wing is fig4_regimes, the amplitude criterion of 'no mitigation' is docs/regimes.md"
+  - section: "3.4"
+    tex_line: 553
+    statement: "[eps = 0] the trajectory evolves rapidly and horizontally to the left attracting branch [...] jump to (s^U, r^LF) [...] second horizontal jump from (s^RF, r^RF) to (s^D, r^RF)"
+    reason: "a statement about the limit eps = 0, which no simulation reaches; its eps > 0 counterparts are fig5_relaxation_oscillations, r0_crossing and eps23_exponent (the jump point tends to r^LF as eps^(2/3))"
+  - section: "3.5"
+    tex_line: 565
+    statement: "when the largest unstable fixed exists (with, in addition, s^e_2 > s^U), it prevents the phase trajectory to grow to infinity on the right branch of the critical manifold"
+    reason: "a mechanism; the pipeline measures its consequence (the limits of Fig. 6) but records neither the stability of s^e_2 along the sweeps nor trajectories stopped by it"
+  - section: "4"
+    tex_line: 600
+    statement: "The Fenichel theory guarantees the persistence of the relaxation oscillations scenario [...] invariant manifold M_eps in the O(eps)-vicinity of M_0"
+    reason: "a theorem quoted from the literature; the persistence on the wing at eps = 0.005 is fig5_relaxation_oscillations"
+  - section: "4.1"
+    tex_line: 683
+    statement: "For sake of simplicity one chooses the tangent space approximation, i.e. q_b = l(q_a) = 0"
+    reason: "a choice of method, not a result; its accuracy shows in fig5_airy_agreement and r0_crossing"
+  - section: "4.2"
+    tex_line: 735
+    statement: "Assuming that x(-inf) = -sqrt(-y), only the contribution of Ai(s) is kept (this is not proved here)"
+    reason: "not proved in the paper; the numerical solution from q0 = -1 converging onto the Ai-only solution (fig2_numerical_matches_airy) supports it but is one initial condition"
+  - section: "4.3"
+    tex_line: 849
+    statement: "at mu = mu* where rho^U_0 = rho^S the term rho^U_{eps,1} in the series (eq:powerser) is equal to zero but the following terms grow to infinity making the series divergent"
+    reason: "needs the higher-order terms of eq:powerser, which are not derived; d_rho s^e_2 is infinite at rho^S so a finite-difference rho_1 at mu* is not meaningful"
+  - section: "5.2"
+    tex_line: 1003
+    statement: "In general one observes at this value the transition from a SMR to a 'no mitigation regime'"
+    reason: "the sweeps record harmless/harmful at each rho, not the regime just below the limit; one instance is Fig. 4 (SMR at Theta = 0.97, no mitigation at 0.98: fig4_regimes)"
+  - section: "5.2"
+    tex_line: 1023
+    statement: "The figure highlights the relevance of the proposed results especially for large values of the parameter eps"
+    reason: "a value judgement with no threshold; its measurable content is fig8_numeric_to_bound (mu^opt_eps departs from mu^opt_0 and reaches 1/sqrt(3))"

@@ -11,6 +11,8 @@ rule claims:
         limits="results/analytics/mitigation_limits.nc",
         optimal_damping="results/analytics/optimal_damping.nc",
         law05="results/analytics/scaling_law_fig05.nc",
+        theta_rho="results/analytics/theta_rho.nc",
+        normal_form="results/sims/normal_form.nc",
         fig04="results/sims/fig04_regimes.nc",
         fig05="results/sims/fig05_slow_flow.nc",
         jump_scaling="results/sims/jump_scaling.nc",

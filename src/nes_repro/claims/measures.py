@@ -1,266 +1,384 @@
-"""One measuring function per claim id of ``config/claims.yaml``.
+"""Claims on the theory of Sections 3 and 4 and on the wing's linear model (Section 5.1).
 
 Each function takes the :class:`~nes_repro.claims.registry.ClaimInputs` and returns the
-measured numbers and a verdict (``reproduced``, ``partly`` or ``not_reproduced``).
+judged points (:mod:`nes_repro.claims.pointwise`) and a dict of supporting numbers.  The
+quantities here are closed forms against independent numerics (root finding, finite
+differences, eigenvalues): their error is round-off or a stated solver tolerance, far
+below every threshold, so they carry no band.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 
 import numpy as np
+from scipy.optimize import brentq
 
-from nes_repro.claims.registry import ClaimInputs, _verdict
-from nes_repro.theory.centre_manifold import airy_zeros, fold_jacobian
-from nes_repro.theory.zeroth_order import MU_MAX, rho0_U, rho0_U_numeric, rho_S
+from nes_repro.claims.pointwise import categorical, test
+from nes_repro.claims.registry import ClaimInputs
+from nes_repro.theory.centre_manifold import (
+    airy_zeros,
+    centre_manifold_coefficients_numeric,
+    centre_manifold_coefficients_printed,
+    fast_rhs,
+    fold_jacobian,
+)
+from nes_repro.theory.scaling_law import rho_eps_U, rho_eps_U_asymptotic
+from nes_repro.theory.zeroth_order import (
+    MU_MAX,
+    critical_manifold,
+    critical_manifold_derivative,
+    critical_manifold_phase,
+    f_on_manifold,
+    fixed_points,
+    fold_points,
+    mu0_opt,
+    mu0_opt_numeric,
+    rho0_U,
+    rho0_U_numeric,
+    rho_S,
+    trivial_solution_stable,
+)
 
-__all__ = [
-    "MEASURES",
-]
+__all__ = ["MEASURES_THEORY"]
+
+MUS = tuple(np.linspace(0.05, 0.55, 11))  # inside (0, 1/sqrt 3), clear of the fold merger
 
 
-# ----------------------------------------------------------------------------- measures
+def _r(x: float) -> float:
+    return round(float(x), 6)
 
 
-def hopf_point(d: ClaimInputs) -> tuple[dict, str]:
+def hopf_point(d: ClaimInputs):
     th = float(d["model"].sigma_hopf)
-    return {"theta_hopf": th, "paper": 0.933}, _verdict([abs(th - 0.933) <= 5e-4])
+    return [test({"system": "wing"}, abs(th - 0.933), below=5e-4, name="|Theta_Hopf - 0.933|")], {
+        "theta_hopf": th
+    }
 
 
-def fold_jacobian_eigenvalues(d: ClaimInputs) -> tuple[dict, str]:
-    alpha = 5.0 / float(d["model"].omega) ** 2
-    mus = np.linspace(0.01, MU_MAX * (1 - 1e-3), 25)
-    dev = 0.0
-    for m in mus:
+def hopf_transversal(d: ClaimInputs):
+    m = d["model"]
+    th0 = float(m.sigma_hopf)
+    pts = []
+    for th, lr in zip(m.theta.values, m.lambda1_re.values):
+        if abs(th - th0) <= 0.1 and abs(th - th0) > 1e-9:
+            q = math.copysign(1.0, th - th0) * lr
+            pts.append(test({"theta": _r(th)}, q, above=0.0, name="sign(Theta - Theta_Hopf) Re lambda_1"))
+    return pts, {"theta_hopf": th0}
+
+
+def fold_jacobian_eigenvalues(d: ClaimInputs):
+    alpha = d.alpha()
+    pts = []
+    for m in np.linspace(0.01, MU_MAX * (1 - 1e-3), 25):
         ev = np.sort(np.linalg.eigvals(fold_jacobian(m, alpha)).real)
-        dev = max(dev, abs(ev[0] + m), abs(ev[1]))
-    return {"max_deviation": dev, "n_mu": mus.size}, _verdict([dev <= 1e-10])
+        dev = max(abs(ev[0] + m), abs(ev[1]))
+        pts.append(test({"mu": _r(m)}, dev, below=1e-10, name="max |lambda - {0, -mu}|"))
+    return pts, {"alpha": alpha}
 
 
-def airy_zeros_claim(d: ClaimInputs) -> tuple[dict, str]:
+def airy_zeros_claim(d: ClaimInputs):
     zp, z = airy_zeros()
-    return (
-        {"Ai_prime_zero": zp, "Ai_zero": z, "paper": [1.01879, 2.33810]},
-        _verdict([abs(zp - 1.01879) <= 1e-5, abs(z - 2.33810) <= 1e-5]),
-    )
+    return [
+        test(
+            {"zero": "Ai'"},
+            abs(zp - 1.01879),
+            below=1e-5,
+            name="|computed - 1.01879|",
+            detail={"computed": zp},
+        ),
+        test(
+            {"zero": "Ai"}, abs(z - 2.33810), below=1e-5, name="|computed - 2.33810|", detail={"computed": z}
+        ),
+    ], {}
 
 
-def mu_star_below_bound(d: ClaimInputs) -> tuple[dict, str]:
+def _extrema(mu: float, alpha: float) -> list[tuple[float, float]]:
+    """Zeros of H' on (0, 2 s_max] with the sign of H'' there: (s, H'')."""
+    s_max = 2.0 / math.sqrt(alpha)
+    grid = np.linspace(1e-6, s_max, 4001)
+    dh = critical_manifold_derivative(grid, mu, alpha)
+    out = []
+    for i in np.flatnonzero(np.sign(dh[:-1]) != np.sign(dh[1:])):
+        s = brentq(
+            lambda x: float(critical_manifold_derivative(x, mu, alpha)), grid[i], grid[i + 1], xtol=1e-15
+        )
+        h = 1e-6 * s
+        d2 = float(
+            critical_manifold_derivative(s + h, mu, alpha) - critical_manifold_derivative(s - h, mu, alpha)
+        )
+        out.append((s, d2))
+    return out
+
+
+def folds_eq_rNrm(d: ClaimInputs):
+    pts = []
+    for alpha in (5.0, d.alpha()):
+        for m in MUS:
+            fp = fold_points(m, alpha)
+            ext = _extrema(m, alpha)
+            ok = len(ext) == 2 and ext[0][1] < 0 < ext[1][1]  # a maximum, then a minimum
+            dev = (
+                max(abs(ext[0][0] - fp["s_LF"]), abs(ext[1][0] - fp["s_RF"])) / fp["s_LF"] if ok else math.nan
+            )
+            det = {"n_extrema": len(ext), "max_then_min": ok}
+            pts.append(
+                test({"alpha": _r(alpha), "mu": _r(m)}, dev, below=1e-9, name="rel. deviation", detail=det)
+            )
+    return pts, {}
+
+
+def no_extrema_beyond_bound(d: ClaimInputs):
+    pts = []
+    alpha = d.alpha()
+    for m in (MU_MAX * 1.001, 0.6, 0.7, 0.8, 1.0, 1.5):
+        grid = np.linspace(1e-6, 2.0 / math.sqrt(alpha), 4001)
+        q = float(np.min(critical_manifold_derivative(grid, m, alpha)))
+        pts.append(test({"mu": _r(m)}, q, above=0.0, name="min_s d_sH"))
+    return pts, {"alpha": alpha}
+
+
+def _fast_jacobian(r: float, s: float, D: float, mu: float, alpha: float, h: float = 1e-7) -> np.ndarray:
+    def g(x, y):
+        return np.array(fast_rhs(r, x, y, mu, alpha), dtype=float)
+
+    return np.column_stack([(g(s + h, D) - g(s - h, D)) / (2 * h), (g(s, D + h) - g(s, D - h)) / (2 * h)])
+
+
+def attracting_where_H_increasing(d: ClaimInputs):
+    alpha = d.alpha()
+    pts = []
+    for m in MUS:
+        fp = fold_points(m, alpha)
+        mism, n = 0, 0
+        for s in np.linspace(0.02 * fp["s_LF"], 1.5 * fp["s_U"], 300):
+            dh = float(critical_manifold_derivative(s, m, alpha))
+            if abs(dh) < 1e-3:  # at the folds the test is degenerate
+                continue
+            r, D = float(critical_manifold(s, m, alpha)), float(critical_manifold_phase(s, m, alpha))
+            attracting = bool(np.all(np.linalg.eigvals(_fast_jacobian(r, s, D, m, alpha)).real < 0))
+            mism += attracting != (dh > 0)
+            n += 1
+        pts.append(
+            categorical(
+                {"mu": _r(m)}, mism == 0, "attracting iff d_sH > 0", {"samples": n, "mismatches": mism}
+            )
+        )
+    return pts, {"alpha": alpha}
+
+
+def projections_eq_N2(d: ClaimInputs):
+    alpha = d.alpha()
+    pts = []
+    for m in MUS:
+        fp = fold_points(m, alpha)
+        hu, hd = (float(critical_manifold(fp[k], m, alpha)) for k in ("s_U", "s_D"))
+        order = fp["s_D"] < fp["s_LF"] < fp["s_RF"] < fp["s_U"]
+        dev = max(abs(hu - fp["r_LF"]), abs(hd - fp["r_RF"])) / fp["r_LF"]
+        pts.append(
+            test(
+                {"mu": _r(m)},
+                dev if order else math.nan,
+                below=1e-10,
+                name="rel. |H(s^U) - r^LF|, |H(s^D) - r^RF|",
+            )
+        )
+    return pts, {"alpha": alpha}
+
+
+def _roots_f(rho, a, b, m, alpha) -> list[float]:
+    grid = np.linspace(1e-4, 3.0 / math.sqrt(alpha), 6001)
+    v = f_on_manifold(grid, rho, a, b, m, alpha) / grid
+    idx = np.flatnonzero(np.sign(v[:-1]) != np.sign(v[1:]))
+    f = lambda x: float(f_on_manifold(x, rho, a, b, m, alpha)) / x  # noqa: E731
+    return [brentq(f, grid[i], grid[i + 1], xtol=1e-15) for i in idx]
+
+
+def fixed_points_closed_form(d: ClaimInputs):
+    a, b = d.ab()
+    alpha = d.alpha()
+    pts = []
+    for m in MUS:
+        rs = rho_S(a, b, m)
+        for frac in (0.02, 0.2, 0.5):
+            rho = rs - frac * (1 + abs(rs))
+            closed = [x for x in fixed_points(rho, a, b, m, alpha) if math.isfinite(x)]
+            num = _roots_f(rho, a, b, m, alpha)
+            ok = len(num) == len(closed) == 2
+            dev = max(abs(x - y) / y for x, y in zip(num, closed)) if ok else math.nan
+            det = {"numeric": num, "closed_form": closed}
+            pts.append(
+                test({"mu": _r(m), "rho": _r(rho)}, dev, below=1e-9, name="rel. deviation", detail=det)
+            )
+    return pts, {}
+
+
+def rho_S_existence(d: ClaimInputs):
+    a, b = d.ab()
+    alpha = d.alpha()
+    pts = []
+    for m in MUS:
+        rs = rho_S(a, b, m)
+        below = len(_roots_f(rs - 1e-3 * (1 + abs(rs)), a, b, m, alpha))
+        above = len(_roots_f(rs + 1e-3 * (1 + abs(rs)), a, b, m, alpha))
+        det = {"roots_below_rho_S": below, "roots_above_rho_S": above}
+        pts.append(categorical({"mu": _r(m)}, below == 2 and above == 0, "2 roots below rho^S, 0 above", det))
+    return pts, {}
+
+
+def rho10_closed_form(d: ClaimInputs):
     a, b = d.ab()
     ms = float(d["limits"].mu_star)
-    ok = math.isfinite(ms) and 0 < ms < MU_MAX
-    res = abs(rho0_U(a, b, ms) - rho_S(a, b, ms)) if ok else math.nan
-    return {"mu_star": ms, "residual": res, "bound": MU_MAX}, _verdict([ok and res <= 1e-6])
+    pts = []
+    for m in np.linspace(0.05, 0.95 * ms, 10):
+        num = rho0_U_numeric(a, b, m, d.alpha())
+        dev = abs(rho0_U(a, b, m) - num) / abs(num)
+        pts.append(test({"mu": _r(m)}, dev, below=1e-8, name="rel. deviation", detail={"numeric": num}))
+    return pts, {"mu_star": ms}
 
 
-def zeroth_order_alpha_independent(d: ClaimInputs) -> tuple[dict, str]:
+def mu_star_below_bound(d: ClaimInputs):
     a, b = d.ab()
-    spread = 0.0
+    ms = float(d["limits"].mu_star)
+    res = abs(rho0_U(a, b, ms) - rho_S(a, b, ms)) if math.isfinite(ms) else math.nan
+    return [
+        test({"quantity": "mu*"}, ms, above=0.0, below=MU_MAX, name="mu*"),
+        test({"quantity": "residual"}, res, below=1e-6, name="|rho^U_0 - rho^S| at mu*"),
+    ], {"bound": MU_MAX}
+
+
+def zeroth_order_alpha_independent(d: ClaimInputs):
+    a, b = d.ab()
+    pts = []
     for m in np.linspace(0.05, 0.45, 5):
         vals = [rho0_U_numeric(a, b, m, al) for al in (1.0, 7.27, 40.0)]
-        spread = max(spread, (max(vals) - min(vals)) / abs(np.mean(vals)))
-    return {"max_relative_spread": spread}, _verdict([spread <= 1e-9])
+        spread = (max(vals) - min(vals)) / abs(np.mean(vals))
+        pts.append(test({"mu": _r(m)}, spread, below=1e-9, name="relative spread over alpha"))
+    return pts, {"alpha": [1.0, 7.27, 40.0]}
 
 
-def fig4_regimes(d: ClaimInputs) -> tuple[dict, str]:
-    ds = d["fig04"]
-    got = [str(x) for x in ds.regime.values]
-    want = ["complete_suppression", "periodic", "smr", "no_mitigation"]
-    thetas = [float(t) for t in ds.theta.values]
-    if thetas != [0.94, 0.945, 0.97, 0.98]:
-        return {"theta": thetas, "regimes": got, "note": "config differs from Fig. 4"}, "not_reproduced"
-    return {"theta": thetas, "regimes": got, "expected": want}, _verdict([g == w for g, w in zip(got, want)])
+def muopt0_closed_form(d: ClaimInputs):
+    a, b = d.ab()
+    closed, num = mu0_opt(a, b), mu0_opt_numeric(a, b)
+    ms = float(d["limits"].mu_star)
+    return [
+        test({"quantity": "mu0_opt"}, abs(closed - num), below=1e-6, name="|eq:muopt0 - argmax rho^U_0|"),
+        test({"quantity": "mu0_opt < mu*"}, ms - closed, above=0.0, name="mu* - mu0_opt"),
+    ], {"closed_form": closed, "numeric": num, "mu_star": ms}
 
 
-def fig5_relaxation_oscillations(d: ClaimInputs) -> tuple[dict, str]:
-    ds = d["fig05"]
-    kinds = [str(k) for k in np.atleast_1d(ds.jump_kind.values)] if "jump_kind" in ds else []
-    n = len(kinds)
-    return {"n_left_to_right_jumps": n}, _verdict([n >= 3 and all(k == "left_to_right" for k in kinds)])
+def aa_closed_form(d: ClaimInputs):
+    alpha = d.alpha()
+    pts = []
+    for m in MUS:
+        pr = np.array(centre_manifold_coefficients_printed(m, alpha))
+        # second-difference derivatives: Richardson-extrapolate steps h, h/2; the band is
+        # the size of the correction (the error estimate of the h/2 result)
+        n1, n2 = (np.array(centre_manifold_coefficients_numeric(m, alpha, h=h)[:2]) for h in (1e-4, 5e-5))
+        rich = (4 * n2 - n1) / 3
+        dev = float(np.max(np.abs(pr - rich) / np.abs(rich)))
+        err = float(np.max(np.abs(rich - n2) / np.abs(rich)))
+        det = {"a1_a2_printed": pr.tolist(), "a1_a2_numeric": rich.tolist()}
+        pts.append(
+            test(
+                {"mu": _r(m)},
+                dev,
+                max(dev - err, 0.0),
+                dev + err,
+                below=1e-4,
+                name="rel. deviation",
+                detail=det,
+            )
+        )
+    return pts, {"normalisation": "r_a = (., 1), docs/errata.md E8", "h": [1e-4, 5e-5]}
 
 
-def fig5_airy_agreement(d: ClaimInputs) -> tuple[dict, str]:
-    tr, law = d["fig05"], d["law05"]
-    sLF, rLF, r0 = float(law.s_LF), float(law.r_LF), float(law.r0)
-    tau = tr.tau.values
-    t_jump = float(tr.attrs["tau_first_jump"])
-    t_land = float(tr.attrs["tau_first_landing_left"])
-    sel = (tau >= t_land) & (tau <= t_jump)
-    r, s = tr.r.values[sel], tr.s.values[sel]
-    # on the approach r increases monotonically; keep the increasing part
-    keep = np.concatenate([[True], np.diff(r) > 0])
-    r, s = r[keep], s[keep]
-    grid = np.linspace(rLF - 0.03, r0, 60)
-    grid = grid[(grid >= r.min()) & (grid <= r.max())]
-    s_traj = np.interp(grid, r, s)
-    s_law = np.interp(grid, law.r.values, law.s_star.values)
-    err = float(np.max(np.abs(s_traj - s_law)))
-    return (
-        {
-            "max_abs_ds": err,
-            "threshold": 0.05 * sLF,
-            "r_range": [float(grid.min()), float(grid.max())],
-            "n_points": int(grid.size),
-        },
-        _verdict([grid.size >= 20 and err <= 0.05 * sLF]),
-    )
+def _below_mu_star(d: ClaimInputs) -> list[float]:
+    # rho^U_0 is the zeroth-order limit only below mu*; at mu* the series diverges
+    ms = float(d["limits"].mu_star)
+    return [m for m in MUS if m < ms - 0.05]
 
 
-def fig5_rinf_better_than_rLF(d: ClaimInputs) -> tuple[dict, str]:
-    tr, law = d["fig05"], d["law05"]
-    r_land = float(tr.attrs["r_land_first"])
-    e_inf = abs(r_land - float(law.r_inf))
-    e_lf = abs(r_land - float(law.r_LF))
-    return (
-        {
-            "r_land": r_land,
-            "r_inf": float(law.r_inf),
-            "r_LF": float(law.r_LF),
-            "err_rinf": e_inf,
-            "err_rLF": e_lf,
-        },
-        _verdict([e_inf < e_lf]),
-    )
+def rho_eps_eps23(d: ClaimInputs):
+    a, b = d.ab()
+    alpha = d.alpha()
+    eps = np.array([1e-7, 1e-6, 1e-5])
+    pts = []
+    for m in _below_mu_star(d):
+        r0 = rho0_U(a, b, m)
+        dev = np.array([abs(rho_eps_U(a, b, m, alpha, e) - r0) for e in eps])
+        p = float(np.polyfit(np.log(eps), np.log(dev), 1)[0])
+        pts.append(
+            test({"mu": _r(m)}, abs(p - 2 / 3), below=0.05, name="|exponent - 2/3|", detail={"exponent": p})
+        )
+    return pts, {"eps": eps.tolist()}
 
 
-def _solved_at(d: ClaimInputs, eps: float, mu: np.ndarray) -> np.ndarray:
-    lim = d["limits"]
-    k = int(np.argmin(np.abs(lim.eps.values - eps)))
-    return np.interp(mu, lim.mu.values, lim.rho_eps_U.values[k])
+def mitlimEps_first_order(d: ClaimInputs):
+    a, b = d.ab()
+    alpha = d.alpha()
+    pts = []
+    for m in _below_mu_star(d):
+        r0 = rho0_U(a, b, m)
+        sol, asy = rho_eps_U(a, b, m, alpha, 1e-6), rho_eps_U_asymptotic(a, b, m, alpha, 1e-6)
+        q = abs(asy - sol) / abs(sol - r0)
+        pts.append(test({"mu": _r(m)}, q, below=0.05, name="|asym - solved| / |solved - rho^U_0|"))
+    return pts, {"eps": 1e-6}
 
 
-def fig6_zeroth_order_inaccurate(d: ClaimInputs) -> tuple[dict, str]:
-    sw = d.sweep("full", 0.001)
-    if sw is None:
-        return {"note": "no full-order sweep at eps = 0.001"}, "not_reproduced"
-    mu, sim = sw.mu.values, sw.rho_limit.values
-    lim = d["limits"]
-    zero = np.interp(mu, lim.mu.values, lim.rho0_star.values)
-    e0 = float(np.nanmean(np.abs(zero - sim) / sim))
-    e1 = float(np.nanmean(np.abs(_solved_at(d, 0.001, mu) - sim) / sim))
-    return {"mean_rel_err_zeroth": e0, "mean_rel_err_solved": e1}, _verdict([e0 >= 0.03 and e0 >= 2 * e1])
+def _rho_trivial(a: complex, b: complex, mu: float, eps: float, rho_max: float) -> float:
+    """Largest rho at which the trivial solution is stable (complete suppression), bisected."""
+    if trivial_solution_stable(rho_max, a, b, mu, eps):
+        return rho_max
+    lo, hi = -abs(rho_max) - 1.0, rho_max
+    while hi - lo > 1e-10:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if trivial_solution_stable(mid, a, b, mu, eps) else (lo, mid)
+    return lo
 
 
-def fig6_solved_very_good_eps0001(d: ClaimInputs) -> tuple[dict, str]:
-    out, flags = {}, []
-    for system in ("slow", "full"):
-        sw = d.sweep(system, 0.001)
-        if sw is None:
-            flags.append(False)
-            continue
-        mu, sim = sw.mu.values, sw.rho_limit.values
-        err = np.abs(_solved_at(d, 0.001, mu) - sim) / sim
-        out[f"max_rel_err_{system}"] = float(np.nanmax(err))
-        flags.append(bool(np.all(err <= 0.03)))
-    return out, _verdict(flags)
-
-
-def fig6_closer_to_full_mid_eps(d: ClaimInputs) -> tuple[dict, str]:
-    out, flags = {}, []
-    for eps in (0.005, 0.02):
-        sf, ss = d.sweep("full", eps), d.sweep("slow", eps)
-        if sf is None or ss is None:
-            flags.append(False)
-            continue
-        mu = sf.mu.values
-        pred = _solved_at(d, eps, mu)
-        df = float(np.nanmean(np.abs(pred - sf.rho_limit.values)))
-        ds_ = float(np.nanmean(np.abs(pred - np.interp(mu, ss.mu.values, ss.rho_limit.values))))
-        out[f"eps{eps:g}"] = {"mean_dist_full": df, "mean_dist_slow": ds_}
-        flags.append(df < ds_)
-    return out, _verdict(flags)
-
-
-def fig6_no_interior_max_eps01(d: ClaimInputs) -> tuple[dict, str]:
-    lim = d["limits"]
-    k = int(np.argmin(np.abs(lim.eps.values - 0.1)))
-    y = lim.rho_eps_U.values[k]
-    n = y.size
-    tail = y[int(0.9 * n) :]
-    argmax = int(np.nanargmax(y))
-    return (
-        {"argmax_mu": float(lim.mu.values[argmax]), "mu_max_grid": float(lim.mu.values[-1])},
-        _verdict([argmax == n - 1 and bool(np.all(np.diff(tail) > 0))]),
-    )
-
-
-def fig6_asymptotic_deteriorates(d: ClaimInputs) -> tuple[dict, str]:
-    lim = d["limits"]
-    mask = lim.mu.values <= 0.45  # clear of mu* and of the fold merger at 1/sqrt(3)
-    out = {}
-    for eps in (0.001, 0.1):
-        k = int(np.argmin(np.abs(lim.eps.values - eps)))
-        sol, asy = lim.rho_eps_U.values[k][mask], lim.rho_eps_U_asym.values[k][mask]
-        out[f"max_rel_dev_eps{eps:g}"] = float(np.nanmax(np.abs(asy - sol) / np.abs(sol)))
-    return out, _verdict([out["max_rel_dev_eps0.001"] <= 0.03, out["max_rel_dev_eps0.1"] >= 0.5])
-
-
-def fig6_full_below_slow(d: ClaimInputs) -> tuple[dict, str]:
-    below, gaps = [], []
+def complete_suppression_negligible(d: ClaimInputs):
+    a, b = d.ab()
+    pts = []
     for sf in d["sweeps"]:
         if sf.attrs["system"] != "full":
             continue
-        ss = d.sweep("slow", float(sf.attrs["eps"]))
-        if ss is None:
-            continue
-        slow = np.interp(sf.mu.values, ss.mu.values, ss.rho_limit.values)
-        full = sf.rho_limit.values
-        below.extend((full < slow).tolist())
-        gaps.extend(((slow - full) / slow).tolist())
-    if not below:
-        return {"note": "no paired sweeps"}, "not_reproduced"
-    frac = float(np.mean(below))
-    med = float(np.nanmedian(gaps))
-    return {"fraction_full_below": frac, "median_rel_gap": med, "n_points": len(below)}, _verdict(
-        [frac >= 0.7, 0 < med <= 0.15]
-    )
+        eps = float(sf.attrs["eps"])
+        mu, lim, lo, hi = d.band("full", eps)
+        for i, m in enumerate(mu):
+            rt = _rho_trivial(a, b, m, eps, lim[i])
+            det = {"rho_trivial_unstable": rt, "limit": lim[i]}
+            pts.append(
+                test(
+                    {"eps": eps, "mu": _r(m)},
+                    rt / lim[i],
+                    rt / hi[i],
+                    rt / lo[i],
+                    below=0.1,
+                    name="rho_T / limit",
+                    detail=det,
+                )
+            )
+    return pts, {}
 
 
-def fig8_asymptotic_qualitative(d: ClaimInputs) -> tuple[dict, str]:
-    od = d["optimal_damping"]
-    sel = od.eps.values <= 0.04
-    num, asy = od.mu_eps_opt.values[sel], od.mu_eps_opt_asym.values[sel]
-    m0 = float(od.mu0_opt)
-    dev = float(np.max(np.abs(asy - num)))
-    inc = bool(num[-1] > m0 and asy[-1] > m0 and np.all(np.diff(asy) > 0))
-    return {"max_abs_dev": dev, "mu0_opt": m0}, _verdict([inc, dev <= 0.05])
-
-
-def fig8_numeric_to_bound(d: ClaimInputs) -> tuple[dict, str]:
-    od = d["optimal_damping"]
-    sel = od.eps.values >= 0.06
-    num, asy = od.mu_eps_opt.values[sel], od.mu_eps_opt_asym.values[sel]
-    dev = float(np.max(np.abs(num - MU_MAX)))
-    grows = bool(np.all(np.diff(asy) > 0) and asy[-1] > MU_MAX)
-    return {"max_dev_from_bound": dev, "asym_at_eps_max": float(asy[-1])}, _verdict([dev <= 2e-3, grows])
-
-
-def eps23_exponent(d: ClaimInputs) -> tuple[dict, str]:
-    js = d["jump_scaling"]
-    p = float(js.attrs["exponent_jump"])
-    return {"exponent": p, "eps_range": [float(js.eps.min()), float(js.eps.max())]}, _verdict(
-        [abs(p - 2 / 3) <= 0.05]
-    )
-
-
-MEASURES: dict[str, Callable[[ClaimInputs], tuple[dict, str]]] = {
+MEASURES_THEORY = {
     "hopf_point": hopf_point,
+    "hopf_transversal": hopf_transversal,
     "fold_jacobian_eigenvalues": fold_jacobian_eigenvalues,
     "airy_zeros": airy_zeros_claim,
+    "folds_eq_rNrm": folds_eq_rNrm,
+    "no_extrema_beyond_bound": no_extrema_beyond_bound,
+    "attracting_where_H_increasing": attracting_where_H_increasing,
+    "projections_eq_N2": projections_eq_N2,
+    "fixed_points_closed_form": fixed_points_closed_form,
+    "rho_S_existence": rho_S_existence,
+    "rho10_closed_form": rho10_closed_form,
     "mu_star_below_bound": mu_star_below_bound,
     "zeroth_order_alpha_independent": zeroth_order_alpha_independent,
-    "fig4_regimes": fig4_regimes,
-    "fig5_relaxation_oscillations": fig5_relaxation_oscillations,
-    "fig5_airy_agreement": fig5_airy_agreement,
-    "fig5_rinf_better_than_rLF": fig5_rinf_better_than_rLF,
-    "fig6_zeroth_order_inaccurate": fig6_zeroth_order_inaccurate,
-    "fig6_solved_very_good_eps0001": fig6_solved_very_good_eps0001,
-    "fig6_closer_to_full_mid_eps": fig6_closer_to_full_mid_eps,
-    "fig6_no_interior_max_eps01": fig6_no_interior_max_eps01,
-    "fig6_asymptotic_deteriorates": fig6_asymptotic_deteriorates,
-    "fig6_full_below_slow": fig6_full_below_slow,
-    "fig8_asymptotic_qualitative": fig8_asymptotic_qualitative,
-    "fig8_numeric_to_bound": fig8_numeric_to_bound,
-    "eps23_exponent": eps23_exponent,
+    "muopt0_closed_form": muopt0_closed_form,
+    "aa_closed_form": aa_closed_form,
+    "rho_eps_eps23": rho_eps_eps23,
+    "mitlimEps_first_order": mitlimEps_first_order,
+    "complete_suppression_negligible": complete_suppression_negligible,
 }

@@ -1,9 +1,9 @@
-"""The reproduction check: measure every claim of the registry and give a verdict.
+"""Inputs of the reproduction check: the pipeline intermediates a claim is measured on.
 
-The registry (``config/claims.yaml``) states each claim, its criterion and the expected
-verdict; this module holds one measuring function per claim id.  Each function reads the
-pipeline intermediates it needs (through :class:`ClaimInputs`) and returns the measured
-numbers and a verdict: ``reproduced``, ``partly`` or ``not_reproduced``.
+The registry (``config/claims.yaml``) states each claim, its criterion, the verdict rule
+and the expected verdict; the measuring functions (``nes_repro.claims.measures*``) read
+the intermediates through :class:`ClaimInputs` and return judged points
+(:mod:`nes_repro.claims.pointwise`).
 """
 
 from __future__ import annotations
@@ -11,30 +11,53 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
 from typing import Any
 
+import numpy as np
 import xarray as xr
 
 from nes_repro.pipeline.io import read_dataset
+from nes_repro.theory.scaling_law import rho_eps_U, rho_eps_U_asymptotic
+from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order
 
 __all__ = [
     "ClaimInputs",
+    "INPUT_FILES",
 ]
 
-VERDICTS = ("reproduced", "partly", "not_reproduced")
-_REQUIRED = ("id", "source", "statement", "measure", "criterion", "why", "expected_verdict")
+# key -> evidence file (relative to the project root), as the claims rule passes them
+INPUT_FILES = {
+    "model": "results/model/wing_reduction.nc",
+    "limits": "results/analytics/mitigation_limits.nc",
+    "optimal_damping": "results/analytics/optimal_damping.nc",
+    "law05": "results/analytics/scaling_law_fig05.nc",
+    "theta_rho": "results/analytics/theta_rho.nc",
+    "normal_form": "results/sims/normal_form.nc",
+    "fig04": "results/sims/fig04_regimes.nc",
+    "fig05": "results/sims/fig05_slow_flow.nc",
+    "jump_scaling": "results/sims/jump_scaling.nc",
+    "sweeps": "results/sweeps/limits_{system}_eps{eps}.nc",
+}
 
 
 @dataclass
 class ClaimInputs:
-    """Paths of the intermediates, loaded on first use.
-
-    Keys: ``model``, ``limits``, ``optimal_damping``, ``fig04``, ``fig05``, ``law05``,
-    ``jump_scaling`` and ``sweeps`` (a list of paths).
-    """
+    """Paths of the intermediates (keys of :data:`INPUT_FILES`), loaded on first use."""
 
     paths: Mapping[str, Any]
     _cache: dict[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def from_results(cls, results_dir: str | Path) -> ClaimInputs:
+        """Inputs from a ``results/`` directory laid out as :data:`INPUT_FILES` (any profile)."""
+        root = Path(results_dir)
+        paths: dict[str, Any] = {
+            k: str(root / v.removeprefix("results/")) for k, v in INPUT_FILES.items() if k != "sweeps"
+        }
+        paths["sweeps"] = sorted(str(p) for p in root.glob("sweeps/limits_*.nc"))
+        return cls(paths)
 
     def __getitem__(self, key: str) -> Any:
         if key not in self._cache:
@@ -50,12 +73,47 @@ class ClaimInputs:
                 return ds
         return None
 
+    def band(self, system: str, eps: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``(mu, rho_limit, lo, hi)`` of one sweep; ``[lo, hi]`` is the uncertainty band.
+
+        The band is the search bracket (last harmless, first harmful rho) widened to the
+        non-monotone interleaving band where harmless and harmful rho alternate
+        (``rho_lo``, ``rho_hi`` of :func:`nes_repro.pipeline.sweeps.limit_sweep_dataset`).
+        Raises KeyError when the sweep is missing.
+        """
+        ds = self.sweep(system, eps)
+        if ds is None:
+            raise KeyError(f"no {system} sweep at eps = {eps:g}")
+        lim = ds.rho_limit.values.astype(float)
+        lo = ds.rho_lo.values if "rho_lo" in ds else lim
+        hi = ds.rho_hi.values if "rho_hi" in ds else ds.rho_harmful.values if "rho_harmful" in ds else lim
+        return ds.mu.values.astype(float), lim, np.fmin(lo, lim), np.fmax(hi, lim)
+
     def ab(self) -> tuple[complex, complex]:
         m = self["model"]
         return complex(float(m.a_re), float(m.a_im)), complex(float(m.b_re), float(m.b_im))
 
+    def alpha(self) -> float:
+        """alpha of the Fig. 6 study (``xi_h / omega^2``, eq:parammualp)."""
+        if "limits" in self.paths:
+            return float(self["limits"].attrs["alpha"])
+        return 5.0 / float(self["model"].omega) ** 2
 
-def _verdict(flags: list[bool]) -> str:
-    if all(flags):
-        return "reproduced"
-    return "partly" if any(flags) else "not_reproduced"
+    def predictions(self, eps: float, mu: np.ndarray) -> dict[str, np.ndarray]:
+        """The three theoretical limits evaluated at the simulated ``mu`` themselves.
+
+        Evaluated, not interpolated from the analytic grid, so that a coarse grid (quick
+        profile) adds no interpolation error; root-finder tolerance 1e-12 (exact on the
+        scale of the limits' bands, >= 1e-4).
+        """
+        a, b = self.ab()
+        return _predictions(a, b, self.alpha(), float(eps), tuple(float(m) for m in mu))
+
+
+@lru_cache(maxsize=64)
+def _predictions(a: complex, b: complex, alpha: float, eps: float, mus: tuple[float, ...]) -> dict:
+    return {
+        "solved": np.array([rho_eps_U(a, b, m, alpha, eps) for m in mus]),
+        "asym": np.array([rho_eps_U_asymptotic(a, b, m, alpha, eps) for m in mus]),
+        "zeroth": np.array([mitigation_limit_zeroth_order(a, b, m) for m in mus]),
+    }

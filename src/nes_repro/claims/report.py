@@ -3,125 +3,271 @@
 from __future__ import annotations
 
 import json
+import math
+import re
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from nes_repro._atomic import atomic_write_text
-from nes_repro.claims.measures import MEASURES
-from nes_repro.claims.registry import _REQUIRED, VERDICTS, ClaimInputs
+from nes_repro.claims.measures import MEASURES_THEORY
+from nes_repro.claims.measures_fig6 import MEASURES_FIG6
+from nes_repro.claims.measures_figs import MEASURES_FIGS
+from nes_repro.claims.pointwise import VERDICTS, summary_line, verdict_of, worst
+from nes_repro.claims.registry import INPUT_FILES, ClaimInputs
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.io import to_jsonable
 
 __all__ = [
+    "MEASURES",
     "load_registry",
     "evaluate_claims",
     "write_report",
+    "check_verdicts",
 ]
 
-FIGURE_OF = {
-    "fig4": "figures/fig04_full_system_regimes.pdf",
-    "fig5": "figures/fig05_slow_flow_scaling_law.pdf",
-    "fig6": "figures/fig06_mitigation_limits.pdf",
-    "fig8": "figures/fig08_optimal_damping.pdf",
-}
+MEASURES = MEASURES_THEORY | MEASURES_FIG6 | MEASURES_FIGS
+PROFILES = ("full", "quick")
+_REQUIRED = (
+    "id",
+    "section",
+    "labels",
+    "tex_line",
+    "statement",
+    "measure",
+    "evidence",
+    "criterion",
+    "band",
+    "why",
+    "verdict_rule",
+    "expected_verdict",
+)
+_UNCHECKED = ("section", "tex_line", "statement", "reason")
+_SECTION = re.compile(r"^[345](\.[1-5])?$")
+TABLE_MAX = 40  # longer point lists get the compact line and the closest points only
 
 
-def load_registry(path: str | Path) -> list[dict[str, Any]]:
-    """Read and validate the claims registry."""
+def load_registry(path: str | Path) -> dict[str, Any]:
+    """Read and validate the claims registry: ``{"verdict_rule", "claims", "unchecked"}``."""
     with open(path) as fh:
         doc = yaml.safe_load(fh)
     if not isinstance(doc, dict) or not isinstance(doc.get("claims"), list):
         raise ParameterError(f"{path}: expected a mapping with a 'claims' list")
+    rule = doc.get("verdict_rule")
+    if not isinstance(rule, str):
+        raise ParameterError(f"{path}: the top-level 'verdict_rule' text is missing")
     seen = set()
     for c in doc["claims"]:
         missing = [k for k in _REQUIRED if k not in c]
         if missing:
             raise ParameterError(f"{path}: claim {c.get('id')!r} lacks {missing}")
-        if c["expected_verdict"] not in VERDICTS:
-            raise ParameterError(
-                f"claim {c['id']}: expected_verdict {c['expected_verdict']!r} not in {VERDICTS}"
-            )
+        for key in ("expected_verdict", "expected_verdict_quick"):
+            if key in c and c[key] not in VERDICTS:
+                raise ParameterError(f"claim {c['id']}: {key} {c[key]!r} not in {VERDICTS}")
+        if c["verdict_rule"] != rule:
+            raise ParameterError(f"claim {c['id']}: verdict_rule differs from the registry's rule")
+        if not _SECTION.match(str(c["section"])):
+            raise ParameterError(f"claim {c['id']}: section {c['section']!r} is not one of 3.x, 4.x, 5.x")
+        bad = [e for e in c["evidence"] if e not in INPUT_FILES]
+        if bad:
+            raise ParameterError(f"claim {c['id']}: unknown evidence {bad}")
         if c["id"] in seen:
             raise ParameterError(f"duplicate claim id {c['id']!r}")
         if c["id"] not in MEASURES:
             raise ParameterError(f"claim {c['id']!r} has no measuring function in nes_repro.claims")
         seen.add(c["id"])
-    return doc["claims"]
+    for u in doc.get("unchecked", []):
+        missing = [k for k in _UNCHECKED if k not in u]
+        if missing:
+            raise ParameterError(
+                f"{path}: unchecked statement {u.get('statement', '')[:40]!r} lacks {missing}"
+            )
+    return {"verdict_rule": rule, "claims": doc["claims"], "unchecked": doc.get("unchecked", [])}
 
 
-def evaluate_claims(registry: list[dict[str, Any]], inputs: ClaimInputs) -> list[dict[str, Any]]:
-    """Measure every claim; a measuring error is reported as ``not_reproduced`` with the error."""
+def _source(c: dict) -> str:
+    return f"Section {c['section']}, {c['labels']}, tex line {c['tex_line']}"
+
+
+def evaluate_claims(registry: dict[str, Any], inputs: ClaimInputs, profile: str = "full") -> dict[str, Any]:
+    """Measure every claim and apply the verdict rule (the same for all claims).
+
+    A measuring error (missing intermediate, unexpected data) gives the verdict
+    ``not_reproduced`` with the error recorded.
+    """
+    if profile not in PROFILES:
+        raise ParameterError(f"profile {profile!r} not in {PROFILES}")
     out = []
-    for c in registry:
+    for c in registry["claims"]:
         try:
-            measured, verdict = MEASURES[c["id"]](inputs)
+            points, extra = MEASURES[c["id"]](inputs)
+            verdict = verdict_of(points)
         except (KeyError, ValueError, ParameterError) as err:
-            measured, verdict = {"error": f"{type(err).__name__}: {err}"}, "not_reproduced"
-        fig = next((v for k, v in FIGURE_OF.items() if c["id"].startswith(k + "_")), None)
+            points, extra, verdict = [], {"error": f"{type(err).__name__}: {err}"}, "not_reproduced"
+        expected = (
+            c.get(f"expected_verdict_{profile}", c["expected_verdict"])
+            if profile != "full"
+            else c["expected_verdict"]
+        )
+        w = worst(points)
+        counts = {s: sum(p.status == s for p in points) for s in ("holds", "fails", "undecided")}
         out.append(
             {
                 "id": c["id"],
-                "source": c["source"],
+                "source": _source(c),
+                "section": str(c["section"]),
+                "labels": c["labels"],
+                "tex_line": c["tex_line"],
                 "statement": c["statement"],
                 "measure": c["measure"],
-                "measured": to_jsonable(measured),
+                "evidence": [INPUT_FILES[e].replace("{system}_eps{eps}", "*") for e in c["evidence"]],
                 "criterion": c["criterion"],
+                "band": c["band"],
                 "why": c["why"],
+                "note": c.get("note", ""),
                 "verdict": verdict,
-                "expected_verdict": c["expected_verdict"],
-                "figure": fig,
+                "expected_verdict": expected,
+                "counts": counts,
+                "summary": summary_line(points) if points else extra.get("error", "no points"),
+                "closest": to_jsonable(w.to_dict()) if w else None,
+                "points": to_jsonable([p.to_dict() for p in points]),
+                "measured": to_jsonable(extra),
             }
         )
-    return out
+    return {
+        "profile": profile,
+        "verdict_rule": registry["verdict_rule"],
+        "claims": out,
+        "unchecked": registry["unchecked"],
+    }
 
 
-def write_report(
-    results: list[dict[str, Any]], json_path: str | Path, md_path: str | Path, profile: str = "full"
-) -> None:
+def _g(x: Any) -> str:
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "-"
+    return f"{x:.4g}" if isinstance(x, float) else str(x)
+
+
+def _where(w: dict) -> str:
+    return ", ".join(f"{k} = {_g(v)}" for k, v in w.items())
+
+
+def _detail(p: dict) -> str:
+    def f(v: Any) -> str:
+        return "[" + ", ".join(_g(x) for x in v) + "]" if isinstance(v, list) else _g(v)
+
+    return ", ".join(f"{k} {f(v)}" for k, v in p["detail"].items())
+
+
+def _point_row(p: dict) -> str:
+    lo, hi = p["band"]
+    band = "-" if p["value"] is None else f"[{_g(lo)}, {_g(hi)}]"
+    cells = [
+        _where(p["where"]),
+        _g(p["value"]),
+        band,
+        p["criterion"],
+        _g(p["margin"]),
+        p["status"],
+        _detail(p),
+    ]
+    return "| " + " | ".join(cells) + " |"
+
+
+def _claim_md(r: dict) -> list[str]:
+    lines = [
+        f"## `{r['id']}` ({r['source']})",
+        "",
+        f"> {r['statement']}",
+        "",
+        f"- measured by: {r['measure']}",
+        f"- criterion: {r['criterion']} ({r['why']})",
+        f"- uncertainty band: {r['band']}",
+        f"- evidence: {', '.join(f'`{e}`' for e in r['evidence'])}",
+        f"- verdict: **{r['verdict']}** (expected: {r['expected_verdict']}); {r['summary']}",
+    ]
+    c = r["closest"]
+    if c and c["value"] is not None:
+        lines.append(
+            f"- closest decided point: {_where(c['where'])}: {_g(c['value'])} against {c['criterion']}, "
+            f"margin {_g(c['margin'])} ({c['status']})"
+        )
+    if r["note"]:
+        lines.append(f"- note: {r['note']}")
+    pts = r["points"]
+    if pts and any(p["value"] is not None for p in pts):
+        show = (
+            pts
+            if len(pts) <= TABLE_MAX
+            else sorted((p for p in pts if p["margin"] is not None), key=lambda p: p["margin"])[:8]
+        )
+        if len(pts) > TABLE_MAX:
+            lines += ["", f"{len(pts)} points; the 8 with the smallest margin:"]
+        lines += [
+            "",
+            "| point | value | band | criterion | margin | status | numbers |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        lines += [_point_row(p) for p in show]
+    elif pts:
+        lines += ["", "| point | test | status | detail |", "|---|---|---|---|"]
+        lines += [
+            f"| {_where(p['where'])} | {p['criterion']} | {p['status']} | `{json.dumps(p['detail'])}` |"
+            for p in pts
+        ]
+    return lines + [""]
+
+
+def write_report(results: dict[str, Any], json_path: str | Path, md_path: str | Path) -> None:
     """Write ``claims.json`` and the human report ``REPORT.md`` (atomically)."""
-    atomic_write_text(Path(json_path), json.dumps(results, indent=2) + "\n")
-    n_ok = sum(r["verdict"] == r["expected_verdict"] for r in results)
+    atomic_write_text(Path(json_path), json.dumps(results, indent=1) + "\n")
+    claims = results["claims"]
+    n_ok = sum(r["verdict"] == r["expected_verdict"] for r in claims)
+    n_dec = sum(r["verdict"] != "undecided" for r in claims)
     lines = [
         "# Reproduction report: Bergeot (2021), JSV 503:116109",
         "",
-        f"Generated by the pipeline (`{profile}` configuration). Each claim of the paper is",
-        "measured by code (`src/nes_repro/claims.py`, registry `config/claims.yaml`); criteria",
-        "were fixed before the measurement. Errata found on the way: [docs/errata.md](docs/errata.md).",
+        f"Generated by the pipeline (`{results['profile']}` configuration). Every checkable statement of",
+        "Sections 3-5 of the paper is a claim of `config/claims.yaml`, measured by `src/nes_repro/claims/`",
+        "point by point (each simulated mu, each eps, each jump ...) with each measured number's",
+        "uncertainty band. Criteria and the verdict rule were fixed before measuring. Errata found on",
+        "the way: [docs/errata.md](docs/errata.md).",
         "",
-        f"**{n_ok} of {len(results)} verdicts match the registry's expectation.**",
+        f"**Verdict rule** (the same for every claim): {results['verdict_rule']}",
         "",
-        "| claim | source | verdict | expected |",
-        "|---|---|---|---|",
+        f"**{n_dec} of {len(claims)} claims decided; {n_ok} of {len(claims)} verdicts match the "
+        "registry's expectation.**",
+        "",
+        "| claim | source | verdict | expected | holds / fails / undecided | exceptions |",
+        "|---|---|---|---|---|---|",
     ]
-    for r in results:
+    for r in claims:
         mark = "" if r["verdict"] == r["expected_verdict"] else " (!)"
-        lines.append(f"| `{r['id']}` | {r['source']} | **{r['verdict']}**{mark} | {r['expected_verdict']} |")
+        k = r["counts"]
+        exc = r["summary"].split("; ", 1)[1] if "; " in r["summary"] else ""
+        exc = exc if len(exc) <= 90 else exc[:87] + "..."
+        lines.append(
+            f"| `{r['id']}` | {r['section']}, l. {r['tex_line']} | **{r['verdict']}**{mark} "
+            f"| {r['expected_verdict']} | {k['holds']} / {k['fails']} / {k['undecided']} | {exc} |"
+        )
     lines.append("")
-    for r in results:
-        lines += [
-            f"## `{r['id']}` ({r['source']})",
-            "",
-            f"> {r['statement']}",
-            "",
-            f"- measured by: {r['measure']}",
-            f"- criterion: {r['criterion']} ({r['why']})",
-            f"- our numbers: `{json.dumps(r['measured'])}`",
-            f"- verdict: **{r['verdict']}** (expected: {r['expected_verdict']})",
-        ]
-        if r["figure"]:
-            lines.append(f"- figure: [{r['figure']}]({r['figure']})")
-        lines.append("")
-    atomic_write_text(Path(md_path), "\n".join(lines))
+    for r in claims:
+        lines += _claim_md(r)
+    lines += ["## Statements that cannot be checked", "", "| source | statement | why not |", "|---|---|---|"]
+    for u in results["unchecked"]:
+        lines.append(f"| Section {u['section']}, l. {u['tex_line']} | {u['statement']} | {u['reason']} |")
+    atomic_write_text(Path(md_path), "\n".join(lines) + "\n")
 
 
-def check_verdicts(json_path: str | Path) -> list[str]:
-    """Claims whose verdict differs from the expected one (empty list: all as expected)."""
-    results = json.loads(Path(json_path).read_text())
-    return [
-        f"{r['id']}: verdict {r['verdict']!r}, expected {r['expected_verdict']!r} "
-        f"(measured {json.dumps(r['measured'])})"
-        for r in results
+def check_verdicts(json_path: str | Path) -> tuple[int, list[str]]:
+    """``(number of claims, mismatches)``: claims whose verdict differs from the expected one."""
+    doc = json.loads(Path(json_path).read_text())
+    if not isinstance(doc, dict) or "claims" not in doc:
+        raise ParameterError(f"{json_path}: not a claims file (no 'claims' list)")
+    bad = [
+        f"{r['id']}: verdict {r['verdict']!r}, expected {r['expected_verdict']!r} ({r['summary']})"
+        for r in doc["claims"]
         if r["verdict"] != r["expected_verdict"]
     ]
+    return len(doc["claims"]), bad

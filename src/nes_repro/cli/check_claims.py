@@ -15,9 +15,8 @@ def _cmd_check_claims(args: argparse.Namespace) -> int:
 
     if not Path(args.file).is_file():
         raise ParameterError(f"claims file {args.file!r} does not exist (run the pipeline first)")
-    bad = check_verdicts(args.file)
+    n, bad = check_verdicts(args.file)
     for line in bad:
         print(f"claim mismatch: {line}", file=sys.stderr)
-    n = len(__import__("json").loads(Path(args.file).read_text()))
     print(f"claims: {n - len(bad)} passed, {len(bad)} failed")
     return 1 if bad else 0
