@@ -132,7 +132,8 @@ def run_limit(args: argparse.Namespace) -> int:
 
     for opt, val in (("--rtol", args.rtol), ("--t-end", args.t_end), ("--r0", args.r0), ("--dt", args.dt)):
         _require(opt, val, positive=True)
-    _require("--bound-factor", args.bound_factor, positive=True)
+    _require("--r0", args.r0, positive=True, magnitude=True)
+    _require("--bound-factor", args.bound_factor, positive=True, magnitude=True)
     if args.bound_factor <= 1:
         raise ParameterError(f"--bound-factor must be > 1, got {args.bound_factor}")
     if args.rtol >= 0.5:

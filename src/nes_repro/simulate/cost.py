@@ -266,11 +266,14 @@ def estimate_limit(
     return est
 
 
-def check_work(estimate: WorkEstimate, force: bool = False, max_seconds: float = MAX_SECONDS) -> None:
+def check_work(estimate: WorkEstimate, force: bool = False, max_seconds: float | None = None) -> None:
     """Raise :class:`ParameterError` if ``estimate`` exceeds ``max_seconds`` and not ``force``.
 
-    The one-line message names the estimate, the option that drives it and ``--force``.
+    ``max_seconds`` defaults to :data:`MAX_SECONDS` (read at call time).  The one-line
+    message names the estimate, the option that drives it and ``--force``.
     """
+    if max_seconds is None:
+        max_seconds = MAX_SECONDS
     if force or estimate.seconds <= max_seconds:
         return
     opt = estimate.driver

@@ -1,0 +1,254 @@
+"""No silent hours, no tracebacks: extreme inputs of predict/simulate/limit/design exit 2 at once.
+
+Every case runs in-process through ``nes_repro.cli.main.main`` and must end with exit
+status 2 and one line on stderr naming the option and its value; none may start a
+simulation (runs that would take hours are refused by the work estimate of
+:mod:`nes_repro.simulate.cost` before they start).
+"""
+
+import json
+import math
+
+import pytest
+
+from nes_repro.cli.main import main
+from nes_repro.simulate import cost
+
+WING = "config/systems/wing.yaml"
+PRED = ["predict", "--theta", "0.95"]
+SLOW = ["simulate", "slow", "--theta", "0.95"]
+FULL = ["simulate", "full", "--theta", "0.95"]
+NF = ["simulate", "normal-form", "--theta", "0.95"]
+LSLOW = ["limit", "slow"]
+LFULL = ["limit", "full"]
+
+
+def _design(tmp):
+    return ["design", "--system", WING, "--out", str(tmp)]
+
+
+def _value_forms(v: str) -> set[str]:
+    """Ways a value may be printed: as typed, str(float), %g."""
+    forms = {v}
+    try:
+        x = float(v)
+    except ValueError:
+        return forms
+    forms |= {str(x), f"{x:g}", repr(x)}
+    if math.isfinite(x) and x == int(x) and abs(x) < 1e16:
+        forms.add(str(int(x)))
+    return forms
+
+
+CASES = [
+    # predict: overflowing / non-physical values (--theta 1e308 was a numpy LinAlgError)
+    (PRED, "--theta", "1e308"),
+    (PRED, "--theta", "-1e308"),
+    (PRED, "--theta", "1e300"),
+    (PRED, "--theta", "inf"),
+    (PRED, "--theta", "nan"),
+    (PRED, "--theta", "-1"),
+    (PRED, "--eps", "1e308"),
+    (PRED, "--eps", "1"),
+    (PRED, "--eps", "inf"),
+    (PRED, "--eps", "0"),
+    (PRED, "--xi-h", "1e308"),
+    (PRED, "--xi-h", "1e-300"),
+    (PRED, "--xi-h", "0"),
+    (PRED, "--mh", "1e300"),
+    (PRED, "--mh", "-1"),
+    (PRED, "--zeta-h", "1e308"),
+    (PRED, "--zeta-h", "-1e308"),
+    (PRED, "--mu", "1e308"),
+    (PRED, "--mu", "0"),
+    (PRED, "--delta", "1e308"),
+    (PRED, "--delta", "nan"),
+    (PRED, "--rho", "inf"),
+    # simulate slow
+    (SLOW, "--eps", "1e-9"),  # ~80 min of RK4: refused by the work estimate
+    (SLOW, "--t-end", "1e308"),
+    (SLOW, "--t-end", "0"),
+    (SLOW, "--dt", "1e308"),
+    (SLOW, "--dt", "1e-9"),
+    (SLOW, "--dt", "-1"),
+    (SLOW, "--r0", "1e308"),
+    (SLOW, "--s0", "1e300"),
+    (SLOW, "--s0", "-1"),
+    (SLOW, "--sample-dt", "0"),
+    (SLOW, "--theta", "1e308"),
+    # simulate full
+    (FULL, "--eps", "1e-9"),
+    (FULL, "--t-end", "1e7"),
+    (FULL, "--dt", "1e300"),
+    (FULL, "--r0", "1e308"),
+    (FULL, "--xi-x", "1e308"),
+    (FULL, "--xi-phi", "-1"),
+    (FULL, "--theta", "-1e308"),
+    (FULL, "--mu", "nan"),
+    # simulate normal-form
+    (NF, "--eps-hat", "1e308"),
+    (NF, "--eps-hat", "1e-12"),
+    (NF, "--eps-hat", "0"),
+    (NF, "--v0", "1e308"),
+    (NF, "--v0", "-1e308"),
+    (NF, "--q-bound", "1e308"),
+    (NF, "--q0", "1e308"),
+    (NF, "--dt", "1e308"),
+    # limit: the hours-long run of issue 9 and the range/tolerance limits
+    (LFULL + ["--zeta-h", "0.3"], "--eps", "1e-9"),
+    (LSLOW, "--eps", "1e-9"),
+    (LFULL, "--t-end", "1e308"),
+    (LFULL, "--t-end", "1e6"),
+    (LSLOW, "--dt", "1e-7"),
+    (LSLOW, "--dt", "1e308"),
+    (LSLOW, "--rtol", "1e-300"),
+    (LSLOW, "--rtol", "0.6"),
+    (LSLOW, "--rtol", "0"),
+    (LSLOW, "--rho-max", "1e308"),
+    (LSLOW, "--rho-max", "1e-9"),
+    (LSLOW, "--rho-min", "1e308"),
+    (LFULL, "--rho-min", "-1e308"),
+    (LSLOW, "--mu", "0.5773502691896258"),
+    (LSLOW, "--mu", "0.6"),
+    (LFULL, "--zeta-h", "0"),
+    (LSLOW, "--r0", "1e308"),
+    (LSLOW, "--bound-factor", "1"),
+    (LFULL, "--xi-h", "1e308"),
+    (LFULL, "--mh", "1e-300"),
+    (LSLOW, "--n-scan", "1000000000"),
+]
+
+
+def _run(capsys, argv):
+    try:
+        code = main(argv)
+    except SystemExit as exc:
+        code = exc.code
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def _argv(base, opt, value):
+    """``base`` with ``opt=value``, dropping ``opt`` (and ``--theta`` for ``--rho``) from it."""
+    argv = list(base)
+    for o in {opt, "--theta"} if opt == "--rho" else {opt}:
+        if o in argv:
+            i = argv.index(o)
+            del argv[i : i + 2]
+    return [*argv, f"{opt}={value}"]
+
+
+def _ids():
+    return [" ".join(c[0][:2]) + f" {c[1]}={c[2]}" for c in CASES]
+
+
+@pytest.mark.parametrize("base, opt, value", CASES, ids=_ids())
+def test_extreme_input_is_a_one_line_exit_2(capsys, base, opt, value):
+    code, out, err = _run(capsys, _argv(base, opt, value))
+    assert code == 2, (code, out[-300:], err[-500:])
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert "Traceback" not in err and lines[0].startswith("nes-repro: error:")
+    # the option is named, and its value, unless the estimate names the count of runs
+    if opt == "--n-scan":
+        assert "--n-scan" in lines[0]
+    else:
+        assert opt in lines[0], lines[0]
+        assert any(f in lines[0] for f in _value_forms(value)), lines[0]
+
+
+@pytest.mark.parametrize(
+    "opt, value",
+    [("--eps", "1"), ("--eps", "1e308"), ("--eps", "0"), ("--xi-h", "1e308"), ("--mh", "1e300")],
+)
+def test_design_extreme_input_is_a_one_line_exit_2(capsys, tmp_path, opt, value):
+    argv = _design(tmp_path) + (["--eps", "0.005"] if opt != "--eps" else []) + [f"{opt}={value}"]
+    code, _, err = _run(capsys, argv)
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert opt in err and any(f in err for f in _value_forms(value)), err
+    assert not any(tmp_path.iterdir())  # nothing written
+
+
+def test_issue_run_is_refused_at_once_with_the_estimate(capsys):
+    code, _, err = _run(capsys, ["limit", "full", "--eps", "1e-9", "--zeta-h", "0.3"])
+    assert code == 2
+    assert "--eps 1e-09" in err and "RK4 steps" in err and "--force" in err and "ns/step" in err
+
+
+def test_design_validate_is_refused_before_any_simulation(capsys, tmp_path):
+    code, out, err = _run(capsys, _design(tmp_path) + ["--eps", "1e-6", "--validate"])
+    assert code == 2 and len(err.strip().splitlines()) == 1
+    assert "--eps 1e-06" in err and "--force" in err
+    assert not any(tmp_path.iterdir())
+
+
+def test_force_runs_what_the_estimate_refuses(capsys):
+    # above the limit the horizon is ~100 min of RK4, but the run blows up at tau < 1
+    argv = ["simulate", "full", "--theta", "1.2", "--t-end", "1e7", "--json"]
+    code, _, err = _run(capsys, argv)
+    assert code == 2 and "--t-end" in err
+    code, out, _ = _run(capsys, [*argv, "--force"])
+    assert code == 0
+    d = json.loads(out)
+    assert d["blew_up"] is True and d["t_stop"] < 10
+
+
+def test_force_on_limit_and_the_threshold(capsys, monkeypatch):
+    argv = ["limit", "slow", "--rtol", "0.05", "--n-verify", "0", "--json"]
+    monkeypatch.setattr(cost, "MAX_SECONDS", 1e-6)  # every search is now "too long"
+    code, _, err = _run(capsys, argv)
+    assert code == 2 and "10-minute" not in err and "--force" in err
+    code, out, _ = _run(capsys, [*argv, "--force"])
+    assert code == 0 and json.loads(out)["rho_limit"] > 0
+
+
+def test_default_runs_are_not_refused(capsys):
+    # the default limit search is a few seconds here: far below the threshold
+    from nes_repro.cli.common import wing_from_args
+    from nes_repro.cli.main import build_parser
+    from nes_repro.simulate.cost import estimate_limit
+    from nes_repro.simulate.limit_search import LimitSettings
+
+    args = build_parser().parse_args(["limit", "full"])
+    _, _, red = wing_from_args(args)
+    est = estimate_limit("full", LimitSettings(), 0.05, 1.5, red.eps * red.omega)
+    assert est.seconds < cost.MAX_SECONDS / 20
+
+
+def test_design_validate_progress_bar(capsys, monkeypatch):
+    """``progress=True`` draws one tqdm bar over the validation points on stderr."""
+    from nes_repro.design import validate as val
+    from nes_repro.design.optimise import design_structure
+    from nes_repro.model.structure_file import load_structure
+
+    seen = []
+
+    def fake(primary, red, mu, nes0, settings, progress=False):
+        seen.append((mu, progress))
+        return {
+            "mu": mu,
+            "rho": 2.0,
+            "rho_bracket": [2.0, 2.01],
+            "sigma": None,
+            "sigma_bracket": [None, None],
+            "rho_predicted": 2.0,
+            "non_monotone": False,
+            "band": [None, None],
+            "n_simulations": 0,
+            "wall_s": 0.0,
+            "message": "",
+            "settings": {},
+        }
+
+    monkeypatch.setattr(val, "_simulated_limit", fake)
+    spec = load_structure(WING)
+    design_structure(
+        spec, 0.005, validate=True, validate_mu=(0.2, 0.4), n_mu=21, validation_options={"progress": True}
+    )
+    err = capsys.readouterr().err
+    assert "design --validate" in err and "3/3" in err
+    assert [p for _, p in seen] == [True, True, True]
+    design_structure(
+        spec, 0.005, validate=True, validate_mu=(0.2,), n_mu=21, validation_options={"progress": False}
+    )
+    assert "design --validate" not in capsys.readouterr().err
