@@ -11,6 +11,7 @@ from nes_repro.simulate.limits import mitigation_limit
 from nes_repro.theory.centre_manifold import centre_manifold_coefficients_numeric
 from nes_repro.theory.mechanism import (
     KAPPA_MAX,
+    SEP_MAX,
     check_mechanism,
     fold_passage_kappa,
     fold_slope,
@@ -18,6 +19,7 @@ from nes_repro.theory.mechanism import (
     rho_fold_singular,
     rho_fold_singular_numeric,
     s_e2_is_threshold,
+    time_scale_ratio,
     zeroth_order_limit,
 )
 from nes_repro.theory.reduction import reduce_system
@@ -150,12 +152,29 @@ def test_paper_wing_satisfies_every_condition():
     assert chk.rho0_branch == "rho0_U"
     assert chk.rho0_limit == pytest.approx(mitigation_limit_zeroth_order(a, b, mu))
     assert chk.kappa < KAPPA_MAX
+    assert chk.sep == pytest.approx(time_scale_ratio(chk.rho_ref, a, mu, 0.005)) and chk.sep < SEP_MAX
+
+
+def test_time_scale_ratio_flags_weak_separation():
+    # fold_A has mu = 0.081: at rho = 3.4 (its simulated full-order limit at eps = 0.005)
+    # the slow rate is a quarter of the fast one
+    a, b, mu, alpha = _coeffs(_red("fold_A")[2])
+    assert time_scale_ratio(3.4, a, mu, 0.005) == pytest.approx(0.005 * (3.4 - a.real) / mu)
+    assert time_scale_ratio(3.4, a, mu, 0.005) > 0.25
+    chk = check_mechanism(a, b, mu, alpha, 0.005, rho_pred=3.4)
+    assert not chk.conditions["time_scales"]
+    assert any("time scales do not separate" in r for r in chk.reasons)
 
 
 def test_issue9_placement_fails_the_fold_passage_condition():
     a, b, mu, alpha = _coeffs(_red("issue9")[2])
     chk = check_mechanism(a, b, mu, alpha, 0.01)
-    assert chk.conditions == {"s_e2_threshold": True, "fold_reached": True, "airy_passage": False}
+    assert chk.conditions == {
+        "s_e2_threshold": True,
+        "fold_reached": True,
+        "airy_passage": False,
+        "time_scales": True,
+    }
     assert not chk.applies
     assert len(chk.reasons) == 1 and chk.reasons[0].startswith("paper mechanism does not apply: ")
     assert chk.kappa > 5

@@ -26,7 +26,9 @@ must hold for that picture (derivation and evidence: docs/mechanism.md):
    passage is a canard and eq:defNewrhoml does not describe the limit.
 
 :func:`check_mechanism` evaluates the three conditions, names the ones that fail and
-gives the zeroth-order limit that applies.
+gives the zeroth-order limit that applies.  A fourth, generic condition of every slow-flow
+prediction is checked with them: the time scales separate,
+``eps |rho - a_R| / mu <= SEP_MAX`` (:func:`time_scale_ratio`).
 """
 
 from __future__ import annotations
@@ -50,6 +52,7 @@ from nes_repro.theory.zeroth_order import (
 
 __all__ = [
     "KAPPA_MAX",
+    "SEP_MAX",
     "MechanismCheck",
     "check_mechanism",
     "fold_passage_kappa",
@@ -58,12 +61,28 @@ __all__ = [
     "rho_fold_singular",
     "rho_fold_singular_numeric",
     "s_e2_is_threshold",
+    "time_scale_ratio",
     "zeroth_order_limit",
 ]
 
 #: Largest fold-passage parameter for which the Airy scaling law (and so rho^U_eps) is
 #: taken to describe the limit: the neglected term equals the kept one at kappa = 1.
 KAPPA_MAX = 1.0
+
+#: Largest ratio of the slow rate to the fast one (:func:`time_scale_ratio`) for which the
+#: eps -> 0 picture is used: an order-of-magnitude convention (one decade), not derived.
+SEP_MAX = 0.1
+
+
+def time_scale_ratio(rho: float, a: complex, mu: float, eps: float) -> float:
+    """``eps |rho - a_R| / mu``: slow rate over fast rate.
+
+    In fast time the slow variable ``r`` grows at ``eps (rho - a_R)`` at large amplitude
+    (eq:slowReal, ``s/r -> 0``) while the fast subsystem relaxes to the critical manifold
+    at the rate set by its trace ``-mu`` (one eigenvalue ``-mu`` at the folds).  The
+    slow-fast analysis of sections 4 and 5 is the limit of this ratio -> 0.
+    """
+    return eps * abs(rho - a.real) / mu
 
 
 def _f_LF(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
@@ -230,12 +249,13 @@ class MechanismCheck:
     applies : bool
         All conditions hold: eq:laidNES / eq:defNewrhoml describe the limit.
     conditions : dict of str to bool
-        ``"s_e2_threshold"``, ``"fold_reached"``, ``"airy_passage"``.
+        ``"s_e2_threshold"``, ``"fold_reached"``, ``"airy_passage"``, ``"time_scales"``.
     reasons : list of str
         One line per failed condition, each starting with
         ``"paper mechanism does not apply: "``.
-    rho_F, kappa, rho_ref : float
-        Folded-singularity rho, fold-passage parameter and the rho it was evaluated at.
+    rho_F, kappa, rho_ref, sep : float
+        Folded-singularity rho, fold-passage parameter, the rho both were evaluated at and
+        the time-scale ratio there.
     rho0_limit : float
         Zeroth-order limit of :func:`zeroth_order_limit`; ``rho0_branch`` names its branch
         (``nan`` and ``"none"`` when it is not established, with a reason).
@@ -247,6 +267,7 @@ class MechanismCheck:
     rho_F: float
     kappa: float
     rho_ref: float
+    sep: float
     rho0_limit: float
     rho0_branch: str
     extra: dict[str, float] = field(default_factory=dict)
@@ -264,6 +285,7 @@ class MechanismCheck:
             "rho_F": c(self.rho_F),
             "kappa_fold": c(self.kappa),
             "kappa_rho": c(self.rho_ref),
+            "time_scale_ratio": c(self.sep),
             "rho0_limit": c(self.rho0_limit),
             "rho0_branch": self.rho0_branch,
         }
@@ -277,6 +299,7 @@ def check_mechanism(
     eps: float,
     rho_pred: float | None = None,
     kappa_max: float = KAPPA_MAX,
+    sep_max: float = SEP_MAX,
 ) -> MechanismCheck:
     """Check the three conditions of the paper's limit mechanism (module docstring).
 
@@ -286,8 +309,8 @@ def check_mechanism(
     rho_pred : float, optional
         The predicted limit at which the fold passage is judged (``rho^U_eps``); defaults to
         the zeroth-order limit eq:laidNES.
-    kappa_max : float
-        Threshold on :func:`fold_passage_kappa`.
+    kappa_max, sep_max : float
+        Thresholds on :func:`fold_passage_kappa` and :func:`time_scale_ratio`.
     """
     check_mu(mu)
     r_star = mitigation_limit_zeroth_order(a, b, mu)
@@ -322,6 +345,13 @@ def check_mechanism(
             f"(f^LF small: rho^F={r_F:.6g} is within O(eps^1/2) of the limit); the passage is "
             "a canard, not the Airy law of eq:rinfty; use the simulated limit"
         )
+    sep = time_scale_ratio(rho_ref, a, mu, eps)
+    cond["time_scales"] = sep <= sep_max
+    if not cond["time_scales"]:
+        reasons.append(
+            pre + f"time scales do not separate: eps |rho - a_R| / mu={sep:.3g} > {sep_max:g} "
+            f"at rho={rho_ref:.6g}"
+        )
     return MechanismCheck(
         applies=all(cond.values()),
         conditions=cond,
@@ -329,6 +359,7 @@ def check_mechanism(
         rho_F=r_F,
         kappa=kap,
         rho_ref=rho_ref,
+        sep=sep,
         rho0_limit=lim0,
         rho0_branch=branch,
         extra={"f_LF": fLF},
