@@ -1,10 +1,13 @@
 """Each figure module turns small datasets into a Figure with labelled axes; PDFs are deterministic."""
 
+import re
+
 import numpy as np
+import pandas as pd
 import pytest
 import xarray as xr
 
-from nes_repro.figures import FIGURES, _style
+from nes_repro.figures import FIGURES, _style, tables
 from nes_repro.model.wing import wing_nes, wing_primary
 from nes_repro.pipeline import analytics
 from nes_repro.theory.reduction import reduce_system
@@ -88,3 +91,158 @@ def test_fig04_titles_carry_regimes():
     fig = make_figure(ds)
     titles = [a.get_title() for a in fig.axes if a.get_visible()]
     assert "periodic response" in titles[0] and "SMR" in titles[1]
+
+
+# --------------------------------------------------------------------------- data tables
+
+_UNIT = re.compile(r"^\S+ \[[^\]]+\]$")
+
+
+def _check_table(df, n_min, tmp_path, name):
+    """Tidy: named series, every numeric column carries a unit, CSV round trip is exact."""
+    assert len(df) >= n_min
+    for col in df.columns:
+        if col in ("series", "panel", "label", "regime", "law", "equation", "reference"):
+            continue
+        assert _UNIT.match(col), col
+    path = tmp_path / "data" / f"{name}.csv"
+    _style.save_csv(df, path)
+    back = pd.read_csv(path)
+    assert list(back.columns) == list(df.columns) and len(back) == len(df)
+    num = df.select_dtypes("number").columns
+    np.testing.assert_allclose(back[num].to_numpy(float), df[num].to_numpy(float), rtol=1e-9, equal_nan=True)
+    return back
+
+
+def test_tables_cover_every_paper_figure():
+    assert set(tables.TABLES) == set(FIGURES)
+
+
+def test_fig01_fig07_fig08_tables(red, tmp_path):
+    cm = analytics.critical_manifold_dataset(0.25, 5.0, 200)
+    df = _check_table(tables.fig01_table(cm), 200, tmp_path, "fig01")
+    att = df[df.series == "attracting"]
+    assert len(att) == int(cm.attracting.sum())  # one row per plotted point
+    np.testing.assert_allclose(att["r [-]"], cm.r.values[cm.attracting.values.astype(bool)])
+    folds = df[df.series == "fold points"]
+    assert np.isclose(folds["r [-]"].iloc[0], float(cm.r_LF))
+    tr = analytics.theta_rho_dataset(red.primary, red.omega, red.sigma_hopf, [0.01, 0.1], 2.0, 10)
+    df = _check_table(tables.fig07_table(tr), 20, tmp_path, "fig07")
+    np.testing.assert_allclose(df[df["eps [-]"] == 0.1]["Theta [-]"], tr.sigma.sel(eps=0.1).values)
+    od = analytics.optimal_damping_dataset(red.a, red.b, red.alpha, [0.001, 0.05], n_grid=20)
+    df = _check_table(tables.fig08_table(od), 8, tmp_path, "fig08")
+    assert set(df.series) >= {"mu^opt_0 (eq:muopt0)", "mu^opt_eps asymptotic (eq:muoptEpsAs)"}
+
+
+def test_fig06_table_has_predictions_and_bands(red, tmp_path):
+    lim = analytics.analytic_limits_dataset(red.a, red.b, red.alpha, [0.005, 0.1], n_mu=12)
+    sweep = xr.Dataset(
+        {
+            "rho_limit": ("mu", [1.8, 2.2]),
+            "rho_lo": ("mu", [1.79, 2.1]),
+            "rho_hi": ("mu", [1.81, 2.3]),
+            "non_monotone": ("mu", np.array([0, 1], dtype="i1")),
+        },
+        coords={"mu": [0.2, 0.4]},
+        attrs={"system": "full", "eps": 0.005},
+    )
+    df = _check_table(tables.fig06_table(lim, [sweep]), 3 * 2 * 12 + 2, tmp_path, "fig06")
+    full = df[df.series == "full order"]
+    assert list(full["rho_hi [-]"]) == [1.81, 2.3] and list(full["non_monotone [bool]"]) == [False, True]
+    solved = df[(df.series == "rho^U_eps solved (eq:defNewrhoml)") & (df["eps [-]"] == 0.1)]
+    np.testing.assert_allclose(solved["rho [-]"], lim.rho_eps_U.sel(eps=0.1).values, equal_nan=True)
+
+
+def test_fig02_fig04_fig05_tables(red, tmp_path):
+    from nes_repro.pipeline.sweeps import normal_form_dataset, slow_flow_trajectory_dataset
+
+    nf = normal_form_dataset(0.01, -1.0, -0.5, 0.15, dt=0.02)
+    df = _check_table(tables.fig02_table(nf), nf.q.size, tmp_path, "fig02")
+    assert np.isclose(df[df.series == "first singularity of q_a*"]["v [-]"].item(), nf.attrs["v_sing"])
+    rho = red.rho(0.95)
+    traj = slow_flow_trajectory_dataset(red, rho, 0.15, 0.04, 0.0, 3.0, 0.05, n_out=500)
+    law = analytics.airy_law_dataset(red, rho, n_r=50)
+    cm = analytics.critical_manifold_dataset(red.mu, red.alpha, 100)
+    df = _check_table(tables.fig05_table(traj, law, cm), 500, tmp_path, "fig05")
+    assert set(df.panel) == {"a", "b"} and np.isclose(
+        df[df.series == "r^inf"]["r [-]"].item(), float(law.r_inf)
+    )
+    t = np.linspace(0, 10, 50)
+    runs = xr.Dataset(
+        {
+            "x_nes": (("theta", "t"), np.zeros((2, 50))),
+            "x_bare": (("theta", "t"), np.ones((2, 50))),
+            "regime": ("theta", np.array(["periodic", "smr"], dtype=object)),
+        },
+        coords={"theta": [0.945, 0.97], "t": t},
+    )
+    df = _check_table(tables.fig04_table(runs), 200, tmp_path, "fig04")
+    assert len(df) == 2 * 2 * 50 and set(df.regime) == {"periodic", "smr"}
+
+
+def test_fig03_table_is_the_drawn_geometry(tmp_path):
+    df = _check_table(tables.fig03_table(), 10, tmp_path, "fig03")
+    pts = df[df.series == "point"].set_index("label")["x [b]"]
+    # eq:airfoilpar / eq:NESpar: e = 0.4 b (A ahead of B), BG = 0.2 b, NES 0.8 b behind B
+    assert np.isclose(pts["B (elastic axis)"] - pts["A (aerodynamic centre)"], 0.4)
+    assert np.isclose(pts["G (centre of gravity)"] - pts["B (elastic axis)"], 0.2)
+    assert np.isclose(pts["NES attachment"] - pts["B (elastic axis)"], 0.8)
+    assert np.isclose(pts["trailing edge"], 2.0)
+
+
+# --------------------------------------------------------------------------- atlas figures
+
+
+@pytest.fixture(scope="module")
+def synthetic_atlas(red):
+    """A merged atlas on a 3 x 4 grid from synthetic chunks (no simulation): full = solved law x 0.97."""
+    from nes_repro.pipeline.atlas import merge_atlas
+    from nes_repro.theory.scaling_law import rho_eps_U
+
+    eps, mus = np.array([0.001, 0.01, 0.1]), np.array([0.1, 0.2, 0.3, 0.4])
+    chunks = []
+    for system, factor in (("slow", 0.99), ("full", 0.97)):
+        for e in eps:
+            rho = np.array([rho_eps_U(red.a, red.b, m, red.alpha, e) for m in mus]) * factor
+            chunks.append(
+                xr.Dataset(
+                    {
+                        "rho_limit": ("mu", rho),
+                        "rho_harmful": ("mu", rho * 1.001),
+                        "rho_lo": ("mu", rho),
+                        "rho_hi": ("mu", rho * 1.001),
+                        "theta_limit": ("mu", [red.sigma(r) for r in rho]),
+                        "non_monotone": ("mu", np.array([0, 0, 0, e == 0.1], dtype="i1")),
+                        "n_simulations": ("mu", np.full(4, 30)),
+                    },
+                    coords={"mu": mus},
+                    attrs={"system": system, "eps": float(e)},
+                )
+            )
+    return merge_atlas(chunks, eps, mus, red.a, red.b, red.alpha)
+
+
+def test_atlas_error_maps(synthetic_atlas, tmp_path):
+    from nes_repro.figures import atlas_error_maps
+
+    fig = atlas_error_maps.make_figure(synthetic_atlas)
+    panels = [a for a in fig.axes if a.get_title()]
+    assert len(panels) == 6 and "vs full order" in panels[0].get_title()
+    # the one non-monotone cell of each reference is hatched in each of its three panels
+    assert sum(len([p for p in a.patches if p.get_hatch()]) for a in panels) == 6
+    _style.save_pdf(fig, tmp_path / "maps.pdf")
+    df = _check_table(atlas_error_maps.table(synthetic_atlas), 3 * 2 * 3 * 4, tmp_path, "atlas_error_maps")
+    row = df[(df.law == "solved") & (df.reference == "full")]
+    np.testing.assert_allclose(row["rel_error [%]"], 100 * (1 / 0.97 - 1), rtol=1e-9)
+
+
+def test_atlas_limits(synthetic_atlas, tmp_path):
+    from nes_repro.figures import atlas_limits
+
+    fig = atlas_limits.make_figure(synthetic_atlas)
+    assert [a.get_xlabel() for a in fig.axes if a.get_title()] == ["$\\epsilon$", "$\\epsilon$"]
+    _style.save_pdf(fig, tmp_path / "limits.pdf")
+    df = _check_table(atlas_limits.table(synthetic_atlas), 12, tmp_path, "atlas_limits")
+    assert set(df.series) >= {"full_order_limit", "mu_opt_solved", "mu_opt_sim_full", "mu_opt_zeroth"}
+    cells = df[df.series == "full_order_limit"]
+    assert len(cells) == 12 and cells["non_monotone [bool]"].sum() == 1

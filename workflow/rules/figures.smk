@@ -1,12 +1,18 @@
-# Stage 4: one PDF per paper figure; each rule's inputs are exactly the data it plots.
+# Stage 4: one PDF per paper figure and its plotted data as a tidy CSV (figures/data/<figure>.csv);
+# each rule's inputs are exactly the data it plots.
+
+
+def table_src(name):
+    return fig_src(name) + [f"{PKG}/figures/tables.py"]
 
 
 rule fig01_critical_manifold:
     input:
-        fig_src("fig01_critical_manifold"),
+        table_src("fig01_critical_manifold"),
         cm="results/analytics/critical_manifold_fig01.nc",
     output:
-        report("figures/fig01_critical_manifold.pdf", category="Figures"),
+        pdf=report("figures/fig01_critical_manifold.pdf", category="Figures"),
+        csv="figures/data/fig01_critical_manifold.csv",
     log:
         "logs/fig01_critical_manifold.log",
     benchmark:
@@ -17,10 +23,11 @@ rule fig01_critical_manifold:
 
 rule fig02_normal_form:
     input:
-        fig_src("fig02_normal_form"),
+        table_src("fig02_normal_form"),
         nf="results/sims/normal_form.nc",
     output:
-        report("figures/fig02_normal_form.pdf", category="Figures"),
+        pdf=report("figures/fig02_normal_form.pdf", category="Figures"),
+        csv="figures/data/fig02_normal_form.csv",
     log:
         "logs/fig02_normal_form.log",
     benchmark:
@@ -31,9 +38,10 @@ rule fig02_normal_form:
 
 rule fig03_wing_sketch:
     input:
-        fig_src("fig03_wing_sketch"),
+        table_src("fig03_wing_sketch"),
     output:
-        report("figures/fig03_wing_sketch.pdf", category="Figures"),
+        pdf=report("figures/fig03_wing_sketch.pdf", category="Figures"),
+        csv="figures/data/fig03_wing_sketch.csv",
     log:
         "logs/fig03_wing_sketch.log",
     benchmark:
@@ -44,10 +52,11 @@ rule fig03_wing_sketch:
 
 rule fig04_full_system_regimes:
     input:
-        fig_src("fig04_full_system_regimes"),
+        table_src("fig04_full_system_regimes"),
         runs="results/sims/fig04_regimes.nc",
     output:
-        report("figures/fig04_full_system_regimes.pdf", category="Figures"),
+        pdf=report("figures/fig04_full_system_regimes.pdf", category="Figures"),
+        csv="figures/data/fig04_full_system_regimes.csv",
     log:
         "logs/fig04_full_system_regimes.log",
     benchmark:
@@ -58,12 +67,13 @@ rule fig04_full_system_regimes:
 
 rule fig05_slow_flow_scaling_law:
     input:
-        fig_src("fig05_slow_flow_scaling_law"),
+        table_src("fig05_slow_flow_scaling_law"),
         traj="results/sims/fig05_slow_flow.nc",
         law="results/analytics/scaling_law_fig05.nc",
         cm="results/analytics/critical_manifold_fig05.nc",
     output:
-        report("figures/fig05_slow_flow_scaling_law.pdf", category="Figures"),
+        pdf=report("figures/fig05_slow_flow_scaling_law.pdf", category="Figures"),
+        csv="figures/data/fig05_slow_flow_scaling_law.csv",
     log:
         "logs/fig05_slow_flow_scaling_law.log",
     benchmark:
@@ -74,11 +84,12 @@ rule fig05_slow_flow_scaling_law:
 
 rule fig06_mitigation_limits:
     input:
-        fig_src("fig06_mitigation_limits"),
+        table_src("fig06_mitigation_limits"),
         limits="results/analytics/mitigation_limits.nc",
         sweeps=SWEEP_FILES,
     output:
-        report("figures/fig06_mitigation_limits.pdf", category="Figures"),
+        pdf=report("figures/fig06_mitigation_limits.pdf", category="Figures"),
+        csv="figures/data/fig06_mitigation_limits.csv",
     log:
         "logs/fig06_mitigation_limits.log",
     benchmark:
@@ -89,10 +100,11 @@ rule fig06_mitigation_limits:
 
 rule fig07_theta_vs_rho:
     input:
-        fig_src("fig07_theta_vs_rho"),
+        table_src("fig07_theta_vs_rho"),
         tr="results/analytics/theta_rho.nc",
     output:
-        report("figures/fig07_theta_vs_rho.pdf", category="Figures"),
+        pdf=report("figures/fig07_theta_vs_rho.pdf", category="Figures"),
+        csv="figures/data/fig07_theta_vs_rho.csv",
     log:
         "logs/fig07_theta_vs_rho.log",
     benchmark:
@@ -103,10 +115,11 @@ rule fig07_theta_vs_rho:
 
 rule fig08_optimal_damping:
     input:
-        fig_src("fig08_optimal_damping"),
+        table_src("fig08_optimal_damping"),
         od="results/analytics/optimal_damping.nc",
     output:
-        report("figures/fig08_optimal_damping.pdf", category="Figures"),
+        pdf=report("figures/fig08_optimal_damping.pdf", category="Figures"),
+        csv="figures/data/fig08_optimal_damping.csv",
     log:
         "logs/fig08_optimal_damping.log",
     benchmark:

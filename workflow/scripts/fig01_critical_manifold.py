@@ -1,10 +1,13 @@
-"""Figure script: fig01_critical_manifold.pdf from its declared inputs (see workflow/rules/figures.smk)."""
+"""Figure script: the PDF and its table figures/data/<name>.csv (critical manifold)."""
 
-from nes_repro.figures._style import save_pdf
+from nes_repro.figures._style import save_csv, save_pdf
 from nes_repro.figures.fig01_critical_manifold import make_figure
+from nes_repro.figures.tables import TABLES
 from nes_repro.pipeline.config import logged
 from nes_repro.pipeline.io import read_dataset
 
 with logged(snakemake.log[0]):  # noqa: F821
-    fig = make_figure(read_dataset(snakemake.input.cm))  # noqa: F821
-    save_pdf(fig, snakemake.output[0])  # noqa: F821
+    inp = snakemake.input  # noqa: F821
+    args = [read_dataset(inp.cm)]
+    save_pdf(make_figure(*args), snakemake.output.pdf)  # noqa: F821
+    save_csv(TABLES["fig01_critical_manifold"](*args), snakemake.output.csv)  # noqa: F821

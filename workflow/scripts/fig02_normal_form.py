@@ -1,9 +1,13 @@
-"""Figure script: fig02_normal_form.pdf from results/sims/normal_form.nc."""
+"""Figure script: the PDF and its table figures/data/<name>.csv (normal form integration and Airy law)."""
 
-from nes_repro.figures._style import save_pdf
+from nes_repro.figures._style import save_csv, save_pdf
 from nes_repro.figures.fig02_normal_form import make_figure
+from nes_repro.figures.tables import TABLES
 from nes_repro.pipeline.config import logged
 from nes_repro.pipeline.io import read_dataset
 
 with logged(snakemake.log[0]):  # noqa: F821
-    save_pdf(make_figure(read_dataset(snakemake.input.nf)), snakemake.output[0])  # noqa: F821
+    inp = snakemake.input  # noqa: F821
+    args = [read_dataset(inp.nf)]
+    save_pdf(make_figure(*args), snakemake.output.pdf)  # noqa: F821
+    save_csv(TABLES["fig02_normal_form"](*args), snakemake.output.csv)  # noqa: F821

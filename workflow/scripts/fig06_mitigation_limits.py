@@ -1,11 +1,13 @@
-"""Figure script: fig06_mitigation_limits.pdf from the analytic limits and every sweep chunk."""
+"""Figure script: the PDF and its table figures/data/<name>.csv (analytic limits and every sweep chunk)."""
 
-from nes_repro.figures._style import save_pdf
+from nes_repro.figures._style import save_csv, save_pdf
 from nes_repro.figures.fig06_mitigation_limits import make_figure
+from nes_repro.figures.tables import TABLES
 from nes_repro.pipeline.config import logged
 from nes_repro.pipeline.io import read_dataset
 
 with logged(snakemake.log[0]):  # noqa: F821
-    sweeps = [read_dataset(p) for p in snakemake.input.sweeps]  # noqa: F821
-    fig = make_figure(read_dataset(snakemake.input.limits), sweeps)  # noqa: F821
-    save_pdf(fig, snakemake.output[0])  # noqa: F821
+    inp = snakemake.input  # noqa: F821
+    args = [read_dataset(inp.limits), [read_dataset(p) for p in inp.sweeps]]
+    save_pdf(make_figure(*args), snakemake.output.pdf)  # noqa: F821
+    save_csv(TABLES["fig06_mitigation_limits"](*args), snakemake.output.csv)  # noqa: F821

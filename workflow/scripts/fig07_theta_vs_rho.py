@@ -1,10 +1,13 @@
-"""Figure script: fig07_theta_vs_rho.pdf from its declared inputs (see workflow/rules/figures.smk)."""
+"""Figure script: the PDF and its table figures/data/<name>.csv (Theta against rho)."""
 
-from nes_repro.figures._style import save_pdf
+from nes_repro.figures._style import save_csv, save_pdf
 from nes_repro.figures.fig07_theta_vs_rho import make_figure
+from nes_repro.figures.tables import TABLES
 from nes_repro.pipeline.config import logged
 from nes_repro.pipeline.io import read_dataset
 
 with logged(snakemake.log[0]):  # noqa: F821
-    fig = make_figure(read_dataset(snakemake.input.tr))  # noqa: F821
-    save_pdf(fig, snakemake.output[0])  # noqa: F821
+    inp = snakemake.input  # noqa: F821
+    args = [read_dataset(inp.tr)]
+    save_pdf(make_figure(*args), snakemake.output.pdf)  # noqa: F821
+    save_csv(TABLES["fig07_theta_vs_rho"](*args), snakemake.output.csv)  # noqa: F821

@@ -27,3 +27,12 @@ def new_figure(width: float, height: float) -> Figure:
 def save_pdf(fig: Figure, path: str) -> None:
     """Write ``fig`` to ``path`` atomically (temp file + rename) with fixed metadata."""
     atomic_write(path, lambda tmp: fig.savefig(tmp, format="pdf", metadata=PDF_METADATA), make_parents=True)
+
+
+def save_csv(df, path: str) -> None:
+    """Write a figure's data table (pandas DataFrame) to ``path`` atomically, without the index.
+
+    Floats are written with 10 significant digits, enough for every plotted value and
+    stable from one run to the next.
+    """
+    atomic_write(path, lambda tmp: df.to_csv(tmp, index=False, float_format="%.10g"), make_parents=True)

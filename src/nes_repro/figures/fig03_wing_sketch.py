@@ -38,7 +38,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle, Wedge
 from matplotlib.path import Path
 
-__all__ = ["make_figure", "main"]
+__all__ = ["make_figure", "geometry", "main"]
 
 # --------------------------------------------------------------------------- geometry
 # Data units; the chord line lies on y = 0 with the leading edge at x = 0.
@@ -335,6 +335,40 @@ def make_figure() -> Figure:
         _arrow(ax, (x0, yf), (x1, yf), lw=1.0, scale=10.0, color="0.25")
     ax.text(0.5 * (x0 + x1), 0.42, "$U$", ha="center", va="bottom", **_TEXT_KW)
     return fig
+
+
+def geometry():
+    """The drawn geometry as a table: section outline and named points, in semichords b.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``series`` (``outline`` or ``point``), ``label``, ``x [b]`` (from the
+        leading edge, towards the trailing edge) and ``y [b]`` (chord line at 0).
+    """
+    import pandas as pd
+
+    xw, yw = _naca00xx()
+    pts = {
+        "A (aerodynamic centre)": _X_A,
+        "B (elastic axis)": _X_B,
+        "G (centre of gravity)": _X_G,
+        "NES attachment": _X_NES,
+        "leading edge": 0.0,
+        "trailing edge": _CHORD,
+    }
+    outline = pd.DataFrame(
+        {"series": "outline", "label": "NACA 0012", "x [b]": xw / _SEMICHORD, "y [b]": yw / _SEMICHORD}
+    )
+    points = pd.DataFrame(
+        {
+            "series": "point",
+            "label": list(pts),
+            "x [b]": np.array(list(pts.values())) / _SEMICHORD,
+            "y [b]": 0.0,
+        }
+    )
+    return pd.concat([outline, points], ignore_index=True)
 
 
 def main(out: str) -> None:

@@ -1,0 +1,116 @@
+"""Atlas (beyond the paper): relative error of the three predictions over (eps, mu).
+
+Rows: reference = full-order system (eq:airfiolnodim2a), slow flow (eq:slowRealSlow2);
+columns: zeroth order (eq:laidNES), solved eq:defNewrhoml, asymptotic eq:mitlimEps.
+Colour: |prediction / simulated limit - 1| on a log scale; lines: the 2 %, 5 % and 10 %
+contours; hatched cells: the reference's limit search found harmless and harmful rho
+interleaved (non-monotone band).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+from matplotlib.colors import LogNorm
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
+
+from ._atlas_common import cell_edges, hatch_cells
+from ._style import new_figure
+
+_TITLES = {
+    "zeroth": r"zeroth order $\rho^*_0$ (eq. laidNES)",
+    "solved": r"solved $\rho^U_\epsilon$ (eq. defNewrhoml)",
+    "asymptotic": r"asymptotic $\rho^U_\epsilon$ (eq. mitlimEps)",
+}
+_REF = {"full": "full order", "slow": "slow flow"}
+_EQ = {"zeroth": "eq:laidNES", "solved": "eq:defNewrhoml", "asymptotic": "eq:mitlimEps"}
+_PRED = {"zeroth": "rho0_star", "solved": "rho_eps_U", "asymptotic": "rho_eps_U_asym"}
+#: Contour levels of |relative error| (fractions).
+LEVELS = (0.02, 0.05, 0.10)
+_CONTOUR_COLORS = ("w", "tab:orange", "tab:red")
+
+
+def make_figure(atlas: xr.Dataset) -> Figure:
+    """Error maps, one panel per (reference, law).
+
+    Parameters
+    ----------
+    atlas : xarray.Dataset
+        From :func:`nes_repro.pipeline.atlas.merge_atlas`.
+    """
+    # full order first: it is the reference a user's structure obeys
+    refs = sorted(atlas.reference.values, key=lambda r: (r != "full", str(r)))
+    laws = list(atlas.law.values)
+    eps, mu = atlas.eps.values, atlas.mu.values
+    ee, em = cell_edges(eps, mu)
+    fig = new_figure(3.3 * len(laws) + 0.8, 2.9 * len(refs) + 0.3)
+    axes = fig.subplots(len(refs), len(laws), squeeze=False, sharex=True, sharey=True)
+    norm = LogNorm(vmin=1e-3, vmax=1.0)
+    mesh = None
+    for r, ref in enumerate(refs):
+        nm = atlas.non_monotone.sel(system=ref).values
+        for c, law in enumerate(laws):
+            ax = axes[r, c]
+            err = np.abs(atlas.err.sel(law=law, reference=ref).values)  # (eps, mu)
+            ax.set_facecolor("0.8")  # undefined prediction (no root of eq:defNewrhoml)
+            mesh = ax.pcolormesh(ee, em, np.clip(err, 1e-3, 1.0).T, norm=norm, cmap="viridis", shading="flat")
+            if eps.size > 1 and mu.size > 1 and np.isfinite(err).sum() > 3:
+                cs = ax.contour(eps, mu, err.T, levels=LEVELS, colors=_CONTOUR_COLORS, linewidths=1.2)
+                ax.clabel(cs, fmt=lambda v: f"{100 * v:.0f} %", fontsize=7)
+            hatch_cells(ax, eps, mu, nm)
+            ax.set_xscale("log")
+            ax.set_xlim(ee[0], ee[-1])
+            ax.set_ylim(em[0], em[-1])
+            ax.set_title(
+                f"({'abcdefghi'[r * len(laws) + c]}) {_TITLES.get(law, law)}\nvs {_REF.get(ref, ref)}",
+                fontsize=8,
+            )
+            if r == len(refs) - 1:
+                ax.set_xlabel(r"$\epsilon$")
+            if c == 0:
+                ax.set_ylabel(r"$\mu$")
+    handles = [
+        Line2D([], [], color=c, lw=1.2, label=f"{100 * v:.0f} % contour")
+        for v, c in zip(LEVELS, _CONTOUR_COLORS, strict=True)
+    ]
+    handles.append(
+        Patch(fill=False, hatch="////", edgecolor="k", lw=0.0, label="non-monotone band of the reference")
+    )
+    handles.append(Patch(facecolor="0.8", label="prediction undefined"))
+    fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=7, frameon=False)
+    fig.colorbar(mesh, ax=axes, label=r"|relative error| (prediction / simulation $-$ 1)", shrink=0.85)
+    return fig
+
+
+def table(atlas: xr.Dataset) -> pd.DataFrame:
+    """Plotted data, one row per (law, reference, eps, mu), with the error's uncertainty band."""
+    rows = []
+    for law in atlas.law.values:
+        pred = atlas[_PRED[law]]
+        for ref in atlas.reference.values:
+            e = atlas.sel(law=law, reference=ref)
+            sim = atlas.sel(system=ref)
+            for i, ev in enumerate(atlas.eps.values):
+                for j, mv in enumerate(atlas.mu.values):
+                    p = pred.values[j] if pred.ndim == 1 else pred.values[i, j]
+                    rows.append(
+                        {
+                            "law": law,
+                            "equation": _EQ[law],
+                            "reference": ref,
+                            "eps [-]": ev,
+                            "mu [-]": mv,
+                            "rho_predicted [-]": p,
+                            "rho_simulated [-]": float(sim.rho_limit.values[i, j]),
+                            "rho_simulated_lo [-]": float(sim.rho_lo.values[i, j]),
+                            "rho_simulated_hi [-]": float(sim.rho_hi.values[i, j]),
+                            "rel_error [%]": 100 * float(e.err.values[i, j]),
+                            "rel_error_lo [%]": 100 * float(e.err_lo.values[i, j]),
+                            "rel_error_hi [%]": 100 * float(e.err_hi.values[i, j]),
+                            "non_monotone [bool]": bool(sim.non_monotone.values[i, j]),
+                        }
+                    )
+    return pd.DataFrame(rows)
