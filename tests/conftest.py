@@ -1,13 +1,24 @@
+import os
 import sys
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, settings
 
 # the scipy baseline of the engine benchmark lives with the benchmark, not in the library
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
 from nes_repro.model.wing import wing_nes, wing_primary
 from nes_repro.theory.reduction import hopf_point, reduce_system
+
+# Property tests (tests/test_properties_*.py): a fast fixed-seed profile by default (CI);
+# HYPOTHESIS_PROFILE=thorough for the long local run.
+_SLOW_OK = [HealthCheck.too_slow, HealthCheck.filter_too_much, HealthCheck.data_too_large]
+settings.register_profile(
+    "ci", max_examples=10, derandomize=True, database=None, deadline=None, suppress_health_check=_SLOW_OK
+)
+settings.register_profile("thorough", max_examples=400, deadline=None, suppress_health_check=_SLOW_OK)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 
 @pytest.fixture(scope="session")

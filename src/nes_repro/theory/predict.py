@@ -24,6 +24,7 @@ from nes_repro.theory.roots import (
     rho_f_zero,
     solve_mu0_opt,
     solve_mu_star,
+    solve_rho0_limit,
     solve_rho0_U,
     solve_rho_eps_U,
 )
@@ -323,15 +324,13 @@ def _zeroth_limits(c: _Collector, a, b, mu, alpha, r0: Root, ms: Root):
     if not r0.ok:
         return [(None, "rho0_U is null"), (None, "rho0_U is null")]
     star = rS if (ms.ok and mu > ms.value) else min(r0.value, rS)
-    rf = rho_f_zero(a, b, mu, alpha)
-    lim = max(star, rf, a.real)
-    if lim > star:
-        cause = "f^LF <= 0 (a stable fixed point on the left branch)" if rf >= a.real else "rho <= a_R"
+    lim = solve_rho0_limit(a, b, mu, alpha)
+    if lim.ok and abs(lim.value - star) > 1e-9 * (1 + abs(star)):
         c.notes.append(
-            f"rho0_limit: {cause} up to rho={lim:.6g} > rho^*_0={star:.6g}: no trajectory reaches "
-            "the unbounded branch before; the zeroth-order limit is that point, not eq:laidNES"
+            f"rho0_limit={lim.value:.6g} differs from rho^*_0={star:.6g} (eq:laidNES): "
+            f"{lim.reason or 'the first rho above max(rho_f, a_R) where s^e_2 < s^U'}"
         )
-    return [star, lim]
+    return [star, (lim.value, lim.reason)]
 
 
 def _asym(a, b, mu, alpha, eps, c: _Collector):

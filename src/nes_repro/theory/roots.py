@@ -47,6 +47,7 @@ __all__ = [
     "solve_mu_star",
     "solve_mu0_opt",
     "solve_rho_eps_U",
+    "solve_rho0_limit",
     "stationary_rho0_U",
 ]
 
@@ -233,7 +234,7 @@ class _EpsResidual:
         self.f_off = (b.real * math.cos(d) - b.imag * math.sin(d)) * self.s_LF
         a1, a2, _ = centre_manifold_coefficients(mu, alpha)
         self.a1, self.a2 = a1, a2
-        self.nu = eps ** (2.0 / 3.0)
+        self.nu = eps ** (2.0 / 3.0) if eps > 0 else 0.0
         self.z_ai = airy_zeros()[1]
 
     def f_LF(self, rho):
@@ -250,7 +251,7 @@ class _EpsResidual:
             )
         s = largest_fixed_point(rho, self.a, self.b, self.mu, self.alpha)
         h = np.where(np.isfinite(s), critical_manifold(np.nan_to_num(s), self.mu, self.alpha), 0.0)
-        out = h - self.r_LF - kinf * self.nu
+        out = h - self.r_LF - (kinf * self.nu if self.nu > 0 else 0.0)
         return out if out.ndim else float(out)
 
 
@@ -261,6 +262,8 @@ def _check_substitution(root: float, a, b, mu, alpha, eps) -> float:
     fp = fold_points(mu, alpha)
     f_lf = float(f_on_manifold(fp["s_LF"], root, a, b, mu, alpha))
     a1, a2, _ = centre_manifold_coefficients(mu, alpha)
+    if eps == 0:
+        return float(critical_manifold(s, mu, alpha)) - fp["r_LF"]
     kinf = airy_zeros()[1] * (a1 / a2) * (f_lf * a2 / a1**2) ** (2.0 / 3.0) if f_lf > 0 else math.nan
     return float(critical_manifold(s, mu, alpha)) - fp["r_LF"] - kinf * eps ** (2.0 / 3.0)
 
@@ -272,11 +275,12 @@ def solve_rho_eps_U(
 
     Domain: ``rho in (max(rho_f, a_R), rho^S)``: below ``rho_f`` the flow does not reach
     the fold (a stable fixed point on the left branch), below ``a_R`` no trajectory grows
-    without bound, above ``rho^S`` no fixed point bars the right branch.  ``F > 0``
-    (``s^e_2`` above the landing point) is harmless.  The root is the first ``+ -> -``
-    crossing of ``F`` scanning up from the lower end, with ``rho^U_0`` (where ``F < 0``
-    whenever ``mu < mu*`` and ``f^LF(rho^U_0) > 0``) among the scan points and the scan
-    densified towards it; refined by Brent's method and checked by substitution.
+    without bound (``f < 0`` at large ``s``), above ``rho^S`` no fixed point bars the right
+    branch.  ``F > 0`` (``s^e_2`` above the landing point) is harmless.  The root is the
+    first ``+ -> -`` crossing of ``F`` scanning up from the lower end, with ``rho^U_0``
+    (where ``F < 0`` whenever ``s^U`` is ``s^e_2`` and ``f^LF(rho^U_0) > 0``) among the scan
+    points and the scan densified towards it; refined by Brent's method and checked by
+    substitution.
 
     Returns ``kind="end"`` with ``value`` just below ``rho^S`` when ``F > 0`` up to ``rho^S``
     (the limit is the disappearance of the fixed points, eq:exPF), and ``nan`` with the
@@ -288,39 +292,59 @@ def solve_rho_eps_U(
         return _none(why)
     if not (math.isfinite(eps) and eps > 0):
         return _none(f"eps={eps!r} is not > 0")
+    return _first_crossing(a, b, mu, alpha, eps, xtol, n_scan)
+
+
+def solve_rho0_limit(a: complex, b: complex, mu: float, alpha: float, n_scan: int = 400) -> Root:
+    """Zeroth-order mitigation limit on the critical manifold, for any structure.
+
+    The first rho above ``max(rho_f, a_R)`` at which the landing point ``s^U`` is above the
+    largest fixed point (``H(s^e_2) <= r^LF``), else ``rho^S``: eq:laidNES where its
+    assumptions hold (``rho^U_0 > max(rho_f, a_R)``), and otherwise ``rho_f`` (the
+    left-branch fixed point reaches the fold: ``kind="end"``), ``a_R`` or ``rho^S``.
+    """
+    why = _folds_exist(mu)
+    if why:
+        return _none(why)
+    return _first_crossing(a, b, mu, alpha, 0.0, 1e-13, n_scan)
+
+
+def _first_crossing(a, b, mu, alpha, eps, xtol, n_scan) -> Root:
     F = _EpsResidual(a, b, mu, alpha, eps)
     rS = rho_S(a, b, mu)
     rf = rho_f_zero(a, b, mu, alpha)
     r0 = rho0_U(a, b, mu)
     lo = max(rf, a.real)
     hi = rS - 1e-10 * max(1.0, abs(rS))
+    name = "eq:defNewrhoml" if eps > 0 else "H(s^e_2) = r^LF"
     if not lo < hi:
         return _none(
             f"f^LF <= 0 up to rho^S={rS:.6g} (f^LF = 0 at rho_f={rf:.6g}): the slow flow never "
-            "reaches the left fold where s^e_2 exists; eq:defNewrhoml has no root"
+            f"reaches the left fold where s^e_2 exists; {name} has no root"
         )
     span = hi - lo
     lo_in = lo + 1e-12 * max(1.0, abs(lo)) + 1e-9 * span
-    base = np.linspace(lo_in, hi, n_scan)
-    pts = [base]
+    pts = [np.linspace(lo_in, hi, n_scan)]
     if lo_in < r0 < hi:
         # the root lies O(eps^(2/3)) below rho^U_0: cluster points there
         d = np.geomspace(1e-9, 1.0, 120) * (r0 - lo_in)
         pts += [r0 - d, np.array([r0]), np.minimum(r0 + np.geomspace(1e-9, 1.0, 40) * (hi - r0), hi)]
-    pts += [hi - np.geomspace(1e-9, 1.0, 40) * span]
+    pts += [hi - np.geomspace(1e-9, 1.0, 40) * span, lo_in + np.geomspace(1e-9, 1.0, 40) * span]
     grid = np.unique(np.clip(np.concatenate(pts), lo_in, hi))
     vals = F(grid)
     fin = np.isfinite(vals)
     if not fin.any():
-        return _none("eq:defNewrhoml is undefined on the whole domain (numerical)")
+        return _none(f"{name} is undefined on the whole domain (numerical)")
     i0 = int(np.flatnonzero(fin)[0])
     if vals[i0] <= 0:
-        where = "rho_f (f^LF = 0)" if rf >= a.real else "a_R"
+        where = "rho_f, where f^LF = 0" if rf >= a.real else "a_R, below which nothing grows"
+        if eps == 0:
+            return Root(float(lo), float(vals[i0]), f"the limit is {where} (rho={lo:.6g})", "end")
         return _none(
             f"the landing point is already above s^e_2 where the slow flow starts to reach "
-            f"the fold (rho={lo:.6g}, {where}; rho^U_0={r0:.6g}): eq:defNewrhoml has no root "
-            "below it; the limit is set by f^LF changing sign (a folded singularity), outside "
-            "the Airy scaling law"
+            f"the fold or to grow (rho={lo:.6g}, {where}; rho^U_0={r0:.6g}): {name} has no "
+            "root; the limit is set by f^LF changing sign (a folded singularity), outside the "
+            "Airy scaling law"
         )
     # first + -> - crossing between consecutive finite samples (NaN samples are stepped over)
     idx = np.flatnonzero(fin)
@@ -328,7 +352,7 @@ def solve_rho_eps_U(
     cross = np.flatnonzero((v[:-1] > 0) & (v[1:] <= 0))
     if cross.size == 0:
         if not (vals[-1] > 0):
-            return _none("eq:defNewrhoml: no sign change found on the domain (numerical)")
+            return _none(f"{name}: no sign change found on the domain (numerical)")
         return Root(float(hi), float(vals[-1]), "F > 0 up to rho^S: the limit is rho^S (eq:exPF)", "end")
     j = cross[0]
     x0, x1 = float(grid[idx[j]]), float(grid[idx[j + 1]])
@@ -336,16 +360,16 @@ def solve_rho_eps_U(
         # a NaN gap inside the bracket: bisect around it on finite values
         x0, x1 = _shrink_gap(F, x0, x1)
     root = float(brentq(lambda x: float(F(x)), x0, x1, xtol=xtol))
+    if eps == 0 and abs(root - r0) <= 1e-9 * (1 + abs(r0)):
+        root = r0  # the crossing is the closed form eq:rho10
     res = _check_substitution(root, a, b, mu, alpha, eps)
     scale = 1e-7 * max(1.0, F.r_LF)
     if not abs(res) <= scale:
-        return _none(
-            f"eq:defNewrhoml: bracket [{x0:.6g}, {x1:.6g}] gave rho={root:.6g} with residual {res:.3g}"
-        )
+        return _none(f"{name}: bracket [{x0:.6g}, {x1:.6g}] gave rho={root:.6g} with residual {res:.3g}")
     note = None
     if cross.size > 1:
         other = float(grid[idx[cross[1]]])
-        note = f"eq:defNewrhoml has several roots; the first is used (another near rho={other:.6g})"
+        note = f"{name} has several roots; the first is used (another near rho={other:.6g})"
     return Root(root, res, note, "root")
 
 
