@@ -5,6 +5,7 @@ import json
 import numpy as np
 import pytest
 import xarray as xr
+import yaml
 
 from nes_repro.claims import atlas as ca
 from nes_repro.model.errors import ParameterError
@@ -116,8 +117,8 @@ def test_registry_and_report(tmp_path):
     md = (tmp_path / "REPORT_atlas.md").read_text()
     assert md.startswith("# Beyond the paper") and all(f"`{c['id']}`" in md for c in reg)
     bad = tmp_path / "bad.yaml"
-    bad.write_text(
-        "claims:\n  - {id: atlas_gap_exponent, source: s, statement: s, measure: m, criterion: c, why: w, expected_verdict: reproduced}\n"
-    )
+    rec = {k: "x" for k in ("source", "statement", "measure", "criterion", "why")}
+    rec |= {"id": "atlas_gap_exponent", "expected_verdict": "reproduced"}  # no beyond_paper flag
+    bad.write_text(yaml.safe_dump({"claims": [rec]}))
     with pytest.raises(ParameterError, match="beyond_paper"):
         ca.load_atlas_registry(bad)
