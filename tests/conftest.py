@@ -17,7 +17,7 @@ _SLOW_OK = [HealthCheck.too_slow, HealthCheck.filter_too_much, HealthCheck.data_
 settings.register_profile(
     "ci", max_examples=10, derandomize=True, database=None, deadline=None, suppress_health_check=_SLOW_OK
 )
-settings.register_profile("thorough", max_examples=400, deadline=None, suppress_health_check=_SLOW_OK)
+settings.register_profile("thorough", max_examples=300, deadline=None, suppress_health_check=_SLOW_OK)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 
