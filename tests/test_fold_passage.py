@@ -21,7 +21,8 @@ def test_paper_wing_exits_at_the_airy_amplitude_with_an_order_kappa_error():
         out = fold_exit(red, rho)
         kap = fold_passage_kappa(rho, red.a, red.b, red.mu, red.alpha, eps)
         assert 0 < 1 - out["ratio"] < kap  # the Airy excess, up to a relative O(kappa)
-        assert out["r_exit"] == pytest.approx(out["r_max"], rel=1e-5)  # monotone passage
+        # no loss of amplitude between the fold and the middle of the jump
+        assert out["r_exit"] - out["r_LF"] > 0.99 * (out["r_max"] - out["r_LF"])
         ratios.append(out["ratio"])
     assert ratios[0] < ratios[1] < ratios[2] < 1
 
@@ -38,7 +39,8 @@ def test_issue9_placement_does_not_exit_at_the_airy_amplitude():
     red = _red(0.005, zeta_h=0.3, xi_h=3.0, m_h=2.0, delta=0.5)
     out = fold_exit(red, 1.44)
     assert out["ratio"] < 0.3
-    assert out["r_max"] > out["r_exit"]  # it rises past r^LF, then loses amplitude in the jump
+    # it rises past r^LF, then loses most of that amplitude before the middle of the jump
+    assert out["r_exit"] - out["r_LF"] < 0.5 * (out["r_max"] - out["r_LF"])
 
 
 def test_no_jump_is_an_error():
