@@ -173,9 +173,10 @@ def test_rho0_U_is_the_root_of_its_defining_equation(pl):
         num = rho0_U_numeric(a, b, mu, alpha, n_scan=4000)
         assert num == pytest.approx(r.value, abs=1e-8 * (1 + abs(r.value)))
     ms = solve_mu_star(a, b)
-    if ms.ok and abs(mu - ms.value) > 1e-3 and r.value > a.real + 1e-6:
-        # docs/derivation.md section 8: for rho > a_R, s^U is s^e_2 iff mu < mu*
-        assert r.kind == ("s_e2" if mu < ms.value else "s_e1")
+    if r.value > a.real + 1e-6 and (not ms.ok or abs(mu - ms.value) > 1e-3):
+        # docs/derivation.md section 8: for rho > a_R, s^U is s^e_2 iff mu < mu* (all mu
+        # when there is no mu*)
+        assert r.kind == ("s_e2" if not ms.ok or mu < ms.value else "s_e1")
 
 
 @given(placements)
