@@ -120,7 +120,7 @@ claims:
     criterion: "rho_T / rho_limit < 0.1 (the suppressed range is under a tenth of the mitigated range; rho is linear in Theta near Theta_Hopf, so the ratio is the same in Theta)"
     band: "rho_limit in its sweep band [rho_lo, rho_hi]; rho_T to 1e-10"
     why: "'negligible compared to' = an order of magnitude smaller"
-    note: "rho_T tends to a_R - Re(b/(mu + j)) = O(1) as eps -> 0, comparable with the limit for the wing's mu (0.05-0.58 is not a small NES damping). Cross-check with Fig. 4 (eps = 0.01, zeta_h = 0.3): rho_T = 0.408 is Theta = 0.9406, between the complete suppression seen at 0.94 and the periodic regime at 0.945, i.e. 18 % of the mitigated Theta range. The general statement does not hold for this wing."
+    note: "rho_T tends to a_R - Re(b/(mu + j)) = O(1) as eps -> 0, comparable with the limit for the wing's mu (0.05-0.58 is not a small NES damping). Cross-check with Fig. 4 (eps = 0.01, zeta_h = 0.3): rho_T = 0.408 is Theta = 0.9406, between the complete suppression seen at 0.94 and the periodic regime at 0.945, i.e. 16-21 % of the mitigated Theta range (the limit lies between 0.97 and 0.98). Over the Fig. 6 points rho_T/limit is 0.08-0.64; it is below 0.1 only at the smallest mu. The general statement does not hold for this wing."
     verdict_rule: *rule
     expected_verdict: not_reproduced
 
@@ -291,7 +291,7 @@ claims:
     criterion: "(r_land - r^inf)/(r^inf - r^LF) > 0 at every jump"
     band: "none recorded (landing interpolated between output samples)"
     why: "the assumption is an inequality"
-    note: "The trajectory lands below r^inf at every eps (r_land - r^LF is 69-85 % of r^inf - r^LF): the assumption behind eq:defNewrhoml does not hold literally; r^inf is still the better of the two ordinates (fig5_rinf_better_than_rLF)."
+    note: "The trajectory lands below r^inf at every eps (r_land - r^LF is 68-91 % of r^inf - r^LF, the fraction falling as eps grows): the assumption behind eq:defNewrhoml does not hold literally; r^inf is still the better of the two ordinates (fig5_rinf_better_than_rLF)."
     verdict_rule: *rule
     expected_verdict: not_reproduced
 
@@ -475,7 +475,7 @@ claims:
     criterion: "relative error > 3 % at every (system, mu)"
     band: "each simulated limit lies in [rho_lo, rho_hi] of its sweep (search bracket widened to the non-monotone band); the relative error's band is its range over that interval; rho^*_0 is a closed form"
     why: "3 % is the accuracy called 'very good' in the next sentence (three times the 1e-3 search tolerance plus the slow-flow/full-order gap)"
-    note: "Verdict changed by the pointwise criterion (issue 11): the mean error (4.9 %) passed; point by point the zeroth order is within 3 % where it switches to rho^S (mu > mu*: 0.50-0.58 on the slow flow, 0.54-0.58 on the full order) and at mu = 0.05 on the slow flow."
+    note: "Verdict changed by the pointwise criterion (issue 11): the mean error over mu (7.2 % against the full order) passed; point by point the zeroth order is within 3 % where it switches to rho^S (mu > mu*: 0.50-0.58 on the slow flow, 0.54-0.58 on the full order) and at mu = 0.05 on the slow flow."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -559,6 +559,7 @@ claims:
     criterion: "pred - slow < 0 at every (eps, mu)"
     band: "[pred - slow_hi, pred - slow_lo]"
     why: "the statement is a comparison"
+    note: "New claim (issue 11). The prediction is above the slow-flow limit at eps = 0.005, mu = 0.05 only."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -572,6 +573,7 @@ claims:
     criterion: "error(eps_2) - error(eps_1) > 0 at every (step, mu)"
     band: "both errors over their limits' bands"
     why: "'depreciates' = the prediction's error against the model it is derived from grows"
+    note: "New claim (issue 11). The error to the slow flow shrinks from eps = 0.001 to 0.005 at mu = 0.088 only."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -585,6 +587,7 @@ claims:
     criterion: "t(eps_2) - t(eps_1) > 0 at every (step, mu)"
     band: "t over the corners of the slow and full bands"
     why: "'getting closer' = moving from the slow-flow limits toward the full-order ones"
+    note: "New claim (issue 11). From eps = 0.005 to 0.02 the position t of the prediction between the slow-flow (t = 0) and the full-order (t = 1) limit falls for mu >= 0.35 (0.73 -> 0.69 at mu = 0.35, 0.61 -> 0.46 at mu = 0.54)."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -598,6 +601,7 @@ claims:
     criterion: "error(0.1) - error(0.02) > 0 at every (system, mu)"
     band: "both errors over their limits' bands (the eps = 0.1 limits carry wide non-monotone bands)"
     why: "as fig6_depreciates_with_eps, against both simulated systems of the figure"
+    note: "New claim (issue 11). Against the slow flow the error shrinks from eps = 0.02 to 0.1 at mu = 0.13, 0.16, 0.54 and 0.58 (to 0.4 % at mu = 0.58); against the full order it grows at every mu."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -611,6 +615,7 @@ claims:
     criterion: "sign(d pred) x d sim > 0 on every mu interval (the prediction rises and falls with the simulations)"
     band: "d sim over the two limits' bands: [lo_2 - hi_1, hi_2 - lo_1]"
     why: "'qualitatively' = the same trend in mu, whatever the size of the error"
+    note: "New claim (issue 11). The prediction keeps rising with mu where both simulated limits fall (mu > 0.39 on the slow flow, mu > 0.31 on the full order): the trend holds at small mu only."
     verdict_rule: *rule
     expected_verdict: partly
 

@@ -5,49 +5,38 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from nes_repro.claims import measures, registry, report
+from nes_repro.claims import measures, measures_fig6, measures_figs, registry, report
+from nes_repro.cli.main import main
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.io import write_dataset
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def test_registry_is_complete_and_valid():
-    reg = report.load_registry(ROOT / "config/claims.yaml")
-    ids = {c["id"] for c in reg}
-    assert ids == set(measures.MEASURES)
-    # the claims the issue requires
-    for needed in (
-        "hopf_point",
-        "fold_jacobian_eigenvalues",
-        "airy_zeros",
-        "mu_star_below_bound",
-        "zeroth_order_alpha_independent",
-        "fig4_regimes",
-        "fig5_airy_agreement",
-        "fig5_rinf_better_than_rLF",
-        "fig6_no_interior_max_eps01",
-        "eps23_exponent",
-    ):
-        assert needed in ids
+@pytest.fixture(scope="module")
+def model_files(tmp_path_factory):
+    """The wing's reduced model and a minimal analytic dataset (alpha, mu*)."""
+    from nes_repro.model.wing import wing_nes, wing_primary
+    from nes_repro.pipeline.analytics import reduction_dataset
+    from nes_repro.theory.reduction import reduce_system
+    from nes_repro.theory.zeroth_order import mu_star
+
+    tmp = tmp_path_factory.mktemp("model")
+    red = reduce_system(wing_primary(), wing_nes(0.005, 0.25))
+    write_dataset(reduction_dataset(red), tmp / "m.nc")
+    lim = xr.Dataset({"mu_star": ((), mu_star(red.a, red.b))}, attrs={"alpha": 5.0 / red.omega**2})
+    write_dataset(lim, tmp / "l.nc")
+    return {"model": str(tmp / "m.nc"), "limits": str(tmp / "l.nc")}
 
 
-def test_registry_rejects_bad_entries(tmp_path):
-    p = tmp_path / "c.yaml"
-    p.write_text(
-        "claims:\n  - id: nope\n    source: x\n    statement: x\n    measure: x\n"
-        "    criterion: x\n    why: x\n    expected_verdict: reproduced\n"
-    )
-    with pytest.raises(ParameterError, match="measuring function"):
-        report.load_registry(p)
-    p.write_text("claims:\n  - id: hopf_point\n")
-    with pytest.raises(ParameterError, match="lacks"):
-        report.load_registry(p)
-
-
-def _sweep(path, system, eps, mu, rho):
+def _sweep(path, system, eps, mu, rho, lo=None, hi=None):
+    rho = np.asarray(rho, float)
     ds = xr.Dataset(
-        {"rho_limit": ("mu", np.asarray(rho, float))},
+        {
+            "rho_limit": ("mu", rho),
+            "rho_lo": ("mu", rho if lo is None else np.asarray(lo, float)),
+            "rho_hi": ("mu", rho * 1.0005 if hi is None else np.asarray(hi, float)),
+        },
         coords={"mu": np.asarray(mu, float)},
         attrs={"system": system, "eps": eps},
     )
@@ -55,15 +44,40 @@ def _sweep(path, system, eps, mu, rho):
     return str(path)
 
 
+def test_closer_to_full_is_judged_at_every_mu_with_the_bands(model_files, tmp_path):
+    mu = np.array([0.1, 0.2, 0.3, 0.4])
+    d0 = registry.ClaimInputs(dict(model_files))
+    pred = d0.predictions(0.005, mu)["solved"]
+    full = pred - np.array([0.01, 0.01, 0.10, 0.03])
+    slow = pred + np.array([0.05, 0.05, 0.02, 0.03])
+    full_hi = full + np.array([0.001, 0.001, 0.001, 0.002])  # mu = 0.4: the bands overlap -> undecided
+    sweeps = [
+        _sweep(tmp_path / "f.nc", "full", 0.005, mu, full, hi=full_hi),
+        _sweep(tmp_path / "s.nc", "slow", 0.005, mu, slow),
+    ]
+    d = registry.ClaimInputs(dict(model_files) | {"sweeps": sweeps})
+    pts, _ = measures_fig6.fig6_closer_to_full_eps0005(d)
+    assert [p.status for p in pts] == ["holds", "holds", "fails", "undecided"]
+    assert report.verdict_of(pts) == "partly"
+    assert "fails at mu = 0.3" in report.summary_line(pts)
+    # the same sweeps have no eps = 0.02 pair: a measuring error, not a silent pass
+    with pytest.raises(KeyError):
+        measures_fig6.fig6_closer_to_full_eps002(d)
+
+
 def test_full_below_slow_measure_can_fail(tmp_path):
     mu = [0.1, 0.2, 0.3]
     slow = _sweep(tmp_path / "s.nc", "slow", 0.005, mu, [1.0, 2.0, 2.5])
     lower = _sweep(tmp_path / "f1.nc", "full", 0.005, mu, [0.97, 1.9, 2.4])
     higher = _sweep(tmp_path / "f2.nc", "full", 0.005, mu, [1.1, 2.2, 2.7])
-    ok = measures.fig6_full_below_slow(registry.ClaimInputs({"sweeps": [slow, lower]}))
-    bad = measures.fig6_full_below_slow(registry.ClaimInputs({"sweeps": [slow, higher]}))
-    assert ok[1] == "reproduced"
-    assert bad[1] == "not_reproduced"
+    ok, _ = measures_fig6.fig6_full_below_slow(registry.ClaimInputs({"sweeps": [slow, lower]}))
+    bad, _ = measures_fig6.fig6_full_below_slow(registry.ClaimInputs({"sweeps": [slow, higher]}))
+    assert report.verdict_of(ok) == "reproduced"
+    assert report.verdict_of(bad) == "not_reproduced"
+    # a gap inside the bands is undecided, not a pass
+    touching = _sweep(tmp_path / "f3.nc", "full", 0.005, mu, [0.999, 1.9, 2.4], hi=[1.002, 1.91, 2.41])
+    pts, _ = measures_fig6.fig6_full_below_slow(registry.ClaimInputs({"sweeps": [slow, touching]}))
+    assert [p.status for p in pts] == ["undecided", "holds", "holds"]
 
 
 def test_fig4_measure_detects_wrong_regime(tmp_path):
@@ -75,60 +89,82 @@ def test_fig4_measure_detects_wrong_regime(tmp_path):
         write_dataset(ds, p)
         return registry.ClaimInputs({"fig04": str(p)})
 
-    good = make(["complete_suppression", "periodic", "smr", "no_mitigation"])
-    assert measures.fig4_regimes(good)[1] == "reproduced"
-    part = make(["complete_suppression", "smr", "smr", "no_mitigation"])
-    assert measures.fig4_regimes(part)[1] == "partly"
+    good, _ = measures_figs.fig4_regimes(make(["complete_suppression", "periodic", "smr", "no_mitigation"]))
+    assert report.verdict_of(good) == "reproduced"
+    part, _ = measures_figs.fig4_regimes(make(["complete_suppression", "smr", "smr", "no_mitigation"]))
+    assert report.verdict_of(part) == "partly" and part[1].status == "fails"
 
 
-def test_report_and_check(tmp_path):
-    results = [
-        {
-            "id": "a",
-            "source": "s",
-            "statement": "x",
-            "measure": "m",
-            "measured": {"v": 1},
-            "criterion": "c",
-            "why": "w",
-            "verdict": "reproduced",
-            "expected_verdict": "reproduced",
-            "figure": None,
-        },
-        {
-            "id": "b",
-            "source": "s",
-            "statement": "y",
-            "measure": "m",
-            "measured": {"v": 2},
-            "criterion": "c",
-            "why": "w",
-            "verdict": "partly",
-            "expected_verdict": "reproduced",
-            "figure": "figures/x.pdf",
-        },
-    ]
-    report.write_report(results, tmp_path / "c.json", tmp_path / "R.md")
-    assert json.loads((tmp_path / "c.json").read_text())[1]["verdict"] == "partly"
-    md = (tmp_path / "R.md").read_text()
-    assert "1 of 2 verdicts" in md and "docs/errata.md" in md
-    bad = report.check_verdicts(tmp_path / "c.json")
-    assert len(bad) == 1 and bad[0].startswith("b:")
-
-
-def test_analytic_claims_on_the_model(tmp_path):
-    from nes_repro.model.wing import wing_nes, wing_primary
-    from nes_repro.pipeline.analytics import reduction_dataset
-    from nes_repro.theory.reduction import reduce_system
-
-    red = reduce_system(wing_primary(), wing_nes(0.005, 0.25))
-    p = tmp_path / "m.nc"
-    write_dataset(reduction_dataset(red), p)
-    d = registry.ClaimInputs({"model": str(p)})
+def test_analytic_claims_on_the_model(model_files):
+    d = registry.ClaimInputs(dict(model_files))
     for f in (
         measures.hopf_point,
         measures.fold_jacobian_eigenvalues,
         measures.airy_zeros_claim,
         measures.zeroth_order_alpha_independent,
+        measures.folds_eq_rNrm,
+        measures.projections_eq_N2,
+        measures.rho_S_existence,
+        measures.rho10_closed_form,
+        measures.mu_star_below_bound,
     ):
-        assert f(d)[1] == "reproduced"
+        pts, _ = f(d)
+        assert report.verdict_of(pts) == "reproduced", f.__name__
+
+
+def _registry(tmp_path, expected="reproduced", quick=None):
+    extra = f"    expected_verdict_quick: {quick}\n" if quick else ""
+    p = tmp_path / "c.yaml"
+    p.write_text(
+        "verdict_rule: &rule the rule\nclaims:\n"
+        "  - id: airy_zeros\n    section: '4.2'\n    labels: eq:0Aip\n    tex_line: 742\n"
+        "    statement: s\n    measure: m\n    evidence: []\n    criterion: c\n    band: b\n"
+        f"    why: w\n    verdict_rule: *rule\n    expected_verdict: {expected}\n{extra}"
+        "unchecked:\n  - {section: '3.1', tex_line: 413, statement: x, reason: why not}\n"
+    )
+    return report.load_registry(p)
+
+
+def test_report_json_and_the_ci_guard(tmp_path, capsys):
+    res = report.evaluate_claims(_registry(tmp_path), registry.ClaimInputs({}))
+    report.write_report(res, tmp_path / "c.json", tmp_path / "R.md")
+    doc = json.loads((tmp_path / "c.json").read_text())
+    c = doc["claims"][0]
+    assert c["verdict"] == "reproduced" and len(c["points"]) == 2 and c["points"][0]["status"] == "holds"
+    assert c["closest"]["margin"] > 0 and doc["unchecked"][0]["reason"] == "why not"
+    md = (tmp_path / "R.md").read_text()
+    assert "1 of 1 verdicts match" in md and "| point | value | band |" in md and "why not" in md
+    assert main(["check-claims", str(tmp_path / "c.json")]) == 0
+    # a verdict that differs from the recorded one makes the guard fail
+    res = report.evaluate_claims(_registry(tmp_path, expected="partly"), registry.ClaimInputs({}))
+    report.write_report(res, tmp_path / "c.json", tmp_path / "R.md")
+    assert main(["check-claims", str(tmp_path / "c.json")]) == 1
+    assert "claim mismatch: airy_zeros" in capsys.readouterr().err
+
+
+def test_quick_profile_expectation_and_measuring_errors(tmp_path):
+    reg = _registry(tmp_path, expected="partly", quick="reproduced")
+    assert (
+        report.evaluate_claims(reg, registry.ClaimInputs({}), "quick")["claims"][0]["expected_verdict"]
+        == "reproduced"
+    )
+    assert (
+        report.evaluate_claims(reg, registry.ClaimInputs({}), "full")["claims"][0]["expected_verdict"]
+        == "partly"
+    )
+    with pytest.raises(ParameterError, match="profile"):
+        report.evaluate_claims(reg, registry.ClaimInputs({}), "medium")
+    # a claim whose inputs are missing is not_reproduced, with the error recorded
+    full = report.load_registry(
+        registry.__file__.replace("src/nes_repro/claims/registry.py", "config/claims.yaml")
+    )
+    one = {**full, "claims": [c for c in full["claims"] if c["id"] == "hopf_point"]}
+    r = report.evaluate_claims(one, registry.ClaimInputs({}))["claims"][0]
+    assert r["verdict"] == "not_reproduced" and "KeyError" in r["summary"]
+
+
+def test_check_claims_rejects_a_foreign_file(tmp_path):
+    p = tmp_path / "x.json"
+    p.write_text("[]")
+    with pytest.raises(ParameterError, match="not a claims file"):
+        report.check_verdicts(p)

@@ -14,7 +14,7 @@ import math
 import numpy as np
 from scipy.optimize import brentq
 
-from nes_repro.claims.pointwise import categorical, test
+from nes_repro.claims.pointwise import categorical, judge
 from nes_repro.claims.registry import ClaimInputs
 from nes_repro.theory.centre_manifold import (
     airy_zeros,
@@ -51,7 +51,7 @@ def _r(x: float) -> float:
 
 def hopf_point(d: ClaimInputs):
     th = float(d["model"].sigma_hopf)
-    return [test({"system": "wing"}, abs(th - 0.933), below=5e-4, name="|Theta_Hopf - 0.933|")], {
+    return [judge({"system": "wing"}, abs(th - 0.933), below=5e-4, name="|Theta_Hopf - 0.933|")], {
         "theta_hopf": th
     }
 
@@ -63,7 +63,7 @@ def hopf_transversal(d: ClaimInputs):
     for th, lr in zip(m.theta.values, m.lambda1_re.values):
         if abs(th - th0) <= 0.1 and abs(th - th0) > 1e-9:
             q = math.copysign(1.0, th - th0) * lr
-            pts.append(test({"theta": _r(th)}, q, above=0.0, name="sign(Theta - Theta_Hopf) Re lambda_1"))
+            pts.append(judge({"theta": _r(th)}, q, above=0.0, name="sign(Theta - Theta_Hopf) Re lambda_1"))
     return pts, {"theta_hopf": th0}
 
 
@@ -73,21 +73,21 @@ def fold_jacobian_eigenvalues(d: ClaimInputs):
     for m in np.linspace(0.01, MU_MAX * (1 - 1e-3), 25):
         ev = np.sort(np.linalg.eigvals(fold_jacobian(m, alpha)).real)
         dev = max(abs(ev[0] + m), abs(ev[1]))
-        pts.append(test({"mu": _r(m)}, dev, below=1e-10, name="max |lambda - {0, -mu}|"))
+        pts.append(judge({"mu": _r(m)}, dev, below=1e-10, name="max |lambda - {0, -mu}|"))
     return pts, {"alpha": alpha}
 
 
 def airy_zeros_claim(d: ClaimInputs):
     zp, z = airy_zeros()
     return [
-        test(
+        judge(
             {"zero": "Ai'"},
             abs(zp - 1.01879),
             below=1e-5,
             name="|computed - 1.01879|",
             detail={"computed": zp},
         ),
-        test(
+        judge(
             {"zero": "Ai"}, abs(z - 2.33810), below=1e-5, name="|computed - 2.33810|", detail={"computed": z}
         ),
     ], {}
@@ -123,7 +123,7 @@ def folds_eq_rNrm(d: ClaimInputs):
             )
             det = {"n_extrema": len(ext), "max_then_min": ok}
             pts.append(
-                test({"alpha": _r(alpha), "mu": _r(m)}, dev, below=1e-9, name="rel. deviation", detail=det)
+                judge({"alpha": _r(alpha), "mu": _r(m)}, dev, below=1e-9, name="rel. deviation", detail=det)
             )
     return pts, {}
 
@@ -134,7 +134,7 @@ def no_extrema_beyond_bound(d: ClaimInputs):
     for m in (MU_MAX * 1.001, 0.6, 0.7, 0.8, 1.0, 1.5):
         grid = np.linspace(1e-6, 2.0 / math.sqrt(alpha), 4001)
         q = float(np.min(critical_manifold_derivative(grid, m, alpha)))
-        pts.append(test({"mu": _r(m)}, q, above=0.0, name="min_s d_sH"))
+        pts.append(judge({"mu": _r(m)}, q, above=0.0, name="min_s d_sH"))
     return pts, {"alpha": alpha}
 
 
@@ -176,7 +176,7 @@ def projections_eq_N2(d: ClaimInputs):
         order = fp["s_D"] < fp["s_LF"] < fp["s_RF"] < fp["s_U"]
         dev = max(abs(hu - fp["r_LF"]), abs(hd - fp["r_RF"])) / fp["r_LF"]
         pts.append(
-            test(
+            judge(
                 {"mu": _r(m)},
                 dev if order else math.nan,
                 below=1e-10,
@@ -208,7 +208,7 @@ def fixed_points_closed_form(d: ClaimInputs):
             dev = max(abs(x - y) / y for x, y in zip(num, closed)) if ok else math.nan
             det = {"numeric": num, "closed_form": closed}
             pts.append(
-                test({"mu": _r(m), "rho": _r(rho)}, dev, below=1e-9, name="rel. deviation", detail=det)
+                judge({"mu": _r(m), "rho": _r(rho)}, dev, below=1e-9, name="rel. deviation", detail=det)
             )
     return pts, {}
 
@@ -233,7 +233,7 @@ def rho10_closed_form(d: ClaimInputs):
     for m in np.linspace(0.05, 0.95 * ms, 10):
         num = rho0_U_numeric(a, b, m, d.alpha())
         dev = abs(rho0_U(a, b, m) - num) / abs(num)
-        pts.append(test({"mu": _r(m)}, dev, below=1e-8, name="rel. deviation", detail={"numeric": num}))
+        pts.append(judge({"mu": _r(m)}, dev, below=1e-8, name="rel. deviation", detail={"numeric": num}))
     return pts, {"mu_star": ms}
 
 
@@ -242,8 +242,8 @@ def mu_star_below_bound(d: ClaimInputs):
     ms = float(d["limits"].mu_star)
     res = abs(rho0_U(a, b, ms) - rho_S(a, b, ms)) if math.isfinite(ms) else math.nan
     return [
-        test({"quantity": "mu*"}, ms, above=0.0, below=MU_MAX, name="mu*"),
-        test({"quantity": "residual"}, res, below=1e-6, name="|rho^U_0 - rho^S| at mu*"),
+        judge({"quantity": "mu*"}, ms, above=0.0, below=MU_MAX, name="mu*"),
+        judge({"quantity": "residual"}, res, below=1e-6, name="|rho^U_0 - rho^S| at mu*"),
     ], {"bound": MU_MAX}
 
 
@@ -253,7 +253,7 @@ def zeroth_order_alpha_independent(d: ClaimInputs):
     for m in np.linspace(0.05, 0.45, 5):
         vals = [rho0_U_numeric(a, b, m, al) for al in (1.0, 7.27, 40.0)]
         spread = (max(vals) - min(vals)) / abs(np.mean(vals))
-        pts.append(test({"mu": _r(m)}, spread, below=1e-9, name="relative spread over alpha"))
+        pts.append(judge({"mu": _r(m)}, spread, below=1e-9, name="relative spread over alpha"))
     return pts, {"alpha": [1.0, 7.27, 40.0]}
 
 
@@ -262,8 +262,8 @@ def muopt0_closed_form(d: ClaimInputs):
     closed, num = mu0_opt(a, b), mu0_opt_numeric(a, b)
     ms = float(d["limits"].mu_star)
     return [
-        test({"quantity": "mu0_opt"}, abs(closed - num), below=1e-6, name="|eq:muopt0 - argmax rho^U_0|"),
-        test({"quantity": "mu0_opt < mu*"}, ms - closed, above=0.0, name="mu* - mu0_opt"),
+        judge({"quantity": "mu0_opt"}, abs(closed - num), below=1e-6, name="|eq:muopt0 - argmax rho^U_0|"),
+        judge({"quantity": "mu0_opt < mu*"}, ms - closed, above=0.0, name="mu* - mu0_opt"),
     ], {"closed_form": closed, "numeric": num, "mu_star": ms}
 
 
@@ -280,7 +280,7 @@ def aa_closed_form(d: ClaimInputs):
         err = float(np.max(np.abs(rich - n2) / np.abs(rich)))
         det = {"a1_a2_printed": pr.tolist(), "a1_a2_numeric": rich.tolist()}
         pts.append(
-            test(
+            judge(
                 {"mu": _r(m)},
                 dev,
                 max(dev - err, 0.0),
@@ -309,7 +309,7 @@ def rho_eps_eps23(d: ClaimInputs):
         dev = np.array([abs(rho_eps_U(a, b, m, alpha, e) - r0) for e in eps])
         p = float(np.polyfit(np.log(eps), np.log(dev), 1)[0])
         pts.append(
-            test({"mu": _r(m)}, abs(p - 2 / 3), below=0.05, name="|exponent - 2/3|", detail={"exponent": p})
+            judge({"mu": _r(m)}, abs(p - 2 / 3), below=0.05, name="|exponent - 2/3|", detail={"exponent": p})
         )
     return pts, {"eps": eps.tolist()}
 
@@ -322,7 +322,7 @@ def mitlimEps_first_order(d: ClaimInputs):
         r0 = rho0_U(a, b, m)
         sol, asy = rho_eps_U(a, b, m, alpha, 1e-6), rho_eps_U_asymptotic(a, b, m, alpha, 1e-6)
         q = abs(asy - sol) / abs(sol - r0)
-        pts.append(test({"mu": _r(m)}, q, below=0.05, name="|asym - solved| / |solved - rho^U_0|"))
+        pts.append(judge({"mu": _r(m)}, q, below=0.05, name="|asym - solved| / |solved - rho^U_0|"))
     return pts, {"eps": 1e-6}
 
 
@@ -349,7 +349,7 @@ def complete_suppression_negligible(d: ClaimInputs):
             rt = _rho_trivial(a, b, m, eps, lim[i])
             det = {"rho_trivial_unstable": rt, "limit": lim[i]}
             pts.append(
-                test(
+                judge(
                     {"eps": eps, "mu": _r(m)},
                     rt / lim[i],
                     rt / hi[i],

@@ -12,7 +12,7 @@ import itertools
 
 import numpy as np
 
-from nes_repro.claims.pointwise import Point, distance_band, test
+from nes_repro.claims.pointwise import Point, distance_band, judge
 from nes_repro.claims.registry import ClaimInputs
 
 __all__ = ["MEASURES_FIG6"]
@@ -44,7 +44,7 @@ def _rel_error_points(d: ClaimInputs, eps: float, which: str, **thr) -> list[Poi
         for i, m in enumerate(mu):
             q, qlo, qhi = _rel_err(pred[i], lim[i], lo[i], hi[i])
             det = {"prediction": pred[i], "limit": lim[i], "band": [lo[i], hi[i]]}
-            pts.append(test(_w(system=system, mu=m), q, qlo, qhi, name="rel. error", detail=det, **thr))
+            pts.append(judge(_w(system=system, mu=m), q, qlo, qhi, name="rel. error", detail=det, **thr))
     return pts
 
 
@@ -74,7 +74,7 @@ def _closer_to_full(d: ClaimInputs, eps: float):
             "d_slow": ds,
         }
         pts.append(
-            test(
+            judge(
                 _w(mu=m), df - ds, dfmin - dsmax, dfmax - dsmin, below=0.0, name="d_full - d_slow", detail=det
             )
         )
@@ -109,7 +109,7 @@ def fig6_full_below_slow(d: ClaimInputs):
         for i, m in enumerate(mu):
             det = {"full": [flo[i], fhi[i]], "slow": [slo[i], shi[i]]}
             pts.append(
-                test(
+                judge(
                     _w(eps=eps, mu=m),
                     lf[i] - ls[i],
                     flo[i] - shi[i],
@@ -130,7 +130,7 @@ def fig6_full_slightly_below_slow(d: ClaimInputs):
             lo, hi = _corners(lambda f, s: (s - f) / s, (flo[i], fhi[i]), (slo[i], shi[i]))
             det = {"full": [flo[i], fhi[i]], "slow": [slo[i], shi[i]]}
             q = (ls[i] - lf[i]) / ls[i]
-            pts.append(test(_w(eps=eps, mu=m), q, lo, hi, below=0.15, name="(slow - full)/slow", detail=det))
+            pts.append(judge(_w(eps=eps, mu=m), q, lo, hi, below=0.15, name="(slow - full)/slow", detail=det))
     return pts, {}
 
 
@@ -142,7 +142,7 @@ def fig6_below_slow_as_eps_grows(d: ClaimInputs):
         for i, m in enumerate(mu):
             det = {"prediction": pred[i], "slow": [slo[i], shi[i]]}
             pts.append(
-                test(
+                judge(
                     _w(eps=eps, mu=m),
                     pred[i] - ls[i],
                     pred[i] - shi[i],
@@ -169,7 +169,7 @@ def _error_growth(d: ClaimInputs, steps, systems=("slow",)):
             det = {f"rel_err_eps{e1:g}": a[0], f"rel_err_eps{e2:g}": b[0]}
             w = _w(system=system, eps=f"{e1:g}->{e2:g}", mu=m)
             pts.append(
-                test(w, b[0] - a[0], b[1] - a[2], b[2] - a[1], above=0.0, name="error growth", detail=det)
+                judge(w, b[0] - a[0], b[1] - a[2], b[2] - a[1], above=0.0, name="error growth", detail=det)
             )
     return pts
 
@@ -200,7 +200,7 @@ def fig6_closer_to_full_as_eps_grows(d: ClaimInputs):
             (t1, lo1, hi1), (t2, lo2, hi2) = ts[0][i], ts[1][i]
             det = {f"t_eps{e1:g}": t1, f"t_eps{e2:g}": t2}
             pts.append(
-                test(
+                judge(
                     _w(eps=f"{e1:g}->{e2:g}", mu=m),
                     t2 - t1,
                     lo2 - hi1,
@@ -224,7 +224,7 @@ def fig6_eps01_qualitative(d: ClaimInputs):
             qa, qb = sgn * (lo[i + 1] - hi[i]), sgn * (hi[i + 1] - lo[i])
             det = {"pred_slope_sign": sgn, "sim": [lim[i], lim[i + 1]]}
             w = _w(system=system, mu=f"{mu[i]:.4f}->{mu[i + 1]:.4f}")
-            pts.append(test(w, q, qa, qb, above=0.0, name="sign(d pred) * d sim", detail=det))
+            pts.append(judge(w, q, qa, qb, above=0.0, name="sign(d pred) * d sim", detail=det))
     return pts, {}
 
 
@@ -239,7 +239,7 @@ def _analytic(d: ClaimInputs, eps: float):
 def fig6_no_interior_max_eps01(d: ClaimInputs):
     mu, y, _ = _analytic(d, 0.1)
     pts = [
-        test(_w(mu=f"{mu[i]:.4f}->{mu[i + 1]:.4f}"), y[i + 1] - y[i], above=0.0, name="d rho^U_eps")
+        judge(_w(mu=f"{mu[i]:.4f}->{mu[i + 1]:.4f}"), y[i + 1] - y[i], above=0.0, name="d rho^U_eps")
         for i in range(mu.size - 1)
     ]
     return pts, {"argmax_mu": float(mu[int(np.nanargmax(y))]), "mu_max_grid": float(mu[-1])}
@@ -252,7 +252,7 @@ def fig6_interior_max_smaller_eps(d: ClaimInputs):
         k = int(np.nanargmax(y))
         # a local maximum inside the grid: both ends lower than the maximum
         q = float(min(y[k] - y[0], y[k] - y[-1]))
-        pts.append(test(_w(eps=eps), q, above=0.0, name="max - max(ends)", detail={"argmax_mu": mu[k]}))
+        pts.append(judge(_w(eps=eps), q, above=0.0, name="max - max(ends)", detail={"argmax_mu": mu[k]}))
     return pts, {}
 
 
@@ -262,7 +262,7 @@ def fig6_asymptotic_deteriorates(d: ClaimInputs):
         mu, sol, asy = _analytic(d, eps)
         sel = mu <= 0.45  # clear of mu* (series divergent) and of the fold merger (K^inf diverges)
         for m, s_, a_ in zip(mu[sel], sol[sel], asy[sel]):
-            pts.append(test(_w(eps=eps, mu=m), abs(a_ - s_) / abs(s_), name="|asym - solved|/solved", **thr))
+            pts.append(judge(_w(eps=eps, mu=m), abs(a_ - s_) / abs(s_), name="|asym - solved|/solved", **thr))
     return pts, {}
 
 
@@ -274,7 +274,7 @@ def fig6_limit_is_rho_eps_U(d: ClaimInputs):
         j = int(np.nanargmin(gap))
         det = {"closest_mu": lim.mu.values[j]}
         pts.append(
-            test(
+            judge(
                 _w(eps=float(eps)),
                 float(np.nanmin(gap)),
                 above=1e-8,

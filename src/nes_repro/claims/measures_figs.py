@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from nes_repro.claims.pointwise import categorical, test
+from nes_repro.claims.pointwise import categorical, judge
 from nes_repro.claims.registry import ClaimInputs
 from nes_repro.theory.centre_manifold import airy_zeros
 from nes_repro.theory.scaling_law import airy_law_qa
@@ -46,7 +46,7 @@ def fig2_numerical_matches_airy(d: ClaimInputs):
     pts = []
     for i, qs in zip(idx, law):
         err = abs(q[i] - qs) / max(abs(qs), eh ** (1 / 3))
-        pts.append(test({"v": _r(v[i])}, err, below=1e-3, name="|q - q*| / max(|q*|, eps_hat^(1/3))"))
+        pts.append(judge({"v": _r(v[i])}, err, below=1e-3, name="|q - q*| / max(|q*|, eps_hat^(1/3))"))
     return pts, {"v_range": [lo, hi], "dt": float(nf.dt)}
 
 
@@ -66,7 +66,7 @@ def fig2_first_zero(d: ClaimInputs):
     band = dv**2 * curv / (8 * abs(slope)) / want
     err = abs(vc - want) / want
     det = {"v_cross": vc, "paper": want, "sample_dv": dv}
-    pt = test(
+    pt = judge(
         {"quantity": "zero of q"},
         err,
         max(err - band, 0),
@@ -88,7 +88,7 @@ def fig2_singularity(d: ClaimInputs):
     q = (want - float(v[-1])) / want if escaped else math.nan
     q_hi = (want - float(v[-2])) / want
     det = {"v_escape": float(v[-1]), "paper": want, "status": int(nf.status)}
-    pt = test(
+    pt = judge(
         {"quantity": "escape"},
         q,
         q,
@@ -133,7 +133,7 @@ def fig5_relaxation_oscillations(d: ClaimInputs):
     pts = [
         categorical({"jump": i + 1}, k == "left_to_right", "left -> right jump") for i, k in enumerate(kinds)
     ]
-    pts.append(test({"quantity": "number of jumps"}, float(len(kinds)), above=2.5, name="n jumps"))
+    pts.append(judge({"quantity": "number of jumps"}, float(len(kinds)), above=2.5, name="n jumps"))
     return pts, {"tau_end": float(ds.tau.values[-1])}
 
 
@@ -150,7 +150,7 @@ def fig5_airy_agreement(d: ClaimInputs):
     s_traj = np.interp(grid, r, s)
     s_law = np.interp(grid, law.r.values, law.s_star.values)
     pts = [
-        test({"r": _r(g)}, abs(a - b) / sLF, below=0.05, name="|s - s*| / s^LF")
+        judge({"r": _r(g)}, abs(a - b) / sLF, below=0.05, name="|s - s*| / s^LF")
         for g, a, b in zip(grid, s_traj, s_law)
     ]
     return pts, {"r_range": [rLF - 0.03, r0], "n_points": int(grid.size)}
@@ -163,7 +163,7 @@ def fig5_rinf_better_than_rLF(d: ClaimInputs):
     for i, rl in enumerate(np.atleast_1d(tr.r_land.values)):
         det = {"r_land": rl, "r_inf": rinf, "r_LF": rLF}
         pts.append(
-            test(
+            judge(
                 {"jump": i + 1},
                 abs(rl - rinf) - abs(rl - rLF),
                 below=0.0,
@@ -193,7 +193,9 @@ def landing_after_rinf(d: ClaimInputs):
     for where, rl, ri, rlf in _landings(d):
         det = {"r_land": rl, "r_inf": ri}
         pts.append(
-            test(where, (rl - ri) / (ri - rlf), above=0.0, name="(r_land - r^inf)/(r^inf - r^LF)", detail=det)
+            judge(
+                where, (rl - ri) / (ri - rlf), above=0.0, name="(r_land - r^inf)/(r^inf - r^LF)", detail=det
+            )
         )
     return pts, {}
 
@@ -205,7 +207,7 @@ def r0_crossing(d: ClaimInputs):
     for e, rj, r0 in zip(js.eps.values, js.r_jump.values, js.r0_pred.values):
         det = {"r_cross": rj, "r0": r0}
         pts.append(
-            test(
+            judge(
                 {"eps": float(e)},
                 abs(rj - r0) / (r0 - rlf),
                 below=0.05,
@@ -220,7 +222,7 @@ def eps23_exponent(d: ClaimInputs):
     js = d["jump_scaling"]
     p, se = _fit(js.eps.values, js.r_jump.values - float(js.r_LF))
     det = {"exponent": p, "stderr": se, "attr_exponent_jump": float(js.attrs["exponent_jump"])}
-    pt = test(
+    pt = judge(
         {"quantity": "exponent"},
         abs(p - 2 / 3),
         max(abs(p - 2 / 3) - 2 * se, 0),
@@ -240,7 +242,7 @@ def fig7_hopf_origin(d: ClaimInputs):
     th0 = float(tr.attrs["sigma_hopf"])
     k = int(np.argmin(np.abs(tr.rho.values)))
     return [
-        test(
+        judge(
             {"eps": float(e)},
             abs(float(tr.sigma.values[i, k]) - th0),
             below=1e-9,
@@ -253,7 +255,7 @@ def fig7_hopf_origin(d: ClaimInputs):
 def fig7_monotone(d: ClaimInputs):
     tr = d["theta_rho"]
     pts = [
-        test({"eps": float(e)}, float(np.min(np.diff(tr.sigma.values[i]))), above=0.0, name="min d Theta")
+        judge({"eps": float(e)}, float(np.min(np.diff(tr.sigma.values[i]))), above=0.0, name="min d Theta")
         for i, e in enumerate(tr.eps.values)
     ]
     return pts, {"rho_max": float(tr.rho.values[-1])}
@@ -263,7 +265,7 @@ def fig7_eps_order(d: ClaimInputs):
     tr = d["theta_rho"]
     sig = tr.sigma.values  # (eps ascending, rho)
     pts = [
-        test({"rho": _r(r)}, float(np.min(np.diff(sig[:, j]))), above=0.0, name="min over eps of d Theta")
+        judge({"rho": _r(r)}, float(np.min(np.diff(sig[:, j]))), above=0.0, name="min over eps of d Theta")
         for j, r in enumerate(tr.rho.values)
         if r > 0
     ]
@@ -278,14 +280,16 @@ def fig8_asymptotic_qualitative(d: ClaimInputs):
     sel = od.eps.values <= 0.04
     eps, num, asy = od.eps.values[sel], od.mu_eps_opt.values[sel], od.mu_eps_opt_asym.values[sel]
     pts = [
-        test({"eps": _r(e), "test": "close"}, abs(a - n), below=0.05, name="|asym - numeric|")
+        judge({"test": "close", "eps": _r(e)}, abs(a - n), below=0.05, name="|asym - numeric|")
         for e, n, a in zip(eps, num, asy)
     ]
     for i in range(eps.size - 1):
         w = f"{eps[i]:.4g}->{eps[i + 1]:.4g}"
-        pts.append(test({"eps": w, "test": "numeric grows"}, num[i + 1] - num[i], above=0.0, name="d mu_opt"))
         pts.append(
-            test({"eps": w, "test": "asym grows"}, asy[i + 1] - asy[i], above=0.0, name="d mu_opt_asym")
+            judge({"test": "numeric grows", "eps": w}, num[i + 1] - num[i], above=0.0, name="d mu_opt")
+        )
+        pts.append(
+            judge({"test": "asym grows", "eps": w}, asy[i + 1] - asy[i], above=0.0, name="d mu_opt_asym")
         )
     return pts, {"mu0_opt": float(od.mu0_opt)}
 
@@ -295,8 +299,8 @@ def fig8_numeric_to_bound(d: ClaimInputs):
     sel = od.eps.values >= 0.06
     eps, num, asy = od.eps.values[sel], od.mu_eps_opt.values[sel], od.mu_eps_opt_asym.values[sel]
     pts = [
-        test(
-            {"eps": _r(e), "test": "numeric at 1/sqrt 3"},
+        judge(
+            {"test": "numeric at 1/sqrt 3", "eps": _r(e)},
             abs(n - MU_MAX),
             below=2e-3,
             name="|mu_opt - 1/sqrt 3|",
@@ -306,11 +310,11 @@ def fig8_numeric_to_bound(d: ClaimInputs):
     for i in range(eps.size - 1):
         w = f"{eps[i]:.4g}->{eps[i + 1]:.4g}"
         pts.append(
-            test({"eps": w, "test": "asym grows"}, asy[i + 1] - asy[i], above=0.0, name="d mu_opt_asym")
+            judge({"test": "asym grows", "eps": w}, asy[i + 1] - asy[i], above=0.0, name="d mu_opt_asym")
         )
     pts.append(
-        test(
-            {"eps": _r(eps[-1]), "test": "asym beyond 1/sqrt 3"},
+        judge(
+            {"test": "asym beyond 1/sqrt 3", "eps": _r(eps[-1])},
             asy[-1] - MU_MAX,
             above=0.0,
             name="mu_opt_asym - 1/sqrt 3",
@@ -325,7 +329,7 @@ def fig8_eps23(d: ClaimInputs):
     p, se = _fit(od.eps.values[sel], od.mu_eps_opt.values[sel] - float(od.mu0_opt))
     q = abs(p - 2 / 3)
     return [
-        test(
+        judge(
             {"quantity": "exponent"},
             q,
             max(q - 2 * se, 0),

@@ -23,7 +23,7 @@ from typing import Any
 
 __all__ = [
     "Point",
-    "test",
+    "judge",
     "categorical",
     "distance_band",
     "verdict_of",
@@ -80,7 +80,7 @@ def _fmt(x: float) -> str:
     return f"{x:.4g}"
 
 
-def test(
+def judge(
     where: dict,
     value: float,
     lo: float | None = None,

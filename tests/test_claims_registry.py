@@ -1,0 +1,107 @@
+import re
+from pathlib import Path
+
+import pytest
+
+from nes_repro.claims import report
+from nes_repro.model.errors import ParameterError
+
+ROOT = Path(__file__).resolve().parents[1]
+TEX = Path("/work/shared/paper/bergeot-2021-nes-scaling-law.tex")
+
+
+@pytest.fixture(scope="module")
+def reg():
+    return report.load_registry(ROOT / "config/claims.yaml")
+
+
+def test_registry_is_complete_and_valid(reg):
+    ids = [c["id"] for c in reg["claims"]]
+    assert set(ids) == set(report.MEASURES)
+    assert len(ids) >= 22
+    # one verdict rule, written next to every claim
+    assert all(c["verdict_rule"] == reg["verdict_rule"] for c in reg["claims"])
+    assert "every decided point" in reg["verdict_rule"] and "strict majority" in reg["verdict_rule"]
+    # per-eps judgement: the sentence naming eps = 0.005 and 0.02 is two claims
+    assert {"fig6_closer_to_full_eps0005", "fig6_closer_to_full_eps002"} <= set(ids)
+    assert reg["unchecked"], "statements that cannot be checked are listed with a reason"
+
+
+def test_changed_verdicts_say_why(reg):
+    # every expectation other than 'reproduced' carries its evidence in a note, and the
+    # verdicts changed by the pointwise criterion of issue 11 say so
+    for c in reg["claims"]:
+        if c["expected_verdict"] != "reproduced":
+            assert c.get("note"), c["id"]
+    for cid in (
+        "fig6_zeroth_order_inaccurate",
+        "fig6_asymptotic_deteriorates",
+        "fig6_closer_to_full_eps0005",
+    ):
+        note = next(c["note"] for c in reg["claims"] if c["id"] == cid)
+        assert "issue 11" in note
+
+
+def _sections(lines: list[str]) -> list[tuple[int, str]]:
+    """(first line, number) of every numbered section and subsection of the LaTeX."""
+    out, sec, sub = [], 0, 0
+    for i, line in enumerate(lines, start=1):
+        if line.startswith("\\section{"):
+            sec, sub = sec + 1, 0
+            out.append((i, str(sec)))
+        elif line.startswith("\\subsection{"):
+            sub += 1
+            out.append((i, f"{sec}.{sub}"))
+    return out
+
+
+def _section_of(line_no: int, sections: list[tuple[int, str]]) -> str:
+    return [num for start, num in sections if start <= line_no][-1]
+
+
+@pytest.mark.skipif(not TEX.is_file(), reason="paper LaTeX not available")
+def test_sources_point_at_the_sentence(reg):
+    lines = TEX.read_text().splitlines()
+    sections = _sections(lines)
+    # the paper as numbered: 3 zeroth order, 4 scaling law, 5 the wing
+    assert [n for _, n in sections if "." not in n] == ["1", "2", "3", "4", "5", "6"]
+    assert _section_of(962, sections) == "5.1"  # the wing's Hopf point
+    labels = set(re.findall(r"\\label\{([^}]+)\}", TEX.read_text()))
+    for c in reg["claims"]:
+        assert _section_of(c["tex_line"], sections) == c["section"], c["id"]
+        for lab in (x.strip() for x in c["labels"].split(",")):
+            assert lab in labels, (c["id"], lab)
+    for u in reg["unchecked"]:
+        assert _section_of(u["tex_line"], sections) == u["section"], u["statement"]
+
+
+def _write(tmp_path, body: str) -> Path:
+    p = tmp_path / "c.yaml"
+    p.write_text("verdict_rule: &rule the rule\nclaims:\n" + body)
+    return p
+
+
+_GOOD = (
+    "  - id: hopf_point\n    section: '5.1'\n    labels: eq:airfoilpar\n    tex_line: 962\n"
+    "    statement: x\n    measure: x\n    evidence: [model]\n    criterion: x\n    band: x\n"
+    "    why: x\n    verdict_rule: *rule\n    expected_verdict: reproduced\n"
+)
+
+
+def test_registry_rejects_bad_entries(tmp_path):
+    assert report.load_registry(_write(tmp_path, _GOOD))["claims"][0]["id"] == "hopf_point"
+    cases = {
+        "measuring function": _GOOD.replace("hopf_point", "nope"),
+        "lacks": "  - id: hopf_point\n",
+        "verdict_rule differs": _GOOD.replace("*rule", "another rule"),
+        "not one of": _GOOD.replace("'5.1'", "'6.1'"),
+        "unknown evidence": _GOOD.replace("[model]", "[nothing]"),
+        "not in": _GOOD.replace("expected_verdict: reproduced", "expected_verdict: maybe"),
+    }
+    for msg, body in cases.items():
+        with pytest.raises(ParameterError, match=msg):
+            report.load_registry(_write(tmp_path, body))
+    p = tmp_path / "n.yaml"
+    p.write_text("claims: []\n")
+    with pytest.raises(ParameterError, match="verdict_rule"):
+        report.load_registry(p)
