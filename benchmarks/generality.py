@@ -12,7 +12,9 @@ seeds ``0..n-1``).  For each case:
 * the family: the paper's mechanism holds or not
   (:func:`nes_repro.theory.mechanism.check_mechanism`, judged at ``rho^U_eps``), with the
   failed conditions, the fold-passage parameter kappa at the prediction and at the
-  simulated limit, and the time-scale ratio ``eps |rho - a_R| / mu``;
+  simulated limit, the time-scale ratio ``eps |rho - a_R| / mu``, and the measured fold exit
+  of the slow flow at the simulated limit, ``(r_exit - r^LF) / (K^inf eps^(2/3))``
+  (:func:`nes_repro.simulate.fold_passage.fold_exit`; 1 where the Airy law holds);
 * the single-mode checks: close modes, a second weakly damped mode, ``b_I <= 0``, a weakly
   coupled NES (``|b|`` small), a limit beyond the reachable rho;
 * the simulated full-order limit (the search of
@@ -43,6 +45,7 @@ import numpy as np
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure, state_matrix
 from nes_repro.model.wing import wing_nes, wing_primary
+from nes_repro.simulate.fold_passage import fold_exit
 from nes_repro.simulate.limit_search import FullOrderOracle, LimitSettings, search_limit
 from nes_repro.theory.mechanism import check_mechanism, fold_passage_kappa, zeroth_order_limit
 from nes_repro.theory.reduction import ModalReduction, growth_rate, reduce_system
@@ -203,6 +206,12 @@ def run_case(label: str, primary: PrimaryStructure, nes: NES) -> dict:
     wall = time.perf_counter() - t0
 
     flags, notes = single_mode_flags(red, max(preds) if preds else math.nan, rho_reach)
+    exit_ratio = math.nan
+    if math.isfinite(sim) and 0 < red.mu < MU_MAX:
+        try:  # slow-flow fold exit at the simulated limit, against the Airy excess
+            exit_ratio = fold_exit(red, sim)["ratio"]
+        except ParameterError:
+            pass
 
     def rel(x):
         return x / sim - 1 if math.isfinite(x) and math.isfinite(sim) and sim > 0 else math.nan
@@ -228,6 +237,7 @@ def run_case(label: str, primary: PrimaryStructure, nes: NES) -> dict:
         "err_rho0_star": rel(r_star),
         "err_general0": rel(g0),
         "sep": chk.sep,
+        "exit_ratio": exit_ratio,
         "flags": flags,
         "notes": notes,
         "wall_s": wall,
@@ -250,7 +260,8 @@ def report(rows: list[dict]) -> str:
     out = []
     hdr = (
         f"{'#':>2} {'case':36} {'fam':4} {'rho_sim':>8} {'rhoU_eps':>8} {'err':>7} {'rho*_0':>8} "
-        f"{'err':>7} {'max(*,F)':>8} {'err':>7} {'kappa':>6} {'k@sim':>6} {'sep':>5}  failed; flags; notes"
+        f"{'err':>7} {'max(*,F)':>8} {'err':>7} {'kappa':>6} {'k@sim':>6} {'exit':>6} {'sep':>5}  "
+        "failed; flags; notes"
     )
     out.append(hdr)
     for i, r in enumerate(rows):
@@ -266,7 +277,7 @@ def report(rows: list[dict]) -> str:
             f"{i:2d} {r['label'][:36]:36} {fam:4} {_f(r['rho_sim'])} {_f(r['rho_eps_U'])} "
             f"{_f(r['err_eps_U'], '+7.1%')} {_f(r['rho0_star'])} {_f(r['err_rho0_star'], '+7.1%')} "
             f"{_f(r['rho0_general'])} {_f(r['err_general0'], '+7.1%')} {_f(r['kappa'], '6.2f')} "
-            f"{_f(r['kappa_at_sim'], '6.2f')} {_f(r['sep'], '5.3f')}  {notes}"
+            f"{_f(r['kappa_at_sim'], '6.2f')} {_f(r['exit_ratio'], '6.2f')} {_f(r['sep'], '5.3f')}  {notes}"
         )
     out.append("")
     for fam, name in ((True, "paper mechanism holds"), (False, "paper mechanism does not hold")):
