@@ -573,9 +573,10 @@ claims:
     criterion: "error(eps_2) - error(eps_1) > 0 at every (step, mu)"
     band: "both errors over their limits' bands"
     why: "'depreciates' = the prediction's error against the model it is derived from grows"
-    note: "New claim (issue 11). The error to the slow flow shrinks from eps = 0.001 to 0.005 at mu = 0.088 only."
+    note: "New claim (issue 11). The error to the slow flow shrinks from eps = 0.001 to 0.005 at mu = 0.088 only. That mu is not on the quick grid (4 mu: 0.05, 0.23, 0.40, 0.58), which therefore sees no exception: the partly verdict needs the full grid."
     verdict_rule: *rule
     expected_verdict: partly
+    expected_verdict_quick: reproduced
 
   - id: fig6_closer_to_full_as_eps_grows
     section: "5.2"
