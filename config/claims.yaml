@@ -400,6 +400,19 @@ claims:
     verdict_rule: *rule
     expected_verdict: reproduced
 
+  - id: fig5_first_fast_part
+    section: "5.2"
+    labels: "fig:pExAirfoil, eq:slowRealSlow2"
+    tex_line: 991
+    statement: "the trajectory of undergoes a succession of almost horizontal fast parts [...] The first horizontal fast part is from the initial condition (s(0) = 0.15, r(0) = 0.04) to the left attracting part of M_0"
+    measure: "fig5_first_fast_part: r and s of the Fig. 5 run at its first landing on the left branch (first sample where s stops decreasing) against the initial condition and s^LF"
+    evidence: [fig05]
+    criterion: "|r_land - r0| / r0 < 0.1 (horizontal) and s_land < s^LF (on the left attracting part)"
+    band: "none: 20000 output samples over tau = 6, the landing sample is exact to one sample"
+    why: "'almost horizontal' = r changes by less than a tenth while s moves by O(1) (0.15 to the branch)"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
   - id: fig5_airy_agreement
     section: "5.2"
     labels: "fig:pExAirfoil, eq:srAi1"
@@ -741,6 +754,10 @@ unchecked:
     tex_line: 849
     statement: "at mu = mu* where rho^U_0 = rho^S the term rho^U_{eps,1} in the series (eq:powerser) is equal to zero but the following terms grow to infinity making the series divergent"
     reason: "needs the higher-order terms of eq:powerser, which are not derived; d_rho s^e_2 is infinite at rho^S so a finite-difference rho_1 at mu* is not meaningful"
+  - section: "5.2"
+    tex_line: 991
+    statement: "slow parts evolving in the O(eps)-vicinity of the critical manifold M_0 (here, at the scale of the figure and apart from the fold points, the trajectory and M_0 seem superimposed)"
+    reason: "O(eps) is a scaling statement that needs trajectories at several eps (the Fig. 5 dataset has one eps; the jump-scaling dataset stores jump points only), and 'seem superimposed at the scale of the figure' has no threshold; not turned into a claim after the distances had been looked at, to keep criteria ahead of measurement"
   - section: "5.2"
     tex_line: 1003
     statement: "In general one observes at this value the transition from a SMR to a 'no mitigation regime'"

@@ -15,7 +15,7 @@ from nes_repro.claims.pointwise import categorical, judge
 from nes_repro.claims.registry import ClaimInputs
 from nes_repro.theory.centre_manifold import airy_zeros
 from nes_repro.theory.scaling_law import airy_law_qa
-from nes_repro.theory.zeroth_order import MU_MAX
+from nes_repro.theory.zeroth_order import MU_MAX, fold_points
 
 __all__ = ["MEASURES_FIGS"]
 
@@ -135,6 +135,20 @@ def fig5_relaxation_oscillations(d: ClaimInputs):
     ]
     pts.append(judge({"quantity": "number of jumps"}, float(len(kinds)), above=2.5, name="n jumps"))
     return pts, {"tau_end": float(ds.tau.values[-1])}
+
+
+def fig5_first_fast_part(d: ClaimInputs):
+    tr = d["fig05"]
+    tau, r, s = tr.tau.values, tr.r.values, tr.s.values
+    k = int(np.searchsorted(tau, float(tr.attrs["tau_first_landing_left"])))
+    s_lf = fold_points(float(tr.mu), float(tr.alpha))["s_LF"]
+    det = {"r0": float(r[0]), "r_land": float(r[k]), "s0": float(s[0]), "s_land": float(s[k])}
+    return [
+        judge(
+            {"test": "horizontal"}, abs(r[k] - r[0]) / r[0], below=0.1, name="|r_land - r0| / r0", detail=det
+        ),
+        judge({"test": "on the left branch"}, s_lf - float(s[k]), above=0.0, name="s^LF - s_land"),
+    ], {"tau_land": float(tau[k])}
 
 
 def fig5_airy_agreement(d: ClaimInputs):
@@ -349,6 +363,7 @@ MEASURES_FIGS = {
         fig2_singularity,
         fig4_regimes,
         fig5_relaxation_oscillations,
+        fig5_first_fast_part,
         fig5_airy_agreement,
         fig5_rinf_better_than_rLF,
         landing_after_rinf,

@@ -45,6 +45,14 @@ _REQUIRED = (
 )
 _UNCHECKED = ("section", "tex_line", "statement", "reason")
 _SECTION = re.compile(r"^[345](\.[1-5])?$")
+FIGURE_OF = {
+    "fig2": "figures/fig02_normal_form.pdf",
+    "fig4": "figures/fig04_full_system_regimes.pdf",
+    "fig5": "figures/fig05_slow_flow_scaling_law.pdf",
+    "fig6": "figures/fig06_mitigation_limits.pdf",
+    "fig7": "figures/fig07_theta_vs_rho.pdf",
+    "fig8": "figures/fig08_optimal_damping.pdf",
+}
 TABLE_MAX = 40  # longer point lists get the compact line and the closest points only
 
 
@@ -126,6 +134,7 @@ def evaluate_claims(registry: dict[str, Any], inputs: ClaimInputs, profile: str 
                 "band": c["band"],
                 "why": c["why"],
                 "note": c.get("note", ""),
+                "figure": FIGURE_OF.get(c["id"].split("_", 1)[0]),
                 "verdict": verdict,
                 "expected_verdict": expected,
                 "counts": counts,
@@ -195,6 +204,8 @@ def _claim_md(r: dict) -> list[str]:
         )
     if r["note"]:
         lines.append(f"- note: {r['note']}")
+    if r["figure"]:
+        lines.append(f"- figure: [{r['figure']}]({r['figure']})")
     pts = r["points"]
     if pts and any(p["value"] is not None for p in pts):
         show = (
