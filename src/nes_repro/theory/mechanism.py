@@ -39,6 +39,7 @@ from dataclasses import dataclass, field
 from scipy.optimize import brentq
 
 from nes_repro.theory.centre_manifold import _fold_state, centre_manifold_coefficients
+from nes_repro.theory.roots import largest_fixed_point, rho_f_zero, solve_rho0_limit
 from nes_repro.theory.zeroth_order import (
     check_mu,
     critical_manifold_derivative,
@@ -91,10 +92,9 @@ def _f_LF(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
 
 
 def _s_e2(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
-    # The larger root of eq:eqPFSF.  When only one root has s^2 > 0 it is the larger one,
-    # s^e_2 (zeroth_order.fixed_points returns it in the s^e_1 slot).
-    roots = [x for x in fixed_points(rho, a, b, mu, alpha) if math.isfinite(x)]
-    return max(roots) if roots else math.nan
+    # the larger root of eq:eqPFSF, also where only one root has s^2 > 0
+    # (zeroth_order.fixed_points returns that one in the s^e_1 slot)
+    return float(largest_fixed_point(rho, a, b, mu, alpha))
 
 
 def rho_fold_singular(a: complex, b: complex, mu: float, alpha: float) -> float:
@@ -103,14 +103,14 @@ def rho_fold_singular(a: complex, b: complex, mu: float, alpha: float) -> float:
     ``f^LF = (rho - a_R) r^LF - (b_R cos Delta^LF - b_I sin Delta^LF) s^LF`` (eq:slowReal)
     is affine in rho, so
 
-        rho^F = a_R + (b_R cos Delta^LF - b_I sin Delta^LF) s^LF / r^LF.
+        rho^F = a_R + (b_R cos Delta^LF - b_I sin Delta^LF) s^LF / r^LF,
 
-    At ``rho^F`` the fixed point ``s^e_1`` (or ``s^e_2``) sits on the fold: a folded
-    singularity (section 4.3).  ``alpha`` cancels (``s^LF/r^LF`` does not depend on it).
+    :func:`nes_repro.theory.roots.rho_f_zero` (``rho_f`` there and in docs/derivation.md
+    section 8; one implementation).  At ``rho^F`` a fixed point of eq:eqPFSF sits on the
+    fold: a folded singularity (section 4.3).  ``alpha`` cancels.
     """
     check_mu(mu)
-    r, s, d = _fold_state(mu, alpha)
-    return a.real + (b.real * math.cos(d) - b.imag * math.sin(d)) * s / r
+    return rho_f_zero(a, b, mu, alpha)
 
 
 def rho_fold_singular_numeric(a: complex, b: complex, mu: float, alpha: float) -> float:
@@ -208,36 +208,31 @@ def s_e2_is_threshold(rho: float, a: complex, b: complex, mu: float, alpha: floa
 def zeroth_order_limit(a: complex, b: complex, mu: float, alpha: float) -> tuple[float, str, str]:
     """Zeroth-order mitigation limit including the folded-singularity case.
 
-    ``max(rho^*_0, rho^F)``: eq:laidNES when the trajectory reaches the fold there
-    (``rho^F < rho^*_0``); otherwise ``rho^F``, below which ``s^e_1`` holds the trajectory
-    on the left branch and above which it jumps from the fold to ``s^U``.  ``rho^F`` is a
-    limit only if the jump then escapes: ``s^e_2(rho^F)`` is a threshold below ``s^U``,
-    or does not exist while ``rho^F > a_R`` (unbounded growth at large amplitude).
+    :func:`nes_repro.theory.roots.solve_rho0_limit` (the first rho above
+    ``max(rho^F, a_R)`` at which the landing point ``s^U`` is beyond ``s^e_2``, else
+    ``rho^S``), labelled by the special point it equals.  When ``rho^F > rho^*_0`` it is
+    ``rho^F``: below it ``s^e_1`` holds the trajectory on the left branch, above it the jump
+    from the fold lands beyond ``s^e_2`` (docs/mechanism.md, section 2).
 
     Returns
     -------
     (rho, branch, reason) : (float, str, str)
-        ``branch`` is ``"rho0_U"``, ``"rho_S"`` (eq:laidNES), ``"rho_F"`` or ``"none"``
-        (``rho = nan``, ``reason`` says why).
+        ``branch`` is ``"rho0_U"``, ``"rho_S"`` (eq:laidNES), ``"rho_F"``, ``"a_R"``,
+        ``"root"`` (another crossing) or ``"none"`` (``rho = nan``, ``reason`` says why).
     """
-    r_star = mitigation_limit_zeroth_order(a, b, mu)
-    r_F = rho_fold_singular(a, b, mu, alpha)
-    if r_F <= r_star:
-        rU = rho0_U(a, b, mu)
-        branch = "rho0_U" if math.isclose(r_star, rU, rel_tol=1e-12, abs_tol=1e-14) else "rho_S"
-        return r_star, branch, ""
-    s2 = _s_e2(r_F, a, b, mu, alpha)
-    sU = fold_points(mu, alpha)["s_U"]
-    if not math.isfinite(s2):
-        if r_F > a.real:
-            return r_F, "rho_F", ""
-        return math.nan, "none", f"no s^e_2 and rho^F={r_F:.6g} <= a_R: the large-amplitude flow decays"
-    ok, why = s_e2_is_threshold(r_F, a, b, mu, alpha)
-    if not ok:
-        return math.nan, "none", why + " (rho^F)"
-    if s2 >= sU:
-        return math.nan, "none", f"s^e_2={s2:.6g} >= s^U={sU:.6g} at rho^F={r_F:.6g}: the jump lands below it"
-    return r_F, "rho_F", ""
+    res = solve_rho0_limit(a, b, mu, alpha)
+    if not res.ok:
+        return math.nan, "none", res.reason or "no zeroth-order limit"
+    v = res.value
+    for name, ref in (
+        ("rho_F", rho_fold_singular(a, b, mu, alpha)),
+        ("rho0_U", rho0_U(a, b, mu)),
+        ("rho_S", rho_S(a, b, mu)),
+        ("a_R", a.real),
+    ):
+        if math.isclose(v, ref, rel_tol=1e-7, abs_tol=1e-9):
+            return v, name, ""
+    return v, "root", ""
 
 
 @dataclass(frozen=True)
