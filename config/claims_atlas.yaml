@@ -9,7 +9,7 @@ claims:
     beyond_paper: true
     figure: figures/atlas_error_maps.pdf
     statement: "at fixed mu, the relative error of the solved eq:defNewrhoml against the full-order mitigation limit follows a power law C eps^p in eps; p is measured with a 95 % confidence interval"
-    measure: "atlas_solved_error_exponent: least-squares fit of log|err| on log eps (err = rho^U_eps / full-order limit - 1, results/atlas/atlas.nc) at each mu of atlas.claims.fit_mu (nearest grid point), on the atlas eps <= fit_eps_max where the error is resolved (0 < |err|_min and |err|_max <= 2 |err|_min over the simulated band); Student-t interval on p; unresolved eps listed"
+    measure: "atlas_solved_error_exponent: least-squares fit of log|err| on log eps (err = rho^U_eps / full-order limit - 1, results/atlas/atlas.nc) at each mu of atlas.claims.fit_mu (nearest grid point), on the atlas eps <= fit_eps_max (0.02: the exponent is an asymptotic, small-eps property; Fig. 6 of the paper already shows the law degrading at eps = 0.1) where the error is resolved (0 < |err|_min and |err|_max <= 2 |err|_min over the simulated band); Student-t interval on p; unresolved eps listed"
     criterion: "a power law holds at a mu when >= 6 resolved points are fitted, the 95 % interval of p has half-width <= 0.1 and every point lies within a factor 1.5 of the fit; reproduced when it holds at every fit mu, partly at some"
     why: "a half-width of 0.1 separates the candidate exponents 1/3, 1/2, 2/3 and 1; a factor 1.5 tolerates the scatter from the search tolerance while rejecting a curved (non power-law) dependence or a sign change of the error"
     expected_verdict: reproduced

@@ -101,5 +101,5 @@ atlas:                    # validity atlas over (eps, mu), beyond the paper: `sn
     dt_full: 0.05
   claims:                 # measured laws (config/claims_atlas.yaml)
     fit_mu: [0.15, 0.3, 0.45]   # fixed mu of the exponent fits (nearest grid point)
-    fit_eps_max: 0.2            # fit on every atlas eps up to this value
+    fit_eps_max: 0.02           # asymptotic range: fit on the atlas eps up to this value
     tolerance: 0.05             # "within 5 %" of the solved law

@@ -17,6 +17,15 @@ ATLAS_OUTPUTS = (
     + ["results/atlas/claims.json", "results/atlas/REPORT_atlas.md"]
 )
 ATLAS_SRC = CORE_SRC + [f"{PKG}/pipeline/atlas.py"]
+# What the simulations read: editing the claims block must not rerun them.
+ATLAS_SIM_CFG = json.dumps(
+    {
+        "wing": config["wing"],
+        "nes": config["nes"],
+        "atlas": {k: v for k, v in config["atlas"].items() if k != "claims"},
+    },
+    sort_keys=True,
+)
 
 
 rule atlas_chunk:
@@ -27,7 +36,7 @@ rule atlas_chunk:
     wildcard_constraints:
         system="slow|full",
     params:
-        cfg=cfg_of("wing", "nes", "atlas"),
+        cfg=ATLAS_SIM_CFG,
     log:
         "logs/atlas_chunk_{system}_eps{eps}.log",
     benchmark:
@@ -45,7 +54,7 @@ rule atlas_merge:
     output:
         "results/atlas/atlas.nc",
     params:
-        cfg=cfg_of("wing", "nes", "atlas"),
+        cfg=ATLAS_SIM_CFG,
     log:
         "logs/atlas_merge.log",
     benchmark:
