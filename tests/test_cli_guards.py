@@ -116,6 +116,8 @@ CASES = [
     (LFULL, "--xi-h", "1e308"),
     (LFULL, "--mh", "1e-300"),
     (LSLOW, "--n-scan", "1000000000"),
+    (LSLOW, "--n-verify", "100000000"),
+    (LSLOW, "--points-per-round", "1000000000"),
 ]
 
 
@@ -149,12 +151,8 @@ def test_extreme_input_is_a_one_line_exit_2(capsys, base, opt, value):
     lines = err.strip().splitlines()
     assert len(lines) == 1, err
     assert "Traceback" not in err and lines[0].startswith("nes-repro: error:")
-    # the option is named, and its value, unless the estimate names the count of runs
-    if opt == "--n-scan":
-        assert "--n-scan" in lines[0]
-    else:
-        assert opt in lines[0], lines[0]
-        assert any(f in lines[0] for f in _value_forms(value)), lines[0]
+    assert opt in lines[0], lines[0]
+    assert any(f in lines[0] for f in _value_forms(value)), lines[0]
 
 
 @pytest.mark.parametrize(

@@ -172,10 +172,25 @@ def test_the_named_driver_is_the_option_furthest_from_its_default(changed, drive
     assert est.driver == driver and est.driver_value == values[driver]
 
 
-def test_limit_driver_is_the_simulation_count_when_rtol_is_tiny():
-    st = LimitSettings(rtol=1e-10, n_verify=2000)
+@pytest.mark.parametrize(
+    "field, value, driver",
+    [
+        ("n_verify", 2000, "--n-verify"),
+        ("n_scan", 500, "--n-scan"),
+        ("points_per_round", 400, "--points-per-round"),
+    ],
+)
+def test_limit_driver_is_the_option_that_multiplies_the_simulations(field, value, driver):
+    st = LimitSettings(**{field: value})
     est = estimate_limit("slow", st, 0.05, 1.5, 0.005, values={"--eps": 0.005})
-    assert est.driver == "--n-scan/--n-verify/--rtol" and est.driver_value is None
+    assert est.driver == driver and est.driver_value == value
+    assert est.n_runs == limit_simulations(st, 0.05, 1.5) > limit_simulations(LimitSettings(), 0.05, 1.5)
+
+
+def test_limit_driver_eps_against_the_count():
+    st = LimitSettings(n_scan=32)  # twice the scan, but eps 1000 times smaller
+    est = estimate_limit("slow", st, 0.05, 1.5, 0.005e-3, values={"--eps": 0.005e-3})
+    assert est.driver == "--eps" and est.driver_value == 0.005e-3
 
 
 def test_sample_guard():

@@ -138,8 +138,8 @@ def _check_validation_work(
         values={"--eps": red.eps},
     )
     if est.driver != "--eps":  # the other drivers are validation_options of design()
-        key = {"--t-end": "t_end", "--dt": "dt"}.get(est.driver, "n_scan/n_verify/rtol")
-        est = replace(est, driver=f"validation_options {key}", driver_value=None)
+        key = est.driver.lstrip("-").replace("-", "_")
+        est = replace(est, driver=f"validation_options[{key!r}] =")
     check_work(est, force=force)
 
 

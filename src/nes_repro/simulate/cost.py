@@ -240,17 +240,17 @@ def estimate_limit(
     """Work of ``n_searches`` limit searches of ``system`` on the scan range ``[lo, hi]``.
 
     ``settings`` is a :class:`~nes_repro.simulate.limit_search.LimitSettings`;
-    ``values`` the actual ``--eps`` (the other drivers are read from ``settings`` and
-    compared with the defaults of :class:`LimitSettings`).
+    ``values`` the actual ``--eps``.  The named driver is the option with the largest
+    cost ratio against the defaults of :class:`LimitSettings` (``--eps`` against 0.005):
+    ``--t-end``, ``--dt`` and ``--eps`` act on the steps per run, ``--n-scan``,
+    ``--n-verify``, ``--points-per-round`` and ``--rtol`` on the number of runs (each by
+    the runs it adds: :func:`limit_simulations` with that option alone changed).
     """
     from nes_repro.simulate.limit_search import LimitSettings
 
     d = LimitSettings()
     n = n_searches * limit_simulations(settings, lo, hi)
     n_default = limit_simulations(d, lo, hi)
-    defaults = {"--t-end": d.t_end, "--dt": d.dt, "--n-scan": float(n_default), "--eps": 0.005}
-    vals = {"--t-end": settings.t_end, "--dt": settings.dt, "--n-scan": float(n / n_searches)}
-    vals.update(values or {})
     est = estimate_runs(
         system,
         t_end=settings.t_end,
@@ -258,12 +258,36 @@ def estimate_limit(
         slow_time_factor=slow_time_factor,
         n_runs=n,
         n_dof=n_dof,
-        defaults=defaults,
-        values=vals,
+        defaults={"--t-end": d.t_end, "--dt": d.dt, "--eps": 0.005},
+        values={"--t-end": settings.t_end, "--dt": settings.dt, **(values or {})},
     )
-    if est.driver == "--n-scan":  # the count of simulations: scan, verification or rtol
-        est = replace(est, driver="--n-scan/--n-verify/--rtol", driver_value=None)
+    ratios = {est.driver: _ratio(est.driver, values or {}, settings, d)}
+    for opt, field in _COUNT_OPTIONS.items():
+        alone = replace(d, **{field: getattr(settings, field)})
+        ratios[opt] = limit_simulations(alone, lo, hi) / n_default
+    driver = _driver(ratios)
+    if driver != est.driver:
+        est = replace(est, driver=driver, driver_value=getattr(settings, _COUNT_OPTIONS[driver]))
     return est
+
+
+#: Options of ``limit`` that set the number of simulations, and their LimitSettings field.
+_COUNT_OPTIONS = {
+    "--n-scan": "n_scan",
+    "--n-verify": "n_verify",
+    "--points-per-round": "points_per_round",
+    "--rtol": "rtol",
+}
+
+
+def _ratio(opt: str, values: dict[str, float], settings, d) -> float:
+    """Cost ratio of one of ``--eps``, ``--t-end``, ``--dt`` against its default."""
+    if opt == "--t-end":
+        return settings.t_end / d.t_end
+    if opt == "--dt":
+        return d.dt / settings.dt
+    eps = values.get("--eps")
+    return 0.005 / eps if eps else 1.0
 
 
 def check_work(estimate: WorkEstimate, force: bool = False, max_seconds: float | None = None) -> None:
