@@ -5,7 +5,7 @@ fast time) takes ``t_end / (f dt)`` steps, where ``tau = f t`` is the system's s
 factor: ``f = eps`` for the slow flow (fast time ``T = omega t``), ``f = eps omega`` for
 the full-order system (wing time ``t``), ``f = eps_hat`` for the normal form
 (eq:vepsh).  The work is therefore proportional to ``1/eps``, to the horizon and to
-``1/dt``; at ``eps = 1e-9`` a default ``limit full`` is ~10^6 times the default run.
+``1/dt``; at ``eps = 1e-9`` a ``limit full`` is 5 x 10^6 times the default run.
 
 The estimated wall time is
 
@@ -23,6 +23,17 @@ full-order with N = 1, 2, 3 primary DOF 72, 99-117, 202 ns per step.  The consta
 below round these up: :data:`SLOW_STEP_S` for the slow flow and the normal form, and
 ``FULL_STEP_S[0] + FULL_STEP_S[1] N^2`` for the full-order system (the N x N
 mass/damping/stiffness products dominate as N grows).
+
+The constants are for this machine as it usually runs (a few jobs on its 2 cores); with
+many jobs sharing the cores the wall time grows with the share lost (the benchmark
+measured 8-14 times the constants at load ~10, while the kernel was also being
+reworked).  The estimate stays deterministic on purpose: the same command is refused or
+run whatever the load.
+
+The number of simulations of a limit search is that of the unseeded protocol (coarse
+scan, bisection of one scan cell, verification scan: :func:`limit_simulations`); the
+seeded search of :mod:`nes_repro.simulate.seeded_search` usually needs fewer, and a
+seeded search that falls back to the scan needs at most a few tens more.
 
 A run estimated above :data:`MAX_SECONDS` (10 minutes) is refused with a one-line
 :class:`~nes_repro.model.errors.ParameterError` naming the estimate and the option that
