@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import time as _time
 from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from nes_repro.model.errors import ParameterError
@@ -191,26 +193,21 @@ def integrate_batch(
     t_stop = np.zeros(nb)
     n_valid = np.zeros(nb, dtype=np.int64)
     r_max = np.zeros(nb)
+    arrays = (params, proj, y0, dt, n_steps, decim, bound)
+    outs = (out_t, out_y, out_amp, out_env, out_peak, status, t_stop, n_valid, r_max)
     t0 = _time.perf_counter()
-    _rk4_batch(
-        int(kind),
-        params,
-        proj,
-        y0,
-        dt,
-        n_steps,
-        decim,
-        bound,
-        out_t,
-        out_y,
-        out_amp,
-        out_env,
-        out_peak,
-        status,
-        t_stop,
-        n_valid,
-        r_max,
-    )
+    n_threads = min(nb, max(1, int(numba.config.NUMBA_NUM_THREADS)))
+    if n_threads == 1:
+        _rk4_batch(int(kind), *arrays, *outs)
+    else:
+        # runs are independent: slices of the batch on threads (the kernel releases the
+        # GIL); one run per task balances runs that stop early against full-horizon ones
+        def one(sl: slice) -> None:
+            _rk4_batch(int(kind), *(a[sl] for a in arrays), *(o[sl] for o in outs))
+
+        step = max(1, nb // (8 * n_threads))
+        with ThreadPoolExecutor(n_threads) as pool:
+            list(pool.map(one, [slice(i, min(i + step, nb)) for i in range(0, nb, step)]))
     wall = _time.perf_counter() - t0
     return BatchResult(
         t=out_t,

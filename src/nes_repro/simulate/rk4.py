@@ -1,9 +1,12 @@
 """Compiled fixed-step RK4 batch integrator with early stop, decimation and envelopes.
 
-One code path: :func:`integrate_batch` calls the numba kernel :func:`_rk4_batch`
-(``parallel=True`` over the batch, ``cache=True``); there is no Python fallback.  All
-systems of :mod:`nes_repro.simulate.full_order` go through the same kernel, selected by their kind
-code.
+One code path: :func:`nes_repro.simulate.integrate.integrate_batch` calls the numba
+kernel :func:`_rk4_batch` (``cache=True``, ``nogil=True``); there is no Python fallback.
+All systems of :mod:`nes_repro.simulate.full_order` go through the same kernel, selected
+by their kind code: one compiled specialisation for every system.  The kernel itself is
+serial; ``integrate_batch`` runs slices of the batch on threads (the GIL is released), so
+no numba parallel (parfor) compilation is needed: it tripled the cold compile time for
+nothing in the pipeline, whose jobs run one thread each.
 
 What the kernel does for each run ``b`` of the batch
 ----------------------------------------------------
@@ -29,9 +32,11 @@ number of threads).
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
+from numba.core.errors import NumbaPerformanceWarning
 
 from nes_repro.simulate.rhs import rhs_kernel
 
@@ -40,6 +45,24 @@ __all__ = [
     "BLOWUP",
     "NONFINITE",
 ]
+
+# numba's parallel pipeline with every parfor conversion switched off: no threads, no
+# parfor lowering (compiles faster than parallel=True), yet the kernel runs ~2x faster
+# than under the plain serial pipeline (measured, benchmarks/bench_atlas.py)
+_SERIAL_PARALLEL_PASSES = dict(
+    comprehension=False,
+    prange=False,
+    numpy=False,
+    reduction=False,
+    setitem=False,
+    stencil=False,
+    fusion=False,
+    inplace_binop=False,
+)
+# ...which numba reports as "parallel=True but no transformation was possible": intended
+warnings.filterwarnings(
+    "ignore", message="The keyword argument 'parallel=True'", category=NumbaPerformanceWarning
+)
 
 #: Run reached the end of its horizon.
 COMPLETED = 0
@@ -60,7 +83,7 @@ def _amp2(P: np.ndarray, row: int, y: np.ndarray) -> float:  # pragma: no cover 
     return u * u + v * v
 
 
-@njit(cache=True, parallel=True, fastmath={"contract"})
+@njit(cache=True, nogil=True, fastmath={"contract"}, parallel=_SERIAL_PARALLEL_PASSES)
 def _rk4_batch(
     kind,
     params,
@@ -90,10 +113,15 @@ def _rk4_batch(
     """
     nb = y0.shape[0]
     ns = y0.shape[1]
-    for b in prange(nb):
+    for b in range(nb):
         p = params[b]
         P = proj[b]
         h = dt[b]
+        nstep = n_steps[b]
+        dec = decim[b]
+        bnd = bound[b]
+        hh = 0.5 * h
+        h6 = h / 6.0
         y = y0[b].copy()
         k1 = np.empty(ns)
         k2 = np.empty(ns)
@@ -121,31 +149,40 @@ def _rk4_batch(
             peak[j] = abs(y[j])
         rmax2 = r2
         st = 0
-        nstep = n_steps[b]
-        dec = decim[b]
-        bnd = bound[b]
         bnd2 = bnd * bnd
         last = 0
+        # countdown to the next sample (an integer modulo per step costs ~10 % here)
+        left = dec
         for i in range(nstep):
             rhs_kernel(kind, y, p, k1)
             for j in range(ns):
-                tmp[j] = y[j] + 0.5 * h * k1[j]
+                tmp[j] = y[j] + hh * k1[j]
             rhs_kernel(kind, tmp, p, k2)
             for j in range(ns):
-                tmp[j] = y[j] + 0.5 * h * k2[j]
+                tmp[j] = y[j] + hh * k2[j]
             rhs_kernel(kind, tmp, p, k3)
             for j in range(ns):
                 tmp[j] = y[j] + h * k3[j]
             rhs_kernel(kind, tmp, p, k4)
             tot = 0.0
+            u0 = 0.0
+            u1 = 0.0
+            u2 = 0.0
+            u3 = 0.0
             for j in range(ns):
-                y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-                tot += y[j]
-                a = abs(y[j])
+                yj = y[j] + h6 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+                y[j] = yj
+                tot += yj
+                a = abs(yj)
                 if a > peak[j]:
                     peak[j] = a
-            r2 = _amp2(P, 0, y)
-            s2 = _amp2(P, 2, y)
+                # the four projections in the same pass over the state
+                u0 += P[0, j] * yj
+                u1 += P[1, j] * yj
+                u2 += P[2, j] * yj
+                u3 += P[3, j] * yj
+            r2 = u0 * u0 + u1 * u1
+            s2 = u2 * u2 + u3 * u3
             if r2 > wr2:
                 wr2 = r2
             if s2 > ws2:
@@ -153,11 +190,13 @@ def _rk4_batch(
             if r2 > rmax2:
                 rmax2 = r2
             last = i + 1
+            left -= 1
             if r2 > bnd2:
                 st = 1
-            elif not math.isfinite(tot) or not math.isfinite(r2):
+            elif not math.isfinite(tot + r2):
                 st = 2
-            if st != 0 or (i + 1) % dec == 0:
+            if st != 0 or left == 0:
+                left = dec
                 out_t[b, k] = (i + 1) * h
                 for j in range(ns):
                     out_y[b, k, j] = y[j]
