@@ -250,3 +250,15 @@ def test_design_validate_progress_bar(capsys, monkeypatch):
         spec, 0.005, validate=True, validate_mu=(0.2,), n_mu=21, validation_options={"progress": False}
     )
     assert "design --validate" not in capsys.readouterr().err
+
+
+def test_out_path_errors_are_one_line(capsys, tmp_path):
+    code, _, err = _run(capsys, [*SLOW, "--t-end", "1", "--out", str(tmp_path)])
+    assert code == 2 and "--out" in err and str(tmp_path) in err and len(err.strip().splitlines()) == 1
+    code, _, err = _run(capsys, [*SLOW, "--t-end", "1", "--out", str(tmp_path / "no" / "x.nc")])
+    assert code == 2 and "does not exist" in err and len(err.strip().splitlines()) == 1
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    code, _, err = _run(capsys, _design(blocker / "sub") + ["--eps", "0.005"])
+    assert code == 2 and "cannot write output" in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1

@@ -1,7 +1,8 @@
 """Command line: ``nes-repro predict | simulate | limit | design``.
 
 Errors in the input exit with status 2 and one line on stderr naming the option and
-its value; no traceback.
+its value; no traceback.  So does an output path that cannot be written, and a run
+whose work estimate exceeds 10 minutes without ``--force`` (:mod:`nes_repro.simulate.cost`).
 """
 
 from __future__ import annotations
@@ -59,4 +60,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args.func(args) or 0)
     except ParameterError as err:
         print(f"nes-repro: error: {err}", file=sys.stderr)
+        return 2
+    except OSError as err:  # an output path that cannot be written (--out)
+        where = f": {err.filename}" if err.filename else ""
+        print(f"nes-repro: error: cannot write output{where}: {err.strerror or err}", file=sys.stderr)
         return 2

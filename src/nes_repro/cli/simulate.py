@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 from typing import Any
 
 import numpy as np
@@ -318,6 +319,10 @@ def run_simulate(args: argparse.Namespace) -> int:
         parent = Path(args.out).parent
         if not parent.is_dir():
             raise ParameterError(f"--out {args.out}: directory {str(parent)!r} does not exist")
+        if Path(args.out).is_dir():
+            raise ParameterError(f"--out {args.out} is a directory; give a file name (FILE.nc)")
+        if not os.access(parent, os.W_OK):
+            raise ParameterError(f"--out {args.out}: directory {str(parent)!r} is not writable")
     primary, nes, red = _wing(args)
     handler = {"slow": _sim_slow, "normal-form": _sim_normal_form, "full": _sim_full}[args.system]
     try:
