@@ -294,14 +294,17 @@ def test_rho_eps_U_tends_to_rho0_U_at_the_eps_two_thirds_rate(pl):
     assume(r0.kind == "s_e2" and r0.value > max(a.real, rho_f_zero(a, b, mu, alpha)) + 1e-3)
     f0 = fold_scaling(r0.value, a, b, mu, alpha, 1e-6).f_LF
     assume(f0 > 1e-2 * fold_points(mu, alpha)["r_LF"])
-    eps = (1e-8, 1e-7, 1e-6)
+    # eps small enough for the O(eps^(4/3)) term to be negligible even next to mu*, where
+    # d s^e_2 / d rho diverges (the touch): the local slope tends to 2/3 as eps decreases
+    eps = (1e-10, 1e-9, 1e-8)
     d = [r0.value - solve_rho_eps_U(a, b, mu, alpha, e).value for e in eps]
     assert all(x > 0 for x in d)
     slopes = np.diff(np.log(d)) / np.diff(np.log(eps))
-    np.testing.assert_allclose(slopes, 2 / 3, atol=0.02)
+    err = np.abs(slopes - 2 / 3)
+    assert err[0] < 0.01 and err[0] <= err[1] + 1e-3
     # and the coefficient is the first-order term of eq:mitlimEps
-    c1 = (r0.value - rho_eps_U_asymptotic(a, b, mu, alpha, 1e-8)) / 1e-8 ** (2 / 3)
-    assert d[0] / 1e-8 ** (2 / 3) == pytest.approx(c1, rel=0.02)
+    c1 = (r0.value - rho_eps_U_asymptotic(a, b, mu, alpha, 1e-10)) / 1e-10 ** (2 / 3)
+    assert d[0] / 1e-10 ** (2 / 3) == pytest.approx(c1, rel=0.01)
 
 
 # --------------------------------------------------------------------------------------

@@ -197,20 +197,30 @@ def rho0_U(a: complex, b: complex, mu: float) -> float:
 def rho0_U_numeric(a: complex, b: complex, mu: float, alpha: float, n_scan: int = 400) -> float:
     """``rho^U_0`` by root finding on ``s^e_2(rho) = s^U`` (Brent, bracket from a scan).
 
-    The scan runs over ``rho`` in ``[rho^S - 20 (1 + |rho^S|), rho^S)``.  Returns ``nan``
+    The scan runs over ``rho`` in ``[rho^S - 20 (1 + |rho^S|), rho^S)`` (not below the
+    lower end of existence of the fixed points); a bracket whose
+    Brent limit does not solve the equation (a jump of ``s^e_2``) is skipped.  Returns ``nan``
     when ``s^e_2 > s^U`` on the whole range (``mu > mu*``: the limit is then ``rho^S``).
     """
     sU = s_up(mu, alpha)
     rS = rho_S(a, b, mu)
 
     def F(rho: float) -> float:
-        return fixed_points(rho, a, b, mu, alpha)[1] - sU
+        # the largest fixed point: where only one root has s^2 > 0, fixed_points lists it first
+        s = [x for x in fixed_points(rho, a, b, mu, alpha) if math.isfinite(x)]
+        return max(s) - sU if s else math.nan
 
-    grid = np.linspace(rS - 20.0 * (1.0 + abs(rS)), rS - 1e-9 * (1.0 + abs(rS)), n_scan)
+    # the fixed points are real on [rho_low, rho^S] (the discriminant of eq:eqPFSF)
+    r_low = a.real - (b.real + abs(b)) / (2.0 * mu)
+    lo = max(rS - 20.0 * (1.0 + abs(rS)), r_low + 1e-12 * (1.0 + abs(r_low)))
+    grid = np.linspace(lo, rS - 1e-9 * (1.0 + abs(rS)), n_scan)
     vals = np.array([F(x) for x in grid])
     for i in range(n_scan - 1, 0, -1):  # the crossing closest to rho^S
         if np.isfinite(vals[i]) and np.isfinite(vals[i - 1]) and vals[i] * vals[i - 1] <= 0:
-            return float(brentq(F, grid[i - 1], grid[i], xtol=1e-13))
+            x = float(brentq(F, grid[i - 1], grid[i], xtol=1e-13))
+            # a jump of s^e_2 (at rho = a_R a root passes through infinity) is not a root
+            if abs(F(x)) <= 1e-8 * sU:
+                return x
     return math.nan
 
 
