@@ -170,7 +170,8 @@ def predict(
         Keys :data:`PREDICTION_KEYS` plus ``theta`` / ``sigma``, ``eps``, ``s_e1_stability``,
         ``s_e2_stability``, ``K0``, ``r0``, ``eps_hat``, ``mu_eps_opt_asym``,
         ``rho_eps_U_theta``, ``rho_f0`` (the ``f^LF = 0`` point), ``rho0_limit``,
-        ``rho0_U_branch``, ``paper_mechanism``, ``reasons``.  A quantity that does not
+        ``rho0_U_branch``, ``paper_mechanism`` (+ ``paper_mechanism_reason`` when a check is
+        given), ``reasons``.  A quantity that does not
         exist is ``None``; ``reasons[key]`` names the condition, and ``warnings`` repeats the
         reasons about this structure.
 
@@ -274,7 +275,7 @@ def predict(
     if mechanism is None or not c.out.get("rho0_U"):
         put("paper_mechanism", None, "not assessed (no mechanism check given to predict)")
     else:
-        c.guarded(("paper_mechanism",), lambda: _mechanism(mechanism, red, c.out["rho0_U"]))
+        c.guarded(("paper_mechanism",), lambda: _mechanism(mechanism, red, c.out["rho0_U"], c))
         silent.discard("paper_mechanism")
 
     if with_optimum:
@@ -371,8 +372,9 @@ def _mu_eps_asym(a, b, alpha, eps, m0: Root):
     return [(v, "eq:muoptEpsAs: the finite differences around mu0_opt are undefined")]
 
 
-def _mechanism(check: MechanismCheck, red: ModalReduction, r0: float):
+def _mechanism(check: MechanismCheck, red: ModalReduction, r0: float, c: _Collector):
     applies, reason = check(red, r0)
+    c.out["paper_mechanism_reason"] = reason
     return [(applies, reason)]
 
 
