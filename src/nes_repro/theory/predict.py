@@ -219,8 +219,9 @@ def predict(
 
     folds = 0 < mu < MU_MAX
     no_folds = (
-        f"mu={mu:.6g} >= 1/sqrt(3)={MU_MAX:.6f} (or <= 0): the critical manifold has no fold "
-        "points (eq:rocond)"
+        f"mu={mu:.6g} >= 1/sqrt(3)={MU_MAX:.6f}: the critical manifold has no fold points (eq:rocond)"
+        if mu > 0
+        else f"mu={mu:.6g} <= 0 (no NES damping): the critical manifold has no fold points (eq:rocond)"
     )
     keys_fold = ("s_LF", "r_LF", "s_RF", "r_RF", "s_D", "s_U")
     if folds:
