@@ -13,6 +13,7 @@ from nes_repro.theory.mechanism import (
     KAPPA_MAX,
     SEP_MAX,
     check_mechanism,
+    check_reduction,
     fold_passage_kappa,
     fold_slope,
     reduced_flow,
@@ -180,6 +181,7 @@ def test_issue9_placement_fails_the_fold_passage_condition():
     assert chk.kappa > 5
     d = chk.to_dict()
     assert d["mechanism_applies"] is False and d["rho0_branch"] == "rho0_U"
+    assert check_reduction(_red("issue9", eps=0.01)[2]).to_dict() == d
 
 
 @pytest.mark.parametrize("name", ["fold_A", "fold_B"])

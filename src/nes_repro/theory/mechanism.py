@@ -56,6 +56,7 @@ __all__ = [
     "SEP_MAX",
     "MechanismCheck",
     "check_mechanism",
+    "check_reduction",
     "fold_passage_kappa",
     "fold_slope",
     "reduced_flow",
@@ -359,3 +360,12 @@ def check_mechanism(
         rho0_branch=branch,
         extra={"f_LF": fLF},
     )
+
+
+def check_reduction(red, rho_pred: float | None = None) -> MechanismCheck:
+    """:func:`check_mechanism` for a :class:`~nes_repro.theory.reduction.ModalReduction`.
+
+    ``rho_pred`` is the predicted limit (``rho^U_eps``); ``None`` or ``nan`` judges the
+    fold passage at the zeroth-order limit eq:laidNES.
+    """
+    return check_mechanism(red.a, red.b, red.mu, red.alpha, red.eps, rho_pred=rho_pred)
