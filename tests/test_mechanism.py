@@ -16,6 +16,7 @@ from nes_repro.theory.mechanism import (
     check_reduction,
     fold_passage_kappa,
     fold_slope,
+    paper_mechanism,
     reduced_flow,
     rho_fold_singular,
     rho_fold_singular_numeric,
@@ -212,3 +213,17 @@ def test_slow_flow_limit_tends_to_rho_F_not_rho0U():
     res = mitigation_limit("slow", primary, nes, st, red, progress=False)
     assert abs(res.rho_limit / rF - 1) < 0.01
     assert res.rho_limit > 1.1 * rho0_U(a, b, mu)
+
+
+def test_predict_hook():
+    # the signature predict(..., mechanism=paper_mechanism) expects: (red, rho) -> (bool, str)
+    from nes_repro.theory.predict import predict
+
+    primary, nes, red = _red("issue9", eps=0.01)
+    ok, why = paper_mechanism(red, rho0_U(red.a, red.b, red.mu))
+    assert ok is False and why.startswith("paper mechanism does not apply: fold passage")
+    ok, why = paper_mechanism(_red("paper")[2], 2.2)
+    assert ok is True and "holds" in why
+    d = predict(primary, nes, sigma=0.955, reduction=red, mechanism=paper_mechanism)
+    assert d["paper_mechanism"] is False
+    assert "kappa" in d["paper_mechanism_reason"]

@@ -57,6 +57,7 @@ __all__ = [
     "MechanismCheck",
     "check_mechanism",
     "check_reduction",
+    "paper_mechanism",
     "fold_passage_kappa",
     "fold_slope",
     "reduced_flow",
@@ -369,3 +370,19 @@ def check_reduction(red, rho_pred: float | None = None) -> MechanismCheck:
     fold passage at the zeroth-order limit eq:laidNES.
     """
     return check_mechanism(red.a, red.b, red.mu, red.alpha, red.eps, rho_pred=rho_pred)
+
+
+def paper_mechanism(red, rho_ref: float) -> tuple[bool, str]:
+    """The check in the form of the ``mechanism`` hook of :func:`nes_repro.theory.predict.predict`.
+
+    ``(applies, reason)`` of :func:`check_reduction` with the fold passage judged at
+    ``rho_ref`` (predict passes ``rho^U_0``; ``rho^U_eps`` is the better argument where it
+    exists).  ``reason`` joins the failed conditions, or says that all hold.
+    """
+    chk = check_reduction(red, rho_pred=rho_ref)
+    if chk.applies:
+        return True, (
+            f"the paper's mechanism holds: s^e_2 is a threshold, f^LF > 0, kappa={chk.kappa:.3g} "
+            f"<= {KAPPA_MAX:g}, eps |rho - a_R| / mu={chk.sep:.3g} <= {SEP_MAX:g} at rho={chk.rho_ref:.6g}"
+        )
+    return False, "; ".join(chk.reasons)
