@@ -227,3 +227,14 @@ def test_predict_hook():
     d = predict(primary, nes, sigma=0.955, reduction=red, mechanism=paper_mechanism)
     assert d["paper_mechanism"] is False
     assert "kappa" in d["paper_mechanism_reason"]
+
+
+@pytest.mark.slow
+def test_issue9_full_order_limit_is_far_above_the_papers_and_the_check_says_so():
+    # issue 9: limit full = 1.405 at eps = 0.01 (1.4048 measured, 1.4 s), rho^U_0 = 1.1807
+    primary, nes, red = _red("issue9", eps=0.01)
+    a, b, mu, alpha = _coeffs(red)
+    st = LimitSettings(rtol=2e-3, n_verify=0, rho_min=0.8, rho_max=2.0, n_scan=13)
+    res = mitigation_limit("full", primary, nes, st, red, progress=False)
+    assert res.rho_limit > 1.15 * rho0_U(a, b, mu)
+    assert not check_reduction(red).applies
