@@ -25,10 +25,10 @@ below round these up: :data:`SLOW_STEP_S` for the slow flow and the normal form,
 mass/damping/stiffness products dominate as N grows).
 
 The constants are for this machine as it usually runs (a few jobs on its 2 cores); with
-many jobs sharing the cores the wall time grows with the share lost (the benchmark
-measured 8-14 times the constants at load ~10, while the kernel was also being
-reworked).  The estimate stays deterministic on purpose: the same command is refused or
-run whatever the load.
+many jobs sharing the cores the wall time grows with the share lost: the benchmark
+measured 1.4-2.2 times the constants at load ~12, and once 8-14 times at load ~10 while
+the kernel was being reworked (recompiled) by another job.  The estimate stays
+deterministic on purpose: the same command is refused or run whatever the load.
 
 The number of simulations of a limit search is that of the unseeded protocol (coarse
 scan, bisection of one scan cell, verification scan: :func:`limit_simulations`); the
