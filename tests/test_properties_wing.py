@@ -32,7 +32,7 @@ from nes_repro.theory.roots import (
     solve_rho0_U,
     solve_rho_eps_U,
 )
-from nes_repro.theory.scaling_law import fold_scaling, rho_eps_U_asymptotic
+from nes_repro.theory.scaling_law import fold_scaling, mu_eps_opt, rho_eps_U, rho_eps_U_asymptotic
 from nes_repro.theory.zeroth_order import (
     MU_MAX,
     critical_manifold,
@@ -305,6 +305,21 @@ def test_rho_eps_U_tends_to_rho0_U_at_the_eps_two_thirds_rate(pl):
     # and the coefficient is the first-order term of eq:mitlimEps
     c1 = (r0.value - rho_eps_U_asymptotic(a, b, mu, alpha, 1e-10)) / 1e-10 ** (2 / 3)
     assert d[0] / 1e-10 ** (2 / 3) == pytest.approx(c1, rel=0.01)
+
+
+@given(placements)
+def test_mu_eps_opt_is_the_maximiser_of_rho_eps_U(pl):
+    a, b, _, alpha, eps = _args(pl)
+    m = mu_eps_opt(a, b, alpha, eps)
+    assume(math.isfinite(m))
+    grid = np.linspace(1e-3, MU_MAX * (1 - 1e-3), 25)
+    vals = np.array([rho_eps_U(a, b, x, alpha, eps) for x in grid])
+    best = rho_eps_U(a, b, m, alpha, eps)
+    assert best >= np.nanmax(vals) - 1e-9 * (1 + abs(best))  # no grid point does better
+    h = 1e-4
+    for x in (m - h, m + h):
+        if 1e-3 <= x <= MU_MAX * (1 - 1e-3):
+            assert rho_eps_U(a, b, x, alpha, eps) <= best + 1e-9 * (1 + abs(best))
 
 
 # --------------------------------------------------------------------------------------

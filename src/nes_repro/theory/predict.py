@@ -351,15 +351,14 @@ def _mu_eps_opt(a, b, alpha, eps, c: _Collector):
     m = mu_eps_opt(a, b, alpha, eps)
     if not math.isfinite(m):
         return [(None, "eq:defNewrhoml has no root for any mu in (1e-3, 1/sqrt(3)(1 - 1e-3))")]
-    if m >= MU_MAX * (1 - 1.5e-3):
+    if m == MU_MAX * (1 - 1e-3):  # exactly an end of the search grid of mu_eps_opt
         c.notes.append(
             "rho^U_eps(mu) has no interior maximum: mu_eps_opt is the upper end of the "
             "search interval, 1/sqrt(3) (1 - 1e-3)"
         )
-    elif m <= 1.5e-3 * MU_MAX:
+    elif m == 1e-3:
         c.notes.append(
-            "rho^U_eps(mu) has no interior maximum: mu_eps_opt is the lower end of the "
-            "search interval, 1e-3/sqrt(3)"
+            "rho^U_eps(mu) has no interior maximum: mu_eps_opt is the lower end of the search interval, 1e-3"
         )
     return [m]
 

@@ -217,7 +217,8 @@ def mu_eps_opt(
     Grid search on ``(mu_margin, MU_MAX (1 - mu_margin))`` then bounded refinement.
     When the maximum is at an end of the grid (no interior maximum: the upper end for
     large eps, the lower end for an attachment that makes rho^U_eps decrease with mu) the
-    returned value is that end of the grid; callers compare it with the ends.
+    returned value is exactly that end of the grid (callers compare it with the ends),
+    unless a bounded refinement of the end cell finds a higher interior value.
     """
     hi_mu = MU_MAX * (1 - mu_margin)
     grid = np.linspace(mu_margin, hi_mu, n_grid)
@@ -226,6 +227,19 @@ def mu_eps_opt(
         return math.nan
     k = int(np.nanargmax(vals))
     if k in (0, n_grid - 1):
+        # a maximum can hide in the last grid cell: accept it only if it beats the end
+        j = 1 if k == 0 else n_grid - 2
+        a_, b_ = sorted((grid[j], grid[k]))
+        res = minimize_scalar(
+            lambda m: -rho_eps_U(a, b, m, alpha, eps),
+            bounds=(a_, b_),
+            method="bounded",
+            options={"xatol": 1e-9},
+        )
+        x = float(res.x)
+        inside = min(x - a_, b_ - x) > 1e-6 * (b_ - a_)
+        if inside and -res.fun > vals[k] + 1e-12 * (1 + abs(vals[k])):
+            return x
         return float(grid[k])
     lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
     res = minimize_scalar(
