@@ -64,8 +64,10 @@ fig06:                    # eq:laidNES, eq:defNewrhoml, eq:mitlimEps and simulat
     t_end: 100.0          # horizon in slow time tau
     bound_factor: 5.0     # harmful when |r| > bound_factor * r^LF
     r0: 0.001             # initial |phi1| (small perturbation of the trivial solution)
-    dt_slow: 0.05         # RK4 step, slow flow (fast time T)
+    dt_slow: 0.5          # RK4 step, slow flow (fast time T): stable below ~1.6 at every mu (phi2
+                          # block, docs/engine.md); limits unchanged under halving
     dt_full: 0.05         # RK4 step, full-order system (wing time t)
+    seeded: true          # bracket from rho^U_eps / the previous mu (false: the unseeded scan)
 
 jump_scaling:             # the eps^(2/3) law of section 5.2, measured (not in the paper)
   zeta_h: 0.25

@@ -1,9 +1,25 @@
 # Stage 3: ODE simulations (the engine): Fig. 2, 4, 5 runs and the Fig. 6 limit sweeps.
 
 
+# The engine's numba kernel is compiled once, before the simulation jobs, into the on-disk
+# cache they all load (~0.3 s) -- otherwise every job started on a cold cache compiles it
+# again, side by side (~6-10 s of CPU each).  Only a marker: a deleted cache costs time,
+# never correctness (a job then compiles for itself).
+rule engine_kernel:
+    input:
+        ENGINE_SRC,
+    output:
+        temp("results/engine_kernel.txt"),
+    log:
+        "logs/engine_kernel.log",
+    script:
+        "../scripts/engine_kernel.py"
+
+
 rule normal_form:
     input:
         ENGINE_SRC,
+        kernel="results/engine_kernel.txt",
     output:
         "results/sims/normal_form.nc",
     params:
@@ -19,6 +35,7 @@ rule normal_form:
 rule fig04_runs:
     input:
         ENGINE_SRC,
+        kernel="results/engine_kernel.txt",
     output:
         "results/sims/fig04_regimes.nc",
     params:
@@ -34,6 +51,7 @@ rule fig04_runs:
 rule fig05_slow_flow:
     input:
         ENGINE_SRC,
+        kernel="results/engine_kernel.txt",
     output:
         "results/sims/fig05_slow_flow.nc",
     params:
@@ -46,10 +64,50 @@ rule fig05_slow_flow:
         "../scripts/fig05_slow_flow.py"
 
 
-rule limit_sweep:
+# Fig. 6 limits: each (system, eps) sweep is cut into contiguous mu chunks sized by its work
+# (RK4 steps of one full-horizon run, t_end / (eps dt) in fast time), so that the
+# eps = 0.001 full-order sweep, which dominates, does not keep one core busy while the
+# other idles.  The merge writes the same dataset as one job would (the search grid is
+# fixed, so the chunk seeds do not move the limits: nes_repro.simulate.seeded_search).
+SWEEP_CHUNK_STEPS = 7e5
+
+
+def sweep_chunks(system, eps):
+    s = config["fig06"]["search"]
+    dt = s["dt_slow"] if system == "slow" else s["dt_full"]
+    steps = s["t_end"] / (float(eps) * dt)
+    return max(1, min(config["fig06"]["n_mu_sim"], round(steps / SWEEP_CHUNK_STEPS)))
+
+
+rule limit_sweep_chunk:
     input:
         ENGINE_SRC,
+        kernel="results/engine_kernel.txt",
         model="results/model/wing_reduction.nc",
+    output:
+        temp("results/sweeps/chunks/limits_{system}_eps{eps}_part{part}of{n}.nc"),
+    wildcard_constraints:
+        system="slow|full",
+        part=r"\d+",
+        n=r"\d+",
+    params:
+        cfg=cfg_of("wing", "nes", "fig06"),
+    log:
+        "logs/limit_sweep_{system}_eps{eps}_part{part}of{n}.log",
+    benchmark:
+        "benchmarks/results/limit_sweep_{system}_eps{eps}_part{part}of{n}.tsv"
+    threads: 1
+    script:
+        "../scripts/limit_sweep.py"
+
+
+rule limit_sweep:
+    input:
+        lambda w: [
+            f"results/sweeps/chunks/limits_{w.system}_eps{w.eps}_part{k}of{n}.nc"
+            for n in [sweep_chunks(w.system, w.eps)]
+            for k in range(n)
+        ],
     output:
         "results/sweeps/limits_{system}_eps{eps}.nc",
     wildcard_constraints:
@@ -58,16 +116,14 @@ rule limit_sweep:
         cfg=cfg_of("wing", "nes", "fig06"),
     log:
         "logs/limit_sweep_{system}_eps{eps}.log",
-    benchmark:
-        "benchmarks/results/limit_sweep_{system}_eps{eps}.tsv"
-    threads: 1
     script:
-        "../scripts/limit_sweep.py"
+        "../scripts/limit_sweep_merge.py"
 
 
 rule jump_scaling:
     input:
         ENGINE_SRC,
+        kernel="results/engine_kernel.txt",
     output:
         "results/sims/jump_scaling.nc",
     params:

@@ -104,6 +104,7 @@ properties:
           r0: {$ref: "#/definitions/pos"}
           dt_slow: {$ref: "#/definitions/pos"}
           dt_full: {$ref: "#/definitions/pos"}
+          seeded: {type: boolean}
   jump_scaling:
     type: object
     additionalProperties: false

@@ -1,4 +1,4 @@
-"""Fig. 6 dots: numerical mitigation limits over mu for one (system, eps) chunk."""
+"""Fig. 6 dots: numerical mitigation limits over one contiguous chunk of mu for one (system, eps)."""
 
 import numpy as np
 
@@ -13,8 +13,9 @@ from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_sy
 from nes_repro.theory.zeroth_order import MU_MAX
 
 cfg = snakemake.config  # noqa: F821
-system = snakemake.wildcards.system  # noqa: F821
-eps = float(snakemake.wildcards.eps)  # noqa: F821
+w = snakemake.wildcards  # noqa: F821
+system = w.system
+eps = float(w.eps)
 with logged(snakemake.log[0]) as log:  # noqa: F821
     from nes_repro.pipeline.sweeps import limit_sweep_dataset
 
@@ -28,6 +29,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
         rtol=s["rtol"],
         n_scan=s["n_scan"],
         n_verify=s["n_verify"],
+        seeded=s.get("seeded", True),
     )
     primary = wing_from_config(cfg)
     th = hopf_point(primary)
@@ -38,6 +40,17 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
         return nes, reduce_system(primary, nes, th)
 
     mus = np.linspace(p["mu_min_sim"], (1 - p["mu_margin"]) * MU_MAX, p["n_mu_sim"])
+    part, n = int(w.get("part", 0)), int(w.get("n", 1))
+    mus = np.array_split(mus, n)[part]
     ds = limit_sweep_dataset(system, primary, nes_for_mu, mus, settings, progress=False)
-    log.info("%s eps=%g limits: %s", system, eps, ds.rho_limit.values)
+    log.info(
+        "%s eps=%g chunk %d/%d limits: %s (%s simulations, %.1f s)",
+        system,
+        eps,
+        part + 1,
+        n,
+        ds.rho_limit.values,
+        int(ds.n_simulations.sum()),
+        float(ds.wall_s.sum()),
+    )
     write_with_provenance(ds, snakemake.output[0], cfg, "fig06", "eq:slowRealSlow2 / eq:airfiolnodim2a")  # noqa: F821

@@ -61,7 +61,7 @@ _SERIAL_PARALLEL_PASSES = dict(
 )
 # ...which numba reports as "parallel=True but no transformation was possible": intended
 warnings.filterwarnings(
-    "ignore", message="The keyword argument 'parallel=True'", category=NumbaPerformanceWarning
+    "ignore", message=r"(?s).*parallel=True.*no transformation", category=NumbaPerformanceWarning
 )
 
 #: Run reached the end of its horizon.

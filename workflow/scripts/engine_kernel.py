@@ -1,0 +1,19 @@
+"""Compile the engine's RK4 kernel into the numba cache once, before the simulation jobs."""
+
+import time
+
+from nes_repro._atomic import atomic_write_text
+from nes_repro.pipeline.config import logged
+
+with logged(snakemake.log[0]) as log:  # noqa: F821
+    t0 = time.perf_counter()
+    from nes_repro.simulate.integrate import simulate
+    from nes_repro.simulate.slow_flow import SlowFlowSystem
+
+    t1 = time.perf_counter()
+    sf = SlowFlowSystem(1 + 0j, 1 + 0j, 0.3, 1.0, 0.01, 0.0)
+    simulate(sf, sf.initial_state(1e-3), t_end=0.01, time="fast")
+    t2 = time.perf_counter()
+    msg = f"engine kernel ready: import {t1 - t0:.2f} s, compile or cache load {t2 - t1:.2f} s"
+    log.info(msg)
+    atomic_write_text(snakemake.output[0], msg + "\n")  # noqa: F821
