@@ -112,6 +112,24 @@ def test_batch_is_deterministic_and_independent_of_composition():
     assert np.isnan(batch.t[0, batch.n_valid[0] :]).all()
 
 
+@pytest.mark.parametrize("n_threads", [2, 3])
+def test_threads_over_the_batch_give_identical_results(monkeypatch, n_threads):
+    """Batch slices on threads (nogil kernel): bitwise the same as one thread, every output."""
+    import numba
+
+    sys, y0, T = CASES["slow_complex"]
+    red = reduce_system(wing_primary(), wing_nes(0.005, 0.25))
+    systems = [SlowFlowSystem.from_reduction(red, r) for r in np.linspace(0.5, 3.0, 7)]
+    kw = dict(t_end=T, sample_dt=1.0, time="fast", bound=0.5, raise_on_nonfinite=False)
+    monkeypatch.setattr(numba.config, "NUMBA_NUM_THREADS", 1)
+    one = simulate(systems, y0, **kw)
+    monkeypatch.setattr(numba.config, "NUMBA_NUM_THREADS", n_threads)
+    many = simulate(systems, y0, **kw)
+    assert len(set(one.status.tolist())) > 1  # early stops and full runs mixed
+    for name in ("t", "y", "amp", "env", "peak", "status", "t_stop", "n_valid", "r_max"):
+        np.testing.assert_array_equal(getattr(one, name), getattr(many, name), err_msg=name)
+
+
 def test_nonfinite_is_reported_clearly():
     sys = NormalFormSystem(0.01)
     y0 = np.array([-1.0, -0.5])

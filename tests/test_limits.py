@@ -10,9 +10,12 @@ from scipy_baseline import ScipyFullOrderOracle
 from nes_repro.cli.main import main
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.wing import wing_nes, wing_primary
-from nes_repro.simulate.limit_search import FullOrderOracle, LimitSettings, search_limit
-from nes_repro.simulate.limits import mitigation_limit, reachable_rho_max
-from nes_repro.theory.reduction import reduce_system
+from nes_repro.pipeline.sweeps import limit_sweep_dataset
+from nes_repro.simulate.limit_search import FullOrderOracle, LimitSettings, SlowFlowOracle, search_limit
+from nes_repro.simulate.limits import mitigation_limit, reachable_rho_max, theory_seed
+from nes_repro.simulate.seeded_search import grid_step
+from nes_repro.simulate.slow_flow import SlowFlowSystem, fast_jacobian_radius, rk4_step_limit
+from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 from nes_repro.theory.scaling_law import rho_eps_U
 from nes_repro.theory.zeroth_order import rho0_U
 
@@ -69,6 +72,104 @@ def test_settings_validation():
         LimitSettings(rho_min=2.0, rho_max=1.0)
     with pytest.raises(ParameterError, match="variant"):
         LimitSettings(variant="polar")
+
+
+@pytest.mark.parametrize("seed", [0.5, 1.2, 1.2345, 1.3, 4.0, 20.0])
+@pytest.mark.parametrize("k", [1, 3])
+def test_seeded_search_is_seed_independent_on_its_grid(seed, k):
+    """Any seed finds the same grid cell of width rtol holding the threshold, in fewer runs."""
+    st = LimitSettings(points_per_round=k)
+    oracle = Threshold(1.2345)
+    out = search_limit(oracle, 0.1, 3.0, st, seed=seed)
+    q = grid_step(st.rtol)
+    i = math.floor(math.log(1.2345) / q)
+    assert out["rho_limit"] == pytest.approx(math.exp(i * q), rel=1e-12)
+    assert out["rho_limit"] <= 1.2345 < out["rho_harmful"]
+    assert out["rho_harmful"] - out["rho_limit"] <= st.rtol * out["rho_limit"]
+    assert not out["non_monotone"] and "coarse scan" not in out["message"]
+    if abs(seed / 1.2345 - 1) < st.seed_width:
+        unseeded = Threshold(1.2345)
+        search_limit(unseeded, 0.1, 3.0, st)
+        assert oracle.calls < 0.6 * unseeded.calls
+
+
+def test_seeded_search_keeps_the_verification_and_falls_back():
+    # the interleaving is still flagged by the verification scan around the seeded bracket
+    out = search_limit(Threshold(1.0, holes=[(1.02, 1.04)]), 0.1, 3.0, LimitSettings(n_verify=40), seed=1.0)
+    assert out["non_monotone"] and 1.02 < out["band"][1] < 1.04
+    # a seed in a range without any transition: the coarse scan takes over
+    out = search_limit(Threshold(1e9), 0.1, 1.0, LimitSettings(max_extend=0), seed=0.5)
+    assert math.isnan(out["rho_limit"]) and "coarse scan" in out["message"]
+    # seeded=False ignores the seed (the unseeded protocol, benchmarks/bench_atlas.py)
+    a = search_limit(Threshold(1.2345), 0.1, 3.0, LimitSettings(seeded=False), seed=1.2)
+    b = search_limit(Threshold(1.2345), 0.1, 3.0, LimitSettings())
+    assert a == b
+
+
+def test_theory_seed_is_rho_eps_U_or_none():
+    primary = wing_primary()
+    red = reduce_system(primary, wing_nes(0.005, 0.25))
+    assert theory_seed(red) == pytest.approx(rho_eps_U(red.a, red.b, red.mu, red.alpha, red.eps))
+
+
+# ------------------------------------------------------------------ slow-flow step
+
+
+def test_fast_jacobian_radius_matches_the_numerical_jacobian():
+    """The phi2-block eigenvalues bound the spectrum of the whole slow flow (up to O(eps))."""
+    primary = wing_primary()
+    red = reduce_system(primary, wing_nes(0.005, 0.25))
+    sf = SlowFlowSystem.from_reduction(red, 2.0, "radial")
+    for s in (0.0, 0.1, 0.25, 0.4, 0.6, 0.7):
+        y = np.array([0.1, 0.0, s, 0.0])
+        h = 1e-7
+        J = np.column_stack([(sf.rhs(0, y + h * e) - sf.rhs(0, y - h * e)) / (2 * h) for e in np.eye(4)])
+        formula = float(fast_jacobian_radius(s, red.mu, red.alpha))
+        # exact for the phi2 block; the O(eps) phi1 coupling shifts the whole spectrum a little
+        assert np.max(np.abs(np.linalg.eigvals(J[2:, 2:]))) == pytest.approx(formula, rel=1e-6)
+        assert np.max(np.abs(np.linalg.eigvals(J))) == pytest.approx(formula, abs=0.02)
+
+
+def test_slow_flow_step_is_checked_against_the_stability_limit():
+    primary = wing_primary()
+    red = reduce_system(primary, wing_nes(0.005, 0.25))
+    dt_max = rk4_step_limit(red.mu, red.alpha, SlowFlowOracle(red, LimitSettings()).bound)
+    assert 1.5 < dt_max < 2.0
+    with pytest.raises(ParameterError, match="stability limit"):
+        SlowFlowOracle(red, LimitSettings(dt=1.05 * dt_max))
+
+
+@pytest.mark.parametrize("mu", [0.05, 0.3, 0.55])
+def test_slow_flow_limit_converged_at_the_pipeline_step(mu):
+    """dt = 0.5 (config fig06 dt_slow) against dt/2: the limit moves by less than rtol."""
+    primary = wing_primary()
+    th = hopf_point(primary)
+    omega = critical_eigenpair(primary, th)[0].imag
+    nes = wing_nes(0.005, mu * omega)
+    red = reduce_system(primary, nes, th)
+    a = mitigation_limit("slow", primary, nes, LimitSettings(dt=0.5), red)
+    b = mitigation_limit("slow", primary, nes, LimitSettings(dt=0.25), red)
+    assert abs(a.rho_limit - b.rho_limit) <= a.settings.rtol * b.rho_limit
+    assert not a.non_monotone and not b.non_monotone
+
+
+def test_sweep_limits_do_not_depend_on_the_chunking():
+    """Seeds differ between one job and two chunks; the limits must not (fixed grid)."""
+    primary = wing_primary()
+    th = hopf_point(primary)
+    omega = critical_eigenpair(primary, th)[0].imag
+
+    def nes_for_mu(mu):
+        nes = wing_nes(0.005, mu * omega)
+        return nes, reduce_system(primary, nes, th)
+
+    mus = [0.2, 0.3, 0.4, 0.5]
+    st = LimitSettings(dt=0.5)
+    whole = limit_sweep_dataset("slow", primary, nes_for_mu, mus, st, progress=False)
+    parts = [
+        limit_sweep_dataset("slow", primary, nes_for_mu, m, st, progress=False) for m in (mus[:2], mus[2:])
+    ]
+    np.testing.assert_array_equal(whole.rho_limit.values, np.concatenate([p.rho_limit.values for p in parts]))
 
 
 # ------------------------------------------------------------------ wing, eps = 0.005

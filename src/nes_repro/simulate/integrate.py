@@ -6,7 +6,9 @@ inputs, sizes the output arrays and wraps the results.
 
 from __future__ import annotations
 
+import contextlib
 import time as _time
+import warnings
 from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -113,6 +115,14 @@ def _as_batch(name: str, value, n: int, dtype) -> np.ndarray:
     return np.require(arr, dtype, ("C", "A", "W"))
 
 
+@contextlib.contextmanager
+def _quiet_compile():
+    """Silence numba's note that the kernel's parallel pipeline made no parfor (intended, see rk4)."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=r"(?s).*parallel=True.*no transformation")
+        yield
+
+
 def integrate_batch(
     kind: int,
     params: np.ndarray,
@@ -198,16 +208,19 @@ def integrate_batch(
     t0 = _time.perf_counter()
     n_threads = min(nb, max(1, int(numba.config.NUMBA_NUM_THREADS)))
     if n_threads == 1:
-        _rk4_batch(int(kind), *arrays, *outs)
+        with _quiet_compile():
+            _rk4_batch(int(kind), *arrays, *outs)
     else:
         # runs are independent: slices of the batch on threads (the kernel releases the
-        # GIL); one run per task balances runs that stop early against full-horizon ones
+        # GIL); small slices balance runs that stop early against full-horizon ones
         def one(sl: slice) -> None:
             _rk4_batch(int(kind), *(a[sl] for a in arrays), *(o[sl] for o in outs))
 
         step = max(1, nb // (8 * n_threads))
+        with _quiet_compile():
+            one(slice(0, min(step, nb)))  # compiles (or loads) the kernel once
         with ThreadPoolExecutor(n_threads) as pool:
-            list(pool.map(one, [slice(i, min(i + step, nb)) for i in range(0, nb, step)]))
+            list(pool.map(one, [slice(i, min(i + step, nb)) for i in range(step, nb, step)]))
     wall = _time.perf_counter() - t0
     return BatchResult(
         t=out_t,
