@@ -310,7 +310,7 @@ def test_rho_eps_U_tends_to_rho0_U_at_the_eps_two_thirds_rate(pl):
 @given(placements)
 def test_mu_eps_opt_is_the_maximiser_of_rho_eps_U(pl):
     a, b, _, alpha, eps = _args(pl)
-    m = mu_eps_opt(a, b, alpha, eps)
+    m = mu_eps_opt(a, b, alpha, eps, refine_ends=True)
     assume(math.isfinite(m))
     grid = np.linspace(1e-3, MU_MAX * (1 - 1e-3), 25)
     vals = np.array([rho_eps_U(a, b, x, alpha, eps) for x in grid])

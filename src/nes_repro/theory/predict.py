@@ -348,7 +348,7 @@ def _asym(a, b, mu, alpha, eps, c: _Collector):
 
 
 def _mu_eps_opt(a, b, alpha, eps, c: _Collector):
-    m = mu_eps_opt(a, b, alpha, eps)
+    m = mu_eps_opt(a, b, alpha, eps, refine_ends=True)
     if not math.isfinite(m):
         return [(None, "eq:defNewrhoml has no root for any mu in (1e-3, 1/sqrt(3)(1 - 1e-3))")]
     if m == MU_MAX * (1 - 1e-3):  # exactly an end of the search grid of mu_eps_opt

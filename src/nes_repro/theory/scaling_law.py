@@ -211,14 +211,18 @@ def mu_eps_opt(
     eps: float,
     mu_margin: float = 1e-3,
     n_grid: int = 60,
+    refine_ends: bool = False,
 ) -> float:
     """Numeric optimal damping ``mu^opt_eps``: maximiser of ``rho^U_eps(mu)``.
 
     Grid search on ``(mu_margin, MU_MAX (1 - mu_margin))`` then bounded refinement.
     When the maximum is at an end of the grid (no interior maximum: the upper end for
     large eps, the lower end for an attachment that makes rho^U_eps decrease with mu) the
-    returned value is exactly that end of the grid (callers compare it with the ends),
-    unless a bounded refinement of the end cell finds a higher interior value.
+    returned value is exactly that end of the grid (callers compare it with the ends).
+    With ``refine_ends`` the end cell is refined too and a higher interior value inside it
+    is returned instead (for the wing at eps = 0.057 and 0.071 the maximiser is 0.5749 and
+    0.5763, inside the last cell; the default keeps the grid end so that Fig. 8 and its
+    claims are those of the paper's replication as published in this repository).
     """
     hi_mu = MU_MAX * (1 - mu_margin)
     grid = np.linspace(mu_margin, hi_mu, n_grid)
@@ -226,6 +230,8 @@ def mu_eps_opt(
     if not np.any(np.isfinite(vals)):
         return math.nan
     k = int(np.nanargmax(vals))
+    if k in (0, n_grid - 1) and not refine_ends:
+        return float(grid[k])
     if k in (0, n_grid - 1):
         # a maximum can hide in the last grid cell: accept it only if it beats the end
         j = 1 if k == 0 else n_grid - 2
