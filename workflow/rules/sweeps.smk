@@ -12,6 +12,8 @@ rule engine_kernel:
         temp("results/engine_kernel.txt"),
     log:
         "logs/engine_kernel.log",
+    benchmark:
+        "benchmarks/results/engine_kernel.tsv"
     script:
         "../scripts/engine_kernel.py"
 
@@ -116,6 +118,8 @@ rule limit_sweep:
         cfg=cfg_of("wing", "nes", "fig06"),
     log:
         "logs/limit_sweep_{system}_eps{eps}.log",
+    benchmark:
+        "benchmarks/results/limit_sweep_{system}_eps{eps}.tsv"
     script:
         "../scripts/limit_sweep_merge.py"
 

@@ -15,12 +15,22 @@ Protocol (all of it in :class:`LimitSettings`, documented defaults)
 * horizon ``t_end = 100`` slow-time units ``tau`` (harmful runs escape within a few
   relaxation cycles: tau < 6 at eps = 0.005, tau < 40 at eps = 0.1, measured);
 * amplitude bound ``5 r^LF`` (relaxation cycles stay below ``r^inf ~ 1.2 r^LF``);
-* RK4 step 0.05 in fast time.
+* RK4 step 0.05 in fast time (the Fig. 6 slow-flow sweeps use 0.5: the step of the slow
+  flow is bounded by its NES variable, not by eps,
+  :func:`nes_repro.simulate.slow_flow.rk4_step_limit`).
 The tests show that doubling the horizon, doubling ``r0``, doubling the bound and
 halving the step leave the limit unchanged within the tolerance.
 
 Search
 ------
+With a seed (``settings.seeded`` and ``search_limit(..., seed=...)``; the theory's
+``rho^U_eps`` or the previous mu's limit, see :mod:`nes_repro.simulate.limits` and
+:func:`nes_repro.pipeline.sweeps.limit_sweep_dataset`) steps 1-2 are replaced by a bracket
+around the seed refined on a fixed geometric grid of ratio ``1 + rtol``
+(:mod:`nes_repro.simulate.seeded_search`; about half the simulations, and the limit of a
+monotone transition independent of the seed); the coarse scan remains the fallback.
+Without a seed:
+
 1. coarse scan of ``n_scan`` points on ``[rho_min, rho_max]`` (default
    ``[0.05, 1.5] x rho*_0``, the zeroth-order limit eq:laidNES), extended upward if
    nothing is harmful and downward if everything is;
@@ -32,8 +42,9 @@ Search
 Any harmless value above a harmful one (in the scan, a refinement round or the
 verification) sets ``non_monotone``; ``band = (lowest harmful, highest harmless)`` is the
 interleaving band that Fig. 6 draws as an error bar when it is wider than the tolerance.
-The returned ``rho_limit`` is always the last harmless value of the refined first
-transition (path-independent given the scan grid).
+The returned ``rho_limit`` is always the last harmless value of the refined transition
+(path-independent given the scan grid, or the seeded grid).  The oracles are in
+:mod:`nes_repro.simulate.oracles` (re-exported here).
 """
 
 from __future__ import annotations
