@@ -14,6 +14,9 @@
 # Opt-in: not part of .ci/run. See docs/cluster.md for what it writes and what was measured.
 #
 # Environment knobs (defaults in brackets):
+#   SLURM_LOCAL_ACCOUNTING [slurmdbd]: slurmdbd = job accounting in MariaDB (the plugin's default
+#       sacct status queries); none = no accounting daemons, jobs polled with squeue
+#       (--slurm-status-command squeue) and submitted without an account
 #   SLURM_LOCAL_CPUS [2]  SLURM_LOCAL_MEM_MB [4000]  SLURM_LOCAL_CLUSTER [nesrepro]
 #   SLURM_LOCAL_ACCOUNT [nesrepro]  SLURM_LOCAL_PARTITION [local]
 #   SLURM_LOCAL_WORKDIR [/tmp/nes-slurm-run]   (scratch copies and logs of `run`)
@@ -22,6 +25,7 @@
 set -euo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+ACCOUNTING="${SLURM_LOCAL_ACCOUNTING:-slurmdbd}"
 CPUS="${SLURM_LOCAL_CPUS:-2}"
 MEM_MB="${SLURM_LOCAL_MEM_MB:-4000}"
 CLUSTER="${SLURM_LOCAL_CLUSTER:-nesrepro}"
@@ -43,6 +47,7 @@ DB_SOCK=/run/mysqld/mysqld.sock
 
 log() { printf '[slurm-local %s] %s\n' "$(date -u +%H:%M:%S)" "$*" >&2; }
 die() { log "ERROR: $*"; exit 1; }
+case "$ACCOUNTING" in slurmdbd | none) ;; *) die "SLURM_LOCAL_ACCOUNTING=$ACCOUNTING: use slurmdbd or none" ;; esac
 need_root() { [ "$(id -u)" -eq 0 ] || die "must run as root (apt-get, daemons, $ETC)"; }
 
 # Wait up to $1 seconds for command "$2..." to succeed.
@@ -85,8 +90,14 @@ write_conf() {
     cat >"$tmp"
     chmod "$mode" "$tmp"
     chown "$owner" "$tmp"
-    mv -f "$tmp" "$path"
+    if [ -e "$path" ] && cmp -s "$tmp" "$path"; then
+        rm -f "$tmp"
+    else
+        mv -f "$tmp" "$path"
+        CONF_CHANGED=1
+    fi
 }
+CONF_CHANGED=0
 
 db_password() {
     # Reuse the password already in slurmdbd.conf so re-runs keep the database user working.
@@ -94,6 +105,26 @@ db_password() {
         sed -n 's/^StoragePass=//p' "$ETC/slurmdbd.conf"
     else
         head -c 18 /dev/urandom | base64 | tr -dc 'A-Za-z0-9' | head -c 20
+    fi
+}
+
+accounting_conf() {
+    if [ "$ACCOUNTING" = slurmdbd ]; then
+        cat <<EOF
+# Job accounting through slurmdbd (MariaDB): what the executor plugin's sacct queries need.
+AccountingStorageType=accounting_storage/slurmdbd
+AccountingStorageHost=localhost
+JobAcctGatherType=jobacct_gather/linux
+JobAcctGatherFrequency=30
+# Store the plugin's --comment (rule name) so sacct can show which rule each job ran.
+AccountingStoreFlags=job_comment
+EOF
+    else
+        cat <<EOF
+# No job accounting: sacct has nothing to ask; the plugin must poll squeue instead.
+AccountingStorageType=accounting_storage/none
+JobAcctGatherType=jobacct_gather/none
+EOF
     fi
 }
 
@@ -125,12 +156,8 @@ SelectTypeParameters=CR_Core_Memory
 ReturnToService=2
 # The executor plugin polls sacct; keep finished jobs in slurmctld long enough for squeue too.
 MinJobAge=300
-# Job accounting through slurmdbd (MariaDB): what the executor plugin's sacct queries need.
-AccountingStorageType=accounting_storage/slurmdbd
-AccountingStorageHost=localhost
-JobAcctGatherType=jobacct_gather/linux
-JobAcctGatherFrequency=30
 JobCompType=jobcomp/none
+$(accounting_conf)
 NodeName=$NODE NodeAddr=127.0.0.1 CPUs=$CPUS RealMemory=$MEM_MB State=UNKNOWN
 PartitionName=$PARTITION Nodes=$NODE Default=YES MaxTime=INFINITE State=UP
 EOF
@@ -148,7 +175,7 @@ StorageLoc=$DB_NAME
 StorageUser=$DB_USER
 StoragePass=$pass
 EOF
-    log "wrote $ETC/slurm.conf and $ETC/slurmdbd.conf"
+    log "wrote $ETC/slurm.conf and $ETC/slurmdbd.conf (accounting: $ACCOUNTING; changed: $CONF_CHANGED)"
 }
 
 # pid of a running daemon from its pid file, or nothing
@@ -223,6 +250,11 @@ start_slurmdbd() {
 }
 
 start_slurm() {
+    if [ "$CONF_CHANGED" = 1 ]; then
+        # Plugin types (accounting, select) change only on a restart, not on reconfigure.
+        stop_daemon slurmd
+        stop_daemon slurmctld
+    fi
     if pid_of /run/slurm/slurmctld.pid >/dev/null; then
         log "slurmctld already running; reconfiguring"
         scontrol reconfigure || true
@@ -260,13 +292,19 @@ register_account() {
 }
 
 smoke_test() {
-    local id state
-    id="$(sbatch --parsable -A "$ACCOUNT" -p "$PARTITION" -n 1 --mem=100 -t 1 -J nes-slurm-smoke \
+    local id acct=()
+    [ "$ACCOUNTING" = slurmdbd ] && acct=(-A "$ACCOUNT")
+    id="$(sbatch --parsable "${acct[@]}" -p "$PARTITION" -n 1 --mem=100 -t 1 -J nes-slurm-smoke \
         -o /dev/null --wrap 'hostname')"
-    wait_for 60 sh -c "sacct -n -X -P -j $id -o State | grep -qx COMPLETED" ||
-        die "smoke job $id not COMPLETED in sacct: $(sacct -n -X -P -j "$id" -o State)"
-    state="$(sacct -n -X -P -j "$id" -o State)"
-    log "smoke job $id: sacct says $state"
+    if [ "$ACCOUNTING" = slurmdbd ]; then
+        wait_for 60 sh -c "sacct -n -X -P -j $id -o State | grep -qx COMPLETED" ||
+            die "smoke job $id not COMPLETED in sacct: $(sacct -n -X -P -j "$id" -o State)"
+        log "smoke job $id: sacct says COMPLETED"
+    else
+        wait_for 60 sh -c "squeue -h --states=all -j $id -o %T | grep -qx COMPLETED" ||
+            die "smoke job $id not COMPLETED in squeue: $(squeue -h --states=all -j "$id" -o %T)"
+        log "smoke job $id: squeue says COMPLETED"
+    fi
 }
 
 cmd_start() {
@@ -274,34 +312,44 @@ cmd_start() {
     command -v slurmctld >/dev/null || die "slurm not installed: run '$0 install'"
     write_configs
     start_munge
-    start_mariadb
-    start_slurmdbd
+    if [ "$ACCOUNTING" = slurmdbd ]; then
+        start_mariadb
+        start_slurmdbd
+    fi
     start_slurm
-    register_account
+    if [ "$ACCOUNTING" = slurmdbd ]; then register_account; fi
     smoke_test
     sinfo
 }
 
 # ---------------------------------------------------------------------------------------------
+# Stop one daemon, only if this script started it (its pid file is recorded under $STATE).
+stop_daemon() {
+    local name=$1 f="$STATE/$1.pidfile" pid
+    [ -f "$f" ] || return 0
+    if pid="$(pid_of "$(cat "$f")")"; then
+        kill -TERM "$pid"
+        for _ in $(seq 1 30); do
+            kill -0 "$pid" 2>/dev/null || break
+            sleep 1
+        done
+        if kill -0 "$pid" 2>/dev/null; then
+            log "$name ($pid) still running after 30 s; sending KILL"
+            kill -KILL "$pid" || true
+        fi
+        log "stopped $name ($pid)"
+    fi
+    rm -f "$f"
+}
+
 cmd_stop() {
     need_root
-    local name f pid
-    # Reverse start order; only daemons recorded as started by this script.
+    local name
+    # Reverse start order.
     for name in slurmd slurmctld slurmdbd mariadbd munged; do
-        f="$STATE/$name.pidfile"
-        [ -f "$f" ] || continue
-        if pid="$(pid_of "$(cat "$f")")"; then
-            kill -TERM "$pid"
-            for _ in $(seq 1 30); do kill -0 "$pid" 2>/dev/null || break; sleep 1; done
-            if kill -0 "$pid" 2>/dev/null; then
-                log "$name ($pid) still running after 30 s; sending KILL"
-                kill -KILL "$pid" || true
-            fi
-            log "stopped $name ($pid)"
-        fi
-        rm -f "$f"
+        stop_daemon "$name"
     done
-    log "stopped (configs in $ETC kept; delete them by hand if wanted)"
+    log "stopped (configs in $ETC and the accounting database kept; a later start reuses them)"
 }
 
 cmd_status() {
@@ -320,6 +368,31 @@ copy_repo() {
     # Outputs of someone's earlier run are not part of the experiment.
     rm -rf "$dst/results" "$dst/figures" "$dst/.snakemake"
     git -C "$REPO" rev-parse HEAD >"$dst/.source_commit" 2>/dev/null || true
+}
+
+# Where the SLURM time went: rule run time (Snakemake benchmark files, same in both runs) against
+# the SLURM jobs' elapsed time (sacct), whose difference is the per-job start-up overhead.
+job_seconds() {
+    python3 - "$1" <<'PY'
+import csv, sys
+from pathlib import Path
+
+w = Path(sys.argv[1])
+
+def bench(tree):
+    return sum(float(next(csv.DictReader(f.open(), delimiter="\t"))["s"])
+               for f in (w / tree / "benchmarks").rglob("*.tsv"))
+
+def hms(t):
+    parts = [float(x) for x in t.split("-")[-1].split(":")]
+    days = int(t.split("-")[0]) if "-" in t else 0
+    return days * 86400 + sum(v * 60 ** i for i, v in enumerate(reversed(parts)))
+
+rows = list(csv.DictReader((w / "sacct.txt").open(), delimiter="|"))
+el = sum(hms(r["Elapsed"]) for r in rows)
+print(f"rule run time (benchmark files): local {bench('local'):.1f} s, SLURM {bench('slurm'):.1f} s")
+print(f"SLURM job elapsed (sacct), summed over {len(rows)} jobs: {el:.0f} s")
+PY
 }
 
 compare() {
@@ -343,6 +416,9 @@ cmd_run() {
     cp -a "$base" "$WORKDIR/local"
     cp -a "$base" "$WORKDIR/slurm"
     export NUMBA_NUM_THREADS=1
+    # Other work on the machine slows both runs; record it next to the timings.
+    local load0
+    load0="$(cut -d' ' -f1-3 /proc/loadavg)"
 
     log "local run: snakemake --profile $LOCAL_PROFILE ${targets[*]}"
     t0=$(date +%s.%N)
@@ -351,26 +427,41 @@ cmd_run() {
         die "local run failed: see $WORKDIR/local.log"
     t1=$(date +%s.%N)
 
-    log "SLURM run: snakemake --profile $SLURM_PROFILE --workflow-profile $WORKFLOW_PROFILE ${targets[*]}"
+    local extra=()
+    if [ "$ACCOUNTING" = none ]; then
+        # No accounting: poll squeue (finished jobs stay visible for MinJobAge = 300 s) and submit
+        # without an account (the plugin would try to validate one with sacctmgr/sshare).
+        extra=(--slurm-status-command squeue
+            --default-resources "slurm_partition=$PARTITION" runtime=30 mem_mb=1500 cpus_per_task=1)
+    fi
+    log "SLURM run: snakemake --profile $SLURM_PROFILE --workflow-profile $WORKFLOW_PROFILE ${extra[*]} ${targets[*]}"
     t2=$(date +%s.%N)
     (cd "$WORKDIR/slurm" && PYTHONPATH="$WORKDIR/slurm/src" \
-        snakemake --profile "$SLURM_PROFILE" --workflow-profile "$WORKFLOW_PROFILE" "${targets[@]}") \
+        snakemake "${targets[@]}" --profile "$SLURM_PROFILE" --workflow-profile "$WORKFLOW_PROFILE" \
+            "${extra[@]}") \
         >"$WORKDIR/slurm.log" 2>&1 || die "SLURM run failed: see $WORKDIR/slurm.log"
     t3=$(date +%s.%N)
 
-    local run_id n_jobs
+    local run_id n_sub
     run_id="$(sed -n 's/.*SLURM run ID: //p' "$WORKDIR/slurm.log" | head -1)"
-    n_jobs="$(sacct -n -X -P --name "$run_id" -S now-1day -o JobID 2>/dev/null | wc -l)"
+    n_sub="$(grep -c 'with SLURM jobid' "$WORKDIR/slurm.log" || true)"
     {
-        echo "targets: ${targets[*]:-(default)}"
+        echo "targets: ${targets[*]:-(default)}; accounting: $ACCOUNTING"
+        echo "load average before / after: $load0 / $(cut -d' ' -f1-3 /proc/loadavg)"
         echo "source commit: $(cat "$base/.source_commit" 2>/dev/null)"
         awk -v a="$t0" -v b="$t1" 'BEGIN { printf "local wall time: %.1f s\n", b - a }'
         awk -v a="$t2" -v b="$t3" 'BEGIN { printf "SLURM wall time: %.1f s\n", b - a }'
-        echo "SLURM run ID: $run_id; jobs in sacct: $n_jobs"
-        sacct -n -X -P --name "$run_id" -S now-1day -o State 2>/dev/null | sort | uniq -c
+        echo "SLURM run ID: $run_id; jobs submitted: $n_sub"
+        if [ "$ACCOUNTING" = slurmdbd ]; then
+            echo "job states in sacct:"
+            sacct -n -X -P --name "$run_id" -S now-1day -o State 2>/dev/null | sort | uniq -c
+        fi
     } | tee "$WORKDIR/summary.txt"
-    sacct -X -P --name "$run_id" -S now-1day -o JobID,Comment%60,State,Elapsed,CPUTime,NodeList \
-        >"$WORKDIR/sacct.txt" 2>/dev/null || true
+    if [ "$ACCOUNTING" = slurmdbd ]; then
+        sacct -X -P --name "$run_id" -S now-1day -o JobID,Comment,State,Submit,Start,End,Elapsed,NodeList \
+            >"$WORKDIR/sacct.txt" 2>/dev/null || true
+        job_seconds "$WORKDIR" | tee -a "$WORKDIR/summary.txt"
+    fi
     log "comparing $WORKDIR/local and $WORKDIR/slurm"
     compare "$WORKDIR/local" "$WORKDIR/slurm" | tee -a "$WORKDIR/summary.txt"
 }

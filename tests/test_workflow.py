@@ -105,15 +105,27 @@ def test_one_figure_needs_only_its_chain():
     res = _dry("figures/fig05_slow_flow_scaling_law.pdf")
     assert res.returncode == 0, res.stderr[-2000:]
     jobs = set(re.findall(r"^(?:local)?rule (\w+):", res.stdout, flags=re.M))
-    assert jobs == {"fig05_slow_flow", "scaling_law", "critical_manifold", "fig05_slow_flow_scaling_law"}, (
-        jobs
-    )
+    assert jobs == {
+        "engine_kernel",
+        "fig05_slow_flow",
+        "scaling_law",
+        "critical_manifold",
+        "fig05_slow_flow_scaling_law",
+    }, jobs
 
 
 @needs_snakemake
 def test_slurm_profile_dry_run():
     res = _dry("--profile", "profiles/slurm")
     assert res.returncode == 0, (res.stdout + res.stderr)[-2000:]
+
+
+@needs_snakemake
+def test_slurm_quick_workflow_profile_overrides_account():
+    # scripts/slurm-local.sh stacks the local cluster's profile over the user-facing one.
+    res = _dry("--profile", "profiles/slurm", "--workflow-profile", "profiles/slurm-quick")
+    assert res.returncode == 0, (res.stdout + res.stderr)[-2000:]
+    assert "slurm_account=nesrepro" in res.stdout and "your_account" not in res.stdout
 
 
 def test_github_workflow_wraps_ci_run():
