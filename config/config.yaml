@@ -99,8 +99,9 @@ atlas:                    # validity atlas over (eps, mu), beyond the paper: `sn
     t_end: 100.0
     bound_factor: 5.0
     r0: 0.001
-    dt_slow: 0.05
+    dt_slow: 0.5          # as fig06: limits unchanged under halving (docs/engine.md)
     dt_full: 0.05
+    seeded: true          # bracket from rho^U_eps / the previous mu, on the fixed rho grid
   claims:                 # measured laws (config/claims_atlas.yaml)
     fit_mu: [0.15, 0.3, 0.45]   # fixed mu of the exponent fits (nearest grid point)
     fit_eps_max: 0.02           # asymptotic range: fit on the atlas eps up to this value

@@ -31,6 +31,7 @@ ATLAS_SIM_CFG = json.dumps(
 rule atlas_chunk:
     input:
         ENGINE_SRC,
+        kernel="results/engine_kernel.txt",
     output:
         "results/atlas/limits_{system}_eps{eps}.nc",
     wildcard_constraints:

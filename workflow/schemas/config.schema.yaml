@@ -161,6 +161,7 @@ properties:
           r0: {$ref: "#/definitions/pos"}
           dt_slow: {$ref: "#/definitions/pos"}
           dt_full: {$ref: "#/definitions/pos"}
+          seeded: {type: boolean}
       claims:
         type: object
         additionalProperties: false

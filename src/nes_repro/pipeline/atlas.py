@@ -289,6 +289,7 @@ def search_settings(search: dict, system: str):
         rtol=search["rtol"],
         n_scan=search["n_scan"],
         n_verify=search["n_verify"],
+        seeded=search.get("seeded", True),
     )
 
 
