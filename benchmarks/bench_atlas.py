@@ -175,6 +175,7 @@ def bench_kernel(repeat: int, n_steps: int = 400_000, n_runs: int = 8) -> dict:
     bare_plain(FULL_ORDER, params, y0, 0.05, 10)
     te, tb, tp = [], [], []
     peaks_ok = True
+    max_dev = 0.0
     for _ in range(repeat):
         t = time.perf_counter()
         res = integrate_batch(FULL_ORDER, params, proj, y0, 0.05, n_steps, 1000)
@@ -187,14 +188,18 @@ def bench_kernel(repeat: int, n_steps: int = 400_000, n_runs: int = 8) -> dict:
         tp.append(time.perf_counter() - t)
         # same trajectory, and the envelopes bound every stored state
         last = np.array([res.run(b)["y"][-1] for b in range(n_runs)])
-        peaks_ok &= bool(np.allclose(last, yb, rtol=1e-12, atol=1e-15))
-        peaks_ok &= bool(np.all(res.env[:, 1:, 0] >= res.amp[:, 1:, 0]))
+        # FMA contraction may differ between the two compiled loops: rounding-level drift
+        max_dev = max(max_dev, float(np.max(np.abs(last - yb)) / np.max(np.abs(yb))))
+        nv = int(res.n_valid.min())
+        peaks_ok &= bool(np.all(res.env[:, 1:nv, 0] >= res.amp[:, 1:nv, 0]))
+        peaks_ok &= bool(np.all(res.peak[:, 1:nv] >= np.abs(res.y[:, 1:nv])))
     steps = n_steps * n_runs
     out = {
         "engine_Msteps_s": steps / min(te) / 1e6,
         "bare_Msteps_s": steps / min(tb) / 1e6,
         "bare_plain_njit_Msteps_s": steps / min(tp) / 1e6,
-        "same_final_state_and_envelopes_bound_samples": peaks_ok,
+        "final_state_rel_dev_vs_bare": max_dev,
+        "envelopes_bound_samples": peaks_ok,
     }
     out["engine_over_bare"] = out["engine_Msteps_s"] / out["bare_Msteps_s"]
     return out
@@ -248,6 +253,7 @@ def main(argv=None) -> int:
     ap.add_argument("--mu", type=float, nargs="+", default=None)
     ap.add_argument("--dt-slow", type=float, default=0.5)
     ap.add_argument("--repeat", type=int, default=None)
+    ap.add_argument("--kernel-only", action="store_true", help="only the kernel and compile parts")
     ap.add_argument("--json", default=None)
     args = ap.parse_args(argv)
     eps_values = args.eps or ([0.002, 0.05] if args.quick else [0.001, 0.01, 0.1])
@@ -257,10 +263,13 @@ def main(argv=None) -> int:
         f"bench_atlas: eps={eps_values} mu={mus}, "
         f"NUMBA_NUM_THREADS={os.environ['NUMBA_NUM_THREADS']}, {_load()}"
     )
-    report: dict = {"eps": eps_values, "mu": mus}
-    print("limits (sweep over mu, seconds per limit include the theory seed):")
-    report["limits"] = bench_limits(eps_values, mus, args.dt_slow, args.before_only)
+    report: dict = {"eps": eps_values, "mu": mus, "limits": []}
+    if not args.kernel_only:
+        print("limits (sweep over mu, seconds per limit include the theory seed):")
+        report["limits"] = bench_limits(eps_values, mus, args.dt_slow, args.before_only)
     for key in ("before", "after"):
+        if args.kernel_only:
+            break
         if key == "after" and args.before_only:
             continue
         p = project_atlas(report["limits"], key)
@@ -271,7 +280,7 @@ def main(argv=None) -> int:
         )
     small = [r for r in report["limits"] if r["eps"] == min(eps_values)]
     for key in ("before", "after"):
-        if all(key in r for r in small):
+        if small and all(key in r for r in small):
             s, f = (next(r for r in small if r["system"] == x)[key]["s_per_limit"] for x in ("slow", "full"))
             print(f"slow/full cost per limit at eps={min(eps_values):g} ({key}): {s / f:.3f}")
     print(f"kernel (one thread, 8 runs x 400k steps, best of {repeat}); {_load()}:")
@@ -280,7 +289,8 @@ def main(argv=None) -> int:
     print(
         f"  engine {k['engine_Msteps_s']:.1f} M steps/s, bare loop {k['bare_Msteps_s']:.1f} M steps/s"
         f" -> {100 * k['engine_over_bare']:.0f} % (plain-njit bare loop {k['bare_plain_njit_Msteps_s']:.1f});"
-        f" same final state and envelopes >= samples: {k['same_final_state_and_envelopes_bound_samples']}"
+        f" final state vs bare loop: {k['final_state_rel_dev_vs_bare']:.1e} rel.;"
+        f" envelopes >= samples: {k['envelopes_bound_samples']}"
     )
     c = bench_compile()
     report["compile"] = c
