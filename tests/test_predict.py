@@ -92,11 +92,12 @@ def test_issue_placement_delta_0(capsys):
     assert solve_rho0_limit(a, b, mu, alpha).kind == "end"
 
 
-def test_paper_wing_has_no_null_but_the_unassessed_mechanism(capsys):
+def test_paper_wing_has_no_null_and_the_paper_mechanism_holds(capsys):
     code = main(["predict", "--theta", "0.95", "--json"])
     d = json.loads(capsys.readouterr().out)
     assert code == 0 and d["warnings"] == []
-    assert [k for k, v in d.items() if v is None] == ["paper_mechanism"]
+    assert [k for k, v in d.items() if v is None] == []
+    assert d["paper_mechanism"] is True and "holds" in d["paper_mechanism_reason"]
     assert d["rho0_limit"] == d["rho0_star"] == d["rho0_U"]
     assert d["rho_f0"] < d["rho_eps_U"] < d["rho0_U"]
 
@@ -112,7 +113,7 @@ def test_mechanism_check_is_wired(wing, wing_red):
         return False, "s^e_2 unstable at rho^U_0 (test)"
 
     d = predict(wing, wing_nes(0.005, 0.25), sigma=0.95, reduction=wing_red, mechanism=check)
-    assert seen == [d["rho0_U"]]
+    assert seen == [d["rho_eps_U"]]  # judged where the eps-corrected limit is
     assert d["paper_mechanism"] is False and d["paper_mechanism_reason"].startswith("s^e_2 unstable")
     d = predict(
         wing, wing_nes(0.005, 0.25), sigma=0.95, reduction=wing_red, mechanism=lambda r, x: (None, "unknown")

@@ -50,6 +50,12 @@ def _print_summary(r: dict[str, Any]) -> None:
             (f"{p}_limit_sim", r.get("sigma_limit_sim")),
             ("verdict", (r.get("validation") or {}).get("verdict")),
         ]
+    rows += [
+        ("paper_mechanism", r.get("paper_mechanism")),
+        ("limit_source", r.get("limit_source")),
+        ("rho_limit_answer", r.get("rho_limit_answer")),
+        (f"{p}_limit_answer", r.get("sigma_limit_answer")),
+    ]
     for k, v in rows:
         if isinstance(v, float):
             v = f"{v:.10g}"

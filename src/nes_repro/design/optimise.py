@@ -44,6 +44,7 @@ from typing import Any
 
 import numpy as np
 
+from nes_repro.design.answer import ANSWER_KEYS, limit_answer
 from nes_repro.design.maximise import _boundary_message, _maximise
 from nes_repro.design.reasons import _null_reasons
 from nes_repro.design.report import _complex_str
@@ -119,6 +120,7 @@ DESIGN_KEYS = (
     "curve",
     "validated",
     "warnings",
+    *ANSWER_KEYS,
 )
 
 
@@ -295,6 +297,7 @@ def design(
             "rho0_limit",
             "rho0_U_branch",
             "paper_mechanism",
+            "paper_mechanism_reason",
         )
     }
     for w in pred.get("warnings", []):
@@ -355,6 +358,11 @@ def design(
         "validated": False,
         "warnings": warnings,
     }
+    out.update(limit_answer(out))
+    if out["paper_mechanism"] is False and not validate:
+        warnings.append(
+            "the paper's limit does not apply here: run design --validate for the simulated limit"
+        )
     out["reasons"] = _null_reasons(out, warnings, a, b)
     if validate:
         ref = out
@@ -373,6 +381,7 @@ def design(
             )
         )
         out["validated"] = True
+        out.update(limit_answer(out))
     return out
 
 

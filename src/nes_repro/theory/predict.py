@@ -18,6 +18,7 @@ import numpy as np
 
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure
+from nes_repro.theory.mechanism import paper_mechanism
 from nes_repro.theory.reduction import ModalReduction, reduce_system
 from nes_repro.theory.roots import (
     Root,
@@ -146,7 +147,7 @@ def predict(
     rho: float | None = None,
     reduction: ModalReduction | None = None,
     with_optimum: bool = True,
-    mechanism: MechanismCheck | None = None,
+    mechanism: MechanismCheck | None = paper_mechanism,
 ) -> dict[str, Any]:
     """All zeroth-order and scaling-law predictions at one point.
 
@@ -160,9 +161,11 @@ def predict(
         Precomputed reduction.
     with_optimum : bool
         Also compute ``mu_eps_opt`` (a maximisation over mu, ~0.1 s).
-    mechanism : callable, optional
+    mechanism : callable or None
         :data:`MechanismCheck` deciding whether the paper's limit mechanism holds
-        (``paper_mechanism``); without it ``paper_mechanism`` is null, "not assessed".
+        (``paper_mechanism``), judged at ``rho^U_eps`` where it exists, else at ``rho^U_0``;
+        default :func:`nes_repro.theory.mechanism.paper_mechanism` (docs/mechanism.md).
+        ``None`` skips the check (``paper_mechanism`` null, "not assessed").
 
     Returns
     -------
@@ -273,11 +276,16 @@ def predict(
             + ("rho_eps_U_asym", "rho_eps_U_theta"),
             no_folds,
         )
-    if mechanism is None or not c.out.get("rho0_U"):
+    rho_ref = c.out.get("rho_eps_U") or c.out.get("rho0_U")
+    if mechanism is None:
         put("paper_mechanism", None, "not assessed (no mechanism check given to predict)")
+    elif not rho_ref:
+        put("paper_mechanism", None, "not assessed: neither rho^U_eps nor rho^U_0 exists")
     else:
-        c.guarded(("paper_mechanism",), lambda: _mechanism(mechanism, red, c.out["rho0_U"], c))
+        c.guarded(("paper_mechanism",), lambda: _mechanism(mechanism, red, rho_ref, c))
         silent.discard("paper_mechanism")
+        if c.out.get("paper_mechanism") is False:  # a fact about the structure: warn
+            c.notes.append(c.out["paper_mechanism_reason"] + " (nes-repro limit full, design --validate)")
 
     if with_optimum:
         c.guarded(("mu_eps_opt",), lambda: _mu_eps_opt(a, b, alpha, eps, c))

@@ -1,0 +1,79 @@
+"""design: the limit reported as the answer follows the paper-mechanism check."""
+
+import pytest
+
+from nes_repro.design.answer import ANSWER_KEYS, limit_answer
+from nes_repro.design.optimise import DESIGN_KEYS, design
+from nes_repro.model.wing import wing_nes, wing_primary
+
+
+def _out(applies, validated=False, sim=None, eps_law=True):
+    return {
+        "at_optimum": {"paper_mechanism": applies, "paper_mechanism_reason": "why"},
+        "rho_eps_U_max": 1.5 if eps_law else None,
+        "sigma_limit": 0.96 if eps_law else None,
+        "rho0_U_max": 1.8,
+        "sigma0_limit": 0.97,
+        "validated": validated,
+        "rho_limit_sim": sim,
+        "sigma_limit_sim": None if sim is None else 0.955,
+    }
+
+
+def test_answer_is_the_theory_where_the_mechanism_holds():
+    a = limit_answer(_out(True, validated=True, sim=1.2))
+    assert (a["limit_source"], a["rho_limit_answer"], a["sigma_limit_answer"]) == (
+        "eq:defNewrhoml",
+        1.5,
+        0.96,
+    )
+    a = limit_answer(_out(None, eps_law=False))  # not assessed: the theory, zeroth order
+    assert (a["limit_source"], a["rho_limit_answer"]) == ("eq:laidNES", 1.8)
+
+
+def test_answer_is_the_simulation_where_it_does_not():
+    a = limit_answer(_out(False, validated=True, sim=1.2))
+    assert (a["limit_source"], a["rho_limit_answer"], a["sigma_limit_answer"]) == (
+        "simulated full order",
+        1.2,
+        0.955,
+    )
+    a = limit_answer(_out(False))
+    assert (
+        a["limit_source"] is None and a["rho_limit_answer"] is None and a["paper_mechanism_reason"] == "why"
+    )
+
+
+def test_answer_keys_are_design_keys():
+    assert set(ANSWER_KEYS) <= set(DESIGN_KEYS)
+
+
+def _issue9_structure():
+    # the placement of issue 9: NES at delta = 0.5, m_h = 2, k_h = 3 on the paper's wing
+    return wing_primary(), wing_nes(0.01, 0.3, xi_h=3.0, m_h=2.0, delta=0.5)
+
+
+def test_issue9_placement_says_the_paper_limit_does_not_apply():
+    primary, nes = _issue9_structure()
+    out = design(primary, nes.A, nes.B_tilde, eps=0.01, m_h=2.0, xi_h=3.0)
+    assert out["paper_mechanism"] is False and "does not apply" in out["paper_mechanism_reason"]
+    assert out["limit_source"] is None and out["rho_limit_answer"] is None
+    assert any("--validate" in w for w in out["warnings"])
+    assert "rho_limit_answer" in out["reasons"]
+
+
+@pytest.mark.slow
+def test_issue9_placement_validated_answer_is_the_simulated_limit():
+    primary, nes = _issue9_structure()
+    out = design(
+        primary,
+        nes.A,
+        nes.B_tilde,
+        eps=0.01,
+        m_h=2.0,
+        xi_h=3.0,
+        validate=True,
+        validation_options={"progress": False},
+    )
+    assert out["limit_source"] == "simulated full order"
+    assert out["rho_limit_answer"] == out["rho_limit_sim"] is not None
