@@ -395,13 +395,33 @@ print(f"SLURM job elapsed (sacct), summed over {len(rows)} jobs: {el:.0f} s")
 PY
 }
 
-compare() {
-    local a=$1 b=$2
-    if [ -f "$a/scripts/compare_results.py" ]; then
-        python3 "$a/scripts/compare_results.py" "$a" "$b"
-    else
-        die "scripts/compare_results.py missing in the copy"
+# Files scripts/compare_results.py does not cover (figure data CSVs, ...): byte for byte.
+compare_other() {
+    local a=$1 b=$2 la lb f n=0 bad=0
+    la="$(cd "$a" && find results figures -type f ! -name '*.nc' ! -name '*.json' ! -name '*.pdf' | sort)"
+    lb="$(cd "$b" && find results figures -type f ! -name '*.nc' ! -name '*.json' ! -name '*.pdf' | sort)"
+    if [ "$la" != "$lb" ]; then
+        echo "other files: different file sets:"
+        diff <(echo "$la") <(echo "$lb") || true
+        bad=1
     fi
+    for f in $la; do
+        n=$((n + 1))
+        [ -f "$b/$f" ] && cmp -s "$a/$f" "$b/$f" || {
+            echo "$f: bytes differ"
+            bad=1
+        }
+    done
+    echo "compared $n other files (CSV tables etc.) byte for byte: $([ $bad = 0 ] && echo identical || echo DIFFERENT)"
+    return $bad
+}
+
+compare() {
+    local a=$1 b=$2 rc=0
+    [ -f "$a/scripts/compare_results.py" ] || die "scripts/compare_results.py missing in the copy"
+    python3 "$a/scripts/compare_results.py" "$a" "$b" || rc=1
+    compare_other "$a" "$b" || rc=1
+    return $rc
 }
 
 cmd_run() {
