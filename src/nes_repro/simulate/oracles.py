@@ -9,7 +9,6 @@ that of :class:`nes_repro.simulate.limit_search.LimitSettings`.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -22,18 +21,19 @@ from nes_repro.simulate.slow_flow import SlowFlowSystem, rk4_step_limit
 from nes_repro.theory.reduction import ModalReduction
 from nes_repro.theory.zeroth_order import check_mu, fold_points
 
-if TYPE_CHECKING:  # pragma: no cover
-    from nes_repro.simulate.limit_search import LimitSettings
-
 __all__ = ["SlowFlowOracle", "FullOrderOracle"]
 
 
 class _OracleBase:
-    """Common state of the harmful/harmless oracles."""
+    """Common state of the harmful/harmless oracles.
+
+    ``settings`` is a :class:`nes_repro.simulate.limit_search.LimitSettings` (not imported
+    here: limit_search imports this module).
+    """
 
     system = "?"
 
-    def __init__(self, red: ModalReduction, settings: LimitSettings) -> None:
+    def __init__(self, red: ModalReduction, settings) -> None:
         check_mu(red.mu)
         self.red = red
         self.settings = settings
@@ -56,7 +56,7 @@ class SlowFlowOracle(_OracleBase):
 
     system = "slow"
 
-    def __init__(self, red: ModalReduction, settings: LimitSettings) -> None:
+    def __init__(self, red: ModalReduction, settings) -> None:
         super().__init__(red, settings)
         # the fast variable phi2 sets the admissible step, not eps (docs/engine.md)
         self.dt_max = rk4_step_limit(red.mu, red.alpha, self.bound)
@@ -97,9 +97,7 @@ class FullOrderOracle(_OracleBase):
 
     system = "full"
 
-    def __init__(
-        self, primary: PrimaryStructure, nes: NES, red: ModalReduction, settings: LimitSettings
-    ) -> None:
+    def __init__(self, primary: PrimaryStructure, nes: NES, red: ModalReduction, settings) -> None:
         super().__init__(red, settings)
         self.primary = primary
         self.nes = nes
