@@ -56,7 +56,9 @@ def make_figure(atlas: xr.Dataset) -> Figure:
             ax = axes[r, c]
             err = np.abs(atlas.err.sel(law=law, reference=ref).values)  # (eps, mu)
             ax.set_facecolor("0.8")  # undefined prediction (no root of eq:defNewrhoml)
-            mesh = ax.pcolormesh(ee, em, np.clip(err, 1e-3, 1.0).T, norm=norm, cmap="viridis", shading="flat")
+            mesh = ax.pcolormesh(
+                ee, em, np.clip(err, 1e-3, 1.0).T, norm=norm, cmap="viridis", shading="flat", rasterized=True
+            )
             if eps.size > 1 and mu.size > 1 and np.isfinite(err).sum() > 3:
                 cs = ax.contour(eps, mu, err.T, levels=LEVELS, colors=_CONTOUR_COLORS, linewidths=1.2)
                 ax.clabel(cs, fmt=lambda v: f"{100 * v:.0f} %", fontsize=7)
@@ -79,8 +81,15 @@ def make_figure(atlas: xr.Dataset) -> Figure:
     handles.append(
         Patch(fill=False, hatch="////", edgecolor="k", lw=0.0, label="non-monotone band of the reference")
     )
-    handles.append(Patch(facecolor="0.8", label="prediction undefined"))
-    fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=7, frameon=False)
+    handles.append(Patch(facecolor="0.8", edgecolor="k", lw=0.5, label="prediction undefined"))
+    fig.legend(
+        handles=handles,
+        loc="outside lower center",
+        ncol=len(handles),
+        fontsize=7,
+        facecolor="0.6",
+        framealpha=1.0,
+    )
     fig.colorbar(mesh, ax=axes, label=r"|relative error| (prediction / simulation $-$ 1)", shrink=0.85)
     return fig
 

@@ -77,7 +77,7 @@ def make_figure(atlas: xr.Dataset) -> Figure:
     ):
         z = sim[var].values
         ax.set_facecolor("0.8")
-        mesh = ax.pcolormesh(ee, em, z.T, cmap=cmap, shading="flat")
+        mesh = ax.pcolormesh(ee, em, z.T, cmap=cmap, shading="flat", rasterized=True)
         if eps.size > 1 and mu.size > 1 and np.isfinite(z).sum() > 3:
             cs = ax.contour(eps, mu, z.T, levels=8, colors="w", linewidths=0.6, alpha=0.8)
             ax.clabel(cs, fmt="%.3g", fontsize=6)
