@@ -1,3 +1,5 @@
+import re
+
 # Stage 3: ODE simulations (the engine): Fig. 2, 4, 5 runs and the Fig. 6 limit sweeps.
 
 
@@ -66,11 +68,12 @@ rule fig05_slow_flow:
         "../scripts/fig05_slow_flow.py"
 
 
-# Fig. 6 limits: each (system, eps) sweep is cut into contiguous mu chunks sized by its work
-# (RK4 steps of one full-horizon run, t_end / (eps dt) in fast time), so that the
-# eps = 0.001 full-order sweep, which dominates, does not keep one core busy while the
-# other idles.  The merge writes the same dataset as one job would (the search grid is
-# fixed, so the chunk seeds do not move the limits: nes_repro.simulate.seeded_search).
+# Fig. 6 limits: a (system, eps) sweep whose work (RK4 steps of one full-horizon run,
+# t_end / (eps dt) in fast time) is large is cut into contiguous mu chunks and merged, so
+# that the eps = 0.001 full-order sweep, which dominates, does not keep one core busy while
+# the other idles; the others stay one job each (a job costs ~2 s of Python start-up).  The
+# merge writes the same dataset as one job would (the search grid is fixed, so the chunk
+# seeds do not move the limits: nes_repro.simulate.seeded_search).
 SWEEP_CHUNK_STEPS = 7e5
 
 
@@ -81,45 +84,76 @@ def sweep_chunks(system, eps):
     return max(1, min(config["fig06"]["n_mu_sim"], round(steps / SWEEP_CHUNK_STEPS)))
 
 
+def _sweep_names(chunked):
+    names = [
+        f"{system}_eps{eps_tag(e)}"
+        for system in config["fig06"]["systems"]
+        for e in config["fig06"]["eps"]
+        if (sweep_chunks(system, e) > 1) == chunked
+    ]
+    # a pattern that matches nothing when the list is empty
+    return "|".join(re.escape(n) for n in names) or "(?!)"
+
+
+rule limit_sweep:
+    input:
+        ENGINE_SRC,
+        kernel="results/engine_kernel.txt",
+        model="results/model/wing_reduction.nc",
+    output:
+        "results/sweeps/limits_{sweep}.nc",
+    wildcard_constraints:
+        sweep=_sweep_names(chunked=False),
+    params:
+        cfg=cfg_of("wing", "nes", "fig06"),
+    log:
+        "logs/limit_sweep_{sweep}.log",
+    benchmark:
+        "benchmarks/results/limit_sweep_{sweep}.tsv"
+    threads: 1
+    script:
+        "../scripts/limit_sweep.py"
+
+
 rule limit_sweep_chunk:
     input:
         ENGINE_SRC,
         kernel="results/engine_kernel.txt",
         model="results/model/wing_reduction.nc",
     output:
-        temp("results/sweeps/chunks/limits_{system}_eps{eps}_part{part}of{n}.nc"),
+        temp("results/sweeps/chunks/limits_{sweep}_part{part}of{n}.nc"),
     wildcard_constraints:
-        system="slow|full",
+        sweep=_sweep_names(chunked=True),
         part=r"\d+",
         n=r"\d+",
     params:
         cfg=cfg_of("wing", "nes", "fig06"),
     log:
-        "logs/limit_sweep_{system}_eps{eps}_part{part}of{n}.log",
+        "logs/limit_sweep_{sweep}_part{part}of{n}.log",
     benchmark:
-        "benchmarks/results/limit_sweep_{system}_eps{eps}_part{part}of{n}.tsv"
+        "benchmarks/results/limit_sweep_{sweep}_part{part}of{n}.tsv"
     threads: 1
     script:
         "../scripts/limit_sweep.py"
 
 
-rule limit_sweep:
+rule limit_sweep_merge:
     input:
         lambda w: [
-            f"results/sweeps/chunks/limits_{w.system}_eps{w.eps}_part{k}of{n}.nc"
-            for n in [sweep_chunks(w.system, w.eps)]
+            f"results/sweeps/chunks/limits_{w.sweep}_part{k}of{n}.nc"
+            for n in [sweep_chunks(*w.sweep.split("_eps"))]
             for k in range(n)
         ],
     output:
-        "results/sweeps/limits_{system}_eps{eps}.nc",
+        "results/sweeps/limits_{sweep}.nc",
     wildcard_constraints:
-        system="slow|full",
+        sweep=_sweep_names(chunked=True),
     params:
         cfg=cfg_of("wing", "nes", "fig06"),
     log:
-        "logs/limit_sweep_{system}_eps{eps}.log",
+        "logs/limit_sweep_{sweep}.log",
     benchmark:
-        "benchmarks/results/limit_sweep_{system}_eps{eps}.tsv"
+        "benchmarks/results/limit_sweep_{sweep}.tsv"
     script:
         "../scripts/limit_sweep_merge.py"
 

@@ -1,4 +1,4 @@
-"""Fig. 6 dots: numerical mitigation limits over one contiguous chunk of mu for one (system, eps)."""
+"""Fig. 6 dots: numerical mitigation limits over mu (or one contiguous chunk of mu) for one (system, eps)."""
 
 import numpy as np
 
@@ -14,8 +14,8 @@ from nes_repro.theory.zeroth_order import MU_MAX
 
 cfg = snakemake.config  # noqa: F821
 w = snakemake.wildcards  # noqa: F821
-system = w.system
-eps = float(w.eps)
+system, eps_tag = w.sweep.split("_eps")  # "{system}_eps{eps}"
+eps = float(eps_tag)
 with logged(snakemake.log[0]) as log:  # noqa: F821
     from nes_repro.pipeline.sweeps import limit_sweep_dataset
 
