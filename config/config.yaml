@@ -69,7 +69,7 @@ fig06:                    # eq:laidNES, eq:defNewrhoml, eq:mitlimEps and simulat
     dt_full: 0.05         # RK4 step, full-order system (wing time t)
     seeded: true          # bracket from rho^U_eps / the previous mu (false: the unseeded scan)
 
-jump_scaling:             # the eps^(2/3) law of section 5.2, measured (not in the paper)
+jump_scaling:             # the eps^(2/3) law of section 4 (LaTeX line 604), measured (not in the paper)
   zeta_h: 0.25
   rho: 1.8                # fixed rho (Fig. 5's Theta = 0.95 gives rho = 1.85 at eps = 0.005)
   eps: [0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01]

@@ -1,6 +1,6 @@
 """Fig. 3: sketch of the two-DOF aircraft wing section coupled to one NES.
 
-The original figure file of Bergeot (2021), section 6.1 (``fig:Airfoil``), is not
+The original figure file of Bergeot (2021), section 5.1 (``fig:Airfoil``), is not
 available, so the sketch is drawn programmatically from the model of
 ``eq:airfioldim``:
 

@@ -27,7 +27,7 @@ __all__ = [
 
 
 # --------------------------------------------------------------------------------------
-# The paper's wing (section 6)
+# The paper's wing (section 5)
 # --------------------------------------------------------------------------------------
 
 #: Sign conventions for the NES force in the pitch equation, see docs/errata.md.
@@ -63,7 +63,7 @@ class WingParameters:
 
 
 def wing_primary(params: WingParameters | None = None) -> PrimaryStructure:
-    """The 2-DOF aeroelastic wing of section 6 (eq:airfiolnodim2a, eq:matex).
+    """The 2-DOF aeroelastic wing of section 5 (eq:airfiolnodim2a, eq:matex).
 
     Parameters
     ----------
@@ -112,7 +112,7 @@ def wing_nes(
     delta: float = -0.8,
     coupling: str = "lagrangian",
 ) -> NES:
-    """The NES of section 6 attached at offset ``delta`` (eq:NESpar).
+    """The NES of section 5 attached at offset ``delta`` (eq:NESpar).
 
     Parameters
     ----------

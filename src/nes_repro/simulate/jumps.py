@@ -1,4 +1,4 @@
-"""Jump and landing points of relaxation oscillations, and the eps^(2/3) law (section 5).
+"""Jump and landing points of relaxation oscillations, and the eps^(2/3) law (section 4).
 
 Definitions (on a slow-flow trajectory ``(tau, r, s)``, fold points of eq:rNrm)
 -----------------------------------------------------------------------------
@@ -18,7 +18,7 @@ its fast epoch.  For each jump:
 ``r_land``
     ``r`` where the trajectory first reaches the right attracting branch after the
     jump: the first crossing of ``H(s) = r`` with ``s > s^RF`` (eq:RealCMa), i.e. the
-    arrival point that section 5.3 approximates by ``r^inf`` (zeroth order:
+    arrival point that section 4.3 approximates by ``r^inf`` (zeroth order:
     ``r^LF``, arrival at ``s^U``).
 
 All crossings are located by linear interpolation between samples.  The exponent of

@@ -1,4 +1,4 @@
-"""Numerical mitigation limits: coarse scan + bisection on harmless/harmful (section 4.5).
+"""Numerical mitigation limits: coarse scan + bisection on harmless/harmful (section 3.5).
 
 Definition (sec:predzero): starting from a small perturbation of the trivial solution,
 the mitigation limit is the value of rho separating harmless responses (complete

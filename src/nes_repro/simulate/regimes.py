@@ -1,4 +1,4 @@
-"""Classification of a simulated response into the four regimes of section 4.4.
+"""Classification of a simulated response into the four regimes of section 3.4.
 
 The regimes (sec:respregimes) and the criteria used here (also in docs/regimes.md):
 

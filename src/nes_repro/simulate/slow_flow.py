@@ -239,7 +239,7 @@ class NormalFormSystem:
         return _py_rhs(NORMAL_FORM, _params(self, time), y)
 
     def initial_state(self, q0: float = -1.0, v0: float = -0.5) -> np.ndarray:
-        """``(q0, v0)``; the defaults are those of the figure of section 5.2."""
+        """``(q0, v0)``; the defaults are those of Fig. 2 (section 4.2)."""
         return np.array([float(q0), float(v0)])
 
     @staticmethod

@@ -109,7 +109,7 @@ def rho_fold_singular(a: complex, b: complex, mu: float, alpha: float) -> float:
 
     :func:`nes_repro.theory.roots.rho_f_zero` (``rho_f`` there and in docs/derivation.md
     section 8; one implementation).  At ``rho^F`` a fixed point of eq:eqPFSF sits on the
-    fold: a folded singularity (section 4.3).  ``alpha`` cancels.
+    fold: a folded singularity (section 3.3).  ``alpha`` cancels.
     """
     check_mu(mu)
     return rho_f_zero(a, b, mu, alpha)

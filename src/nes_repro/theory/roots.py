@@ -159,7 +159,7 @@ def _touch_D(mu, b: complex):
 
 
 def solve_mu_star(a: complex, b: complex) -> Root:
-    """``mu*``: ``rho^U_0(mu) = rho^S(mu)`` (section 4.5), closed form
+    """``mu*``: ``rho^U_0(mu) = rho^S(mu)`` (section 3.5), closed form
     (:func:`nes_repro.theory.zeroth_order.mu_star_closed_form`, derivation there).
 
     Residual: ``(rho^U_0 - rho^S) / (1 + |rho^S|)`` at ``mu*``.

@@ -1,5 +1,5 @@
 """Centre-manifold reduction at the left fold, the Airy scaling law and the
-eps-corrected mitigation limit (section 5).
+eps-corrected mitigation limit (section 4).
 
 Conventions: the fast variables are ``t = (s, Delta)``; ``g1, g2`` are the right-hand
 sides of eq:slowRealSlow2 (``eps s' = g1``, ``eps Delta' = g2``).  The right null vector

@@ -1,4 +1,4 @@
-"""Zeroth-order analysis of the slow flow (section 4).
+"""Zeroth-order analysis of the slow flow (section 3).
 
 All functions take the slow-flow coefficients ``a``, ``b`` (complex, convention of
 eq:slowReal), the NES parameters ``mu``, ``alpha`` (eq:parammualp) and, where needed, the
@@ -89,7 +89,7 @@ def is_attracting(s, mu: float, alpha: float):
 
     The fast-subsystem Jacobian on the manifold has trace ``-mu`` and determinant
     ``(H H')/(2 s)``, so a branch is attracting where ``d_s H > 0`` (the printed
-    "attracting if d_s H < 0" of section 4.2 is an erratum).
+    "attracting if d_s H < 0" of section 3.2 is an erratum).
     """
     return critical_manifold_derivative(s, mu, alpha) > 0
 
@@ -235,7 +235,7 @@ def _touch_or_cross(a: complex, b: complex, grid: np.ndarray) -> np.ndarray:
 
 
 def mu_star(a: complex, b: complex) -> float:
-    """``mu*``: ``rho^U_0(mu) = rho^S(mu)`` (section 4.5), closed form.
+    """``mu*``: ``rho^U_0(mu) = rho^S(mu)`` (section 3.5), closed form.
 
     See :func:`nes_repro.theory.roots.solve_mu_star` (derivation, existence condition
     ``b_I / (|b| - b_R) > -1/sqrt(3)``, the reason when it does not exist).  ``nan`` when
