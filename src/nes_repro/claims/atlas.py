@@ -269,7 +269,7 @@ def write_atlas_report(
     lines.append("")
     for r in results:
         lines += [
-            f"## `{r['id']}` ({r['source']}, beyond the paper)",
+            f"## `{r['id']}` ({r['source']})",
             "",
             f"> {r['statement']}",
             "",
