@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import sys
 from collections.abc import Sequence
 from dataclasses import replace
 from typing import Any
@@ -13,6 +12,7 @@ import numpy as np
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.model.structure_spec import check_mu_range
+from nes_repro.simulate.progress import ProgressBar
 from nes_repro.theory.reduction import ModalReduction, reduce_system
 from nes_repro.theory.scaling_law import rho_eps_U
 
@@ -143,35 +143,6 @@ def _check_validation_work(
     check_work(est, force=force)
 
 
-class _Bar:
-    """tqdm bar over the validation points on stderr (a no-op when disabled)."""
-
-    def __init__(self, enabled: bool, total: int) -> None:
-        self.enabled = enabled
-        self.bar = None
-        if enabled:
-            from tqdm import tqdm
-
-            self.bar = tqdm(total=total, desc="design --validate", unit="limit", file=sys.stderr)
-
-    def set_postfix_str(self, s: str) -> None:
-        if self.bar is not None:
-            self.bar.set_postfix_str(s)
-
-    def update(self, n: int) -> None:
-        if self.bar is not None:
-            self.bar.update(n)
-
-    def close(self) -> None:
-        if self.bar is not None:
-            self.bar.close()
-
-
-def _progress_bar(progress: bool | None, total: int) -> _Bar:
-    """Progress over the validation points (default: only when stderr is a terminal)."""
-    return _Bar(sys.stderr.isatty() if progress is None else bool(progress), total)
-
-
 def _validate(
     primary: PrimaryStructure,
     red: ModalReduction,
@@ -204,7 +175,7 @@ def _validate(
     for m in extra_mu:
         check_mu_range((m / 2, m), "validate_mu")  # 0 < m < 1/sqrt(3)
     _check_validation_work(primary, red, settings, 1 + len(extra_mu), force)
-    bar = _progress_bar(progress, 1 + len(extra_mu))
+    bar = ProgressBar(progress, "design --validate", "limit", total=1 + len(extra_mu))
     points = []
     try:
         for m in [mu_d, *extra_mu]:

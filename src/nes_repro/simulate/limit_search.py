@@ -50,7 +50,6 @@ The returned ``rho_limit`` is always the last harmless value of the refined tran
 from __future__ import annotations
 
 import math
-import sys
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 
@@ -58,6 +57,7 @@ import numpy as np
 
 from nes_repro.model.errors import ParameterError
 from nes_repro.simulate.oracles import FullOrderOracle, SlowFlowOracle, _OracleBase  # noqa: F401
+from nes_repro.simulate.progress import ProgressBar
 from nes_repro.simulate.seeded_search import seeded_bracket
 
 __all__ = [
@@ -208,25 +208,6 @@ class LimitResult:
 # --------------------------------------------------------------------------------------
 
 
-class _Progress:
-    def __init__(self, enabled: bool | None, desc: str) -> None:
-        if enabled is None:
-            enabled = sys.stderr.isatty()
-        self.bar = None
-        if enabled:
-            from tqdm import tqdm
-
-            self.bar = tqdm(desc=desc, unit="sim", file=sys.stderr, leave=False)
-
-    def update(self, n: int) -> None:
-        if self.bar is not None:
-            self.bar.update(n)
-
-    def close(self) -> None:
-        if self.bar is not None:
-            self.bar.close()
-
-
 def search_limit(
     oracle: Callable[[Sequence[float]], np.ndarray],
     rho_min: float,
@@ -260,7 +241,7 @@ def search_limit(
     """
     if not (math.isfinite(rho_min) and math.isfinite(rho_max) and rho_min < rho_max):
         raise ParameterError(f"invalid scan range [{rho_min}, {rho_max}]")
-    bar = _Progress(progress, "mitigation limit")
+    bar = ProgressBar(progress, "mitigation limit", "sim", leave=False)
     seen_r: list[float] = []
     seen_h: list[bool] = []
     messages: list[str] = []
