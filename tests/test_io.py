@@ -159,3 +159,18 @@ def test_simulate_bad_input_exits_2(capsys, argv, needle):
     assert main(["simulate", *argv]) == 2
     err = capsys.readouterr().err
     assert needle in err and len(err.strip().splitlines()) == 1
+
+
+def test_atomic_write_gives_the_usual_file_mode(tmp_path):
+    import os
+
+    from nes_repro._atomic import atomic_write_text
+
+    umask = os.umask(0o022)
+    try:
+        p = atomic_write_text(tmp_path / "x.txt", "hello")
+    finally:
+        os.umask(umask)
+    assert p.read_text() == "hello"
+    assert (p.stat().st_mode & 0o777) == 0o644
+    assert [f.name for f in tmp_path.iterdir()] == ["x.txt"]  # no temporary file left behind
