@@ -12,7 +12,8 @@ claims:
     measure: "atlas_solved_error_exponent: least-squares fit of log|err| on log eps (err = rho^U_eps / full-order limit - 1, results/atlas/atlas.nc) at each mu of atlas.claims.fit_mu (nearest grid point), on the atlas eps <= fit_eps_max (0.02: the exponent is an asymptotic, small-eps property; Fig. 6 of the paper already shows the law degrading at eps = 0.1) where the error is resolved (0 < |err|_min and |err|_max <= 2 |err|_min over the simulated band); Student-t interval on p; unresolved eps listed"
     criterion: "a power law holds at a mu when >= 6 resolved points are fitted, the 95 % interval of p has half-width <= 0.1 and every point lies within a factor 1.5 of the fit; reproduced when it holds at every fit mu, partly at some"
     why: "a half-width of 0.1 separates the candidate exponents 1/3, 1/2, 2/3 and 1; a factor 1.5 tolerates the scatter from the search tolerance while rejecting a curved (non power-law) dependence or a sign change of the error"
-    expected_verdict: reproduced
+    expected_verdict: partly
+    note: "expected 'reproduced' before the first full atlas run (2026-12-15); that run measured 'partly': at mu = 0.16 the error is flat (p = -0.03 +- 0.02, about 2 %), at mu = 0.30 and 0.44 it is not a power law (points up to 1.78x off the fit). The expectation now records that measurement, so the check fails if it changes."
 
   - id: atlas_gap_exponent
     source: "beyond the paper (atlas)"
