@@ -28,10 +28,10 @@ from typing import Any
 
 import numpy as np
 import xarray as xr
-import yaml
 from scipy import stats
 
 from nes_repro._atomic import atomic_write_text
+from nes_repro.claims.registry import read_claim_records
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.io import to_jsonable
 
@@ -193,27 +193,12 @@ ATLAS_MEASURES: dict[str, Callable[[xr.Dataset, Mapping[str, Any]], tuple[dict[s
 
 def load_atlas_registry(path: str | Path) -> list[dict[str, Any]]:
     """Read and validate ``config/claims_atlas.yaml`` (same record shape as the paper's claims)."""
-    with open(path) as fh:
-        doc = yaml.safe_load(fh)
-    if not isinstance(doc, dict) or not isinstance(doc.get("claims"), list):
-        raise ParameterError(f"{path}: expected a mapping with a 'claims' list")
-    seen = set()
-    for c in doc["claims"]:
-        missing = [k for k in _REQUIRED if k not in c]
-        if missing:
-            raise ParameterError(f"{path}: claim {c.get('id')!r} lacks {missing}")
-        if c["expected_verdict"] not in VERDICTS:
-            raise ParameterError(
-                f"claim {c['id']}: expected_verdict {c['expected_verdict']!r} not in {VERDICTS}"
-            )
-        if c["id"] in seen:
-            raise ParameterError(f"duplicate claim id {c['id']!r}")
-        if c["id"] not in ATLAS_MEASURES:
-            raise ParameterError(f"claim {c['id']!r} has no measuring function in nes_repro.claims.atlas")
+
+    def check(c: dict[str, Any]) -> None:
         if not c.get("beyond_paper", False):
             raise ParameterError(f"claim {c['id']!r}: atlas claims must be marked beyond_paper: true")
-        seen.add(c["id"])
-    return doc["claims"]
+
+    return read_claim_records(path, _REQUIRED, ATLAS_MEASURES, "nes_repro.claims.atlas", check)["claims"]
 
 
 def evaluate_atlas_claims(

@@ -17,7 +17,10 @@ from typing import Any
 
 import numpy as np
 import xarray as xr
+import yaml
 
+from nes_repro.claims.pointwise import VERDICTS
+from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.io import read_dataset
 from nes_repro.theory.scaling_law import rho_eps_U, rho_eps_U_asymptotic
 from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order
@@ -117,3 +120,38 @@ def _predictions(a: complex, b: complex, alpha: float, eps: float, mus: tuple[fl
         "asym": np.array([rho_eps_U_asymptotic(a, b, m, alpha, eps) for m in mus]),
         "zeroth": np.array([mitigation_limit_zeroth_order(a, b, m) for m in mus]),
     }
+
+
+def read_claim_records(
+    path: str | Path,
+    required: tuple[str, ...],
+    measures: Mapping[str, Any],
+    where: str,
+    check: Any = None,
+) -> dict[str, Any]:
+    """Read a claims registry file and validate what every registry shares.
+
+    Each record has the ``required`` keys, valid expected verdicts (``expected_verdict`` and
+    the optional ``expected_verdict_quick``), a unique id and a measuring function in
+    ``measures``; ``check(record)`` adds the registry's own rules.  Returns the parsed YAML.
+    """
+    with open(path) as fh:
+        doc = yaml.safe_load(fh)
+    if not isinstance(doc, dict) or not isinstance(doc.get("claims"), list):
+        raise ParameterError(f"{path}: expected a mapping with a 'claims' list")
+    seen = set()
+    for c in doc["claims"]:
+        missing = [k for k in required if k not in c]
+        if missing:
+            raise ParameterError(f"{path}: claim {c.get('id')!r} lacks {missing}")
+        for key in ("expected_verdict", "expected_verdict_quick"):
+            if key in c and c[key] not in VERDICTS:
+                raise ParameterError(f"claim {c['id']}: {key} {c[key]!r} not in {VERDICTS}")
+        if c["id"] in seen:
+            raise ParameterError(f"duplicate claim id {c['id']!r}")
+        if c["id"] not in measures:
+            raise ParameterError(f"claim {c['id']!r} has no measuring function in {where}")
+        if check is not None:
+            check(c)
+        seen.add(c["id"])
+    return doc

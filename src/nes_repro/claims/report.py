@@ -8,14 +8,12 @@ import re
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from nes_repro._atomic import atomic_write_text
 from nes_repro.claims.measures import MEASURES_THEORY
 from nes_repro.claims.measures_fig6 import MEASURES_FIG6
 from nes_repro.claims.measures_figs import MEASURES_FIGS
-from nes_repro.claims.pointwise import VERDICTS, summary_line, verdict_of, worst
-from nes_repro.claims.registry import INPUT_FILES, ClaimInputs
+from nes_repro.claims.pointwise import summary_line, verdict_of, worst
+from nes_repro.claims.registry import INPUT_FILES, ClaimInputs, read_claim_records
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.io import to_jsonable
 
@@ -58,21 +56,11 @@ TABLE_MAX = 40  # longer point lists get the compact line and the closest points
 
 def load_registry(path: str | Path) -> dict[str, Any]:
     """Read and validate the claims registry: ``{"verdict_rule", "claims", "unchecked"}``."""
-    with open(path) as fh:
-        doc = yaml.safe_load(fh)
-    if not isinstance(doc, dict) or not isinstance(doc.get("claims"), list):
-        raise ParameterError(f"{path}: expected a mapping with a 'claims' list")
+    doc = read_claim_records(path, _REQUIRED, MEASURES, "nes_repro.claims")
     rule = doc.get("verdict_rule")
     if not isinstance(rule, str):
         raise ParameterError(f"{path}: the top-level 'verdict_rule' text is missing")
-    seen = set()
     for c in doc["claims"]:
-        missing = [k for k in _REQUIRED if k not in c]
-        if missing:
-            raise ParameterError(f"{path}: claim {c.get('id')!r} lacks {missing}")
-        for key in ("expected_verdict", "expected_verdict_quick"):
-            if key in c and c[key] not in VERDICTS:
-                raise ParameterError(f"claim {c['id']}: {key} {c[key]!r} not in {VERDICTS}")
         if c["verdict_rule"] != rule:
             raise ParameterError(f"claim {c['id']}: verdict_rule differs from the registry's rule")
         if not _SECTION.match(str(c["section"])):
@@ -80,11 +68,6 @@ def load_registry(path: str | Path) -> dict[str, Any]:
         bad = [e for e in c["evidence"] if e not in INPUT_FILES]
         if bad:
             raise ParameterError(f"claim {c['id']}: unknown evidence {bad}")
-        if c["id"] in seen:
-            raise ParameterError(f"duplicate claim id {c['id']!r}")
-        if c["id"] not in MEASURES:
-            raise ParameterError(f"claim {c['id']!r} has no measuring function in nes_repro.claims")
-        seen.add(c["id"])
     for u in doc.get("unchecked", []):
         missing = [k for k in _UNCHECKED if k not in u]
         if missing:
