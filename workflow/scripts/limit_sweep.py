@@ -5,10 +5,10 @@ import numpy as np
 from nes_repro.pipeline.config import (
     logged,
     nes_from_config,
+    search_settings,
     wing_from_config,
     write_with_provenance,
 )
-from nes_repro.simulate.limit_search import LimitSettings
 from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 from nes_repro.theory.zeroth_order import MU_MAX
 
@@ -21,16 +21,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
 
     p = cfg["fig06"]
     s = p["search"]
-    settings = LimitSettings(
-        t_end=s["t_end"],
-        r0=s["r0"],
-        bound_factor=s["bound_factor"],
-        dt=s["dt_slow"] if system == "slow" else s["dt_full"],
-        rtol=s["rtol"],
-        n_scan=s["n_scan"],
-        n_verify=s["n_verify"],
-        seeded=s.get("seeded", True),
-    )
+    settings = search_settings(s, system)
     primary = wing_from_config(cfg)
     th = hopf_point(primary)
     omega = critical_eigenpair(primary, th)[0].imag

@@ -27,6 +27,7 @@ import xarray as xr
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import MU_MAX
 from nes_repro.pipeline.analytics import _var as _v
+from nes_repro.pipeline.config import search_settings
 from nes_repro.theory.scaling_law import mu_eps_opt, mu_eps_opt_asymptotic, rho_eps_U, rho_eps_U_asymptotic
 from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order, mu0_opt
 
@@ -272,24 +273,6 @@ def merge_atlas(
             "reference": xr.Variable(("reference",), np.array(systems, dtype=object)),
         },
         attrs={"alpha": alpha, "mu_margin": mu_margin, "search": search},
-    )
-
-
-def search_settings(search: dict, system: str):
-    """:class:`~nes_repro.simulate.limit_search.LimitSettings` of a config ``search`` block."""
-    from nes_repro.simulate.limit_search import LimitSettings
-
-    if system not in ("slow", "full"):
-        raise ParameterError(f"system must be 'slow' or 'full', got {system!r}")
-    return LimitSettings(
-        t_end=search["t_end"],
-        r0=search["r0"],
-        bound_factor=search["bound_factor"],
-        dt=search["dt_slow"] if system == "slow" else search["dt_full"],
-        rtol=search["rtol"],
-        n_scan=search["n_scan"],
-        n_verify=search["n_verify"],
-        seeded=search.get("seeded", True),
     )
 
 

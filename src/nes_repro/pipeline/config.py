@@ -15,6 +15,7 @@ from typing import Any
 
 import xarray as xr
 
+from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.model.wing import WingParameters, wing_nes, wing_primary
 from nes_repro.theory.reduction import ModalReduction, hopf_point, reduce_system
@@ -115,3 +116,21 @@ def logged(log_path: str | None) -> Iterator[logging.Logger]:
     finally:
         logger.removeHandler(handler)
         handler.close()
+
+
+def search_settings(search: dict, system: str):
+    """:class:`~nes_repro.simulate.limit_search.LimitSettings` of a config ``search`` block."""
+    from nes_repro.simulate.limit_search import LimitSettings
+
+    if system not in ("slow", "full"):
+        raise ParameterError(f"system must be 'slow' or 'full', got {system!r}")
+    return LimitSettings(
+        t_end=search["t_end"],
+        r0=search["r0"],
+        bound_factor=search["bound_factor"],
+        dt=search["dt_slow"] if system == "slow" else search["dt_full"],
+        rtol=search["rtol"],
+        n_scan=search["n_scan"],
+        n_verify=search["n_verify"],
+        seeded=search.get("seeded", True),
+    )
