@@ -46,6 +46,24 @@ class _OracleBase:
         """Physical parameter at ``rho``."""
         return self.red.sigma(rho)
 
+    def _harmful(self, systems, y0, rhos: Sequence[float], what: str) -> np.ndarray:
+        """Integrate one batch to the horizon; harmful = crossed the amplitude bound."""
+        st = self.settings
+        res = simulate(
+            systems,
+            y0,
+            t_end=st.t_end,
+            dt=st.dt,
+            sample_dt=st.t_end,
+            bound=self.bound,
+            raise_on_nonfinite=False,
+        )
+        self.n_simulations += len(systems)
+        self.n_nonfinite += int(np.sum(res.status == NONFINITE))
+        if np.any(res.status == NONFINITE):
+            raise ParameterError(f"{what} became non-finite below the bound for rho={list(rhos)}; reduce dt")
+        return res.status == BLOWUP
+
 
 class SlowFlowOracle(_OracleBase):
     """Harmful flags of the slow flow (batch engine).
@@ -69,23 +87,7 @@ class SlowFlowOracle(_OracleBase):
     def __call__(self, rhos: Sequence[float]) -> np.ndarray:
         st = self.settings
         systems = [SlowFlowSystem.from_reduction(self.red, float(r), st.variant) for r in rhos]
-        y0 = systems[0].initial_state(st.r0, st.s0)
-        res = simulate(
-            systems,
-            y0,
-            t_end=st.t_end,
-            dt=st.dt,
-            sample_dt=st.t_end,
-            bound=self.bound,
-            raise_on_nonfinite=False,
-        )
-        self.n_simulations += len(systems)
-        self.n_nonfinite += int(np.sum(res.status == NONFINITE))
-        if np.any(res.status == NONFINITE):
-            raise ParameterError(
-                f"slow flow became non-finite below the bound for rho={list(rhos)}; reduce dt"
-            )
-        return res.status == BLOWUP
+        return self._harmful(systems, systems[0].initial_state(st.r0, st.s0), rhos, "slow flow")
 
 
 class FullOrderOracle(_OracleBase):
@@ -111,21 +113,6 @@ class FullOrderOracle(_OracleBase):
         ]
 
     def __call__(self, rhos: Sequence[float]) -> np.ndarray:
-        st = self.settings
         systems = self.systems(rhos)
-        y0 = np.array([s.initial_state(st.r0) for s in systems])
-        res = simulate(
-            systems,
-            y0,
-            t_end=st.t_end,
-            dt=st.dt,
-            sample_dt=st.t_end,
-            bound=self.bound,
-            raise_on_nonfinite=False,
-        )
-        self.n_simulations += len(systems)
-        if np.any(res.status == NONFINITE):
-            raise ParameterError(
-                f"full-order system became non-finite below the bound for rho={list(rhos)}; reduce dt"
-            )
-        return res.status == BLOWUP
+        y0 = np.array([s.initial_state(self.settings.r0) for s in systems])
+        return self._harmful(systems, y0, rhos, "full-order system")
