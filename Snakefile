@@ -24,4 +24,5 @@ rule all:
 
 rule atlas:
     input:
+        atlas_budget,
         ATLAS_OUTPUTS,

@@ -10,6 +10,23 @@ wing:                     # eq:airfoilpar
   eta: 0.4
   gamma: 0.2
 
+model:                    # the wing's critical eigenvalue over Theta, stored with the reduction
+  theta_min: 0.8
+  theta_max: 1.6
+  n_theta: 161
+
+search:                   # mitigation-limit search of Fig. 6 and of the atlas: only what differs
+                          # from the library's defaults (nes_repro.simulate.limit_search.LimitSettings,
+                          # docs/engine.md; `nes-repro limit --help` prints them). Keys: any field
+                          # of LimitSettings (rtol, n_scan, n_verify, t_end, bound_factor, r0, s0,
+                          # verify_width, points_per_round, max_extend, seeded, seed_width, ...),
+                          # and per system under `slow:` / `full:` (e.g. `slow: {dt: 0.25}`).
+  {}
+
+budget:                   # refused before any job starts: a configuration whose simulations are
+  max_minutes: 30         # estimated above this wall time on this 2-core machine (the CLI's cost
+  allow_over_budget: false  # model, nes_repro.pipeline.budget); true runs it anyway
+
 nes:                      # eq:NESpar
   m_h: 1.0
   delta: -0.8
@@ -57,25 +74,13 @@ fig06:                    # eq:laidNES, eq:defNewrhoml, eq:mitlimEps and simulat
                           # slow flow drifts at rate ~eps; below that the time scales do not separate
   mu_margin: 0.001        # grids stay in [1e-3, 1 - 1e-3] / sqrt(3)
   systems: [slow, full]
-  search:                 # nes_repro.simulate.limit_search.LimitSettings (docs/engine.md)
-    rtol: 0.001           # final bracket width <= rtol * rho_limit
-    n_scan: 16            # coarse scan points
-    n_verify: 8           # verification scan around the limit (non-monotone bands)
-    t_end: 100.0          # horizon in slow time tau
-    bound_factor: 5.0     # harmful when |r| > bound_factor * r^LF
-    r0: 0.001             # initial |phi1| (small perturbation of the trivial solution)
-    dt_slow: 0.5          # RK4 step, slow flow (fast time T): stable below ~1.6 at every mu (phi2
-                          # block, docs/engine.md); limits unchanged under halving
-    dt_full: 0.05         # RK4 step, full-order system (wing time t)
-    seeded: true          # bracket from rho^U_eps / the previous mu (false: the unseeded scan)
 
 jump_scaling:             # the eps^(2/3) law of section 4 (LaTeX line 604), measured (not in the paper)
   zeta_h: 0.25
   rho: 1.8                # fixed rho (Fig. 5's Theta = 0.95 gives rho = 1.85 at eps = 0.005)
   eps: [0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01]
 
-fig07:                    # eq:rhodef, Fig. 7
-  eps: [0.001, 0.005, 0.02, 0.1]
+fig07:                    # eq:rhodef, Fig. 7, for the eps of Fig. 6 (fig06.eps)
   rho_max: 3.0             # rho(Theta) peaks at 3.28 near Theta = 2 for eps = 0.1
   n_rho: 200
 
@@ -92,16 +97,6 @@ atlas:                    # validity atlas over (eps, mu), beyond the paper: `sn
   n_mu: 20                # equispaced up to (1 - mu_margin) / sqrt(3)
   mu_margin: 0.001
   systems: [slow, full]
-  search:                 # same protocol as fig06 (nes_repro.simulate.limit_search.LimitSettings)
-    rtol: 0.001
-    n_scan: 16
-    n_verify: 8
-    t_end: 100.0
-    bound_factor: 5.0
-    r0: 0.001
-    dt_slow: 0.5          # as fig06: limits unchanged under halving (docs/engine.md)
-    dt_full: 0.05
-    seeded: true          # bracket from rho^U_eps / the previous mu, on the fixed rho grid
   claims:                 # measured laws (config/claims_atlas.yaml)
     fit_mu: [0.15, 0.3, 0.45]   # fixed mu of the exponent fits (nearest grid point)
     fit_eps_max: 0.02           # asymptotic range: fit on the atlas eps up to this value

@@ -15,7 +15,14 @@ from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_sy
 from nes_repro.theory.scaling_law import rho_eps_U
 
 SEARCH = dict(
-    rtol=0.01, n_scan=8, n_verify=4, t_end=100.0, bound_factor=5.0, r0=1e-3, dt_slow=0.05, dt_full=0.05
+    rtol=0.01,
+    n_scan=8,
+    n_verify=4,
+    t_end=100.0,
+    bound_factor=5.0,
+    r0=1e-3,
+    slow={"dt": 0.05},
+    full={"dt": 0.05},
 )
 
 

@@ -1,5 +1,10 @@
 # Stage 2: analytic predictions (sections 4 and 5).
 
+CRITICAL_MANIFOLD_KEYS = {
+    "fig01": cfg_of("fig01.mu", "fig01.alpha", "fig01.n_s"),
+    "fig05": cfg_of("wing", "nes", "fig05.eps", "fig05.zeta_h"),
+}
+
 
 rule critical_manifold:
     input:
@@ -9,7 +14,7 @@ rule critical_manifold:
     wildcard_constraints:
         which="fig01|fig05",
     params:
-        cfg=lambda w: cfg_of("wing", "nes", w.which),
+        cfg=lambda w: CRITICAL_MANIFOLD_KEYS[w.which],
     log:
         "logs/critical_manifold_{which}.log",
     benchmark:
@@ -25,7 +30,7 @@ rule analytic_limits:
     output:
         "results/analytics/mitigation_limits.nc",
     params:
-        cfg=cfg_of("nes", "fig06"),
+        cfg=cfg_of("nes.xi_h", "fig06.eps", "fig06.n_mu_analytic", "fig06.mu_margin"),
     log:
         "logs/analytic_limits.log",
     benchmark:
@@ -41,7 +46,7 @@ rule theta_rho:
     output:
         "results/analytics/theta_rho.nc",
     params:
-        cfg=cfg_of("wing", "fig07"),
+        cfg=cfg_of("wing", "fig06.eps", "fig07"),
     log:
         "logs/theta_rho.log",
     benchmark:
@@ -57,7 +62,7 @@ rule optimal_damping:
     output:
         "results/analytics/optimal_damping.nc",
     params:
-        cfg=cfg_of("nes", "fig06", "fig08"),
+        cfg=cfg_of("nes.xi_h", "fig06.mu_margin", "fig08"),
     log:
         "logs/optimal_damping.log",
     benchmark:
@@ -72,7 +77,7 @@ rule scaling_law:
     output:
         "results/analytics/scaling_law_fig05.nc",
     params:
-        cfg=cfg_of("wing", "nes", "fig05"),
+        cfg=cfg_of("wing", "nes", "fig05.eps", "fig05.zeta_h", "fig05.theta"),
     log:
         "logs/scaling_law.log",
     benchmark:

@@ -18,13 +18,9 @@ ATLAS_OUTPUTS = (
 )
 ATLAS_SRC = CORE_SRC + [f"{PKG}/pipeline/atlas.py"]
 # What the simulations read: editing the claims block must not rerun them.
-ATLAS_SIM_CFG = json.dumps(
-    {
-        "wing": config["wing"],
-        "nes": config["nes"],
-        "atlas": {k: v for k, v in config["atlas"].items() if k != "claims"},
-    },
-    sort_keys=True,
+ATLAS_SIM_CFG = cfg_of("wing", "nes", "search", "atlas.mu_min", "atlas.n_mu", "atlas.mu_margin")
+ATLAS_MERGE_CFG = cfg_of(
+    "nes.xi_h", *(f"atlas.{k}" for k in ("eps_min", "eps_max", "n_eps", "mu_min", "n_mu", "mu_margin", "systems"))
 )
 
 
@@ -55,7 +51,7 @@ rule atlas_merge:
     output:
         "results/atlas/atlas.nc",
     params:
-        cfg=ATLAS_SIM_CFG,
+        cfg=ATLAS_MERGE_CFG,
     log:
         "logs/atlas_merge.log",
     benchmark:

@@ -1,15 +1,54 @@
-# Shared definitions: config validation, figure list, library sources per stage.
-import json
+# Shared definitions: config validation and work budget, console output, figure list,
+# library sources per stage.
+import logging
 import os
+import sys
 from pathlib import Path
 
-from snakemake.utils import validate
+import yaml
+from snakemake.exceptions import WorkflowError
+
+from nes_repro.model.errors import ParameterError
+from nes_repro.pipeline.budget import check_budget, pipeline_work
+from nes_repro.pipeline.config import pick, search_settings, validate_config
 
 # Jobs run side by side (--cores 2, or on a cluster); the engine's numba kernels are
 # parallel over a batch, so give each job one thread unless the user says otherwise.
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
-validate(config, schema="../schemas/config.schema.yaml")
+
+def refuse(exc):
+    """Stop before any job starts: the cause alone on the first line of the output."""
+    print(f"nes-repro: {exc}", file=sys.stderr)
+    raise WorkflowError("configuration refused (the line above says why)")
+
+
+class _Quiet(logging.Filter):
+    """Console only: drop the per-job chatter (rule blocks with their input lists, job
+    starts and finishes, scheduler notes); keep progress, warnings and errors. The log
+    file under .snakemake/log/ keeps everything; NES_REPRO_VERBOSE=1 shows it all."""
+
+    DROP_EVENTS = {"job_info", "job_started", "job_finished", "resources_info", "shellcmd"}
+    DROP_TEXT = ("Select jobs to execute", "Using shell:", "Assuming unrestricted shared")
+
+    def filter(self, record):
+        event = getattr(getattr(record, "event", None), "value", None)
+        if event in self.DROP_EVENTS:
+            return record.levelno >= logging.WARNING
+        return not (record.levelno < logging.WARNING and str(record.msg).startswith(self.DROP_TEXT))
+
+
+if not os.environ.get("NES_REPRO_VERBOSE"):
+    from snakemake.logging import logger as _logger
+
+    for _handler in _logger.handlers:
+        if isinstance(_handler, logging.StreamHandler) and not isinstance(_handler, logging.FileHandler):
+            _handler.addFilter(_Quiet())
+
+try:
+    validate_config(config, yaml.safe_load(Path(workflow.basedir, "workflow/schemas/config.schema.yaml").read_text()))
+except ParameterError as exc:
+    refuse(exc)
 
 FIGURES = [
     "fig01_critical_manifold",
@@ -50,6 +89,43 @@ SWEEP_FILES = [
 ]
 
 
-def cfg_of(*sections):
-    """The config sections a rule reads, as a params value: editing them reruns the rule."""
-    return json.dumps({s: config[s] for s in sections}, sort_keys=True)
+def cfg_of(*keys):
+    """The config keys a rule reads (sections or dotted paths), as its params value: editing
+    one of them reruns the rule, editing anything else does not. Scripts read only this
+    (nes_repro.pipeline.config.rule_config), so a key missing here fails the job by name."""
+    return pick(config, *keys)
+
+
+def _hopf_omega():
+    from nes_repro.pipeline.config import wing_from_config
+    from nes_repro.theory.reduction import critical_eigenpair, hopf_point
+
+    primary = wing_from_config(config)
+    return critical_eigenpair(primary, hopf_point(primary))[0].imag
+
+
+def _cores():
+    return workflow.cores if isinstance(workflow.cores, int) else 1
+
+
+HOPF_OMEGA = _hopf_omega()
+try:
+    check_budget(pipeline_work(config, HOPF_OMEGA), config["budget"], _cores())
+except ParameterError as exc:
+    refuse(exc)
+
+
+def atlas_budget(wildcards):
+    """Input function of the atlas target: its work is checked only when it is asked for."""
+    from nes_repro.pipeline.atlas import atlas_eps_grid
+
+    a = config["atlas"]
+    try:
+        check_budget(
+            pipeline_work(config, HOPF_OMEGA, atlas_eps_grid(a["eps_min"], a["eps_max"], a["n_eps"])),
+            config["budget"],
+            _cores(),
+        )
+    except ParameterError as exc:
+        refuse(exc)
+    return []

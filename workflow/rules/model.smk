@@ -7,7 +7,7 @@ rule model:
     output:
         "results/model/wing_reduction.nc",
     params:
-        cfg=cfg_of("wing", "nes"),
+        cfg=cfg_of("wing", "nes", "model"),
     log:
         "logs/model.log",
     benchmark:

@@ -6,12 +6,14 @@ import re
 # The engine's numba kernel is compiled once, before the simulation jobs, into the on-disk
 # cache they all load (~0.3 s) -- otherwise every job started on a cold cache compiles it
 # again, side by side (~6-10 s of CPU each).  Only a marker: a deleted cache costs time,
-# never correctness (a job then compiles for itself).
+# never correctness (a job then compiles for itself).  The marker is kept (not temp): it is
+# rebuilt only when the engine's source changes, which reruns its consumers anyway, so it
+# never makes an unchanged simulation look out of date.
 rule engine_kernel:
     input:
         ENGINE_SRC,
     output:
-        temp("results/engine_kernel.txt"),
+        "results/engine_kernel.txt",
     log:
         "logs/engine_kernel.log",
     benchmark:
@@ -59,7 +61,7 @@ rule fig05_slow_flow:
     output:
         "results/sims/fig05_slow_flow.nc",
     params:
-        cfg=cfg_of("wing", "nes", "fig05"),
+        cfg=cfg_of("wing", "nes", "fig05.eps", "fig05.zeta_h", "fig05.theta", "fig05.s0", "fig05.r0", "fig05.delta0", "fig05.tau_end", "fig05.dt"),
     log:
         "logs/fig05_slow_flow.log",
     benchmark:
@@ -78,9 +80,8 @@ SWEEP_CHUNK_STEPS = 7e5
 
 
 def sweep_chunks(system, eps):
-    s = config["fig06"]["search"]
-    dt = s["dt_slow"] if system == "slow" else s["dt_full"]
-    steps = s["t_end"] / (float(eps) * dt)
+    s = search_settings(config["search"], system)
+    steps = s.t_end / (float(eps) * s.dt)
     return max(1, min(config["fig06"]["n_mu_sim"], round(steps / SWEEP_CHUNK_STEPS)))
 
 
@@ -105,7 +106,7 @@ rule limit_sweep:
     wildcard_constraints:
         sweep=_sweep_names(chunked=False),
     params:
-        cfg=cfg_of("wing", "nes", "fig06"),
+        cfg=cfg_of("wing", "nes", "search", "fig06.mu_min_sim", "fig06.mu_margin", "fig06.n_mu_sim"),
     log:
         "logs/limit_sweep_{sweep}.log",
     benchmark:
@@ -127,7 +128,7 @@ rule limit_sweep_chunk:
         part=r"\d+",
         n=r"\d+",
     params:
-        cfg=cfg_of("wing", "nes", "fig06"),
+        cfg=cfg_of("wing", "nes", "search", "fig06.mu_min_sim", "fig06.mu_margin", "fig06.n_mu_sim"),
     log:
         "logs/limit_sweep_{sweep}_part{part}of{n}.log",
     benchmark:
@@ -149,7 +150,7 @@ rule limit_sweep_merge:
     wildcard_constraints:
         sweep=_sweep_names(chunked=True),
     params:
-        cfg=cfg_of("wing", "nes", "fig06"),
+        cfg=cfg_of("wing", "nes", "search", "fig06.mu_min_sim", "fig06.mu_margin", "fig06.n_mu_sim"),
     log:
         "logs/limit_sweep_{sweep}.log",
     benchmark:

@@ -12,6 +12,25 @@ definitions:
     items: {$ref: "#/definitions/eps"}
   mu: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5773502691896258}
 properties:
+  model:
+    type: object
+    additionalProperties: false
+    required: [theta_min, theta_max, n_theta]
+    properties:
+      theta_min: {$ref: "#/definitions/pos"}
+      theta_max: {$ref: "#/definitions/pos"}
+      n_theta: {type: integer, minimum: 2}
+  search:
+    # Generated from nes_repro.simulate.limit_search.LimitSettings when the workflow starts
+    # (nes_repro.pipeline.config.search_schema): every field optional, plus slow:/full: blocks.
+    type: object
+  budget:
+    type: object
+    additionalProperties: false
+    required: [max_minutes, allow_over_budget]
+    properties:
+      max_minutes: {$ref: "#/definitions/pos"}
+      allow_over_budget: {type: boolean}
   wing:
     type: object
     additionalProperties: false
@@ -91,20 +110,6 @@ properties:
         type: array
         minItems: 1
         items: {enum: [slow, full]}
-      search:
-        type: object
-        additionalProperties: false
-        required: [rtol, n_scan, n_verify, t_end, bound_factor, r0, dt_slow, dt_full]
-        properties:
-          rtol: {$ref: "#/definitions/pos"}
-          n_scan: {type: integer, minimum: 3}
-          n_verify: {type: integer, minimum: 0}
-          t_end: {$ref: "#/definitions/pos"}
-          bound_factor: {type: number, exclusiveMinimum: 1}
-          r0: {$ref: "#/definitions/pos"}
-          dt_slow: {$ref: "#/definitions/pos"}
-          dt_full: {$ref: "#/definitions/pos"}
-          seeded: {type: boolean}
   jump_scaling:
     type: object
     additionalProperties: false
@@ -119,9 +124,8 @@ properties:
   fig07:
     type: object
     additionalProperties: false
-    required: [eps, rho_max, n_rho]
+    required: [rho_max, n_rho]
     properties:
-      eps: {$ref: "#/definitions/epslist"}
       rho_max: {$ref: "#/definitions/pos"}
       n_rho: {type: integer, minimum: 2}
   fig08:
@@ -135,7 +139,7 @@ properties:
   atlas:
     type: object
     additionalProperties: false
-    required: [eps_min, eps_max, n_eps, mu_min, n_mu, mu_margin, systems, search, claims]
+    required: [eps_min, eps_max, n_eps, mu_min, n_mu, mu_margin, systems, claims]
     properties:
       eps_min: {$ref: "#/definitions/eps"}
       eps_max: {$ref: "#/definitions/eps"}
@@ -148,20 +152,6 @@ properties:
         minItems: 1
         uniqueItems: true
         items: {enum: [slow, full]}
-      search:
-        type: object
-        additionalProperties: false
-        required: [rtol, n_scan, n_verify, t_end, bound_factor, r0, dt_slow, dt_full]
-        properties:
-          rtol: {$ref: "#/definitions/pos"}
-          n_scan: {type: integer, minimum: 3}
-          n_verify: {type: integer, minimum: 0}
-          t_end: {$ref: "#/definitions/pos"}
-          bound_factor: {type: number, exclusiveMinimum: 1}
-          r0: {$ref: "#/definitions/pos"}
-          dt_slow: {$ref: "#/definitions/pos"}
-          dt_full: {$ref: "#/definitions/pos"}
-          seeded: {type: boolean}
       claims:
         type: object
         additionalProperties: false
@@ -173,4 +163,4 @@ properties:
             items: {$ref: "#/definitions/mu"}
           fit_eps_max: {$ref: "#/definitions/eps"}
           tolerance: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-required: [wing, nes, fig01, fig02, fig04, fig05, fig06, jump_scaling, fig07, fig08, atlas]
+required: [model, search, budget, wing, nes, fig01, fig02, fig04, fig05, fig06, jump_scaling, fig07, fig08, atlas]

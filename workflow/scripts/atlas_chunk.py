@@ -1,10 +1,17 @@
 """Atlas job: simulated mitigation limits of one (system, eps) on the atlas mu grid."""
 
-from nes_repro.pipeline.atlas import atlas_chunk_dataset, atlas_mu_grid, search_settings
-from nes_repro.pipeline.config import logged, nes_from_config, wing_from_config, write_with_provenance
+from nes_repro.pipeline.atlas import atlas_chunk_dataset, atlas_mu_grid
+from nes_repro.pipeline.config import (
+    logged,
+    nes_from_config,
+    rule_config,
+    search_settings,
+    wing_from_config,
+    write_with_provenance,
+)
 from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 
-cfg = snakemake.config  # noqa: F821
+cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 system = snakemake.wildcards.system  # noqa: F821
 eps = float(snakemake.wildcards.eps)  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821
@@ -19,7 +26,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
 
     mus = atlas_mu_grid(p["mu_min"], p["n_mu"], p["mu_margin"])
     ds = atlas_chunk_dataset(
-        system, primary, nes_for_mu, eps, mus, search_settings(p["search"], system), False
+        system, primary, nes_for_mu, eps, mus, search_settings(cfg["search"], system), False
     )
     log.info(
         "%s eps=%g: limits %s, non-monotone %d, %d simulations, %.1f s",

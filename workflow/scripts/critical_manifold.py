@@ -4,10 +4,11 @@ from nes_repro.pipeline.analytics import critical_manifold_dataset
 from nes_repro.pipeline.config import (
     logged,
     reduction_from_config,
+    rule_config,
     write_with_provenance,
 )
 
-cfg = snakemake.config  # noqa: F821
+cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 which = snakemake.wildcards.which  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821
     if which == "fig01":

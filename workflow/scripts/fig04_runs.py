@@ -3,12 +3,13 @@
 from nes_repro.pipeline.config import (
     logged,
     nes_from_config,
+    rule_config,
     wing_from_config,
     write_with_provenance,
 )
 from nes_repro.pipeline.sweeps import regimes_dataset
 
-cfg = snakemake.config  # noqa: F821
+cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821
     p = cfg["fig04"]
     primary = wing_from_config(cfg, xi_x=p["xi_x"], xi_phi=p["xi_phi"])

@@ -3,11 +3,12 @@
 from nes_repro.pipeline.config import (
     logged,
     reduction_from_config,
+    rule_config,
     write_with_provenance,
 )
 from nes_repro.pipeline.sweeps import slow_flow_trajectory_dataset
 
-cfg = snakemake.config  # noqa: F821
+cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821
     p = cfg["fig05"]
     red = reduction_from_config(cfg, p["eps"], p["zeta_h"])

@@ -5,6 +5,7 @@ import numpy as np
 from nes_repro.pipeline.config import (
     logged,
     nes_from_config,
+    rule_config,
     search_settings,
     wing_from_config,
     write_with_provenance,
@@ -12,7 +13,7 @@ from nes_repro.pipeline.config import (
 from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 from nes_repro.theory.zeroth_order import MU_MAX
 
-cfg = snakemake.config  # noqa: F821
+cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 w = snakemake.wildcards  # noqa: F821
 system, eps_tag = w.sweep.split("_eps")  # "{system}_eps{eps}"
 eps = float(eps_tag)
@@ -20,8 +21,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
     from nes_repro.pipeline.sweeps import limit_sweep_dataset
 
     p = cfg["fig06"]
-    s = p["search"]
-    settings = search_settings(s, system)
+    settings = search_settings(cfg["search"], system)
     primary = wing_from_config(cfg)
     th = hopf_point(primary)
     omega = critical_eigenpair(primary, th)[0].imag

@@ -2,10 +2,10 @@
 
 import xarray as xr
 
-from nes_repro.pipeline.config import logged, write_with_provenance
+from nes_repro.pipeline.config import logged, rule_config, write_with_provenance
 from nes_repro.pipeline.io import read_dataset
 
-cfg = snakemake.config  # noqa: F821
+cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821
     chunks = [read_dataset(f) for f in snakemake.input]  # noqa: F821
     for c in chunks[1:]:

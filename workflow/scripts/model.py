@@ -7,17 +7,19 @@ from nes_repro.pipeline.analytics import reduction_dataset
 from nes_repro.pipeline.config import (
     logged,
     reduction_from_config,
+    rule_config,
     write_with_provenance,
 )
 from nes_repro.theory.reduction import critical_eigenpair
 
-cfg = snakemake.config  # noqa: F821
+cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821
     # a, b, omega and the Hopf point do not depend on eps or zeta_h: reduce with nominal
     # values and keep only the eps/zeta-independent quantities
     red = reduction_from_config(cfg, eps=1.0, zeta_h=0.0)
     ds = reduction_dataset(red).drop_vars(["mu", "alpha", "eps"])
-    theta = np.linspace(0.8, 1.6, 161)
+    g = cfg["model"]
+    theta = np.linspace(g["theta_min"], g["theta_max"], g["n_theta"])
     lam = np.array([critical_eigenpair(red.primary, t)[0] for t in theta])
     ds = ds.assign_coords(theta=xr.Variable(("theta",), theta, {"units": "1", "long_name": "Theta"}))
     ds["lambda1_re"] = xr.Variable(("theta",), lam.real, {"units": "1", "long_name": "Re lambda_1"})

@@ -1,9 +1,9 @@
 """Fig. 2 data: RK4 integration of the normal form eq:slowRealSlow3 and the Airy law."""
 
-from nes_repro.pipeline.config import logged, write_with_provenance
+from nes_repro.pipeline.config import logged, rule_config, write_with_provenance
 from nes_repro.pipeline.sweeps import normal_form_dataset
 
-cfg = snakemake.config  # noqa: F821
+cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821
     p = cfg["fig02"]
     ds = normal_form_dataset(p["eps_hat"], p["q0"], p["v0"], p["v_end"], p["dt"])

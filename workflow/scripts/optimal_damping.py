@@ -3,10 +3,10 @@
 import numpy as np
 
 from nes_repro.pipeline.analytics import optimal_damping_dataset
-from nes_repro.pipeline.config import logged, model_coefficients, write_with_provenance
+from nes_repro.pipeline.config import logged, model_coefficients, rule_config, write_with_provenance
 from nes_repro.pipeline.io import read_dataset
 
-cfg = snakemake.config  # noqa: F821
+cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821
     a, b, _, alpha = model_coefficients(read_dataset(snakemake.input.model), cfg)  # noqa: F821
     p = cfg["fig08"]

@@ -7,14 +7,31 @@ one-line message that names the value; the command line turns it into exit statu
 from __future__ import annotations
 
 import math
+import re
 
 __all__ = [
     "ParameterError",
 ]
 
 
+#: numpy scalar reprs (``np.float64(0.5)``, ``np.int64(3)``, ``np.True_``) inside a message.
+_NUMPY_REPR = re.compile(r"\bnp\.(?:float|int|uint|complex)\d*\(([^()]*)\)|\bnp\.(True|False)_")
+
+
+def plain_numbers(message: str) -> str:
+    """``message`` with numpy scalar reprs shown as plain numbers (``np.float64(2.0)`` -> ``2.0``)."""
+    return _NUMPY_REPR.sub(lambda m: m.group(1) if m.group(1) is not None else m.group(2), message)
+
+
 class ParameterError(ValueError):
-    """A non-physical or out-of-domain parameter value; the message names it."""
+    """A non-physical or out-of-domain parameter value; the message names it.
+
+    Messages are formatted with ``!r`` in many places; a numpy scalar there would show as
+    ``np.float64(...)``, so the message is cleaned once, here, for every raiser.
+    """
+
+    def __init__(self, message: object = "", *args: object) -> None:
+        super().__init__(plain_numbers(str(message)), *args)
 
 
 def _finite(name: str, value: float) -> float:

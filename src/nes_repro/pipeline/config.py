@@ -21,6 +21,8 @@ from nes_repro.model.wing import WingParameters, wing_nes, wing_primary
 from nes_repro.theory.reduction import ModalReduction, hopf_point, reduce_system
 
 __all__ = [
+    "pick",
+    "rule_config",
     "wing_from_config",
     "nes_from_config",
     "reduction_from_config",
@@ -28,6 +30,41 @@ __all__ = [
     "logged",
     "model_coefficients",
 ]
+
+
+def pick(config: dict[str, Any], *keys: str) -> str:
+    """The part of ``config`` a rule reads, as canonical JSON (a rule's ``params``).
+
+    Parameters
+    ----------
+    config : dict
+        The whole pipeline config.
+    *keys : str
+        Dotted paths (``"fig06.eps"``) or whole sections (``"wing"``). A missing key is
+        left out (the rule's script then fails on it by name), so an optional section
+        costs nothing.
+
+    Returns
+    -------
+    str
+        ``json.dumps`` of the nested sub-config with sorted keys: Snakemake reruns a rule
+        exactly when one of the values it reads changes.
+    """
+    out: dict[str, Any] = {}
+    for key in keys:
+        *parents, leaf = key.split(".")
+        src, dst = config, out
+        for k in parents:
+            src = src.get(k, {}) if isinstance(src, dict) else {}
+            dst = dst.setdefault(k, {})
+        if isinstance(src, dict) and leaf in src:
+            dst[leaf] = src[leaf]
+    return json.dumps(out, sort_keys=True)
+
+
+def rule_config(params_cfg: str) -> dict[str, Any]:
+    """The sub-config a rule was given by :func:`pick` (the only config a script reads)."""
+    return json.loads(params_cfg)
 
 
 def wing_from_config(cfg: dict[str, Any], xi_x: float = 0.0, xi_phi: float = 0.0) -> PrimaryStructure:
@@ -110,6 +147,11 @@ def logged(log_path: str | None) -> Iterator[logging.Logger]:
     logging.captureWarnings(True)
     try:
         yield logger
+    except ParameterError as exc:
+        # a bad input or an unreadable intermediate: its one-line message is the whole story
+        logger.error("job failed: %s", exc)
+        print(f"nes-repro: {exc}", file=sys.stderr)
+        raise SystemExit(1) from None
     except Exception:
         logger.exception("job failed")
         raise
@@ -119,18 +161,71 @@ def logged(log_path: str | None) -> Iterator[logging.Logger]:
 
 
 def search_settings(search: dict, system: str):
-    """:class:`~nes_repro.simulate.limit_search.LimitSettings` of a config ``search`` block."""
+    """:class:`~nes_repro.simulate.limit_search.LimitSettings` of a config ``search`` block.
+
+    The block holds only what differs from the library's defaults: fields of
+    ``LimitSettings`` common to both systems, and per-system fields under ``slow:`` and
+    ``full:`` (e.g. ``dt``); every other field keeps its default
+    (:meth:`LimitSettings.for_system`).
+    """
     from nes_repro.simulate.limit_search import LimitSettings
 
-    if system not in ("slow", "full"):
-        raise ParameterError(f"system must be 'slow' or 'full', got {system!r}")
-    return LimitSettings(
-        t_end=search["t_end"],
-        r0=search["r0"],
-        bound_factor=search["bound_factor"],
-        dt=search["dt_slow"] if system == "slow" else search["dt_full"],
-        rtol=search["rtol"],
-        n_scan=search["n_scan"],
-        n_verify=search["n_verify"],
-        seeded=search.get("seeded", True),
+    common = {k: v for k, v in search.items() if k not in ("slow", "full")}
+    return LimitSettings.for_system(system, **common, **search.get(system, {}))
+
+
+_JSON_TYPES = {"float": "number", "int": "integer", "bool": "boolean", "str": "string"}
+
+
+def search_schema() -> dict[str, Any]:
+    """JSON schema of the config's ``search`` block, generated from ``LimitSettings``.
+
+    Every field of :class:`~nes_repro.simulate.limit_search.LimitSettings` is an optional
+    key of the block and of its ``slow:`` / ``full:`` sub-blocks, typed as its annotation
+    (``float | None`` admits null); the values themselves are checked by the dataclass.
+    """
+    import dataclasses
+
+    from nes_repro.simulate.limit_search import LimitSettings
+
+    fields = {}
+    for f in dataclasses.fields(LimitSettings):
+        names = [t.strip() for t in str(f.type).split("|")]
+        types = [_JSON_TYPES.get(t, "null" if t == "None" else "string") for t in names]
+        fields[f.name] = {"type": types[0] if len(types) == 1 else types}
+    per_system = {"type": "object", "additionalProperties": False, "properties": fields}
+    return {
+        "type": "object",
+        "additionalProperties": False,
+        "properties": {**fields, "slow": per_system, "full": per_system},
+    }
+
+
+def validate_config(config: dict[str, Any], schema: dict[str, Any]) -> None:
+    """Check a merged pipeline config against ``schema`` and the search settings.
+
+    ``schema`` is the YAML schema of ``workflow/schemas/config.schema.yaml``; its ``search``
+    property is replaced by :func:`search_schema`. Both systems' ``LimitSettings`` are built,
+    so a value the dataclass refuses is refused here, before any job starts.
+
+    Raises
+    ------
+    ParameterError
+        One line: the config path of the first offending key and what is wrong with it.
+    """
+    import jsonschema
+
+    schema = {**schema, "properties": {**schema.get("properties", {}), "search": search_schema()}}
+    errors = sorted(
+        jsonschema.Draft202012Validator(schema).iter_errors(config),
+        key=lambda e: (list(e.absolute_path), e.message),
     )
+    if errors:
+        e = errors[0]
+        where = ".".join(str(k) for k in e.absolute_path) or "top level"
+        raise ParameterError(f"config {where}: {e.message}")
+    for system in ("slow", "full"):
+        try:
+            search_settings(config.get("search", {}), system)
+        except ParameterError as exc:
+            raise ParameterError(f"config search ({system}): {exc}") from None

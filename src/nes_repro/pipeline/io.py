@@ -195,12 +195,20 @@ def read_dataset(path: str | os.PathLike) -> xr.Dataset:
     Raises
     ------
     ParameterError
-        If the file does not exist.
+        If the file does not exist, or cannot be read (cut short, not netCDF): one line
+        naming the file and the command that rebuilds it.
     """
     path = Path(path)
     if not path.is_file():
         raise ParameterError(f"no such file: {str(path)!r}")
-    ds = xr.load_dataset(path, engine="h5netcdf")
+    try:
+        ds = xr.load_dataset(path, engine="h5netcdf")
+    except (OSError, ValueError) as exc:
+        cause = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ParameterError(
+            f"cannot read {str(path)!r} ({cause}); rebuild it with "
+            f"`snakemake --cores 2 --force {path}`, then rerun"
+        ) from None
     for key in JSON_ATTRS:
         v = ds.attrs.get(key)
         if isinstance(v, str):

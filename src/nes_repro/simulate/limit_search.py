@@ -15,9 +15,10 @@ Protocol (all of it in :class:`LimitSettings`, documented defaults)
 * horizon ``t_end = 100`` slow-time units ``tau`` (harmful runs escape within a few
   relaxation cycles: tau < 6 at eps = 0.005, tau < 40 at eps = 0.1, measured);
 * amplitude bound ``5 r^LF`` (relaxation cycles stay below ``r^inf ~ 1.2 r^LF``);
-* RK4 step 0.05 in fast time (the Fig. 6 slow-flow sweeps use 0.5: the step of the slow
-  flow is bounded by its NES variable, not by eps,
-  :func:`nes_repro.simulate.slow_flow.rk4_step_limit`).
+* RK4 step in fast time: :data:`DEFAULT_DT`, 0.05 for the full order (wing time t) and
+  0.5 for the slow flow (fast time T; its step is bounded by its NES variable, not by
+  eps, :func:`nes_repro.simulate.slow_flow.rk4_step_limit`);
+  :meth:`LimitSettings.for_system` picks the one of a system.
 The tests show that doubling the horizon, doubling ``r0``, doubling the bound and
 halving the step leave the limit unchanged within the tolerance.
 
@@ -61,12 +62,19 @@ from nes_repro.simulate.progress import ProgressBar
 from nes_repro.simulate.seeded_search import seeded_bracket
 
 __all__ = [
+    "DEFAULT_DT",
     "LimitSettings",
     "LimitResult",
     "SlowFlowOracle",
     "FullOrderOracle",
     "search_limit",
 ]
+
+
+#: Default RK4 step of each system, in its native fast time (the one place it is written):
+#: the full order in wing time ``t``; the slow flow in fast time ``T``, stable below ~1.6 at
+#: every mu and with limits unchanged under halving (docs/engine.md).
+DEFAULT_DT = {"slow": 0.5, "full": 0.05}
 
 
 @dataclass(frozen=True)
@@ -111,7 +119,7 @@ class LimitSettings:
     r0: float = 1e-3
     s0: float = 0.0
     bound_factor: float = 5.0
-    dt: float = 0.05
+    dt: float = DEFAULT_DT["full"]
     rtol: float = 1e-3
     n_scan: int = 16
     rho_min: float | None = None
@@ -123,6 +131,24 @@ class LimitSettings:
     max_extend: int = 4
     seeded: bool = True
     seed_width: float = 0.02
+
+    @classmethod
+    def for_system(cls, system: str, **overrides) -> LimitSettings:
+        """The settings of ``system`` (its :data:`DEFAULT_DT` unless ``dt`` is given).
+
+        Parameters
+        ----------
+        system : {"slow", "full"}
+        **overrides
+            Any field of :class:`LimitSettings`; an unknown name is a
+            :class:`~nes_repro.model.errors.ParameterError` naming it.
+        """
+        if system not in DEFAULT_DT:
+            raise ParameterError(f"system must be 'slow' or 'full', got {system!r}")
+        unknown = sorted(set(overrides) - set(cls.__dataclass_fields__))
+        if unknown:
+            raise ParameterError(f"unknown limit-search setting(s) {', '.join(unknown)}")
+        return cls(**{"dt": DEFAULT_DT[system], **overrides})
 
     def __post_init__(self) -> None:
         for name in ("t_end", "r0", "bound_factor", "dt", "rtol", "verify_width", "seed_width"):

@@ -1,0 +1,134 @@
+"""Work estimate of a pipeline configuration, checked before any job starts.
+
+The estimate uses the cost model of the command line (:mod:`nes_repro.simulate.cost`):
+simulations x RK4 steps per simulation x the documented cost of one step, every run over
+its whole horizon (an upper bound: harmful runs stop early) and every limit search counted
+with the unseeded protocol (:func:`~nes_repro.simulate.cost.limit_simulations`; the seeded
+search usually needs fewer). The jobs share the machine's cores, so the wall time is the
+total divided by the cores. A configuration estimated above its ``budget.max_minutes``
+is refused with one line naming the config keys that drive the largest part, unless
+``budget.allow_over_budget`` is set.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from nes_repro.model.errors import ParameterError
+from nes_repro.simulate.cost import limit_simulations, step_cost_s
+
+__all__ = ["WorkItem", "pipeline_work", "check_budget"]
+
+#: Scan range (in units of the zeroth-order limit) of an unseeded search: the number of
+#: bisection rounds depends only on its ratio (nes_repro.simulate.limit_search).
+_SCAN = (0.05, 1.5)
+
+
+@dataclass(frozen=True)
+class WorkItem:
+    """Estimated CPU time of one part of the pipeline.
+
+    Attributes
+    ----------
+    label : str
+        What it is (``"Fig. 6 limit sweeps"``).
+    keys : str
+        The config keys that set its size, for the refusal message.
+    seconds : float
+        CPU seconds on one core.
+    """
+
+    label: str
+    keys: str
+    seconds: float
+
+
+def _search_seconds(config: dict[str, Any], systems, eps_values, n_mu: int, omega: float) -> float:
+    from nes_repro.pipeline.config import search_settings
+
+    total = 0.0
+    for system in systems:
+        s = search_settings(config.get("search", {}), system)
+        runs = n_mu * limit_simulations(s, *_SCAN)
+        for eps in eps_values:
+            factor = float(eps) * (omega if system == "full" else 1.0)
+            total += runs * s.t_end / (factor * s.dt) * step_cost_s(system, 2)
+    return total
+
+
+def pipeline_work(config: dict[str, Any], omega: float, atlas_eps=None) -> list[WorkItem]:
+    """The simulation work of ``config``, part by part.
+
+    Parameters
+    ----------
+    config : dict
+        A validated pipeline config.
+    omega : float
+        The wing's Hopf frequency (the full order runs ``t_end / (eps omega dt)`` steps).
+    atlas_eps : sequence of float, optional
+        The atlas's eps grid; the atlas is counted only when it is given.
+    """
+    f6 = config["fig06"]
+    items = [
+        WorkItem(
+            "Fig. 6 limit sweeps",
+            "fig06.n_mu_sim, fig06.eps, fig06.systems, search",
+            _search_seconds(config, f6["systems"], f6["eps"], f6["n_mu_sim"], omega),
+        )
+    ]
+    f4, f5, f2 = config["fig04"], config["fig05"], config["fig02"]
+    items.append(
+        WorkItem(
+            "Fig. 4 runs",
+            "fig04.t_end, fig04.dt, fig04.thetas",
+            2 * len(f4["thetas"]) * f4["t_end"] / f4["dt"] * step_cost_s("full", 2),
+        )
+    )
+    items.append(
+        WorkItem(
+            "Fig. 5 run",
+            "fig05.tau_end, fig05.eps, fig05.dt",
+            f5["tau_end"] / (f5["eps"] * f5["dt"]) * 120e-9,
+        )
+    )
+    steps = max(0.0, f2["v_end"] - f2["v0"]) / (f2["eps_hat"] * f2["dt"])
+    items.append(WorkItem("Fig. 2 run", "fig02.eps_hat, fig02.dt", steps * step_cost_s("normal-form")))
+    if atlas_eps is not None:
+        a = config["atlas"]
+        items.append(
+            WorkItem(
+                "atlas limit searches",
+                "atlas.n_eps, atlas.eps_min, atlas.n_mu, atlas.systems, search",
+                _search_seconds(config, a["systems"], atlas_eps, a["n_mu"], omega),
+            )
+        )
+    return items
+
+
+def check_budget(items: list[WorkItem], budget: dict[str, Any], cores: int) -> float:
+    """Refuse work estimated above ``budget["max_minutes"]`` of wall time on ``cores``.
+
+    Returns
+    -------
+    float
+        The estimated wall time in seconds (the CPU total divided by ``cores``).
+
+    Raises
+    ------
+    ParameterError
+        One line naming the largest part, its config keys, the estimate and the budget.
+    """
+    from nes_repro.simulate.cost import _duration
+
+    cores = max(1, int(cores))
+    wall = sum(i.seconds for i in items) / cores
+    limit = 60.0 * float(budget["max_minutes"])
+    if wall > limit and not budget.get("allow_over_budget", False):
+        top = max(items, key=lambda i: i.seconds)
+        raise ParameterError(
+            f"config {top.keys}: this run is estimated at ~{_duration(wall)} on {cores} core(s), "
+            f"most of it the {top.label} (nes_repro.pipeline.budget), over budget.max_minutes = "
+            f"{float(budget['max_minutes']):g}; make them smaller or set budget.allow_over_budget: true"
+        )
+    return wall

@@ -1,0 +1,116 @@
+"""Config -> library glue: one source for each setting, validation, the work budget."""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from nes_repro.model.errors import ParameterError, plain_numbers
+from nes_repro.pipeline.budget import check_budget, pipeline_work
+from nes_repro.pipeline.config import pick, search_schema, search_settings, validate_config
+from nes_repro.simulate.limit_search import DEFAULT_DT, LimitSettings
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+SCHEMA = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+OMEGA = 0.78
+
+
+def _merged(*files):
+    cfg = {}
+    for f in files:
+        for k, v in yaml.safe_load((ROOT / f).read_text()).items():
+            cfg[k] = {**cfg.get(k, {}), **v} if isinstance(v, dict) else v
+    return cfg
+
+
+def test_search_schema_is_the_dataclass():
+    props = search_schema()["properties"]
+    assert set(props) - {"slow", "full"} == {f.name for f in dataclasses.fields(LimitSettings)}
+    assert props["rtol"]["type"] == "number" and props["n_scan"]["type"] == "integer"
+    assert props["seeded"]["type"] == "boolean" and props["rho_min"]["type"] == ["number", "null"]
+
+
+def test_defaults_live_in_the_library():
+    """The shipped config restates no default: its search block is empty, and the
+    settings of each system are the dataclass's with that system's step."""
+    assert CONFIG["search"] == {}
+    for system in ("slow", "full"):
+        s = search_settings(CONFIG["search"], system)
+        assert s == dataclasses.replace(LimitSettings(), dt=DEFAULT_DT[system])
+
+
+def test_search_overrides_common_and_per_system():
+    s = search_settings({"rtol": 0.002, "n_verify": 0, "slow": {"dt": 0.25}}, "slow")
+    assert (s.rtol, s.n_verify, s.dt) == (0.002, 0, 0.25)
+    assert search_settings({"slow": {"dt": 0.25}}, "full").dt == DEFAULT_DT["full"]
+    with pytest.raises(ParameterError, match="unknown limit-search setting.*rtoll"):
+        search_settings({"rtoll": 1e-3}, "slow")
+
+
+@pytest.mark.parametrize("files", [["config/config.yaml"], ["config/config.yaml", "config/quick.yaml"]])
+def test_shipped_configs_validate(files):
+    validate_config(_merged(*files), SCHEMA)
+
+
+@pytest.mark.parametrize(
+    ("edit", "named"),
+    [
+        (lambda c: c["fig06"].update(n_mu_simm=3), "config fig06: .*'n_mu_simm'"),
+        (lambda c: c["search"].update(slow={"dt": "x"}), "config search.slow.dt"),
+        (lambda c: c["search"].update(n_scan=2), r"config search \(slow\): n_scan must be >= 3, got 2"),
+        (lambda c: c.update(figure9={}), "config top level: .*'figure9'"),
+    ],
+)
+def test_bad_config_names_the_key(edit, named):
+    cfg = copy.deepcopy(CONFIG)
+    edit(cfg)
+    with pytest.raises(ParameterError, match=named):
+        validate_config(cfg, SCHEMA)
+
+
+def test_pick_is_exactly_the_keys_read():
+    got = json.loads(pick(CONFIG, "wing", "fig06.eps", "nes.xi_h"))
+    assert got == {"wing": CONFIG["wing"], "fig06": {"eps": CONFIG["fig06"]["eps"]}, "nes": {"xi_h": 5.0}}
+    assert pick(CONFIG, "fig06.eps") == pick(CONFIG, "fig06.eps")  # canonical
+
+
+def test_shipped_config_is_within_budget_atlas_included():
+    from nes_repro.pipeline.atlas import atlas_eps_grid
+
+    a = CONFIG["atlas"]
+    items = pipeline_work(CONFIG, OMEGA, atlas_eps_grid(a["eps_min"], a["eps_max"], a["n_eps"]))
+    wall = check_budget(items, CONFIG["budget"], 2)
+    assert 0 < wall < 60 * CONFIG["budget"]["max_minutes"]
+
+
+def test_over_budget_refused_fast_naming_the_key():
+    cfg = copy.deepcopy(CONFIG)
+    cfg["fig06"]["n_mu_sim"] = 100_000_000
+    t0 = time.perf_counter()
+    with pytest.raises(ParameterError, match=r"fig06\.n_mu_sim.*over budget\.max_minutes = 30"):
+        check_budget(pipeline_work(cfg, OMEGA), cfg["budget"], 2)
+    assert time.perf_counter() - t0 < 1.0
+    cfg["budget"]["allow_over_budget"] = True
+    assert check_budget(pipeline_work(cfg, OMEGA), cfg["budget"], 2) > 1e6
+
+
+def test_budget_grows_with_the_work():
+    base = sum(i.seconds for i in pipeline_work(CONFIG, OMEGA))
+    cfg = copy.deepcopy(CONFIG)
+    cfg["fig06"]["n_mu_sim"] *= 2
+    cfg["search"] = {"full": {"dt": DEFAULT_DT["full"] / 2}}
+    assert sum(i.seconds for i in pipeline_work(cfg, OMEGA)) > 1.9 * base
+
+
+def test_messages_show_plain_numbers():
+    msg = f"exponent {np.float64(99999999.0)!r} bad, n={np.int64(3)!r}, {np.True_!r}"
+    assert plain_numbers(msg) == "exponent 99999999.0 bad, n=3, True"
+    assert str(ParameterError(msg)) == "exponent 99999999.0 bad, n=3, True"
