@@ -6,6 +6,7 @@ from scipy.optimize import brentq, minimize_scalar
 
 from nes_repro.model.errors import ParameterError
 from nes_repro.theory.centre_manifold import fast_rhs
+from nes_repro.theory.roots import largest_fixed_point
 from nes_repro.theory.zeroth_order import (
     MU_MAX,
     critical_manifold,
@@ -117,6 +118,24 @@ def test_fixed_points_are_zeros_of_f_on_manifold(wing_red):
     rs = rho_S(a, b, mu)
     assert all(math.isnan(x) for x in fixed_points(rs + 1e-3, a, b, mu, alpha))
     assert all(math.isfinite(x) for x in fixed_points(rs - 1e-3, a, b, mu, alpha))
+
+
+def test_single_fixed_point_is_s_e2(wing_red):
+    """Where only one root of eq:eqPFSF has s^2 > 0 it is the larger one and fills the s^e_2 slot."""
+    a, b, alpha, mu = wing_red.a, wing_red.b, wing_red.alpha, wing_red.mu
+    rho = 0.25  # between a_R and the rho where s^e_1 appears: the smaller root has s^2 < 0
+    s1, s2 = fixed_points(rho, a, b, mu, alpha)
+    assert math.isnan(s1)
+    assert s2 == pytest.approx(largest_fixed_point(rho, a, b, mu, alpha), rel=1e-12)
+    assert f_on_manifold(s2, rho, a, b, mu, alpha) == pytest.approx(0, abs=1e-12)
+    # f on the manifold changes sign once for s > 0: there is no smaller fixed point
+    grid = np.linspace(1e-4, 2 * s2, 20001)
+    f = f_on_manifold(grid, rho, a, b, mu, alpha)
+    crossings = grid[1:][np.sign(f[1:]) != np.sign(f[:-1])]
+    assert crossings.size == 1 and crossings[0] == pytest.approx(s2, abs=1e-3)
+    # continuity with the two-root range: s^e_2 moves little as s^e_1 appears
+    s1_next, s2_next = fixed_points(0.5, a, b, mu, alpha)
+    assert math.isfinite(s1_next) and abs(s2_next - s2) < abs(s1_next - s2)
 
 
 def test_fixed_point_stability_on_left_branch(wing_red):

@@ -318,7 +318,7 @@ def _fixed_points(c: _Collector, rho, a, b, mu, alpha, no_op: str) -> None:
             why = f"rho={rho:.6g}: the roots of eq:eqPFSF are complex or have s^2 <= 0 (no fixed point)"
         c.null(keys, why)
         return
-    one = "only one root of eq:eqPFSF has s^2 > 0 (reported as s_e1)"
+    one = "only one root of eq:eqPFSF has s^2 > 0: it is s_e2, the larger one"
     c.put("s_e1", s1, one)
     c.put("s_e2", s2, one)
     for k, s in (("s_e1_stability", s1), ("s_e2_stability", s2)):

@@ -144,22 +144,26 @@ def f_on_manifold(s, rho: float, a: complex, b: complex, mu: float, alpha: float
 
 
 def fixed_points(rho: float, a: complex, b: complex, mu: float, alpha: float) -> tuple[float, float]:
-    """Nontrivial fixed points ``s^e_1 < s^e_2`` of the slow subsystem (eq:eqPFSF).
+    """Nontrivial fixed points ``(s^e_1, s^e_2)``, ``s^e_1 < s^e_2``, of the slow subsystem (eq:eqPFSF).
 
-    Returns ``(nan, nan)`` where they do not exist (complex, beyond ``rho^S``); a root
-    with ``s^2 <= 0`` is returned as ``nan``.
+    The two closed forms of eq:eqPFSF give ``s^2``; the slots are assigned by the value of
+    ``s^2``, smaller first, as the paper orders them (``s^e_1 < s^e_2``).  A root with
+    ``s^2 <= 0`` is ``nan`` in its slot: where only one root has ``s^2 > 0`` it is the larger
+    one, ``(nan, s^e_2)`` (the same point as :func:`nes_repro.theory.roots.largest_fixed_point`).
+    Returns ``(nan, nan)`` where the roots are complex (beyond ``rho^S``, eq:exPF) and at
+    ``rho = a_R`` exactly, where eq:eqPFSF is singular.
     """
     c = a.real - rho
     disc = b.imag**2 - 4.0 * mu * c * (mu * a.real - b.real - mu * rho)
     if disc < 0 or c == 0:
         return math.nan, math.nan
-    roots = []
-    for sign in (1.0, -1.0):
-        s2 = 2.0 / (3.0 * alpha * c) * (2 * a.real - b.imag - 2 * rho + sign * math.sqrt(disc))
-        roots.append(math.sqrt(s2) if s2 > 0 else math.nan)
-    finite = sorted(x for x in roots if math.isfinite(x))
-    finite += [math.nan] * (2 - len(finite))
-    return finite[0], finite[1]
+    lower, higher = sorted(
+        2.0 / (3.0 * alpha * c) * (2 * a.real - b.imag - 2 * rho + sign * math.sqrt(disc)) for sign in (1.0, -1.0)
+    )
+    return (
+        math.sqrt(lower) if lower > 0 else math.nan,
+        math.sqrt(higher) if higher > 0 else math.nan,
+    )
 
 
 def fixed_point_stability(
@@ -206,9 +210,8 @@ def rho0_U_numeric(a: complex, b: complex, mu: float, alpha: float, n_scan: int 
     rS = rho_S(a, b, mu)
 
     def F(rho: float) -> float:
-        # the largest fixed point: where only one root has s^2 > 0, fixed_points lists it first
-        s = [x for x in fixed_points(rho, a, b, mu, alpha) if math.isfinite(x)]
-        return max(s) - sU if s else math.nan
+        s2 = fixed_points(rho, a, b, mu, alpha)[1]
+        return s2 - sU if math.isfinite(s2) else math.nan
 
     # the fixed points are real on [rho_low, rho^S] (the discriminant of eq:eqPFSF)
     r_low = a.real - (b.real + abs(b)) / (2.0 * mu)
