@@ -157,9 +157,8 @@ def fixed_points(rho: float, a: complex, b: complex, mu: float, alpha: float) ->
     disc = b.imag**2 - 4.0 * mu * c * (mu * a.real - b.real - mu * rho)
     if disc < 0 or c == 0:
         return math.nan, math.nan
-    lower, higher = sorted(
-        2.0 / (3.0 * alpha * c) * (2 * a.real - b.imag - 2 * rho + sign * math.sqrt(disc)) for sign in (1.0, -1.0)
-    )
+    q = 2.0 / (3.0 * alpha * c)
+    lower, higher = sorted(q * (2 * a.real - b.imag - 2 * rho + sg * math.sqrt(disc)) for sg in (1.0, -1.0))
     return (
         math.sqrt(lower) if lower > 0 else math.nan,
         math.sqrt(higher) if higher > 0 else math.nan,
