@@ -1,4 +1,4 @@
-"""``predict`` on the placements of issue 9: nulls with reasons, never a false error."""
+"""``predict`` on off-paper NES placements: nulls with reasons, never a false error."""
 
 import json
 import math
@@ -10,7 +10,7 @@ from nes_repro.theory.roots import rho_f_zero, solve_rho0_limit
 from nes_repro.theory.scaling_law import fold_scaling
 from nes_repro.theory.zeroth_order import critical_manifold, fixed_points, rho0_U, rho_S
 
-ISSUE = [
+PLACEMENT = [
     "predict",
     "--eps",
     "0.01",
@@ -27,7 +27,7 @@ ISSUE = [
 
 
 def _run(capsys, *extra):
-    code = main(ISSUE + list(extra))
+    code = main(PLACEMENT + list(extra))
     out = capsys.readouterr()
     assert code == 0, out.err
     return json.loads(out.out)
@@ -39,7 +39,7 @@ def _reasons_complete(d):
             assert d["reasons"].get(k), k
 
 
-def test_issue_placement_delta_0_5(capsys):
+def test_placement_delta_0_5(capsys):
     # b_I < 0 (eq:muopt0 not real) and f^LF = 0 just below rho^U_0: every quantity exists
     d = _run(capsys, "--delta", "0.5")
     _reasons_complete(d)
@@ -76,7 +76,7 @@ def test_issue_placement_delta_0_5(capsys):
     assert d["mu0_opt"] < d["mu_star"] < 1 / math.sqrt(3)
 
 
-def test_issue_placement_delta_0(capsys):
+def test_placement_delta_0(capsys):
     # b_I > 0 small: mu = 0.36 > mu* = 0.24, the limit is rho^S; rho^U_0(mu) has no interior max
     d = _run(capsys, "--delta", "0")
     _reasons_complete(d)
@@ -120,3 +120,20 @@ def test_mechanism_check_is_wired(wing, wing_red):
     )
     assert d["paper_mechanism"] is None and d["reasons"]["paper_mechanism"] == "unknown"
     assert any("unknown" in w for w in d["warnings"])
+
+
+def test_theta_is_the_name_of_sigma(wing, wing_red):
+    from nes_repro.model.errors import ParameterError
+    from nes_repro.model.wing import wing_nes
+    from nes_repro.theory.predict import predict
+
+    nes = wing_nes(0.005, 0.25)
+    by_theta = predict(wing, nes, theta=0.95, reduction=wing_red, with_optimum=False, mechanism=None)
+    by_sigma = predict(wing, nes, sigma=0.95, reduction=wing_red, with_optimum=False, mechanism=None)
+    assert by_theta == by_sigma and by_theta["theta"] == 0.95
+    with pytest.raises(ParameterError, match="sigma or theta"):
+        predict(wing, nes, theta=0.95, sigma=0.95, reduction=wing_red)
+    with pytest.raises(ParameterError, match="or rho"):
+        predict(wing, nes, theta=0.95, rho=1.0, reduction=wing_red)
+    with pytest.raises(ParameterError, match="got inf"):
+        predict(wing, nes, theta=math.inf, reduction=wing_red)

@@ -14,10 +14,9 @@ import math
 from collections.abc import Callable
 from typing import Any
 
-import numpy as np
-
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure
+from nes_repro.theory._collector import NUMERIC_ERRORS, Collector, warnings_of
 from nes_repro.theory.mechanism import paper_mechanism
 from nes_repro.theory.reduction import ModalReduction, reduce_system
 from nes_repro.theory.roots import (
@@ -51,93 +50,20 @@ __all__ = [
 
 #: Stable JSON contract of ``nes-repro predict --json`` (more keys may be added).
 PREDICTION_KEYS = (
-    "theta_hopf",
-    "omega",
-    "a_re",
-    "a_im",
-    "b_re",
-    "b_im",
-    "mu",
-    "alpha",
-    "rho",
-    "s_LF",
-    "r_LF",
-    "s_RF",
-    "r_RF",
-    "s_D",
-    "s_U",
-    "s_e1",
-    "s_e2",
-    "rho_S",
-    "rho0_U",
-    "rho0_star",
-    "mu_star",
-    "mu0_opt",
-    "a1",
-    "a2",
-    "f_LF",
-    "K0",
-    "Kinf",
-    "r_inf",
-    "rho_eps_U",
-    "rho_eps_U_asym",
-    "mu_eps_opt",
-    "warnings",
+    # the reduction
+    *("theta_hopf", "omega", "a_re", "a_im", "b_re", "b_im", "mu", "alpha"),
+    # the operating point and the folds
+    *("rho", "s_LF", "r_LF", "s_RF", "r_RF", "s_D", "s_U"),
+    # the fixed points and the zeroth-order limits
+    *("s_e1", "s_e2", "rho_S", "rho0_U", "rho0_star", "mu_star", "mu0_opt"),
+    # the scaling law
+    *("a1", "a2", "f_LF", "K0", "Kinf", "r_inf", "rho_eps_U", "rho_eps_U_asym", "mu_eps_opt", "warnings"),
 )
 
-#: Signature of the check of the paper's limit mechanism (issue 9, item 6): given the
+#: Signature of the check of the paper's limit mechanism (docs/mechanism.md): given the
 #: reduction and ``rho^U_0`` it returns ``(applies, reason)``; ``applies`` is ``None`` when
 #: it cannot tell.
 MechanismCheck = Callable[[ModalReduction, float], tuple[bool | None, str]]
-
-_NUMERIC_ERRORS = (ParameterError, ArithmeticError, ValueError, np.linalg.LinAlgError)
-
-
-class _Collector:
-    """Values and the reason of every null."""
-
-    def __init__(self) -> None:
-        self.out: dict[str, Any] = {}
-        self.reasons: dict[str, str] = {}
-        self.notes: list[str] = []
-
-    def put(self, key: str, value: Any, reason: str | None = None) -> None:
-        if isinstance(value, (float, np.floating)):
-            value = float(value)
-            if not math.isfinite(value):
-                value = None
-        self.out[key] = value
-        if value is None:
-            self.reasons[key] = reason or "not computed"
-
-    def null(self, keys, reason: str) -> None:
-        for k in keys:
-            self.put(k, None, reason)
-
-    def root(self, key: str, r: Root) -> None:
-        self.put(key, r.value if r.ok else None, r.reason)
-
-    def guarded(self, keys, fn) -> None:
-        """``fn()`` returns the values of ``keys``; a numerical failure nulls them all."""
-        try:
-            vals = fn()
-        except _NUMERIC_ERRORS as err:
-            self.null(keys, f"numerical failure: {err}")
-            return
-        for k, v in zip(keys, vals):
-            if isinstance(v, tuple):
-                self.put(k, *v)
-            else:
-                self.put(k, v)
-
-
-def _warnings(reasons: dict[str, str], silent: set[str]) -> list[str]:
-    """One warning per distinct reason, naming the keys it nulls."""
-    by_reason: dict[str, list[str]] = {}
-    for k, r in reasons.items():
-        if k not in silent:
-            by_reason.setdefault(r, []).append(k)
-    return [f"{', '.join(ks)}: {r}" for r, ks in by_reason.items()]
 
 
 def predict(
@@ -148,6 +74,8 @@ def predict(
     reduction: ModalReduction | None = None,
     with_optimum: bool = True,
     mechanism: MechanismCheck | None = paper_mechanism,
+    *,
+    theta: float | None = None,
 ) -> dict[str, Any]:
     """All zeroth-order and scaling-law predictions at one point.
 
@@ -155,12 +83,16 @@ def predict(
     ----------
     primary, nes : PrimaryStructure, NES
     sigma, rho : float, optional
-        The operating point, either as the physical parameter or as rho (eq:rhodef).
+        The operating point, either as the bifurcation parameter of the structure
+        (``primary.parameter_name``: theta for the wing) or as rho (eq:rhodef, eq. (12)).
         If neither is given, quantities that need rho are null.
     reduction : ModalReduction, optional
         Precomputed reduction.
     with_optimum : bool
         Also compute ``mu_eps_opt`` (a maximisation over mu, ~0.1 s).
+    theta : float, optional
+        The bifurcation parameter under the name of the wing and of the CLI (``--theta``);
+        the same as ``sigma`` (give one of them).
     mechanism : callable or None
         :data:`MechanismCheck` deciding whether the paper's limit mechanism holds
         (``paper_mechanism``), judged at ``rho^U_eps`` where it exists, else at ``rho^U_0``;
@@ -181,17 +113,13 @@ def predict(
     Raises
     ------
     ParameterError
-        Bad input only (both ``sigma`` and ``rho``, a non-finite operating point).
+        Bad input only (both ``sigma`` (or ``theta``) and ``rho``, both ``sigma`` and
+        ``theta``, a non-finite operating point).
     """
-    if sigma is not None and rho is not None:
-        raise ParameterError("give either sigma (theta) or rho, not both")
-    for name, v in (("sigma", sigma), ("rho", rho)):
-        if v is not None and not math.isfinite(float(v)):
-            raise ParameterError(f"{name} must be finite, got {v!r}")
+    sigma = _check_operating_point(sigma, theta, rho)
     red = reduction or reduce_system(primary, nes)
     a, b, mu, alpha, eps = red.a, red.b, red.mu, red.alpha, red.eps
-    c = _Collector()
-    put = c.put
+    c = Collector()
     for k, v in (
         ("theta_hopf", red.sigma_hopf),
         ("sigma_hopf", red.sigma_hopf),
@@ -205,8 +133,60 @@ def predict(
         ("mu", mu),
         ("alpha", alpha),
     ):
-        put(k, v)
+        c.put(k, v)
     silent = {"paper_mechanism"}
+    rho = _operating_point(c, red, sigma, rho)
+    folds = 0 < mu < MU_MAX
+    no_folds = (
+        f"mu={mu:.6g} >= 1/sqrt(3)={MU_MAX:.6f}: the critical manifold has no fold points (eq:rocond)"
+        if mu > 0
+        else f"mu={mu:.6g} <= 0 (no NES damping): the critical manifold has no fold points (eq:rocond)"
+    )
+    _folds_and_rho_S(c, a, b, mu, alpha, folds, no_folds)
+    _fixed_points(c, rho, a, b, mu, alpha, _NO_OP)
+    ms, m0 = _optimal_damping_zeroth(c, a, b)
+    if folds:
+        _limits(c, red, ms)
+    else:
+        c.null(
+            ("rho0_U", "rho0_U_branch", "rho_f0", "rho0_star", "rho0_limit", "rho_eps_U")
+            + ("rho_eps_U_asym", "rho_eps_U_theta"),
+            no_folds,
+        )
+    if _paper_mechanism(c, red, mechanism):
+        silent.discard("paper_mechanism")
+    if with_optimum:
+        c.guarded(("mu_eps_opt",), lambda: _mu_eps_opt(a, b, alpha, eps, c))
+        c.guarded(("mu_eps_opt_asym",), lambda: _mu_eps_asym(a, b, alpha, eps, m0))
+    else:
+        c.null(("mu_eps_opt", "mu_eps_opt_asym"), "not computed (with_optimum=False)")
+        silent |= {"mu_eps_opt", "mu_eps_opt_asym"}
+
+    _scaling(c, rho, a, b, mu, alpha, eps, folds, no_folds, _NO_OP)
+    out = c.out
+    out["reasons"] = dict(c.reasons)
+    out["warnings"] = warnings_of(c.reasons, silent) + c.notes
+    return out
+
+
+_NO_OP = "no operating point (theta or rho) given: rho-dependent values are null"
+
+
+def _check_operating_point(sigma: float | None, theta: float | None, rho: float | None) -> float | None:
+    """The bifurcation parameter given (``sigma`` or its alias ``theta``), bad input refused."""
+    if sigma is not None and theta is not None:
+        raise ParameterError("give either sigma or theta (the same parameter), not both")
+    sigma = theta if sigma is None else sigma
+    if sigma is not None and rho is not None:
+        raise ParameterError("give either sigma (theta) or rho, not both")
+    for name, v in (("sigma", sigma), ("rho", rho)):
+        if v is not None and not math.isfinite(float(v)):
+            raise ParameterError(f"{name} must be finite, got {float(v)}")
+    return sigma
+
+
+def _operating_point(c: Collector, red: ModalReduction, sigma, rho):
+    """Put ``rho``, ``theta`` and ``sigma``; returns rho (``None`` without an operating point)."""
     try:
         if sigma is not None:
             rho = red.rho(sigma)
@@ -214,18 +194,14 @@ def predict(
             sigma = red.sigma(rho)
     except ParameterError as err:
         c.null(("theta", "sigma"), str(err))
-    no_op = "no operating point (theta or rho) given: rho-dependent values are null"
-    put("rho", rho, no_op)
+    c.put("rho", rho, _NO_OP)
     if "sigma" not in c.out:
-        put("theta", sigma, no_op)
-        put("sigma", sigma, no_op)
+        c.put("theta", sigma, _NO_OP)
+        c.put("sigma", sigma, _NO_OP)
+    return rho
 
-    folds = 0 < mu < MU_MAX
-    no_folds = (
-        f"mu={mu:.6g} >= 1/sqrt(3)={MU_MAX:.6f}: the critical manifold has no fold points (eq:rocond)"
-        if mu > 0
-        else f"mu={mu:.6g} <= 0 (no NES damping): the critical manifold has no fold points (eq:rocond)"
-    )
+
+def _folds_and_rho_S(c: Collector, a, b, mu, alpha, folds: bool, no_folds: str) -> None:
     keys_fold = ("s_LF", "r_LF", "s_RF", "r_RF", "s_D", "s_U")
     if folds:
         c.guarded(keys_fold, lambda: [fold_points(mu, alpha)[k] for k in keys_fold])
@@ -235,9 +211,10 @@ def predict(
         c.guarded(("rho_S",), lambda: [rho_S(a, b, mu)])
     else:
         c.null(("rho_S",), f"mu={mu:.6g} <= 0: rho^S (eq:exPF) needs NES damping")
-    _fixed_points(c, rho, a, b, mu, alpha, no_op)
 
-    # zeroth order: each quantity alone
+
+def _optimal_damping_zeroth(c: Collector, a, b) -> tuple[Root, Root]:
+    """``mu*`` and ``mu^opt_0`` (eq:muopt0), each alone; returns their roots."""
     ms = solve_mu_star(a, b)
     c.root("mu_star", ms)
     m0 = solve_mu0_opt(a, b)
@@ -250,58 +227,49 @@ def predict(
         )
     if m0.ok and ms.ok and m0.value >= ms.value:
         c.notes.append(f"mu0_opt={m0.value:.6g} >= mu*={ms.value:.6g}: the paper assumes mu0_opt < mu*")
-    if folds:
-        r0 = solve_rho0_U(a, b, mu, alpha)
-        c.root("rho0_U", r0)
-        put("rho0_U_branch", r0.kind if r0.ok else None, r0.reason)
-        if r0.reason:
-            c.notes.append(r0.reason)
-        c.guarded(("rho_f0",), lambda: [rho_f_zero(a, b, mu, alpha)])
-        c.guarded(("rho0_star", "rho0_limit"), lambda: _zeroth_limits(c, a, b, mu, alpha, r0, ms))
-        re = solve_rho_eps_U(a, b, mu, alpha, eps)
-        c.root("rho_eps_U", re)
-        if re.ok and re.reason:
-            c.notes.append(f"rho_eps_U: {re.reason}")
-        c.guarded(("rho_eps_U_asym",), lambda: _asym(a, b, mu, alpha, eps, c))
-        if re.ok:
-            try:
-                put("rho_eps_U_theta", red.sigma(re.value))
-            except ParameterError as err:
-                put("rho_eps_U_theta", None, str(err))
-        else:
-            put("rho_eps_U_theta", None, "rho_eps_U is null")
+    return ms, m0
+
+
+def _limits(c: Collector, red: ModalReduction, ms: Root) -> None:
+    """The zeroth-order and scaling-law limits (the structure has folds)."""
+    a, b, mu, alpha, eps = red.a, red.b, red.mu, red.alpha, red.eps
+    r0 = solve_rho0_U(a, b, mu, alpha)
+    c.root("rho0_U", r0)
+    c.put("rho0_U_branch", r0.kind if r0.ok else None, r0.reason)
+    if r0.reason:
+        c.notes.append(r0.reason)
+    c.guarded(("rho_f0",), lambda: [rho_f_zero(a, b, mu, alpha)])
+    c.guarded(("rho0_star", "rho0_limit"), lambda: _zeroth_limits(c, a, b, mu, alpha, r0, ms))
+    re = solve_rho_eps_U(a, b, mu, alpha, eps)
+    c.root("rho_eps_U", re)
+    if re.ok and re.reason:
+        c.notes.append(f"rho_eps_U: {re.reason}")
+    c.guarded(("rho_eps_U_asym",), lambda: _asym(a, b, mu, alpha, eps, c))
+    if re.ok:
+        try:
+            c.put("rho_eps_U_theta", red.sigma(re.value))
+        except ParameterError as err:
+            c.put("rho_eps_U_theta", None, str(err))
     else:
-        c.null(
-            ("rho0_U", "rho0_U_branch", "rho_f0", "rho0_star", "rho0_limit", "rho_eps_U")
-            + ("rho_eps_U_asym", "rho_eps_U_theta"),
-            no_folds,
-        )
+        c.put("rho_eps_U_theta", None, "rho_eps_U is null")
+
+
+def _paper_mechanism(c: Collector, red: ModalReduction, mechanism: MechanismCheck | None) -> bool:
+    """Put ``paper_mechanism``; True when it was assessed (its reasons are then warnings)."""
     rho_ref = c.out.get("rho_eps_U") or c.out.get("rho0_U")
     if mechanism is None:
-        put("paper_mechanism", None, "not assessed (no mechanism check given to predict)")
-    elif not rho_ref:
-        put("paper_mechanism", None, "not assessed: neither rho^U_eps nor rho^U_0 exists")
-    else:
-        c.guarded(("paper_mechanism",), lambda: _mechanism(mechanism, red, rho_ref, c))
-        silent.discard("paper_mechanism")
-        if c.out.get("paper_mechanism") is False:  # a fact about the structure: warn
-            c.notes.append(c.out["paper_mechanism_reason"] + " (nes-repro limit full, design --validate)")
-
-    if with_optimum:
-        c.guarded(("mu_eps_opt",), lambda: _mu_eps_opt(a, b, alpha, eps, c))
-        c.guarded(("mu_eps_opt_asym",), lambda: _mu_eps_asym(a, b, alpha, eps, m0))
-    else:
-        c.null(("mu_eps_opt", "mu_eps_opt_asym"), "not computed (with_optimum=False)")
-        silent |= {"mu_eps_opt", "mu_eps_opt_asym"}
-
-    _scaling(c, rho, a, b, mu, alpha, eps, folds, no_folds, no_op)
-    out = c.out
-    out["reasons"] = dict(c.reasons)
-    out["warnings"] = _warnings(c.reasons, silent) + c.notes
-    return out
+        c.put("paper_mechanism", None, "not assessed (no mechanism check given to predict)")
+        return False
+    if not rho_ref:
+        c.put("paper_mechanism", None, "not assessed: neither rho^U_eps nor rho^U_0 exists")
+        return False
+    c.guarded(("paper_mechanism",), lambda: _mechanism(mechanism, red, rho_ref, c))
+    if c.out.get("paper_mechanism") is False:  # a fact about the structure: warn
+        c.notes.append(c.out["paper_mechanism_reason"] + " (nes-repro limit full, design --validate)")
+    return True
 
 
-def _fixed_points(c: _Collector, rho, a, b, mu, alpha, no_op: str) -> None:
+def _fixed_points(c: Collector, rho, a, b, mu, alpha, no_op: str) -> None:
     keys = ("s_e1", "s_e2", "s_e1_stability", "s_e2_stability")
     if rho is None:
         c.null(keys, no_op)
@@ -328,7 +296,7 @@ def _fixed_points(c: _Collector, rho, a, b, mu, alpha, no_op: str) -> None:
             c.put(k, None, one)
 
 
-def _zeroth_limits(c: _Collector, a, b, mu, alpha, r0: Root, ms: Root):
+def _zeroth_limits(c: Collector, a, b, mu, alpha, r0: Root, ms: Root):
     """``rho^*_0`` (eq:laidNES) and the zeroth-order limit with the f^LF and a_R conditions."""
     rS = rho_S(a, b, mu)
     if not r0.ok:
@@ -343,7 +311,7 @@ def _zeroth_limits(c: _Collector, a, b, mu, alpha, r0: Root, ms: Root):
     return [star, (lim.value, lim.reason)]
 
 
-def _asym(a, b, mu, alpha, eps, c: _Collector):
+def _asym(a, b, mu, alpha, eps, c: Collector):
     fs = fold_scaling(c.out["rho0_U"], a, b, mu, alpha, eps)
     if not fs.f_LF > 0:
         return [(None, f"f^LF={fs.f_LF:.4g} <= 0 at rho^U_0: K^inf (eq:rinfty) does not exist there")]
@@ -355,7 +323,7 @@ def _asym(a, b, mu, alpha, eps, c: _Collector):
     return [rho_eps_U_asymptotic(a, b, mu, alpha, eps)]
 
 
-def _mu_eps_opt(a, b, alpha, eps, c: _Collector):
+def _mu_eps_opt(a, b, alpha, eps, c: Collector):
     m = mu_eps_opt(a, b, alpha, eps, refine_ends=True)
     if not math.isfinite(m):
         return [(None, "eq:defNewrhoml has no root for any mu in (1e-3, 1/sqrt(3)(1 - 1e-3))")]
@@ -380,13 +348,13 @@ def _mu_eps_asym(a, b, alpha, eps, m0: Root):
     return [(v, "eq:muoptEpsAs: the finite differences around mu0_opt are undefined")]
 
 
-def _mechanism(check: MechanismCheck, red: ModalReduction, r0: float, c: _Collector):
+def _mechanism(check: MechanismCheck, red: ModalReduction, r0: float, c: Collector):
     applies, reason = check(red, r0)
     c.out["paper_mechanism_reason"] = reason
     return [(applies, reason)]
 
 
-def _scaling(c: _Collector, rho, a, b, mu, alpha, eps, folds: bool, no_folds: str, no_op: str) -> None:
+def _scaling(c: Collector, rho, a, b, mu, alpha, eps, folds: bool, no_folds: str, no_op: str) -> None:
     keys = ("f_LF", "K0", "Kinf", "r0", "r_inf", "eps_hat")
     if not folds:
         c.null(("a1", "a2") + keys, no_folds)
@@ -397,7 +365,7 @@ def _scaling(c: _Collector, rho, a, b, mu, alpha, eps, folds: bool, no_folds: st
         return
     try:
         fs = fold_scaling(rho, a, b, mu, alpha, eps)
-    except _NUMERIC_ERRORS as err:
+    except NUMERIC_ERRORS as err:
         c.null(keys, f"numerical failure: {err}")
         return
     c.put("f_LF", fs.f_LF)
