@@ -54,6 +54,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -234,6 +235,21 @@ def classify_response(
     -------
     RegimeResult
     """
+    tau, r, s, rest = _finite_samples(tau, r, s, rest_amplitude)
+    if blew_up:
+        return _result(
+            "no_mitigation",
+            "amplitude bound exceeded (unbounded growth)",
+            True,
+            r_max_window=float(np.max(r)) if r.size else math.nan,
+        )
+    win = _analysis_window(tau, r, s, rest, criteria)
+    regime, reason, converged = _decide(win, float(np.max(rest)), reference_amplitude, criteria)
+    return _result(regime, reason, converged, **win.stats)
+
+
+def _finite_samples(tau, r, s, rest_amplitude):
+    """The samples where every series is finite, as float arrays of magnitudes."""
     tau = np.asarray(tau, dtype=float)
     r = np.abs(np.asarray(r, dtype=float))
     s = np.abs(np.asarray(s, dtype=float))
@@ -244,30 +260,35 @@ def classify_response(
             f"{tau.shape}, {r.shape}, {s.shape}, {rest.shape}"
         )
     ok = np.isfinite(tau) & np.isfinite(r) & np.isfinite(s) & np.isfinite(rest)
-    tau, r, s, rest = tau[ok], r[ok], s[ok], rest[ok]
-    nan = math.nan
+    return tau[ok], r[ok], s[ok], rest[ok]
 
-    def result(regime, reason, converged, **kw):
-        base = dict(
-            r_mean=nan,
-            r_max_window=nan,
-            modulation_r=nan,
-            modulation_s=nan,
-            n_cycles=0,
-            cycle_period=nan,
-            jump_fraction=nan,
-            decay_ratio=nan,
-        )
-        base.update(kw)
-        return RegimeResult(regime=regime, reason=reason, converged=converged, **base)
 
-    if blew_up:
-        return result(
-            "no_mitigation",
-            "amplitude bound exceeded (unbounded growth)",
-            True,
-            r_max_window=float(np.max(r)) if r.size else nan,
-        )
+def _result(regime: str, reason: str, converged: bool, **kw) -> RegimeResult:
+    base = dict(
+        r_mean=math.nan,
+        r_max_window=math.nan,
+        modulation_r=math.nan,
+        modulation_s=math.nan,
+        n_cycles=0,
+        cycle_period=math.nan,
+        jump_fraction=math.nan,
+        decay_ratio=math.nan,
+    )
+    base.update(kw)
+    return RegimeResult(regime=regime, reason=reason, converged=converged, **base)
+
+
+class _Window(NamedTuple):
+    """The analysis window: its series, the maxima of its thirds and the statistics."""
+
+    rw: np.ndarray
+    sw: np.ndarray
+    A: tuple[float, float, float]  # max of the rest amplitude over each third
+    G: tuple[float, float]  # max of r over the first and the last third
+    stats: dict
+
+
+def _analysis_window(tau, r, s, rest, criteria: RegimeCriteria) -> _Window:
     if tau.size < 12:
         raise ParameterError(f"need at least 12 finite samples to classify, got {tau.size}")
     t_end = tau[-1]
@@ -279,12 +300,11 @@ def classify_response(
     thirds = np.array_split(np.arange(tw.size), 3)
     A1, A2, A3 = (float(np.max(aw[idx])) for idx in thirds)
     G1, G3 = float(np.max(rw[thirds[0]])), float(np.max(rw[thirds[2]]))
-    decay = A3 / A1 if A1 > 0 else nan
     m_r, m_s = modulation_depth(rw), modulation_depth(sw)
     if max(m_r, m_s) >= criteria.periodic_modulation:
         n_cyc, period, jump = count_cycles(tw, sw)
     else:  # a constant envelope has no cycles (its ripple is not counted)
-        n_cyc, period, jump = 0, nan, nan
+        n_cyc, period, jump = 0, math.nan, math.nan
     stats = dict(
         r_mean=float(np.mean(rw)),
         r_max_window=float(np.max(rw)),
@@ -293,56 +313,50 @@ def classify_response(
         n_cycles=n_cyc,
         cycle_period=period,
         jump_fraction=jump,
-        decay_ratio=decay,
+        decay_ratio=A3 / A1 if A1 > 0 else math.nan,
     )
+    return _Window(rw, sw, (A1, A2, A3), (G1, G3), stats)
 
+
+def _decide(
+    win: _Window, r_peak: float, reference_amplitude: float | None, criteria: RegimeCriteria
+) -> tuple[str, str, bool]:
+    """``(regime, reason, converged)``, the criteria of the module docstring in order."""
+    st = win.stats
+    A1, A2, A3 = win.A
+    G1, G3 = win.G
+    n_cyc, jump = st["n_cycles"], st["jump_fraction"]
     if reference_amplitude is not None:
         if not (reference_amplitude > 0 and math.isfinite(reference_amplitude)):
-            raise ParameterError(f"reference_amplitude must be > 0, got {reference_amplitude!r}")
-        if stats["r_mean"] >= criteria.lco_fraction * reference_amplitude:
-            return result(
+            raise ParameterError(f"reference_amplitude must be > 0, got {float(reference_amplitude)}")
+        if st["r_mean"] >= criteria.lco_fraction * reference_amplitude:
+            return (
                 "no_mitigation",
-                f"LCO at {stats['r_mean'] / reference_amplitude:.2f} x the no-NES amplitude",
+                f"LCO at {st['r_mean'] / reference_amplitude:.2f} x the no-NES amplitude",
                 True,
-                **stats,
             )
-    r_peak = float(np.max(rest))
     if A3 <= criteria.zero_fraction * r_peak:
-        return result(
-            "complete_suppression", "r is at rest (below the zero fraction of its peak)", True, **stats
-        )
+        return "complete_suppression", "r is at rest (below the zero fraction of its peak)", True
     if A3 <= criteria.decay_ratio * A1:
         if A3 <= criteria.small_fraction * r_peak:
-            return result(
-                "complete_suppression", "r decays and is below the small fraction of its peak", True, **stats
-            )
+            return "complete_suppression", "r decays and is below the small fraction of its peak", True
         if n_cyc == 0 and A3 < A2 < A1 and math.log(A3 / A2) <= 0.5 * math.log(A2 / A1):
             # exponential (not slowing) decay, not yet small
-            return result(
-                "complete_suppression",
-                "r still decaying exponentially at the end of the horizon",
-                False,
-                **stats,
-            )
+            return "complete_suppression", "r still decaying exponentially at the end of the horizon", False
     if G3 >= criteria.growth_ratio * G1 and n_cyc == 0:
-        return result("no_mitigation", "r still growing at the end of the horizon", False, **stats)
-    modulation = max(m_r, m_s)
-    if modulation < criteria.periodic_modulation:
-        return result("periodic", "constant envelope", True, **stats)
-    half = tw.size // 2
-    m1 = max(modulation_depth(rw[:half]), modulation_depth(sw[:half]))
-    m2 = max(modulation_depth(rw[half:]), modulation_depth(sw[half:]))
+        return "no_mitigation", "r still growing at the end of the horizon", False
+    if max(st["modulation_r"], st["modulation_s"]) < criteria.periodic_modulation:
+        return "periodic", "constant envelope", True
+    half = win.rw.size // 2
+    m1 = max(modulation_depth(win.rw[:half]), modulation_depth(win.sw[:half]))
+    m2 = max(modulation_depth(win.rw[half:]), modulation_depth(win.sw[half:]))
     if m2 < 0.5 * m1:
-        return result(
-            "periodic",
-            "modulation dying out (converging to a periodic response)",
-            m2 < criteria.periodic_modulation,
-            **stats,
-        )
+        reason = "modulation dying out (converging to a periodic response)"
+        return "periodic", reason, m2 < criteria.periodic_modulation
     if n_cyc >= criteria.min_cycles:
         kind = "relaxation" if (math.isfinite(jump) and jump < 0.25) else "smooth"
-        return result("smr", f"sustained {kind} modulation, {n_cyc} cycles", True, **stats)
-    return result("smr", f"modulated but only {n_cyc} cycles in the window", False, **stats)
+        return "smr", f"sustained {kind} modulation, {n_cyc} cycles", True
+    return "smr", f"modulated but only {n_cyc} cycles in the window", False
 
 
 def classify_run(
