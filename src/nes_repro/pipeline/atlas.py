@@ -28,6 +28,7 @@ from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import MU_MAX
 from nes_repro.pipeline.analytics import _var as _v
 from nes_repro.pipeline.config import search_settings
+from nes_repro.pipeline.sweeps import N_SIMULATIONS_ATTRS, NON_MONOTONE_ATTRS
 from nes_repro.theory.scaling_law import mu_eps_opt, mu_eps_opt_asymptotic, rho_eps_U, rho_eps_U_asymptotic
 from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order, mu0_opt
 
@@ -173,6 +174,41 @@ def merge_atlas(
     eps_values = np.asarray(eps_values, float)
     mus = np.asarray(mus, float)
     systems = list(systems)
+    sim = _stack_chunks(chunks, systems, eps_values, mus)
+    pred = {
+        "rho0_star": np.array([mitigation_limit_zeroth_order(a, b, m) for m in mus]),
+        "rho_eps_U": np.array([[rho_eps_U(a, b, m, alpha, e) for m in mus] for e in eps_values]),
+        "rho_eps_U_asym": np.array(
+            [[rho_eps_U_asymptotic(a, b, m, alpha, e) for m in mus] for e in eps_values]
+        ),
+    }
+    data = (
+        _simulated_vars(sim)
+        | _prediction_vars(pred)
+        | _error_vars(pred, sim, len(systems), eps_values.size, mus.size)
+        | _optimum_vars(a, b, alpha, eps_values, mus, sim, len(systems), mu_margin)
+    )
+    if "slow" in systems and "full" in systems:
+        data |= _gap_vars(sim, systems.index("slow"), systems.index("full"))
+    search = chunks[0].attrs.get("search", {}) if chunks else {}
+    return xr.Dataset(
+        data,
+        coords={
+            "system": xr.Variable(("system",), np.array(systems, dtype=object)),
+            "eps": _v(eps_values, ("eps",), "1", "small parameter eps (mass ratio)"),
+            "mu": _v(mus, ("mu",), "1", "NES damping mu", "eq:parammualp"),
+            "law": xr.Variable(("law",), np.array(list(LAWS), dtype=object)),
+            "reference": xr.Variable(("reference",), np.array(systems, dtype=object)),
+        },
+        attrs={"alpha": alpha, "mu_margin": mu_margin, "search": search},
+    )
+
+
+_DIMS3, _DIMS4 = ("system", "eps", "mu"), ("law", "reference", "eps", "mu")
+
+
+def _stack_chunks(chunks, systems: list[str], eps_values: np.ndarray, mus: np.ndarray) -> dict:
+    """The chunk variables stacked on ``(system, eps, mu)``; a missing or misfit chunk is an error."""
     look = _chunk_lookup(chunks)
     shape = (len(systems), eps_values.size, mus.size)
     sim = {k: np.full(shape, np.nan) for k in _CHUNK_VARS}
@@ -185,43 +221,61 @@ def merge_atlas(
                 raise ParameterError(f"atlas chunk system={s} eps={e:g} is on another mu grid")
             for k in _CHUNK_VARS:
                 sim[k][i, j] = ds[k].values
-    pred = {
-        "rho0_star": np.array([mitigation_limit_zeroth_order(a, b, m) for m in mus]),
-        "rho_eps_U": np.array([[rho_eps_U(a, b, m, alpha, e) for m in mus] for e in eps_values]),
-        "rho_eps_U_asym": np.array(
-            [[rho_eps_U_asymptotic(a, b, m, alpha, e) for m in mus] for e in eps_values]
+    return sim
+
+
+def _simulated_vars(sim: dict) -> dict:
+    d3 = _DIMS3
+    return {
+        "rho_limit": _v(sim["rho_limit"], d3, "1", "simulated mitigation limit (last harmless rho)"),
+        "rho_harmful": _v(sim["rho_harmful"], d3, "1", "first harmful rho of the refined bracket"),
+        "rho_lo": _v(sim["rho_lo"], d3, "1", "lower end of the harmless/harmful band"),
+        "rho_hi": _v(sim["rho_hi"], d3, "1", "upper end of the harmless/harmful band"),
+        "theta_limit": _v(sim["theta_limit"], d3, "1", "physical parameter Theta at the limit"),
+        "non_monotone": xr.Variable(
+            d3, np.nan_to_num(sim["non_monotone"]).astype("i1"), attrs=NON_MONOTONE_ATTRS
+        ),
+        "n_simulations": xr.Variable(
+            d3, np.nan_to_num(sim["n_simulations"]).astype("i8"), attrs=N_SIMULATIONS_ATTRS
         ),
     }
-    laws = list(LAWS)
-    err_shape = (len(laws), len(systems), eps_values.size, mus.size)
-    err = {k: np.full(err_shape, np.nan) for k in ("err", "err_lo", "err_hi", "abs_err_min", "abs_err_max")}
-    for li, law in enumerate(laws):
-        p = np.broadcast_to(pred[LAWS[law][0]], (eps_values.size, mus.size))
-        for si in range(len(systems)):
-            with np.errstate(invalid="ignore", divide="ignore"):
-                err["err"][li, si] = p / sim["rho_limit"][si] - 1.0
-            lo, hi = relative_error_bounds(p, sim["rho_lo"][si], sim["rho_hi"][si])
-            err["err_lo"][li, si], err["err_hi"][li, si] = lo, hi
-            err["abs_err_min"][li, si], err["abs_err_max"][li, si] = abs_error_bounds(lo, hi)
-    dims3, dims4 = ("system", "eps", "mu"), ("law", "reference", "eps", "mu")
-    data = {
-        "rho_limit": _v(sim["rho_limit"], dims3, "1", "simulated mitigation limit (last harmless rho)"),
-        "rho_harmful": _v(sim["rho_harmful"], dims3, "1", "first harmful rho of the refined bracket"),
-        "rho_lo": _v(sim["rho_lo"], dims3, "1", "lower end of the harmless/harmful band"),
-        "rho_hi": _v(sim["rho_hi"], dims3, "1", "upper end of the harmless/harmful band"),
-        "theta_limit": _v(sim["theta_limit"], dims3, "1", "physical parameter Theta at the limit"),
-        "non_monotone": xr.Variable(dims3, np.nan_to_num(sim["non_monotone"]).astype("i1")),
-        "n_simulations": xr.Variable(dims3, np.nan_to_num(sim["n_simulations"]).astype("i8")),
+
+
+def _prediction_vars(pred: dict) -> dict:
+    return {
         "rho0_star": _v(pred["rho0_star"], ("mu",), "1", "zeroth-order limit", "eq:laidNES"),
         "rho_eps_U": _v(pred["rho_eps_U"], ("eps", "mu"), "1", "rho^U_eps solved", "eq:defNewrhoml"),
         "rho_eps_U_asym": _v(
             pred["rho_eps_U_asym"], ("eps", "mu"), "1", "rho^U_eps asymptotic", "eq:mitlimEps"
         ),
-        "err": _v(err["err"], dims4, "1", "prediction / simulated limit - 1"),
-        "err_lo": _v(err["err_lo"], dims4, "1", "lower bound of the relative error over the band"),
-        "err_hi": _v(err["err_hi"], dims4, "1", "upper bound of the relative error over the band"),
-        "abs_err_min": _v(err["abs_err_min"], dims4, "1", "smallest |relative error| over the band"),
-        "abs_err_max": _v(err["abs_err_max"], dims4, "1", "largest |relative error| over the band"),
+    }
+
+
+def _error_vars(pred: dict, sim: dict, n_sys: int, n_eps: int, n_mu: int) -> dict:
+    """Relative error of each law against each simulated reference, with its band."""
+    err_shape = (len(LAWS), n_sys, n_eps, n_mu)
+    err = {k: np.full(err_shape, np.nan) for k in ("err", "err_lo", "err_hi", "abs_err_min", "abs_err_max")}
+    for li, law in enumerate(LAWS):
+        p = np.broadcast_to(pred[LAWS[law][0]], (n_eps, n_mu))
+        for si in range(n_sys):
+            with np.errstate(invalid="ignore", divide="ignore"):
+                err["err"][li, si] = p / sim["rho_limit"][si] - 1.0
+            lo, hi = relative_error_bounds(p, sim["rho_lo"][si], sim["rho_hi"][si])
+            err["err_lo"][li, si], err["err_hi"][li, si] = lo, hi
+            err["abs_err_min"][li, si], err["abs_err_max"][li, si] = abs_error_bounds(lo, hi)
+    d4 = _DIMS4
+    return {
+        "err": _v(err["err"], d4, "1", "prediction / simulated limit - 1"),
+        "err_lo": _v(err["err_lo"], d4, "1", "lower bound of the relative error over the band"),
+        "err_hi": _v(err["err_hi"], d4, "1", "upper bound of the relative error over the band"),
+        "abs_err_min": _v(err["abs_err_min"], d4, "1", "smallest |relative error| over the band"),
+        "abs_err_max": _v(err["abs_err_max"], d4, "1", "largest |relative error| over the band"),
+    }
+
+
+def _optimum_vars(a, b, alpha, eps_values, mus, sim: dict, n_sys: int, mu_margin: float) -> dict:
+    """The optimal mu of the theory (three laws) and of each simulated system."""
+    return {
         "mu_opt_zeroth": _v(mu0_opt(a, b), (), "1", "mu^opt_0", "eq:muopt0"),
         "mu_opt_solved": _v(
             [mu_eps_opt(a, b, alpha, e, mu_margin=mu_margin) for e in eps_values],
@@ -240,40 +294,28 @@ def merge_atlas(
         "mu_opt_sim": _v(
             [
                 [grid_argmax(mus, sim["rho_limit"][i, j]) for j in range(eps_values.size)]
-                for i in range(len(systems))
+                for i in range(n_sys)
             ],
             ("system", "eps"),
             "1",
             "maximiser of the simulated limit over the mu grid (parabolic refinement)",
         ),
     }
-    if "slow" in systems and "full" in systems:
-        s, f = systems.index("slow"), systems.index("full")
-        with np.errstate(invalid="ignore", divide="ignore"):
-            gap = sim["rho_limit"][s] / sim["rho_limit"][f] - 1.0
-        glo, ghi = relative_error_bounds(
-            (sim["rho_lo"][s], sim["rho_hi"][s]), sim["rho_lo"][f], sim["rho_hi"][f]
-        )
-        gmin, gmax = abs_error_bounds(glo, ghi)
-        data |= {
-            "gap": _v(gap, ("eps", "mu"), "1", "slow-flow limit / full-order limit - 1"),
-            "gap_lo": _v(glo, ("eps", "mu"), "1", "lower bound of the gap over both bands"),
-            "gap_hi": _v(ghi, ("eps", "mu"), "1", "upper bound of the gap over both bands"),
-            "abs_gap_min": _v(gmin, ("eps", "mu"), "1", "smallest |gap| over both bands"),
-            "abs_gap_max": _v(gmax, ("eps", "mu"), "1", "largest |gap| over both bands"),
-        }
-    search = chunks[0].attrs.get("search", {}) if chunks else {}
-    return xr.Dataset(
-        data,
-        coords={
-            "system": xr.Variable(("system",), np.array(systems, dtype=object)),
-            "eps": _v(eps_values, ("eps",), "1", "small parameter eps (mass ratio)"),
-            "mu": _v(mus, ("mu",), "1", "NES damping mu", "eq:parammualp"),
-            "law": xr.Variable(("law",), np.array(laws, dtype=object)),
-            "reference": xr.Variable(("reference",), np.array(systems, dtype=object)),
-        },
-        attrs={"alpha": alpha, "mu_margin": mu_margin, "search": search},
-    )
+
+
+def _gap_vars(sim: dict, s: int, f: int) -> dict:
+    """The slow-flow / full-order gap, with the bounds both bands allow."""
+    with np.errstate(invalid="ignore", divide="ignore"):
+        gap = sim["rho_limit"][s] / sim["rho_limit"][f] - 1.0
+    glo, ghi = relative_error_bounds((sim["rho_lo"][s], sim["rho_hi"][s]), sim["rho_lo"][f], sim["rho_hi"][f])
+    gmin, gmax = abs_error_bounds(glo, ghi)
+    return {
+        "gap": _v(gap, ("eps", "mu"), "1", "slow-flow limit / full-order limit - 1"),
+        "gap_lo": _v(glo, ("eps", "mu"), "1", "lower bound of the gap over both bands"),
+        "gap_hi": _v(ghi, ("eps", "mu"), "1", "upper bound of the gap over both bands"),
+        "abs_gap_min": _v(gmin, ("eps", "mu"), "1", "smallest |gap| over both bands"),
+        "abs_gap_max": _v(gmax, ("eps", "mu"), "1", "largest |gap| over both bands"),
+    }
 
 
 def atlas_chunk_dataset(

@@ -26,12 +26,21 @@ from nes_repro.simulate.slow_flow import NormalFormSystem, SlowFlowSystem
 from nes_repro.theory.reduction import ModalReduction, reduce_system
 
 __all__ = [
+    "NON_MONOTONE_ATTRS",
+    "N_SIMULATIONS_ATTRS",
     "normal_form_dataset",
     "regimes_dataset",
     "slow_flow_trajectory_dataset",
     "limit_sweep_dataset",
     "jump_scaling_dataset",
 ]
+
+#: Attributes of the integer variables of a limit sweep (the float ones go through ``_var``).
+NON_MONOTONE_ATTRS = {
+    "units": "1",
+    "long_name": "1 where the search found the harmless/harmful boundary non-monotone in rho, else 0",
+}
+N_SIMULATIONS_ATTRS = {"units": "1", "long_name": "number of simulations the limit search ran"}
 
 
 def normal_form_dataset(
@@ -251,8 +260,12 @@ def limit_sweep_dataset(
             "rho_lo": _v(lo, ("mu",), "1", "lower end of the harmless/harmful band"),
             "rho_hi": _v(hi, ("mu",), "1", "upper end of the harmless/harmful band"),
             "theta_limit": _v(f("theta_limit"), ("mu",), "1", "Theta at the limit"),
-            "non_monotone": xr.Variable(("mu",), np.array([r.non_monotone for r in rows], dtype="i1")),
-            "n_simulations": xr.Variable(("mu",), np.array([r.n_simulations for r in rows], dtype="i8")),
+            "non_monotone": xr.Variable(
+                ("mu",), np.array([r.non_monotone for r in rows], dtype="i1"), attrs=NON_MONOTONE_ATTRS
+            ),
+            "n_simulations": xr.Variable(
+                ("mu",), np.array([r.n_simulations for r in rows], dtype="i8"), attrs=N_SIMULATIONS_ATTRS
+            ),
             "wall_s": _v(f("wall_s"), ("mu",), "s", "wall time of the search"),
         },
         coords={"mu": _v(mus, ("mu",), "1", "NES damping mu", "eq:parammualp")},

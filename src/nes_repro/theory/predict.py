@@ -84,7 +84,7 @@ def predict(
     primary, nes : PrimaryStructure, NES
     sigma, rho : float, optional
         The operating point, either as the bifurcation parameter of the structure
-        (``primary.parameter_name``: theta for the wing) or as rho (eq:rhodef, eq. (12)).
+        (``primary.parameter_name``: theta for the wing) or as rho (eq:rhodef).
         If neither is given, quantities that need rho are null.
     reduction : ModalReduction, optional
         Precomputed reduction.
