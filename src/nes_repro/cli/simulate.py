@@ -27,6 +27,7 @@ from nes_repro.cli.common import (
     _wing_options,
 )
 from nes_repro.cli.common import require as _require
+from nes_repro.cli.simulate_output import run_parameters, run_summary, write_run
 from nes_repro.model.errors import ParameterError
 
 __all__ = [
@@ -300,11 +301,27 @@ def _sim_full(args, primary, nes, red):
 
 def run_simulate(args: argparse.Namespace) -> int:
     """``func`` of ``simulate {slow,normal-form,full}``."""
-    import xarray as xr
-
     from nes_repro.simulate.integrate import IntegrationError
-    from nes_repro.simulate.rk4 import BLOWUP
 
+    _check_run_options(args)
+    primary, nes, red = _wing(args)
+    handler = {"slow": _sim_slow, "normal-form": _sim_normal_form, "full": _sim_full}[args.system]
+    try:
+        res, run, reg, data, equation, extra = handler(args, primary, nes, red)
+    except IntegrationError as err:
+        raise ParameterError(f"--dt {args.dt}: {err}") from None
+    params = run_parameters(args, nes, red)
+    params.update(extra)
+    summary = run_summary(args, res, run, reg, params, extra)
+    if args.out:
+        write_run(args, run, reg, data, summary, params, equation)
+        summary["out"] = str(args.out)
+    _emit(summary, args.json)
+    return 0
+
+
+def _check_run_options(args: argparse.Namespace) -> None:
+    """Refuse bad step sizes and an unusable ``--out`` before any work."""
     _require("--t-end", args.t_end, positive=True)
     _require("--dt", args.dt, positive=True)
     if args.dt > DT_MAX:
@@ -323,78 +340,3 @@ def run_simulate(args: argparse.Namespace) -> int:
             raise ParameterError(f"--out {args.out} is a directory; give a file name (FILE.nc)")
         if not os.access(parent, os.W_OK):
             raise ParameterError(f"--out {args.out}: directory {str(parent)!r} is not writable")
-    primary, nes, red = _wing(args)
-    handler = {"slow": _sim_slow, "normal-form": _sim_normal_form, "full": _sim_full}[args.system]
-    try:
-        res, run, reg, data, equation, extra = handler(args, primary, nes, red)
-    except IntegrationError as err:
-        raise ParameterError(f"--dt {args.dt}: {err}") from None
-    params = {
-        "system": args.system,
-        "eps": red.eps,
-        "zeta_h": nes.damping,
-        "mu": red.mu,
-        "xi_h": nes.stiffness,
-        "alpha": red.alpha,
-        "m_h": nes.mass,
-        "delta": args.delta,
-        "coupling": args.coupling,
-        "t_end": args.t_end,
-        "dt": args.dt,
-        "theta_hopf": red.sigma_hopf,
-        "omega": red.omega,
-        "a": [red.a.real, red.a.imag],
-        "b": [red.b.real, red.b.imag],
-    }
-    params.update(extra)
-    status = int(res.status[0])
-    summary: dict[str, Any] = {
-        "system": args.system,
-        "regime": reg.regime if reg is not None else None,
-        "converged": reg.converged if reg is not None else None,
-        "reason": reg.reason if reg is not None else "normal form: no regime (jump only)",
-        "blew_up": status == BLOWUP,
-        "t_stop": float(run["tau"][-1]),
-        "r_max": float(res.r_max[0]),
-        "r_final": float(run["r"][-1]),
-        "s_final": float(run["s"][-1]),
-        "n_samples": int(len(run["t"])),
-        "wall_s": float(res.wall_s),
-        "parameters": params,
-    }
-    if args.system == "normal-form":
-        summary["v_blowup"] = extra["v_blowup"]
-        summary["v_blowup_airy"] = extra["v_blowup_airy"]
-    if args.out:
-        ds = xr.Dataset(
-            {
-                "r": ("time", run["r"]),
-                "s": ("time", run["s"]),
-                "r_env": ("time", run["r_env"]),
-                "s_env": ("time", run["s_env"]),
-                **{k: v for k, v in data.items() if not np.iscomplexobj(v[1])},
-            },
-            coords={"time": run["t"], "tau": ("time", run["tau"])},
-        )
-        for k, v in data.items():
-            if np.iscomplexobj(v[1]):
-                ds[f"{k}_re"] = ("time", v[1].real)
-                ds[f"{k}_im"] = ("time", v[1].imag)
-        ds.attrs["regime"] = summary["regime"] or "none"
-        ds.attrs["summary"] = {k: v for k, v in summary.items() if k != "parameters"}
-        if reg is not None:
-            ds.attrs["regime_details"] = reg.to_dict()
-        units = {
-            "time": {
-                "slow": "T (fast time, omega t)",
-                "normal-form": "sigma = tau/eps_hat",
-                "full": "t (wing time)",
-            }[args.system],
-            "tau": "tau (slow time)",
-        }
-        from nes_repro.pipeline.io import write_dataset
-
-        write_dataset(ds, args.out, parameters=params, equation=equation, units=units)
-        summary["out"] = str(args.out)
-    _emit(summary, args.json)
-    return 0
