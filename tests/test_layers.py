@@ -1,8 +1,12 @@
-"""The layer rule of docs/architecture.md: imports only go downward, and there is no cycle.
+"""The layer rule of docs/architecture.md: imports only go downward, and there is no cycle;
+no module over 400 lines, no function body over 80 lines.
 
 Every ``import`` / ``from ... import`` of the package (module level and inside functions) is
 read with ``ast``; the top-level ``nes_repro/__init__.py`` is the facade (its re-exports are
-lazy, by name) and is not checked.
+lazy, by name) and is not checked.  A function body is counted from its first statement
+after the docstring to its last line (nested functions count in their parent as well as on
+their own); numba-compiled kernels (decorated ``njit``, ``jit``, ``vectorize``, ...) are
+exempt.
 """
 
 import ast
@@ -12,7 +16,20 @@ from pathlib import Path
 import pytest
 
 PKG = Path(__file__).resolve().parents[1] / "src" / "nes_repro"
-MAX_LINES = 420
+MAX_LINES = 400
+MAX_BODY = 80
+
+#: Numba decorators: their kernels are exempt from the body limit (a kernel is one loop nest).
+NUMBA_DECORATORS = {"njit", "jit", "vectorize", "guvectorize", "cfunc", "stencil"}
+
+#: Functions and modules being split on another branch (to be removed on merge).
+BEING_SPLIT = {
+    "design/optimise.py",
+    "design/optimise.py:design",
+    "design/report.py:write_design_pdf",
+    "design/validate.py:_validate",
+    "figures/fig03_wing_sketch.py:make_figure",
+}
 
 #: rank of each subpackage: a module may import its own subpackage or a lower rank only
 #: (products share a rank: they may use each other, without cycles)
@@ -128,11 +145,81 @@ def test_cycle_finder_finds_a_cycle():
     assert _find_cycle({"a": {"b"}, "b": set()}) is None
 
 
+def _rel(path: Path) -> str:
+    return path.relative_to(PKG).as_posix()
+
+
 @pytest.mark.parametrize("module", sorted(GRAPH))
 def test_module_size(module):
     path = dict(_modules())[module]
     n = len(path.read_text().splitlines())
-    assert n <= MAX_LINES, f"{path.name}: {n} lines (one concern per module, about 400 at most)"
+    if _rel(path) in BEING_SPLIT:
+        pytest.skip(f"{_rel(path)}: being split")
+    assert n <= MAX_LINES, f"{_rel(path)}: {n} lines (one concern per module, {MAX_LINES} at most)"
+
+
+def _decorator_name(node: ast.expr) -> str:
+    if isinstance(node, ast.Call):
+        node = node.func
+    if isinstance(node, ast.Attribute):
+        return node.attr
+    return node.id if isinstance(node, ast.Name) else ""
+
+
+def _body_lengths(source: str) -> dict[str, int]:
+    """``{qualified name: body lines}`` of every function not compiled by numba."""
+    out: dict[str, int] = {}
+
+    def visit(node: ast.AST, prefix: str) -> None:
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                name = prefix + child.name
+                body = child.body
+                if ast.get_docstring(child, clean=False) is not None:
+                    body = body[1:]
+                exempt = any(_decorator_name(d) in NUMBA_DECORATORS for d in child.decorator_list)
+                if body and not exempt:
+                    out[name] = child.end_lineno - body[0].lineno + 1
+                visit(child, name + ".")
+            elif isinstance(child, ast.ClassDef):
+                visit(child, prefix + child.name + ".")
+            else:
+                visit(child, prefix)
+
+    visit(ast.parse(source), "")
+    return out
+
+
+@pytest.mark.parametrize("module", sorted(GRAPH))
+def test_function_size(module):
+    path = dict(_modules())[module]
+    long = {
+        name: n
+        for name, n in _body_lengths(path.read_text()).items()
+        if n > MAX_BODY and f"{_rel(path)}:{name}" not in BEING_SPLIT
+    }
+    assert not long, f"{_rel(path)}: function bodies over {MAX_BODY} lines (docstring excluded): {long}"
+
+
+def test_body_length_counts_statements_not_docstring_and_skips_kernels():
+    src = (
+        "import numba\n"
+        "def f(x):\n"
+        '    """Doc\n\n    more doc.\n    """\n'
+        "    y = x\n"
+        "    return y\n"
+        "class C:\n"
+        "    def m(self):\n"
+        "        def inner():\n"
+        "            return 1\n"
+        "        return inner\n"
+        "@numba.njit(cache=True)\n"
+        "def kernel(x):\n"
+        "    return x\n"
+    )
+    assert _body_lengths(src) == {"f": 2, "C.m": 3, "C.m.inner": 1}
+    long_body = "def g():\n" + "    x = 1\n" * (MAX_BODY + 1)
+    assert _body_lengths(long_body) == {"g": MAX_BODY + 1}
 
 
 def test_library_never_imports_snakemake():
