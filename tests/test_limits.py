@@ -41,6 +41,8 @@ def test_search_finds_a_threshold_to_tolerance(k):
     assert out["rho_limit"] <= 1.2345 < out["rho_harmful"]
     assert out["rho_harmful"] - out["rho_limit"] <= st.rtol * out["rho_limit"]
     assert not out["non_monotone"]
+    # a monotone transition: the band, ordered (low, high), is the bracket
+    assert out["band"] == (out["rho_limit"], out["rho_harmful"])
 
 
 def test_search_flags_interleaving_and_reports_the_band():
@@ -48,7 +50,11 @@ def test_search_flags_interleaving_and_reports_the_band():
     out = search_limit(oracle, 0.1, 3.0, LimitSettings(n_scan=30, n_verify=40))
     assert out["non_monotone"]
     lo, hi = out["band"]
-    assert lo == pytest.approx(1.0, rel=2e-2) and 1.03 < hi < 1.05
+    assert lo < hi and lo == pytest.approx(1.0, rel=2e-2)
+    # high: the highest harmless rho seen (inside the hole) or the bracket's harmful end
+    harmless = [r for r, h in zip(out["scan_rho"], out["scan_harmful"]) if not h]
+    assert 1.03 < max(harmless) < 1.05
+    assert hi == max(max(harmless), out["rho_harmful"])
     # the bisection answer is path dependent but always inside the band
     assert lo - 2e-3 <= out["rho_limit"] <= hi
 
@@ -96,7 +102,11 @@ def test_seeded_search_is_seed_independent_on_its_grid(seed, k):
 def test_seeded_search_keeps_the_verification_and_falls_back():
     # the interleaving is still flagged by the verification scan around the seeded bracket
     out = search_limit(Threshold(1.0, holes=[(1.02, 1.04)]), 0.1, 3.0, LimitSettings(n_verify=40), seed=1.0)
-    assert out["non_monotone"] and 1.02 < out["band"][1] < 1.04
+    harmless = [r for r, h in zip(out["scan_rho"], out["scan_harmful"]) if not h]
+    assert out["non_monotone"] and 1.02 < max(harmless) < 1.04
+    harmful = [r for r, h in zip(out["scan_rho"], out["scan_harmful"]) if h]
+    assert out["band"] == (min(min(harmful), out["rho_limit"]), max(max(harmless), out["rho_harmful"]))
+    assert out["band"][0] == pytest.approx(1.0, rel=2e-2)
     # a seed in a range without any transition: the coarse scan takes over
     out = search_limit(Threshold(1e9), 0.1, 1.0, LimitSettings(max_extend=0), seed=0.5)
     assert math.isnan(out["rho_limit"]) and "coarse scan" in out["message"]
@@ -253,7 +263,9 @@ def test_large_eps_interleaving_is_flagged():
     red = reduce_system(primary, nes)
     res = mitigation_limit("slow", primary, nes, LimitSettings(n_verify=64, verify_width=0.1), red)
     assert res.non_monotone
-    assert res.band[1] - res.band[0] > res.tolerance
+    low, high = res.band
+    assert high - low > res.tolerance
+    assert low <= res.rho_limit < res.rho_harmful <= high
 
 
 # ------------------------------------------------------------------ CLI

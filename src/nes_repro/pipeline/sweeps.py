@@ -248,11 +248,8 @@ def limit_sweep_dataset(
         prev = (res.rho_limit, theory)
     mus = np.asarray(mus, dtype=float)
     f = lambda name: np.array([getattr(r, name) for r in rows], dtype=float)  # noqa: E731
-    # LimitResult.band = (lowest harmful, highest harmless); the uncertain band is
-    # [min(lowest harmful, last harmless), max(highest harmless, first harmful)]
-    band = np.array([r.band for r in rows], dtype=float)
-    lo = np.fmin(band[:, 0], f("rho_limit"))
-    hi = np.fmax(band[:, 1], f("rho_harmful"))
+    band = np.array([r.band for r in rows], dtype=float).reshape(-1, 2)
+    lo, hi = band[:, 0], band[:, 1]
     return xr.Dataset(
         {
             "rho_limit": _v(f("rho_limit"), ("mu",), "1", "last harmless rho"),

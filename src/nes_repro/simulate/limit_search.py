@@ -40,8 +40,9 @@ Without a seed:
 3. a verification scan of ``n_verify`` points on
    ``[rho_limit (1 - verify_width), rho_harmful (1 + verify_width)]``.
 Any harmless value above a harmful one (in the scan, a refinement round or the
-verification) sets ``non_monotone``; ``band = (lowest harmful, highest harmless)`` is the
-interleaving band that Fig. 6 draws as an error bar when it is wider than the tolerance.
+verification) sets ``non_monotone``; ``band = (low, high)`` is the bracket widened to the
+interleaving (lowest harmful to highest harmless rho seen), the band that Fig. 6 draws as
+an error bar (``rho_lo``, ``rho_hi`` of the sweep files) when it is wider than the tolerance.
 The returned ``rho_limit`` is always the last harmless value of the refined transition
 (path-independent given the scan grid, or the seeded grid).  The oracles are in
 :mod:`nes_repro.simulate.oracles` (re-exported here).
@@ -164,7 +165,11 @@ class LimitResult:
     non_monotone : bool
         A harmless value was found above a harmful one.
     band : (float, float)
-        ``(lowest harmful, highest harmless)`` rho seen.
+        ``(low, high)``: the rho interval the limit is known within, the refined bracket
+        ``[rho_limit, rho_harmful]`` widened to every rho where harmless and harmful
+        values interleave (``low = min(rho_limit, lowest harmful rho seen)``,
+        ``high = max(rho_harmful, highest harmless rho seen)``); ``(nan, nan)`` when no
+        transition was found.
     n_simulations : int
     wall_s : float
     scan_rho, scan_harmful : tuples
@@ -284,9 +289,12 @@ def search_limit(
                 non_monotone = True
         R = np.array(seen_r)
         H = np.array(seen_h)
-        band = (float(R[H].min()), float(R[~H].max())) if H.any() and (~H).any() else (math.nan, math.nan)
-        if band[1] > band[0]:
+        lowest_harmful = float(R[H].min()) if H.any() else math.nan
+        highest_harmless = float(R[~H].max()) if (~H).any() else math.nan
+        if highest_harmless > lowest_harmful:
             non_monotone = True
+        # the limit is known within [low, high]: the bracket, widened to the interleaving
+        band = (float(np.fmin(lowest_harmful, b_lo)), float(np.fmax(highest_harmless, b_hi)))
         return dict(
             rho_limit=b_lo,
             rho_harmful=b_hi,
