@@ -68,3 +68,24 @@ def test_bad_coupling_and_bad_matrices():
         NES(0.01, 1.0, 0.1, 1.0, A=[1.0, 0.0], B_tilde=[1.0])
     with pytest.raises(ParameterError, match="zeta_x"):
         WingParameters(zeta_x=-1)
+
+
+def test_wing_nes_takes_mu_or_zeta_h():
+    from nes_repro.model.wing import wing_hopf_frequency, wing_primary
+    from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
+
+    primary = wing_primary()
+    omega = critical_eigenpair(primary, hopf_point(primary))[0].imag
+    assert wing_hopf_frequency() == pytest.approx(omega, rel=1e-12)
+    by_mu = wing_nes(0.005, mu=0.3)
+    assert by_mu.damping == pytest.approx(0.3 * omega, rel=1e-12)
+    assert reduce_system(primary, by_mu).mu == pytest.approx(0.3, rel=1e-12)
+    assert wing_nes(0.005, 0.25).damping == wing_nes(0.005, zeta_h=0.25).damping == 0.25
+    # another wing: omega is that wing's
+    params = WingParameters(eta=0.3)
+    other = wing_primary(params)
+    nes = wing_nes(0.01, mu=0.2, params=params)
+    assert reduce_system(other, nes).mu == pytest.approx(0.2, rel=1e-12)
+    for kw in ({}, {"zeta_h": 0.25, "mu": 0.3}):
+        with pytest.raises(ParameterError, match="exactly one of zeta_h and mu"):
+            wing_nes(0.005, **kw)

@@ -7,8 +7,10 @@ coupling convention of the pitch equation is discussed in docs/errata.md (E1).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
+from scipy.optimize import brentq
 
 from nes_repro.model.errors import (
     ParameterError,
@@ -16,12 +18,13 @@ from nes_repro.model.errors import (
     check_nonnegative,
     check_positive,
 )
-from nes_repro.model.structure import NES, PrimaryStructure
+from nes_repro.model.structure import NES, PrimaryStructure, state_matrix
 
 __all__ = [
     "WingParameters",
     "wing_primary",
     "wing_nes",
+    "wing_hopf_frequency",
     "COUPLING_CONVENTIONS",
 ]
 
@@ -104,15 +107,46 @@ def wing_primary(params: WingParameters | None = None) -> PrimaryStructure:
     )
 
 
+@lru_cache(maxsize=16)
+def wing_hopf_frequency(params: WingParameters | None = None) -> float:
+    """``omega = Im lambda_1`` at the wing's first Hopf point: ``mu = zeta_h / omega`` (eq:parammualp).
+
+    The Hopf point is the first sign change of ``max Re lambda`` of the state matrix over the
+    wing's Theta range, refined by Brent's method (``xtol = 1e-13``), the same definition
+    as :func:`nes_repro.theory.reduction.hopf_point`, which ``tests/test_model.py`` checks
+    this against.
+    """
+    primary = wing_primary(params)
+    lo, hi = primary.sigma_range
+    grid = np.linspace(lo, hi, 401)
+
+    def max_real(sigma: float) -> float:
+        return float(np.max(np.linalg.eigvals(state_matrix(primary, sigma)).real))
+
+    vals = np.array([max_real(x) for x in grid])
+    k = int(np.flatnonzero(vals >= 0)[0])
+    theta = brentq(max_real, grid[k - 1], grid[k], xtol=1e-13, rtol=4 * np.finfo(float).eps)
+    lam = np.linalg.eigvals(state_matrix(primary, theta))
+    upper = lam[lam.imag > 1e-12]
+    return float(upper[np.argmax(upper.real)].imag)
+
+
 def wing_nes(
     eps: float,
-    zeta_h: float,
+    zeta_h: float | None = None,
     xi_h: float = 5.0,
     m_h: float = 1.0,
     delta: float = -0.8,
     coupling: str = "lagrangian",
+    *,
+    mu: float | None = None,
+    params: WingParameters | None = None,
 ) -> NES:
     """The NES of section 5 attached at offset ``delta`` (eq:NESpar).
+
+    The damping is given either as ``zeta_h`` (the rescaled damping of eq:NESpar) or as
+    ``mu = zeta_h / omega`` (eq:parammualp, the paper's and the figures' parameter), exactly
+    one of them.
 
     Parameters
     ----------
@@ -120,7 +154,16 @@ def wing_nes(
         eq:NESpar (``xi_h = 5``, ``m_h = 1``, ``delta = -0.8``) and the rescaled damping.
     coupling : {"lagrangian", "paper_eq"}
         Sign of the NES force in the pitch equation, see :data:`COUPLING_CONVENTIONS`.
+    mu : float, optional
+        The NES damping as ``mu``; ``omega`` is the frequency at the Hopf point of the wing
+        of ``params`` (:func:`wing_hopf_frequency`).
+    params : WingParameters, optional
+        The wing the NES is attached to, used only to convert ``mu`` (default: section 5).
     """
+    if (zeta_h is None) == (mu is None):
+        raise ParameterError("give exactly one of zeta_h and mu (mu = zeta_h / omega, eq:parammualp)")
+    if mu is not None:
+        zeta_h = float(_finite("mu", mu)) * wing_hopf_frequency(params)
     if coupling not in COUPLING_CONVENTIONS:
         raise ParameterError(f"coupling must be one of {COUPLING_CONVENTIONS}, got {coupling!r}")
     d = _finite("delta", delta)
