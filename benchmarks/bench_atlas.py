@@ -9,7 +9,7 @@ is set here before numba loads):
    run it) with
 
    * *before*: the unseeded coarse scan + bisection (``seeded=False``) and the slow-flow
-     step 0.05 (the settings of the pipeline before issue 12; ``--before-only`` runs it alone);
+     step 0.05 (the unseeded baseline; ``--before-only`` runs it alone);
    * *after*: the seeded search (``rho^U_eps`` for the first mu, the previous mu's limit for
      the next; fixed geometric grid) and the slow-flow step ``--dt-slow`` (0.5).
 
