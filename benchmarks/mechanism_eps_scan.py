@@ -121,17 +121,22 @@ def section_limits() -> None:
         )
     )
     print(_row(["---"] * (len(eps_list) + 3)))
+    kappas = {}
     for name in ("fold_A", "fold_B"):
         red = nes_and_reduction(name, eps_list[0])[2]
-        cells = []
+        cells, kappas[name] = [], []
         for e in eps_list:
             lim, wall = _slow_limit(name, e)
             cells.append(f"{lim:.3f}")
+            red_e = nes_and_reduction(name, e)[2]
+            kappas[name].append(f"{fold_passage_kappa(lim, red_e.a, red_e.b, red_e.mu, red_e.alpha, e):.2f}")
             print(f"  [{name} eps={e:g}: {wall:.1f} s]", file=sys.stderr)
         rF = rho_fold_singular(red.a, red.b, red.mu, red.alpha)
         print(
             _row([f"{name} {PLACEMENTS[name]}", f"{rho0_U(red.a, red.b, red.mu):.3f}", f"{rF:.3f}", *cells])
         )
+    for name, ks in kappas.items():
+        print(f"\nkappa at the slow-flow limit, {name}: " + ", ".join(ks))
 
 
 def section_full005() -> None:
