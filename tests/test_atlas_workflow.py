@@ -30,7 +30,7 @@ def _count(out, rule):
     return int(m.group(1)) if m else 0
 
 
-def test_atlas_grid_meets_the_issue():
+def test_atlas_grid_covers_the_stated_range():
     from nes_repro.model.structure import MU_MAX
     from nes_repro.pipeline.atlas import atlas_eps_grid, atlas_mu_grid
 

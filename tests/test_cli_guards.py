@@ -94,7 +94,7 @@ CASES = [
     (NF, "--q-bound", "1e308"),
     (NF, "--q0", "1e308"),
     (NF, "--dt", "1e308"),
-    # limit: the hours-long run of issue 9 and the range/tolerance limits
+    # limit: an hours-long run (eps = 1e-9) and the range/tolerance limits
     (LFULL + ["--zeta-h", "0.3"], "--eps", "1e-9"),
     (LSLOW, "--eps", "1e-9"),
     (LFULL, "--t-end", "1e308"),
@@ -167,7 +167,7 @@ def test_design_extreme_input_is_a_one_line_exit_2(capsys, tmp_path, opt, value)
     assert not any(tmp_path.iterdir())  # nothing written
 
 
-def test_issue_run_is_refused_at_once_with_the_estimate(capsys):
+def test_hours_long_run_is_refused_at_once_with_the_estimate(capsys):
     code, _, err = _run(capsys, ["limit", "full", "--eps", "1e-9", "--zeta-h", "0.3"])
     assert code == 2
     assert "--eps 1e-09" in err and "RK4 steps" in err and "--force" in err and "ns/step" in err

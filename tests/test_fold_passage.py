@@ -33,7 +33,7 @@ def test_fold_exit_is_step_converged():
     assert a["r_exit"] == pytest.approx(b["r_exit"], rel=1e-5)
 
 
-def test_issue9_placement_does_not_exit_at_the_airy_amplitude():
+def test_offset_placement_does_not_exit_at_the_airy_amplitude():
     # kappa ~ 1.2 at its simulated limit: the trajectory leaves the fold region at r ~ r^LF,
     # not r^inf (ratio 0.13 measured at eps = 0.005, rho = 1.44)
     red = _red(0.005, zeta_h=0.3, xi_h=3.0, m_h=2.0, delta=0.5)
@@ -44,7 +44,7 @@ def test_issue9_placement_does_not_exit_at_the_airy_amplitude():
 
 
 def test_no_jump_is_an_error():
-    # below rho^F on the issue-9 placement s^e_1 holds the trajectory on the left branch
+    # below rho^F on the offset placement (docs/mechanism.md) s^e_1 holds the trajectory on the left branch
     red = _red(0.005, zeta_h=0.3, xi_h=3.0, m_h=2.0, delta=0.5)
     with pytest.raises(ParameterError, match="does not jump"):
         fold_exit(red, 0.9, t_end=10.0)

@@ -37,11 +37,11 @@ from nes_repro.theory.zeroth_order import (
 
 OMEGA = 0.8293607061639237  # Im lambda_1 of the wing at its Hopf point (only sets mu here)
 
-#: (delta, m_h, xi_h, mu): the paper's NES, the placement of issue 9, and two placements
+#: (delta, m_h, xi_h, mu): the paper's NES, the offset placement (docs/mechanism.md), two placements
 #: whose folded singularity lies above rho^U_0 (found by a random scan, docs/mechanism.md).
 PLACEMENTS = {
     "paper": (-0.8, 1.0, 5.0, 0.25 / OMEGA),
-    "issue9": (0.5, 2.0, 3.0, 0.3 / OMEGA),
+    "offset": (0.5, 2.0, 3.0, 0.3 / OMEGA),
     "fold_A": (-1.381, 1.821, 5.134, 0.081),
     "fold_B": (1.066, 2.653, 8.889, 0.286),
     "trap": (0.424, 2.632, 6.336, 0.180),
@@ -70,13 +70,13 @@ def test_rho_F_closed_form_matches_fixed_point_crossing(name):
 
 
 def test_rho_F_does_not_depend_on_alpha():
-    a, b, mu, alpha = _coeffs(_red("issue9")[2])
+    a, b, mu, alpha = _coeffs(_red("offset")[2])
     assert rho_fold_singular(a, b, mu, 3.7 * alpha) == pytest.approx(
         rho_fold_singular(a, b, mu, alpha), rel=1e-12
     )
 
 
-@pytest.mark.parametrize("name", ["paper", "issue9", "fold_B"])
+@pytest.mark.parametrize("name", ["paper", "offset", "fold_B"])
 def test_kappa_is_normalisation_free_and_scales_as_eps_one_third(name):
     a, b, mu, alpha = _coeffs(_red(name)[2])
     rho = rho_fold_singular(a, b, mu, alpha) + 0.3
@@ -100,11 +100,11 @@ def test_kappa_is_normalisation_free_and_scales_as_eps_one_third(name):
     assert fold_slope(a, b, mu, alpha) < 0  # the slow drift decreases past the fold
 
 
-@pytest.mark.parametrize("name", ["paper", "issue9"])
+@pytest.mark.parametrize("name", ["paper", "offset"])
 def test_s_e2_is_an_unstable_threshold_of_the_reduced_flow(name):
     # The paper's "largest unstable fixed point": below it the flow on the right branch runs
-    # down to the right fold (SMR), above it to infinity.  This holds on the placement of
-    # issue 9 too, so stability of s^e_2 is not what breaks the mechanism there.
+    # down to the right fold (SMR), above it to infinity.  This holds on the offset placement
+    # too, so stability of s^e_2 is not what breaks the mechanism there.
     a, b, mu, alpha = _coeffs(_red(name)[2])
     rho = rho0_U(a, b, mu)
     ok, why = s_e2_is_threshold(rho, a, b, mu, alpha)
@@ -138,7 +138,7 @@ def test_reduced_flow_is_the_slow_flow_on_the_manifold():
     # s' from r' = f and r = H(s): compare with the slow-flow vector field at eps -> 0
     from nes_repro.theory.zeroth_order import critical_manifold_derivative, f_on_manifold
 
-    a, b, mu, alpha = _coeffs(_red("issue9")[2])
+    a, b, mu, alpha = _coeffs(_red("offset")[2])
     s = np.array([0.2, 0.6, 0.9])
     rho = 1.3
     expect = f_on_manifold(s, rho, a, b, mu, alpha) / critical_manifold_derivative(s, mu, alpha)
@@ -168,8 +168,8 @@ def test_time_scale_ratio_flags_weak_separation():
     assert any("time scales do not separate" in r for r in chk.reasons)
 
 
-def test_issue9_placement_fails_the_fold_passage_condition():
-    a, b, mu, alpha = _coeffs(_red("issue9")[2])
+def test_offset_placement_fails_the_fold_passage_condition():
+    a, b, mu, alpha = _coeffs(_red("offset")[2])
     chk = check_mechanism(a, b, mu, alpha, 0.01)
     assert chk.conditions == {
         "s_e2_threshold": True,
@@ -182,7 +182,7 @@ def test_issue9_placement_fails_the_fold_passage_condition():
     assert chk.kappa > 5
     d = chk.to_dict()
     assert d["mechanism_applies"] is False and d["rho0_branch"] == "rho0_U"
-    assert check_reduction(_red("issue9", eps=0.01)[2]).to_dict() == d
+    assert check_reduction(_red("offset", eps=0.01)[2]).to_dict() == d
 
 
 @pytest.mark.parametrize("name", ["fold_A", "fold_B"])
@@ -219,7 +219,7 @@ def test_predict_hook():
     # the signature predict(..., mechanism=paper_mechanism) expects: (red, rho) -> (bool, str)
     from nes_repro.theory.predict import predict
 
-    primary, nes, red = _red("issue9", eps=0.01)
+    primary, nes, red = _red("offset", eps=0.01)
     ok, why = paper_mechanism(red, rho0_U(red.a, red.b, red.mu))
     assert ok is False and why.startswith("paper mechanism does not apply: fold passage")
     ok, why = paper_mechanism(_red("paper")[2], 2.2)
@@ -230,9 +230,9 @@ def test_predict_hook():
 
 
 @pytest.mark.slow
-def test_issue9_full_order_limit_is_far_above_the_papers_and_the_check_says_so():
-    # issue 9: limit full = 1.405 at eps = 0.01 (1.4048 measured, 1.4 s), rho^U_0 = 1.1807
-    primary, nes, red = _red("issue9", eps=0.01)
+def test_offset_full_order_limit_is_far_above_the_papers_and_the_check_says_so():
+    # limit full = 1.405 at eps = 0.01 (benchmarks/mechanism_eps_scan.py offset_full), rho^U_0 = 1.1807
+    primary, nes, red = _red("offset", eps=0.01)
     a, b, mu, alpha = _coeffs(red)
     st = LimitSettings(rtol=2e-3, n_verify=0, rho_min=0.8, rho_max=2.0, n_scan=13)
     res = mitigation_limit("full", primary, nes, st, red, progress=False)

@@ -1,4 +1,4 @@
-"""Property tests: random primary structures, N = 1..4 DOF (issue 9).
+"""Property tests: random primary structures, N = 1..4 DOF.
 
 The generator guarantees a Hopf point inside the parameter range by construction:
 ``M``, ``K(sigma) = K0 + sigma K1 + sigma^2 K2`` symmetric positive definite for every

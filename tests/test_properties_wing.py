@@ -1,4 +1,4 @@
-"""Property tests: random NES placements on the paper's wing (issue 9).
+"""Property tests: random NES placements on the paper's wing.
 
 Every closed form against a numeric counterpart found independently from its defining
 equation, on placements that include ``b_I < 0``, ``b_I ~ 0``, ``mu > mu*`` and ``f^LF``
