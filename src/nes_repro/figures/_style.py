@@ -1,7 +1,9 @@
-"""Shared figure helpers: colours of the paper's captions and deterministic PDF output."""
+"""Shared figure helpers: colours of the paper's captions, table access and deterministic output."""
 
 from __future__ import annotations
 
+import numpy as np
+import pandas as pd
 from matplotlib.figure import Figure
 
 from nes_repro._atomic import atomic_write
@@ -15,8 +17,50 @@ RED = "tab:red"
 GRAY = "0.55"
 BLACK = "k"
 
+#: Equation numbers of the paper for the labels the figures cite (legends speak in numbers,
+#: the tables and docstrings also give the LaTeX label).
+EQ = {
+    "eq:rhodef": "14",
+    "eq:RealCMa": "28a",
+    "eq:laidNES": "36",
+    "eq:muopt0": "37",
+    "eq:slowRealSlow2": "38",
+    "eq:slowRealSlow3": "48",
+    "eq:srAi1": "55",
+    "eq:defNewrhoml": "58",
+    "eq:mitlimEps": "64",
+    "eq:muoptEpsAs": "65",
+    "eq:airfiolnodim2a": "69",
+}
+
 #: Metadata that make matplotlib's PDF output byte-identical between runs.
 PDF_METADATA = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": "nes-repro"}
+
+
+#: PNG metadata: no software version, so that a preview depends on its pixels only.
+PNG_METADATA = {"Software": None}
+
+#: Width of a README preview in pixels (the README's text column).
+PREVIEW_WIDTH_PX = 900
+
+
+def eq(label: str) -> str:
+    """``"eq. 38"`` for ``"eq:slowRealSlow2"``: how a legend names an equation of the paper."""
+    return f"eq. {EQ[label]}"
+
+
+def rows(df: pd.DataFrame, series: str, *columns: str) -> tuple[np.ndarray, ...]:
+    """The columns of one series of a figure table, as float arrays in table order.
+
+    Raises
+    ------
+    KeyError
+        If the table has no row of that series: a figure never silently drops a curve.
+    """
+    sel = df[df["series"] == series]
+    if sel.empty:
+        raise KeyError(f"figure table has no series {series!r}")
+    return tuple(sel[c].to_numpy(dtype=float) for c in columns)
 
 
 def new_figure(width: float, height: float) -> Figure:
@@ -27,6 +71,23 @@ def new_figure(width: float, height: float) -> Figure:
 def save_pdf(fig: Figure, path: str) -> None:
     """Write ``fig`` to ``path`` atomically (temp file + rename) with fixed metadata."""
     atomic_write(path, lambda tmp: fig.savefig(tmp, format="pdf", metadata=PDF_METADATA), make_parents=True)
+
+
+def save_png(fig: Figure, path: str, width_px: int = PREVIEW_WIDTH_PX) -> None:
+    """Write a README preview of ``fig``: ``width_px`` wide, Agg renderer, fixed metadata.
+
+    The resolution is chosen so that the image is ``width_px`` pixels wide whatever the
+    figure's size in inches; the figure itself (fonts, layout) is the one of the PDF.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    FigureCanvasAgg(fig)  # the Agg canvas, whatever backend pyplot would pick
+    dpi = width_px / fig.get_size_inches()[0]
+    atomic_write(
+        path,
+        lambda tmp: fig.savefig(tmp, format="png", dpi=dpi, metadata=PNG_METADATA),
+        make_parents=True,
+    )
 
 
 def save_csv(df, path: str) -> None:

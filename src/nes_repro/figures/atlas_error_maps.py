@@ -18,14 +18,15 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from ._atlas_common import cell_edges, hatch_cells
-from ._style import new_figure
+from ._style import eq, new_figure
 
 _TITLES = {
-    "zeroth": r"zeroth order $\rho^*_0$ (eq. laidNES)",
-    "solved": r"solved $\rho^U_\epsilon$ (eq. defNewrhoml)",
-    "asymptotic": r"asymptotic $\rho^U_\epsilon$ (eq. mitlimEps)",
+    "zeroth": rf"zeroth order $\rho^*_0$ ({eq('eq:laidNES')})",
+    "solved": rf"solved $\rho^U_\epsilon$ ({eq('eq:defNewrhoml')})",
+    "asymptotic": rf"asymptotic $\rho^U_\epsilon$ ({eq('eq:mitlimEps')})",
 }
 _REF = {"full": "full order", "slow": "slow flow"}
+#: the prediction's equation, by its LaTeX label (the table's ``equation`` column)
 _EQ = {"zeroth": "eq:laidNES", "solved": "eq:defNewrhoml", "asymptotic": "eq:mitlimEps"}
 _PRED = {"zeroth": "rho0_star", "solved": "rho_eps_U", "asymptotic": "rho_eps_U_asym"}
 #: Contour levels of |relative error| (fractions).
@@ -34,27 +35,45 @@ _CONTOUR_COLORS = ("w", "tab:orange", "tab:red")
 
 
 def make_figure(atlas: xr.Dataset) -> Figure:
-    """Error maps, one panel per (reference, law).
+    """Error maps from the merged atlas: ``draw(table(atlas))``.
 
     Parameters
     ----------
     atlas : xarray.Dataset
         From :func:`nes_repro.pipeline.atlas.merge_atlas`.
     """
+    return draw(table(atlas))
+
+
+def _grid(df: pd.DataFrame, column: str, eps: np.ndarray, mu: np.ndarray) -> np.ndarray:
+    """One column of the table on the (eps, mu) grid (NaN where the table has no row)."""
+    piv = df.pivot(index="eps [-]", columns="mu [-]", values=column)
+    return piv.reindex(index=eps, columns=mu).to_numpy(dtype=float)
+
+
+def draw(df: pd.DataFrame) -> Figure:
+    """Error maps, one panel per (reference, law), from the table of :func:`table`.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        One row per (law, reference, eps, mu), as :func:`table` returns it.
+    """
     # full order first: it is the reference a user's structure obeys
-    refs = sorted(atlas.reference.values, key=lambda r: (r != "full", str(r)))
-    laws = list(atlas.law.values)
-    eps, mu = atlas.eps.values, atlas.mu.values
+    refs = sorted(pd.unique(df["reference"]), key=lambda r: (r != "full", str(r)))
+    laws = list(pd.unique(df["law"]))
+    eps, mu = np.unique(df["eps [-]"].to_numpy(float)), np.unique(df["mu [-]"].to_numpy(float))
     ee, em = cell_edges(eps, mu)
     fig = new_figure(3.3 * len(laws) + 0.8, 2.9 * len(refs) + 0.3)
     axes = fig.subplots(len(refs), len(laws), squeeze=False, sharex=True, sharey=True)
     norm = LogNorm(vmin=1e-3, vmax=1.0)
     mesh = None
     for r, ref in enumerate(refs):
-        nm = atlas.non_monotone.sel(system=ref).values
         for c, law in enumerate(laws):
             ax = axes[r, c]
-            err = np.abs(atlas.err.sel(law=law, reference=ref).values)  # (eps, mu)
+            one = df[(df["law"] == law) & (df["reference"] == ref)]
+            err = np.abs(_grid(one, "rel_error [%]", eps, mu)) / 100.0  # (eps, mu)
+            nm = _grid(one, "non_monotone [bool]", eps, mu) > 0
             ax.set_facecolor("0.8")  # undefined prediction (no root of eq:defNewrhoml)
             mesh = ax.pcolormesh(
                 ee, em, np.clip(err, 1e-3, 1.0).T, norm=norm, cmap="viridis", shading="flat", rasterized=True
@@ -74,6 +93,12 @@ def make_figure(atlas: xr.Dataset) -> Figure:
                 ax.set_xlabel(r"$\epsilon$")
             if c == 0:
                 ax.set_ylabel(r"$\mu$")
+    _legend(fig)
+    fig.colorbar(mesh, ax=axes, label=r"|relative error| (prediction / simulation $-$ 1)", shrink=0.85)
+    return fig
+
+
+def _legend(fig: Figure) -> None:
     handles = [
         Line2D([], [], color=c, lw=1.2, label=f"{100 * v:.0f} % contour")
         for v, c in zip(LEVELS, _CONTOUR_COLORS, strict=True)
@@ -90,8 +115,6 @@ def make_figure(atlas: xr.Dataset) -> Figure:
         facecolor="0.6",
         framealpha=1.0,
     )
-    fig.colorbar(mesh, ax=axes, label=r"|relative error| (prediction / simulation $-$ 1)", shrink=0.85)
-    return fig
 
 
 def table(atlas: xr.Dataset) -> pd.DataFrame:

@@ -15,76 +15,93 @@ import xarray as xr
 from matplotlib.figure import Figure
 
 from ._atlas_common import cell_edges, hatch_cells
-from ._style import BLACK, BLUE, GRAY, GREEN, ORANGE, new_figure
+from ._style import BLACK, BLUE, GRAY, GREEN, ORANGE, eq, new_figure
 
 SYSTEM = "full"
 
 
-def _curves(atlas: xr.Dataset) -> list[tuple[str, str, np.ndarray, dict]]:
+#: curve series of the table -> (legend label, line style)
+_CURVES = {
+    "mu_opt_zeroth": (rf"$\mu^{{opt}}_0$ ({eq('eq:muopt0')})", dict(color=BLUE, lw=1.5)),
+    "mu_opt_solved": (r"max of solved $\rho^U_\epsilon$", dict(color=GREEN, lw=1.8)),
+    "mu_opt_asym": (rf"$\mu^{{opt}}_\epsilon$ ({eq('eq:muoptEpsAs')})", dict(color=ORANGE, lw=1.5, ls="--")),
+    "mu_opt_sim_full": (
+        "max of simulated limit (full order)",
+        dict(color=BLACK, marker="o", ms=4, lw=0.8, mfc="w"),
+    ),
+    "mu_opt_sim_slow": (
+        "max of simulated limit (slow flow)",
+        dict(color=GRAY, marker="s", ms=4, lw=0.8, mfc="w"),
+    ),
+}
+
+
+def _curves(atlas: xr.Dataset) -> list[tuple[str, np.ndarray]]:
+    """The optimal-mu curves of the atlas, by series name, in drawing order."""
     eps = atlas.eps.values
     out = [
-        (
-            "mu_opt_zeroth",
-            r"$\mu^{opt}_0$ (eq. muopt0)",
-            np.full(eps.size, float(atlas.mu_opt_zeroth)),
-            dict(color=BLUE, lw=1.5),
-        ),
-        (
-            "mu_opt_solved",
-            r"max of solved $\rho^U_\epsilon$",
-            atlas.mu_opt_solved.values,
-            dict(color=GREEN, lw=1.8),
-        ),
-        (
-            "mu_opt_asym",
-            r"$\mu^{opt}_\epsilon$ (eq. muoptEpsAs)",
-            atlas.mu_opt_asym.values,
-            dict(color=ORANGE, lw=1.5, ls="--"),
-        ),
+        ("mu_opt_zeroth", np.full(eps.size, float(atlas.mu_opt_zeroth))),
+        ("mu_opt_solved", atlas.mu_opt_solved.values),
+        ("mu_opt_asym", atlas.mu_opt_asym.values),
     ]
-    for s, (col, mk) in {"full": (BLACK, "o"), "slow": (GRAY, "s")}.items():
+    for s in ("full", "slow"):
         if s in list(atlas.system.values):
-            lab = "full order" if s == "full" else "slow flow"
-            out.append(
-                (
-                    f"mu_opt_sim_{s}",
-                    f"max of simulated limit ({lab})",
-                    atlas.mu_opt_sim.sel(system=s).values,
-                    dict(color=col, marker=mk, ms=4, lw=0.8, mfc="w"),
-                )
-            )
+            out.append((f"mu_opt_sim_{s}", atlas.mu_opt_sim.sel(system=s).values))
     return out
 
 
 def make_figure(atlas: xr.Dataset) -> Figure:
-    """(a) full-order limit rho, (b) the same in Theta, with the optimal-mu curves.
+    """Limit maps from the merged atlas: ``draw(table(atlas))``.
 
     Parameters
     ----------
     atlas : xarray.Dataset
         From :func:`nes_repro.pipeline.atlas.merge_atlas` (must hold ``system="full"``).
     """
-    eps, mu = atlas.eps.values, atlas.mu.values
+    return draw(table(atlas))
+
+
+def _grid(cells: pd.DataFrame, column: str, eps: np.ndarray, mu: np.ndarray) -> np.ndarray:
+    piv = cells.pivot(index="eps [-]", columns="mu [-]", values=column)
+    return piv.reindex(index=eps, columns=mu).to_numpy(dtype=float)
+
+
+def draw(df: pd.DataFrame) -> Figure:
+    """(a) full-order limit rho, (b) the same in Theta, with the optimal-mu curves.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        As :func:`table` returns it: the map cells (series ``full_order_limit``) and the
+        points of each curve of ``_CURVES``.
+    """
+    cells = df[df["series"] == "full_order_limit"]
+    eps, mu = np.unique(cells["eps [-]"].to_numpy(float)), np.unique(cells["mu [-]"].to_numpy(float))
     ee, em = cell_edges(eps, mu)
-    sim = atlas.sel(system=SYSTEM)
+    theta_col = next(c for c in df.columns if c.endswith("_limit [-]") and c != "rho_limit [-]")
+    name = theta_col.removesuffix("_limit [-]")
+    sym = r"\Theta" if name == "Theta" else name
     fig = new_figure(10.0, 4.8)
     axes = fig.subplots(1, 2, sharey=True)
-    name = atlas.attrs.get("parameter_name", "Theta")
-    sym = r"\Theta" if name == "Theta" else name
-    for ax, var, lab, cmap in (
-        (axes[0], "rho_limit", r"full-order limit $\rho$", "magma"),
-        (axes[1], "theta_limit", rf"full-order limit ${sym}$", "cividis"),
+    for ax, col, lab, cmap in (
+        (axes[0], "rho_limit [-]", r"full-order limit $\rho$", "magma"),
+        (axes[1], theta_col, rf"full-order limit ${sym}$", "cividis"),
     ):
-        z = sim[var].values
+        z = _grid(cells, col, eps, mu)
         ax.set_facecolor("0.8")
         mesh = ax.pcolormesh(ee, em, z.T, cmap=cmap, shading="flat", rasterized=True)
         if eps.size > 1 and mu.size > 1 and np.isfinite(z).sum() > 3:
             cs = ax.contour(eps, mu, z.T, levels=8, colors="w", linewidths=0.6, alpha=0.8)
             ax.clabel(cs, fmt="%.3g", fontsize=6)
-        hatch_cells(ax, eps, mu, sim.non_monotone.values, label="non-monotone band")
-        for _key, clab, y, kw in _curves(atlas):
+        nm = _grid(cells, "non_monotone [bool]", eps, mu) > 0
+        hatch_cells(ax, eps, mu, nm, label="non-monotone band")
+        for key, (clab, kw) in _CURVES.items():
+            curve = df[df["series"] == key]
+            if curve.empty:
+                continue
+            y = curve["mu [-]"].to_numpy(float)
             # eq:muoptEpsAs leaves the admissible range at large eps: draw it only inside
-            ax.plot(eps, np.where(y < em[-1], y, np.nan), label=clab, **kw)
+            ax.plot(curve["eps [-]"].to_numpy(float), np.where(y < em[-1], y, np.nan), label=clab, **kw)
         fig.colorbar(mesh, ax=ax, label=lab, shrink=0.9)
         ax.set_xscale("log")
         ax.set_xlim(ee[0], ee[-1])
@@ -99,8 +116,13 @@ def make_figure(atlas: xr.Dataset) -> Figure:
 
 
 def table(atlas: xr.Dataset) -> pd.DataFrame:
-    """Plotted data: one row per map cell (series ``full_order_limit``) and per curve point."""
+    """Plotted data: one row per map cell (series ``full_order_limit``) and per curve point.
+
+    The limit in the physical parameter is the column ``<name>_limit [-]``, ``<name>``
+    being the atlas's ``parameter_name`` (``Theta`` for the wing).
+    """
     sim = atlas.sel(system=SYSTEM)
+    name = atlas.attrs.get("parameter_name", "Theta")
     rows = []
     for i, ev in enumerate(atlas.eps.values):
         for j, mv in enumerate(atlas.mu.values):
@@ -112,11 +134,11 @@ def table(atlas: xr.Dataset) -> pd.DataFrame:
                     "rho_limit [-]": float(sim.rho_limit.values[i, j]),
                     "rho_lo [-]": float(sim.rho_lo.values[i, j]),
                     "rho_hi [-]": float(sim.rho_hi.values[i, j]),
-                    "Theta_limit [-]": float(sim.theta_limit.values[i, j]),
+                    f"{name}_limit [-]": float(sim.theta_limit.values[i, j]),
                     "non_monotone [bool]": bool(sim.non_monotone.values[i, j]),
                 }
             )
-    for key, _lab, y, _kw in _curves(atlas):
+    for key, y in _curves(atlas):
         rows += [
             {"series": key, "eps [-]": ev, "mu [-]": float(m)}
             for ev, m in zip(atlas.eps.values, y, strict=True)

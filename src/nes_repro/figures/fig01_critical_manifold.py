@@ -2,29 +2,44 @@
 
 from __future__ import annotations
 
-import numpy as np
+import pandas as pd
 import xarray as xr
 from matplotlib.figure import Figure
 
-from ._style import BLACK, GRAY, new_figure
+from ._style import BLACK, GRAY, new_figure, rows
+from .tables import fig01_table as table
+
+__all__ = ["make_figure", "draw", "table"]
 
 
 def make_figure(cm: xr.Dataset) -> Figure:
-    """Plot H(s), its attracting (black) and repelling (gray, dashed) parts and the folds.
+    """Fig. 1 from the critical manifold: ``draw(table(cm))``.
 
     Parameters
     ----------
     cm : xarray.Dataset
         From :func:`nes_repro.pipeline.analytics.critical_manifold_dataset`.
     """
+    return draw(table(cm))
+
+
+def draw(df: pd.DataFrame) -> Figure:
+    """Plot H(s), its attracting (black) and repelling (gray, dashed) parts and the folds.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The figure's table, :func:`nes_repro.figures.tables.fig01_table`: every drawn
+        coordinate is read from it.
+    """
     fig = new_figure(5.0, 3.6)
     ax = fig.add_subplot()
-    s, r = cm["s"].values, cm["r"].values
-    att = cm["attracting"].values.astype(bool)
-    ax.plot(s, np.where(att, r, np.nan), color=BLACK, lw=1.8, label=r"attracting ($d_sH>0$)")
-    ax.plot(s, np.where(~att, r, np.nan), color=GRAY, lw=1.8, ls="--", label=r"repelling ($d_sH<0$)")
-    sLF, sRF, sD, sU = (float(cm[k]) for k in ("s_LF", "s_RF", "s_D", "s_U"))
-    rLF, rRF = float(cm["r_LF"]), float(cm["r_RF"])
+    s, r_att = rows(df, "attracting", "s [-]", "r [-]")
+    s_rep, r_rep = rows(df, "repelling", "s [-]", "r [-]")
+    ax.plot(s, r_att, color=BLACK, lw=1.8, label=r"attracting ($d_sH>0$)")
+    ax.plot(s_rep, r_rep, color=GRAY, lw=1.8, ls="--", label=r"repelling ($d_sH<0$)")
+    (sLF, sRF), (rLF, rRF) = rows(df, "fold points", "s [-]", "r [-]")
+    (sD, sU), _ = rows(df, "s^D, s^U", "s [-]", "r [-]")
     ax.plot([sLF, sRF], [rLF, rRF], "o", color="tab:red", ms=6, zorder=5, label="fold points")
     ax.plot([sD, sU], [rRF, rLF], "s", mfc="white", color="tab:blue", ms=6, zorder=5, label=r"$s^D$, $s^U$")
     ax.hlines([rLF], sLF, sU, colors="tab:red", linestyles=":", lw=1)
@@ -40,10 +55,7 @@ def make_figure(cm: xr.Dataset) -> Figure:
     ax.set_ylabel(r"$r = H(s)$")
     ax.set_xlim(0, s[-1])
     ax.set_ylim(0, None)
-    ax.set_title(
-        rf"Critical manifold $\mathcal{{M}}_0$, $\mu={cm.attrs['mu']:g}$, "
-        rf"$\alpha={cm.attrs['alpha']:g}$",
-        fontsize=10,
-    )
+    mu, alpha = df["mu [-]"].iloc[0], df["alpha [-]"].iloc[0]
+    ax.set_title(rf"Critical manifold $\mathcal{{M}}_0$, $\mu={mu:g}$, $\alpha={alpha:g}$", fontsize=10)
     ax.legend(fontsize=8, loc="upper left")
     return fig

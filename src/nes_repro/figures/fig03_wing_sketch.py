@@ -30,15 +30,27 @@ Run ``python -m nes_repro.figures.fig03_wing_sketch out.pdf`` to write the PDF.
 from __future__ import annotations
 
 import sys
-from collections.abc import Callable, Sequence
 
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
-from matplotlib.patches import Circle, FancyArrowPatch, Polygon, Rectangle, Wedge
+from matplotlib.patches import Circle, Polygon, Rectangle
 from matplotlib.path import Path
 
-__all__ = ["make_figure", "geometry", "main"]
+from ._sketch_parts import LW as _LW
+from ._sketch_parts import TEXT_KW as _TEXT_KW
+from ._sketch_parts import arc as _arc
+from ._sketch_parts import arrow as _arrow
+from ._sketch_parts import cg_symbol as _cg_symbol
+from ._sketch_parts import dashpot as _dashpot
+from ._sketch_parts import dimension as _dimension
+from ._sketch_parts import extension as _extension
+from ._sketch_parts import ground as _ground
+from ._sketch_parts import joint as _joint
+from ._sketch_parts import spring as _spring
+from ._sketch_parts import straight as _straight
+
+__all__ = ["make_figure", "draw", "geometry", "main"]
 
 # --------------------------------------------------------------------------- geometry
 # Data units; the chord line lies on y = 0 with the leading edge at x = 0.
@@ -58,15 +70,8 @@ _Y_NES_BAR = -0.98  # bar carrying K_y^NL and C_y
 _Y_NES_MASS = -1.78  # top of the NES mass
 _H_NES_MASS = 0.46
 
-_LW = 1.1  # line width of the mechanical elements
-_FS = 12  # font size of the labels
 _XLIM = (-2.0, 5.55)
 _YLIM = (-2.45, 2.42)
-
-# Times-like text matching the journal; set per artist (no rcParams changes).
-_TEXT_KW = {"fontsize": _FS, "family": "STIXGeneral", "math_fontfamily": "stix"}
-
-_Mapper = Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
 
 
 # ---------------------------------------------------------------------------- helpers
@@ -87,121 +92,6 @@ def _half_thickness(x: np.ndarray | float, thickness: float = 0.12) -> np.ndarra
     return 5.0 * thickness * _CHORD * poly
 
 
-def _straight(p0: Sequence[float], p1: Sequence[float]) -> tuple[_Mapper, float]:
-    """Map local (s, n) coordinates onto the segment p0 -> p1; return (map, length)."""
-    p0a, p1a = np.asarray(p0, float), np.asarray(p1, float)
-    length = float(np.hypot(*(p1a - p0a)))
-    t = (p1a - p0a) / length
-    nrm = np.array([-t[1], t[0]])
-
-    def mapper(s: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return p0a[0] + s * t[0] + n * nrm[0], p0a[1] + s * t[1] + n * nrm[1]
-
-    return mapper, length
-
-
-def _arc(center: Sequence[float], radius: float, deg0: float, deg1: float) -> tuple[_Mapper, float]:
-    """Map local (s, n) coordinates onto a circular arc (n is radial)."""
-    th0, th1 = np.radians(deg0), np.radians(deg1)
-    sign = np.sign(th1 - th0)
-
-    def mapper(s: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        th = th0 + sign * s / radius
-        return center[0] + (radius + n) * np.cos(th), center[1] + (radius + n) * np.sin(th)
-
-    return mapper, float(radius * abs(th1 - th0))
-
-
-def _spring(
-    ax: Axes,
-    geom: tuple[_Mapper, float],
-    n_peaks: int = 7,
-    amp: float = 0.11,
-    lead: float = 0.18,
-) -> None:
-    """Draw a zig-zag spring along ``geom`` (from :func:`_straight` or :func:`_arc`)."""
-    mapper, length = geom
-    m = n_peaks + 1
-    s_zig = lead + (length - 2.0 * lead) * np.arange(m + 1) / m
-    n_zig = np.zeros(m + 1)
-    n_zig[1:-1] = amp * (-1.0) ** np.arange(n_peaks)
-    s = np.concatenate([[0.0], s_zig, [length]])
-    n = np.concatenate([[0.0], n_zig, [0.0]])
-    # Refine the segments so that arc-mapped springs stay smooth.
-    fine = np.linspace(0.0, len(s) - 1.0, 12 * (len(s) - 1) + 1)
-    x, y = mapper(np.interp(fine, np.arange(len(s)), s), np.interp(fine, np.arange(len(n)), n))
-    ax.plot(x, y, color="k", lw=_LW, solid_joinstyle="miter", solid_capstyle="butt")
-
-
-def _dashpot(ax: Axes, geom: tuple[_Mapper, float], width: float = 0.24) -> None:
-    """Draw a dashpot (cylinder open towards the end, piston and rods) along ``geom``."""
-    mapper, length = geom
-    s_bottom, s_open, s_piston = 0.3 * length, 0.72 * length, 0.56 * length
-    half, half_p = 0.5 * width, 0.36 * width
-
-    def seg(s0: float, n0: float, s1: float, n1: float, k: int = 24) -> None:
-        x, y = mapper(np.linspace(s0, s1, k), np.linspace(n0, n1, k))
-        ax.plot(x, y, color="k", lw=_LW, solid_capstyle="butt")
-
-    seg(0.0, 0.0, s_bottom, 0.0)  # rod of the cylinder
-    seg(s_bottom, -half, s_bottom, half, 2)  # bottom of the cylinder
-    seg(s_bottom, -half, s_open, -half)  # walls
-    seg(s_bottom, half, s_open, half)
-    seg(s_piston, -half_p, s_piston, half_p, 2)  # piston
-    seg(s_piston, 0.0, length, 0.0)  # piston rod
-
-
-def _ground(ax: Axes, x0: float, x1: float, y: float, n: int = 9, h: float = 0.14) -> None:
-    """Hatched ceiling: a line at height ``y`` with short strokes above it."""
-    ax.plot([x0, x1], [y, y], color="k", lw=1.4, solid_capstyle="butt")
-    for xs in np.linspace(x0 + 0.02, x1 - h, n):
-        ax.plot([xs, xs + h], [y, y + h], color="k", lw=0.8)
-
-
-def _arrow(
-    ax: Axes,
-    start: Sequence[float],
-    end: Sequence[float] | None = None,
-    *,
-    path: Path | None = None,
-    style: str = "-|>",
-    lw: float = 1.0,
-    scale: float = 11.0,
-    color: str = "k",
-    zorder: float = 4.0,
-) -> None:
-    """Straight arrow ``start -> end``, or an arrow along ``path``."""
-    kw = {"arrowstyle": style, "mutation_scale": scale, "lw": lw, "color": color, "zorder": zorder}
-    if path is not None:
-        patch = FancyArrowPatch(path=path, **kw)
-    else:
-        patch = FancyArrowPatch(start, end, shrinkA=0.0, shrinkB=0.0, **kw)
-    ax.add_patch(patch)
-
-
-def _dimension(ax: Axes, x0: float, x1: float, y: float, label: str) -> None:
-    """Double-headed dimension line between abscissae x0 and x1 with a label below."""
-    _arrow(ax, (x0, y), (x1, y), style="<|-|>", lw=0.8, scale=9.0)
-    ax.text(0.5 * (x0 + x1), y - 0.07, label, ha="center", va="top", **_TEXT_KW)
-
-
-def _extension(ax: Axes, x: float, y0: float, y1: float) -> None:
-    """Thin dashed extension line of a dimension."""
-    ax.plot([x, x], [y0, y1], color="0.35", lw=0.6, ls=(0, (3, 2)))
-
-
-def _joint(ax: Axes, x: float, y: float, r: float = 0.035) -> None:
-    """Small filled dot marking a rigid connection."""
-    ax.add_patch(Circle((x, y), r, color="k", zorder=5))
-
-
-def _cg_symbol(ax: Axes, x: float, y: float, r: float = 0.075) -> None:
-    """Centre-of-gravity symbol: circle with two opposite filled quadrants."""
-    ax.add_patch(Circle((x, y), r, facecolor="w", edgecolor="k", lw=0.8, zorder=6))
-    for theta in (0.0, 180.0):
-        ax.add_patch(Wedge((x, y), r, theta, theta + 90.0, color="k", lw=0, zorder=6))
-
-
 # -------------------------------------------------------------------------- the sketch
 def make_figure() -> Figure:
     """Draw the sketch of the two-DOF wing section coupled to one NES (Fig. 3).
@@ -209,15 +99,28 @@ def make_figure() -> Figure:
     Returns
     -------
     matplotlib.figure.Figure
-        A new 7 x 4 inch figure with a single axis-free, equal-aspect axes holding
-        the NACA 0012 section, the points A, B and G, the dimensions e and d, the
-        heave z, pitch phi and NES displacement y arrows, the springs and dampers
-        (K_z, C_z, K_phi, C_phi, K_y^NL, C_y), the NES mass m_y and the flow U.
+        ``draw(geometry())``: a new 7 x 4 inch figure with a single axis-free,
+        equal-aspect axes holding the NACA 0012 section, the points A, B and G, the
+        dimensions e and d, the heave z, pitch phi and NES displacement y arrows, the
+        springs and dampers (K_z, C_z, K_phi, C_phi, K_y^NL, C_y), the NES mass m_y and
+        the flow U.
 
     Notes
     -----
     The figure is built with the object-oriented API only (no pyplot state and no
     rcParams changes); font settings are passed to each text artist.
+    """
+    return draw(geometry())
+
+
+def draw(df) -> Figure:
+    """Draw Fig. 3 from its table: the section outline and the named points come from ``df``.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        As :func:`geometry` returns it (coordinates in semichords b); the mechanical
+        elements are placed around the points it holds.
     """
     fig = Figure(figsize=(7.0, 4.0))
     ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
@@ -225,22 +128,37 @@ def make_figure() -> Figure:
     ax.set_ylim(*_YLIM)
     ax.set_aspect("equal", adjustable="box")
     ax.set_axis_off()
+    pts = df[df["series"] == "point"].set_index("label")["x [b]"] * _SEMICHORD
+    outline = df[df["series"] == "outline"]
+    x_a, x_b = float(pts["A (aerodynamic centre)"]), float(pts["B (elastic axis)"])
+    x_nes = float(pts["NES attachment"])
+    _section(ax, outline, x_a, x_b, float(pts["G (centre of gravity)"]), float(pts["trailing edge"]))
+    _heave_suspension(ax, x_b)
+    _torsion(ax, x_b)
+    _dimension(ax, x_a, x_b, _Y_DIM, "$e$")
+    _dimension(ax, x_b, x_nes, _Y_DIM, "$d$")
+    _extension(ax, x_a, 0.0, _Y_DIM - 0.12)
+    _extension(ax, x_b, 0.0, _Y_DIM - 0.12)
+    _nes(ax, x_nes)
+    _flow(ax)
+    return fig
 
-    # --- wing section, chord line and points A, B, G
-    xw, yw = _naca00xx()
-    ax.add_patch(
-        Polygon(np.column_stack([xw, yw]), closed=True, facecolor="0.9", edgecolor="k", lw=1.4, zorder=2)
-    )
-    ax.plot([0.0, _CHORD], [0.0, 0.0], color="0.45", lw=0.6, ls=(0, (8, 2, 1.5, 2)), zorder=3)
-    ax.add_patch(Circle((_X_A, 0.0), 0.045, color="k", zorder=6))
-    _cg_symbol(ax, _X_G, 0.0)
-    ax.text(_X_A + 0.07, -0.04, "A", ha="left", va="top", zorder=7, **_TEXT_KW)
-    ax.text(_X_B + 0.09, -0.04, "B", ha="left", va="top", zorder=7, **_TEXT_KW)
-    ax.text(_X_G + 0.09, -0.04, "G", ha="left", va="top", zorder=7, **_TEXT_KW)
 
-    # --- heave suspension at B: K_z (+K_z^NL) and C_z hanging from the ceiling
-    x_kz, x_cz = _X_B - 0.36, _X_B + 0.36
-    _ground(ax, _X_B - 0.75, _X_B + 0.75, _Y_CEIL)
+def _section(ax: Axes, outline, x_a: float, x_b: float, x_g: float, x_te: float) -> None:
+    """Wing section (outline from the table), chord line and the points A, B, G."""
+    xy = outline[["x [b]", "y [b]"]].to_numpy(float) * _SEMICHORD
+    ax.add_patch(Polygon(xy, closed=True, facecolor="0.9", edgecolor="k", lw=1.4, zorder=2))
+    ax.plot([0.0, x_te], [0.0, 0.0], color="0.45", lw=0.6, ls=(0, (8, 2, 1.5, 2)), zorder=3)
+    ax.add_patch(Circle((x_a, 0.0), 0.045, color="k", zorder=6))
+    _cg_symbol(ax, x_g, 0.0)
+    for x, name in ((x_a, "A"), (x_b, "B"), (x_g, "G")):
+        ax.text(x + (0.07 if name == "A" else 0.09), -0.04, name, ha="left", va="top", zorder=7, **_TEXT_KW)
+
+
+def _heave_suspension(ax: Axes, x_b: float) -> None:
+    """K_z (+K_z^NL) and C_z hanging from the ceiling, the carriage and the heave arrow z."""
+    x_kz, x_cz = x_b - 0.36, x_b + 0.36
+    _ground(ax, x_b - 0.75, x_b + 0.75, _Y_CEIL)
     _spring(ax, _straight((x_kz, _Y_CARRIAGE), (x_kz, _Y_CEIL)), n_peaks=7, amp=0.1)
     _dashpot(ax, _straight((x_cz, _Y_CEIL), (x_cz, _Y_CARRIAGE)))
     ax.plot([x_kz, x_cz], [_Y_CARRIAGE, _Y_CARRIAGE], color="k", lw=2.0, solid_capstyle="round")
@@ -248,44 +166,43 @@ def make_figure() -> Figure:
     ax.text(x_kz - 0.2, y_mid + 0.02, "$K_z$", ha="right", va="bottom", **_TEXT_KW)
     ax.text(x_kz - 0.2, y_mid - 0.02, "$K_z^{NL}$", ha="right", va="top", **_TEXT_KW)
     ax.text(x_cz + 0.22, y_mid, "$C_z$", ha="left", va="center", **_TEXT_KW)
-
     # heave z (positive downwards), next to the moving carriage
-    x_z = _X_B + 1.25
+    x_z = x_b + 1.25
     ax.plot([x_z - 0.12, x_z + 0.12], [y_mid + 0.3, y_mid + 0.3], color="k", lw=0.8)
     _arrow(ax, (x_z, y_mid + 0.3), (x_z, y_mid - 0.4))
     ax.text(x_z + 0.1, y_mid - 0.05, "$z$", ha="left", va="center", **_TEXT_KW)
 
-    # --- link carriage -> B, torsional spring and damper around B
-    y_top = _R_TORSION
-    ax.plot([_X_B, _X_B], [_Y_CARRIAGE, 0.0], color="k", lw=2.0, zorder=4)
-    _joint(ax, _X_B, y_top)
+
+def _torsion(ax: Axes, x_b: float) -> None:
+    """Link carriage -> B, torsional spring and damper around B and the pitch arrow phi."""
+    ax.plot([x_b, x_b], [_Y_CARRIAGE, 0.0], color="k", lw=2.0, zorder=4)
+    _joint(ax, x_b, _R_TORSION)
     deg_k, deg_c = 148.0, 32.0  # ends of the arcs, on the upper surface
-    _spring(ax, _arc((_X_B, 0.0), _R_TORSION, 90.0, deg_k), n_peaks=5, amp=0.09, lead=0.1)
-    _dashpot(ax, _arc((_X_B, 0.0), _R_TORSION, 90.0, deg_c), width=0.22)
+    _spring(ax, _arc((x_b, 0.0), _R_TORSION, 90.0, deg_k), n_peaks=5, amp=0.09, lead=0.1)
+    _dashpot(ax, _arc((x_b, 0.0), _R_TORSION, 90.0, deg_c), width=0.22)
     for deg in (deg_k, deg_c):  # short rigid stubs down to the wing surface
-        xe = _X_B + _R_TORSION * np.cos(np.radians(deg))
+        xe = x_b + _R_TORSION * np.cos(np.radians(deg))
         ye = _R_TORSION * np.sin(np.radians(deg))
         ys = float(_half_thickness(xe))
         ax.plot([xe, xe], [ye, ys], color="k", lw=_LW)
         _joint(ax, xe, ys)
     ax.add_patch(
-        Circle((_X_B, 0.0), 0.065, facecolor="w", edgecolor="k", lw=1.2, zorder=6)
-    )  # pin at the elastic axis
-    xk = _X_B + (_R_TORSION + 0.28) * np.cos(np.radians(130.0))
+        Circle((x_b, 0.0), 0.065, facecolor="w", edgecolor="k", lw=1.2, zorder=6)
+    )  # elastic axis pin
+    xk = x_b + (_R_TORSION + 0.28) * np.cos(np.radians(130.0))
     yk = (_R_TORSION + 0.28) * np.sin(np.radians(130.0))
     ax.text(xk, yk + 0.02, r"$K_\varphi$", ha="right", va="bottom", **_TEXT_KW)
     ax.text(xk, yk - 0.02, r"$K_\varphi^{NL}$", ha="right", va="top", **_TEXT_KW)
-    xc = _X_B + (_R_TORSION + 0.18) * np.cos(np.radians(58.0))
+    xc = x_b + (_R_TORSION + 0.18) * np.cos(np.radians(58.0))
     yc = (_R_TORSION + 0.18) * np.sin(np.radians(58.0))
     ax.text(xc, yc, r"$C_\varphi$", ha="left", va="center", **_TEXT_KW)
-
     # pitch phi (positive nose-up = clockwise here), arc about B on the nose side,
     # passing behind the section
     r_phi = 1.62
     th = np.radians(np.linspace(199.0, 161.0, 40))
-    _arrow(ax, None, path=Path(np.column_stack([_X_B + r_phi * np.cos(th), r_phi * np.sin(th)])), zorder=1.0)
+    _arrow(ax, None, path=Path(np.column_stack([x_b + r_phi * np.cos(th), r_phi * np.sin(th)])), zorder=1.0)
     ax.text(
-        _X_B + r_phi * np.cos(np.radians(158.0)) - 0.08,
+        x_b + r_phi * np.cos(np.radians(158.0)) - 0.08,
         r_phi * np.sin(np.radians(158.0)) + 0.08,
         r"$\varphi$",
         ha="right",
@@ -293,23 +210,19 @@ def make_figure() -> Figure:
         **_TEXT_KW,
     )
 
-    # --- dimensions e (A from B) and d (NES from B)
-    _extension(ax, _X_A, 0.0, _Y_DIM - 0.12)
-    _extension(ax, _X_B, 0.0, _Y_DIM - 0.12)
-    _dimension(ax, _X_A, _X_B, _Y_DIM, "$e$")
-    _dimension(ax, _X_B, _X_NES, _Y_DIM, "$d$")
 
-    # --- NES: mass m_y hanging at d from B through K_y^NL and C_y
-    y_low = -float(_half_thickness(_X_NES))
-    x_ky, x_cy = _X_NES - 0.3, _X_NES + 0.3
-    ax.plot([_X_NES, _X_NES], [y_low, _Y_NES_BAR], color="k", lw=_LW)
-    _joint(ax, _X_NES, y_low)
+def _nes(ax: Axes, x_nes: float) -> None:
+    """NES mass m_y hanging at d from B through K_y^NL and C_y, with its displacement y."""
+    y_low = -float(_half_thickness(x_nes))
+    x_ky, x_cy = x_nes - 0.3, x_nes + 0.3
+    ax.plot([x_nes, x_nes], [y_low, _Y_NES_BAR], color="k", lw=_LW)
+    _joint(ax, x_nes, y_low)
     ax.plot([x_ky, x_cy], [_Y_NES_BAR, _Y_NES_BAR], color="k", lw=2.0, solid_capstyle="round")
     _spring(ax, _straight((x_ky, _Y_NES_BAR), (x_ky, _Y_NES_MASS)), n_peaks=5, amp=0.1, lead=0.14)
     _dashpot(ax, _straight((x_cy, _Y_NES_BAR), (x_cy, _Y_NES_MASS)), width=0.22)
     ax.add_patch(
         Rectangle(
-            (_X_NES - 0.5, _Y_NES_MASS - _H_NES_MASS),
+            (x_nes - 0.5, _Y_NES_MASS - _H_NES_MASS),
             1.0,
             _H_NES_MASS,
             facecolor="#d6e4f2",
@@ -318,23 +231,24 @@ def make_figure() -> Figure:
             zorder=3,
         )
     )
-    ax.text(_X_NES, _Y_NES_MASS - 0.5 * _H_NES_MASS, "$m_y$", ha="center", va="center", zorder=4, **_TEXT_KW)
+    ax.text(x_nes, _Y_NES_MASS - 0.5 * _H_NES_MASS, "$m_y$", ha="center", va="center", zorder=4, **_TEXT_KW)
     y_nes_mid = 0.5 * (_Y_NES_BAR + _Y_NES_MASS)
     ax.text(x_ky - 0.2, y_nes_mid, "$K_y^{NL}$", ha="right", va="center", **_TEXT_KW)
     ax.text(x_cy + 0.22, y_nes_mid, "$C_y$", ha="left", va="center", **_TEXT_KW)
     # NES displacement y (positive downwards)
-    x_y = _X_NES + 0.8
+    x_y = x_nes + 0.8
     y_ref = _Y_NES_MASS - 0.05
     ax.plot([x_y - 0.12, x_y + 0.12], [y_ref, y_ref], color="k", lw=0.8)
     _arrow(ax, (x_y, y_ref), (x_y, y_ref - 0.5))
     ax.text(x_y + 0.1, y_ref - 0.25, "$y$", ha="left", va="center", **_TEXT_KW)
 
-    # --- uniform flow U from the left
+
+def _flow(ax: Axes) -> None:
+    """Uniform flow U from the left."""
     x0, x1 = -1.85, -0.35
     for yf in (-0.32, 0.0, 0.32):
         _arrow(ax, (x0, yf), (x1, yf), lw=1.0, scale=10.0, color="0.25")
     ax.text(0.5 * (x0 + x1), 0.42, "$U$", ha="center", va="bottom", **_TEXT_KW)
-    return fig
 
 
 def geometry():

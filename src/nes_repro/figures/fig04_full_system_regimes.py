@@ -1,11 +1,15 @@
-"""Fig. 4: full-order wing+NES responses for four Theta, with and without NES."""
+"""Fig. 4: full-order wing+NES responses (eq:airfiolnodim) for four Theta, with and without NES."""
 
 from __future__ import annotations
 
+import pandas as pd
 import xarray as xr
 from matplotlib.figure import Figure
 
 from ._style import BLUE, GREEN, new_figure
+from .tables import fig04_table as table
+
+__all__ = ["make_figure", "draw", "table"]
 
 _NAMES = {
     "complete_suppression": "complete suppression",
@@ -16,7 +20,7 @@ _NAMES = {
 
 
 def make_figure(runs: xr.Dataset) -> Figure:
-    """Heave x(t) with the NES (blue) and without (green); detected regime in each title.
+    """Fig. 4 from the full-order runs: ``draw(table(runs))``.
 
     Parameters
     ----------
@@ -24,21 +28,38 @@ def make_figure(runs: xr.Dataset) -> Figure:
         Coordinates ``theta``, ``t``; variables ``x_nes``, ``x_bare`` (heave, rescaled
         variable x = x~/sqrt(eps)) and ``regime`` (one string per theta).
     """
-    n = runs.sizes["theta"]
+    return draw(table(runs))
+
+
+def draw(df: pd.DataFrame) -> Figure:
+    """Heave x(t) with the NES (blue) and without (green); detected regime in each title.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The figure's table, :func:`nes_repro.figures.tables.fig04_table`: one panel per
+        ``Theta`` in table order.
+    """
+    thetas = list(pd.unique(df["Theta [-]"]))
+    n = len(thetas)
     fig = new_figure(7.5, 5.6)
     axes = fig.subplots(2, (n + 1) // 2, squeeze=False).ravel()
     for k, ax in enumerate(axes):
         if k >= n:
             ax.set_visible(False)
             continue
-        th = float(runs.theta[k])
-        ax.plot(runs.t, runs.x_bare.isel(theta=k), color=GREEN, lw=0.6, label="without NES")
-        ax.plot(runs.t, runs.x_nes.isel(theta=k), color=BLUE, lw=0.6, label="with NES")
-        reg = str(runs.regime.values[k])
-        ax.set_title(f"({'abcdefgh'[k]}) $\\Theta={th:g}$: {_NAMES.get(reg, reg)}", fontsize=10)
+        panel = df[df["Theta [-]"] == thetas[k]]
+        for name, color in (("without NES", GREEN), ("with NES", BLUE)):
+            run = panel[panel["series"] == name]
+            ax.plot(
+                run["t [-]"].to_numpy(float), run["x [-]"].to_numpy(float), color=color, lw=0.6, label=name
+            )
+        reg = str(panel["regime"].iloc[0])
+        ax.set_title(f"({'abcdefgh'[k]}) $\\Theta={thetas[k]:g}$: {_NAMES.get(reg, reg)}", fontsize=10)
         ax.set_xlabel(r"$t$")
         ax.set_ylabel(r"heave $x$")
-        ax.set_xlim(float(runs.t.min()), float(runs.t.max()))
+        t = panel["t [-]"].to_numpy(float)
+        ax.set_xlim(float(t.min()), float(t.max()))
         if k == 0:
             ax.legend(fontsize=7, loc="upper left")
     return fig

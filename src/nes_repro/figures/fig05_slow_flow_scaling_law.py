@@ -2,15 +2,18 @@
 
 from __future__ import annotations
 
-import numpy as np
+import pandas as pd
 import xarray as xr
 from matplotlib.figure import Figure
 
-from ._style import BLACK, BLUE, GRAY, GREEN, MAGENTA, RED, new_figure
+from ._style import BLACK, BLUE, GRAY, GREEN, MAGENTA, RED, eq, new_figure, rows
+from .tables import fig05_table as table
+
+__all__ = ["make_figure", "draw", "table"]
 
 
 def make_figure(traj: xr.Dataset, law: xr.Dataset, cm: xr.Dataset) -> Figure:
-    """(a) M_0, the slow-flow trajectory, s*(r), r^LF and r^inf; (b) s(tau), r(tau).
+    """Fig. 5 from the trajectory, the scaling law and M_0: ``draw(table(traj, law, cm))``.
 
     Parameters
     ----------
@@ -22,29 +25,58 @@ def make_figure(traj: xr.Dataset, law: xr.Dataset, cm: xr.Dataset) -> Figure:
     cm : xarray.Dataset
         Critical manifold, from :func:`nes_repro.pipeline.analytics.critical_manifold_dataset`.
     """
+    return draw(table(traj, law, cm))
+
+
+def draw(df: pd.DataFrame) -> Figure:
+    """(a) M_0, the slow-flow trajectory, s*(r), r^LF and r^inf; (b) s(tau), r(tau).
+
+    The slow flow is a solid red line as in the paper; the asymptote of s*(r) at r^inf
+    (blue dashes) is drawn over a wide pale r^inf line so that both stay visible.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The figure's table, :func:`nes_repro.figures.tables.fig05_table`.
+    """
     fig = new_figure(8.0, 3.8)
     gs = fig.add_gridspec(1, 2, width_ratios=[1.35, 1])
     ax, bx = fig.add_subplot(gs[0]), fig.add_subplot(gs[1])
-    att = cm.attracting.values.astype(bool)
-    ax.plot(cm.s, np.where(att, cm.r, np.nan), color=BLACK, lw=1.6, label=r"$\mathcal{M}_0$")
-    ax.plot(cm.s, np.where(~att, cm.r, np.nan), color=BLACK, lw=1.0, ls=":")
-    ax.plot(traj.s, traj.r, color=RED, lw=1.0, ls="--", label="slow flow (eq. slowRealSlow2)")
-    ax.plot(law.s_star, law.r, color=BLUE, lw=1.8, label=r"scaling law $s^\star(r)$")
-    rinf, rLF = float(law.r_inf), float(law.r_LF)
-    smax = float(cm.s.max())
-    s_right = float(law.s_star.max())
-    ax.plot([s_right, smax], [rinf, rinf], color=BLUE, lw=1.2, ls="--")
+    a = df[df["panel"] == "a"]
+    s, r_att = rows(a, "M0 attracting", "s [-]", "r [-]")
+    ax.plot(s, r_att, color=BLACK, lw=1.6, label=r"$\mathcal{M}_0$")
+    ax.plot(*rows(a, "M0 repelling", "s [-]", "r [-]"), color=BLACK, lw=1.0, ls=":")
+    ax.plot(
+        *rows(a, "slow flow (eq:slowRealSlow2)", "s [-]", "r [-]"),
+        color=RED,
+        lw=0.8,
+        label=f"slow flow ({eq('eq:slowRealSlow2')})",
+    )
+    s_star, r_law = rows(a, "scaling law s*(r) (eq:srAi1)", "s [-]", "r [-]")
+    ax.plot(s_star, r_law, color=BLUE, lw=1.8, label=rf"scaling law $s^\star(r)$ ({eq('eq:srAi1')})")
+    ((rinf,),) = rows(a, "r^inf", "r [-]")
+    ((rLF,),) = rows(a, "r^LF", "r [-]")
+    smax = float(s.max())
     ax.axhline(rLF, color=MAGENTA, lw=1.1, label=r"$r^{LF}$")
-    ax.axhline(rinf, color=GREEN, lw=1.1, label=r"$r^\infty = r^{LF} + K^\infty\epsilon^{2/3}$")
+    ax.axhline(rinf, color=GREEN, lw=3.0, alpha=0.5, label=r"$r^\infty = r^{LF} + K^\infty\epsilon^{2/3}$")
+    ax.plot(
+        [float(s_star.max()), smax],
+        [rinf, rinf],
+        color=BLUE,
+        lw=1.2,
+        ls=(0, (4, 3)),
+        zorder=4,
+        label=r"asymptote of $s^\star(r)$",
+    )
     ax.set_xlim(0, smax)
-    ax.set_ylim(0, 1.25 * float(cm.r_LF) + 0.05)
+    ax.set_ylim(0, 1.25 * rLF + 0.05)
     ax.set_xlabel(r"$s$")
     ax.set_ylabel(r"$r$")
     ax.set_title("(a)", fontsize=10)
     ax.legend(fontsize=7, loc="lower right")
-    sel = traj.sel(tau=slice(0, traj.attrs["tau_cycle_end"]))
-    bx.plot(sel.tau, sel.s, color=BLUE, lw=1.3, label=r"$s(\tau)$")
-    bx.plot(sel.tau, sel.r, color=GREEN, lw=1.3, label=r"$r(\tau)$")
+    b = df[df["panel"] == "b"]
+    bx.plot(*rows(b, "s(tau)", "tau [-]", "s [-]"), color=BLUE, lw=1.3, label=r"$s(\tau)$")
+    bx.plot(*rows(b, "r(tau)", "tau [-]", "r [-]"), color=GREEN, lw=1.3, label=r"$r(\tau)$")
     bx.set_xlabel(r"$\tau$")
     bx.set_ylabel("amplitude")
     bx.set_title("(b) first relaxation cycle", fontsize=10)

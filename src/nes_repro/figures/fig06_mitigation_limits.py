@@ -5,14 +5,37 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
+import pandas as pd
 import xarray as xr
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from ._style import BLACK, BLUE, GRAY, GREEN, ORANGE, new_figure
+from ._style import BLACK, BLUE, GRAY, GREEN, ORANGE, eq, new_figure
+from .tables import fig06_table as table
+
+__all__ = ["make_figure", "draw", "table"]
+
+#: predicted series of the table -> (legend label, line style)
+_PREDICTED = {
+    "rho0* zeroth order (eq:laidNES)": (
+        rf"$\rho^*_0$ zeroth order ({eq('eq:laidNES')})",
+        dict(color=BLUE, lw=1.5),
+    ),
+    "rho^U_eps solved (eq:defNewrhoml)": (
+        rf"$\rho^U_\epsilon$ solved ({eq('eq:defNewrhoml')})",
+        dict(color=GREEN, lw=1.8),
+    ),
+    "rho^U_eps asymptotic (eq:mitlimEps)": (
+        rf"$\rho^U_\epsilon$ asymptotic ({eq('eq:mitlimEps')})",
+        dict(color=ORANGE, lw=1.5),
+    ),
+}
+#: simulated series -> (colour, marker size, z-order); full order above the slow flow
+_SIMULATED = {"full order": (BLACK, 4, 4), "slow flow": (GRAY, 5, 3)}
 
 
 def make_figure(limits: xr.Dataset, sweeps: Sequence[xr.Dataset] = ()) -> Figure:
-    """One panel per eps.
+    """Fig. 6 from the analytic limits and the sweeps: ``draw(table(limits, sweeps))``.
 
     Parameters
     ----------
@@ -21,51 +44,68 @@ def make_figure(limits: xr.Dataset, sweeps: Sequence[xr.Dataset] = ()) -> Figure
     sweeps : sequence of xarray.Dataset
         Simulated limits, one dataset per (system, eps) with coordinate ``mu`` and
         variables ``rho_limit``, ``rho_lo``, ``rho_hi`` (attrs ``system``, ``eps``).
-        Where the harmless/harmful bracket is wider than the search tolerance the band is
-        drawn as an error bar.
     """
-    n = limits.sizes["eps"]
+    return draw(table(limits, sweeps))
+
+
+def _simulated(ax: Axes, sim: pd.DataFrame) -> float:
+    """Draw the simulated limits of one panel with their harmless/harmful band; lowest band edge."""
+    lows = [0.0]
+    for name, (color, ms, z) in _SIMULATED.items():
+        one = sim[sim["series"] == name]
+        if one.empty:
+            continue
+        y, lo, hi = (one[c].to_numpy(float) for c in ("rho [-]", "rho_lo [-]", "rho_hi [-]"))
+        ax.errorbar(
+            one["mu [-]"].to_numpy(float),
+            y,
+            yerr=np.vstack([y - lo, hi - y]),
+            fmt="o",
+            ms=ms,
+            color=color,
+            mfc=color,
+            elinewidth=0.8,
+            capsize=2,
+            label=name,
+            zorder=z,
+        )
+        if np.isfinite(lo).any():
+            lows.append(float(np.nanmin(lo)))
+    return min(lows)
+
+
+def draw(df: pd.DataFrame) -> Figure:
+    """One panel per eps: the three predictions as lines, the simulations as points with bands.
+
+    Where the harmless/harmful bracket of a simulated limit is wider than the search
+    tolerance the band shows as an error bar.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The figure's table, :func:`nes_repro.figures.tables.fig06_table`.
+    """
+    pred = df[df["series"].isin(list(_PREDICTED))]
+    eps = list(pd.unique(pred["eps [-]"]))
+    n = len(eps)
     fig = new_figure(7.5, 6.0)
     axes = fig.subplots(2, (n + 1) // 2, squeeze=False).ravel()
-    mu = limits.mu.values
     for k, ax in enumerate(axes):
         if k >= n:
             ax.set_visible(False)
             continue
-        e = float(limits.eps[k])
-        ax.plot(mu, limits.rho0_star, color=BLUE, lw=1.5, label=r"$\rho^*_0$ (zeroth order)")
-        ax.plot(mu, limits.rho_eps_U.isel(eps=k), color=GREEN, lw=1.8, label=r"$\rho^U_\epsilon$ solved")
-        ax.plot(
-            mu, limits.rho_eps_U_asym.isel(eps=k), color=ORANGE, lw=1.5, label=r"$\rho^U_\epsilon$ asymptotic"
-        )
-        lo_y = []
-        for sw in sweeps:
-            if not np.isclose(float(sw.attrs["eps"]), e):
-                continue
-            full = sw.attrs["system"] == "full"
-            color, lab = (BLACK, "full order") if full else (GRAY, "slow flow")
-            y = sw.rho_limit.values
-            lo, hi = sw.rho_lo.values, sw.rho_hi.values
-            yerr = np.vstack([y - lo, hi - y])
-            ax.errorbar(
-                sw.mu,
-                y,
-                yerr=yerr,
-                fmt="o",
-                ms=4 if full else 5,
-                color=color,
-                mfc=color,
-                elinewidth=0.8,
-                capsize=2,
-                label=lab,
-                zorder=4 if full else 3,
-            )
-            lo_y.append(np.nanmin(lo))
-        top = max(np.nanmax(limits.rho0_star), np.nanmax(limits.rho_eps_U.isel(eps=k)))
-        bottom = min([0.0] + [v for v in lo_y if np.isfinite(v)])
+        here = df[np.isclose(df["eps [-]"].to_numpy(float), eps[k])]
+        top = 0.0
+        for series, (label, style) in _PREDICTED.items():
+            one = here[here["series"] == series]
+            y = one["rho [-]"].to_numpy(float)
+            ax.plot(one["mu [-]"].to_numpy(float), y, label=label, **style)
+            if "asymptotic" not in series:
+                top = max(top, float(np.nanmax(y)))
+        bottom = _simulated(ax, here[here["series"].isin(list(_SIMULATED))])
         ax.set_ylim(bottom, 1.1 * top)
         ax.set_xlim(0, 1 / np.sqrt(3))
-        ax.set_title(f"({'abcdefgh'[k]}) $\\epsilon={e:g}$", fontsize=10)
+        ax.set_title(f"({'abcdefgh'[k]}) $\\epsilon={eps[k]:g}$", fontsize=10)
         ax.set_xlabel(r"$\mu$")
         ax.set_ylabel(r"mitigation limit $\rho$")
         ax.grid(alpha=0.3)

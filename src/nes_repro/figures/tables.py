@@ -45,32 +45,48 @@ def _concat(parts: Sequence[pd.DataFrame]) -> pd.DataFrame:
 
 
 def fig01_table(cm: xr.Dataset) -> pd.DataFrame:
-    """Fig. 1: ``r = H(s)`` split into attracting / repelling parts, folds, ``s^D``, ``s^U``."""
+    """Fig. 1: ``r = H(s)`` (eq:RealCMa) split into attracting / repelling parts, folds, ``s^D``, ``s^U``.
+
+    Both parts run over the whole ``s`` grid, ``r`` being NaN where the other part is
+    drawn, so that each part is one line with gaps.  ``mu`` and ``alpha`` (the title) are
+    columns of every row.
+    """
     s, r = cm["s"].values, cm["r"].values
     att = cm["attracting"].values.astype(bool)
     f = {k: float(cm[k]) for k in ("s_LF", "s_RF", "s_D", "s_U", "r_LF", "r_RF")}
+    par = {"mu [-]": float(cm.attrs["mu"]), "alpha [-]": float(cm.attrs["alpha"])}
     return _concat(
         [
-            _series("attracting", **{"s [-]": s[att], "r [-]": r[att]}),
-            _series("repelling", **{"s [-]": s[~att], "r [-]": r[~att]}),
-            _series("fold points", **{"s [-]": [f["s_LF"], f["s_RF"]], "r [-]": [f["r_LF"], f["r_RF"]]}),
-            _series("s^D, s^U", **{"s [-]": [f["s_D"], f["s_U"]], "r [-]": [f["r_RF"], f["r_LF"]]}),
+            _series("attracting", **{"s [-]": s, "r [-]": np.where(att, r, np.nan)}, **par),
+            _series("repelling", **{"s [-]": s, "r [-]": np.where(~att, r, np.nan)}, **par),
+            _series(
+                "fold points", **{"s [-]": [f["s_LF"], f["s_RF"]], "r [-]": [f["r_LF"], f["r_RF"]]}, **par
+            ),
+            _series("s^D, s^U", **{"s [-]": [f["s_D"], f["s_U"]], "r [-]": [f["r_RF"], f["r_LF"]]}, **par),
         ]
     )
 
 
 def fig02_table(nf: xr.Dataset) -> pd.DataFrame:
-    """Fig. 2: integration, Airy law, the two branches of M_0 and the two horizontal lines."""
+    """Fig. 2: integration of eq:slowRealSlow3, Airy law, the two branches of M_0, two levels.
+
+    ``eps_hat`` and the initial point (the title) are columns of every row.
+    """
     vb = np.linspace(float(nf.v.min()), 0.0, 300)
     vz, vs = nf.attrs["v_zero"], nf.attrs["v_sing"]
+    par = {
+        "eps_hat [-]": float(nf.attrs["eps_hat"]),
+        "q_a(0) [-]": float(nf.attrs["q0"]),
+        "v(0) [-]": float(nf.attrs["v0"]),
+    }
     return _concat(
         [
-            _series("integration", **{"q_a [-]": nf.q.values, "v [-]": nf.v.values}),
-            _series("Airy law q_a*", **{"q_a [-]": nf.q_star.values, "v [-]": nf.v_law.values}),
-            _series("M0 attracting", **{"q_a [-]": -np.sqrt(-vb), "v [-]": vb}),
-            _series("M0 repelling", **{"q_a [-]": np.sqrt(-vb), "v [-]": vb}),
-            _series("first zero of q_a*", **{"q_a [-]": np.nan, "v [-]": vz}),
-            _series("first singularity of q_a*", **{"q_a [-]": np.nan, "v [-]": vs}),
+            _series("integration", **{"q_a [-]": nf.q.values, "v [-]": nf.v.values}, **par),
+            _series("Airy law q_a*", **{"q_a [-]": nf.q_star.values, "v [-]": nf.v_law.values}, **par),
+            _series("M0 attracting", **{"q_a [-]": -np.sqrt(-vb), "v [-]": vb}, **par),
+            _series("M0 repelling", **{"q_a [-]": np.sqrt(-vb), "v [-]": vb}, **par),
+            _series("first zero of q_a*", **{"q_a [-]": np.nan, "v [-]": vz}, **par),
+            _series("first singularity of q_a*", **{"q_a [-]": np.nan, "v [-]": vs}, **par),
         ]
     )
 
@@ -103,14 +119,19 @@ def fig04_table(runs: xr.Dataset) -> pd.DataFrame:
 
 
 def fig05_table(traj: xr.Dataset, law: xr.Dataset, cm: xr.Dataset) -> pd.DataFrame:
-    """Fig. 5: (a) M_0, trajectory, s*(r), r^LF, r^inf in (s, r); (b) s(tau), r(tau), first cycle."""
+    """Fig. 5: (a) M_0, trajectory, s*(r), r^LF, r^inf in (s, r); (b) s(tau), r(tau), first cycle.
+
+    As in Fig. 1, each part of M_0 runs over the whole ``s`` grid with NaN where the other
+    part is drawn.
+    """
     att = cm.attracting.values.astype(bool)
+    s, r = cm.s.values, cm.r.values
     sel = traj.sel(tau=slice(0, traj.attrs["tau_cycle_end"]))
     a = [
-        _series("M0 attracting", **{"s [-]": cm.s.values[att], "r [-]": cm.r.values[att]}),
-        _series("M0 repelling", **{"s [-]": cm.s.values[~att], "r [-]": cm.r.values[~att]}),
-        _series("slow flow", **{"s [-]": traj.s.values, "r [-]": traj.r.values}),
-        _series("scaling law s*(r)", **{"s [-]": law.s_star.values, "r [-]": law.r.values}),
+        _series("M0 attracting", **{"s [-]": s, "r [-]": np.where(att, r, np.nan)}),
+        _series("M0 repelling", **{"s [-]": s, "r [-]": np.where(~att, r, np.nan)}),
+        _series("slow flow (eq:slowRealSlow2)", **{"s [-]": traj.s.values, "r [-]": traj.r.values}),
+        _series("scaling law s*(r) (eq:srAi1)", **{"s [-]": law.s_star.values, "r [-]": law.r.values}),
         _series("r^LF", **{"s [-]": np.nan, "r [-]": float(law.r_LF)}),
         _series("r^inf", **{"s [-]": np.nan, "r [-]": float(law.r_inf)}),
     ]
@@ -161,7 +182,7 @@ def fig07_table(tr: xr.Dataset) -> pd.DataFrame:
     name = tr.attrs.get("parameter_name", "Theta")
     parts = [
         _series(
-            "eq:rhodef",
+            f"{name}(rho) (eq:rhodef)",
             **{"eps [-]": float(e), "rho [-]": tr.rho.values, f"{name} [-]": tr.sigma.isel(eps=k).values},
         )
         for k, e in enumerate(tr.eps.values)
