@@ -61,7 +61,7 @@ def test_all_does_not_build_the_atlas_and_quick_is_small():
     assert _count(out, "atlas_chunk") == 2 * q["n_eps"] < 24
 
 
-def test_every_figure_rule_writes_its_csv():
+def test_every_figure_rule_writes_its_csv_and_preview():
     from nes_repro.figures import FIGURES
 
     rules = (ROOT / "workflow/rules/figures.smk").read_text() + (
@@ -70,5 +70,6 @@ def test_every_figure_rule_writes_its_csv():
     for fig in [*FIGURES, "atlas_error_maps", "atlas_limits"]:
         body = rules.split(f"rule {fig}:")[1].split("\nrule ")[0]
         assert f'csv="figures/data/{fig}.csv"' in body, fig
+        assert f'png="docs/figures/{fig}.png"' in body, fig
         script = (ROOT / "workflow/scripts" / f"{fig}.py").read_text()
-        assert "save_csv(" in script and "snakemake.output.csv" in script, fig
+        assert "write_outputs(df, figure.draw(df), snakemake.output)" in script, fig

@@ -14,6 +14,7 @@ ATLAS_FIGURES = ["atlas_error_maps", "atlas_limits"]
 ATLAS_OUTPUTS = (
     [f"figures/{f}.pdf" for f in ATLAS_FIGURES]
     + [f"figures/data/{f}.csv" for f in ATLAS_FIGURES]
+    + [f"docs/figures/{f}.png" for f in ATLAS_FIGURES]
     + ["results/atlas/claims.json", "results/atlas/REPORT_atlas.md"]
 )
 ATLAS_SRC = CORE_SRC + [f"{PKG}/pipeline/atlas.py"]
@@ -71,6 +72,7 @@ rule atlas_error_maps:
     output:
         pdf=report("figures/atlas_error_maps.pdf", category="Atlas"),
         csv="figures/data/atlas_error_maps.csv",
+        png="docs/figures/atlas_error_maps.png",
     log:
         "logs/atlas_error_maps.log",
     benchmark:
@@ -86,6 +88,7 @@ rule atlas_limits:
     output:
         pdf=report("figures/atlas_limits.pdf", category="Atlas"),
         csv="figures/data/atlas_limits.csv",
+        png="docs/figures/atlas_limits.png",
     log:
         "logs/atlas_limits.log",
     benchmark:

@@ -1,5 +1,6 @@
-# Stage 4: one PDF per paper figure and its plotted data as a tidy CSV (figures/data/<figure>.csv);
-# each rule's inputs are exactly the data it plots.
+# Stage 4: one PDF per paper figure, its plotted data as a tidy CSV (figures/data/<figure>.csv)
+# and its README preview (docs/figures/<figure>.png, 900 px wide), all three drawn in one job
+# from the same table; each rule's inputs are exactly the data it plots.
 
 
 def table_src(name):
@@ -13,6 +14,7 @@ rule fig01_critical_manifold:
     output:
         pdf=report("figures/fig01_critical_manifold.pdf", category="Figures"),
         csv="figures/data/fig01_critical_manifold.csv",
+        png="docs/figures/fig01_critical_manifold.png",
     log:
         "logs/fig01_critical_manifold.log",
     benchmark:
@@ -28,6 +30,7 @@ rule fig02_normal_form:
     output:
         pdf=report("figures/fig02_normal_form.pdf", category="Figures"),
         csv="figures/data/fig02_normal_form.csv",
+        png="docs/figures/fig02_normal_form.png",
     log:
         "logs/fig02_normal_form.log",
     benchmark:
@@ -39,9 +42,11 @@ rule fig02_normal_form:
 rule fig03_wing_sketch:
     input:
         table_src("fig03_wing_sketch"),
+        f"{PKG}/figures/_sketch_parts.py",
     output:
         pdf=report("figures/fig03_wing_sketch.pdf", category="Figures"),
         csv="figures/data/fig03_wing_sketch.csv",
+        png="docs/figures/fig03_wing_sketch.png",
     log:
         "logs/fig03_wing_sketch.log",
     benchmark:
@@ -57,6 +62,7 @@ rule fig04_full_system_regimes:
     output:
         pdf=report("figures/fig04_full_system_regimes.pdf", category="Figures"),
         csv="figures/data/fig04_full_system_regimes.csv",
+        png="docs/figures/fig04_full_system_regimes.png",
     log:
         "logs/fig04_full_system_regimes.log",
     benchmark:
@@ -74,6 +80,7 @@ rule fig05_slow_flow_scaling_law:
     output:
         pdf=report("figures/fig05_slow_flow_scaling_law.pdf", category="Figures"),
         csv="figures/data/fig05_slow_flow_scaling_law.csv",
+        png="docs/figures/fig05_slow_flow_scaling_law.png",
     log:
         "logs/fig05_slow_flow_scaling_law.log",
     benchmark:
@@ -90,6 +97,7 @@ rule fig06_mitigation_limits:
     output:
         pdf=report("figures/fig06_mitigation_limits.pdf", category="Figures"),
         csv="figures/data/fig06_mitigation_limits.csv",
+        png="docs/figures/fig06_mitigation_limits.png",
     log:
         "logs/fig06_mitigation_limits.log",
     benchmark:
@@ -105,6 +113,7 @@ rule fig07_theta_vs_rho:
     output:
         pdf=report("figures/fig07_theta_vs_rho.pdf", category="Figures"),
         csv="figures/data/fig07_theta_vs_rho.csv",
+        png="docs/figures/fig07_theta_vs_rho.png",
     log:
         "logs/fig07_theta_vs_rho.log",
     benchmark:
@@ -120,6 +129,7 @@ rule fig08_optimal_damping:
     output:
         pdf=report("figures/fig08_optimal_damping.pdf", category="Figures"),
         csv="figures/data/fig08_optimal_damping.csv",
+        png="docs/figures/fig08_optimal_damping.png",
     log:
         "logs/fig08_optimal_damping.log",
     benchmark:

@@ -1,13 +1,14 @@
-"""Figure script: the PDF and its table figures/data/<name>.csv (Theta against rho)."""
+"""Figure script (Theta against rho).
 
-from nes_repro.figures._style import save_csv, save_pdf
-from nes_repro.figures.fig07_theta_vs_rho import make_figure
-from nes_repro.figures.tables import TABLES
+The table first, then the PDF, the CSV and the README preview, all from that table.
+"""
+
+from nes_repro.figures import fig07_theta_vs_rho as figure
+from nes_repro.figures._style import write_outputs
 from nes_repro.pipeline.config import logged
 from nes_repro.pipeline.io import read_dataset
 
 with logged(snakemake.log[0]):  # noqa: F821
     inp = snakemake.input  # noqa: F821
-    args = [read_dataset(inp.tr)]
-    save_pdf(make_figure(*args), snakemake.output.pdf)  # noqa: F821
-    save_csv(TABLES["fig07_theta_vs_rho"](*args), snakemake.output.csv)  # noqa: F821
+    df = figure.table(*[read_dataset(inp.tr)])
+    write_outputs(df, figure.draw(df), snakemake.output)  # noqa: F821

@@ -97,3 +97,20 @@ def save_csv(df, path: str) -> None:
     stable from one run to the next.
     """
     atomic_write(path, lambda tmp: df.to_csv(tmp, index=False, float_format="%.10g"), make_parents=True)
+
+
+def write_outputs(df: pd.DataFrame, fig: Figure, output) -> None:
+    """Write a figure's three published files from one table and the Figure drawn from it.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The figure's table; written to ``output.csv``.
+    fig : matplotlib.figure.Figure
+        ``draw(df)``; written to ``output.pdf`` and, as the README preview, ``output.png``.
+    output
+        Any object with ``pdf``, ``csv`` and ``png`` path attributes (a Snakemake output).
+    """
+    save_pdf(fig, output.pdf)
+    save_png(fig, output.png)
+    save_csv(df, output.csv)

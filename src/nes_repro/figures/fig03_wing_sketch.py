@@ -50,7 +50,7 @@ from ._sketch_parts import joint as _joint
 from ._sketch_parts import spring as _spring
 from ._sketch_parts import straight as _straight
 
-__all__ = ["make_figure", "draw", "geometry", "main"]
+__all__ = ["make_figure", "draw", "geometry", "table", "main"]
 
 # --------------------------------------------------------------------------- geometry
 # Data units; the chord line lies on y = 0 with the leading edge at x = 0.
@@ -283,6 +283,10 @@ def geometry():
         }
     )
     return pd.concat([outline, points], ignore_index=True)
+
+
+#: The figure's table (the common name of every figure module).
+table = geometry
 
 
 def main(out: str) -> None:
