@@ -122,8 +122,9 @@ def test_fig01_fig07_fig08_tables(red, tmp_path):
     cm = analytics.critical_manifold_dataset(0.25, 5.0, 200)
     df = _check_table(tables.fig01_table(cm), 200, tmp_path, "fig01")
     att = df[df.series == "attracting"]
-    assert len(att) == int(cm.attracting.sum())  # one row per plotted point
-    np.testing.assert_allclose(att["r [-]"], cm.r.values[cm.attracting.values.astype(bool)])
+    mask = cm.attracting.values.astype(bool)
+    assert len(att) == cm.s.size and att["r [-]"].notna().sum() == mask.sum()  # NaN: the other part
+    np.testing.assert_allclose(att["r [-]"].to_numpy()[mask], cm.r.values[mask])
     folds = df[df.series == "fold points"]
     assert np.isclose(folds["r [-]"].iloc[0], float(cm.r_LF))
     tr = analytics.theta_rho_dataset(red.primary, red.omega, red.sigma_hopf, [0.01, 0.1], 2.0, 10)
@@ -246,3 +247,148 @@ def test_atlas_limits(synthetic_atlas, tmp_path):
     assert set(df.series) >= {"full_order_limit", "mu_opt_solved", "mu_opt_sim_full", "mu_opt_zeroth"}
     cells = df[df.series == "full_order_limit"]
     assert len(cells) == 12 and cells["non_monotone [bool]"].sum() == 1
+
+
+# ------------------------------------------------------------ one source: drawn from the table
+
+
+def _drawn(fig):
+    """Every number the figure draws: line and marker data, collection offsets, mesh values."""
+    from matplotlib.collections import PathCollection, QuadMesh
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Polygon
+
+    vals = [np.asarray(p.get_xy(), float).ravel() for p in fig.findobj(Polygon)]
+    for ln in fig.findobj(Line2D):
+        vals += [np.asarray(ln.get_xdata(), float).ravel(), np.asarray(ln.get_ydata(), float).ravel()]
+    for c in fig.findobj(PathCollection):
+        vals.append(np.asarray(c.get_offsets(), float).ravel())
+    for m in fig.findobj(QuadMesh):
+        vals.append(np.ma.filled(m.get_array(), np.nan).astype(float).ravel())
+    return np.concatenate(vals)
+
+
+def _moves(module, df, series, column, where=None, new=None, scale=1.0):
+    """Perturb one value of one series in the table: the drawn figure must show the new value."""
+    sel = df.index[(df["series"] if "series" in df else df["law"]) == series]
+    if where is not None:
+        sel = [i for i in sel if where(df.loc[i])]
+    i = next(i for i in sel if np.isfinite(df.loc[i, column]))
+    if new is None:
+        new = float(df.loc[i, column]) * 1.05 + 1.234567e-3  # a value no other point has
+    before = _drawn(module.draw(df))
+    moved = df.copy()
+    moved.loc[i, column] = new
+    after = _drawn(module.draw(moved))
+    assert not np.isclose(before, new * scale, rtol=1e-12, atol=0).any()
+    assert np.isclose(after, new * scale, rtol=1e-12, atol=0).any(), (series, column)
+
+
+def test_figures_are_drawn_from_their_tables(red):
+    from nes_repro.figures import (
+        fig01_critical_manifold,
+        fig06_mitigation_limits,
+        fig07_theta_vs_rho,
+        fig08_optimal_damping,
+    )
+
+    cm = analytics.critical_manifold_dataset(0.25, 5.0, 200)
+    np.testing.assert_array_equal(
+        _drawn(fig01_critical_manifold.make_figure(cm)),
+        _drawn(fig01_critical_manifold.draw(tables.fig01_table(cm))),
+    )
+    _moves(fig01_critical_manifold, tables.fig01_table(cm), "attracting", "r [-]")
+    lim = analytics.analytic_limits_dataset(red.a, red.b, red.alpha, [0.005, 0.1], n_mu=12)
+    sweep = xr.Dataset(
+        {"rho_limit": ("mu", [1.8, 2.2]), "rho_lo": ("mu", [1.79, 2.1]), "rho_hi": ("mu", [1.81, 2.3])},
+        coords={"mu": [0.2, 0.4]},
+        attrs={"system": "full", "eps": 0.1},
+    )
+    df = tables.fig06_table(lim, [sweep])
+    for series in (
+        "rho0* zeroth order (eq:laidNES)",
+        "rho^U_eps solved (eq:defNewrhoml)",
+        "rho^U_eps asymptotic (eq:mitlimEps)",
+    ):
+        _moves(fig06_mitigation_limits, df, series, "rho [-]", where=lambda r: r["eps [-]"] == 0.1)
+    _moves(fig06_mitigation_limits, df, "full order", "rho [-]", new=1.8012345)  # inside its band
+    _moves(fig06_mitigation_limits, df, "full order", "rho_hi [-]")
+    tr = analytics.theta_rho_dataset(red.primary, red.omega, red.sigma_hopf, [0.01, 0.1], 2.0, 10)
+    _moves(fig07_theta_vs_rho, tables.fig07_table(tr), "Theta(rho) (eq:rhodef)", "Theta [-]")
+    od = analytics.optimal_damping_dataset(red.a, red.b, red.alpha, [0.001, 0.05], n_grid=20)
+    for series in ("mu^opt_0 (eq:muopt0)", "mu^opt_eps asymptotic (eq:muoptEpsAs)"):
+        _moves(fig08_optimal_damping, tables.fig08_table(od), series, "mu_opt [-]")
+
+
+def test_engine_figures_and_sketch_are_drawn_from_their_tables(red):
+    from nes_repro.figures import fig02_normal_form, fig03_wing_sketch, fig04_full_system_regimes
+    from nes_repro.figures import fig05_slow_flow_scaling_law as fig05
+    from nes_repro.pipeline.sweeps import normal_form_dataset, slow_flow_trajectory_dataset
+
+    nf = normal_form_dataset(0.01, -1.0, -0.5, 0.15, dt=0.02)
+    _moves(fig02_normal_form, tables.fig02_table(nf), "integration", "q_a [-]")
+    _moves(fig02_normal_form, tables.fig02_table(nf), "Airy law q_a*", "q_a [-]")
+    # the sketch is drawn in data units of 2.5 per semichord b
+    _moves(fig03_wing_sketch, fig03_wing_sketch.table(), "outline", "y [b]", scale=2.5)
+    rho = red.rho(0.95)
+    traj = slow_flow_trajectory_dataset(red, rho, 0.15, 0.04, 0.0, 3.0, 0.05, n_out=500)
+    law = analytics.airy_law_dataset(red, rho, n_r=50)
+    cm = analytics.critical_manifold_dataset(red.mu, red.alpha, 100)
+    df = tables.fig05_table(traj, law, cm)
+    for series, col in (("slow flow (eq:slowRealSlow2)", "r [-]"), ("scaling law s*(r) (eq:srAi1)", "s [-]")):
+        _moves(fig05, df, series, col)
+    _moves(fig05, df, "r^inf", "r [-]")
+    runs = xr.Dataset(
+        {
+            "x_nes": (("theta", "t"), np.sin(np.linspace(0, 3, 100)).reshape(2, 50)),
+            "x_bare": (("theta", "t"), np.ones((2, 50))),
+            "regime": ("theta", np.array(["periodic", "smr"], dtype=object)),
+        },
+        coords={"theta": [0.945, 0.97], "t": np.linspace(0, 10, 50)},
+    )
+    _moves(fig04_full_system_regimes, tables.fig04_table(runs), "with NES", "x [-]")
+
+
+def test_atlas_figures_are_drawn_from_their_tables(synthetic_atlas):
+    from nes_repro.figures import atlas_error_maps, atlas_limits
+
+    df = atlas_limits.table(synthetic_atlas)
+    _moves(atlas_limits, df, "full_order_limit", "rho_limit [-]")
+    _moves(atlas_limits, df, "mu_opt_sim_full", "mu [-]")
+    df = atlas_error_maps.table(synthetic_atlas)
+    i = df.index[(df.law == "zeroth") & (df.reference == "full")][5]
+    fig = atlas_error_maps.draw(df)
+    moved = df.copy()
+    moved.loc[i, "rel_error [%]"] = 12.345678
+    assert np.isclose(_drawn(atlas_error_maps.draw(moved)), 0.12345678, rtol=1e-9).any()
+    assert not np.isclose(_drawn(fig), 0.12345678, rtol=1e-9).any()
+
+
+def test_no_legend_speaks_in_latex_labels(red):
+    """Legends and titles cite equations by their number in the paper, never by a LaTeX label."""
+    from matplotlib.text import Text
+
+    from nes_repro.figures import fig05_slow_flow_scaling_law, fig08_optimal_damping
+    from nes_repro.pipeline.sweeps import slow_flow_trajectory_dataset
+
+    rho = red.rho(0.95)
+    traj = slow_flow_trajectory_dataset(red, rho, 0.15, 0.04, 0.0, 3.0, 0.05, n_out=500)
+    law = analytics.airy_law_dataset(red, rho, n_r=50)
+    cm = analytics.critical_manifold_dataset(red.mu, red.alpha, 100)
+    od = analytics.optimal_damping_dataset(red.a, red.b, red.alpha, [0.001, 0.05], n_grid=20)
+    for fig in (
+        fig05_slow_flow_scaling_law.make_figure(traj, law, cm),
+        fig08_optimal_damping.make_figure(od),
+    ):
+        texts = [t.get_text() for t in fig.findobj(Text)]
+        assert not [t for t in texts if re.search(r"eq[.:] ?[A-Za-z]", t)], texts
+    legend = fig05_slow_flow_scaling_law.make_figure(traj, law, cm).axes[0].get_legend()
+    (slow,) = [
+        h
+        for h, t in zip(legend.legend_handles, legend.get_texts(), strict=True)
+        if "slow flow" in t.get_text()
+    ]
+    assert (
+        slow.get_linestyle() == "-"
+        and "eq. 38" in [t.get_text() for t in legend.get_texts() if "slow" in t.get_text()][0]
+    )

@@ -1,0 +1,315 @@
+"""Reproduction check: the published files of a committed tree against a freshly built one.
+
+Published files are the report(s), the table of every figure (``figures/data/*.csv``) and
+the README previews (``docs/figures/*.png``).  What is compared and how closely is stated
+once in ``config/reproduction.yaml``:
+
+* texts: exactly, line by line;
+* tables: the same columns and the same row set (rows are identified by the table's key
+  columns, then by their order among rows of equal key); non-numeric columns exactly;
+  each numeric column within the tolerance of its quantity, ``|fresh - committed| <=
+  atol + rtol * |committed|`` (NaN equals NaN only), a tolerance being given either as a
+  number or as a key of ``config/config.yaml`` (``rtol_from``, ``atol_from``, times
+  ``factor``) so that a search tolerance is written once;
+* previews: the same size, and the root-mean-square difference of the 8-bit channel
+  values within ``previews.rms``.
+
+Every difference is one line naming the file, the series, the point (row key), the
+committed and the fresh value and the tolerance.
+"""
+
+from __future__ import annotations
+
+import fnmatch
+import math
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+__all__ = [
+    "Tolerance",
+    "load_config",
+    "compare_text",
+    "compare_table",
+    "compare_preview",
+    "check_trees",
+]
+
+#: Columns of unit ``[bool]`` hold flags: compared exactly like text.
+_FLAG_SUFFIX = "[bool]"
+#: At most this many difference lines per file (then a count of the rest).
+MAX_LINES_PER_FILE = 12
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """``|fresh - committed| <= atol + rtol * |committed|``, with the reason for the bound."""
+
+    name: str
+    rtol: float
+    atol: float
+    reason: str
+
+    def accepts(self, committed: np.ndarray, fresh: np.ndarray) -> np.ndarray:
+        """Element-wise: within tolerance, or NaN on both sides."""
+        both_nan = np.isnan(committed) & np.isnan(fresh)
+        with np.errstate(invalid="ignore"):
+            close = np.abs(fresh - committed) <= self.atol + self.rtol * np.abs(committed)
+        return both_nan | (close & ~np.isnan(committed) & ~np.isnan(fresh))
+
+    def __str__(self) -> str:
+        return f"rtol={self.rtol:g}, atol={self.atol:g} [{self.name}]"
+
+
+def _dotted(cfg: dict, key: str) -> float:
+    node = cfg
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            raise ValueError(f"reproduction config: {key!r} is not a key of the pipeline config")
+        node = node[part]
+    return float(node)
+
+
+def _tolerance(name: str, spec: dict, pipeline_cfg: dict) -> Tolerance:
+    if not str(spec.get("reason", "")).strip():
+        raise ValueError(f"reproduction config: tolerance {name!r} states no reason")
+    factor = float(spec.get("factor", 1.0))
+    vals = {}
+    for t in ("rtol", "atol"):
+        if f"{t}_from" in spec:
+            vals[t] = factor * _dotted(pipeline_cfg, spec[f"{t}_from"])
+        else:
+            vals[t] = float(spec.get(t, 0.0))
+    return Tolerance(name, vals["rtol"], vals["atol"], " ".join(str(spec["reason"]).split()))
+
+
+def load_config(path: str | Path, pipeline_config: str | Path) -> dict:
+    """Read the check's config; tolerances resolved against the pipeline config.
+
+    Returns
+    -------
+    dict
+        ``texts`` (list of paths), ``previews`` (``pattern``, ``rms``, ``reason``),
+        ``tolerances`` (name -> :class:`Tolerance`) and ``tables`` (name -> spec).
+    """
+    raw = yaml.safe_load(Path(path).read_text())
+    pipe = yaml.safe_load(Path(pipeline_config).read_text())
+    tols = {k: _tolerance(k, v, pipe) for k, v in raw["tolerances"].items()}
+    for name, spec in raw["tables"].items():
+        for rule in spec.get("quantities", []):
+            if rule["tolerance"] not in tols:
+                raise ValueError(
+                    f"reproduction config: table {name!r} names no tolerance {rule['tolerance']!r}"
+                )
+    return {"texts": raw["texts"], "previews": raw["previews"], "tolerances": tols, "tables": raw["tables"]}
+
+
+# ------------------------------------------------------------------------------ texts
+def compare_text(name: str, committed: str, fresh: str) -> list[str]:
+    """One line per differing line (the first few), naming the line number and both texts."""
+    a, b = committed.splitlines(), fresh.splitlines()
+    out = []
+    for i in range(max(len(a), len(b))):
+        la = a[i] if i < len(a) else "<no line>"
+        lb = b[i] if i < len(b) else "<no line>"
+        if la != lb:
+            out.append(f"{name}: line {i + 1}: committed {la!r}, fresh {lb!r} (text, compared exactly)")
+    return _capped(name, out)
+
+
+def _capped(name: str, lines: list[str]) -> list[str]:
+    if len(lines) <= MAX_LINES_PER_FILE:
+        return lines
+    return lines[:MAX_LINES_PER_FILE] + [
+        f"{name}: ... and {len(lines) - MAX_LINES_PER_FILE} more differences"
+    ]
+
+
+# ----------------------------------------------------------------------------- tables
+def _keyed(df: pd.DataFrame, key: list[str]) -> pd.DataFrame:
+    """Index the table by its key columns (as text) plus the order among rows of equal key."""
+    k = df[key].astype(str)
+    k["#"] = k.groupby(key, sort=False).cumcount().astype(str)
+    return df.set_index(pd.MultiIndex.from_frame(k))
+
+
+def _point(key: list[str], idx: tuple) -> tuple[str, str]:
+    """``(series, point)`` of a row key, for the difference line."""
+    parts = dict(zip([*key, "#"], idx, strict=True))
+    series = parts.pop("series", "-")
+    n = parts.pop("#")
+    coords = ", ".join(f"{k}={v}" for k, v in parts.items())
+    point = f"{coords} #{n}" if coords else f"#{n}"
+    return series, point
+
+
+def _tolerance_of(spec: dict, tols: dict, series: str, column: str) -> Tolerance | None:
+    """The first quantity rule of the table that covers (series, column)."""
+    for rule in spec.get("quantities", []):
+        if column in rule["columns"] and ("series" not in rule or series in rule["series"]):
+            return tols[rule["tolerance"]]
+    return None
+
+
+def _is_numeric(col: pd.Series) -> bool:
+    return not str(col.name).endswith(_FLAG_SUFFIX) and pd.api.types.is_numeric_dtype(col)
+
+
+def compare_table(
+    name: str, committed: pd.DataFrame, fresh: pd.DataFrame, spec: dict, tols: dict
+) -> list[str]:
+    """Differences between two versions of one figure table (see the module docstring).
+
+    Parameters
+    ----------
+    name : str
+        File name used in the difference lines.
+    committed, fresh : pandas.DataFrame
+        The table as committed and as rebuilt (read with :func:`read_table`).
+    spec : dict
+        The table's entry of the check config: ``key`` (columns identifying a row) and
+        ``quantities`` (rules ``{columns, tolerance, [series]}``, first match wins).
+    tols : dict
+        Tolerance name -> :class:`Tolerance`.
+    """
+    if list(committed.columns) != list(fresh.columns):
+        return [f"{name}: columns differ: committed {list(committed.columns)}, fresh {list(fresh.columns)}"]
+    key = list(spec["key"])
+    a, b = _keyed(committed, key), _keyed(fresh, key)
+    out = []
+    for idx in a.index.difference(b.index, sort=False):
+        out.append(
+            "{}: series {!r}, point {}: row only in the committed table".format(name, *_point(key, idx))
+        )
+    for idx in b.index.difference(a.index, sort=False):
+        out.append("{}: series {!r}, point {}: row only in the fresh table".format(name, *_point(key, idx)))
+    common = a.index.intersection(b.index, sort=False)
+    a, b = a.loc[common], b.loc[common]
+    series = a["series"].astype(str).to_numpy() if "series" in a else np.full(len(a), "-")
+    for col in (c for c in committed.columns if c not in key):
+        if _is_numeric(committed[col]) and _is_numeric(fresh[col]):
+            out += _numeric_column(name, key, col, a, b, series, spec, tols)
+        else:
+            bad = a[col].astype(str).to_numpy() != b[col].astype(str).to_numpy()
+            for i in np.flatnonzero(bad):
+                s, p = _point(key, a.index[i])
+                out.append(
+                    f"{name}: series {s!r}, point {p}: {col} committed {a[col].iloc[i]!r}, "
+                    f"fresh {b[col].iloc[i]!r} (compared exactly)"
+                )
+    return _capped(name, out)
+
+
+def _numeric_column(name, key, col, a, b, series, spec, tols) -> list[str]:
+    ca, cb = a[col].to_numpy(float), b[col].to_numpy(float)
+    out = []
+    for s in pd.unique(series):
+        rows = np.flatnonzero(series == s)
+        tol = _tolerance_of(spec, tols, str(s), col)
+        if tol is None:
+            if np.array_equal(ca[rows], cb[rows], equal_nan=True) and np.isnan(ca[rows]).all():
+                continue  # a column the series does not use (NaN throughout) needs no tolerance
+            out.append(f"{name}: series {s!r}: column {col!r} has no tolerance in the reproduction config")
+            continue
+        ok = tol.accepts(ca[rows], cb[rows])
+        for i in rows[~ok]:
+            _s, p = _point(key, a.index[i])
+            out.append(
+                f"{name}: series {s!r}, point {p}: {col} committed {float(ca[i]):.10g}, "
+                f"fresh {float(cb[i]):.10g} (tolerance {tol})"
+            )
+    return out
+
+
+def read_table(path: str | Path) -> pd.DataFrame:
+    """A figure table as written by :func:`nes_repro.figures._style.save_csv`."""
+    return pd.read_csv(path, keep_default_na=True)
+
+
+# --------------------------------------------------------------------------- previews
+def _pixels(path: Path) -> np.ndarray:
+    from PIL import Image
+
+    with Image.open(path) as im:
+        return np.asarray(im.convert("RGB"), dtype=np.int16)
+
+
+def compare_preview(name: str, committed: Path, fresh: Path, rms_max: float) -> list[str]:
+    """Same size and RMS difference of the 8-bit channels within ``rms_max``."""
+    a, b = _pixels(committed), _pixels(fresh)
+    if a.shape != b.shape:
+        return [f"{name}: size committed {a.shape[1]}x{a.shape[0]} px, fresh {b.shape[1]}x{b.shape[0]} px"]
+    d = np.abs(a - b)
+    rms = math.sqrt(float(np.mean(d.astype(float) ** 2)))
+    if rms <= rms_max:
+        return []
+    ys, xs = np.nonzero(d.max(axis=2))
+    return [
+        f"{name}: pixels: RMS difference {rms:.3g} > {rms_max:g} (of 255); {ys.size} pixels differ, "
+        f"in x {xs.min()}-{xs.max()}, y {ys.min()}-{ys.max()}"
+    ]
+
+
+# ------------------------------------------------------------------------------ trees
+def _published(root: Path, pattern: str) -> set[str]:
+    """Files of ``root`` matching ``pattern``: those tracked by git if ``root`` is a checkout."""
+    try:
+        res = subprocess.run(
+            ["git", "-C", str(root), "ls-files", "-z", "--", pattern],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        if (root / ".git").exists():
+            return {f for f in res.stdout.split("\0") if f and fnmatch.fnmatch(f, pattern)}
+    except (OSError, subprocess.CalledProcessError):
+        pass
+    return {str(p.relative_to(root)) for p in root.glob(pattern) if p.is_file()}
+
+
+def _pair(committed: Path, fresh: Path, pattern: str, fresh_all: bool = True) -> tuple[list[str], list[str]]:
+    """Common files and 'only on one side' lines for one pattern."""
+    a = _published(committed, pattern)
+    b = {str(p.relative_to(fresh)) for p in fresh.glob(pattern) if p.is_file()} if fresh_all else set()
+    lines = [f"{f}: committed but not produced by the fresh run" for f in sorted(a - b)]
+    lines += [f"{f}: produced by the fresh run but not committed" for f in sorted(b - a)]
+    return sorted(a & b), lines
+
+
+def check_trees(committed: Path, fresh: Path, cfg: dict) -> tuple[list[str], int]:
+    """Every difference between the published files of two trees, and the files compared.
+
+    A text of ``cfg["texts"]`` is compared where it is committed; every table and preview
+    is compared, and one present on one side only is a difference.
+    """
+    out: list[str] = []
+    n = 0
+    for rel in cfg["texts"]:
+        if rel not in _published(committed, rel):
+            continue
+        n += 1
+        if not (fresh / rel).is_file():
+            out.append(f"{rel}: committed but not produced by the fresh run")
+            continue
+        out += compare_text(rel, (committed / rel).read_text(), (fresh / rel).read_text())
+    tables, lines = _pair(committed, fresh, "figures/data/*.csv")
+    out += lines
+    for rel in tables:
+        n += 1
+        name = Path(rel).stem
+        if name not in cfg["tables"]:
+            out.append(f"{rel}: no entry in the reproduction config (key and tolerances)")
+            continue
+        out += compare_table(
+            rel, read_table(committed / rel), read_table(fresh / rel), cfg["tables"][name], cfg["tolerances"]
+        )
+    previews, lines = _pair(committed, fresh, cfg["previews"]["pattern"])
+    out += lines
+    for rel in previews:
+        n += 1
+        out += compare_preview(rel, committed / rel, fresh / rel, float(cfg["previews"]["rms"]))
+    return out, n
