@@ -130,9 +130,14 @@ def _capped(name: str, lines: list[str]) -> list[str]:
 
 
 # ----------------------------------------------------------------------------- tables
+def _text(col: pd.Series) -> np.ndarray:
+    """A column as text, NaN as ``"nan"`` (pandas' string dtype keeps NaN through ``astype``)."""
+    return np.array([str(v) for v in col], dtype=object)
+
+
 def _keyed(df: pd.DataFrame, key: list[str]) -> pd.DataFrame:
     """Index the table by its key columns (as text) plus the order among rows of equal key."""
-    k = df[key].astype(str)
+    k = pd.DataFrame({c: _text(df[c]) for c in key})
     k["#"] = k.groupby(key, sort=False).cumcount().astype(str)
     return df.set_index(pd.MultiIndex.from_frame(k))
 
@@ -189,12 +194,12 @@ def compare_table(
         out.append("{}: series {!r}, point {}: row only in the fresh table".format(name, *_point(key, idx)))
     common = a.index.intersection(b.index, sort=False)
     a, b = a.loc[common], b.loc[common]
-    series = a["series"].astype(str).to_numpy() if "series" in a else np.full(len(a), "-")
+    series = _text(a["series"]) if "series" in a else np.full(len(a), "-", dtype=object)
     for col in (c for c in committed.columns if c not in key):
         if _is_numeric(committed[col]) and _is_numeric(fresh[col]):
             out += _numeric_column(name, key, col, a, b, series, spec, tols)
         else:
-            bad = a[col].astype(str).to_numpy() != b[col].astype(str).to_numpy()
+            bad = _text(a[col]) != _text(b[col])
             for i in np.flatnonzero(bad):
                 s, p = _point(key, a.index[i])
                 out.append(

@@ -1,0 +1,177 @@
+"""The reproduction check fails, naming the point, when a published result moves beyond its tolerance."""
+
+import importlib.util
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import xarray as xr
+
+from nes_repro.figures import _style, fig06_mitigation_limits, tables
+from nes_repro.model.wing import wing_nes, wing_primary
+from nes_repro.pipeline import analytics, reproduction
+from nes_repro.theory.reduction import reduce_system
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = reproduction.load_config(ROOT / "config/reproduction.yaml", ROOT / "config/config.yaml")
+TABLE = "figures/data/fig06_mitigation_limits.csv"
+PREVIEW = "docs/figures/fig06_mitigation_limits.png"
+SCRIPT = ROOT / "scripts" / "check_reproduction.py"
+
+
+@pytest.fixture(scope="module")
+def fig06_table():
+    red = reduce_system(wing_primary(), wing_nes(0.005, 0.25))
+    lim = analytics.analytic_limits_dataset(red.a, red.b, red.alpha, [0.005, 0.1], n_mu=12)
+    sweep = xr.Dataset(
+        {
+            "rho_limit": ("mu", [1.8, 2.2]),
+            "rho_lo": ("mu", [1.799, 2.199]),
+            "rho_hi": ("mu", [1.8018, 2.2022]),
+        },
+        coords={"mu": [0.2, 0.4]},
+        attrs={"system": "full", "eps": 0.005},
+    )
+    return tables.fig06_table(lim, [sweep])
+
+
+def _tree(root: Path, df: pd.DataFrame, report: str = "# Report\nverdict: reproduced\n") -> Path:
+    """A tree with the three kinds of published file, the table written as the pipeline writes it."""
+    (root / "config").mkdir(parents=True)
+    (root / "REPORT.md").write_text(report)
+    _style.save_csv(df, root / TABLE)
+    back = reproduction.read_table(root / TABLE)  # the preview is drawn from what the CSV holds
+    _style.save_png(fig06_mitigation_limits.draw(back), root / PREVIEW)
+    return root
+
+
+def _moved(df, series, column, factor, eps=0.005, mu=0.4):
+    """One point of one series scaled by ``factor`` (a simulated limit moves with its band)."""
+    out = df.copy()
+    if series == "full order":
+        column = ["rho [-]", "rho_lo [-]", "rho_hi [-]"]
+    i = out.index[(out.series == series) & np.isclose(out["eps [-]"], eps) & np.isclose(out["mu [-]"], mu)]
+    if not len(i):  # the analytic curves sit on their own mu grid: take the point nearest mu
+        rows = out.index[(out.series == series) & np.isclose(out["eps [-]"], eps)]
+        i = [rows[np.argmin(np.abs(out.loc[rows, "mu [-]"].to_numpy() - mu))]]
+    out.loc[i, column] = out.loc[i, column] * factor
+    return out
+
+
+def test_identical_trees_pass(tmp_path, fig06_table):
+    a = _tree(tmp_path / "a", fig06_table)
+    b = _tree(tmp_path / "b", fig06_table)
+    assert reproduction.check_trees(a, b, CONFIG) == ([], 3)
+
+
+def test_a_simulated_limit_beyond_its_search_tolerance_fails_naming_the_point(tmp_path, fig06_table):
+    a = _tree(tmp_path / "a", fig06_table)
+    b = _tree(tmp_path / "b", _moved(fig06_table, "full order", "rho [-]", 1.003))
+    diffs, _ = reproduction.check_trees(a, b, CONFIG)
+    line = next(d for d in diffs if d.startswith(TABLE) and ": rho [-] " in d)
+    assert line == (
+        f"{TABLE}: series 'full order', point eps [-]=0.005, mu [-]=0.4 #0: rho [-] committed 2.2, "
+        "fresh 2.2066 (tolerance rtol=0.001, atol=0 [limit_search])"
+    )
+    # within one bracket width the table passes (the preview is compared on its own)
+    c = _tree(tmp_path / "c", _moved(fig06_table, "full order", "rho [-]", 1.0005))
+    assert [d for d in reproduction.check_trees(a, c, CONFIG)[0] if d.startswith(TABLE)] == []
+
+
+def test_an_analytic_curve_moved_by_round_off_plus_fails(tmp_path, fig06_table):
+    a = _tree(tmp_path / "a", fig06_table)
+    b = _tree(tmp_path / "b", _moved(fig06_table, "rho0* zeroth order (eq:laidNES)", "rho [-]", 1 + 1e-7))
+    diffs, _ = reproduction.check_trees(a, b, CONFIG)
+    assert any("series 'rho0* zeroth order (eq:laidNES)', point eps [-]=0.005, mu [-]=" in d for d in diffs)
+    assert all("[analytic]" in d for d in diffs if d.startswith(TABLE))
+
+
+def test_a_changed_report_line_fails_naming_the_line(tmp_path, fig06_table):
+    a = _tree(tmp_path / "a", fig06_table)
+    b = _tree(tmp_path / "b", fig06_table, report="# Report\nverdict: partly reproduced\n")
+    diffs, _ = reproduction.check_trees(a, b, CONFIG)
+    assert diffs == [
+        "REPORT.md: line 2: committed 'verdict: reproduced', fresh 'verdict: partly reproduced' "
+        "(text, compared exactly)"
+    ]
+
+
+def test_a_changed_preview_fails_and_sub_pixel_moves_pass(tmp_path, fig06_table):
+    a = _tree(tmp_path / "a", fig06_table)
+    # the zeroth-order curve drawn 5 % high: the table fails and so does the preview
+    b = _tree(tmp_path / "b", _moved(fig06_table, "rho0* zeroth order (eq:laidNES)", "rho [-]", 1.05, mu=0.3))
+    diffs, _ = reproduction.check_trees(a, b, CONFIG)
+    assert any(d.startswith(f"{PREVIEW}: pixels: RMS difference") for d in diffs), diffs
+    # a simulated limit moved within its tolerance: the preview stays within its RMS bound
+    c = _tree(tmp_path / "c", _moved(fig06_table, "full order", "rho [-]", 1.0009))
+    assert reproduction.check_trees(a, c, CONFIG)[0] == []
+    # a preview edited by hand (a block of pixels) fails, naming the file
+    from PIL import Image
+
+    im = Image.open(a / PREVIEW).convert("RGB")
+    im.paste((255, 0, 0), (100, 100, 160, 160))
+    im.save(c / PREVIEW)
+    (line,) = reproduction.check_trees(a, c, CONFIG)[0]
+    assert line.startswith(f"{PREVIEW}: pixels: RMS difference") and "x 100-159, y 100-159" in line
+
+
+def test_missing_rows_files_and_tolerances_are_differences(tmp_path, fig06_table):
+    a = _tree(tmp_path / "a", fig06_table)
+    b = _tree(tmp_path / "b", fig06_table.iloc[:-1])
+    diffs, _ = reproduction.check_trees(a, b, CONFIG)
+    assert any(
+        "series 'full order', point eps [-]=0.005, mu [-]=0.4 #0: row only in the committed table" in d
+        for d in diffs
+    )
+    (b / PREVIEW).unlink()
+    assert (
+        f"{PREVIEW}: committed but not produced by the fresh run" in reproduction.check_trees(a, b, CONFIG)[0]
+    )
+    spec = {"key": ["series", "eps [-]", "mu [-]"], "quantities": []}
+    lines = reproduction.compare_table("t.csv", fig06_table, fig06_table, spec, CONFIG["tolerances"])
+    assert "t.csv: series 'full order': column 'rho [-]' has no tolerance in the reproduction config" in lines
+
+
+def test_every_committed_table_has_a_key_and_a_tolerance_per_numeric_column():
+    tracked = subprocess.run(
+        ["git", "-C", str(ROOT), "ls-files", "figures/data/*.csv"], capture_output=True, text=True
+    ).stdout.split()
+    if not tracked:
+        pytest.skip("no figure table committed in this checkout")
+    for rel in tracked:
+        name = Path(rel).stem
+        assert name in CONFIG["tables"], rel
+        df = reproduction.read_table(ROOT / rel)
+        assert reproduction.compare_table(rel, df, df, CONFIG["tables"][name], CONFIG["tolerances"]) == []
+
+
+def test_every_tolerance_states_its_reason_and_config_keys_resolve(tmp_path):
+    assert all(t.reason and (t.rtol > 0 or t.atol > 0) for t in CONFIG["tolerances"].values())
+    assert CONFIG["tolerances"]["limit_search"].rtol == 0.001  # fig06.search.rtol, not a copy
+    bad = tmp_path / "r.yaml"
+    bad.write_text(
+        "texts: []\npreviews: {pattern: x}\ntolerances: {t: {rtol_from: fig06.nope, reason: r}}\ntables: {}\n"
+    )
+    with pytest.raises(ValueError, match="'fig06.nope' is not a key of the pipeline config"):
+        reproduction.load_config(bad, ROOT / "config/config.yaml")
+
+
+def test_script_exit_codes(tmp_path, fig06_table, capsys):
+    spec = importlib.util.spec_from_file_location("check_reproduction", SCRIPT)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    a = _tree(tmp_path / "a", fig06_table)
+    for f in ("config.yaml", "reproduction.yaml"):
+        shutil.copy(ROOT / "config" / f, a / "config" / f)
+    b = _tree(tmp_path / "b", fig06_table, report="other\n")
+    assert mod.main([str(a), str(a)]) == 0
+    assert mod.main([str(a), str(b)]) == 1
+    out = capsys.readouterr().out
+    assert "REPORT.md: line 1: committed '# Report', fresh 'other'" in out
+    assert (
+        "REPORT.md: line 2: committed 'verdict: reproduced', fresh '<no line>'" in out
+        and "2 difference(s)" in out
+    )
