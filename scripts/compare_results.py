@@ -11,7 +11,10 @@
   (``wall_s``) are measurements of the run, not results, and are skipped;
 * ``results/claims.json`` (and any other JSON under ``results/``): equal after parsing;
 * every PDF under ``figures/``: byte-identical (the figures are written with fixed metadata);
-* ``REPORT.md``: identical text.
+* ``REPORT.md``: identical text (each differing line named, as in the reproduction check).
+
+The published tables and previews (``figures/data``, ``docs/figures``) and their
+tolerances are the reproduction check's (``scripts/check_reproduction.py``).
 
 Prints one line per difference and a summary; exits 1 if anything differs, 0 otherwise.
 """
@@ -25,6 +28,8 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
+
+from nes_repro.pipeline.reproduction import compare_text
 
 #: attributes that legitimately differ between two runs of the same code and inputs
 VOLATILE_ATTRS = ("created", "git_commit")
@@ -101,8 +106,10 @@ def compare_trees(a: Path, b: Path, rtol: float = 0.0, atol: float = 0.0) -> tup
     ra, rb = a / "REPORT.md", b / "REPORT.md"
     if ra.exists() or rb.exists():
         n += 1
-        if not (ra.exists() and rb.exists()) or ra.read_text() != rb.read_text():
-            diffs.append("REPORT.md: text differs")
+        if not (ra.exists() and rb.exists()):
+            diffs.append(f"REPORT.md: only in {'A' if ra.exists() else 'B'}")
+        else:
+            diffs += compare_text("REPORT.md", ra.read_text(), rb.read_text(), ("A", "B"))
     return diffs, n
 
 

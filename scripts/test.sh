@@ -2,10 +2,14 @@
 # The README's test command. On a fresh machine it installs the locked environment
 # (scripts/install.sh: requirements.lock, then the package), lints (ruff check, ruff format
 # --check), runs the test suite, then the quick-profile pipeline and the reproduction check
-# (every claim must have the verdict recorded in config/claims.yaml).
-# The quick pipeline runs in a scratch copy of the tree so that it never overwrites the
-# full-configuration results/ and figures/ of the main job; its report, claims and PDFs
-# are copied to ci-artifacts/.
+# (every claim must have the verdict recorded in config/claims.yaml), then the reproduction
+# check: the full configuration (and the atlas, when its tables are committed) is rebuilt
+# in a second scratch copy from which the published results (REPORT.md, figures/data/*.csv,
+# docs/figures/*.png) were removed, and scripts/check_reproduction.py compares each
+# committed one with its fresh rebuild within the tolerances of config/reproduction.yaml.
+# The pipelines run in scratch copies of the tree so that they never overwrite the
+# results/ and figures/ of the main job; the quick run's report, claims and PDFs are copied
+# to ci-artifacts/, the reproduction check's differences to ci-artifacts/reproduction.txt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 top=$(pwd)
@@ -14,10 +18,22 @@ ruff check .
 ruff format --check .
 python3 -m pytest -q
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+full=$(mktemp -d)
+trap 'rm -rf "$work" "$full"' EXIT
 git ls-files -co --exclude-standard -z | xargs -0 cp --parents -t "$work"
 (cd "$work" && snakemake --cores 2 --profile profiles/quick --quiet rules)
 mkdir -p ci-artifacts/figures
 cp "$work"/REPORT.md "$work"/results/claims.json ci-artifacts/
 cp "$work"/figures/*.pdf ci-artifacts/figures/
 nes-repro check-claims ci-artifacts/claims.json
+
+git ls-files -co --exclude-standard -z | xargs -0 cp --parents -t "$full"
+(
+  cd "$full"
+  rm -f REPORT.md figures/data/*.csv docs/figures/*.png
+  snakemake --cores 2 --quiet rules
+  if git -C "$top" ls-files --error-unmatch figures/data/atlas_error_maps.csv >/dev/null 2>&1; then
+    snakemake --cores 2 --quiet rules atlas
+  fi
+)
+python3 scripts/check_reproduction.py . "$full" | tee ci-artifacts/reproduction.txt

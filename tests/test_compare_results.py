@@ -44,6 +44,14 @@ def test_a_changed_value_is_reported(tmp_path, capsys):
     assert compare_results.main([str(a), str(b), "--rtol", "1e-9"]) == 0
 
 
+def test_a_changed_report_line_is_named(tmp_path):
+    a = _tree(tmp_path / "a")
+    b = _tree(tmp_path / "b")
+    (b / "REPORT.md").write_text("other\n")
+    diffs, _ = compare_results.compare_trees(a, b)
+    assert diffs == ["REPORT.md: line 1: A 'report', B 'other' (text, compared exactly)"]
+
+
 def test_changed_figure_and_missing_file_are_reported(tmp_path):
     a = _tree(tmp_path / "a")
     b = _tree(tmp_path / "b", pdf=b"%PDF-2")

@@ -109,15 +109,20 @@ def load_config(path: str | Path, pipeline_config: str | Path) -> dict:
 
 
 # ------------------------------------------------------------------------------ texts
-def compare_text(name: str, committed: str, fresh: str) -> list[str]:
-    """One line per differing line (the first few), naming the line number and both texts."""
+def compare_text(
+    name: str, committed: str, fresh: str, sides: tuple[str, str] = ("committed", "fresh")
+) -> list[str]:
+    """One line per differing line (the first few), naming the line number and both texts.
+
+    ``sides`` names the two texts in the difference lines.
+    """
     a, b = committed.splitlines(), fresh.splitlines()
     out = []
     for i in range(max(len(a), len(b))):
         la = a[i] if i < len(a) else "<no line>"
         lb = b[i] if i < len(b) else "<no line>"
         if la != lb:
-            out.append(f"{name}: line {i + 1}: committed {la!r}, fresh {lb!r} (text, compared exactly)")
+            out.append(f"{name}: line {i + 1}: {sides[0]} {la!r}, {sides[1]} {lb!r} (text, compared exactly)")
     return _capped(name, out)
 
 
