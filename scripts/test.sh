@@ -33,7 +33,7 @@ git ls-files -co --exclude-standard -z | xargs -0 cp --parents -t "$full"
   rm -f REPORT.md figures/data/*.csv docs/figures/*.png
   snakemake --cores 2 --quiet rules
   if git -C "$top" ls-files --error-unmatch figures/data/atlas_error_maps.csv >/dev/null 2>&1; then
-    snakemake --cores 2 --quiet rules atlas
+    snakemake atlas --cores 2 --quiet rules
   fi
 )
 python3 scripts/check_reproduction.py . "$full" | tee ci-artifacts/reproduction.txt
