@@ -34,19 +34,19 @@ tolerances:
       only round-off differs, amplified by the flow over the horizon; rebuilds on one
       machine are identical, the bound leaves room for another machine's libm.
   limit_search:
-    rtol_from: fig06.search.rtol
+    rtol_from: search.rtol
     reason: >
       A simulated mitigation limit is the last harmless rho of a bisection stopped when
       its bracket is narrower than search.rtol * rho; two runs whose oracles disagree
       only by round-off at the boundary end in brackets that overlap, so their limits
       (and bracket ends) differ by at most one bracket width.
   atlas_limit:
-    rtol_from: atlas.search.rtol
+    rtol_from: search.rtol
     reason: >
-      As limit_search, with the atlas's own search tolerance; the limit in Theta follows
+      As limit_search (the atlas uses the same search block); the limit in Theta follows
       rho through eq:rhodef, whose slope keeps the relative change below that of rho.
   atlas_error_points:
-    atol_from: atlas.search.rtol
+    atol_from: search.rtol
     factor: 200.0
     reason: >
       Relative error in percent, 100 (prediction / limit - 1): a limit moved by one

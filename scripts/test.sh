@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The README's test command. On a fresh machine it installs the locked environment
-# (scripts/install.sh: requirements.lock, then the package), lints (ruff check, ruff format
-# --check), runs the test suite, then the quick-profile pipeline and the reproduction check
-# (every claim must have the verdict recorded in config/claims.yaml), then the reproduction
-# check: the full configuration (and the atlas, when its tables are committed) is rebuilt
+# (scripts/install.sh: requirements.lock, then the package, into the active virtual
+# environment or ./.venv), lints (ruff check, ruff format --check), runs the test suite, then
+# the quick-profile pipeline and the claims check (every claim must have the verdict
+# recorded in config/claims.yaml), then the reproduction check: the full configuration (and the atlas, when its tables are committed) is rebuilt
 # in a second scratch copy from which the published results (REPORT.md, figures/data/*.csv,
 # docs/figures/*.png) were removed, and scripts/check_reproduction.py compares each
 # committed one with its fresh rebuild within the tolerances of config/reproduction.yaml.
@@ -14,6 +14,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 top=$(pwd)
 bash scripts/install.sh
+if [ -z "${VIRTUAL_ENV:-}" ]; then
+  # shellcheck disable=SC1091
+  . .venv/bin/activate
+fi
 ruff check .
 ruff format --check .
 python3 -m pytest -q
@@ -21,7 +25,7 @@ work=$(mktemp -d)
 full=$(mktemp -d)
 trap 'rm -rf "$work" "$full"' EXIT
 git ls-files -co --exclude-standard -z | xargs -0 cp --parents -t "$work"
-(cd "$work" && snakemake --cores 2 --profile profiles/quick --quiet rules)
+(cd "$work" && snakemake --cores 2 --profile profiles/quick)
 mkdir -p ci-artifacts/figures
 cp "$work"/REPORT.md "$work"/results/claims.json ci-artifacts/
 cp "$work"/figures/*.pdf ci-artifacts/figures/
@@ -31,9 +35,9 @@ git ls-files -co --exclude-standard -z | xargs -0 cp --parents -t "$full"
 (
   cd "$full"
   rm -f REPORT.md figures/data/*.csv docs/figures/*.png
-  snakemake --cores 2 --quiet rules
+  snakemake --cores 2
   if git -C "$top" ls-files --error-unmatch figures/data/atlas_error_maps.csv >/dev/null 2>&1; then
-    snakemake atlas --cores 2 --quiet rules
+    snakemake atlas --cores 2
   fi
 )
 python3 scripts/check_reproduction.py . "$full" | tee ci-artifacts/reproduction.txt

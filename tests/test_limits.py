@@ -151,7 +151,7 @@ def test_slow_flow_step_is_checked_against_the_stability_limit():
 
 @pytest.mark.parametrize("mu", [0.05, 0.3, 0.55])
 def test_slow_flow_limit_converged_at_the_pipeline_step(mu):
-    """dt = 0.5 (config fig06 dt_slow) against dt/2: the limit moves by less than rtol."""
+    """dt = 0.5 (DEFAULT_DT["slow"], the pipeline's slow-flow step) against dt/2: limit moves < rtol."""
     primary = wing_primary()
     th = hopf_point(primary)
     omega = critical_eigenpair(primary, th)[0].imag

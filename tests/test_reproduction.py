@@ -13,6 +13,7 @@ import xarray as xr
 from nes_repro.figures import _style, fig06_mitigation_limits, tables
 from nes_repro.model.wing import wing_nes, wing_primary
 from nes_repro.pipeline import analytics, reproduction
+from nes_repro.simulate.limit_search import LimitSettings
 from nes_repro.theory.reduction import reduce_system
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -150,7 +151,9 @@ def test_every_committed_table_has_a_key_and_a_tolerance_per_numeric_column():
 
 def test_every_tolerance_states_its_reason_and_config_keys_resolve(tmp_path):
     assert all(t.reason and (t.rtol > 0 or t.atol > 0) for t in CONFIG["tolerances"].values())
-    assert CONFIG["tolerances"]["limit_search"].rtol == 0.001  # fig06.search.rtol, not a copy
+    assert (
+        CONFIG["tolerances"]["limit_search"].rtol == LimitSettings().rtol
+    )  # the library default, not a copy
     bad = tmp_path / "r.yaml"
     bad.write_text(
         "texts: []\npreviews: {pattern: x}\ntolerances: {t: {rtol_from: fig06.nope, reason: r}}\ntables: {}\n"

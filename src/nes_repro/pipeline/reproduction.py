@@ -66,6 +66,17 @@ class Tolerance:
 
 
 def _dotted(cfg: dict, key: str) -> float:
+    if key.startswith("search."):
+        # a limit-search setting: the config holds only overrides of the library's defaults
+        from nes_repro.pipeline.config import search_settings
+
+        field = key.split(".", 1)[1]
+        try:
+            return max(
+                float(getattr(search_settings(cfg.get("search", {}), s), field)) for s in ("slow", "full")
+            )
+        except AttributeError:
+            raise ValueError(f"reproduction config: {key!r} is not a limit-search setting") from None
     node = cfg
     for part in key.split("."):
         if not isinstance(node, dict) or part not in node:
