@@ -1,5 +1,6 @@
 """The pipeline's structure: schema, rules, DAG, profiles, CI wrapper."""
 
+import os
 import re
 import shutil
 import subprocess
@@ -78,8 +79,10 @@ needs_snakemake = pytest.mark.skipif(SNAKEMAKE is None, reason="snakemake not in
 
 
 def _dry(*args):
+    # NES_REPRO_VERBOSE: the console filter of common.smk otherwise hides the job blocks
+    env = {**os.environ, "NES_REPRO_VERBOSE": "1"}
     return subprocess.run(
-        [SNAKEMAKE, "-n", "--forceall", *args], cwd=ROOT, capture_output=True, text=True, timeout=120
+        [SNAKEMAKE, "-n", "--forceall", *args], cwd=ROOT, capture_output=True, text=True, timeout=120, env=env
     )
 
 
@@ -98,6 +101,51 @@ def test_unknown_config_key_fails_before_any_job():
     )
     assert res.returncode != 0
     assert "bogus_key" in res.stdout + res.stderr
+
+
+def _refused(*args):
+    """A dry run's console, stdout and stderr in the order they were written."""
+    return subprocess.run(
+        [SNAKEMAKE, "-n", *args],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        timeout=120,
+    )
+
+
+def _first_error_line(res):
+    lines = [ln for ln in res.stdout.splitlines() if ln.strip()]
+    noise = ("Using ", "Config file ", "Building DAG", "Assuming unrestricted")
+    return next(ln for ln in lines if not ln.startswith(noise))
+
+
+@needs_snakemake
+def test_config_typo_cause_on_the_first_line(tmp_path):
+    (tmp_path / "typo.yaml").write_text("fig06: {n_mu_simm: 3}\n")
+    res = _refused("--configfile", "config/config.yaml", str(tmp_path / "typo.yaml"))
+    assert res.returncode != 0
+    assert _first_error_line(res) == (
+        "nes-repro: config fig06: Additional properties are not allowed ('n_mu_simm' was unexpected)"
+    )
+    assert len(res.stdout.splitlines()) < 12
+
+
+@needs_snakemake
+@pytest.mark.parametrize(
+    ("edit", "target", "named"),
+    [
+        ("fig06: {n_mu_sim: 100000000}", "all", "config fig06.n_mu_sim"),
+        ("atlas: {n_mu: 1000000}", "atlas", "config atlas.n_eps, atlas.eps_min, atlas.n_mu"),
+    ],
+)
+def test_over_budget_refused_before_any_job(tmp_path, edit, target, named):
+    (tmp_path / "big.yaml").write_text(edit + "\n")
+    res = _refused(target, "--configfile", "config/config.yaml", str(tmp_path / "big.yaml"))
+    assert res.returncode != 0
+    first = _first_error_line(res)
+    assert first.startswith(f"nes-repro: {named}") and "over budget.max_minutes = 30" in first, first
 
 
 @needs_snakemake
