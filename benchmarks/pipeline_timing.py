@@ -76,7 +76,7 @@ def main(argv: list[str] | None = None) -> int:
         if not args.keep:
             shutil.rmtree(scratch, ignore_errors=True)
     print(f"{os.cpu_count()} cores; load average over the last 15 min: {os.getloadavg()[2]:.1f}\n")
-    head = "| command (fresh clone) | wall time | CPU time of the jobs | lines printed | tracked files changed |"
+    head = "| command (fresh clone) | wall time | CPU time of jobs | lines printed | tracked files changed |"
     print(head)
     print("|---|---|---|---|---|")
     for r in rows:
