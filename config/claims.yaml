@@ -2,9 +2,10 @@
 #
 # The paper is numbered: 1 Introduction, 2 Equations of the model, 3 zeroth-order approximation,
 # 4 scaling law, 5 application to the wing, 6 conclusion. Each claim gives its section, the
-# equation/figure labels it speaks of and the line of the sentence in
-# /work/shared/paper/bergeot-2021-nes-scaling-law.tex (tests/test_claims_registry.py checks that
-# the line lies in that section and that the labels occur in the LaTeX).
+# equation/figure labels it speaks of and the line of the sentence in the paper's LaTeX source
+# (found by nes_repro.claims.paper: $NES_REPRO_PAPER, else ../shared/paper/ next to the
+# repository; tests/test_claims_registry.py checks that the line lies in that section and that
+# the labels occur in the LaTeX).
 #
 # Fields: statement (the paper's words), measure (function of src/nes_repro/claims/ and what it
 # reads), evidence (keys of nes_repro.claims.registry.INPUT_FILES), criterion (the test made at
@@ -15,7 +16,7 @@
 # profile (4 simulated mu, coarser analytic grids) decides differently, expected_verdict_quick
 # with the reason in `note`.
 #
-# Expected verdicts of claims that existed before the pointwise judgement (issue 11) changed only
+# Expected verdicts of claims that existed before the pointwise judgement changed only
 # where the pointwise criterion changes them; the note says so. Claims added by the
 # sentence-by-sentence pass record the verdict their first full-config measurement gave, with
 # the criterion fixed before that measurement.
@@ -423,7 +424,7 @@ claims:
     criterion: "|s_traj - s*| <= 0.05 s^LF at every r"
     band: "none: 20000 output samples, interpolation error << 1e-4 s^LF"
     why: "'good' = within 5 % of the fold abscissa, well below the O(eps^(1/3)) = 17 % departure of the trajectory from M_0 that the law is meant to capture"
-    note: "Judged at each r since issue 11 (before: the maximum over r against the same threshold); verdict unchanged."
+    note: "Judged at each r since the pointwise judgement (before: the maximum over r against the same threshold); verdict unchanged."
     verdict_rule: *rule
     expected_verdict: reproduced
 
@@ -436,7 +437,7 @@ claims:
     evidence: [fig05, law05]
     criterion: "|r_land - r^inf| - |r_land - r^LF| < 0 at every jump"
     band: "none recorded (landing interpolated between output samples)"
-    why: "the statement is a comparison; every jump of Fig. 5 is a point (before issue 11: the first only)"
+    why: "the statement is a comparison; every jump of Fig. 5 is a point (before the pointwise judgement: the first only)"
     verdict_rule: *rule
     expected_verdict: reproduced
 
@@ -488,7 +489,7 @@ claims:
     criterion: "relative error > 3 % at every (system, mu)"
     band: "each simulated limit lies in [rho_lo, rho_hi] of its sweep (search bracket widened to the non-monotone band); the relative error's band is its range over that interval; rho^*_0 is a closed form"
     why: "3 % is the accuracy called 'very good' in the next sentence (three times the 1e-3 search tolerance plus the slow-flow/full-order gap)"
-    note: "Verdict changed by the pointwise criterion (issue 11): the mean error over mu (7.2 % against the full order) passed; point by point the zeroth order is within 3 % where it switches to rho^S (mu > mu*: 0.50-0.58 on the slow flow, 0.54-0.58 on the full order) and at mu = 0.05 on the slow flow."
+    note: "Verdict changed by the pointwise criterion: the mean error over mu (7.2 % against the full order) passed; point by point the zeroth order is within 3 % where it switches to rho^S (mu > mu*: 0.50-0.58 on the slow flow, 0.54-0.58 on the full order) and at mu = 0.05 on the slow flow."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -516,7 +517,7 @@ claims:
     criterion: "d_full - d_slow < 0 at every mu"
     band: "d over the limit's band: from the distance to the interval (0 inside it) to the distance to its far end; the difference's band combines both"
     why: "the statement is a comparison"
-    note: "Replaces fig6_closer_to_full_mid_eps, which was decided on the mean distance over mu at both eps together (0.034 vs 0.065 at eps = 0.005: reproduced). Judged per eps and per mu (issue 11) the prediction is closer to the slow flow at the smallest mu (0.05-0.125): partly."
+    note: "Replaces fig6_closer_to_full_mid_eps, which was decided on the mean distance over mu at both eps together (0.034 vs 0.065 at eps = 0.005: reproduced). Judged per eps and per mu the prediction is closer to the slow flow at the smallest mu (0.05-0.125): partly."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -530,7 +531,7 @@ claims:
     criterion: "d_full - d_slow < 0 at every mu"
     band: "as fig6_closer_to_full_eps0005"
     why: "the statement is a comparison"
-    note: "Replaces fig6_closer_to_full_mid_eps (mean distance, reproduced). Per mu (issue 11) it fails at the smallest mu and next to 1/sqrt(3): partly."
+    note: "Replaces fig6_closer_to_full_mid_eps (mean distance, reproduced). Per mu it fails at the smallest mu and next to 1/sqrt(3): partly."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -544,7 +545,7 @@ claims:
     criterion: "full - slow < 0 at every (eps, mu)"
     band: "full in its band, slow in its band: [full_lo - slow_hi, full_hi - slow_lo]"
     why: "'smaller' is a comparison at each point; 'slightly' is the next claim"
-    note: "Before issue 11 one claim with 'full < slow at >= 70 % of the points and median gap in (0, 15 %]'; now the direction and the size are judged separately at every point. This half holds everywhere."
+    note: "Before the pointwise judgement one claim with 'full < slow at >= 70 % of the points and median gap in (0, 15 %]'; now the direction and the size are judged separately at every point. This half holds everywhere."
     verdict_rule: *rule
     expected_verdict: reproduced
 
@@ -557,8 +558,8 @@ claims:
     evidence: [sweeps]
     criterion: "(slow - full)/slow < 0.15 at every (eps, mu)"
     band: "range of (s - f)/s over f and s in their bands"
-    why: "'slightly' = a gap small against the limit itself (the registry's 15 % since before issue 11)"
-    note: "Split from fig6_full_below_slow by issue 11 (its median gap passed). Point by point the gap exceeds 15 % at every mu of eps = 0.1 (up to 43 %) and next to 1/sqrt(3) at eps = 0.02: partly."
+    why: "'slightly' = a gap small against the limit itself (the registry's 15 % since before the pointwise judgement)"
+    note: "Split from fig6_full_below_slow by the pointwise judgement (its median gap passed). Point by point the gap exceeds 15 % at every mu of eps = 0.1 (up to 43 %) and next to 1/sqrt(3) at eps = 0.02: partly."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -572,7 +573,7 @@ claims:
     criterion: "pred - slow < 0 at every (eps, mu)"
     band: "[pred - slow_hi, pred - slow_lo]"
     why: "the statement is a comparison"
-    note: "New claim (issue 11). The prediction is above the slow-flow limit at eps = 0.005, mu = 0.05 only."
+    note: "Added by the sentence-by-sentence pass. The prediction is above the slow-flow limit at eps = 0.005, mu = 0.05 only."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -586,7 +587,7 @@ claims:
     criterion: "error(eps_2) - error(eps_1) > 0 at every (step, mu)"
     band: "both errors over their limits' bands"
     why: "'depreciates' = the prediction's error against the model it is derived from grows"
-    note: "New claim (issue 11). The error to the slow flow shrinks from eps = 0.001 to 0.005 at mu = 0.088 only. That mu is not on the quick grid (4 mu: 0.05, 0.23, 0.40, 0.58), which therefore sees no exception: the partly verdict needs the full grid."
+    note: "Added by the sentence-by-sentence pass. The error to the slow flow shrinks from eps = 0.001 to 0.005 at mu = 0.088 only. That mu is not on the quick grid (4 mu: 0.05, 0.23, 0.40, 0.58), which therefore sees no exception: the partly verdict needs the full grid."
     verdict_rule: *rule
     expected_verdict: partly
     expected_verdict_quick: reproduced
@@ -601,7 +602,7 @@ claims:
     criterion: "t(eps_2) - t(eps_1) > 0 at every (step, mu)"
     band: "t over the corners of the slow and full bands"
     why: "'getting closer' = moving from the slow-flow limits toward the full-order ones"
-    note: "New claim (issue 11). From eps = 0.005 to 0.02 the position t of the prediction between the slow-flow (t = 0) and the full-order (t = 1) limit falls for mu >= 0.35 (0.73 -> 0.69 at mu = 0.35, 0.61 -> 0.46 at mu = 0.54)."
+    note: "Added by the sentence-by-sentence pass. From eps = 0.005 to 0.02 the position t of the prediction between the slow-flow (t = 0) and the full-order (t = 1) limit falls for mu >= 0.35 (0.73 -> 0.69 at mu = 0.35, 0.61 -> 0.46 at mu = 0.54)."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -615,7 +616,7 @@ claims:
     criterion: "error(0.1) - error(0.02) > 0 at every (system, mu)"
     band: "both errors over their limits' bands (the eps = 0.1 limits carry wide non-monotone bands)"
     why: "as fig6_depreciates_with_eps, against both simulated systems of the figure"
-    note: "New claim (issue 11). Against the slow flow the error shrinks from eps = 0.02 to 0.1 at mu = 0.13, 0.16, 0.54 and 0.58 (to 0.4 % at mu = 0.58); against the full order it grows at every mu."
+    note: "Added by the sentence-by-sentence pass. Against the slow flow the error shrinks from eps = 0.02 to 0.1 at mu = 0.13, 0.16, 0.54 and 0.58 (to 0.4 % at mu = 0.58); against the full order it grows at every mu."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -629,7 +630,7 @@ claims:
     criterion: "sign(d pred) x d sim > 0 on every mu interval (the prediction rises and falls with the simulations)"
     band: "d sim over the two limits' bands: [lo_2 - hi_1, hi_2 - lo_1]"
     why: "'qualitatively' = the same trend in mu, whatever the size of the error"
-    note: "New claim (issue 11). The prediction keeps rising with mu where both simulated limits fall (mu > 0.39 on the slow flow, mu > 0.31 on the full order): the trend holds at small mu only."
+    note: "Added by the sentence-by-sentence pass. The prediction keeps rising with mu where both simulated limits fall (mu > 0.39 on the slow flow, mu > 0.31 on the full order): the trend holds at small mu only."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -643,7 +644,7 @@ claims:
     criterion: "d rho^U_eps > 0 on every grid interval (increasing up to the last point, (1 - 1e-3)/sqrt 3)"
     band: "none: root tolerance 1e-12 against increments >= 1e-3"
     why: "no local maximum and argmax at the end <=> increasing on the whole grid; the grid stops 1e-3 short of 1/sqrt(3), where the folds merge"
-    note: "Judged on every grid interval since issue 11 (before: the last 10 % and the argmax); verdict unchanged."
+    note: "Judged on every grid interval since the pointwise judgement (before: the last 10 % and the argmax); verdict unchanged."
     verdict_rule: *rule
     expected_verdict: reproduced
 
@@ -670,7 +671,7 @@ claims:
     criterion: "< 3 % at every mu for eps = 0.001 and > 50 % at every mu for eps = 0.1"
     band: "none: both analytic (root tolerance 1e-12, centred difference 1e-6)"
     why: "'enormously' = an error an order of magnitude beyond the 3 % accuracy scale. The expansion has two singular points: mu* (series divergent, Section 4.3) and mu -> 1/sqrt(3), where K^inf ~ (a1 a2)^(-1/3) diverges as the folds merge (docs/errata.md E13); the comparison is made on mu <= 0.45, clear of both."
-    note: "Verdict changed by the pointwise criterion (issue 11): the maximum over mu passed (>= 50 % somewhere); at eps = 0.1 the deviation is below 50 % for mu < 0.1 (11 % at mu = 0.05): partly."
+    note: "Verdict changed by the pointwise criterion: the maximum over mu passed (>= 50 % somewhere); at eps = 0.1 the deviation is below 50 % for mu < 0.1 (11 % at mu = 0.05): partly."
     verdict_rule: *rule
     expected_verdict: partly
 
@@ -684,7 +685,7 @@ claims:
     criterion: "|asym - numeric| < 0.05 at every eps, and both increase between consecutive eps"
     band: "none: maximiser to 1e-9, asymptotic formula by differences of step 1e-4 (error ~1e-8)"
     why: "'qualitatively' = same trend, within 13 % of mu^opt_0 ~ 0.38"
-    note: "Judged at every eps since issue 11 (before: the maximum and the end values); verdict unchanged."
+    note: "Judged at every eps since the pointwise judgement (before: the maximum and the end values); verdict unchanged."
     verdict_rule: *rule
     expected_verdict: reproduced
 

@@ -4,10 +4,11 @@ from pathlib import Path
 import pytest
 
 from nes_repro.claims import report
+from nes_repro.claims.paper import find_paper
 from nes_repro.model.errors import ParameterError
 
 ROOT = Path(__file__).resolve().parents[1]
-TEX = Path("/work/shared/paper/bergeot-2021-nes-scaling-law.tex")
+TEX, TEX_MISSING = find_paper(ROOT)
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +30,7 @@ def test_registry_is_complete_and_valid(reg):
 
 def test_changed_verdicts_say_why(reg):
     # every expectation other than 'reproduced' carries its evidence in a note, and the
-    # verdicts changed by the pointwise criterion of issue 11 say so
+    # verdicts changed by the pointwise criterion say so
     for c in reg["claims"]:
         if c["expected_verdict"] != "reproduced":
             assert c.get("note"), c["id"]
@@ -39,7 +40,7 @@ def test_changed_verdicts_say_why(reg):
         "fig6_closer_to_full_eps0005",
     ):
         note = next(c["note"] for c in reg["claims"] if c["id"] == cid)
-        assert "issue 11" in note
+        assert "pointwise criterion" in note or "per mu" in note.lower(), cid
 
 
 def _sections(lines: list[str]) -> list[tuple[int, str]]:
@@ -59,7 +60,7 @@ def _section_of(line_no: int, sections: list[tuple[int, str]]) -> str:
     return [num for start, num in sections if start <= line_no][-1]
 
 
-@pytest.mark.skipif(not TEX.is_file(), reason="paper LaTeX not available")
+@pytest.mark.skipif(TEX is None, reason=TEX_MISSING)
 def test_sources_point_at_the_sentence(reg):
     lines = TEX.read_text().splitlines()
     sections = _sections(lines)
