@@ -60,8 +60,8 @@ def test_closer_to_full_is_judged_at_every_mu_with_the_bands(model_files, tmp_pa
     assert [p.status for p in pts] == ["holds", "holds", "fails", "undecided"]
     assert report.verdict_of(pts) == "partly"
     assert "fails at mu = 0.3" in report.summary_line(pts)
-    # the same sweeps have no eps = 0.02 pair: a measuring error, not a silent pass
-    with pytest.raises(KeyError):
+    # the same sweeps have no eps = 0.02 pair: not evaluated, not a silent pass
+    with pytest.raises(registry.NotEvaluated, match="eps = 0.02"):
         measures_fig6.fig6_closer_to_full_eps002(d)
 
 
@@ -133,16 +133,22 @@ def test_report_json_and_the_ci_guard(tmp_path, capsys):
     assert c["verdict"] == "reproduced" and len(c["points"]) == 2 and c["points"][0]["status"] == "holds"
     assert c["closest"]["margin"] > 0 and doc["unchecked"][0]["reason"] == "why not"
     md = (tmp_path / "R.md").read_text()
-    assert "1 of 1 verdicts match" in md and "| point | value | band |" in md and "why not" in md
+    # the tally heads the report, the regression statement follows
+    first = md.splitlines()[2]
+    assert first.startswith("**1 claims evaluated: 1 reproduced, 0 partly, 0 not reproduced, 0 undecided")
+    assert md.index("1 claims evaluated") < md.index("Regression check: 1 of the 1 evaluated")
+    assert "| point | value | band |" in md and "why not" in md
     assert main(["check-claims", str(tmp_path / "c.json")]) == 0
     # a verdict that differs from the recorded one makes the guard fail
     res = report.evaluate_claims(_registry(tmp_path, expected="partly"), registry.ClaimInputs({}))
-    report.write_report(res, tmp_path / "c.json", tmp_path / "R.md")
-    assert main(["check-claims", str(tmp_path / "c.json")]) == 1
+    report.write_report(res, tmp_path / "d.json", tmp_path / "R.md")
+    assert main(["check-claims", str(tmp_path / "d.json")]) == 1
     assert "claim mismatch: airy_zeros" in capsys.readouterr().err
+    # against a reference file: the verdicts, not the expectations, are compared
+    assert main(["check-claims", str(tmp_path / "d.json"), "--reference", str(tmp_path / "c.json")]) == 0
 
 
-def test_quick_profile_expectation_and_measuring_errors(tmp_path):
+def test_quick_profile_expectation(tmp_path):
     reg = _registry(tmp_path, expected="partly", quick="reproduced")
     assert (
         report.evaluate_claims(reg, registry.ClaimInputs({}), "quick")["claims"][0]["expected_verdict"]
@@ -154,13 +160,46 @@ def test_quick_profile_expectation_and_measuring_errors(tmp_path):
     )
     with pytest.raises(ParameterError, match="profile"):
         report.evaluate_claims(reg, registry.ClaimInputs({}), "medium")
-    # a claim whose inputs are missing is not_reproduced, with the error recorded
-    full = report.load_registry(
-        registry.__file__.replace("src/nes_repro/claims/registry.py", "config/claims.yaml")
+
+
+def _full_registry():
+    return report.load_registry(ROOT / "config/claims.yaml")
+
+
+def test_absent_data_is_not_evaluated_and_skipped_by_the_guard(tmp_path, model_files, capsys):
+    full = _full_registry()
+    keep = ("hopf_point", "fig6_no_interior_max_eps01", "fig4_regimes")
+    one = {**full, "claims": [c for c in full["claims"] if c["id"] in keep]}
+    lim = xr.Dataset(
+        {"rho_eps_U": (("eps", "mu"), np.ones((1, 3)))},
+        coords={"eps": [0.005], "mu": [0.1, 0.2, 0.3]},
+        attrs={"alpha": 1.0},
     )
-    one = {**full, "claims": [c for c in full["claims"] if c["id"] == "hopf_point"]}
-    r = report.evaluate_claims(one, registry.ClaimInputs({}))["claims"][0]
-    assert r["verdict"] == "not_reproduced" and "KeyError" in r["summary"]
+    write_dataset(lim, tmp_path / "l.nc")
+    d = registry.ClaimInputs({"model": model_files["model"], "limits": str(tmp_path / "l.nc")})
+    res = report.evaluate_claims(one, d)
+    by = {r["id"]: r for r in res["claims"]}
+    assert by["hopf_point"]["verdict"] == "reproduced"
+    eps01 = by["fig6_no_interior_max_eps01"]
+    assert eps01["verdict"] == report.NOT_EVALUATED and "eps = 0.1" in eps01["reason"]
+    assert "not given" in by["fig4_regimes"]["reason"] and "Error" not in by["fig4_regimes"]["reason"]
+    report.write_report(res, tmp_path / "c.json", tmp_path / "R.md")
+    md = (tmp_path / "R.md").read_text()
+    assert "1 claims evaluated: 1 reproduced" in md and "2 not evaluated here" in md
+    assert "**not evaluated here**: eps = 0.1 is not in" in md
+    assert main(["check-claims", str(tmp_path / "c.json")]) == 0
+    assert "1 passed, 0 failed, 2 not evaluated" in capsys.readouterr().out
+
+
+def test_a_measure_that_raises_fails_the_step(monkeypatch, tmp_path):
+    reg = _registry(tmp_path)
+
+    def broken(d):
+        raise TypeError("bad data")
+
+    monkeypatch.setitem(report.MEASURES, "airy_zeros", broken)
+    with pytest.raises(registry.MeasureError, match="claim airy_zeros: TypeError: bad data"):
+        report.evaluate_claims(reg, registry.ClaimInputs({}))
 
 
 def test_check_claims_rejects_a_foreign_file(tmp_path):

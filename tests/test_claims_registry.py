@@ -95,7 +95,8 @@ def test_registry_rejects_bad_entries(tmp_path):
         "measuring function": _GOOD.replace("hopf_point", "nope"),
         "lacks": "  - id: hopf_point\n",
         "verdict_rule differs": _GOOD.replace("*rule", "another rule"),
-        "not one of": _GOOD.replace("'5.1'", "'6.1'"),
+        "not one of": _GOOD.replace("'5.1'", "'7.1'"),
+        "part_of": _GOOD.replace("    why: x", "    part_of: hopf_point\n    why: x"),
         "unknown evidence": _GOOD.replace("[model]", "[nothing]"),
         "not in": _GOOD.replace("expected_verdict: reproduced", "expected_verdict: maybe"),
     }

@@ -7,6 +7,8 @@ rule claims:
     input:
         CLAIMS_SRC,
         registry="config/claims.yaml",
+        shipped_full="config/config.yaml",
+        shipped_quick="config/quick.yaml",
         model="results/model/wing_reduction.nc",
         limits="results/analytics/mitigation_limits.nc",
         optimal_damping="results/analytics/optimal_damping.nc",
@@ -23,6 +25,8 @@ rule claims:
         report=report("REPORT.md", category="Claims"),
     params:
         cfg=cfg_of(*config.keys()),
+        # the config files merged, in Snakemake's order: the Snakefile's, then --configfile's
+        configfiles=list(dict.fromkeys(["config/config.yaml"] + [str(f) for f in workflow.overwrite_configfiles])),
     log:
         "logs/claims.log",
     benchmark:

@@ -2,14 +2,26 @@
 
 from nes_repro.claims.registry import INPUT_FILES, ClaimInputs
 from nes_repro.claims.report import evaluate_claims, load_registry, write_report
+from nes_repro.claims.run_config import describe_config, shipped_configs
 from nes_repro.pipeline.config import logged
 
 with logged(snakemake.log[0]) as log:  # noqa: F821
     inp = snakemake.input  # noqa: F821
     paths = {k: getattr(inp, k) for k in INPUT_FILES if k != "sweeps"} | {"sweeps": list(inp.sweeps)}
-    # the quick profile (CI) simulates 4 mu; the registry records its expected verdicts apart
-    profile = "quick" if snakemake.config["fig06"]["n_mu_sim"] < 10 else "full"  # noqa: F821
-    results = evaluate_claims(load_registry(inp.registry), ClaimInputs(paths), profile)
+    # the configuration that ran, against the shipped ones: it picks the expected verdicts
+    # (the quick profile, 4 simulated mu, has its own where they differ) and heads the report
+    cfg = describe_config(
+        snakemake.config,  # noqa: F821
+        shipped_configs(inp.shipped_full, inp.shipped_quick),
+        snakemake.params.configfiles,  # noqa: F821
+    )
+    results = evaluate_claims(load_registry(inp.registry), ClaimInputs(paths), config=cfg)
     for r in results["claims"]:
-        log.info("%s: %s (expected %s) %s", r["id"], r["verdict"], r["expected_verdict"], r["summary"])
+        log.info(
+            "%s: %s (expected %s) %s",
+            r["id"],
+            r["verdict"],
+            r["expected_verdict"],
+            r.get("summary", r.get("reason")),
+        )
     write_report(results, snakemake.output.json, snakemake.output.report)  # noqa: F821

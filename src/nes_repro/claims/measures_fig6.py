@@ -13,7 +13,7 @@ import itertools
 import numpy as np
 
 from nes_repro.claims.pointwise import Point, distance_band, judge
-from nes_repro.claims.registry import ClaimInputs
+from nes_repro.claims.registry import ClaimInputs, NotEvaluated
 
 __all__ = ["MEASURES_FIG6"]
 
@@ -232,7 +232,7 @@ def _analytic(d: ClaimInputs, eps: float):
     lim = d["limits"]
     k = int(np.argmin(np.abs(lim.eps.values - eps)))
     if not np.isclose(lim.eps.values[k], eps):
-        raise KeyError(f"eps = {eps:g} not in the analytic grid")
+        raise NotEvaluated(f"eps = {eps:g} is not in this configuration's analytic grid (fig06.eps)")
     return lim.mu.values, lim.rho_eps_U.values[k], lim.rho_eps_U_asym.values[k]
 
 

@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from nes_repro.claims.pointwise import categorical, judge
-from nes_repro.claims.registry import ClaimInputs
+from nes_repro.claims.registry import ClaimInputs, NotEvaluated
 from nes_repro.theory.centre_manifold import airy_zeros
 from nes_repro.theory.scaling_law import airy_law_qa
 from nes_repro.theory.zeroth_order import MU_MAX, fold_points
@@ -110,17 +110,22 @@ def fig4_regimes(d: ClaimInputs):
     pts = []
     for th, reg in zip(ds.theta.values, ds.regime.values):
         exp = want.get(round(float(th), 4))
+        if exp is None:  # a Theta the paper says nothing about
+            continue
         pts.append(
             categorical(
                 {"theta": _r(th)},
-                exp is not None and str(reg) == exp,
+                str(reg) == exp,
                 f"regime = {exp}",
                 {"detected": str(reg)},
             )
         )
     missing = sorted(set(want) - {round(float(t), 4) for t in ds.theta.values})
-    for th in missing:
-        pts.append(categorical({"theta": th}, False, f"regime = {want[th]}", {"detected": "not simulated"}))
+    if missing:
+        raise NotEvaluated(
+            f"Theta = {', '.join(f'{t:g}' for t in missing)} not simulated in this configuration "
+            "(fig04.thetas)"
+        )
     return pts, {}
 
 

@@ -28,7 +28,21 @@ from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order
 __all__ = [
     "ClaimInputs",
     "INPUT_FILES",
+    "MeasureError",
+    "NotEvaluated",
 ]
+
+
+class NotEvaluated(Exception):
+    """The configuration that ran holds no data for this claim (an eps, a sweep, an input).
+
+    The claim is reported "not evaluated here" with this reason, never given a verdict.
+    """
+
+
+class MeasureError(RuntimeError):
+    """A measuring function raised: the claims step fails, naming the claims and the errors."""
+
 
 # key -> evidence file (relative to the project root), as the claims rule passes them
 INPUT_FILES = {
@@ -64,6 +78,8 @@ class ClaimInputs:
 
     def __getitem__(self, key: str) -> Any:
         if key not in self._cache:
+            if key not in self.paths:
+                raise NotEvaluated(f"the intermediate {key!r} was not given to the claims step")
             p = self.paths[key]
             self._cache[key] = (
                 [read_dataset(x) for x in p] if isinstance(p, (list, tuple)) else read_dataset(p)
@@ -82,11 +98,11 @@ class ClaimInputs:
         The band is the search bracket (last harmless, first harmful rho) widened to the
         non-monotone interleaving band where harmless and harmful rho alternate
         (``rho_lo``, ``rho_hi`` of :func:`nes_repro.pipeline.sweeps.limit_sweep_dataset`).
-        Raises KeyError when the sweep is missing.
+        Raises :class:`NotEvaluated` when the configuration has no such sweep.
         """
         ds = self.sweep(system, eps)
         if ds is None:
-            raise KeyError(f"no {system} sweep at eps = {eps:g}")
+            raise NotEvaluated(f"no {system} sweep at eps = {eps:g} in this configuration (fig06.eps)")
         lim = ds.rho_limit.values.astype(float)
         lo = ds.rho_lo.values if "rho_lo" in ds else lim
         hi = ds.rho_hi.values if "rho_hi" in ds else ds.rho_harmful.values if "rho_harmful" in ds else lim

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import math
 import re
 from pathlib import Path
 from typing import Any
@@ -13,12 +12,14 @@ from nes_repro.claims.measures import MEASURES_THEORY
 from nes_repro.claims.measures_fig6 import MEASURES_FIG6
 from nes_repro.claims.measures_figs import MEASURES_FIGS
 from nes_repro.claims.pointwise import summary_line, verdict_of, worst
-from nes_repro.claims.registry import INPUT_FILES, ClaimInputs, read_claim_records
+from nes_repro.claims.registry import INPUT_FILES, ClaimInputs, MeasureError, NotEvaluated, read_claim_records
+from nes_repro.claims.report_md import report_markdown
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.io import to_jsonable
 
 __all__ = [
     "MEASURES",
+    "NOT_EVALUATED",
     "load_registry",
     "evaluate_claims",
     "write_report",
@@ -27,6 +28,7 @@ __all__ = [
 
 MEASURES = MEASURES_THEORY | MEASURES_FIG6 | MEASURES_FIGS
 PROFILES = ("full", "quick")
+NOT_EVALUATED = "not_evaluated"
 _REQUIRED = (
     "id",
     "section",
@@ -42,7 +44,7 @@ _REQUIRED = (
     "expected_verdict",
 )
 _UNCHECKED = ("section", "tex_line", "statement", "reason")
-_SECTION = re.compile(r"^[345](\.[1-5])?$")
+_SECTION = re.compile(r"^[3456](\.[1-5])?$")
 FIGURE_OF = {
     "fig2": "figures/fig02_normal_form.pdf",
     "fig4": "figures/fig04_full_system_regimes.pdf",
@@ -51,7 +53,6 @@ FIGURE_OF = {
     "fig7": "figures/fig07_theta_vs_rho.pdf",
     "fig8": "figures/fig08_optimal_damping.pdf",
 }
-TABLE_MAX = 40  # longer point lists get the compact line and the closest points only
 
 
 def load_registry(path: str | Path) -> dict[str, Any]:
@@ -60,14 +61,17 @@ def load_registry(path: str | Path) -> dict[str, Any]:
     rule = doc.get("verdict_rule")
     if not isinstance(rule, str):
         raise ParameterError(f"{path}: the top-level 'verdict_rule' text is missing")
+    ids = {c["id"] for c in doc["claims"]}
     for c in doc["claims"]:
         if c["verdict_rule"] != rule:
             raise ParameterError(f"claim {c['id']}: verdict_rule differs from the registry's rule")
         if not _SECTION.match(str(c["section"])):
-            raise ParameterError(f"claim {c['id']}: section {c['section']!r} is not one of 3.x, 4.x, 5.x")
+            raise ParameterError(f"claim {c['id']}: section {c['section']!r} is not one of 3.x, 4.x, 5.x, 6")
         bad = [e for e in c["evidence"] if e not in INPUT_FILES]
         if bad:
             raise ParameterError(f"claim {c['id']}: unknown evidence {bad}")
+        if "part_of" in c and (c["part_of"] not in ids or c["part_of"] == c["id"]):
+            raise ParameterError(f"claim {c['id']}: part_of {c['part_of']!r} is not another claim")
     for u in doc.get("unchecked", []):
         missing = [k for k in _UNCHECKED if k not in u]
         if missing:
@@ -81,187 +85,128 @@ def _source(c: dict) -> str:
     return f"Section {c['section']}, {c['labels']}, tex line {c['tex_line']}"
 
 
-def evaluate_claims(registry: dict[str, Any], inputs: ClaimInputs, profile: str = "full") -> dict[str, Any]:
+def _judged(c: dict, inputs: ClaimInputs) -> tuple[list, dict, str]:
+    """``(points, extra, verdict)``; :class:`NotEvaluated` passes through, any other error
+    becomes a :class:`MeasureError` naming the claim."""
+    try:
+        points, extra = MEASURES[c["id"]](inputs)
+    except NotEvaluated:
+        raise
+    except Exception as err:  # noqa: BLE001 - any failure of a measure fails the step, named
+        raise MeasureError(f"claim {c['id']}: {type(err).__name__}: {err}") from err
+    if not points:
+        raise NotEvaluated("no point of this claim in this configuration's data")
+    return points, extra, verdict_of(points)
+
+
+def _record(c: dict, profile: str) -> dict[str, Any]:
+    expected = c.get(f"expected_verdict_{profile}", c["expected_verdict"]) if profile != "full" else None
+    return {
+        "id": c["id"],
+        "source": _source(c),
+        "section": str(c["section"]),
+        "labels": c["labels"],
+        "tex_line": c["tex_line"],
+        "part_of": c.get("part_of"),
+        "statement": c["statement"],
+        "measure": c["measure"],
+        "evidence": [INPUT_FILES[e].replace("{system}_eps{eps}", "*") for e in c["evidence"]],
+        "criterion": c["criterion"],
+        "band": c["band"],
+        "why": c["why"],
+        "note": c.get("note", ""),
+        "figure": FIGURE_OF.get(c["id"].split("_", 1)[0]),
+        "expected_verdict": expected or c["expected_verdict"],
+    }
+
+
+def evaluate_claims(
+    registry: dict[str, Any],
+    inputs: ClaimInputs,
+    profile: str = "full",
+    config: dict[str, Any] | None = None,
+) -> dict[str, Any]:
     """Measure every claim and apply the verdict rule (the same for all claims).
 
-    A measuring error (missing intermediate, unexpected data) gives the verdict
-    ``not_reproduced`` with the error recorded.
+    A claim whose data the configuration does not hold (:class:`NotEvaluated`) is recorded
+    as ``not_evaluated`` with the reason, without a verdict.  A measure that raises anything
+    else makes the whole step fail: :class:`MeasureError` lists every such claim.
+    ``config`` is the description of the configuration that ran
+    (:func:`nes_repro.claims.run_config.describe_config`); its ``profile`` selects the
+    expected verdicts.
     """
+    if config is not None:
+        profile = config["profile"]
     if profile not in PROFILES:
         raise ParameterError(f"profile {profile!r} not in {PROFILES}")
-    out = []
+    out, errors = [], []
     for c in registry["claims"]:
+        rec = _record(c, profile)
         try:
-            points, extra = MEASURES[c["id"]](inputs)
-            verdict = verdict_of(points)
-        except (KeyError, ValueError, ParameterError) as err:
-            points, extra, verdict = [], {"error": f"{type(err).__name__}: {err}"}, "not_reproduced"
-        expected = (
-            c.get(f"expected_verdict_{profile}", c["expected_verdict"])
-            if profile != "full"
-            else c["expected_verdict"]
-        )
+            points, extra, verdict = _judged(c, inputs)
+        except NotEvaluated as why:
+            out.append(rec | {"verdict": NOT_EVALUATED, "reason": str(why), "points": [], "counts": {}})
+            continue
+        except MeasureError as err:
+            errors.append(str(err))
+            continue
         w = worst(points)
-        counts = {s: sum(p.status == s for p in points) for s in ("holds", "fails", "undecided")}
-        out.append(
-            {
-                "id": c["id"],
-                "source": _source(c),
-                "section": str(c["section"]),
-                "labels": c["labels"],
-                "tex_line": c["tex_line"],
-                "statement": c["statement"],
-                "measure": c["measure"],
-                "evidence": [INPUT_FILES[e].replace("{system}_eps{eps}", "*") for e in c["evidence"]],
-                "criterion": c["criterion"],
-                "band": c["band"],
-                "why": c["why"],
-                "note": c.get("note", ""),
-                "figure": FIGURE_OF.get(c["id"].split("_", 1)[0]),
-                "verdict": verdict,
-                "expected_verdict": expected,
-                "counts": counts,
-                "summary": summary_line(points) if points else extra.get("error", "no points"),
-                "closest": to_jsonable(w.to_dict()) if w else None,
-                "points": to_jsonable([p.to_dict() for p in points]),
-                "measured": to_jsonable(extra),
-            }
-        )
+        rec |= {
+            "verdict": verdict,
+            "counts": {s: sum(p.status == s for p in points) for s in ("holds", "fails", "undecided")},
+            "summary": summary_line(points),
+            "closest": to_jsonable(w.to_dict()) if w else None,
+            "points": to_jsonable([p.to_dict() for p in points]),
+            "measured": to_jsonable(extra),
+        }
+        out.append(rec)
+    if errors:
+        raise MeasureError(f"{len(errors)} claim measure(s) failed:\n" + "\n".join(errors))
     return {
         "profile": profile,
+        "config": config or {"profile": profile, "files": [], "hash": "", "changed": {}},
         "verdict_rule": registry["verdict_rule"],
         "claims": out,
         "unchecked": registry["unchecked"],
     }
 
 
-def _g(x: Any) -> str:
-    if x is None or (isinstance(x, float) and not math.isfinite(x)):
-        return "-"
-    return f"{x:.4g}" if isinstance(x, float) else str(x)
-
-
-def _where(w: dict) -> str:
-    return ", ".join(f"{k} = {_g(v)}" for k, v in w.items())
-
-
-def _detail(p: dict) -> str:
-    def f(v: Any) -> str:
-        return "[" + ", ".join(_g(x) for x in v) + "]" if isinstance(v, list) else _g(v)
-
-    return ", ".join(f"{k} {f(v)}" for k, v in p["detail"].items())
-
-
-def _point_row(p: dict) -> str:
-    lo, hi = p["band"]
-    band = "-" if p["value"] is None else f"[{_g(lo)}, {_g(hi)}]"
-    cells = [
-        _where(p["where"]),
-        _g(p["value"]),
-        band,
-        p["criterion"],
-        _g(p["margin"]),
-        p["status"],
-        _detail(p),
-    ]
-    return "| " + " | ".join(cells) + " |"
-
-
-def _claim_md(r: dict) -> list[str]:
-    lines = [
-        f"## `{r['id']}` ({r['source']})",
-        "",
-        f"> {r['statement']}",
-        "",
-        f"- measured by: {r['measure']}",
-        f"- criterion: {r['criterion']} ({r['why']})",
-        f"- uncertainty band: {r['band']}",
-        f"- evidence: {', '.join(f'`{e}`' for e in r['evidence'])}",
-        f"- verdict: **{r['verdict']}** (expected: {r['expected_verdict']}); {r['summary']}",
-    ]
-    c = r["closest"]
-    if c and c["value"] is not None:
-        lines.append(
-            f"- closest decided point: {_where(c['where'])}: {_g(c['value'])} against {c['criterion']}, "
-            f"margin {_g(c['margin'])} ({c['status']})"
-        )
-    if r["note"]:
-        lines.append(f"- note: {r['note']}")
-    if r["figure"]:
-        lines.append(f"- figure: [{r['figure']}]({r['figure']})")
-    pts = r["points"]
-    if pts and any(p["value"] is not None for p in pts):
-        show = (
-            pts
-            if len(pts) <= TABLE_MAX
-            else sorted((p for p in pts if p["margin"] is not None), key=lambda p: p["margin"])[:8]
-        )
-        if len(pts) > TABLE_MAX:
-            lines += ["", f"{len(pts)} points; the 8 with the smallest margin:"]
-        lines += [
-            "",
-            "| point | value | band | criterion | margin | status | numbers |",
-            "|---|---|---|---|---|---|---|",
-        ]
-        lines += [_point_row(p) for p in show]
-    elif pts:
-        lines += ["", "| point | test | status | detail |", "|---|---|---|---|"]
-        lines += [
-            f"| {_where(p['where'])} | {p['criterion']} | {p['status']} | `{json.dumps(p['detail'])}` |"
-            for p in pts
-        ]
-    return lines + [""]
-
-
 def write_report(results: dict[str, Any], json_path: str | Path, md_path: str | Path) -> None:
     """Write ``claims.json`` and the human report ``REPORT.md`` (atomically)."""
     atomic_write_text(Path(json_path), json.dumps(results, indent=1) + "\n")
-    claims = results["claims"]
-    n_ok = sum(r["verdict"] == r["expected_verdict"] for r in claims)
-    n_dec = sum(r["verdict"] != "undecided" for r in claims)
-    lines = [
-        "# Reproduction report: Bergeot (2021), JSV 503:116109",
-        "",
-        f"Generated by the pipeline (`{results['profile']}` configuration). Every checkable statement of",
-        "Sections 3-5 of the paper is a claim of `config/claims.yaml`, measured by `src/nes_repro/claims/`",
-        "point by point (each simulated mu, each eps, each jump ...) with each measured number's",
-        "uncertainty band. Criteria and the verdict rule were fixed before measuring. Errata found on",
-        "the way: [docs/errata.md](docs/errata.md).",
-        "",
-        f"**Verdict rule** (the same for every claim): {results['verdict_rule']}",
-        "",
-        f"**{n_dec} of {len(claims)} claims decided; {n_ok} of {len(claims)} verdicts match the "
-        "registry's expectation.**",
-        "",
-        "| claim | source | verdict | expected | holds / fails / undecided | exceptions |",
-        "|---|---|---|---|---|---|",
-    ]
-    for r in claims:
-        mark = "" if r["verdict"] == r["expected_verdict"] else " (!)"
-        k = r["counts"]
-        exc = r["summary"].split("; ", 1)[1] if "; " in r["summary"] else ""
-        exc = exc if len(exc) <= 90 else exc[:87] + "..."
-        lines.append(
-            f"| `{r['id']}` | {r['section']}, l. {r['tex_line']} | **{r['verdict']}**{mark} "
-            f"| {r['expected_verdict']} | {k['holds']} / {k['fails']} / {k['undecided']} | {exc} |"
-        )
-    lines.append("")
-    for r in claims:
-        lines += _claim_md(r)
-    lines += ["## Statements that cannot be checked", "", "| source | statement | why not |", "|---|---|---|"]
-    for u in results["unchecked"]:
-        lines.append(f"| Section {u['section']}, l. {u['tex_line']} | {u['statement']} | {u['reason']} |")
-    atomic_write_text(Path(md_path), "\n".join(lines) + "\n")
+    atomic_write_text(Path(md_path), report_markdown(results))
 
 
-def check_verdicts(json_path: str | Path) -> tuple[int, list[str]]:
-    """``(number of claims, mismatches)``: claims whose verdict differs from the expected one."""
-    doc = json.loads(Path(json_path).read_text())
-    if not isinstance(doc, dict) or "claims" not in doc:
-        raise ParameterError(f"{json_path}: not a claims file (no 'claims' list)")
-    bad = [
-        f"{r['id']}: verdict {r['verdict']!r}, expected {r['expected_verdict']!r} ({r['summary']})"
-        for r in doc["claims"]
-        if r["verdict"] != r["expected_verdict"]
-    ]
-    return len(doc["claims"]), bad
+def _load_claims(path: str | Path) -> dict[str, dict]:
+    try:
+        doc = json.loads(Path(path).read_text())
+    except (OSError, ValueError) as err:
+        raise ParameterError(f"{path}: not readable as a claims file ({err})") from None
+    if not isinstance(doc, dict) or not isinstance(doc.get("claims"), list):
+        raise ParameterError(f"{path}: not a claims file (no 'claims' list)")
+    return {r["id"]: r for r in doc["claims"]}
+
+
+def check_verdicts(json_path: str | Path, reference: str | Path | None = None) -> tuple[int, list[str], int]:
+    """``(number compared, mismatches, number not evaluated)``.
+
+    Without ``reference`` each evaluated claim's verdict is compared with its expected one;
+    with ``reference`` (another claims.json) the verdicts of the claims evaluated in both.
+    Claims not evaluated (in either file) are skipped and counted.
+    """
+    run = _load_claims(json_path)
+    ref = _load_claims(reference) if reference is not None else None
+    bad, n, skipped = [], 0, 0
+    for cid, r in run.items():
+        other = ref.get(cid) if ref is not None else None
+        if r["verdict"] == NOT_EVALUATED or (
+            ref is not None and (other is None or other["verdict"] == NOT_EVALUATED)
+        ):
+            skipped += 1
+            continue
+        n += 1
+        want = other["verdict"] if other is not None else r["expected_verdict"]
+        if r["verdict"] != want:
+            what = "in the reference" if other is not None else "expected"
+            bad.append(f"{cid}: verdict {r['verdict']!r}, {what} {want!r} ({r['summary']})")
+    return n, bad, skipped

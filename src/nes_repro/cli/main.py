@@ -11,7 +11,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from nes_repro.cli.check_claims import _cmd_check_claims
+from nes_repro.cli.check_claims import add_check_claims_parser
 from nes_repro.cli.common import _Parser, add_wing_options
 from nes_repro.cli.predict import _cmd_predict
 from nes_repro.model.errors import ParameterError
@@ -32,9 +32,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("predict", help="every analytic prediction at one point (wing)")
     add_wing_options(p)
     p.set_defaults(func=_cmd_predict)
-    c = sub.add_parser("check-claims", help="fail unless every claim has its expected verdict")
-    c.add_argument("file", nargs="?", default="results/claims.json")
-    c.set_defaults(func=_cmd_check_claims)
+    add_check_claims_parser(sub)
     try:
         from nes_repro.cli.limit import add_limit_parser
         from nes_repro.cli.simulate import add_simulate_parser

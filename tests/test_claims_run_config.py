@@ -1,0 +1,38 @@
+from pathlib import Path
+
+import yaml
+
+from nes_repro.claims import run_config
+from nes_repro.claims.report_md import fmt
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _shipped():
+    return run_config.shipped_configs(ROOT / "config/config.yaml", ROOT / "config/quick.yaml")
+
+
+def test_shipped_configurations_are_recognised():
+    shipped = _shipped()
+    full = run_config.describe_config(shipped["full"], shipped, ["config/config.yaml"])
+    assert full["profile"] == "full" and full["changed"] == {} and len(full["hash"]) == 12
+    quick = run_config.describe_config(shipped["quick"], shipped, ["config/config.yaml", "config/quick.yaml"])
+    assert quick["profile"] == "quick" and quick["changed"] == {} and quick["hash"] != full["hash"]
+
+
+def test_changed_keys_are_named_against_the_nearest_profile():
+    shipped = _shipped()
+    over = yaml.safe_load("fig06: {eps: [0.001, 0.005, 0.02]}\nfig05: {eps: 0.01}")
+    cfg = run_config.deep_merge(shipped["full"], over)
+    d = run_config.describe_config(cfg, shipped, ["config/config.yaml", "/somewhere/mine.yaml"])
+    assert d["profile"] == "full" and d["files"] == ["config/config.yaml", "mine.yaml"]
+    assert d["changed"] == {
+        "fig05.eps": {"run": 0.01, "shipped": 0.005},
+        "fig06.eps": {"run": [0.001, 0.005, 0.02], "shipped": [0.001, 0.005, 0.02, 0.1]},
+    }
+    assert shipped["full"]["fig06"]["eps"][-1] == 0.1  # the merge copies, the shipped config stays
+
+
+def test_report_numbers_are_rounded_to_what_is_stable():
+    assert fmt(0.123456) == "0.123" and fmt(2.5e-14) == "< 1e-11" and fmt(-3e-15) == "> -1e-11"
+    assert fmt(0.0) == "0" and fmt(float("nan")) == "-" and fmt([1.23456, 7]) == "[1.23, 7]"
