@@ -1,4 +1,5 @@
-# Claims registry: every checkable statement of Sections 3-5 of Bergeot (2021), JSV 503:116109.
+# Claims registry: every checkable statement of Sections 3-6 and of the figure captions of
+# Bergeot (2021), JSV 503:116109.
 #
 # The paper is numbered: 1 Introduction, 2 Equations of the model, 3 zeroth-order approximation,
 # 4 scaling law, 5 application to the wing, 6 conclusion. Each claim gives its section, the
@@ -14,7 +15,9 @@
 # one rule below, repeated next to each claim), expected_verdict (what the full configuration
 # gives; the CI guard `nes-repro check-claims` fails when a verdict differs), and where the quick
 # profile (4 simulated mu, coarser analytic grids) decides differently, expected_verdict_quick
-# with the reason in `note`.
+# with the reason in `note`. A sentence that makes several assertions (or names several eps)
+# is judged by several claims: the further ones carry part_of (the first claim's id); the
+# coverage table of REPORT.md counts statements as the claims without part_of.
 #
 # Expected verdicts of claims that existed before the pointwise judgement changed only
 # where the pointwise criterion changes them; the note says so. Claims added by the
@@ -76,12 +79,12 @@ claims:
     section: "3.2"
     labels: "eq:N2, fig:CM0"
     tex_line: 497
-    statement: "The two scalars s^D and s^U, which are the horizontal projection of the fold points on the critical manifold, are defined by H(s^RF) = H(s^D) and H(s^LF) = H(s^U)"
-    measure: "projections_eq_N2: H at the closed forms of s^D, s^U (nes_repro.theory.zeroth_order.s_down, s_up) against r^RF, r^LF, and the order s^D < s^LF < s^RF < s^U, 11 mu in [0.05, 0.55]"
+    statement: "The two scalars s^D and s^U, which are the horizontal projection of the fold points on the critical manifold, are defined by H(s^RF) = H(s^D) and H(s^LF) = H(s^U) [...] (eq:N2)"
+    measure: "projections_eq_N2: the printed eq:N2 (tex lines 500-503, typed in the measure) against the roots of its defining equations H(s) = r^RF on (0, s^LF) and H(s) = r^LF beyond s^RF (Brent, xtol 1e-15), and the order s^D < s^LF < s^RF < s^U, 11 mu in [0.05, 0.55]"
     evidence: [model, limits]
-    criterion: "|H(s^U) - r^LF| and |H(s^D) - r^RF| <= 1e-10 r^LF, with the order s^D < s^LF < s^RF < s^U, at every mu"
-    band: "none: round-off"
-    why: "exact definition; the printed eq:N2 body is not in the LaTeX source, so our closed forms are checked against the defining equations"
+    criterion: "|eq:N2 - root| <= 1e-9 s^LF for s^D and s^U, with the order s^D < s^LF < s^RF < s^U, at every mu"
+    band: "none: Brent to 1e-15"
+    why: "exact closed forms of the defining equations"
     verdict_rule: *rule
     expected_verdict: reproduced
 
@@ -182,7 +185,7 @@ claims:
     section: "4"
     labels: "sec:scallaw, eq:srAi1, eq:rinfty"
     tex_line: 604
-    statement: "the trajectory still passes through the region near these fold points but with a nontrivial scaling behavior involving the fractional exponents 1/3 and 2/3"
+    statement: "the trajectory still passes through the region near these fold points but with a nontrivial scaling behavior involving the fractional exponents 1/3 and 2/3 [2/3: the jump ordinate; 1/3 is eps13_exponent]"
     measure: "eps23_exponent: log-log slope of (r_jump - r^LF) over eps in [1e-4, 1e-2] (7 slow-flow runs at rho = 1.8) from the jump-scaling dataset, with its standard error"
     evidence: [jump_scaling]
     criterion: "|exponent - 2/3| <= 0.05"
@@ -366,6 +369,7 @@ claims:
     section: "5.1"
     labels: "eq:airfiolnodim2a, eq:rhodef"
     tex_line: 962
+    part_of: hopf_point
     statement: "[at Theta_Hopf] the real part of the first eigenvalue of (eq:airfiolnodim2a) vanishes, i.e. Re(lambda_1) = 0, and then becomes positive"
     measure: "hopf_transversal: lambda1_re of the model dataset at every grid Theta within 0.1 of Theta_Hopf"
     evidence: [model]
@@ -405,11 +409,11 @@ claims:
     section: "5.2"
     labels: "fig:pExAirfoil, eq:slowRealSlow2"
     tex_line: 991
-    statement: "the trajectory of undergoes a succession of almost horizontal fast parts [...] The first horizontal fast part is from the initial condition (s(0) = 0.15, r(0) = 0.04) to the left attracting part of M_0"
-    measure: "fig5_first_fast_part: r and s of the Fig. 5 run at its first landing on the left branch (first sample where s stops decreasing) against the initial condition and s^LF"
+    statement: "the trajectory of undergoes a succession of almost horizontal fast parts [...] The first horizontal fast part is from the initial condition (s(0) = 0.15, r(0) = 0.04) to the left attracting part of M_0 and the other are fast jumps between the left and right attracting parts"
+    measure: "fig5_first_fast_part: every fast part of the Fig. 5 run: the first (initial condition to its first landing on the left branch, where s stops decreasing), each left -> right jump (r_jump to r_land of the dataset) and each right -> left jump after the first cycle (samples with ds/dtau < -5); the relative change of r across each, and where the first lands against s^LF"
     evidence: [fig05]
-    criterion: "|r_land - r0| / r0 < 0.1 (horizontal) and s_land < s^LF (on the left attracting part)"
-    band: "none: 20000 output samples over tau = 6, the landing sample is exact to one sample"
+    criterion: "|r_end - r_start| / r_start < 0.1 for every fast part (horizontal), and the first lands at s < s^LF (on the left attracting part)"
+    band: "none: 20000 output samples over tau = 6, the ends of a fast part are exact to one sample"
     why: "'almost horizontal' = r changes by less than a tenth while s moves by O(1) (0.15 to the branch)"
     verdict_rule: *rule
     expected_verdict: reproduced
@@ -441,19 +445,6 @@ claims:
     verdict_rule: *rule
     expected_verdict: reproduced
 
-  - id: fig7_hopf_origin
-    section: "5.2"
-    labels: "fig:prho, eq:rhodef"
-    tex_line: 1003
-    statement: "To relate these results to the physical bifurcation parameter Theta, the latter is plotted with respect to the generalized bifurcation parameter rho in Fig. 7 [rho = lambda_R/(eps omega) starts at Theta_Hopf]"
-    measure: "fig7_hopf_origin: Theta at rho = 0 of each Fig. 7 curve against Theta_Hopf"
-    evidence: [theta_rho]
-    criterion: "|Theta(rho = 0) - Theta_Hopf| <= 1e-9 at every eps"
-    band: "none: root to 1e-13"
-    why: "by eq:rhodef rho = 0 is Re lambda_1 = 0"
-    verdict_rule: *rule
-    expected_verdict: reproduced
-
   - id: fig7_monotone
     section: "5.2"
     labels: "fig:prho, eq:rhodef"
@@ -467,18 +458,6 @@ claims:
     verdict_rule: *rule
     expected_verdict: reproduced
 
-  - id: fig7_eps_order
-    section: "5.2"
-    labels: "fig:prho, eq:rhodef"
-    tex_line: 1003
-    statement: "[Fig. 7: for the same values of eps as in Fig. 6, the same rho is a larger Theta at larger eps, since lambda_R = eps omega rho]"
-    measure: "fig7_eps_order: at every rho > 0 of the Fig. 7 grid, the smallest increase of Theta from one eps to the next"
-    evidence: [theta_rho]
-    criterion: "> 0 at every rho"
-    band: "none: roots to 1e-13"
-    why: "eq:rhodef with lambda_R increasing in Theta (hopf_transversal)"
-    verdict_rule: *rule
-    expected_verdict: reproduced
   - id: fig6_zeroth_order_inaccurate
     section: "5.2"
     labels: "fig:MitigLim, eq:laidNES"
@@ -525,6 +504,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml, eq:airfiolnodim, eq:slowRealSlow2"
     tex_line: 1005
+    part_of: fig6_closer_to_full_eps0005
     statement: "For the two following values of eps (0.005 and 0.02), these theoretical prediction is closer to the mitigation limits obtained from numerical simulations of the full order system than to those measured on numerical integrations of the approximated slow flow [eps = 0.02]"
     measure: "fig6_closer_to_full_eps002: as fig6_closer_to_full_eps0005 at eps = 0.02"
     evidence: [model, limits, sweeps]
@@ -553,6 +533,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, eq:airfiolnodim, eq:slowRealSlow2"
     tex_line: 1005
+    part_of: fig6_full_below_slow
     statement: "in general, in these kind of unstable systems coupled to NES, the mitigation limits measured on the full order system are slightly smaller than those measured on the slow flow [slightly]"
     measure: "fig6_full_slightly_below_slow: (slow - full)/slow at each simulated (eps, mu)"
     evidence: [sweeps]
@@ -567,6 +548,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml, eq:slowRealSlow2"
     tex_line: 1005
+    part_of: fig6_depreciates_with_eps
     statement: "Here, when eps increases the prediction depreciates becoming smaller than mitigation limits obtained from numerical simulations of (eq:slowRealSlow2) [...]"
     measure: "fig6_below_slow_as_eps_grows: rho^U_eps minus the slow-flow limit at each simulated mu, eps = 0.005 and 0.02 (the eps after 0.001; eps = 0.1 is the next sentence)"
     evidence: [model, limits, sweeps]
@@ -581,21 +563,21 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml, eq:slowRealSlow2"
     tex_line: 1005
-    statement: "Here, when eps increases the prediction depreciates [...] (relative to the slow flow it is derived from)"
-    measure: "fig6_depreciates_with_eps: growth of |rho^U_eps - slow|/slow from eps = 0.001 to 0.005 and from 0.005 to 0.02, at each simulated mu"
+    statement: "Here, when eps increases the prediction depreciates [...]"
+    measure: "fig6_depreciates_with_eps: growth of |rho^U_eps - sim|/sim from eps = 0.001 to 0.005 and from 0.005 to 0.02, at each simulated mu, against each simulated system (the sentence names no reference)"
     evidence: [model, limits, sweeps]
-    criterion: "error(eps_2) - error(eps_1) > 0 at every (step, mu)"
+    criterion: "error(eps_2) - error(eps_1) > 0 at every (system, step, mu)"
     band: "both errors over their limits' bands"
-    why: "'depreciates' = the prediction's error against the model it is derived from grows"
-    note: "Added by the sentence-by-sentence pass. The error to the slow flow shrinks from eps = 0.001 to 0.005 at mu = 0.088 only. That mu is not on the quick grid (4 mu: 0.05, 0.23, 0.40, 0.58), which therefore sees no exception: the partly verdict needs the full grid."
+    why: "'depreciates' = the prediction's error grows"
+    note: "Judged against the slow flow only before (an interpretation the sentence does not make), which gave partly with the one exception mu = 0.088 from eps = 0.001 to 0.005. Against both systems: 50 of 57 decided points hold; the error to the slow flow shrinks at mu = 0.088 and the error to the full order shrinks from eps = 0.001 to 0.005 at mu = 0.20-0.35 and 0.58: partly, expectation unchanged."
     verdict_rule: *rule
     expected_verdict: partly
-    expected_verdict_quick: reproduced
 
   - id: fig6_closer_to_full_as_eps_grows
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml, eq:airfiolnodim"
     tex_line: 1005
+    part_of: fig6_depreciates_with_eps
     statement: "Here, when eps increases the prediction [...] getting closer to those measured on full order system (eq:airfiolnodim)"
     measure: "fig6_closer_to_full_as_eps_grows: position t = (slow - pred)/(slow - full) of rho^U_eps between the two simulated limits (0 on the slow flow, 1 on the full order), its growth from eps = 0.001 to 0.005 and from 0.005 to 0.02, at each mu"
     evidence: [model, limits, sweeps]
@@ -624,6 +606,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml"
     tex_line: 1005
+    part_of: fig6_eps01_depreciates_again
     statement: "[at eps = 0.1 the prediction] depreciates again but it is still satisfactory in a qualitative point of view"
     measure: "fig6_eps01_qualitative: between consecutive simulated mu, the sign of the slope of rho^U_eps against the change of the simulated limit, eps = 0.1, both systems"
     evidence: [model, limits, sweeps]
@@ -652,6 +635,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml"
     tex_line: 1005
+    part_of: fig6_no_interior_max_eps01
     statement: "[eps = 0.1:] the theoretical prediction (in green) no longer has a local maximum [i.e. at the smaller eps of Fig. 6 it has one]"
     measure: "fig6_interior_max_smaller_eps: maximum of rho^U_eps over the analytic grid minus the larger of its end values, eps = 0.001, 0.005, 0.02"
     evidence: [limits]
@@ -699,6 +683,351 @@ claims:
     criterion: "numeric mu^opt_eps within 2e-3 of 1/sqrt(3) at every eps >= 0.06; the asymptotic one increasing between consecutive eps and beyond 1/sqrt(3) at eps = 0.1"
     band: "none: maximiser to 1e-9"
     why: "2e-3 = the grid margin (1e-3 of 1/sqrt 3) plus the optimiser's tolerance; 0.06 leaves room for the '~' in 0.04"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  # ---------------------------------------------------------------- the paper's algebra, checked on its own formulas
+  - id: averaged_ab_demodulated
+    section: "3.1"
+    labels: "eq:slowcomplex2, eq:slowcomplex, eq:SlowFastPart"
+    tex_line: 369
+    statement: "ignoring the terms of the order of magnitude of eps in (eq:slowcomplexb), (eq:slowcomplex) reduces to (eq:slowcomplex2) with the complex coefficients a and b [the averaged slow flow describes the envelope of the full-order motion]"
+    measure: "averaged_ab_demodulated: the wing with the NES of Fig. 5 (eps = 0.005, zeta_h = 0.25) at rho = 0.5, full order eq:airfiolnodim2a demodulated into (phi1, phi2) (FullOrderSystem.slow_flow_phases) against eq:slowcomplex2 with the model's a, b from the same initial phases, 60 slow-time units; mean r and s over the last third (claims_data.paired, results/claims/paired_runs.nc)"
+    evidence: [paired_runs]
+    criterion: "|full / slow - 1| < 0.03 for the mean r and the mean s"
+    band: "none recorded: a steady periodic envelope sampled once per period 2 pi eps (its ripple < 1 %)"
+    why: "the dropped terms are O(eps) = 0.5 % and the averaging error O(eps); 3 % leaves room for both while a wrong a or b (an O(1) change of the coefficients) moves the envelope by tens of percent"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: polar_form_f_g
+    section: "3.1"
+    labels: "eq:slowReal, eq:slowcomplex2"
+    tex_line: 384
+    statement: "substituting phi1 and phi2 by their polar coordinates [...] new equations of motion for r, s and Delta can be obtained as (eq:slowReal) with f, g~1 and g~2 [as printed]"
+    measure: "polar_form_f_g: at 200 random states (r, s in [0.05, 0.6], phases, mu in [0.05, 0.55], rho in [-1, 3], seeded), eq:slowcomplex2 (eps = 0.01) converted to r', s', Delta' against the printed f, g~1, g~2 of tex lines 396-400, the O(eps) bracket of g~2 separately"
+    evidence: [model, limits]
+    criterion: "max relative deviation <= 1e-9 for each of f, g~1, the eps = 0 part of g~2 and the O(eps) bracket of g~2"
+    band: "none: round-off (1e-14)"
+    why: "an exact change of variables"
+    note: "The O(eps) bracket of g~2 fails: printed b_I cos(Delta)/r + b_R sin(Delta)/r, the conversion gives (b_I cos Delta + b_R sin Delta) s/r (docs/errata.md E5). The other three terms hold to 1e-14: partly."
+    verdict_rule: *rule
+    expected_verdict: partly
+
+  - id: critical_manifold_eq_RealCM
+    section: "3.2"
+    labels: "eq:RealCM, eq:RealCMa, eq:slowsubsys"
+    tex_line: 456
+    statement: "Combining (eq:slowsubsysa, eq:slowsubsysb) leads to the following modulus and argument equations r = s sqrt(mu^2 + (1 - 3 alpha s^2/4)^2) = H(s), tan Delta = (3 alpha s^2 - 4)/(4 mu)"
+    measure: "critical_manifold_eq_RealCM: at 60 s in (0, 2/sqrt alpha] for 5 mu, the printed g~1, g~2 (eps = 0) evaluated at r = H(s) and at the Delta of the printed tan Delta (of its two branches, the better)"
+    evidence: [model, limits]
+    criterion: "max(|g~1|, |g~2|)/r <= 1e-12 at every mu"
+    band: "none: round-off"
+    why: "an exact elimination"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: smr_is_relaxation
+    section: "3.4"
+    labels: "sec:respregimes, eq:fastsubsys, eq:slowsubsys"
+    tex_line: 553
+    statement: "we are particularly interested in the transition from SMR to no mitigation [...] one recalls here briefly what relaxation oscillations of the slow flow are [the SMR of the full system is a relaxation oscillation of its slow flow]"
+    measure: "smr_is_relaxation: the paired runs at rho = 1.845 (Fig. 5's Theta = 0.95, eps = 0.005): jumps of the demodulated full order and of the slow flow (detect_jumps), their number, mean period and mean jump and landing ordinates after the first"
+    evidence: [paired_runs]
+    criterion: "the full order jumps at least 3 times, and |full / slow - 1| < 0.07 for the period, r_jump and r_land"
+    band: "none recorded: means over about 50 jumps"
+    why: "relaxation oscillations are repeated jumps; 7 % allows the O(eps^(1/3)) = 17 % fold-passage differences to average out while rejecting a different cycle"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fold_jacobian_entries
+    section: "4.1"
+    labels: "eq:Jacf, eq:slowRealSlow2"
+    tex_line: 624
+    statement: "the Jacobian matrix J_g of (eq:slowRealSlow2a, eq:slowRealSlow2b) evaluated at the fold point is computed as (eq:Jacf) [the printed entries]"
+    measure: "fold_jacobian_entries: the printed entries of eq:Jacf (nes_repro.theory.centre_manifold.fold_jacobian_printed) against centred differences (h = 1e-6) of the printed g~1, g~2 at the left fold, 5 mu"
+    evidence: [model, limits]
+    criterion: "max |printed - numeric| / max |J| <= 1e-7 at every mu"
+    band: "the centred difference's error, h^2 |g'''| ~ 1e-11, plus round-off 1e-16/h = 1e-10"
+    why: "a formula error is O(1) in an entry"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: normal_form_rescaling
+    section: "4.1"
+    labels: "eq:slowRealSlow3, eq:vepsh"
+    tex_line: 709
+    statement: "v = (a_2/a_1) u, eps_hat = eps f^LF a_2/a_1^2 and the time switching tau -> (a_2 f^LF/a_1) tau [turn eps q_a' = a_1 q_a^2 + a_2 u, u' = f^LF into the normal form eq:slowRealSlow3]"
+    measure: "normal_form_rescaling: eps q_a' = a_1 q_a^2 + a_2 u, u' = f^LF integrated in the original variables (LSODA, rtol 1e-10) from the attracting branch; the first zero of q_a, mapped by v = (a_2/a_1) u, against the normal form's 1.01879 eps_hat^(2/3) with the printed eps_hat; a_1, a_2, f^LF of the wing at rho = 1.8, 4 mu x 3 eps"
+    evidence: [model, limits]
+    criterion: "|(a_2/a_1) u_zero / (1.01879 eps_hat^(2/3)) - 1| <= 1e-3 at every point"
+    band: "none: integration error ~1e-9; the printed 1.01879 truncates 1.0187930 (3e-6)"
+    why: "a wrong power of a_1 or a_2 in eps_hat or v changes the zero by a factor a_1^(2/3) or so (a_1 = 2 to 5 here)"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: normal_form_branches
+    section: "4.1"
+    labels: "eq:slowRealSlow3"
+    tex_line: 716
+    statement: "The critical manifold M_0 of (eq:slowRealSlow3) consists of an attracting branch M_0,a = {x = -sqrt(-y), x < 0, y < 0} and a repelling branch M_0,r = {x = sqrt(-y), x > 0, y < 0}"
+    measure: "normal_form_branches: points of the wing's M_0 next to the left fold (s = s^LF -+ 1e-3, r = H(s)), mapped to the normal form's (x, y) = ((s - s^LF)/r_a1, (a_2/a_1)(r - r^LF)) (tangent space, eq:binormtrans2); the attracting side (left branch, d_sH > 0) and the repelling side, 5 mu"
+    evidence: [model, limits]
+    criterion: "the attracting side maps to x < 0, y < 0 and the repelling side to x > 0, y < 0"
+    band: "categorical"
+    why: "h = q^2 + v attracts where dh/dq = 2q < 0 by construction; what can fail is that its attracting branch is the image of M_0's (the signs of r_a1 and a_2/a_1)"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: normal_form_parabola
+    section: "4.1"
+    labels: "eq:slowRealSlow3, eq:RealCMa, eq:aa"
+    tex_line: 716
+    part_of: normal_form_branches
+    statement: "it may be noted that the center manifold reduction amounts to stating that locally the critical manifold is approximated by a parabolic function"
+    measure: "normal_form_parabola: the curvature (H(s) - r^LF)/(s - s^LF)^2 of the wing's M_0 at the left fold (symmetric in ds = +-5e-4) against the normal form's parabola u = -(a_1/a_2) q_a^2, i.e. -a_1/(a_2 r_a1^2), 5 mu"
+    evidence: [model, limits]
+    criterion: "|curvature / (-a_1/(a_2 r_a1^2)) - 1| <= 1e-4 at every mu"
+    band: "the O(ds^2) = 1e-7 truncation of the symmetric quotient"
+    why: "the parabola must be the osculating one: a_1, a_2 or r_a1 off by any O(1) factor fails"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: K0_relation
+    section: "4.2"
+    labels: "eq:srAi1, eq:0Aip"
+    tex_line: 775
+    statement: "r^0 = r^LF + K^0 eps^(2/3) where K^0 = 1.01879 x (a_1/a_2)(f^LF a_2/a_1^2)^(2/3)"
+    measure: "K0_relation: the zero of Ai' at the argument of eq:srAi1, located in r by Brent (xtol 1e-15 of its scale), against the printed K^0, 3 mu x 3 eps at rho = 1.8"
+    evidence: [model, limits]
+    criterion: "|K^0 from eq:srAi1 / printed K^0 - 1| <= 1e-5 at every point"
+    band: "none; the printed 1.01879 truncates the zero 1.0187930 (3e-6)"
+    why: "one unit of the last printed digit"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: Kinf_relation
+    section: "4.2"
+    labels: "eq:rinfty, eq:0Ai, eq:srAi1"
+    tex_line: 781
+    statement: "r^inf = r^LF + K^inf eps^(2/3) where K^inf = 2.33810 x (a_1/a_2)(f^LF a_2/a_1^2)^(2/3)"
+    measure: "Kinf_relation: the zero of Ai (the pole of s*) at the argument of eq:srAi1, by Brent, against the printed K^inf, 3 mu x 3 eps at rho = 1.8"
+    evidence: [model, limits]
+    criterion: "|K^inf from eq:srAi1 / printed K^inf - 1| <= 1e-5 at every point"
+    band: "none; the printed 2.33810 truncates 2.3381074 (3e-6)"
+    why: "one unit of the last printed digit"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: drho1_printed
+    section: "4.3"
+    labels: "eq:drho1, defNewrhoml"
+    tex_line: 809
+    statement: "denoting H(s^e_2(rho)) = f_1(rho, mu), H(s^LF) = f_2(mu) and K^inf(rho) eps^(2/3) = f_3(rho, mu) one has d rho_mu = (d_mu f_2 + d_mu f_3 - d_mu f_1)/(d_mu f_1 - d_mu f_3)"
+    measure: "drho1_printed: eq:drho1 as printed (partial derivatives by centred differences, h = 1e-6, at the solved rho^U_eps) against a centred difference (h = 1e-5) of the solved rho^U_eps(mu), 3 eps x 3 mu"
+    evidence: [model, limits]
+    criterion: "relative deviation < 1e-3 at every point"
+    band: "none: differences accurate to ~1e-6 relative"
+    why: "the slope of a function is exact; 1e-3 is far above the differencing error"
+    note: "Fails at every point: the printed denominator has d_mu where implicit differentiation gives d_rho (docs/errata.md E9; the printed value even has the wrong sign). Its numerator is right, so its zero is the optimum: drho1_zero_gives_optimum."
+    verdict_rule: *rule
+    expected_verdict: not_reproduced
+
+  - id: drho1_zero_gives_optimum
+    section: "4.3"
+    labels: "eq:drho1, defNewrhomlc"
+    tex_line: 815
+    statement: "Therefore solving d_mu rho = 0 together with (defNewrhomlc) gives the coordinates of the maxima of rho^U_eps(mu) and then the optimal value of the NES damping coefficient mu^opt_eps"
+    measure: "drho1_zero_gives_optimum: the zero of eq:drho1's numerator in mu (scan of 36 mu in [0.2, 0.55], Brent to 1e-9) against the maximiser of the solved rho^U_eps (bounded Brent, xatol 1e-8), eps = 0.001, 0.005, 0.02"
+    evidence: [model, limits]
+    criterion: "|zero - argmax| < 1e-4 at every eps"
+    band: "none: both located to 1e-8"
+    why: "the optimum is a point: 1e-4 is far above both tolerances and far below the grid spacing of Fig. 8"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: se2_infinite_derivative
+    section: "4.3"
+    labels: "eqPFSFb, eq:exPF, eq:powerser"
+    tex_line: 849
+    statement: "Unfortunately s_2^e(rho) has an infinite derivative at rho = rho^S (see eq:exPF)"
+    measure: "se2_infinite_derivative: d s^e_2 / d rho by centred differences (step a tenth of the offset) at rho^S - delta, delta = 1e-2 ... 1e-6 of |rho^S|, and the log-log slope of |d s^e_2/d rho| against delta, 5 mu"
+    evidence: [model, limits]
+    criterion: "|slope + 1/2| < 0.05 at every mu (a square-root branch point: the derivative diverges as delta^(-1/2))"
+    band: "none: closed-form s^e_2"
+    why: "an infinite derivative at the end of the existence interval of a root pair is the square-root singularity; a finite derivative would give slope 0"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  # ---------------------------------------------------------------- the scaling law measured on the runs
+  - id: eps13_exponent
+    section: "4"
+    labels: "sec:scallaw, eq:srAi1"
+    tex_line: 604
+    part_of: eps23_exponent
+    statement: "the trajectory still passes through the region near these fold points but with a nontrivial scaling behavior involving the fractional exponents 1/3 and 2/3 [1/3: the distance in s from the fold]"
+    measure: "eps13_exponent: s^LF - s where the slow-flow trajectory first crosses r = r^LF (results/claims/fold_passage.nc: claims_data.fold_passage, 7 eps in [1e-4, 1e-2], rho = 1.8), log-log fit against eps with its 95 % Student-t interval and log residuals"
+    evidence: [fold_passage]
+    criterion: "|exponent - 1/3| <= 0.05, the whole 95 % interval inside"
+    band: "the fit's 95 % interval"
+    why: "eq:srAi1 at r = r^LF gives s - s^LF = r_a1 eps_hat^(1/3) Ai'(0)/Ai(0); 0.05 separates 1/3 from 1/2 and from 0"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: K0_measured
+    section: "4.2"
+    labels: "eq:srAi1, eq:0Aip"
+    tex_line: 773
+    part_of: r0_crossing
+    statement: "s*(r) = s^LF for r = r^0 = r^LF + K^0 eps^(2/3) [K^0 measured]"
+    measure: "K0_measured: (r_cross - r^LF)/eps^(2/3) over the 7 jump-scaling runs (r_cross: s crosses s^LF), its mean and 95 % Student-t interval, against K^0 of eq:rinfty at the runs' rho, mu, alpha"
+    evidence: [jump_scaling]
+    criterion: "|K^0 measured / K^0 - 1| < 0.05, the whole interval inside"
+    band: "the 95 % interval of the mean over eps"
+    why: "as r0_crossing: 5 % of the offset is a sharp test of the constant"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: landing_exponent
+    section: "4.3"
+    labels: "defNewrhoml, eq:rinfty"
+    tex_line: 797
+    part_of: landing_after_rinf
+    statement: "one can assume that when the trajectory reaches the right attracting part of M_0, the limit value r^inf has already been reached [the landing offset r_land - r^LF scales as eps^(2/3), like r^inf - r^LF]"
+    measure: "landing_exponent: log-log fit of r_land - r^LF against eps over the jump-scaling runs (7 eps, 2 decades, at least 6 eps over 1.5 decades required), 95 % Student-t interval of the exponent, log residuals"
+    evidence: [jump_scaling]
+    criterion: "|exponent - 2/3| <= 0.05, the whole 95 % interval inside"
+    band: "the fit's 95 % interval"
+    why: "as eps23_exponent; the assumption makes the landing offset r^inf - r^LF = K^inf eps^(2/3)"
+    note: "First measurement: exponent 0.602 (95 % interval 0.597-0.607, log residuals within 0.01): the landing offset grows more slowly than eps^(2/3), which is why landing_after_rinf finds r_land below r^inf by more at larger eps. The law is a clean power law, but not the assumed one."
+    verdict_rule: *rule
+    expected_verdict: not_reproduced
+
+  - id: Kinf_measured
+    section: "4.3"
+    labels: "defNewrhoml, eq:rinfty"
+    tex_line: 797
+    part_of: landing_after_rinf
+    statement: "one can assume that when the trajectory reaches the right attracting part of M_0, the limit value r^inf has already been reached [K^inf measured on the landing]"
+    measure: "Kinf_measured: (r_land - r^LF)/eps^(2/3) over the 7 jump-scaling runs, its mean and 95 % Student-t interval, against K^inf of eq:rinfty"
+    evidence: [jump_scaling]
+    criterion: "|K^inf measured / K^inf - 1| < 0.05, the whole interval inside"
+    band: "the 95 % interval of the mean over eps"
+    why: "as K0_measured"
+    note: "First measurement: 0.574 (95 % interval 0.517-0.631) against 0.722, from 0.657 at eps = 1e-4 to 0.494 at 1e-2 (the exponent is not 2/3, landing_exponent)."
+    verdict_rule: *rule
+    expected_verdict: not_reproduced
+
+  # ---------------------------------------------------------------- Fig. 4 from the theory, and at eq:NESpar's xi_h
+  - id: fig4_sequence_predicted
+    section: "5.1"
+    labels: "fig:pFlutterExSimu, sec:respregimes, eq:exPF, defNewrhoml"
+    tex_line: 981
+    statement: "The several response regimes described in (sec:respregimes) are illustrated [...] Theta = 0.94, 0.945, 0.97 and 0.98 corresponding respectively to complete suppression, mitigation through a periodic regime, mitigation through a SMR and finally no mitigation [as the theory of sec:respregimes predicts them]"
+    measure: "fig4_sequence_predicted: at Fig. 4's parameters (eps = 0.01, zeta_h = 0.3, xi_h = 4), rho of each Theta (eq:rhodef) against the thresholds of section 3: rho_T (the trivial solution of eq:slowcomplex2 loses stability), rho_P (the stable fixed point s^e_1 reaches s^LF: the end of the periodic range), rho_U = rho^U_eps (defNewrhoml); results/claims/fig04_theory.nc"
+    evidence: [fig04_theory]
+    criterion: "rho_T < rho_P < rho_U, and the regime predicted at each Theta (below rho_T suppression, then periodic, SMR, no mitigation) is the stated one"
+    band: "categorical; thresholds to 1e-10 (bisection) and 1e-12 (Brent)"
+    why: "the section's account of the regimes is a prediction that can be made at each Theta"
+    note: "The margin at Theta = 0.97 is small: rho = 2.061 against rho^U_eps = 2.118."
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fig4_sequence_nespar
+    section: "5.1"
+    labels: "fig:pFlutterExSimu, eq:NESpar"
+    tex_line: 977
+    statement: "[Fig. 4 caption] with, in addition to (eq:airfoilpar) and (eq:NESpar), eps = 0.01, zeta_h = 0.3, xi_h = 4 [...] [eq:NESpar sets xi_h = 5: the sequence of regimes with xi_h = 5]"
+    measure: "fig4_sequence_nespar: the four full-order runs of Fig. 4 repeated with eq:NESpar's xi_h = 5 (results/claims/fig04_nespar.nc, regimes by nes_repro.simulate.regimes) and the theory's prediction at xi_h = 5 (as fig4_sequence_predicted)"
+    evidence: [fig04_nespar, fig04_theory]
+    criterion: "simulated and predicted regime = the stated one at each Theta, thresholds ordered"
+    band: "categorical"
+    why: "the caption's xi_h = 4 contradicts eq:NESpar; if the sequence holds at both, the figure does not depend on which was meant"
+    note: "The theory's thresholds do not depend on xi_h (rho^U_eps, rho_T and rho_P are alpha-independent at this order); the full-order runs at xi_h = 5 give the same four regimes."
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fig4_no_nes_lco
+    section: "5.1"
+    labels: "fig:pFlutterExSimu, eq:airfiolnodim"
+    tex_line: 977
+    statement: "[Fig. 4 caption] no mitigation of the harmful limit cycle oscillations of the primary structure. For comparison purposes, for each situation, a direct numerical integration of the wing system without NES is also shown [the wing without NES is on a limit cycle at the four Theta]"
+    measure: "fig4_no_nes_lco: the no-NES runs of the Fig. 4 dataset (x_bare): peak |x| over the third and the fourth quarter of the run, and against the initial heave x0 = 0.01"
+    evidence: [fig04]
+    criterion: "|A_4/A_3 - 1| < 0.02 (steady) and A_4/x0 > 10 (grown from the perturbation) at every Theta"
+    band: "none: 6000 samples over t = 12000, the peak is sampled within a period's 1/40"
+    why: "an LCO is a steady oscillation of finite amplitude; Theta > Theta_Hopf = 0.933 at all four"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  # ---------------------------------------------------------------- Section 5.2 and the conclusion
+  - id: smr_limit_value
+    section: "5.2"
+    labels: "eq:rocond, fig:MitigLim"
+    tex_line: 1005
+    statement: "the optimal value of mu is equal to 1/sqrt(3), its limit value for the existence of the SMR regimes (see eq:rocond)"
+    measure: "smr_limit_value: slow flow eq:slowRealSlow2 (eps = 0.01, 30 slow-time units) over 6 mu around 1/sqrt(3) x 15 rho in [0.5, 4]; a run relaxes when it stays bounded, its mean r is steady (third against fourth quarter, within 20 %) and r varies by more than 20 % of its mean in each (results/claims/smr_bound.nc)"
+    evidence: [smr_bound]
+    criterion: "for mu > 1/sqrt(3): no rho relaxes; for mu < 1/sqrt(3): some rho relaxes (the detector sees SMR where the folds exist)"
+    band: "categorical"
+    why: "relaxation oscillations need the two folds of H, which exist for mu < 1/sqrt(3) only (no_extrema_beyond_bound)"
+    note: "First measurement: no relaxation for mu = 0.6, 0.65, 0.7; relaxation at mu = 0.45 and 0.5; none at mu = 0.55 on this rho grid (nor on a 0.1-step grid at eps = 0.01): at finite eps the SMR window closes before the zeroth-order bound. partly."
+    verdict_rule: *rule
+    expected_verdict: partly
+
+  - id: series_next_term
+    section: "5.2"
+    labels: "eq:powerser, eq:mitlimEps, fig:MitigLim"
+    tex_line: 1007
+    statement: "This may be due to the non-convergent nature of the series (eq:powerser), as already mentioned above"
+    measure: "series_next_term: rho_2 of eq:powerser from the solved eq:defNewrhoml at eps = 1e-5, (rho^U_eps - rho^U_0 - nu rho_1)/nu^2 (its value at 1e-4 gives the band), rho_1 from eq:mitlimEps; at eps = 0.1 the ratio |nu rho_2| / |rho_1| of the second term to the first, at the analytic mu <= 0.45 where eq:mitlimEps misses by more than 50 %"
+    evidence: [model, limits]
+    criterion: "|nu rho_2| / |rho_1| > 0.5 at every such mu (the next term is not small: the truncated series is outside its range)"
+    band: "rho_2 at eps = 1e-5 and 1e-4"
+    why: "a series that converges usefully at nu = 0.1^(2/3) = 0.22 has terms decreasing well before the second; a second term above half the first cannot be neglected"
+    note: "The deterioration sits at the mu where the first-order correction is large (mu >= 0.15), not only near mu*; there the second term exceeds the first (ratio 1.8 and more)."
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fig8_premise_optimum
+    section: "5.2"
+    labels: "fig:pmuOpt, fig:MitigLim, defNewrhoml"
+    tex_line: 1023
+    statement: "Assuming a good agreement between the theoretical prediction of the mitigation limit obtained solving (defNewrhoml) and the actual value (as shown by Fig. 6), only theoretical values are presented in Fig. 8 [the theoretical optimum mu^opt_eps is the simulated one]"
+    measure: "fig8_premise_optimum: at each eps of Fig. 6 the argmax over the simulated mu of the full-order limit against mu^opt_eps (maximiser of the solved eq:defNewrhoml, nes_repro.theory.scaling_law.mu_eps_opt)"
+    evidence: [model, sweeps]
+    criterion: "|mu^opt_eps - argmax| < 0.05 at every eps"
+    band: "the argmax is known to the grid: every simulated mu whose band reaches the top limit's band, widened by half a grid step"
+    why: "0.05 as fig8_asymptotic_qualitative (13 % of mu^opt_0)"
+    note: "Needs the full grid (15 mu, step 0.038): the quick profile's 4 mu (step 0.18) cannot place an argmax within 0.05, so every point is undecided there. Full: holds at eps = 0.001 and 0.005, undecided at 0.02, fails at 0.1 (mu^opt_eps = 1/sqrt(3), the simulated limits peak at mu = 0.39): partly."
+    verdict_rule: *rule
+    expected_verdict: partly
+    expected_verdict_quick: undecided
+
+  - id: ccl_zeroth_limit_depreciates
+    section: "6"
+    labels: "sec:ccl, eq:laidNES"
+    tex_line: 1040
+    statement: "The results obtained within the zeroth-order approximation (both phase trajectory and mitigation limit) depreciate for the largest values of the perturbation parameter [mitigation limit]"
+    measure: "ccl_zeroth_limit_depreciates: relative error of rho*_0 (eq:laidNES) against the full-order limit, its growth from each eps of Fig. 6 to the next, at each simulated mu"
+    evidence: [model, sweeps]
+    criterion: "error(eps_2) - error(eps_1) > 0 at every (step, mu)"
+    band: "both errors over their limits' bands"
+    why: "'depreciate' = the error grows with eps"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: ccl_zeroth_trajectory_depreciates
+    section: "6"
+    labels: "sec:ccl, eq:rinfty"
+    tex_line: 1040
+    part_of: ccl_zeroth_limit_depreciates
+    statement: "The results obtained within the zeroth-order approximation (both phase trajectory and mitigation limit) depreciate for the largest values of the perturbation parameter [phase trajectory]"
+    measure: "ccl_zeroth_trajectory_depreciates: the zeroth-order trajectory jumps and lands at r^LF; the measured jump and landing ordinates' offset (r - r^LF)/r^LF, its growth from each jump-scaling eps to the next"
+    evidence: [jump_scaling]
+    criterion: "offset(eps_2) - offset(eps_1) > 0 at every step, for the jump and the landing"
+    band: "none recorded (crossings interpolated between output samples of a smooth trajectory)"
+    why: "as the previous claim, for the trajectory"
     verdict_rule: *rule
     expected_verdict: reproduced
 
@@ -759,6 +1088,14 @@ unchecked:
     tex_line: 991
     statement: "slow parts evolving in the O(eps)-vicinity of the critical manifold M_0 (here, at the scale of the figure and apart from the fold points, the trajectory and M_0 seem superimposed)"
     reason: "O(eps) is a scaling statement that needs trajectories at several eps (the Fig. 5 dataset has one eps; the jump-scaling dataset stores jump points only), and 'seem superimposed at the scale of the figure' has no threshold; not turned into a claim after the distances had been looked at, to keep criteria ahead of measurement"
+  - section: "5.2"
+    tex_line: 1003
+    statement: "[Fig. 7] the latter [Theta] is plotted with respect to the generalized bifurcation parameter rho: each curve starts at Theta_Hopf (rho = 0)"
+    reason: "true by definition: by eq:rhodef rho = 0 is Re lambda_1 = 0, i.e. Theta_Hopf (what can fail, that Theta(rho) is one to one, is fig7_monotone)"
+  - section: "5.2"
+    tex_line: 1003
+    statement: "[Fig. 7] for the same values of eps as in Fig. 6: at larger eps the same rho is a larger Theta"
+    reason: "follows from eq:rhodef and fig7_monotone: Theta depends on eps rho only (rho = lambda_R/(eps omega) with omega fixed at the Hopf point), so the order of the curves in eps is the monotonicity of Theta(rho) again"
   - section: "5.2"
     tex_line: 1003
     statement: "In general one observes at this value the transition from a SMR to a 'no mitigation regime'"

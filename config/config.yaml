@@ -74,6 +74,24 @@ jump_scaling:             # the eps^(2/3) law of section 4 (LaTeX line 604), mea
   rho: 1.8                # fixed rho (Fig. 5's Theta = 0.95 gives rho = 1.85 at eps = 0.005)
   eps: [0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01]
 
+claims_data:              # data for the claims only (nes_repro.claims.data, rule claims_data)
+  fold_passage:           # s where the slow flow crosses r = r^LF: the eps^(1/3) law (LaTeX line 604)
+    zeta_h: 0.25
+    rho: 1.8
+    eps: [0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01]
+  fig04_xi_h: [4.0, 5.0]  # Fig. 4's caption (xi_h = 4) and eq:NESpar (xi_h = 5)
+  paired:                 # slow flow against the demodulated full order (eq:slowcomplex2)
+    eps: 0.005
+    zeta_h: 0.25
+    rho_periodic: 0.5     # a periodic regime
+    rho_relax: 1.845      # relaxation oscillations (SMR), Fig. 5's Theta = 0.95
+    tau_end: 60.0         # slow time
+  smr_bound:              # relaxation oscillations on either side of mu = 1/sqrt(3) (eq:rocond)
+    eps: 0.01
+    mu: [0.45, 0.5, 0.55, 0.6, 0.65, 0.7]
+    rho: [0.5, 0.75, 1, 1.25, 1.5, 1.75, 2, 2.25, 2.5, 2.75, 3, 3.25, 3.5, 3.75, 4]
+    tau_end: 30.0
+
 fig07:                    # eq:rhodef, Fig. 7
   eps: [0.001, 0.005, 0.02, 0.1]
   rho_max: 3.0             # rho(Theta) peaks at 3.28 near Theta = 2 for eps = 0.1

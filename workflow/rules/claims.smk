@@ -3,6 +3,32 @@
 CLAIMS_OUTPUTS = ["results/claims.json", "REPORT.md"]
 
 
+CLAIMS_DATA = {
+    "fold_passage": "results/claims/fold_passage.nc",
+    "fig04_theory": "results/claims/fig04_theory.nc",
+    "fig04_nespar": "results/claims/fig04_nespar.nc",
+    "paired_runs": "results/claims/paired_runs.nc",
+    "smr_bound": "results/claims/smr_bound.nc",
+}
+
+
+rule claims_data:
+    """Data the claims need and no figure does (nes_repro.claims.data)."""
+    input:
+        ENGINE_SRC,
+        f"{PKG}/claims/data.py",
+    output:
+        **CLAIMS_DATA,
+    params:
+        cfg=cfg_of("wing", "nes", "fig04", "claims_data"),
+    log:
+        "logs/claims_data.log",
+    benchmark:
+        "benchmarks/results/claims_data.tsv"
+    script:
+        "../scripts/claims_data.py"
+
+
 rule claims:
     input:
         CLAIMS_SRC,
@@ -19,6 +45,7 @@ rule claims:
         fig05="results/sims/fig05_slow_flow.nc",
         jump_scaling="results/sims/jump_scaling.nc",
         sweeps=SWEEP_FILES,
+        **CLAIMS_DATA,
         figures=expand("figures/{fig}.pdf", fig=FIGURES),
     output:
         json=report("results/claims.json", category="Claims"),

@@ -116,6 +116,45 @@ properties:
         type: array
         minItems: 3
         items: {$ref: "#/definitions/eps"}
+  claims_data:
+    type: object
+    additionalProperties: false
+    required: [fold_passage, fig04_xi_h, paired, smr_bound]
+    properties:
+      fold_passage:
+        type: object
+        additionalProperties: false
+        required: [zeta_h, rho, eps]
+        properties:
+          zeta_h: {$ref: "#/definitions/pos"}
+          rho: {type: number}
+          eps:
+            type: array
+            minItems: 6
+            items: {$ref: "#/definitions/eps"}
+      fig04_xi_h:
+        type: array
+        minItems: 1
+        items: {$ref: "#/definitions/pos"}
+      paired:
+        type: object
+        additionalProperties: false
+        required: [eps, zeta_h, rho_periodic, rho_relax, tau_end]
+        properties:
+          eps: {$ref: "#/definitions/eps"}
+          zeta_h: {$ref: "#/definitions/pos"}
+          rho_periodic: {type: number}
+          rho_relax: {type: number}
+          tau_end: {$ref: "#/definitions/pos"}
+      smr_bound:
+        type: object
+        additionalProperties: false
+        required: [eps, mu, rho, tau_end]
+        properties:
+          eps: {$ref: "#/definitions/eps"}
+          mu: {type: array, minItems: 2, items: {$ref: "#/definitions/pos"}}
+          rho: {type: array, minItems: 2, items: {type: number}}
+          tau_end: {$ref: "#/definitions/pos"}
   fig07:
     type: object
     additionalProperties: false

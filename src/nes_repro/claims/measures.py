@@ -168,19 +168,26 @@ def attracting_where_H_increasing(d: ClaimInputs):
 
 
 def projections_eq_N2(d: ClaimInputs):
+    """eq:N2 as printed against the roots of its defining equations H(s) = r^RF, H(s) = r^LF."""
     alpha = d.alpha()
     pts = []
     for m in MUS:
         fp = fold_points(m, alpha)
-        hu, hd = (float(critical_manifold(fp[k], m, alpha)) for k in ("s_U", "s_D"))
-        order = fp["s_D"] < fp["s_LF"] < fp["s_RF"] < fp["s_U"]
-        dev = max(abs(hu - fp["r_LF"]), abs(hd - fp["r_RF"])) / fp["r_LF"]
+        S = math.sqrt(1 - 3 * m**2)
+        c = 2 * math.sqrt(2) / (3 * math.sqrt(alpha))
+        s_d, s_u = c * math.sqrt(1 - S), c * math.sqrt(1 + S)  # eq:N2, tex lines 500-503
+
+        def h_minus(x, level, m=m):
+            return float(critical_manifold(x, m, alpha)) - level
+
+        num_d = brentq(h_minus, 1e-9, fp["s_LF"], args=(fp["r_RF"],), xtol=1e-15)
+        num_u = brentq(h_minus, fp["s_RF"], 4.0 / math.sqrt(alpha), args=(fp["r_LF"],), xtol=1e-15)
+        order = num_d < fp["s_LF"] < fp["s_RF"] < num_u
+        dev = max(abs(s_d - num_d), abs(s_u - num_u)) / fp["s_LF"]
+        det = {"s_D": s_d, "s_U": s_u, "root_D": num_d, "root_U": num_u}
         pts.append(
             judge(
-                {"mu": _r(m)},
-                dev if order else math.nan,
-                below=1e-10,
-                name="rel. |H(s^U) - r^LF|, |H(s^D) - r^RF|",
+                {"mu": _r(m)}, dev if order else math.nan, below=1e-9, name="rel. |eq:N2 - root|", detail=det
             )
         )
     return pts, {"alpha": alpha}

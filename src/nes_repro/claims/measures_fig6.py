@@ -175,7 +175,8 @@ def _error_growth(d: ClaimInputs, steps, systems=("slow",)):
 
 
 def fig6_depreciates_with_eps(d: ClaimInputs):
-    return _error_growth(d, ((0.001, 0.005), (0.005, 0.02))), {}
+    # the sentence names no reference: the error grows against both simulated systems
+    return _error_growth(d, ((0.001, 0.005), (0.005, 0.02)), ("slow", "full")), {}
 
 
 def fig6_eps01_depreciates_again(d: ClaimInputs):

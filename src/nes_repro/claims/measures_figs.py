@@ -142,18 +142,50 @@ def fig5_relaxation_oscillations(d: ClaimInputs):
     return pts, {"tau_end": float(ds.tau.values[-1])}
 
 
+def _right_to_left_parts(tau, s, after: float, rate: float = 5.0):
+    """(start, end) indices of the fast parts after ``after`` with s falling faster than ``rate``."""
+    fast = ((np.gradient(s, tau) < -rate) & (tau > after)).astype(int)
+    e = np.diff(fast)
+    return list(zip(np.flatnonzero(e == 1) + 1, np.flatnonzero(e == -1) + 1))
+
+
 def fig5_first_fast_part(d: ClaimInputs):
+    """Every fast part of the Fig. 5 run is almost horizontal; the first ends on the left branch."""
     tr = d["fig05"]
     tau, r, s = tr.tau.values, tr.r.values, tr.s.values
     k = int(np.searchsorted(tau, float(tr.attrs["tau_first_landing_left"])))
     s_lf = fold_points(float(tr.mu), float(tr.alpha))["s_LF"]
     det = {"r0": float(r[0]), "r_land": float(r[k]), "s0": float(s[0]), "s_land": float(s[k])}
-    return [
+    name = "|r_end - r_start| / r_start"
+    pts = [
         judge(
-            {"test": "horizontal"}, abs(r[k] - r[0]) / r[0], below=0.1, name="|r_land - r0| / r0", detail=det
+            {"fast part": "initial condition -> left branch"},
+            abs(r[k] - r[0]) / r[0],
+            below=0.1,
+            name=name,
+            detail=det,
         ),
-        judge({"test": "on the left branch"}, s_lf - float(s[k]), above=0.0, name="s^LF - s_land"),
-    ], {"tau_land": float(tau[k])}
+        judge(
+            {"fast part": "initial condition -> left branch", "test": "lands left"},
+            s_lf - float(s[k]),
+            above=0.0,
+            name="s^LF - s_land",
+        ),
+    ]
+    for i, (rj, rl) in enumerate(zip(np.atleast_1d(tr.r_jump.values), np.atleast_1d(tr.r_land.values))):
+        pts.append(judge({"fast part": f"left -> right {i + 1}"}, abs(rl - rj) / rj, below=0.1, name=name))
+    for n, (i, j) in enumerate(_right_to_left_parts(tau, s, float(tr.attrs["tau_first_jump"]))):
+        det = {"s_start": float(s[i]), "s_end": float(s[j])}
+        pts.append(
+            judge(
+                {"fast part": f"right -> left {n + 1}"},
+                abs(r[j] - r[i]) / r[i],
+                below=0.1,
+                name=name,
+                detail=det,
+            )
+        )
+    return pts, {"tau_land": float(tau[k])}
 
 
 def fig5_airy_agreement(d: ClaimInputs):
@@ -256,21 +288,6 @@ def eps23_exponent(d: ClaimInputs):
 # ----------------------------------------------------------------------------- Fig. 7
 
 
-def fig7_hopf_origin(d: ClaimInputs):
-    tr = d["theta_rho"]
-    th0 = float(tr.attrs["sigma_hopf"])
-    k = int(np.argmin(np.abs(tr.rho.values)))
-    return [
-        judge(
-            {"eps": float(e)},
-            abs(float(tr.sigma.values[i, k]) - th0),
-            below=1e-9,
-            name="|Theta(rho=0) - Theta_Hopf|",
-        )
-        for i, e in enumerate(tr.eps.values)
-    ], {"rho0": float(tr.rho.values[k])}
-
-
 def fig7_monotone(d: ClaimInputs):
     tr = d["theta_rho"]
     pts = [
@@ -278,20 +295,6 @@ def fig7_monotone(d: ClaimInputs):
         for i, e in enumerate(tr.eps.values)
     ]
     return pts, {"rho_max": float(tr.rho.values[-1])}
-
-
-def fig7_eps_order(d: ClaimInputs):
-    tr = d["theta_rho"]
-    sig = tr.sigma.values  # (eps ascending, rho)
-    pts = [
-        judge({"rho": _r(r)}, float(np.min(np.diff(sig[:, j]))), above=0.0, name="min over eps of d Theta")
-        for j, r in enumerate(tr.rho.values)
-        if r > 0
-    ]
-    return pts, {"eps": tr.eps.values.tolist()}
-
-
-# ----------------------------------------------------------------------------- Fig. 8
 
 
 def fig8_asymptotic_qualitative(d: ClaimInputs):
@@ -374,9 +377,7 @@ MEASURES_FIGS = {
         landing_after_rinf,
         r0_crossing,
         eps23_exponent,
-        fig7_hopf_origin,
         fig7_monotone,
-        fig7_eps_order,
         fig8_asymptotic_qualitative,
         fig8_numeric_to_bound,
         fig8_eps23,

@@ -56,6 +56,11 @@ INPUT_FILES = {
     "fig05": "results/sims/fig05_slow_flow.nc",
     "jump_scaling": "results/sims/jump_scaling.nc",
     "sweeps": "results/sweeps/limits_{system}_eps{eps}.nc",
+    "fold_passage": "results/claims/fold_passage.nc",
+    "fig04_theory": "results/claims/fig04_theory.nc",
+    "fig04_nespar": "results/claims/fig04_nespar.nc",
+    "paired_runs": "results/claims/paired_runs.nc",
+    "smr_bound": "results/claims/smr_bound.nc",
 }
 
 

@@ -9,8 +9,11 @@ from typing import Any
 
 from nes_repro._atomic import atomic_write_text
 from nes_repro.claims.measures import MEASURES_THEORY
+from nes_repro.claims.measures_data import MEASURES_DATA
 from nes_repro.claims.measures_fig6 import MEASURES_FIG6
 from nes_repro.claims.measures_figs import MEASURES_FIGS
+from nes_repro.claims.measures_paper import MEASURES_PAPER
+from nes_repro.claims.measures_series import MEASURES_SERIES
 from nes_repro.claims.pointwise import summary_line, verdict_of, worst
 from nes_repro.claims.registry import INPUT_FILES, ClaimInputs, MeasureError, NotEvaluated, read_claim_records
 from nes_repro.claims.report_md import report_markdown
@@ -26,7 +29,7 @@ __all__ = [
     "check_verdicts",
 ]
 
-MEASURES = MEASURES_THEORY | MEASURES_FIG6 | MEASURES_FIGS
+MEASURES = MEASURES_THEORY | MEASURES_FIG6 | MEASURES_FIGS | MEASURES_PAPER | MEASURES_SERIES | MEASURES_DATA
 PROFILES = ("full", "quick")
 NOT_EVALUATED = "not_evaluated"
 _REQUIRED = (
