@@ -107,3 +107,27 @@ def test_registry_rejects_bad_entries(tmp_path):
     p.write_text("claims: []\n")
     with pytest.raises(ParameterError, match="verdict_rule"):
         report.load_registry(p)
+
+
+def test_coverage_adds_up_and_names_the_statements_checked_nowhere_before(reg):
+    from nes_repro.claims.report_md import coverage_rows
+
+    res = {"claims": [c | {"verdict": "reproduced"} for c in reg["claims"]], "unchecked": reg["unchecked"]}
+    rows = coverage_rows(res)
+    assert [r["section"] for r in rows] == ["3", "4", "5", "6"]
+    for r in rows:
+        assert r["checkable"] == r["with_claim"] + r["not_checkable"]
+    assert sum(r["claims"] for r in rows) == len(reg["claims"]) >= 72
+    lines = {c["tex_line"] for c in reg["claims"]}
+    # the normal form's rescaling and branches, s^e_2's derivative, Fig. 4 against the theory
+    # and at xi_h = 5, the SMR bound, the series, Fig. 8's premise, the conclusion
+    assert {709, 716, 849, 977, 981, 1005, 1007, 1023, 1040} <= lines
+    parents = {c["part_of"] for c in reg["claims"] if c.get("part_of")}
+    assert parents <= {c["id"] for c in reg["claims"] if not c.get("part_of")}
+
+
+def test_no_claim_is_true_by_definition(reg):
+    ids = {c["id"] for c in reg["claims"]}
+    assert not {"fig7_hopf_origin", "fig7_eps_order"} & ids
+    reasons = " ".join(u["reason"] for u in reg["unchecked"])
+    assert "true by definition" in reasons and "fig7_monotone" in reasons
