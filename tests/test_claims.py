@@ -65,19 +65,30 @@ def test_closer_to_full_is_judged_at_every_mu_with_the_bands(model_files, tmp_pa
         measures_fig6.fig6_closer_to_full_eps002(d)
 
 
+def _fig6_sweeps(tmp_path, tag, full_at_0005, **band):
+    """Slow and full sweeps at the four eps of Fig. 6; the full order at eps = 0.005 as given."""
+    mu, slow = [0.1, 0.2, 0.3], [1.0, 2.0, 2.5]
+    out = []
+    for e in registry.FIG6_EPS:
+        out.append(_sweep(tmp_path / f"s{tag}{e}.nc", "slow", e, mu, slow))
+        full = full_at_0005 if e == 0.005 else [0.97, 1.9, 2.4]
+        out.append(_sweep(tmp_path / f"f{tag}{e}.nc", "full", e, mu, full, **(band if e == 0.005 else {})))
+    return registry.ClaimInputs({"sweeps": out})
+
+
 def test_full_below_slow_measure_can_fail(tmp_path):
-    mu = [0.1, 0.2, 0.3]
-    slow = _sweep(tmp_path / "s.nc", "slow", 0.005, mu, [1.0, 2.0, 2.5])
-    lower = _sweep(tmp_path / "f1.nc", "full", 0.005, mu, [0.97, 1.9, 2.4])
-    higher = _sweep(tmp_path / "f2.nc", "full", 0.005, mu, [1.1, 2.2, 2.7])
-    ok, _ = measures_fig6.fig6_full_below_slow(registry.ClaimInputs({"sweeps": [slow, lower]}))
-    bad, _ = measures_fig6.fig6_full_below_slow(registry.ClaimInputs({"sweeps": [slow, higher]}))
+    ok, _ = measures_fig6.fig6_full_below_slow(_fig6_sweeps(tmp_path, "a", [0.97, 1.9, 2.4]))
+    bad, _ = measures_fig6.fig6_full_below_slow(_fig6_sweeps(tmp_path, "b", [1.1, 2.2, 2.7]))
     assert report.verdict_of(ok) == "reproduced"
-    assert report.verdict_of(bad) == "not_reproduced"
+    assert [p.status for p in bad].count("fails") == 3
     # a gap inside the bands is undecided, not a pass
-    touching = _sweep(tmp_path / "f3.nc", "full", 0.005, mu, [0.999, 1.9, 2.4], hi=[1.002, 1.91, 2.41])
-    pts, _ = measures_fig6.fig6_full_below_slow(registry.ClaimInputs({"sweeps": [slow, touching]}))
-    assert [p.status for p in pts] == ["undecided", "holds", "holds"]
+    d = _fig6_sweeps(tmp_path, "c", [0.999, 1.9, 2.4], hi=[1.002, 1.91, 2.41])
+    pts, _ = measures_fig6.fig6_full_below_slow(d)
+    assert [p.status for p in pts[3:6]] == ["undecided", "holds", "holds"]
+    # a claim about the whole figure is not judged on a part of it
+    part = registry.ClaimInputs({"sweeps": d.paths["sweeps"][:-2]})
+    with pytest.raises(registry.NotEvaluated, match="eps = 0.1"):
+        measures_fig6.fig6_full_below_slow(part)
 
 
 def test_fig4_measure_detects_wrong_regime(tmp_path):

@@ -347,10 +347,7 @@ def _rho_trivial(a: complex, b: complex, mu: float, eps: float, rho_max: float) 
 def complete_suppression_negligible(d: ClaimInputs):
     a, b = d.ab()
     pts = []
-    for sf in d["sweeps"]:
-        if sf.attrs["system"] != "full":
-            continue
-        eps = float(sf.attrs["eps"])
+    for eps in d.fig6_eps("full"):
         mu, lim, lo, hi = d.band("full", eps)
         for i, m in enumerate(mu):
             rt = _rho_trivial(a, b, m, eps, lim[i])

@@ -211,8 +211,7 @@ def fig8_premise_optimum(d: ClaimInputs):
     """The argmax over mu of the full-order limits against mu^opt_eps (the solved law's)."""
     a, b = d.ab()
     pts = []
-    eps_all = sorted({float(s.attrs["eps"]) for s in d["sweeps"] if s.attrs["system"] == "full"})
-    for eps in eps_all:
+    for eps in d.fig6_eps("full"):
         mu, lim, lo, hi = d.band("full", eps)
         k = int(np.argmax(lim))
         # the argmax is known to the grid: any mu whose band reaches the top limit's band
@@ -238,9 +237,7 @@ def fig8_premise_optimum(d: ClaimInputs):
 
 def ccl_zeroth_limit_depreciates(d: ClaimInputs):
     """The zeroth order's error against the full-order limit grows from each eps to the next."""
-    eps_all = sorted({float(s.attrs["eps"]) for s in d["sweeps"] if s.attrs["system"] == "full"})
-    if len(eps_all) < 2:
-        raise NotEvaluated("needs the full-order sweeps at two eps at least")
+    eps_all = d.fig6_eps("full")
     pts = []
     for e1, e2 in zip(eps_all[:-1], eps_all[1:]):
         mu, l1, lo1, hi1 = d.band("full", e1)

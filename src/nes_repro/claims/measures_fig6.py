@@ -98,8 +98,7 @@ def _paired(d: ClaimInputs, eps: float):
 
 
 def _fig6_eps(d: ClaimInputs) -> list[float]:
-    eps = sorted({float(s.attrs["eps"]) for s in d["sweeps"]})
-    return [e for e in eps if d.sweep("slow", e) is not None and d.sweep("full", e) is not None]
+    return d.fig6_eps("slow", "full")
 
 
 def fig6_full_below_slow(d: ClaimInputs):

@@ -44,6 +44,9 @@ class MeasureError(RuntimeError):
     """A measuring function raised: the claims step fails, naming the claims and the errors."""
 
 
+# the eps of Fig. 6 (its caption): a claim about the figure is evaluated on all four or not at all
+FIG6_EPS = (0.001, 0.005, 0.02, 0.1)
+
 # key -> evidence file (relative to the project root), as the claims rule passes them
 INPUT_FILES = {
     "model": "results/model/wing_reduction.nc",
@@ -96,6 +99,19 @@ class ClaimInputs:
             if ds.attrs["system"] == system and math.isclose(float(ds.attrs["eps"]), eps, rel_tol=1e-9):
                 return ds
         return None
+
+    def fig6_eps(self, *systems: str) -> list[float]:
+        """The eps of Fig. 6 (:data:`FIG6_EPS`), once every ``systems`` sweep holds them all.
+
+        Raises :class:`NotEvaluated` naming the missing sweeps otherwise: a claim about the
+        whole figure is not judged on a part of it.
+        """
+        missing = [f"{s} at eps = {e:g}" for s in systems for e in FIG6_EPS if self.sweep(s, e) is None]
+        if missing:
+            raise NotEvaluated(
+                f"Fig. 6 sweeps missing in this configuration (fig06.eps): {', '.join(missing)}"
+            )
+        return list(FIG6_EPS)
 
     def band(self, system: str, eps: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``(mu, rho_limit, lo, hi)`` of one sweep; ``[lo, hi]`` is the uncertainty band.
