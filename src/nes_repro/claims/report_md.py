@@ -51,6 +51,11 @@ def _detail(p: dict) -> str:
     return ", ".join(f"{k} {fmt(v)}" for k, v in p["detail"].items())
 
 
+def _cell(text: str) -> str:
+    """A table cell: a literal | (absolute values in criteria) must not split the column."""
+    return text.replace("|", "\\|")
+
+
 def _point_row(p: dict) -> str:
     lo, hi = p["band"]
     band = "-" if p["value"] is None else f"[{fmt(lo)}, {fmt(hi)}]"
@@ -63,7 +68,7 @@ def _point_row(p: dict) -> str:
         p["status"],
         _detail(p),
     ]
-    return "| " + " | ".join(cells) + " |"
+    return "| " + " | ".join(_cell(c) for c in cells) + " |"
 
 
 def _points_md(pts: list[dict]) -> list[str]:
@@ -81,7 +86,8 @@ def _points_md(pts: list[dict]) -> list[str]:
         return lines + [_point_row(p) for p in show]
     if pts:
         return ["", "| point | test | status | detail |", "|---|---|---|---|"] + [
-            f"| {_where(p['where'])} | {p['criterion']} | {p['status']} | {_detail(p)} |" for p in pts
+            f"| {_cell(_where(p['where']))} | {_cell(p['criterion'])} | {p['status']} | {_cell(_detail(p))} |"
+            for p in pts
         ]
     return []
 
@@ -209,7 +215,7 @@ def _table_md(claims: list[dict]) -> list[str]:
     ]
     for r in claims:
         if r["verdict"] == "not_evaluated":
-            why = r["reason"] if len(r["reason"]) <= 90 else r["reason"][:87] + "..."
+            why = _cell(r["reason"] if len(r["reason"]) <= 90 else r["reason"][:87] + "...")
             lines.append(
                 f"| [`{r['id']}`](#{r['id']}) | {r['section']}, l. {r['tex_line']} | not evaluated here "
                 f"| {r['expected_verdict']} | - | {why} |"
@@ -218,7 +224,7 @@ def _table_md(claims: list[dict]) -> list[str]:
         mark = "" if r["verdict"] == r["expected_verdict"] else " (!)"
         k = r["counts"]
         exc = r["summary"].split("; ", 1)[1] if "; " in r["summary"] else ""
-        exc = exc if len(exc) <= 90 else exc[:87] + "..."
+        exc = _cell(exc if len(exc) <= 90 else exc[:87] + "...")
         lines.append(
             f"| [`{r['id']}`](#{r['id']}) | {r['section']}, l. {r['tex_line']} | **{r['verdict']}**{mark} "
             f"| {r['expected_verdict']} | {k['holds']} / {k['fails']} / {k['undecided']} | {exc} |"
@@ -249,5 +255,7 @@ def report_markdown(results: dict[str, Any]) -> str:
         lines += _claim_md(r)
     lines += ["## Statements that cannot be checked", "", "| source | statement | why not |", "|---|---|---|"]
     for u in results["unchecked"]:
-        lines.append(f"| Section {u['section']}, l. {u['tex_line']} | {u['statement']} | {u['reason']} |")
+        lines.append(
+            f"| Section {u['section']}, l. {u['tex_line']} | {_cell(u['statement'])} | {_cell(u['reason'])} |"
+        )
     return "\n".join(lines) + "\n"
