@@ -999,10 +999,10 @@ claims:
     criterion: "|mu^opt_eps - argmax| < 0.05 at every eps"
     band: "the argmax is known to the grid: every simulated mu whose band reaches the top limit's band, widened by half a grid step"
     why: "0.05 as fig8_asymptotic_qualitative (13 % of mu^opt_0)"
-    note: "Needs the full grid (15 mu, step 0.038): the quick profile's 4 mu (step 0.18) cannot place an argmax within 0.05, so every point is undecided there. Full: holds at eps = 0.001 and 0.005, undecided at 0.02, fails at 0.1 (mu^opt_eps = 1/sqrt(3), the simulated limits peak at mu = 0.39): partly."
+    note: "Needs the full grid (15 mu, step 0.038): the quick profile's 4 mu (step 0.18) cannot place an argmax within 0.05 at eps = 0.001-0.02 (undecided there) and decides only eps = 0.1, which fails: not_reproduced in the quick profile. Full: holds at eps = 0.001 and 0.005, undecided at 0.02, fails at 0.1 (mu^opt_eps = 1/sqrt(3), the simulated limits peak at mu = 0.39): partly."
     verdict_rule: *rule
     expected_verdict: partly
-    expected_verdict_quick: undecided
+    expected_verdict_quick: not_reproduced
 
   - id: ccl_zeroth_limit_depreciates
     section: "6"

@@ -24,8 +24,12 @@ def test_changed_keys_are_named_against_the_nearest_profile():
     shipped = _shipped()
     over = yaml.safe_load("fig06: {eps: [0.001, 0.005, 0.02]}\nfig05: {eps: 0.01}")
     cfg = run_config.deep_merge(shipped["full"], over)
-    d = run_config.describe_config(cfg, shipped, ["config/config.yaml", "/somewhere/mine.yaml"])
-    assert d["profile"] == "full" and d["files"] == ["config/config.yaml", "mine.yaml"]
+    files = run_config.shown_files(
+        ["config/config.yaml", str(ROOT / "config/config.yaml"), "/somewhere/mine.yaml"], ROOT
+    )
+    assert files == ["config/config.yaml", "mine.yaml"]
+    d = run_config.describe_config(cfg, shipped, files)
+    assert d["profile"] == "full" and d["files"] == files
     assert d["changed"] == {
         "fig05.eps": {"run": 0.01, "shipped": 0.005},
         "fig06.eps": {"run": [0.001, 0.005, 0.02], "shipped": [0.001, 0.005, 0.02, 0.1]},

@@ -1,8 +1,10 @@
 """Reproduction check: measure every claim of config/claims.yaml, write claims.json + REPORT.md."""
 
+import os
+
 from nes_repro.claims.registry import INPUT_FILES, ClaimInputs
 from nes_repro.claims.report import evaluate_claims, load_registry, write_report
-from nes_repro.claims.run_config import describe_config, shipped_configs
+from nes_repro.claims.run_config import describe_config, shipped_configs, shown_files
 from nes_repro.pipeline.config import logged
 
 with logged(snakemake.log[0]) as log:  # noqa: F821
@@ -13,7 +15,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
     cfg = describe_config(
         snakemake.config,  # noqa: F821
         shipped_configs(inp.shipped_full, inp.shipped_quick),
-        snakemake.params.configfiles,  # noqa: F821
+        shown_files(snakemake.params.configfiles, os.getcwd()),  # noqa: F821
     )
     results = evaluate_claims(load_registry(inp.registry), ClaimInputs(paths), config=cfg)
     for r in results["claims"]:

@@ -16,7 +16,7 @@ from typing import Any
 
 import yaml
 
-__all__ = ["config_hash", "deep_merge", "describe_config", "flatten", "shipped_configs"]
+__all__ = ["config_hash", "deep_merge", "describe_config", "flatten", "shipped_configs", "shown_files"]
 
 
 def deep_merge(base: Mapping[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
@@ -59,11 +59,20 @@ def _diff(run: Mapping[str, Any], base: Mapping[str, Any]) -> dict[str, dict[str
     }
 
 
-def _shown(path: str) -> str:
-    # a file inside the project is named relative to it; any other by its name only, so that
-    # the report does not depend on where the tree is checked out
-    p = PurePath(path)
-    return p.as_posix() if not p.is_absolute() else p.name
+def shown_files(files: Sequence[str], root: str | Path) -> list[str]:
+    """Config files as a report names them: relative to ``root`` when inside it, else by
+    their name only (the report must not depend on where the tree is checked out);
+    repeated files once, in their first place."""
+    out = []
+    for f in files:
+        p = Path(f)
+        if p.is_absolute():
+            try:
+                p = p.resolve().relative_to(Path(root).resolve())
+            except ValueError:
+                p = PurePath(p.name)
+        out.append(p.as_posix())
+    return list(dict.fromkeys(out))
 
 
 def describe_config(
@@ -75,14 +84,15 @@ def describe_config(
     -------
     dict
         ``profile`` (the shipped configuration with the fewest differing keys, ``full`` on a
-        tie), ``files`` (the config files merged, in order), ``hash`` (:func:`config_hash`),
+        tie), ``files`` (the config files merged, in order, as given: see :func:`shown_files`),
+        ``hash`` (:func:`config_hash`),
         ``changed`` (dotted key -> ``{"run": value, "shipped": value}`` against that profile).
     """
     diffs = {name: _diff(cfg, base) for name, base in shipped.items()}
     profile = min(diffs, key=lambda n: (len(diffs[n]), n != "full"))
     return {
         "profile": profile,
-        "files": [_shown(str(f)) for f in files],
+        "files": list(files),
         "hash": config_hash(cfg),
         "changed": diffs[profile],
     }
