@@ -4,10 +4,11 @@ from pathlib import Path
 import pytest
 
 from nes_repro.claims import report
+from nes_repro.claims.paper import find_paper
 from nes_repro.model.errors import ParameterError
 
 ROOT = Path(__file__).resolve().parents[1]
-TEX = Path("/work/shared/paper/bergeot-2021-nes-scaling-law.tex")
+TEX, TEX_MISSING = find_paper(ROOT)
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +30,7 @@ def test_registry_is_complete_and_valid(reg):
 
 def test_changed_verdicts_say_why(reg):
     # every expectation other than 'reproduced' carries its evidence in a note, and the
-    # verdicts changed by the pointwise criterion of issue 11 say so
+    # verdicts changed by the pointwise criterion say so
     for c in reg["claims"]:
         if c["expected_verdict"] != "reproduced":
             assert c.get("note"), c["id"]
@@ -39,7 +40,7 @@ def test_changed_verdicts_say_why(reg):
         "fig6_closer_to_full_eps0005",
     ):
         note = next(c["note"] for c in reg["claims"] if c["id"] == cid)
-        assert "issue 11" in note
+        assert "pointwise criterion" in note or "per mu" in note.lower(), cid
 
 
 def _sections(lines: list[str]) -> list[tuple[int, str]]:
@@ -59,7 +60,7 @@ def _section_of(line_no: int, sections: list[tuple[int, str]]) -> str:
     return [num for start, num in sections if start <= line_no][-1]
 
 
-@pytest.mark.skipif(not TEX.is_file(), reason="paper LaTeX not available")
+@pytest.mark.skipif(TEX is None, reason=TEX_MISSING)
 def test_sources_point_at_the_sentence(reg):
     lines = TEX.read_text().splitlines()
     sections = _sections(lines)
@@ -94,7 +95,8 @@ def test_registry_rejects_bad_entries(tmp_path):
         "measuring function": _GOOD.replace("hopf_point", "nope"),
         "lacks": "  - id: hopf_point\n",
         "verdict_rule differs": _GOOD.replace("*rule", "another rule"),
-        "not one of": _GOOD.replace("'5.1'", "'6.1'"),
+        "not one of": _GOOD.replace("'5.1'", "'7.1'"),
+        "part_of": _GOOD.replace("    why: x", "    part_of: hopf_point\n    why: x"),
         "unknown evidence": _GOOD.replace("[model]", "[nothing]"),
         "not in": _GOOD.replace("expected_verdict: reproduced", "expected_verdict: maybe"),
     }
@@ -105,3 +107,27 @@ def test_registry_rejects_bad_entries(tmp_path):
     p.write_text("claims: []\n")
     with pytest.raises(ParameterError, match="verdict_rule"):
         report.load_registry(p)
+
+
+def test_coverage_adds_up_and_names_the_statements_checked_nowhere_before(reg):
+    from nes_repro.claims.report_md import coverage_rows
+
+    res = {"claims": [c | {"verdict": "reproduced"} for c in reg["claims"]], "unchecked": reg["unchecked"]}
+    rows = coverage_rows(res)
+    assert [r["section"] for r in rows] == ["3", "4", "5", "6"]
+    for r in rows:
+        assert r["checkable"] == r["with_claim"] + r["not_checkable"]
+    assert sum(r["claims"] for r in rows) == len(reg["claims"]) >= 72
+    lines = {c["tex_line"] for c in reg["claims"]}
+    # the normal form's rescaling and branches, s^e_2's derivative, Fig. 4 against the theory
+    # and at xi_h = 5, the SMR bound, the series, Fig. 8's premise, the conclusion
+    assert {709, 716, 849, 977, 981, 1005, 1007, 1023, 1040} <= lines
+    parents = {c["part_of"] for c in reg["claims"] if c.get("part_of")}
+    assert parents <= {c["id"] for c in reg["claims"] if not c.get("part_of")}
+
+
+def test_no_claim_is_true_by_definition(reg):
+    ids = {c["id"] for c in reg["claims"]}
+    assert not {"fig7_hopf_origin", "fig7_eps_order"} & ids
+    reasons = " ".join(u["reason"] for u in reg["unchecked"])
+    assert "true by definition" in reasons and "fig7_monotone" in reasons

@@ -13,7 +13,7 @@ import itertools
 import numpy as np
 
 from nes_repro.claims.pointwise import Point, distance_band, judge
-from nes_repro.claims.registry import ClaimInputs
+from nes_repro.claims.registry import ClaimInputs, NotEvaluated
 
 __all__ = ["MEASURES_FIG6"]
 
@@ -98,8 +98,7 @@ def _paired(d: ClaimInputs, eps: float):
 
 
 def _fig6_eps(d: ClaimInputs) -> list[float]:
-    eps = sorted({float(s.attrs["eps"]) for s in d["sweeps"]})
-    return [e for e in eps if d.sweep("slow", e) is not None and d.sweep("full", e) is not None]
+    return d.fig6_eps("slow", "full")
 
 
 def fig6_full_below_slow(d: ClaimInputs):
@@ -175,7 +174,8 @@ def _error_growth(d: ClaimInputs, steps, systems=("slow",)):
 
 
 def fig6_depreciates_with_eps(d: ClaimInputs):
-    return _error_growth(d, ((0.001, 0.005), (0.005, 0.02))), {}
+    # the sentence names no reference: the error grows against both simulated systems
+    return _error_growth(d, ((0.001, 0.005), (0.005, 0.02)), ("slow", "full")), {}
 
 
 def fig6_eps01_depreciates_again(d: ClaimInputs):
@@ -232,7 +232,7 @@ def _analytic(d: ClaimInputs, eps: float):
     lim = d["limits"]
     k = int(np.argmin(np.abs(lim.eps.values - eps)))
     if not np.isclose(lim.eps.values[k], eps):
-        raise KeyError(f"eps = {eps:g} not in the analytic grid")
+        raise NotEvaluated(f"eps = {eps:g} is not in this configuration's analytic grid (fig06.eps)")
     return lim.mu.values, lim.rho_eps_U.values[k], lim.rho_eps_U_asym.values[k]
 
 

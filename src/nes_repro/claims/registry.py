@@ -28,7 +28,24 @@ from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order
 __all__ = [
     "ClaimInputs",
     "INPUT_FILES",
+    "MeasureError",
+    "NotEvaluated",
 ]
+
+
+class NotEvaluated(Exception):
+    """The configuration that ran holds no data for this claim (an eps, a sweep, an input).
+
+    The claim is reported "not evaluated here" with this reason, never given a verdict.
+    """
+
+
+class MeasureError(RuntimeError):
+    """A measuring function raised: the claims step fails, naming the claims and the errors."""
+
+
+# the eps of Fig. 6 (its caption): a claim about the figure is evaluated on all four or not at all
+FIG6_EPS = (0.001, 0.005, 0.02, 0.1)
 
 # key -> evidence file (relative to the project root), as the claims rule passes them
 INPUT_FILES = {
@@ -42,6 +59,11 @@ INPUT_FILES = {
     "fig05": "results/sims/fig05_slow_flow.nc",
     "jump_scaling": "results/sims/jump_scaling.nc",
     "sweeps": "results/sweeps/limits_{system}_eps{eps}.nc",
+    "fold_passage": "results/claims/fold_passage.nc",
+    "fig04_theory": "results/claims/fig04_theory.nc",
+    "fig04_nespar": "results/claims/fig04_nespar.nc",
+    "paired_runs": "results/claims/paired_runs.nc",
+    "smr_bound": "results/claims/smr_bound.nc",
 }
 
 
@@ -64,6 +86,8 @@ class ClaimInputs:
 
     def __getitem__(self, key: str) -> Any:
         if key not in self._cache:
+            if key not in self.paths:
+                raise NotEvaluated(f"the intermediate {key!r} was not given to the claims step")
             p = self.paths[key]
             self._cache[key] = (
                 [read_dataset(x) for x in p] if isinstance(p, (list, tuple)) else read_dataset(p)
@@ -76,17 +100,30 @@ class ClaimInputs:
                 return ds
         return None
 
+    def fig6_eps(self, *systems: str) -> list[float]:
+        """The eps of Fig. 6 (:data:`FIG6_EPS`), once every ``systems`` sweep holds them all.
+
+        Raises :class:`NotEvaluated` naming the missing sweeps otherwise: a claim about the
+        whole figure is not judged on a part of it.
+        """
+        missing = [f"{s} at eps = {e:g}" for s in systems for e in FIG6_EPS if self.sweep(s, e) is None]
+        if missing:
+            raise NotEvaluated(
+                f"Fig. 6 sweeps missing in this configuration (fig06.eps): {', '.join(missing)}"
+            )
+        return list(FIG6_EPS)
+
     def band(self, system: str, eps: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``(mu, rho_limit, lo, hi)`` of one sweep; ``[lo, hi]`` is the uncertainty band.
 
         The band is the search bracket (last harmless, first harmful rho) widened to the
         non-monotone interleaving band where harmless and harmful rho alternate
         (``rho_lo``, ``rho_hi`` of :func:`nes_repro.pipeline.sweeps.limit_sweep_dataset`).
-        Raises KeyError when the sweep is missing.
+        Raises :class:`NotEvaluated` when the configuration has no such sweep.
         """
         ds = self.sweep(system, eps)
         if ds is None:
-            raise KeyError(f"no {system} sweep at eps = {eps:g}")
+            raise NotEvaluated(f"no {system} sweep at eps = {eps:g} in this configuration (fig06.eps)")
         lim = ds.rho_limit.values.astype(float)
         lo = ds.rho_lo.values if "rho_lo" in ds else lim
         hi = ds.rho_hi.values if "rho_hi" in ds else ds.rho_harmful.values if "rho_harmful" in ds else lim
