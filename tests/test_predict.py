@@ -2,6 +2,7 @@
 
 import json
 import math
+from pathlib import Path
 
 import pytest
 
@@ -137,3 +138,28 @@ def test_theta_is_the_name_of_sigma(wing, wing_red):
         predict(wing, nes, theta=0.95, rho=1.0, reduction=wing_red)
     with pytest.raises(ParameterError, match="got inf"):
         predict(wing, nes, theta=math.inf, reduction=wing_red)
+
+
+EXAMPLES = sorted((Path(__file__).resolve().parents[1] / "config" / "systems").glob("*.yaml"))
+
+
+def test_the_example_structures_are_found():
+    assert {p.stem for p in EXAMPLES} >= {"wing"}
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.name)
+def test_every_example_structure_reduces_and_predicts(path):
+    from nes_repro.model.structure_file import load_structure
+    from nes_repro.theory.predict import PREDICTION_KEYS, predict
+    from nes_repro.theory.reduction import hopf_point, reduce_system
+
+    spec = load_structure(path)
+    lo, hi = spec.primary.sigma_range
+    sigma_hopf = hopf_point(spec.primary)
+    assert lo < sigma_hopf < hi
+    nes = spec.nes(0.005, 0.1)
+    red = reduce_system(spec.primary, nes, sigma_hopf)
+    d = predict(spec.primary, nes, rho=1.0, reduction=red, with_optimum=False)
+    assert set(PREDICTION_KEYS) <= set(d)
+    assert d["parameter_name"] == spec.primary.parameter_name
+    _reasons_complete(d)
