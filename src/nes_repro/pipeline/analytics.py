@@ -99,7 +99,7 @@ def critical_manifold_dataset(
             "attracting": xr.Variable(
                 ("s",),
                 is_attracting(s, mu, alpha).astype("i1"),
-                attrs={"long_name": "1 where d_s H > 0 (attracting)"},
+                attrs={"units": "1", "long_name": "1 where d_s H > 0 (attracting)"},
             ),
         },
         coords={"s": _var(s, ("s",), "1", "NES amplitude s")},
@@ -217,7 +217,7 @@ def optimal_damping_dataset(
             "at_boundary": xr.Variable(
                 ("eps",),
                 (num >= (1 - 1.5 * mu_margin) * MU_MAX).astype("i1"),
-                attrs={"long_name": "1 where rho^U_eps has no interior maximum"},
+                attrs={"units": "1", "long_name": "1 where rho^U_eps has no interior maximum"},
             ),
         },
         coords={"eps": _var(eps_values, ("eps",), "1", "small parameter eps")},

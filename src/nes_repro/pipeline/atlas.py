@@ -194,11 +194,21 @@ def merge_atlas(
     return xr.Dataset(
         data,
         coords={
-            "system": xr.Variable(("system",), np.array(systems, dtype=object)),
+            "system": xr.Variable(
+                ("system",), np.array(systems, dtype=object), attrs={"long_name": "simulated system"}
+            ),
             "eps": _v(eps_values, ("eps",), "1", "small parameter eps (mass ratio)"),
             "mu": _v(mus, ("mu",), "1", "NES damping mu", "eq:parammualp"),
-            "law": xr.Variable(("law",), np.array(list(LAWS), dtype=object)),
-            "reference": xr.Variable(("reference",), np.array(systems, dtype=object)),
+            "law": xr.Variable(
+                ("law",),
+                np.array(list(LAWS), dtype=object),
+                attrs={"long_name": "predicted mitigation limit"},
+            ),
+            "reference": xr.Variable(
+                ("reference",),
+                np.array(systems, dtype=object),
+                attrs={"long_name": "simulated system the prediction is compared with"},
+            ),
         },
         attrs={"alpha": alpha, "mu_margin": mu_margin, "search": search},
     )

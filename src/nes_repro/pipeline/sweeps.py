@@ -133,7 +133,11 @@ def regimes_dataset(
                 np.array(regimes, dtype=object),
                 attrs={"long_name": "detected regime (nes_repro.simulate.regimes)"},
             ),
-            "regime_detail": xr.Variable(("theta",), np.array(details, dtype=object)),
+            "regime_detail": xr.Variable(
+                ("theta",),
+                np.array(details, dtype=object),
+                attrs={"long_name": "reason for the detected regime (nes_repro.simulate.regimes)"},
+            ),
         },
         coords={
             "theta": _v(thetas, ("theta",), "1", "reduced flow speed Theta"),
@@ -183,7 +187,11 @@ def slow_flow_trajectory_dataset(
         {
             "r": _v(r, ("tau",), "1", "|phi1|", "eq:slowRealSlow2"),
             "s": _v(s, ("tau",), "1", "|phi2|", "eq:slowRealSlow2"),
-            "jump_kind": xr.Variable(("jump",), np.array(["left_to_right"] * len(jumps), dtype=object)),
+            "jump_kind": xr.Variable(
+                ("jump",),
+                np.array(["left_to_right"] * len(jumps), dtype=object),
+                attrs={"long_name": "direction of the jump between the branches of the critical manifold"},
+            ),
             "r_jump": _v([j.r_jump for j in jumps], ("jump",), "1", "r where s crosses s^LF"),
             "r_land": _v([j.r_land for j in jumps], ("jump",), "1", "r on reaching the right branch"),
             "tau_jump": _v([j.tau_jump for j in jumps], ("jump",), "1", "slow time of the jump"),
