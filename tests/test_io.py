@@ -31,7 +31,7 @@ def test_round_trip_with_provenance(tmp_path):
         "a": [1.0, 2.0],
         "c": {"re": 1.0, "im": 2.0},
     }
-    assert ds.attrs["equation"] == "eq:slowReal"
+    assert ds.attrs["equation"] == "eq:slowReal (eq. 22)"
     assert ds.attrs["nes_repro_version"] == nes_repro.__version__
     assert "git_commit" in ds.attrs and "created" in ds.attrs
     assert ds.time.attrs["units"] == "T" and ds.s.attrs["units"] == "1"

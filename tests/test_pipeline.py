@@ -35,7 +35,7 @@ def test_written_intermediate_is_self_describing(tmp_path, wing_red):
     p = tmp_path / "cm.nc"
     write_with_provenance(ds, p, CFG, "fig01", "eq:RealCMa")
     back = read_dataset(p)
-    assert back.attrs["equation"] == "eq:RealCMa"
+    assert back.attrs["equation"] == "eq:RealCMa (eq. 28a)"
     assert back.attrs["nes_repro_version"]
     assert "git_commit" in back.attrs
     cfg = back.attrs["config"]
@@ -44,7 +44,7 @@ def test_written_intermediate_is_self_describing(tmp_path, wing_red):
     assert "s" in back.coords
     for name in list(back.data_vars) + list(back.coords):
         assert "units" in back[name].attrs, name
-    assert back.r.attrs["equation"] == "eq:RealCMa"
+    assert back.r.attrs["equation"] == "eq:RealCMa (eq. 28a)"
 
 
 def test_model_coefficients_roundtrip(tmp_path, wing_red):
@@ -61,4 +61,4 @@ def test_mu_grid_stays_inside_and_rejects_bad_sizes(wing_red):
     with pytest.raises(ParameterError):
         mu_grid(1)
     lim = analytic_limits_dataset(wing_red.a, wing_red.b, wing_red.alpha, [0.005], n_mu=5)
-    assert lim.rho_eps_U.dims == ("eps", "mu") and lim.rho_eps_U.attrs["equation"] == "eq:defNewrhoml"
+    assert lim.rho_eps_U.dims == ("eps", "mu") and lim.rho_eps_U.attrs["equation"] == "eq:defNewrhoml (eq. 58)"

@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from nes_repro.cli.main import main
+from nes_repro.theory.equations import eq_number
 from nes_repro.theory.roots import rho_f_zero, solve_rho0_limit
 from nes_repro.theory.scaling_law import fold_scaling
 from nes_repro.theory.zeroth_order import critical_manifold, fixed_points, rho0_U, rho_S
@@ -73,7 +74,8 @@ def test_placement_delta_0_5(capsys):
     s2 = fixed_points(d["rho_eps_U"], a, b, mu, alpha)[1]
     fs = fold_scaling(d["rho_eps_U"], a, b, mu, alpha, eps)
     assert float(critical_manifold(s2, mu, alpha)) == pytest.approx(fs.r_inf, abs=1e-10)
-    assert any("eq:muopt0 has no real value" in w for w in d["warnings"])
+    # the CLI names the equation by its label and its number in the paper
+    assert any(f"eq:muopt0 (eq. {eq_number('eq:muopt0')}) has no real value" in w for w in d["warnings"])
     assert d["mu0_opt"] < d["mu_star"] < 1 / math.sqrt(3)
 
 

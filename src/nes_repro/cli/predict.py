@@ -11,8 +11,13 @@ from nes_repro.cli.common import _print_table, wing_from_args
 def _cmd_predict(args: argparse.Namespace) -> int:
     from nes_repro.theory.predict import predict
 
+    from nes_repro.theory.equations import number_refs
+
     primary, nes, red = wing_from_args(args)
-    out = predict(primary, nes, sigma=args.theta, rho=args.rho, reduction=red)
+    out = predict(primary, nes, theta=args.theta, rho=args.rho, reduction=red)
+    # the messages name equations by label and by their number in the paper
+    out["warnings"] = [number_refs(w) for w in out["warnings"]]
+    out["reasons"] = {k: number_refs(v) for k, v in out["reasons"].items()}
     if args.json:
         print(json.dumps(out, indent=2))
     else:

@@ -16,6 +16,7 @@ import xarray as xr
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import PrimaryStructure
 from nes_repro.theory.centre_manifold import airy_zeros
+from nes_repro.theory.equations import number_refs
 from nes_repro.theory.reduction import ModalReduction, growth_rate
 from nes_repro.theory.scaling_law import (
     airy_law_qa,
@@ -52,7 +53,7 @@ __all__ = [
 def _var(data, dims, units: str = "1", long_name: str = "", equation: str = "") -> xr.Variable:
     attrs = {"units": units, "long_name": long_name}
     if equation:
-        attrs["equation"] = equation
+        attrs["equation"] = number_refs(equation)
     return xr.Variable(dims, np.asarray(data, dtype=float), attrs=attrs)
 
 

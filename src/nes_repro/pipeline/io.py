@@ -32,6 +32,7 @@ import xarray as xr
 
 from nes_repro._atomic import atomic_write
 from nes_repro.model.errors import ParameterError
+from nes_repro.theory.equations import number_refs
 
 __all__ = [
     "JSON_ATTRS",
@@ -139,7 +140,8 @@ def write_dataset(
         Run parameters, stored as JSON in the ``parameters`` attribute (merged over an
         existing ``ds.attrs["parameters"]`` mapping).
     equation : str, optional
-        Paper equation label(s), stored in ``equation``.
+        Paper equation label(s), stored in ``equation`` with their numbers
+        (``eq:slowRealSlow2 (eq. 38)``, :func:`nes_repro.theory.equations.number_refs`).
     units : mapping, optional
         ``{variable: units}``; variables without units get ``"1"``.
 
@@ -172,7 +174,7 @@ def write_dataset(
         merged.update(parameters)
     attrs["parameters"] = merged
     if equation is not None:
-        attrs["equation"] = equation
+        attrs["equation"] = number_refs(equation)
     attrs.setdefault("equation", "unspecified")
     attrs["nes_repro_version"] = __version__
     attrs["git_commit"] = git_commit() or "unknown"
