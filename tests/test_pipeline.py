@@ -61,4 +61,5 @@ def test_mu_grid_stays_inside_and_rejects_bad_sizes(wing_red):
     with pytest.raises(ParameterError):
         mu_grid(1)
     lim = analytic_limits_dataset(wing_red.a, wing_red.b, wing_red.alpha, [0.005], n_mu=5)
-    assert lim.rho_eps_U.dims == ("eps", "mu") and lim.rho_eps_U.attrs["equation"] == "eq:defNewrhoml (eq. 58)"
+    assert lim.rho_eps_U.dims == ("eps", "mu")
+    assert lim.rho_eps_U.attrs["equation"] == "eq:defNewrhoml (eq. 58)"

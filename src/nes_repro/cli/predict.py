@@ -9,9 +9,8 @@ from nes_repro.cli.common import _print_table, wing_from_args
 
 
 def _cmd_predict(args: argparse.Namespace) -> int:
-    from nes_repro.theory.predict import predict
-
     from nes_repro.theory.equations import number_refs
+    from nes_repro.theory.predict import predict
 
     primary, nes, red = wing_from_args(args)
     out = predict(primary, nes, theta=args.theta, rho=args.rho, reduction=red)
