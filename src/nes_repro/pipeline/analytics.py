@@ -16,6 +16,7 @@ import xarray as xr
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import PrimaryStructure
 from nes_repro.theory.centre_manifold import airy_zeros
+from nes_repro.theory.equations import number_refs
 from nes_repro.theory.reduction import ModalReduction, growth_rate
 from nes_repro.theory.scaling_law import (
     airy_law_qa,
@@ -52,7 +53,7 @@ __all__ = [
 def _var(data, dims, units: str = "1", long_name: str = "", equation: str = "") -> xr.Variable:
     attrs = {"units": units, "long_name": long_name}
     if equation:
-        attrs["equation"] = equation
+        attrs["equation"] = number_refs(equation)
     return xr.Variable(dims, np.asarray(data, dtype=float), attrs=attrs)
 
 
@@ -99,7 +100,7 @@ def critical_manifold_dataset(
             "attracting": xr.Variable(
                 ("s",),
                 is_attracting(s, mu, alpha).astype("i1"),
-                attrs={"long_name": "1 where d_s H > 0 (attracting)"},
+                attrs={"units": "1", "long_name": "1 where d_s H > 0 (attracting)"},
             ),
         },
         coords={"s": _var(s, ("s",), "1", "NES amplitude s")},
@@ -217,7 +218,7 @@ def optimal_damping_dataset(
             "at_boundary": xr.Variable(
                 ("eps",),
                 (num >= (1 - 1.5 * mu_margin) * MU_MAX).astype("i1"),
-                attrs={"long_name": "1 where rho^U_eps has no interior maximum"},
+                attrs={"units": "1", "long_name": "1 where rho^U_eps has no interior maximum"},
             ),
         },
         coords={"eps": _var(eps_values, ("eps",), "1", "small parameter eps")},
