@@ -38,5 +38,12 @@ def test_changed_keys_are_named_against_the_nearest_profile():
 
 
 def test_report_numbers_are_rounded_to_what_is_stable():
-    assert fmt(0.123456) == "0.123" and fmt(2.5e-14) == "< 1e-11" and fmt(-3e-15) == "> -1e-11"
-    assert fmt(0.0) == "0" and fmt(float("nan")) == "-" and fmt([1.23456, 7]) == "[1.23, 7]"
+    assert fmt(0.123456) == "0.123" and fmt(2.5e-14) == "~0" and fmt(-3e-15) == "~0" and fmt(0.0) == "~0"
+    assert fmt(float("nan")) == "-" and fmt([1.23456, 7]) == "[1.23, 7]" and fmt(3) == "3"
+    # a judged value far below its threshold is a bound, and its margin the threshold
+    from nes_repro.claims.pointwise import judge
+    from nes_repro.claims.report_md import _point_row
+
+    row = _point_row(judge({"mu": 0.1}, 8.86e-11, below=1e-7, name="dev").to_dict())
+    assert "| < 1e-09 | [< 1e-09, < 1e-09] |" in row and "| ~1e-07 |" in row
+    assert "| 0.5 |" in _point_row(judge({"mu": 0.1}, 0.5, below=1.0, name="q").to_dict())

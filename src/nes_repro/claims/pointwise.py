@@ -53,6 +53,9 @@ class Point:
         where the claim holds (``nan`` for categorical points).
     detail : dict
         The numbers ``q`` is made of (limits, predictions, distances).
+    scale : float
+        The largest threshold magnitude of the criterion (``nan`` for categorical points): a
+        value far below it is exact to far below what the criterion resolves.
     """
 
     where: dict
@@ -63,6 +66,7 @@ class Point:
     criterion: str = ""
     margin: float = math.nan
     detail: dict = field(default_factory=dict)
+    scale: float = math.nan
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -73,6 +77,7 @@ class Point:
             "criterion": self.criterion,
             "margin": self.margin,
             "detail": self.detail,
+            "scale": self.scale,
         }
 
 
@@ -106,10 +111,11 @@ def judge(
     if below is not None:
         parts.append(f"< {_fmt(below)}")
     crit = " ".join(parts)
+    scale = max(abs(x) for x in (above, below) if x is not None)
     detail = dict(detail or {})
     if not all(math.isfinite(x) for x in (value, lo, hi)):
         detail["note"] = "not finite"
-        return Point(where, "fails", value, lo, hi, crit, math.nan, detail)
+        return Point(where, "fails", value, lo, hi, crit, math.nan, detail, scale)
     lo, hi = min(lo, hi, value), max(lo, hi, value)
     inside = (above is None or lo > above) and (below is None or hi < below)
     outside = (above is not None and hi <= above) or (below is not None and lo >= below)
@@ -117,7 +123,7 @@ def judge(
     margins = [] if above is None else [value - above]
     if below is not None:
         margins.append(below - value)
-    return Point(where, status, value, lo, hi, crit, min(margins), detail)
+    return Point(where, status, value, lo, hi, crit, min(margins), detail, scale)
 
 
 def categorical(where: dict, ok: bool, criterion: str, detail: dict | None = None) -> Point:

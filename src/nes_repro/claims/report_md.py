@@ -1,9 +1,10 @@
 """``REPORT.md`` from the evaluated claims: tally first, then coverage, table and details.
 
-Every number is printed to 3 significant digits, and quantities at round-off level (below
-:data:`TINY` in magnitude) as ``< 1e-11``: the report is compared as text with a fresh run,
-so it prints only what is stable across machines (``results/claims.json`` keeps full
-precision).
+Every number is printed to 3 significant digits, quantities at round-off level (below
+:data:`TINY` in magnitude) as ``~0``, and a judged value under :data:`NEGLIGIBLE` of its
+criterion's threshold as a bound (``< 1e-11``; its digits are solver noise): the report is
+compared as text with a fresh run, so it prints only what is stable across machines
+(``results/claims.json`` keeps full precision).
 """
 
 from __future__ import annotations
@@ -33,8 +34,8 @@ def fmt(x: Any) -> str:
     if isinstance(x, float):
         if not math.isfinite(x):
             return "-" if math.isnan(x) else ("inf" if x > 0 else "-inf")
-        if x != 0 and abs(x) < TINY:
-            return f"< {TINY:.0e}" if x > 0 else f"> -{TINY:.0e}"
+        if abs(x) < TINY:  # exact 0 or round-off: which of the two is machine-dependent
+            return "~0"
         return f"{x:.3g}"
     if isinstance(x, list):
         return "[" + ", ".join(fmt(v) for v in x) + "]"
@@ -56,15 +57,39 @@ def _cell(text: str) -> str:
     return text.replace("|", "\\|")
 
 
+NEGLIGIBLE = 0.01  # a value under 1 % of its criterion's threshold is printed as a bound
+
+
+def _small(x: Any, scale: Any) -> str | None:
+    """``< bound`` for a value far below its threshold's scale: its digits are round-off or
+    solver noise, which differ across machines; ``None`` otherwise."""
+    if isinstance(x, float) and isinstance(scale, float) and math.isfinite(scale) and scale > 0:
+        if math.isfinite(x) and abs(x) < NEGLIGIBLE * scale:
+            return f"< {NEGLIGIBLE * scale:.0e}"
+    return None
+
+
+def _num(x: Any, scale: Any) -> str:
+    return _small(x, scale) or fmt(x)
+
+
+def _margin(p: dict) -> str:
+    # with the value negligible the margin is the threshold itself, to the value's noise
+    if _small(p["value"], p.get("scale")) is not None:
+        return f"~{fmt(p['scale'])}"
+    return fmt(p["margin"])
+
+
 def _point_row(p: dict) -> str:
     lo, hi = p["band"]
-    band = "-" if p["value"] is None else f"[{fmt(lo)}, {fmt(hi)}]"
+    sc = p.get("scale")
+    band = "-" if p["value"] is None else f"[{_num(lo, sc)}, {_num(hi, sc)}]"
     cells = [
         _where(p["where"]),
-        fmt(p["value"]),
+        _num(p["value"], sc),
         band,
         p["criterion"],
-        fmt(p["margin"]),
+        _margin(p),
         p["status"],
         _detail(p),
     ]
@@ -113,10 +138,13 @@ def _claim_md(r: dict) -> list[str]:
     else:
         lines.append(f"- verdict: **{r['verdict']}** (expected: {r['expected_verdict']}); {r['summary']}")
     c = r.get("closest")
-    if c and c["value"] is not None:
+    if c and c["value"] is not None and _small(c["value"], c.get("scale")) is not None:
+        # which of several negligible values is largest is noise: name none of them
+        lines.append(f"- closest decided point: every value under 1 % of its threshold ({c['criterion']})")
+    elif c and c["value"] is not None:
         lines.append(
-            f"- closest decided point: {_where(c['where'])}: {fmt(c['value'])} against {c['criterion']}, "
-            f"margin {fmt(c['margin'])} ({c['status']})"
+            f"- closest decided point: {_where(c['where'])}: {_num(c['value'], c.get('scale'))} against "
+            f"{c['criterion']}, margin {_margin(c)} ({c['status']})"
         )
     if r["note"]:
         lines.append(f"- note: {r['note']}")
@@ -243,7 +271,8 @@ def report_markdown(results: dict[str, Any]) -> str:
         "each eps, each jump ...) with each measured number's uncertainty band, or is listed at the end",
         "as not checkable with the reason. Criteria and the verdict rule were fixed before measuring.",
         "Errata found on the way: [docs/errata.md](docs/errata.md). Numbers are printed to 3 significant",
-        "digits (full precision in `results/claims.json`).",
+        "digits, round-off as ~0 and a value under 1 % of its threshold as a bound (`< 1e-09`): what is",
+        "stable across machines (full precision in `results/claims.json`).",
         "",
         "**Coverage** (sections of the paper; a statement is judged by one claim or by several):",
         "",
