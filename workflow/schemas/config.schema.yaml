@@ -202,4 +202,4 @@ properties:
             items: {$ref: "#/definitions/mu"}
           fit_eps_max: {$ref: "#/definitions/eps"}
           tolerance: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-required: [model, search, budget, wing, nes, fig01, fig02, fig04, fig05, fig06, jump_scaling, fig07, fig08, atlas]
+required: [model, search, budget, wing, nes, fig01, fig02, fig04, fig05, fig06, jump_scaling, claims_data, fig07, fig08, atlas]
