@@ -39,7 +39,7 @@ def main(argv: list[str] | None = None) -> int:
     diffs, n = check_trees(args.committed, args.fresh, cfg)
     for d in diffs:
         print(d)
-    verdict = "every published result reproduced" if not diffs else f"{len(diffs)} difference(s)"
+    verdict = "every published result reproduced" if not diffs else f"{len(diffs)} difference line(s)"
     print(
         f"reproduction check: compared {n} published files of {args.committed} with {args.fresh}: {verdict}"
     )

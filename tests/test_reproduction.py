@@ -173,5 +173,5 @@ def test_script_exit_codes(tmp_path, fig06_table, capsys):
     assert "REPORT.md: line 1: committed '# Report', fresh 'other'" in out
     assert (
         "REPORT.md: line 2: committed 'verdict: reproduced', fresh '<no line>'" in out
-        and "2 difference(s)" in out
+        and "2 difference line(s)" in out
     )
