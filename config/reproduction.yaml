@@ -10,13 +10,17 @@ texts:                         # compared exactly, line by line, where committed
 
 previews:                      # the README previews, drawn from the tables below
   pattern: docs/figures/*.png
-  rms: 2.0
+  rms: 1.0
   reason: >
-    Same size, and a root-mean-square difference of the 8-bit RGB channels of at most 2
-    (of 255). A fresh build on the same machine gives identical pixels (Agg, fixed
-    metadata); a table change within its tolerance below moves lines by under a pixel at
-    900 px, which changes anti-aliased edge pixels only (RMS well under 1), while a
-    moved curve, a new marker or a changed label gives an RMS of several units.
+    A preview records the SHA-256 of the table (figures/data/<name>.csv as written) and of
+    the figure code it was drawn from; the committed preview must record those of the
+    committed tree, so it is checked as closely as its table is. A fresh preview of the
+    same hash (same table, same code) must have the same size and an RMS difference of
+    the 8-bit RGB channels of at most 1 (of 255): the locked matplotlib wheel brings its
+    own FreeType and Agg, and rebuilds on one machine are byte-identical, so this only
+    leaves room for a platform's rounding in anti-aliasing. Pixels alone could not be the
+    criterion: moving every simulated point of Fig. 6 by its search tolerance (1e-3)
+    changes the preview by an RMS of 2.7, one changed digit of a title by 1.5.
 
 tolerances:
   analytic:

@@ -4,6 +4,7 @@ import importlib.util
 import shutil
 import subprocess
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
@@ -39,12 +40,14 @@ def fig06_table():
 
 
 def _tree(root: Path, df: pd.DataFrame, report: str = "# Report\nverdict: reproduced\n") -> Path:
-    """A tree with the three kinds of published file, the table written as the pipeline writes it."""
+    """A tree with the three kinds of published file, written as the figure rule writes them."""
     (root / "config").mkdir(parents=True)
+    shutil.copytree(ROOT / "src/nes_repro/figures", root / "src/nes_repro/figures")  # the figure code
     (root / "REPORT.md").write_text(report)
-    _style.save_csv(df, root / TABLE)
-    back = reproduction.read_table(root / TABLE)  # the preview is drawn from what the CSV holds
-    _style.save_png(fig06_mitigation_limits.draw(back), root / PREVIEW)
+    out = SimpleNamespace(
+        csv=root / TABLE, png=root / PREVIEW, pdf=root / "figures/fig06_mitigation_limits.pdf"
+    )
+    _style.write_outputs(df, fig06_mitigation_limits.draw(df), out)
     return root
 
 
@@ -99,23 +102,40 @@ def test_a_changed_report_line_fails_naming_the_line(tmp_path, fig06_table):
     ]
 
 
-def test_a_changed_preview_fails_and_sub_pixel_moves_pass(tmp_path, fig06_table):
+def test_a_preview_not_drawn_from_the_committed_table_fails(tmp_path, fig06_table):
     a = _tree(tmp_path / "a", fig06_table)
-    # the zeroth-order curve drawn 5 % high: the table fails and so does the preview
-    b = _tree(tmp_path / "b", _moved(fig06_table, "rho0* zeroth order (eq:laidNES)", "rho [-]", 1.05, mu=0.3))
-    diffs, _ = reproduction.check_trees(a, b, CONFIG)
-    assert any(d.startswith(f"{PREVIEW}: pixels: RMS difference") for d in diffs), diffs
-    # a simulated limit moved within its tolerance: the preview stays within its RMS bound
+    # a fresh table within tolerance: its preview differs, the committed one is still its table's
     c = _tree(tmp_path / "c", _moved(fig06_table, "full order", "rho [-]", 1.0009))
     assert reproduction.check_trees(a, c, CONFIG)[0] == []
-    # a preview edited by hand (a block of pixels) fails, naming the file
-    from PIL import Image
-
-    im = Image.open(a / PREVIEW).convert("RGB")
-    im.paste((255, 0, 0), (100, 100, 160, 160))
-    im.save(c / PREVIEW)
+    # a stale committed preview: drawn from the zeroth-order curve 5 % high
+    stale = _tree(tmp_path / "stale", _moved(fig06_table, "rho0* zeroth order (eq:laidNES)", "rho [-]", 1.05))
+    shutil.copy(stale / PREVIEW, a / PREVIEW)
     (line,) = reproduction.check_trees(a, c, CONFIG)[0]
+    assert line.startswith(
+        f"{PREVIEW}: not drawn from the committed {TABLE} and figure code (preview records sha256:"
+    )
+    # figure code changed after the preview was drawn
+    a = _tree(tmp_path / "a2", fig06_table)
+    with open(a / "src/nes_repro/figures/fig06_mitigation_limits.py", "a") as fh:
+        fh.write("# edited\n")
+    assert reproduction.check_trees(a, c, CONFIG)[0][0].startswith(f"{PREVIEW}: not drawn from the committed")
+
+
+def test_an_edited_preview_fails_naming_its_pixels(tmp_path, fig06_table):
+    from PIL import Image, PngImagePlugin
+
+    a = _tree(tmp_path / "a", fig06_table)
+    b = _tree(tmp_path / "b", fig06_table)
+    im = Image.open(a / PREVIEW)
+    info = PngImagePlugin.PngInfo()
+    info.add_text(_style.SOURCE_KEY, im.info[_style.SOURCE_KEY])  # the hash kept, the pixels edited
+    edited = im.convert("RGB")
+    edited.paste((255, 0, 0), (100, 100, 160, 160))
+    edited.save(a / PREVIEW, pnginfo=info)
+    (line,) = reproduction.check_trees(a, b, CONFIG)[0]
     assert line.startswith(f"{PREVIEW}: pixels: RMS difference") and "x 100-159, y 100-159" in line
+    edited.save(a / PREVIEW)  # saved without the hash
+    assert "preview records no source hash" in reproduction.check_trees(a, b, CONFIG)[0][0]
 
 
 def test_missing_rows_files_and_tolerances_are_differences(tmp_path, fig06_table):

@@ -67,7 +67,7 @@ rule atlas_merge:
 
 rule atlas_error_maps:
     input:
-        fig_src("atlas_error_maps"),
+        figure_code("atlas_error_maps"),
         atlas="results/atlas/atlas.nc",
     output:
         pdf=report("figures/atlas_error_maps.pdf", category="Atlas"),
@@ -83,7 +83,7 @@ rule atlas_error_maps:
 
 rule atlas_limits:
     input:
-        fig_src("atlas_limits"),
+        figure_code("atlas_limits"),
         atlas="results/atlas/atlas.nc",
     output:
         pdf=report("figures/atlas_limits.pdf", category="Atlas"),

@@ -3,13 +3,17 @@
 # from the same table; each rule's inputs are exactly the data it plots.
 
 
-def table_src(name):
-    return fig_src(name) + [f"{PKG}/figures/tables.py"]
+from nes_repro.figures._style import code_files
+
+
+def figure_code(name):
+    """The modules that draw figure `name` (the ones its preview's source hash covers)."""
+    return [f"{PKG}/figures/{f}" for f in code_files(name)]
 
 
 rule fig01_critical_manifold:
     input:
-        table_src("fig01_critical_manifold"),
+        figure_code("fig01_critical_manifold"),
         cm="results/analytics/critical_manifold_fig01.nc",
     output:
         pdf=report("figures/fig01_critical_manifold.pdf", category="Figures"),
@@ -25,7 +29,7 @@ rule fig01_critical_manifold:
 
 rule fig02_normal_form:
     input:
-        table_src("fig02_normal_form"),
+        figure_code("fig02_normal_form"),
         nf="results/sims/normal_form.nc",
     output:
         pdf=report("figures/fig02_normal_form.pdf", category="Figures"),
@@ -41,8 +45,7 @@ rule fig02_normal_form:
 
 rule fig03_wing_sketch:
     input:
-        table_src("fig03_wing_sketch"),
-        f"{PKG}/figures/_sketch_parts.py",
+        figure_code("fig03_wing_sketch"),
     output:
         pdf=report("figures/fig03_wing_sketch.pdf", category="Figures"),
         csv="figures/data/fig03_wing_sketch.csv",
@@ -57,7 +60,7 @@ rule fig03_wing_sketch:
 
 rule fig04_full_system_regimes:
     input:
-        table_src("fig04_full_system_regimes"),
+        figure_code("fig04_full_system_regimes"),
         runs="results/sims/fig04_regimes.nc",
     output:
         pdf=report("figures/fig04_full_system_regimes.pdf", category="Figures"),
@@ -73,7 +76,7 @@ rule fig04_full_system_regimes:
 
 rule fig05_slow_flow_scaling_law:
     input:
-        table_src("fig05_slow_flow_scaling_law"),
+        figure_code("fig05_slow_flow_scaling_law"),
         traj="results/sims/fig05_slow_flow.nc",
         law="results/analytics/scaling_law_fig05.nc",
         cm="results/analytics/critical_manifold_fig05.nc",
@@ -91,7 +94,7 @@ rule fig05_slow_flow_scaling_law:
 
 rule fig06_mitigation_limits:
     input:
-        table_src("fig06_mitigation_limits"),
+        figure_code("fig06_mitigation_limits"),
         limits="results/analytics/mitigation_limits.nc",
         sweeps=SWEEP_FILES,
     output:
@@ -108,7 +111,7 @@ rule fig06_mitigation_limits:
 
 rule fig07_theta_vs_rho:
     input:
-        table_src("fig07_theta_vs_rho"),
+        figure_code("fig07_theta_vs_rho"),
         tr="results/analytics/theta_rho.nc",
     output:
         pdf=report("figures/fig07_theta_vs_rho.pdf", category="Figures"),
@@ -124,7 +127,7 @@ rule fig07_theta_vs_rho:
 
 rule fig08_optimal_damping:
     input:
-        table_src("fig08_optimal_damping"),
+        figure_code("fig08_optimal_damping"),
         od="results/analytics/optimal_damping.nc",
     output:
         pdf=report("figures/fig08_optimal_damping.pdf", category="Figures"),

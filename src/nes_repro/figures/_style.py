@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import hashlib
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
@@ -37,11 +40,49 @@ EQ = {
 PDF_METADATA = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": "nes-repro"}
 
 
-#: PNG metadata: no software version, so that a preview depends on its pixels only.
+#: PNG metadata: no software version, so that a preview depends on its pixels and sources only.
 PNG_METADATA = {"Software": None}
+#: PNG text key holding :func:`source_hash` of the table and code a preview is drawn from.
+SOURCE_KEY = "nes-repro-source"
+
+#: Modules (besides the figure's own, ``__init__`` and ``_style``) each figure is drawn by.
+_EXTRA_CODE = {
+    "fig03_wing_sketch": ("_sketch_parts.py",),
+    "atlas_error_maps": ("_atlas_common.py",),
+    "atlas_limits": ("_atlas_common.py",),
+}
 
 #: Width of a README preview in pixels (the README's text column).
 PREVIEW_WIDTH_PX = 900
+
+
+def code_files(name: str) -> list[str]:
+    """File names, in ``nes_repro/figures/``, of the code that draws figure ``name``.
+
+    The workflow's figure rules take them as inputs, and :func:`source_hash` hashes them.
+    """
+    base = ("__init__.py", "_style.py") + (() if name.startswith("atlas_") else ("tables.py",))
+    return sorted({f"{name}.py", *base, *_EXTRA_CODE.get(name, ())})
+
+
+def source_hash(name: str, table_csv: str | Path, package_dir: str | Path | None = None) -> str:
+    """SHA-256 of a figure's written table and of the code that draws it (file contents only).
+
+    Parameters
+    ----------
+    name : str
+        Figure name (module name).
+    table_csv : path-like
+        The table as written (``figures/data/<name>.csv``).
+    package_dir : path-like, optional
+        The ``nes_repro/figures`` directory whose code is hashed (default: this package),
+        so that a committed tree can be checked without importing it.
+    """
+    pkg = Path(package_dir) if package_dir is not None else Path(__file__).parent
+    h = hashlib.sha256(Path(table_csv).read_bytes())
+    for f in code_files(name):
+        h.update(f.encode() + b"\0" + (pkg / f).read_bytes())
+    return "sha256:" + h.hexdigest()
 
 
 def eq(label: str) -> str:
@@ -73,11 +114,12 @@ def save_pdf(fig: Figure, path: str) -> None:
     atomic_write(path, lambda tmp: fig.savefig(tmp, format="pdf", metadata=PDF_METADATA), make_parents=True)
 
 
-def save_png(fig: Figure, path: str, width_px: int = PREVIEW_WIDTH_PX) -> None:
+def save_png(fig: Figure, path: str, width_px: int = PREVIEW_WIDTH_PX, source: str | None = None) -> None:
     """Write a README preview of ``fig``: ``width_px`` wide, Agg renderer, fixed metadata.
 
     The resolution is chosen so that the image is ``width_px`` pixels wide whatever the
     figure's size in inches; the figure itself (fonts, layout) is the one of the PDF.
+    ``source`` (a :func:`source_hash`) is stored under :data:`SOURCE_KEY`.
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
@@ -85,7 +127,7 @@ def save_png(fig: Figure, path: str, width_px: int = PREVIEW_WIDTH_PX) -> None:
     dpi = width_px / fig.get_size_inches()[0]
     atomic_write(
         path,
-        lambda tmp: fig.savefig(tmp, format="png", dpi=dpi, metadata=PNG_METADATA),
+        lambda tmp: fig.savefig(tmp, format="png", dpi=dpi, metadata={**PNG_METADATA, SOURCE_KEY: source}),
         make_parents=True,
     )
 
@@ -102,6 +144,9 @@ def save_csv(df, path: str) -> None:
 def write_outputs(df: pd.DataFrame, fig: Figure, output) -> None:
     """Write a figure's three published files from one table and the Figure drawn from it.
 
+    The preview records the :func:`source_hash` of the written table and the figure's
+    code, so that the reproduction check can tell that it was drawn from them.
+
     Parameters
     ----------
     df : pandas.DataFrame
@@ -109,8 +154,9 @@ def write_outputs(df: pd.DataFrame, fig: Figure, output) -> None:
     fig : matplotlib.figure.Figure
         ``draw(df)``; written to ``output.pdf`` and, as the README preview, ``output.png``.
     output
-        Any object with ``pdf``, ``csv`` and ``png`` path attributes (a Snakemake output).
+        Any object with ``pdf``, ``csv`` and ``png`` path attributes (a Snakemake output);
+        the figure's name is the stem of ``output.png``.
     """
-    save_pdf(fig, output.pdf)
-    save_png(fig, output.png)
     save_csv(df, output.csv)
+    save_pdf(fig, output.pdf)
+    save_png(fig, output.png, source=source_hash(Path(output.png).stem, output.csv))

@@ -11,8 +11,10 @@ once in ``config/reproduction.yaml``:
   atol + rtol * |committed|`` (NaN equals NaN only), a tolerance being given either as a
   number or as a key of ``config/config.yaml`` (``rtol_from``, ``atol_from``, times
   ``factor``) so that a search tolerance is written once;
-* previews: the same size, and the root-mean-square difference of the 8-bit channel
-  values within ``previews.rms``.
+* previews: each committed preview records the hash of the table and the figure code it
+  was drawn from, which must be those of the committed tree (so a preview is as
+  reproduced as its table); a fresh preview of the same hash must match its pixels
+  within an RMS of ``previews.rms``.
 
 Every difference is one line naming the file, the series, the point (row key), the
 committed and the fresh value and the tolerance.
@@ -29,6 +31,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import yaml
+
+from nes_repro.figures._style import SOURCE_KEY, source_hash
 
 __all__ = [
     "Tolerance",
@@ -241,26 +245,47 @@ def read_table(path: str | Path) -> pd.DataFrame:
 
 
 # --------------------------------------------------------------------------- previews
-def _pixels(path: Path) -> np.ndarray:
+def _image(path: Path) -> tuple[np.ndarray, str | None]:
+    """RGB pixels (int16) and the recorded source hash of a preview."""
     from PIL import Image
 
     with Image.open(path) as im:
-        return np.asarray(im.convert("RGB"), dtype=np.int16)
+        return np.asarray(im.convert("RGB"), dtype=np.int16), im.info.get(SOURCE_KEY)
 
 
-def compare_preview(name: str, committed: Path, fresh: Path, rms_max: float) -> list[str]:
-    """Same size and RMS difference of the 8-bit channels within ``rms_max``."""
-    a, b = _pixels(committed), _pixels(fresh)
+def compare_preview(rel: str, committed: Path, fresh: Path, rms_max: float) -> list[str]:
+    """A committed preview is drawn from the committed table and code; a fresh one agrees.
+
+    The committed preview must carry the :func:`~nes_repro.figures._style.source_hash`
+    of the committed ``figures/data/<name>.csv`` and figure code.  Where the fresh
+    preview carries the same hash (same table, same code) their pixels must agree within
+    an RMS of ``rms_max`` (of 255); where it does not, the table comparison says how the
+    tables differ.
+    """
+    name = Path(rel).stem
+    a, src_a = _image(committed / rel)
+    table = committed / "figures" / "data" / f"{name}.csv"
+    if not table.is_file():
+        return [f"{rel}: no committed table figures/data/{name}.csv to have been drawn from"]
+    expected = source_hash(name, table, committed / "src" / "nes_repro" / "figures")
+    if src_a != expected:
+        return [
+            f"{rel}: not drawn from the committed figures/data/{name}.csv and figure code "
+            f"(preview records {src_a or 'no source hash'}, expected {expected})"
+        ]
+    b, src_b = _image(fresh / rel)
+    if src_b != src_a:
+        return []
     if a.shape != b.shape:
-        return [f"{name}: size committed {a.shape[1]}x{a.shape[0]} px, fresh {b.shape[1]}x{b.shape[0]} px"]
+        return [f"{rel}: size committed {a.shape[1]}x{a.shape[0]} px, fresh {b.shape[1]}x{b.shape[0]} px"]
     d = np.abs(a - b)
     rms = math.sqrt(float(np.mean(d.astype(float) ** 2)))
     if rms <= rms_max:
         return []
     ys, xs = np.nonzero(d.max(axis=2))
     return [
-        f"{name}: pixels: RMS difference {rms:.3g} > {rms_max:g} (of 255); {ys.size} pixels differ, "
-        f"in x {xs.min()}-{xs.max()}, y {ys.min()}-{ys.max()}"
+        f"{rel}: pixels: RMS difference {rms:.3g} > {rms_max:g} (of 255) for the same table and code; "
+        f"{ys.size} pixels differ, in x {xs.min()}-{xs.max()}, y {ys.min()}-{ys.max()}"
     ]
 
 
@@ -321,5 +346,5 @@ def check_trees(committed: Path, fresh: Path, cfg: dict) -> tuple[list[str], int
     out += lines
     for rel in previews:
         n += 1
-        out += compare_preview(rel, committed / rel, fresh / rel, float(cfg["previews"]["rms"]))
+        out += compare_preview(rel, committed, fresh, float(cfg["previews"]["rms"]))
     return out, n
