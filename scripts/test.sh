@@ -3,7 +3,7 @@
 # (scripts/install.sh: requirements.lock, then the package), lints (ruff check, ruff format
 # --check), runs the test suite, then the quick-profile pipeline and the reproduction check
 # (every claim must have the verdict recorded in config/claims.yaml), then the reproduction
-# check: the full configuration (and the atlas, when its tables are committed) is rebuilt
+# check: the full configuration (and the atlas, when its tables or previews are committed) is rebuilt
 # in a second scratch copy from which the published results (REPORT.md, figures/data/*.csv,
 # docs/figures/*.png) were removed, and scripts/check_reproduction.py compares each
 # committed one with its fresh rebuild within the tolerances of config/reproduction.yaml.
@@ -32,7 +32,7 @@ git ls-files -co --exclude-standard -z | xargs -0 cp --parents -t "$full"
   cd "$full"
   rm -f REPORT.md figures/data/*.csv docs/figures/*.png
   snakemake --cores 2 --quiet rules
-  if git -C "$top" ls-files --error-unmatch figures/data/atlas_error_maps.csv >/dev/null 2>&1; then
+  if [ -n "$(git -C "$top" ls-files figures/data/atlas_\*.csv docs/figures/atlas_\*.png)" ]; then
     snakemake atlas --cores 2 --quiet rules
   fi
 )

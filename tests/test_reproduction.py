@@ -195,3 +195,13 @@ def test_script_exit_codes(tmp_path, fig06_table, capsys):
         "REPORT.md: line 2: committed 'verdict: reproduced', fresh '<no line>'" in out
         and "2 difference line(s)" in out
     )
+
+
+def test_every_committed_preview_is_drawn_from_the_committed_table_and_code():
+    tracked = subprocess.run(
+        ["git", "-C", str(ROOT), "ls-files", "docs/figures/*.png"], capture_output=True, text=True
+    ).stdout.split()
+    if not tracked:
+        pytest.skip("no preview committed in this checkout")
+    stale = [d for rel in tracked for d in reproduction.compare_preview(rel, ROOT, ROOT, 0.0)]
+    assert stale == [], "regenerate the previews with the workflow (see scripts/test.sh)"
