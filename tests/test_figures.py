@@ -392,3 +392,33 @@ def test_no_legend_speaks_in_latex_labels(red):
         slow.get_linestyle() == "-"
         and "eq. 38" in [t.get_text() for t in legend.get_texts() if "slow" in t.get_text()][0]
     )
+
+
+def test_previews_are_900_px_deterministic_and_record_their_source(tmp_path):
+    from types import SimpleNamespace
+
+    from PIL import Image
+
+    from nes_repro.figures import fig01_critical_manifold
+
+    df = tables.fig01_table(analytics.critical_manifold_dataset(0.25, 5.0, 200))
+    paths = []
+    for k in (1, 2):
+        out = SimpleNamespace(
+            **{e: tmp_path / str(k) / f"fig01_critical_manifold.{e}" for e in ("pdf", "csv", "png")}
+        )
+        _style.write_outputs(df, fig01_critical_manifold.draw(df), out)
+        paths.append(out.png)
+    assert paths[0].read_bytes() == paths[1].read_bytes()
+    with Image.open(paths[0]) as im:
+        assert im.width == _style.PREVIEW_WIDTH_PX and "Software" not in im.info
+        assert im.info[_style.SOURCE_KEY] == _style.source_hash(
+            "fig01_critical_manifold", tmp_path / "1" / "fig01_critical_manifold.csv"
+        )
+    # a wide figure is laid out at PREVIEW_MAX_INCHES for its preview, then restored
+    fig = _style.new_figure(10.0, 4.0)
+    fig.add_subplot().set_xlabel("x")
+    _style.save_png(fig, tmp_path / "wide.png")
+    assert tuple(fig.get_size_inches()) == (10.0, 4.0)
+    with Image.open(tmp_path / "wide.png") as im:
+        assert im.size == (900, 360)

@@ -54,6 +54,8 @@ _EXTRA_CODE = {
 
 #: Width of a README preview in pixels (the README's text column).
 PREVIEW_WIDTH_PX = 900
+#: Widest figure drawn as is in a preview (inches): at 900 px, 112 pixels per inch.
+PREVIEW_MAX_INCHES = 8.0
 
 
 def code_files(name: str) -> list[str]:
@@ -117,19 +119,29 @@ def save_pdf(fig: Figure, path: str) -> None:
 def save_png(fig: Figure, path: str, width_px: int = PREVIEW_WIDTH_PX, source: str | None = None) -> None:
     """Write a README preview of ``fig``: ``width_px`` wide, Agg renderer, fixed metadata.
 
-    The resolution is chosen so that the image is ``width_px`` pixels wide whatever the
-    figure's size in inches; the figure itself (fonts, layout) is the one of the PDF.
+    The resolution is chosen so that the image is ``width_px`` pixels wide.  A figure
+    wider than :data:`PREVIEW_MAX_INCHES` is laid out again at that width for the
+    preview (same code, same point sizes), so that its text is at least
+    ``width_px / PREVIEW_MAX_INCHES`` pixels per inch; the figure is restored afterwards.
     ``source`` (a :func:`source_hash`) is stored under :data:`SOURCE_KEY`.
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     FigureCanvasAgg(fig)  # the Agg canvas, whatever backend pyplot would pick
+    size = fig.get_size_inches().copy()
+    if size[0] > PREVIEW_MAX_INCHES:
+        fig.set_size_inches(size * PREVIEW_MAX_INCHES / size[0])
     dpi = width_px / fig.get_size_inches()[0]
-    atomic_write(
-        path,
-        lambda tmp: fig.savefig(tmp, format="png", dpi=dpi, metadata={**PNG_METADATA, SOURCE_KEY: source}),
-        make_parents=True,
-    )
+    try:
+        atomic_write(
+            path,
+            lambda tmp: fig.savefig(
+                tmp, format="png", dpi=dpi, metadata={**PNG_METADATA, SOURCE_KEY: source}
+            ),
+            make_parents=True,
+        )
+    finally:
+        fig.set_size_inches(size)
 
 
 def save_csv(df, path: str) -> None:

@@ -111,7 +111,7 @@ def draw(df: pd.DataFrame) -> Figure:
     axes[0].set_title(r"(a) mitigation limit in $\rho$", fontsize=10)
     axes[1].set_title(rf"(b) mitigation limit in ${sym}$", fontsize=10)
     h, lab = axes[0].get_legend_handles_labels()
-    fig.legend(h, lab, loc="outside lower center", ncol=3, fontsize=7, frameon=False)
+    fig.legend(h, lab, loc="outside lower center", ncol=3, fontsize=8, frameon=False)
     return fig
 
 
