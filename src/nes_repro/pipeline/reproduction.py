@@ -218,7 +218,17 @@ def compare_table(
     return _capped(name, out)
 
 
-def _numeric_column(name, key, col, a, b, series, spec, tols) -> list[str]:
+def _numeric_column(
+    name: str,
+    key: list[str],
+    col: str,
+    a: pd.DataFrame,
+    b: pd.DataFrame,
+    series: np.ndarray,
+    spec: dict,
+    tols: dict,
+) -> list[str]:
+    """One numeric column, series by series, within the tolerance of its quantity."""
     ca, cb = a[col].to_numpy(float), b[col].to_numpy(float)
     out = []
     for s in pd.unique(series):
