@@ -268,6 +268,14 @@ def _drawn(fig):
     return np.concatenate(vals)
 
 
+def _no_latex_labels(fig):
+    """Legends, titles and axis labels cite equations by number ("eq. 38"), not by LaTeX label."""
+    from matplotlib.text import Text
+
+    texts = [t.get_text() for t in fig.findobj(Text)]
+    assert not [t for t in texts if re.search(r"eq[.:] ?[A-Za-z]", t)], texts
+
+
 def _moves(module, df, series, column, where=None, new=None, scale=1.0):
     """Perturb one value of one series in the table: the drawn figure must show the new value."""
     sel = df.index[(df["series"] if "series" in df else df["law"]) == series]
@@ -276,7 +284,9 @@ def _moves(module, df, series, column, where=None, new=None, scale=1.0):
     i = next(i for i in sel if np.isfinite(df.loc[i, column]))
     if new is None:
         new = float(df.loc[i, column]) * 1.05 + 1.234567e-3  # a value no other point has
-    before = _drawn(module.draw(df))
+    fig = module.draw(df)
+    _no_latex_labels(fig)
+    before = _drawn(fig)
     moved = df.copy()
     moved.loc[i, column] = new
     after = _drawn(module.draw(moved))
@@ -358,6 +368,7 @@ def test_atlas_figures_are_drawn_from_their_tables(synthetic_atlas):
     df = atlas_error_maps.table(synthetic_atlas)
     i = df.index[(df.law == "zeroth") & (df.reference == "full")][5]
     fig = atlas_error_maps.draw(df)
+    _no_latex_labels(fig)
     moved = df.copy()
     moved.loc[i, "rel_error [%]"] = 12.345678
     assert np.isclose(_drawn(atlas_error_maps.draw(moved)), 0.12345678, rtol=1e-9).any()
