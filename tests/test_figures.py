@@ -268,6 +268,14 @@ def _drawn(fig):
     return np.concatenate(vals)
 
 
+def _no_latex_labels(fig):
+    """Legends, titles and axis labels cite equations by number ("eq. 38"), not by LaTeX label."""
+    from matplotlib.text import Text
+
+    texts = [t.get_text() for t in fig.findobj(Text)]
+    assert not [t for t in texts if re.search(r"eq[.:] ?[A-Za-z]", t)], texts
+
+
 def _moves(module, df, series, column, where=None, new=None, scale=1.0):
     """Perturb one value of one series in the table: the drawn figure must show the new value."""
     sel = df.index[(df["series"] if "series" in df else df["law"]) == series]
@@ -276,7 +284,9 @@ def _moves(module, df, series, column, where=None, new=None, scale=1.0):
     i = next(i for i in sel if np.isfinite(df.loc[i, column]))
     if new is None:
         new = float(df.loc[i, column]) * 1.05 + 1.234567e-3  # a value no other point has
-    before = _drawn(module.draw(df))
+    fig = module.draw(df)
+    _no_latex_labels(fig)
+    before = _drawn(fig)
     moved = df.copy()
     moved.loc[i, column] = new
     after = _drawn(module.draw(moved))
@@ -358,6 +368,7 @@ def test_atlas_figures_are_drawn_from_their_tables(synthetic_atlas):
     df = atlas_error_maps.table(synthetic_atlas)
     i = df.index[(df.law == "zeroth") & (df.reference == "full")][5]
     fig = atlas_error_maps.draw(df)
+    _no_latex_labels(fig)
     moved = df.copy()
     moved.loc[i, "rel_error [%]"] = 12.345678
     assert np.isclose(_drawn(atlas_error_maps.draw(moved)), 0.12345678, rtol=1e-9).any()
@@ -392,3 +403,33 @@ def test_no_legend_speaks_in_latex_labels(red):
         slow.get_linestyle() == "-"
         and "eq. 38" in [t.get_text() for t in legend.get_texts() if "slow" in t.get_text()][0]
     )
+
+
+def test_previews_are_900_px_deterministic_and_record_their_source(tmp_path):
+    from types import SimpleNamespace
+
+    from PIL import Image
+
+    from nes_repro.figures import fig01_critical_manifold
+
+    df = tables.fig01_table(analytics.critical_manifold_dataset(0.25, 5.0, 200))
+    paths = []
+    for k in (1, 2):
+        out = SimpleNamespace(
+            **{e: tmp_path / str(k) / f"fig01_critical_manifold.{e}" for e in ("pdf", "csv", "png")}
+        )
+        _style.write_outputs(df, fig01_critical_manifold.draw(df), out)
+        paths.append(out.png)
+    assert paths[0].read_bytes() == paths[1].read_bytes()
+    with Image.open(paths[0]) as im:
+        assert im.width == _style.PREVIEW_WIDTH_PX and "Software" not in im.info
+        assert im.info[_style.SOURCE_KEY] == _style.source_hash(
+            "fig01_critical_manifold", tmp_path / "1" / "fig01_critical_manifold.csv"
+        )
+    # a wide figure is laid out at PREVIEW_MAX_INCHES for its preview, then restored
+    fig = _style.new_figure(10.0, 4.0)
+    fig.add_subplot().set_xlabel("x")
+    _style.save_png(fig, tmp_path / "wide.png")
+    assert tuple(fig.get_size_inches()) == (10.0, 4.0)
+    with Image.open(tmp_path / "wide.png") as im:
+        assert im.size == (900, 360)
