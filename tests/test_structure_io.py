@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import time
 import pathlib
 
 import numpy as np
@@ -252,7 +253,12 @@ BAD = [
     (("dofs",), ["x"], ["dofs", "1 names, expected 2"]),
     (("cubic",), [1, 2, 3], ["cubic", "3 entries, expected 2"]),
     (("constants", "Theta"), 1.0, ["constants.Theta", "parameter name"]),
-    (("constants", "gamma"), "0.2", ["constants.gamma"]),
+    (("constants", "gamma"), "0.2*Theta", ["constants.gamma", "must not depend on Theta"]),
+    (("constants", "gamma"), "0.2*later", ["constants.gamma", "later"]),
+    (("nes", "B_tilde"), [1, 0.5], ["nes.B_tilde", "nes.coupling: non-lagrangian"]),
+    (("nes", "coupling"), "magnetic", ["nes.coupling", "magnetic"]),
+    (("placement",), {"delta": {"range": [0, 1]}}, ["placement.delta", "-0.8", "outside"]),
+    (("placement",), {"offset": {"range": [0, 1]}}, ["placement.offset", "not a constant"]),
 ]
 
 
@@ -287,3 +293,57 @@ def test_missing_file_and_non_mapping(tmp_path):
         load_structure(tmp_path / "nope.yaml")
     with pytest.raises(ParameterError, match="expected a mapping"):
         load_structure(write(tmp_path, "- 1\n- 2\n"))
+
+
+def test_yaml_aliases_are_refused_at_once(tmp_path):
+    # nested aliases that would expand to gigabytes ("billion laughs")
+    lines = ["a: &a [x, x, x, x, x, x, x, x, x]"]
+    for k in range(1, 9):
+        lines.append(f"{chr(97 + k)}: &{chr(97 + k)} [" + ", ".join([f"*{chr(96 + k)}"] * 9) + "]")
+    f = tmp_path / "bomb.yaml"
+    f.write_text("\n".join(lines) + "\n")
+    t0 = time.perf_counter()
+    with pytest.raises(ParameterError) as exc:
+        load_structure(f)
+    assert time.perf_counter() - t0 < 0.5
+    msg = str(exc.value)
+    assert "\n" not in msg and "anchor" in msg and "line 1" in msg
+
+
+def test_oversized_structure_file_is_refused_before_parsing(tmp_path):
+    f = tmp_path / "big.yaml"
+    f.write_text("# " + "x" * 2_000_000 + "\n")
+    t0 = time.perf_counter()
+    with pytest.raises(ParameterError, match="2000003 bytes is over the 1000000"):
+        load_structure(f)
+    assert time.perf_counter() - t0 < 0.5
+
+
+def test_constants_may_be_expressions_of_earlier_constants(tmp_path, wing_dict):
+    d = copy.deepcopy(wing_dict)
+    d["constants"] = {"l": "1/3", "two_l": "2*l", **d["constants"]}
+    spec = load_structure(write(tmp_path, d))
+    assert spec.constants["l"] == pytest.approx(1 / 3, rel=1e-15)
+    assert spec.constants["two_l"] == pytest.approx(2 / 3, rel=1e-15)
+
+
+def test_non_lagrangian_attachment_is_declared_and_kept(tmp_path, wing_dict):
+    d = copy.deepcopy(wing_dict)
+    d["nes"]["B_tilde"] = [1, 0.5]
+    d["nes"]["coupling"] = "non-lagrangian"
+    spec = load_structure(write(tmp_path, d))
+    assert spec.coupling == "non-lagrangian"
+    assert load_structure("config/systems/wing.yaml").coupling == "lagrangian"
+
+
+def test_placement_parameter_rebuilds_the_attachment():
+    from nes_repro.model.structure_file import with_constants
+
+    spec = load_structure("config/systems/wing.yaml")
+    assert dict(spec.placement["delta"]) == {
+        "range": (-1.5, 1.5),
+        "description": spec.placement["delta"]["description"],
+    }
+    moved = with_constants(spec, {"delta": 1.0})
+    assert moved.A.tolist() == [1.0, -1.0] and moved.B_tilde.tolist() == [1.0, -1.0]
+    assert spec.A.tolist() == [1.0, 0.8]

@@ -6,8 +6,10 @@
 #   M~_ij = 4 - max(i, j)                     (kinetic energy of the point masses)
 #   K~(P) = K_s - P (I - 1 e_3^T)            (hinge springs; follower-force work)
 #   C~    = c_e M~ + c_h K_s                 (air drag on the masses + hinge dampers)
-# The NES is attached horizontally at the second joint: X_2 = l (theta_1 + theta_2),
-# so A = (1, 1, 0) and, from the Lagrangian, B~ = A^T.  (At the tip, A = (1, 1, 1), the
+# The NES is attached horizontally at joint j: X_j = l (theta_1 + ... + theta_j), so
+# A_i = 1 for i <= j and 0 otherwise, and, from the Lagrangian, B~ = A^T.  The file's
+# joint is 2, A = (1, 1, 0); `joint` is a discrete placement parameter, and the entries of
+# A are written as the polynomials in j that take these 0/1 values at j = 1, 2, 3.  (At the tip, A = (1, 1, 1), the
 # NES mass alone lowers the flutter load (a_R < 0) and `nes-repro design` refuses: no
 # useful mitigation for any NES damping; see docs/design.md.)
 name: chain3
@@ -20,6 +22,11 @@ parameter:
 constants:
   c_e: 0.1               # external (air) damping on the masses
   c_h: 0.05              # hinge damping
+  joint: 2               # joint carrying the NES (1 = next to the base, 3 = tip)
+placement:               # nes-repro design --vary joint=1:3
+  joint:
+    values: [1, 2, 3]
+    description: joint carrying the NES (1 = next to the base, 3 = tip)
 dofs: [theta1, theta2, theta3]
 mass:
   - [3, 2, 1]
@@ -34,7 +41,7 @@ stiffness:
   - [-1,    2 - P,  -1 + P]
   - [0,     -1,     1]
 nes:
-  A: [1, 1, 0]
-  B_tilde: [1, 1, 0]
+  A: [1, (joint - 1)*(4 - joint)/2, (joint - 1)*(joint - 2)/2]
+  B_tilde: [1, (joint - 1)*(4 - joint)/2, (joint - 1)*(joint - 2)/2]
   m_h: 1
   xi_h: 1

@@ -20,6 +20,10 @@ constants:               # eq:airfoilpar
   eta: 0.4
   gamma: 0.2
   delta: -0.8            # eq:NESpar: NES offset d / b
+placement:               # nes-repro design --vary delta=LO:HI
+  delta:
+    range: [-1.5, 1.5]
+    description: NES offset d / b along the chord (positive towards the trailing edge)
 dofs: [x, phi]
 mass:                    # M~
   - [1,     s_phi]

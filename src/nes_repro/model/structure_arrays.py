@@ -119,6 +119,7 @@ def structure_from_arrays(
     xi_h: float = 1.0,
     mu_range: tuple[float, float] | None = None,
     max_degree: int = 8,
+    coupling: str | None = None,
 ) -> StructureSpec:
     """Build a :class:`StructureSpec` directly from Python objects.
 
@@ -139,6 +140,8 @@ def structure_from_arrays(
         Default NES mass, stiffness and mu search interval.
     max_degree : int
         Highest degree tried for callables.
+    coupling : {"lagrangian", "non-lagrangian"}, optional
+        ``"non-lagrangian"`` declares ``B~ != A^T``; without it such a ``B~`` is refused.
 
     Returns
     -------
@@ -173,5 +176,13 @@ def structure_from_arrays(
         name=name,
     )
     return _make_spec(
-        primary, A, B_tilde, m_h=m_h, xi_h=xi_h, mu_range=mu_range, description="", source="<python>"
+        primary,
+        A,
+        B_tilde,
+        m_h=m_h,
+        xi_h=xi_h,
+        mu_range=mu_range,
+        description="",
+        source="<python>",
+        coupling=coupling,
     )

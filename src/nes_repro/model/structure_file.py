@@ -32,7 +32,7 @@ import math
 import os
 import re
 from collections.abc import Mapping, Sequence
-from importlib import resources
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -50,7 +50,9 @@ from nes_repro.model.structure_spec import (
 )
 
 __all__ = [
+    "MAX_FILE_BYTES",
     "load_structure",
+    "with_constants",
     "parse_structure",
     "structure_schema",
 ]
@@ -120,8 +122,25 @@ def _matrix_coeffs(
 # --------------------------------------------------------------------------------------
 
 
+#: Largest structure file read: a structure of a few dozen DOF takes a few kB; anything
+#: larger is refused before it is parsed.
+MAX_FILE_BYTES = 1_000_000
+
+
 class _Loader(yaml.SafeLoader):
-    """Safe loader with YAML 1.2 floats (``1e-3``) and duplicate-key detection."""
+    """Safe loader with YAML 1.2 floats (``1e-3``), duplicate-key detection, no anchors."""
+
+    def compose_node(self, parent, index):  # type: ignore[no-untyped-def]
+        # aliases let a few hundred bytes expand into gigabytes (a "billion laughs" file);
+        # a structure file never needs them, so the first anchor or alias is refused
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None) is not None:
+            kind = "alias" if isinstance(event, yaml.AliasEvent) else "anchor"
+            raise ParameterError(
+                f"YAML {kind} {'*' if kind == 'alias' else '&'}{event.anchor} at line "
+                f"{event.start_mark.line + 1}: anchors and aliases are not allowed in structure files"
+            )
+        return super().compose_node(parent, index)
 
 
 _Loader.add_implicit_resolver(  # class-local copy: does not touch yaml.SafeLoader
@@ -155,7 +174,9 @@ _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _constru
 
 def structure_schema() -> dict[str, Any]:
     """The JSON schema of structure files (``nes_repro/model/data/structure.schema.yaml``)."""
-    text = resources.files("nes_repro").joinpath("model/data/structure.schema.yaml").read_text()
+    # next to this module (not importlib.resources: an editable install may resolve the
+    # package data of another checkout)
+    text = (Path(__file__).parent / "data" / "structure.schema.yaml").read_text(encoding="utf-8")
     return yaml.safe_load(text)
 
 
@@ -225,6 +246,11 @@ def load_structure(path: str | os.PathLike[str]) -> StructureSpec:
     """
     path = os.fspath(path)
     try:
+        size = os.path.getsize(path)
+        if size > MAX_FILE_BYTES:
+            raise ParameterError(
+                f"{path}: {size} bytes is over the {MAX_FILE_BYTES} bytes a structure file may have"
+            )
         with open(path, encoding="utf-8") as fh:
             text = fh.read()
     except OSError as err:
@@ -269,12 +295,7 @@ def parse_structure(data: Any, source: str = "<dict>", default_name: str = "stru
     lo, hi = (float(v) for v in par["range"])
     if not (math.isfinite(lo) and math.isfinite(hi)) or lo >= hi:
         raise ParameterError(f"parameter.range: expected finite lo < hi, got {par['range']!r}")
-    consts = {str(k): float(v) for k, v in (data.get("constants") or {}).items()}
-    if pname in consts:
-        raise ParameterError(f"constants.{pname}: clashes with the parameter name")
-    for k, v in consts.items():
-        if not math.isfinite(v):
-            raise ParameterError(f"constants.{k}: must be finite, got {v!r}")
+    consts = _constants(data.get("constants") or {}, pname)
 
     mass_c = _matrix_coeffs(data["mass"], None, pname, consts, "mass")
     n = mass_c[0].shape[0]
@@ -305,6 +326,7 @@ def parse_structure(data: Any, source: str = "<dict>", default_name: str = "stru
     mu_range = None
     if "mu_range" in nes:
         mu_range = check_mu_range(nes["mu_range"], "nes.mu_range")
+    placement = _placement(data.get("placement") or {}, consts)
     spec = dict(
         mass=mass,
         damping=damping,
@@ -326,4 +348,73 @@ def parse_structure(data: Any, source: str = "<dict>", default_name: str = "stru
         description=str(data.get("description", "")).strip(),
         source=source,
         constants=consts,
+        coupling=nes.get("coupling"),
+        placement=placement,
+        data=data,
     )
+
+
+def _constants(raw: Mapping[str, Any], pname: str) -> dict[str, float]:
+    """Constants in file order; each may be an expression of the ones before it (``1/3``)."""
+    consts: dict[str, float] = {}
+    for k, v in raw.items():
+        k = str(k)
+        if k == pname:
+            raise ParameterError(f"constants.{k}: clashes with the parameter name")
+        c = _constant(v, pname, consts, f"constants.{k}")
+        if not math.isfinite(c):
+            raise ParameterError(f"constants.{k}: must be finite, got {v!r}")
+        consts[k] = c
+    return consts
+
+
+def _placement(raw: Mapping[str, Any], consts: Mapping[str, float]) -> dict[str, dict[str, Any]]:
+    """Placement parameters: constants of the file with a ``range`` or a list of ``values``."""
+    out: dict[str, dict[str, Any]] = {}
+    for name, decl in raw.items():
+        where = f"placement.{name}"
+        if name not in consts:
+            raise ParameterError(
+                f"{where}: not a constant of the file (known: {', '.join(consts) or 'none'})"
+            )
+        v = consts[name]
+        if "range" in decl:
+            lo, hi = (float(x) for x in decl["range"])
+            if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+                raise ParameterError(f"{where}.range: expected finite lo < hi, got {decl['range']!r}")
+            if not lo <= v <= hi:
+                raise ParameterError(
+                    f"{where}: the constant's value {v:g} is outside its range [{lo:g}, {hi:g}]"
+                )
+            out[name] = {"range": (lo, hi)}
+        else:
+            vals = tuple(float(x) for x in decl["values"])
+            if v not in vals:
+                raise ParameterError(
+                    f"{where}: the constant's value {v:g} is not one of its values {list(vals)}"
+                )
+            out[name] = {"values": vals}
+        if decl.get("description"):
+            out[name]["description"] = str(decl["description"])
+    return out
+
+
+def with_constants(spec: StructureSpec, values: Mapping[str, float]) -> StructureSpec:
+    """``spec`` rebuilt from its file with some constants replaced (a placement of the NES).
+
+    Raises
+    ------
+    ParameterError
+        When ``spec`` was not read from a file, a name is not a constant of it, or the
+        rebuilt structure is invalid (naming the value).
+    """
+    if spec.data is None:
+        raise ParameterError(f"{spec.name}: built from Python, not from a file: no constants to vary")
+    raw = dict(spec.data)
+    consts = dict(raw.get("constants") or {})
+    for k, v in values.items():
+        if k not in consts:
+            raise ParameterError(f"{k}: not a constant of {spec.source} (known: {', '.join(consts)})")
+        consts[k] = float(v)
+    raw["constants"] = consts
+    return parse_structure(raw, source=spec.source, default_name=spec.name)

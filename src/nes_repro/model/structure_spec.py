@@ -16,6 +16,7 @@ from nes_repro.model.structure import MU_MAX, NES, PrimaryStructure
 
 __all__ = [
     "StructureSpec",
+    "is_lagrangian",
     "structure_to_dict",
     "check_mu_range",
 ]
@@ -50,6 +51,15 @@ class StructureSpec:
         File the structure was read from (``"<python>"`` for the Python API).
     constants : mapping
         Named constants of the file (read-only).
+    coupling : {"lagrangian", "non-lagrangian"}
+        ``"lagrangian"``: ``B~ = A^T`` (checked); ``"non-lagrangian"``: declared in the file
+        (``nes.coupling``), the NES force acts through a ``B~`` of its own.
+    placement : mapping
+        Placement parameters of the file (read-only): name -> ``{"range": (lo, hi)}`` or
+        ``{"values": (v1, v2, ...)}``; each is a constant of the file that the NES vectors
+        depend on (:func:`nes_repro.model.structure_file.with_constants`).
+    data : mapping or None
+        The parsed file content, kept to rebuild the structure with other constants.
     """
 
     primary: PrimaryStructure
@@ -61,9 +71,13 @@ class StructureSpec:
     description: str = ""
     source: str = "<python>"
     constants: Mapping[str, float] = field(default_factory=dict)
+    coupling: str = "lagrangian"
+    placement: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
+    data: Mapping[str, Any] | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "constants", MappingProxyType(dict(self.constants)))
+        object.__setattr__(self, "placement", MappingProxyType(dict(self.placement)))
 
     @property
     def name(self) -> str:
@@ -142,6 +156,9 @@ def _make_spec(
     description: str,
     source: str,
     constants: Mapping[str, float] | None = None,
+    coupling: str | None = None,
+    placement: Mapping[str, Mapping[str, Any]] | None = None,
+    data: Mapping[str, Any] | None = None,
 ) -> StructureSpec:
     n = primary.n_dof
     vecs = []
@@ -159,6 +176,7 @@ def _make_spec(
             raise ParameterError(f"nes.{key}: must be > 0, got {v!r}")
     if primary.cubic is not None and not np.all(np.isfinite(primary.cubic)):
         raise ParameterError("cubic: has non-finite entries")
+    coupling = _check_coupling(vecs[0], vecs[1], coupling)
     return StructureSpec(
         primary=primary,
         A=vecs[0],
@@ -169,7 +187,32 @@ def _make_spec(
         description=description,
         source=source,
         constants=dict(constants or {}),
+        coupling=coupling,
+        placement=dict(placement or {}),
+        data=data,
     )
+
+
+def is_lagrangian(A: Any, B_tilde: Any) -> bool:
+    """``B~ = A^T`` to round-off: the attachment derives from a Lagrangian (docs/errata.md E1)."""
+    a = np.asarray(A, dtype=float)
+    b = np.asarray(B_tilde, dtype=float)
+    return bool(np.allclose(a, b, rtol=1e-12, atol=1e-12 * max(1.0, float(np.max(np.abs(a))))))
+
+
+def _check_coupling(A: np.ndarray, B_tilde: np.ndarray, coupling: str | None) -> str:
+    """The declared coupling, or ``"lagrangian"``; refuses an undeclared ``B~ != A^T``."""
+    if coupling is None:
+        coupling = "lagrangian"
+    if coupling not in ("lagrangian", "non-lagrangian"):
+        raise ParameterError(f"nes.coupling: expected 'lagrangian' or 'non-lagrangian', got {coupling!r}")
+    if coupling == "lagrangian" and not is_lagrangian(A, B_tilde):
+        raise ParameterError(
+            f"nes.B_tilde {[float(x) for x in B_tilde]} differs from nes.A {[float(x) for x in A]}: "
+            "a Lagrangian attachment has B~ = A^T; if the NES force really acts elsewhere, "
+            "declare nes.coupling: non-lagrangian"
+        )
+    return coupling
 
 
 def structure_to_dict(spec: StructureSpec) -> dict[str, Any]:
@@ -199,6 +242,8 @@ def structure_to_dict(spec: StructureSpec) -> dict[str, Any]:
         "stiffness": mat(p.stiffness),
         "nes": {"A": spec.A.tolist(), "B_tilde": spec.B_tilde.tolist(), "m_h": spec.m_h, "xi_h": spec.xi_h},
     }
+    if spec.coupling != "lagrangian":
+        d["nes"]["coupling"] = spec.coupling
     if spec.description:
         d["description"] = spec.description
     if p.cubic is not None:

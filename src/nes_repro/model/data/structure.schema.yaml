@@ -35,10 +35,36 @@ properties:
         minItems: 2
         maxItems: 2
   constants:
-    description: Named numbers usable in the expressions.
+    description: >
+      Named numbers usable in the expressions; each a number or an expression of the
+      constants above it (e.g. 1/3, 2*l).
     type: object
     propertyNames: {$ref: "#/$defs/identifier"}
-    additionalProperties: {type: number}
+    additionalProperties: {$ref: "#/$defs/constant"}
+  placement:
+    description: >
+      Placement parameters of the NES: constants of the file (their value there is the
+      default) that `nes-repro design --vary NAME=LO:HI` may vary, each with a continuous
+      range or a list of discrete values.
+    type: object
+    propertyNames: {$ref: "#/$defs/identifier"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      properties:
+        range:
+          type: array
+          items: {type: number}
+          minItems: 2
+          maxItems: 2
+        values:
+          type: array
+          items: {type: number}
+          minItems: 1
+        description: {type: string}
+      oneOf:
+        - required: [range]
+        - required: [values]
   dofs:
     description: Names of the N degrees of freedom.
     type: array
@@ -80,6 +106,11 @@ properties:
         description: NES cubic stiffness k_h = k~_h / m_h.
         type: number
         exclusiveMinimum: 0
+      coupling:
+        description: >
+          lagrangian (default; B~ = A^T is checked) or non-lagrangian (B~ chosen freely:
+          the NES force acts elsewhere than where its displacement is measured).
+        enum: [lagrangian, non-lagrangian]
       mu_range:
         description: Interval of mu = eta_h / omega searched for the optimum, inside (0, 1/sqrt(3)).
         type: array
