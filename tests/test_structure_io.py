@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import copy
-import time
 import pathlib
+import time
 
 import numpy as np
 import pytest
