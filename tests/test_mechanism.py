@@ -182,7 +182,12 @@ def test_issue9_placement_fails_the_fold_passage_condition():
     assert chk.kappa > 5
     d = chk.to_dict()
     assert d["mechanism_applies"] is False and d["rho0_branch"] == "rho0_U"
-    assert check_reduction(_red("issue9", eps=0.01)[2]).to_dict() == d
+    d_red = check_reduction(_red("issue9", eps=0.01)[2]).to_dict()
+    assert d_red["mechanism_conditions"] == {**d["mechanism_conditions"], "single_mode": True}
+    assert d_red["mode_decay_ratio"] > 10
+    assert {k: v for k, v in d_red.items() if k not in ("mechanism_conditions", "mode_decay_ratio")} == {
+        k: v for k, v in d.items() if k != "mechanism_conditions"
+    }
 
 
 @pytest.mark.parametrize("name", ["fold_A", "fold_B"])
@@ -238,3 +243,30 @@ def test_issue9_full_order_limit_is_far_above_the_papers_and_the_check_says_so()
     res = mitigation_limit("full", primary, nes, st, red, progress=False)
     assert res.rho_limit > 1.15 * rho0_U(a, b, mu)
     assert not check_reduction(red).applies
+
+
+def test_single_mode_premise_fails_for_a_weakly_damped_second_mode(tmp_path):
+    # chain3 with light damping: the second mode (-0.07 + 0.69j) decays at about
+    # 6 eps omega at eps = 0.02, less than the 10 x eps omega max(1, rho) the reduction needs
+    import yaml
+
+    from nes_repro.model.structure_file import load_structure
+    from nes_repro.theory.mechanism import MODE_DECAY_MIN, other_modes_decay
+    from nes_repro.theory.reduction import reduce_system
+
+    d = yaml.safe_load(open("config/systems/chain3.yaml"))
+    d["constants"].update(c_e=0.05, c_h=0.02)
+    f = tmp_path / "light.yaml"
+    f.write_text(yaml.safe_dump(d))
+    spec = load_structure(f)
+    red = reduce_system(spec.primary, spec.nes(0.02, 0.3 * 0.563))
+    ratio, decay, _ = other_modes_decay(red, 1.0)
+    assert decay == pytest.approx(0.07, abs=0.01)
+    assert ratio < MODE_DECAY_MIN
+    chk = check_reduction(red)
+    assert chk.conditions["single_mode"] is False and not chk.applies
+    assert any("single-mode reduction's premise" in r for r in chk.reasons)
+    # the shipped damping separates the modes
+    spec = load_structure("config/systems/chain3.yaml")
+    red = reduce_system(spec.primary, spec.nes(0.005, 0.15))
+    assert check_reduction(red).conditions["single_mode"] is True

@@ -29,6 +29,12 @@ must hold for that picture (derivation and evidence: docs/mechanism.md):
 gives the zeroth-order limit that applies.  A fourth, generic condition of every slow-flow
 prediction is checked with them: the time scales separate,
 ``eps |rho - a_R| / mu <= SEP_MAX`` (:func:`time_scale_ratio`).
+
+:func:`check_reduction`, which sees the structure, adds the premise of the single-mode
+reduction itself (the other modes' contributions are negligible, LaTeX L290): every other
+mode of the primary decays at least ``MODE_DECAY_MIN`` times faster than the slow dynamics
+of the critical one, ``eps omega max(1, |rho|)``, over the parameter range from the Hopf
+point to the predicted limit (:func:`other_modes_decay`).
 """
 
 from __future__ import annotations
@@ -53,6 +59,8 @@ from nes_repro.theory.zeroth_order import (
 
 __all__ = [
     "KAPPA_MAX",
+    "MODE_DECAY_MIN",
+    "other_modes_decay",
     "SEP_MAX",
     "MechanismCheck",
     "check_mechanism",
@@ -75,6 +83,13 @@ KAPPA_MAX = 1.0
 #: Largest ratio of the slow rate to the fast one (:func:`time_scale_ratio`) for which the
 #: eps -> 0 picture is used: an order-of-magnitude convention (one decade), not derived.
 SEP_MAX = 0.1
+
+#: Smallest decay rate of every non-critical mode, in units of the critical mode's slow
+#: rate ``eps omega max(1, |rho|)``, for which the single-mode reduction is used.  The
+#: reduction slaves those modes to the critical one; they follow the slowly modulated NES
+#: force adiabatically only when they relax much faster than the modulation.  The factor
+#: is the one-decade convention of :data:`SEP_MAX` (``1 / SEP_MAX``), not derived.
+MODE_DECAY_MIN = 1.0 / SEP_MAX
 
 
 def time_scale_ratio(rho: float, a: complex, mu: float, eps: float) -> float:
@@ -285,6 +300,11 @@ class MechanismCheck:
             "time_scale_ratio": c(self.sep),
             "rho0_limit": c(self.rho0_limit),
             "rho0_branch": self.rho0_branch,
+            **(
+                {"mode_decay_ratio": c(self.extra["mode_decay_ratio"])}
+                if "mode_decay_ratio" in self.extra
+                else {}
+            ),
         }
 
 
@@ -363,13 +383,78 @@ def check_mechanism(
     )
 
 
+def other_modes_decay(red, rho_ref: float, n_sigma: int = 5) -> tuple[float, float, float]:
+    """Slowest decay of the non-critical modes from the Hopf point to ``rho_ref``.
+
+    The eigenvalues of the bare primary's state matrix (eq:matA) are computed at
+    ``n_sigma`` values of the parameter evenly spaced from ``sigma_Hopf`` to the value at
+    ``rho_ref`` (eq:rhodef inverted; the end of the file's range if ``rho_ref`` lies
+    beyond it); the pair with the largest real part is the critical one.
+
+    Returns
+    -------
+    (ratio, decay, sigma) : tuple of float
+        ``decay = min -Re lambda_k`` over the other modes, the sigma where it is reached,
+        and ``ratio = decay / (eps omega max(1, |rho_ref|))`` (``inf`` for a 1-DOF primary).
+    """
+    import numpy as np
+
+    from nes_repro.model.errors import ParameterError
+    from nes_repro.theory.reduction import state_matrix
+
+    primary = red.primary
+    if primary.n_dof < 2:
+        return math.inf, math.inf, float(red.sigma_hopf)
+    s0 = float(red.sigma_hopf)
+    rho = float(rho_ref) if rho_ref is not None and math.isfinite(rho_ref) else 1.0
+    try:
+        s1 = float(red.sigma(rho))
+    except ParameterError:
+        s1 = float(primary.sigma_range[1])
+    worst, where = math.inf, s0
+    for sg in np.linspace(s0, s1, n_sigma):
+        ev = np.linalg.eigvals(state_matrix(primary, float(sg)))
+        ev = ev[np.argsort(-ev.real)]
+        other = ev[2:]  # the critical pair first (complex conjugates share the real part)
+        d = float(np.min(-other.real))
+        if d < worst:
+            worst, where = d, float(sg)
+    return worst / (red.eps * red.omega * max(1.0, abs(rho))), worst, where
+
+
 def check_reduction(red, rho_pred: float | None = None) -> MechanismCheck:
     """:func:`check_mechanism` for a :class:`~nes_repro.theory.reduction.ModalReduction`.
 
     ``rho_pred`` is the predicted limit (``rho^U_eps``); ``None`` or ``nan`` judges the
-    fold passage at the zeroth-order limit eq:laidNES.
+    fold passage at the zeroth-order limit eq:laidNES.  Adds the condition
+    ``"single_mode"``: the other modes decay at least :data:`MODE_DECAY_MIN` times faster
+    than the critical mode's slow rate (:func:`other_modes_decay`).
     """
-    return check_mechanism(red.a, red.b, red.mu, red.alpha, red.eps, rho_pred=rho_pred)
+    chk = check_mechanism(red.a, red.b, red.mu, red.alpha, red.eps, rho_pred=rho_pred)
+    ratio, decay, where = other_modes_decay(red, chk.rho_ref)
+    ok = ratio >= MODE_DECAY_MIN
+    reasons = list(chk.reasons)
+    if not ok:
+        unit = red.eps * red.omega
+        reasons.append(
+            "paper mechanism does not apply: the single-mode reduction's premise fails: another "
+            f"mode decays at only {decay / unit:.3g} eps omega ({red.primary.parameter_name}="
+            f"{where:.5g}, Re lambda={-decay:.4g}), less than {MODE_DECAY_MIN:g} x the critical "
+            f"mode's slow rate eps omega max(1, |rho|) at rho={chk.rho_ref:.6g}; its response to the "
+            "NES is not negligible"
+        )
+    return MechanismCheck(
+        applies=chk.applies and ok,
+        conditions={**chk.conditions, "single_mode": ok},
+        reasons=reasons,
+        rho_F=chk.rho_F,
+        kappa=chk.kappa,
+        rho_ref=chk.rho_ref,
+        sep=chk.sep,
+        rho0_limit=chk.rho0_limit,
+        rho0_branch=chk.rho0_branch,
+        extra={**chk.extra, "mode_decay_ratio": ratio},
+    )
 
 
 def paper_mechanism(red, rho_ref: float) -> tuple[bool, str]:
@@ -383,6 +468,12 @@ def paper_mechanism(red, rho_ref: float) -> tuple[bool, str]:
     if chk.applies:
         return True, (
             f"the paper's mechanism holds: s^e_2 is a threshold, f^LF > 0, kappa={chk.kappa:.3g} "
-            f"<= {KAPPA_MAX:g}, eps |rho - a_R| / mu={chk.sep:.3g} <= {SEP_MAX:g} at rho={chk.rho_ref:.6g}"
+            f"<= {KAPPA_MAX:g}, eps |rho - a_R| / mu={chk.sep:.3g} <= {SEP_MAX:g}, other modes decay "
+            f"{_fmt_ratio(chk.extra.get('mode_decay_ratio'))} x faster (>= {MODE_DECAY_MIN:g}) at "
+            f"rho={chk.rho_ref:.6g}"
         )
     return False, "; ".join(chk.reasons)
+
+
+def _fmt_ratio(x: float | None) -> str:
+    return "inf" if x is None or not math.isfinite(x) else f"{x:.3g}"
