@@ -247,7 +247,7 @@ def test_issue9_full_order_limit_is_far_above_the_papers_and_the_check_says_so()
 
 def test_single_mode_premise_fails_for_a_weakly_damped_second_mode(tmp_path):
     # chain3 with light damping: the second mode (-0.07 + 0.69j) decays at about
-    # 6 eps omega at eps = 0.02, less than the 10 x eps omega max(1, rho) the reduction needs
+    # 6 eps omega at eps = 0.02, less than the 10 eps omega the reduction needs
     import yaml
 
     from nes_repro.model.structure_file import load_structure

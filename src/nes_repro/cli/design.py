@@ -23,43 +23,68 @@ __all__ = [
 # --------------------------------------------------------------------------------------
 
 
-def _print_summary(r: dict[str, Any]) -> None:
+def _summary_rows(r: dict[str, Any]) -> list[tuple[str, Any]]:
+    """Rows of the printed summary: theory, simulation and the answer, each under its source."""
     p = r["parameter_name"]
-    rows = [
+    rows: list[tuple[str, Any]] = [
         (f"{p}_Hopf", r["sigma_hopf"]),
         ("omega", r["omega"]),
         ("a", _complex_str(r["a_re"], r["a_im"])),
         ("b", _complex_str(r["b_re"], r["b_im"])),
+        ("coupling", r["coupling"]),
+        ("-- theory", "eq:laidNES, eq:defNewrhoml"),
         ("mu_star", r["mu_star"]),
         ("mu0_opt", r["mu0_opt"]),
         ("rho0_U_max", r["rho0_U_max"]),
-        (f"{p}0_limit", r["sigma0_limit"]),
         ("mu_eps_opt", r["mu_eps_opt"]),
         ("optimum", r["optimum"]),
-        ("mu_design", r["mu_design"]),
+        ("mu_theory", r["mu_theory"]),
         ("rho_eps_U_max", r["rho_eps_U_max"]),
         (f"{p}_limit", r["sigma_limit"]),
         (f"{p}_margin", r["sigma_margin"]),
         ("margin_percent", r["sigma_margin_percent"]),
-        ("zeta_h", r["zeta_h"]),
-        ("c_h_tilde", r["c_h_tilde"]),
+        ("paper_mechanism", r.get("paper_mechanism")),
     ]
-    if r.get("validated"):
+    so = r.get("simulated_optimum")
+    if so:
         rows += [
+            ("-- simulation", "full order, maximum over mu"),
+            ("mu_sim_opt", so.get("mu")),
+            ("mu_bracket", "[" + ", ".join(f"{x:.4g}" for x in so["mu_bracket"]) + "]"),
+            ("limit_searches", so["n_limits"]),
+            ("simulations", so["n_simulations"]),
+            ("time_s", round(so["wall_s"], 1)),
+            ("stopped", so["stopped"]),
+        ]
+    elif r.get("validated"):
+        rows += [
+            ("-- simulation", "full order at mu_theory"),
             ("rho_limit_sim", r.get("rho_limit_sim")),
             (f"{p}_limit_sim", r.get("sigma_limit_sim")),
             ("verdict", (r.get("validation") or {}).get("verdict")),
         ]
     rows += [
-        ("paper_mechanism", r.get("paper_mechanism")),
-        ("limit_source", r.get("limit_source")),
+        ("-- answer", r.get("limit_source") or "none"),
+        ("mu_design", r["mu_design"]),
+        ("zeta_h", r["zeta_h"]),
+        ("c_h_tilde", r["c_h_tilde"]),
         ("rho_limit_answer", r.get("rho_limit_answer")),
+        ("+- rho", r.get("rho_limit_answer_uncertainty")),
         (f"{p}_limit_answer", r.get("sigma_limit_answer")),
+        (f"{p}_margin_answer", r.get("sigma_margin_answer")),
+        ("margin_%_answer", r.get("sigma_margin_percent_answer")),
     ]
-    for k, v in rows:
+    return rows
+
+
+def _print_summary(r: dict[str, Any]) -> None:
+    for k, v in _summary_rows(r):
         if isinstance(v, float):
             v = f"{v:.10g}"
-        print(f"{k:>16} = {v}")
+        if k.startswith("-- "):
+            print(f"{k} ({v})")
+        else:
+            print(f"{k:>18} = {v}")
     for w in r["warnings"]:
         print(f"warning: {w}")
 

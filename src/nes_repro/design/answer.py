@@ -12,52 +12,73 @@ from __future__ import annotations
 
 from typing import Any
 
-#: keys :func:`limit_answer` adds to a design result
+#: keys :func:`limit_answer` adds
 ANSWER_KEYS = (
     "paper_mechanism",
     "paper_mechanism_reason",
     "limit_source",
     "rho_limit_answer",
+    "rho_limit_answer_uncertainty",
     "sigma_limit_answer",
+    "sigma_margin_answer",
+    "sigma_margin_percent_answer",
 )
 
 
+def _theory(out: dict[str, Any]) -> tuple[str, Any, Any, Any]:
+    eps_law = out.get("rho_eps_U_max") is not None
+    if eps_law:
+        return "eq:defNewrhoml (theory)", out.get("rho_eps_U_max"), out.get("sigma_limit"), None
+    return "eq:laidNES (theory)", out.get("rho0_U_max"), out.get("sigma0_limit"), None
+
+
 def limit_answer(out: dict[str, Any]) -> dict[str, Any]:
-    """The limit to report for a design result ``out`` (after validation, if any).
+    """The limit to report for a design result ``out`` (after any simulation).
 
     Parameters
     ----------
     out : dict
         A :func:`nes_repro.design.optimise.design` result: ``at_optimum`` (the
-        :func:`~nes_repro.theory.predict.predict` output at the design point), the predicted
-        ``rho_eps_U_max`` / ``rho0_U_max`` and ``sigma_limit``, and when validated
-        ``rho_limit_sim`` / ``sigma_limit_sim``.
+        :func:`~nes_repro.theory.predict.predict` output at the theory's optimum), the
+        predicted ``rho_eps_U_max`` / ``rho0_U_max`` and ``sigma_limit``, ``design_source``
+        and, when simulated, ``rho_limit_sim`` / ``sigma_limit_sim`` and ``validation``.
 
     Returns
     -------
     dict
-        :data:`ANSWER_KEYS`.  ``limit_source`` is ``"eq:defNewrhoml"`` or ``"eq:laidNES"``
-        (theory, the mechanism holds or was not assessed), ``"simulated full order"`` (the
-        mechanism does not hold and the full-order search ran), or ``None`` (it does not
-        hold and nothing was simulated: ``rho_limit_answer`` is then null).
+        :data:`ANSWER_KEYS`.  ``limit_source`` names where ``rho_limit_answer`` (at
+        ``mu_design``) and every value derived from it come from:
+        ``"simulated full order, maximum over mu"`` (the optimum was simulated),
+        ``"eq:defNewrhoml (theory)"`` / ``"eq:laidNES (theory)"`` (the mechanism holds or
+        was not assessed), ``"simulated full order"`` (it does not hold, the theory's
+        optimum was simulated) or ``None`` (it does not hold and nothing was simulated).
+        The margin ``sigma_limit_answer - sigma_hopf`` is the answer's own.
     """
     at = out.get("at_optimum") or {}
     applies = at.get("paper_mechanism")
     reason = at.get("paper_mechanism_reason") or (out.get("reasons") or {}).get("paper_mechanism")
-    eps_law = out.get("rho_eps_U_max") is not None
-    theory_src = "eq:defNewrhoml" if eps_law else "eq:laidNES"
-    rho_theory = out.get("rho_eps_U_max") if eps_law else out.get("rho0_U_max")
-    sigma_theory = out.get("sigma_limit") if eps_law else out.get("sigma0_limit")
-    if applies is not False:
-        src, rho, sigma = theory_src, rho_theory, sigma_theory
-    elif out.get("validated") and out.get("rho_limit_sim") is not None:
-        src, rho, sigma = "simulated full order", out["rho_limit_sim"], out.get("sigma_limit_sim")
+    sim = out.get("rho_limit_sim")
+    unc = None
+    if out.get("design_source") == "simulation" and sim is not None:
+        src, rho, sigma = "simulated full order, maximum over mu", sim, out.get("sigma_limit_sim")
+        unc = (out.get("simulated_optimum") or {}).get("rho_uncertainty")
+    elif applies is not False:
+        src, rho, sigma, unc = _theory(out)
+    elif out.get("validated") and sim is not None:
+        src, rho, sigma = "simulated full order", sim, out.get("sigma_limit_sim")
+        br = out.get("rho_limit_sim_bracket") or [None, None]
+        unc = None if None in br else br[1] - br[0]
     else:
         src, rho, sigma = None, None, None
+    h = out.get("sigma_hopf")
+    margin = None if sigma is None or h is None else sigma - h
     return {
         "paper_mechanism": applies,
         "paper_mechanism_reason": reason,
         "limit_source": src,
         "rho_limit_answer": rho,
+        "rho_limit_answer_uncertainty": unc,
         "sigma_limit_answer": sigma,
+        "sigma_margin_answer": margin,
+        "sigma_margin_percent_answer": None if margin is None or not h else 100.0 * margin / abs(h),
     }

@@ -14,9 +14,20 @@ Given a linear primary structure that loses stability through a Hopf bifurcation
    ``sigma`` (eq:rhodef inverted along the eigenvalue curve);
 3. maximises both over ``mu`` (``mu^opt_0``, ``mu^opt_eps``) and reports the optimal NES
    damping, its physical value and the sigma margin over the bare structure's Hopf point;
-4. optionally (``validate=True``) runs the full-order mitigation-limit search of
-   :mod:`nes_repro.simulate.limits` at the optimum and reports the simulated limit next to the
-   predicted one.
+4. checks the paper's mechanism (:func:`nes_repro.theory.mechanism.check_reduction`) at
+   the optimum and along the mu grid; where it fails at the optimum, or where the theory's
+   curve could hold the optimum (within :data:`COMPETING_FRACTION` of its maximum), the
+   theory's optimum is not trusted and the design maximises the *simulated* full-order
+   limit over mu instead (:mod:`nes_repro.design.sim_search`, ``optimise="auto"``);
+5. optionally (``validate=True``) runs the full-order mitigation-limit search of
+   :mod:`nes_repro.simulate.limits` at the theory's optimum and reports the simulated limit
+   next to the predicted one.
+
+The modules: :mod:`~nes_repro.design.theory_path` (steps 1-3),
+:mod:`~nes_repro.design.sim_search` (the simulated optimum),
+:mod:`~nes_repro.design.validate` (one simulated limit, the verdict),
+:mod:`~nes_repro.design.placement` (placement x mu map, mass curve),
+:mod:`~nes_repro.design.report` / :mod:`~nes_repro.design.report_map` (writers).
 
 The mitigation limit in rho units does not depend on the NES stiffness ``k_h``: the slow
 flow is invariant under ``phi -> phi / sqrt(alpha)``, so ``xi_h`` only sets the amplitude of
@@ -38,38 +49,32 @@ so, and the boundary-adjacent ``mu_design`` is the value reported and validated.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
 from nes_repro.design.answer import ANSWER_KEYS, limit_answer
-from nes_repro.design.maximise import _boundary_message, _maximise
 from nes_repro.design.reasons import _null_reasons
-from nes_repro.design.report import _complex_str
-from nes_repro.design.validate import _f, _sigma, _validate
+from nes_repro.design.sim_search import MU_TOLERANCE, N_LIMITS_MAX, simulated_optimum
+from nes_repro.design.theory_path import DesignError, reduce_for_design, theory_curves, theory_result
+from nes_repro.design.validate import (
+    _check_validation_work,
+    _f,
+    _simulated_limit,
+    _validate,
+    sim_keys,
+    validation_record,
+    validation_settings,
+)
 from nes_repro.model.errors import ParameterError, check_positive
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.model.structure_spec import StructureSpec, check_mu_range
-from nes_repro.theory.predict import predict
-from nes_repro.theory.reduction import (
-    growth_rate,
-    hopf_point,
-    reduce_system,
-)
-from nes_repro.theory.roots import solve_rho_eps_U
-from nes_repro.theory.scaling_law import mu_eps_opt_asymptotic, rho_eps_U
-from nes_repro.theory.zeroth_order import (
-    MU_MAX,
-    mitigation_limit_zeroth_order,
-    mu0_opt,
-    mu_star,
-    rho0_U,
-    rho_S,
-)
+from nes_repro.simulate.progress import ProgressBar
+from nes_repro.theory.zeroth_order import MU_MAX
 
 __all__ = [
+    "COMPETING_FRACTION",
     "DesignError",
     "DEFAULT_MU_RANGE",
     "DESIGN_KEYS",
@@ -81,17 +86,25 @@ __all__ = [
 #: strictly inside ``(0, 1/sqrt 3)`` where the fold points exist (eq:rocond).
 DEFAULT_MU_RANGE = (1e-3, MU_MAX * (1.0 - 1e-3))
 
+#: A mu where the mechanism fails makes the theory's optimum untrusted when the theory's
+#: limit there is at least this fraction of its maximum: within the validation tolerance
+#: (5 %) of the maximum the theory cannot rank that mu below its optimum.  Far below the
+#: maximum (e.g. at mu -> 0, where the time scales never separate) the failure does not
+#: concern the optimum.
+COMPETING_FRACTION = 0.95
+
 #: Keys always present in the result of :func:`design` (values may be ``None``).
 DESIGN_KEYS = (
     "system",
     "parameter_name",
+    "parameter_range",
     "n_dof",
     "eps",
     "m_h",
     "xi_h",
     "alpha",
+    "coupling",
     "sigma_hopf",
-    "theta_hopf",
     "omega",
     "growth_slope",
     "a_re",
@@ -107,6 +120,8 @@ DESIGN_KEYS = (
     "mu_eps_opt",
     "mu_eps_opt_asym",
     "optimum",
+    "mu_theory",
+    "design_source",
     "mu_design",
     "rho_eps_U_max",
     "sigma_limit",
@@ -118,14 +133,98 @@ DESIGN_KEYS = (
     "k_h_tilde",
     "at_optimum",
     "curve",
+    "simulated_optimum",
     "validated",
     "warnings",
     *ANSWER_KEYS,
 )
 
 
-class DesignError(ParameterError):
-    """The structure or the NES admits no meaningful design; the message says why."""
+def _needs_simulation(out: dict[str, Any], optimise: str) -> tuple[bool, str]:
+    """Whether the optimum must come from simulation, and why."""
+    if optimise == "simulation":
+        return True, "requested (optimise='simulation')"
+    if optimise == "theory":
+        return False, ""
+    if (out["at_optimum"] or {}).get("paper_mechanism") is False:
+        return True, f"the paper's mechanism fails at the theory's optimum mu={out['mu_theory']:.4g}"
+    c = out["curve"]
+    vals = [
+        v if v is not None else np.nan
+        for v in (c["rho_eps"] if out["rho_eps_U_max"] is not None else c["rho0"])
+    ]
+    top = np.nanmax(vals)
+    bad = [
+        m for m, v, ok in zip(c["mu"], vals, c["paper_mechanism"]) if not ok and v >= COMPETING_FRACTION * top
+    ]
+    if bad:
+        return True, (
+            f"the paper's mechanism fails at mu in [{min(bad):.4g}, {max(bad):.4g}], where the theory's "
+            f"limit is within {1 - COMPETING_FRACTION:.0%} of its maximum"
+        )
+    return False, ""
+
+
+def _simulated_design(
+    primary: PrimaryStructure, red: Any, out: dict[str, Any], options: dict[str, Any]
+) -> dict[str, Any]:
+    """Maximise the simulated full-order limit over the mu range; the keys it sets."""
+    settings, tol, force, progress = validation_settings(options)
+    n_max = int(options.get("n_limits_max", N_LIMITS_MAX))
+    mu_tol = float(options.get("mu_tolerance", MU_TOLERANCE))
+    _check_validation_work(primary, red, settings, n_max, force)
+    lo, hi = out["mu_range"]
+    bar = ProgressBar(progress, "design: simulated optimum", "limit", total=n_max)
+    try:
+        res = simulated_optimum(
+            lambda m, seed: _simulated_limit(primary, red, m, red.nes, settings, progress=False, seed=seed),
+            lo,
+            hi,
+            out["mu_theory"],
+            mu_tolerance=mu_tol,
+            n_limits_max=n_max,
+            bar=bar,
+        )
+    finally:
+        bar.close()
+    summary = {k: v for k, v in res.items() if k not in ("points", "best")}
+    if res["best"] is None:
+        out["warnings"].append(
+            "simulated optimum: no harmless -> harmful transition found at any mu searched"
+        )
+        return {"simulated_optimum": summary}
+    out["mu_design"] = float(res["mu"])
+    out["design_source"] = "simulation"
+    if res["at_end"]:
+        out["warnings"].append(
+            f"simulated optimum at the end mu={res['mu']:.4g} of the mu range: widen the range"
+        )
+    main = res["best"]
+    return {"simulated_optimum": summary, **sim_keys(main, validation_record(out, main, res["points"], tol))}
+
+
+def _nes_values(out: dict[str, Any], omega: float) -> None:
+    """Physical NES values at the design point (mu_design)."""
+    mu, eps, m_h = out["mu_design"], out["eps"], out["m_h"]
+    out.update(
+        zeta_h=mu * omega,
+        c_h_tilde=eps * m_h * mu * omega,
+        m_h_tilde=eps * m_h,
+        k_h_tilde=m_h * out["xi_h"],
+    )
+
+
+def _check_inputs(
+    eps: float, m_h: float, xi_h: float, n_mu: int, optimise: str
+) -> tuple[float, float, float]:
+    eps = check_positive("eps", eps)
+    m_h = check_positive("m_h", m_h)
+    xi_h = check_positive("xi_h", xi_h)
+    if not (isinstance(n_mu, int) and n_mu >= 5):
+        raise ParameterError(f"n_mu must be an integer >= 5, got {n_mu!r}")
+    if optimise not in ("auto", "theory", "simulation"):
+        raise ParameterError(f"optimise must be 'auto', 'theory' or 'simulation', got {optimise!r}")
+    return eps, m_h, xi_h
 
 
 def design(
@@ -140,8 +239,9 @@ def design(
     n_mu: int = 61,
     validate_mu: Sequence[float] | None = None,
     validation_options: dict[str, Any] | None = None,
+    optimise: str = "auto",
 ) -> dict[str, Any]:
-    """Optimal NES for ``primary`` and its predicted (and optionally simulated) limit.
+    """Optimal NES for ``primary`` and its predicted or simulated limit.
 
     Parameters
     ----------
@@ -160,22 +260,27 @@ def design(
         Search interval of ``mu``, inside ``(0, 1/sqrt 3)``; default
         :data:`DEFAULT_MU_RANGE`.
     validate : bool
-        Run the full-order mitigation-limit search at ``mu_design`` (and ``validate_mu``).
+        Where the theory's optimum is used, run the full-order mitigation-limit search at
+        ``mu_design`` (and ``validate_mu``).
     n_mu : int
         Number of grid points of the limit curves.
     validate_mu : sequence of float, optional
         Additional values of mu to simulate (points on the curve); default
-        :func:`auto_validation_mu` (4 values spread over the range); ``()`` for none.
+        :func:`~nes_repro.design.validate.auto_validation_mu`; ``()`` for none.
     validation_options : dict, optional
-        Fields of :class:`nes_repro.simulate.limit_search.LimitSettings` for the full-order search, and
-        ``tolerance`` (default :data:`VALIDATION_TOLERANCE`) of the verdict.
+        Fields of :class:`nes_repro.simulate.limit_search.LimitSettings` for the full-order
+        searches, and ``tolerance`` (of the verdict), ``force``, ``progress``,
+        ``n_limits_max`` and ``mu_tolerance`` (of the simulated optimum).
+    optimise : {"auto", "theory", "simulation"}
+        Source of the optimum: ``"auto"`` simulates where the mechanism fails (module
+        docstring), ``"theory"`` never, ``"simulation"`` always.
 
     Returns
     -------
     dict
-        JSON-ready; keys :data:`DESIGN_KEYS` (+ :data:`VALIDATION_KEYS` when validated).
-        ``at_optimum`` holds the :func:`~nes_repro.theory.predict.predict` output at the optimum
-        (fold point, Airy-law constants, ...); ``curve`` the limit curves against mu.
+        JSON-ready; keys :data:`DESIGN_KEYS` (+ the validation keys when simulated).
+        ``mu_design`` is the recommended mu and ``rho_limit_answer`` its limit, with
+        ``limit_source`` naming where it comes from.
 
     Raises
     ------
@@ -185,203 +290,37 @@ def design(
     ParameterError
         For invalid inputs (naming the parameter).
     """
-    eps = check_positive("eps", eps)
-    m_h = check_positive("m_h", m_h)
-    xi_h = check_positive("xi_h", xi_h)
-    if not (isinstance(n_mu, int) and n_mu >= 5):
-        raise ParameterError(f"n_mu must be an integer >= 5, got {n_mu!r}")
+    eps, m_h, xi_h = _check_inputs(eps, m_h, xi_h, n_mu, optimise)
     default_range = mu_range is None
     lo, hi = DEFAULT_MU_RANGE if default_range else check_mu_range(mu_range, "mu_range")
     warnings: list[str] = []
-    name = primary.name
-    pname = primary.parameter_name
-
-    # 1. Hopf point and reduction (independent of the NES damping and stiffness)
-    try:
-        sigma_h = hopf_point(primary)
-    except ParameterError as err:
-        raise DesignError(f"{name}: {err}") from None
-    nes0 = NES(eps=eps, mass=m_h, damping=0.0, stiffness=xi_h, A=A, B_tilde=B_tilde)
-    red = reduce_system(primary, nes0, sigma_h)
-    omega = red.omega
-    a, b = red.a, red.b
-    alpha = xi_h / omega**2
-    n = primary.n_dof
-    rU = red.r1[:n]
-    seen = abs(nes0.A @ rU) / (np.linalg.norm(nes0.A) * np.linalg.norm(rU))
-    if seen < 1e-8:
-        raise DesignError(
-            f"{name}: the NES does not see the unstable mode: A r1 = 0 (|A r1|/(|A||r1|)="
-            f"{seen:.2g}), it is attached at a node of the mode; move it (change A)"
-        )
-    hd = 1e-6 * max(1.0, abs(sigma_h))
-    slope = (growth_rate(primary, sigma_h + hd) - growth_rate(primary, sigma_h - hd)) / (2 * hd)
-
-    # 2. limit curves against mu
-    def rho_eps(mu: float) -> float:
-        return rho_eps_U(a, b, mu, alpha, eps)
-
-    mu_opt, rho_max, where, grid, rho_eps_grid = _maximise(rho_eps, lo, hi, n_mu)
-    rho0_grid = np.array([mitigation_limit_zeroth_order(a, b, m) for m in grid])
-    mu0, rho0_max, where0, _, _ = _maximise(lambda m: rho0_U(a, b, m), lo, hi, 400)
-    mu0_cf = mu0_opt(a, b)
-    if not rho0_max > 0:
-        raise DesignError(
-            f"{name}: no mitigation: the best zeroth-order limit rho^U_0={rho0_max:.4g} "
-            f"(at mu={mu0:.4g}) is not beyond the Hopf point (rho <= 0); with a_R="
-            f"{a.real + 0.0:.4g} the NES cannot delay the instability. Attach it elsewhere "
-            "(A, B~)"
-        )
-    if where0 != "interior":
-        warnings.append(_boundary_message(where0, mu0, lo, hi, "zeroth order", default_range, a.real))
-    elif not math.isfinite(mu0_cf):
-        warnings.append(
-            "the closed form eq:muopt0 is undefined for this b "
-            f"(b = {_complex_str(b.real, b.imag)}; it needs b_I > 0); mu0_opt is the "
-            "numeric maximiser of rho^U_0"
-        )
-    elif abs(mu0_cf - mu0) > 1e-6:
-        warnings.append(
-            f"closed form eq:muopt0 gives mu={mu0_cf:.8g}, the numeric maximiser of "
-            f"rho^U_0 is {mu0:.8g}; the numeric value is used"
-        )
-    eps_law = where != "none"
-    if not eps_law:
-        # not an input error: the eps-corrected law has no root for this structure; the
-        # design falls back on the zeroth-order optimum and says why
-        why = solve_rho_eps_U(a, b, float(mu0), alpha, eps).reason
-        warnings.append(
-            f"rho_eps_U_max, sigma_limit, mu_eps_opt: eq:defNewrhoml has no root for any mu in "
-            f"[{lo:.6g}, {hi:.6g}] (at mu={mu0:.4g}: {why}); the design point is the "
-            f"zeroth-order optimum, rho^U_0={rho0_max:.4g} at mu={mu0:.4g}"
-        )
-        mu_opt, rho_max = float(mu0), math.nan
-    elif where != "interior":
-        warnings.append(_boundary_message(where, mu_opt, lo, hi, "eps-corrected", default_range, a.real))
-    if eps_law and not rho_max > 0:
-        raise DesignError(
-            f"{name}: no mitigation: the best eps-corrected limit rho^U_eps={rho_max:.4g} "
-            f"(at mu={mu_opt:.4g}) is not beyond the Hopf point (rho <= 0); a_R="
-            f"{a.real:.4g}. Attach the NES elsewhere (A, B~) or reduce m_h"
-        )
-    mu_design = float(mu_opt)
-    ms = mu_star(a, b)
-
-    # 3. physical values at the design point
-    nes_opt = NES(eps=eps, mass=m_h, damping=mu_design * omega, stiffness=xi_h, A=A, B_tilde=B_tilde)
-    red_opt = reduce_system(primary, nes_opt, sigma_h)
-    sig_lim = _sigma(red, rho_max, warnings) if eps_law else None
-    sig0_lim = _sigma(red, rho0_max, warnings) if math.isfinite(rho0_max) else None
-    pred = predict(primary, nes_opt, rho=rho_max if eps_law else None, reduction=red_opt, with_optimum=False)
-    at_opt = {
-        k: pred.get(k)
-        for k in (
-            "mu",
-            "rho",
-            "sigma",
-            "s_LF",
-            "r_LF",
-            "s_U",
-            "rho_S",
-            "rho0_U",
-            "rho0_star",
-            "a1",
-            "a2",
-            "f_LF",
-            "Kinf",
-            "r_inf",
-            "eps_hat",
-            "rho_eps_U",
-            "rho_eps_U_asym",
-            "rho_f0",
-            "rho0_limit",
-            "rho0_U_branch",
-            "paper_mechanism",
-            "paper_mechanism_reason",
-        )
-    }
-    for w in pred.get("warnings", []):
-        if eps_law or "no operating point" not in w:
-            warnings.append(f"at the optimum: {w}")
-    try:
-        mu_asym = mu_eps_opt_asymptotic(a, b, alpha, eps) if where0 == "interior" else None
-    except ParameterError:
-        mu_asym = None
-    sigma_curve0 = [_f(_sigma(red, r, warnings)) if math.isfinite(r) else None for r in rho0_grid]
-    sigma_curve = [_f(_sigma(red, r, warnings)) if math.isfinite(r) else None for r in rho_eps_grid]
-    margin = None if sig_lim is None else sig_lim - sigma_h
-    out: dict[str, Any] = {
-        "system": name,
-        "parameter_name": pname,
-        "n_dof": n,
-        "eps": eps,
-        "m_h": m_h,
-        "xi_h": xi_h,
-        "alpha": alpha,
-        "sigma_hopf": sigma_h,
-        "theta_hopf": sigma_h,
-        "omega": omega,
-        "growth_slope": slope,
-        "a_re": a.real,
-        "a_im": a.imag,
-        "b_re": b.real,
-        "b_im": b.imag,
-        "mu_range": [lo, hi],
-        "mu_star": _f(ms),
-        "mu0_opt": _f(mu0) if where0 == "interior" else None,
-        "mu0_opt_closed_form": _f(mu0_cf),
-        "rho0_U_max": _f(rho0_max),
-        "sigma0_limit": _f(sig0_lim),
-        "mu_eps_opt": mu_design if where == "interior" else None,
-        "mu_eps_opt_asym": _f(mu_asym),
-        "optimum": "interior" if where == "interior" else ("boundary" if eps_law else "zeroth_order"),
-        "mu_design": mu_design,
-        "rho_eps_U_max": _f(rho_max),
-        "sigma_limit": _f(sig_lim),
-        "sigma_margin": _f(margin),
-        "sigma_margin_percent": (
-            _f(100.0 * margin / abs(sigma_h)) if margin is not None and sigma_h != 0 else None
-        ),
-        "zeta_h": mu_design * omega,
-        "c_h_tilde": eps * m_h * mu_design * omega,
-        "m_h_tilde": eps * m_h,
-        "k_h_tilde": m_h * xi_h,
-        "at_optimum": at_opt,
-        "curve": {
-            "mu": [float(x) for x in grid],
-            "rho0": [_f(x) for x in rho0_grid],
-            "rho_eps": [_f(x) for x in rho_eps_grid],
-            "sigma0": sigma_curve0,
-            "sigma_eps": sigma_curve,
-            "rho_S": [_f(rho_S(a, b, m)) for m in grid],
-        },
-        "validated": False,
-        "warnings": warnings,
-    }
-    out.update(limit_answer(out))
-    if out["paper_mechanism"] is False and not validate:
-        warnings.append(
-            "the paper's limit does not apply here: run design --validate for the simulated limit"
-        )
-    out["reasons"] = _null_reasons(out, warnings, a, b)
-    if validate:
+    red, slope = reduce_for_design(primary, A, B_tilde, eps, m_h, xi_h)
+    tc = theory_curves(red, lo, hi, n_mu, default_range, warnings)
+    out = theory_result(primary, A, B_tilde, red, slope, tc, (lo, hi), warnings)
+    out.update(design_source="theory", simulated_optimum=None)
+    simulate, why = _needs_simulation(out, optimise)
+    options = dict(validation_options or {})
+    if simulate:
+        warnings.append(f"optimum by simulation: {why}")
+        out.update(_simulated_design(primary, red, out, options))
+        out["validated"] = out.get("rho_limit_sim") is not None
+    elif validate:
         ref = out
-        if not eps_law:
+        if not tc.eps_law:
             # compare the simulation with the zeroth-order prediction, and say so
-            ref = dict(out, rho_eps_U_max=_f(rho0_max), sigma_limit=_f(sig0_lim))
+            ref = dict(out, rho_eps_U_max=_f(tc.rho0_max), sigma_limit=out["sigma0_limit"])
             warnings.append("validation: compared with the zeroth-order limit rho^U_0 (no eps-corrected one)")
-        out.update(
-            _validate(
-                primary,
-                red,
-                ref,
-                nes_opt,
-                None if validate_mu is None else list(validate_mu),
-                validation_options or {},
-            )
-        )
+        nes_opt = NES(eps=eps, mass=m_h, damping=tc.mu_opt * red.omega, stiffness=xi_h, A=A, B_tilde=B_tilde)
+        extra = None if validate_mu is None else list(validate_mu)
+        out.update(_validate(primary, red, ref, nes_opt, extra, options))
         out["validated"] = True
-        out.update(limit_answer(out))
+    _nes_values(out, red.omega)
+    out.update(limit_answer(out))
+    if out["paper_mechanism"] is False and out["limit_source"] is None:
+        warnings.append(
+            "the paper's limit does not apply here: run design without optimise='theory' for the simulated limit"
+        )
+    out["reasons"] = _null_reasons(out, warnings, red.a, red.b)
     return out
 
 
@@ -411,4 +350,5 @@ def design_structure(
         **kwargs,
     )
     out["source"] = spec.source
+    out["placement"] = {k: spec.constants[k] for k in spec.placement}
     return out

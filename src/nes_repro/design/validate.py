@@ -18,6 +18,8 @@ from nes_repro.theory.scaling_law import rho_eps_U
 
 __all__ = [
     "auto_validation_mu",
+    "validation_settings",
+    "verdict",
     "VALIDATION_KEYS",
     "VALIDATION_TOLERANCE",
 ]
@@ -79,7 +81,13 @@ def _simulated_limit(
     nes0: NES,
     settings: Any,
     progress: bool | None = False,
+    seed: float | None = None,
 ) -> dict[str, Any]:
+    """One full-order mitigation-limit search at ``mu`` (JSON-ready point of a design).
+
+    ``seed`` is a guess of the limit for the seeded search (default: the theory's
+    ``rho^U_eps`` at ``mu``).  ``band`` is ``[low, high]`` whatever order the engine keeps.
+    """
     from nes_repro.simulate.limits import mitigation_limit
 
     nes = NES(
@@ -91,12 +99,16 @@ def _simulated_limit(
         B_tilde=nes0.B_tilde,
     )
     red_mu = reduce_system(primary, nes, red.sigma_hopf)
-    res = mitigation_limit("full", primary, nes, settings, red_mu, progress=progress)
+    res = mitigation_limit("full", primary, nes, settings, red_mu, progress=progress, seed=seed)
     warnings: list[str] = []
     rho_l, rho_h = res.rho_limit, res.rho_harmful
     s_l = _sigma(red_mu, rho_l, warnings) if math.isfinite(rho_l) else None
     s_h = _sigma(red_mu, rho_h, warnings) if math.isfinite(rho_h) else None
-    rho_pred = rho_eps_U(red_mu.a, red_mu.b, mu, red_mu.alpha, red_mu.eps)
+    try:
+        rho_pred = rho_eps_U(red_mu.a, red_mu.b, mu, red_mu.alpha, red_mu.eps)
+    except ParameterError:
+        rho_pred = math.nan
+    band = sorted(float(x) for x in res.band) if all(math.isfinite(x) for x in res.band) else [None, None]
     return {
         "mu": mu,
         "rho": _f(rho_l),
@@ -105,12 +117,23 @@ def _simulated_limit(
         "sigma_bracket": [_f(s_l), _f(s_h)],
         "rho_predicted": _f(rho_pred),
         "non_monotone": bool(res.non_monotone),
-        "band": [_f(x) for x in res.band],
+        "band": band,
+        "uncertainty": _uncertainty(_f(rho_l), _f(rho_h), band, bool(res.non_monotone)),
         "n_simulations": int(res.n_simulations),
         "wall_s": float(res.wall_s),
         "message": "; ".join([m for m in [res.message, *warnings] if m]),
         "settings": res.to_dict()["settings"],
     }
+
+
+def _uncertainty(rho: float | None, rho_h: float | None, band: list, non_monotone: bool) -> float | None:
+    """Uncertainty of a simulated limit: its bracket width, or the interleaving band's."""
+    if rho is None:
+        return None
+    u = (rho_h - rho) if rho_h is not None else 0.0
+    if non_monotone and band[0] is not None:
+        u = max(u, band[1] - band[0])
+    return float(abs(u))
 
 
 def _check_validation_work(
@@ -143,6 +166,107 @@ def _check_validation_work(
     check_work(est, force=force)
 
 
+def validation_settings(options: dict[str, Any]) -> tuple[Any, float, bool, bool | None]:
+    """``(LimitSettings, verdict tolerance, force, progress)`` from ``validation_options``."""
+    from nes_repro.simulate.limit_search import LimitSettings
+
+    opts = dict(options)
+    tol = float(opts.pop("tolerance", VALIDATION_TOLERANCE))
+    force = bool(opts.pop("force", False))
+    progress = opts.pop("progress", None)
+    for key in ("n_limits_max", "mu_tolerance"):
+        opts.pop(key, None)
+    try:
+        settings = LimitSettings(**opts)
+    except TypeError as err:
+        raise ParameterError(f"validation_options: {err}") from None
+    return settings, tol, force, progress
+
+
+def verdict(rho_p: float | None, rho_s: float | None, tol: float) -> tuple[str, float | None]:
+    """Verdict of a simulated limit against a predicted one, and the relative deviation."""
+    if rho_s is None:
+        return "inconclusive", None
+    if rho_p is None:
+        return "no prediction to compare", None
+    dev = (rho_s - rho_p) / rho_p
+    side = (
+        "conservative: the NES does better than predicted"
+        if dev >= 0
+        else "non-conservative: the NES does worse than predicted"
+    )
+    if abs(dev) <= tol:
+        return f"confirmed (|deviation| = {abs(dev):.1%} <= {tol:.0%})", dev
+    return f"refuted (deviation {dev:+.1%}, {side})", dev
+
+
+def _notes(out: dict[str, Any], main: dict[str, Any], best: dict[str, Any] | None) -> list[str]:
+    mu_d, rho_s = out["mu_design"], main["rho"]
+    notes = []
+    if out["optimum"] != "interior" and out.get("design_source") != "simulation":
+        notes.append(f"no interior optimum: validated at the boundary-adjacent mu={mu_d:.6g}")
+    if main["non_monotone"]:
+        notes.append(
+            "harmless and harmful values of rho interleave (band "
+            f"{main['band']}): the limit is the first transition"
+        )
+    if rho_s is None:
+        notes.append("the full-order search found no harmless -> harmful transition: " + main["message"])
+    if best is not None and best["mu"] != mu_d and rho_s is not None and best["rho"] > rho_s:
+        notes.append(
+            f"among the simulated points the best is mu={best['mu']:.4g} "
+            f"(rho={best['rho']:.4g} > {rho_s:.4g} at mu_design)"
+        )
+    return notes
+
+
+def validation_record(
+    out: dict[str, Any], main: dict[str, Any], points: list[dict[str, Any]], tol: float
+) -> dict[str, Any]:
+    """The ``validation`` entry: the simulated point ``main`` at ``mu_design`` against the theory."""
+    rho_p = out["rho_eps_U_max"] if out["mu_design"] == out.get("mu_theory") else main.get("rho_predicted")
+    sig_p = out["sigma_limit"] if out["mu_design"] == out.get("mu_theory") else None
+    rho_s = main["rho"]
+    text, dev = verdict(rho_p, rho_s, tol)
+    mdev = None
+    if dev is not None and main["sigma"] is not None and out["sigma_margin"] and sig_p is not None:
+        mdev = (main["sigma"] - out["sigma_hopf"]) / out["sigma_margin"] - 1.0
+    sim_pts = [p for p in points if p["rho"] is not None]
+    best = max(sim_pts, key=lambda p: p["rho"]) if sim_pts else None
+    return {
+        "mu": out["mu_design"],
+        "rho_predicted": rho_p,
+        "rho_simulated": rho_s,
+        "relative_deviation": _f(dev),
+        "sigma_predicted": sig_p,
+        "sigma_simulated": main["sigma"],
+        "sigma_margin_predicted": out["sigma_margin"] if sig_p is not None else None,
+        "sigma_margin_simulated": (None if main["sigma"] is None else main["sigma"] - out["sigma_hopf"]),
+        "margin_relative_deviation": _f(mdev),
+        "tolerance": tol,
+        "verdict": text,
+        "conservative": None if dev is None else bool(dev >= 0),
+        "non_monotone": main["non_monotone"],
+        "notes": _notes(out, main, best),
+        "best_simulated": None
+        if best is None
+        else {"mu": best["mu"], "rho": best["rho"], "sigma": best["sigma"]},
+        "points": sorted(points, key=lambda p: p["mu"]),
+        "system": "full-order (linear primary + NES, eq:systprotec4), nes_repro.simulate.limits",
+    }
+
+
+def sim_keys(main: dict[str, Any], val: dict[str, Any]) -> dict[str, Any]:
+    """The top-level keys of a validated design (:data:`VALIDATION_KEYS`)."""
+    return {
+        "rho_limit_sim": main["rho"],
+        "sigma_limit_sim": main["sigma"],
+        "rho_limit_sim_bracket": main["rho_bracket"],
+        "sigma_limit_sim_bracket": main["sigma_bracket"],
+        "validation": val,
+    }
+
+
 def _validate(
     primary: PrimaryStructure,
     red: ModalReduction,
@@ -158,16 +282,7 @@ def _validate(
     :mod:`nes_repro.simulate.cost` exceeds 10 minutes) and ``progress`` (tqdm bar on
     stderr over the points and each search; default: only on a terminal).
     """
-    from nes_repro.simulate.limit_search import LimitSettings
-
-    opts = dict(options)
-    tol = float(opts.pop("tolerance", VALIDATION_TOLERANCE))
-    force = bool(opts.pop("force", False))
-    progress = opts.pop("progress", None)
-    try:
-        settings = LimitSettings(**opts)
-    except TypeError as err:
-        raise ParameterError(f"validation_options: {err}") from None
+    settings, tol, force, progress = validation_settings(options)
     mu_d = out["mu_design"]
     lo, hi = out["mu_range"]
     if extra_mu is None:
@@ -185,67 +300,4 @@ def _validate(
     finally:
         bar.close()
     main = points[0]
-    points.sort(key=lambda p: p["mu"])
-    rho_p = out["rho_eps_U_max"]
-    rho_s = main["rho"]
-    notes = []
-    if out["optimum"] != "interior":
-        notes.append(f"no interior optimum: validated at the boundary-adjacent mu={mu_d:.6g}")
-    if main["non_monotone"]:
-        notes.append(
-            "harmless and harmful values of rho interleave (band "
-            f"{main['band']}): the limit is the first transition"
-        )
-    if rho_s is None:
-        verdict, dev, mdev = "inconclusive", None, None
-        notes.append("the full-order search found no harmless -> harmful transition: " + main["message"])
-    else:
-        dev = (rho_s - rho_p) / rho_p
-        side = (
-            "conservative: the NES does better than predicted"
-            if dev >= 0
-            else "non-conservative: the NES does worse than predicted"
-        )
-        verdict = (
-            f"confirmed (|deviation| = {abs(dev):.1%} <= {tol:.0%})"
-            if abs(dev) <= tol
-            else f"refuted (deviation {dev:+.1%}, {side})"
-        )
-        mdev = None
-        if main["sigma"] is not None and out["sigma_margin"]:
-            mdev = (main["sigma"] - out["sigma_hopf"]) / out["sigma_margin"] - 1.0
-    sim_pts = [p for p in points if p["rho"] is not None]
-    best = max(sim_pts, key=lambda p: p["rho"]) if sim_pts else None
-    if best is not None and best["mu"] != mu_d and rho_s is not None and best["rho"] > rho_s:
-        notes.append(
-            f"among the simulated points the best is mu={best['mu']:.4g} "
-            f"(rho={best['rho']:.4g} > {rho_s:.4g} at mu_design)"
-        )
-    val = {
-        "mu": mu_d,
-        "rho_predicted": rho_p,
-        "rho_simulated": rho_s,
-        "relative_deviation": _f(dev),
-        "sigma_predicted": out["sigma_limit"],
-        "sigma_simulated": main["sigma"],
-        "sigma_margin_predicted": out["sigma_margin"],
-        "sigma_margin_simulated": (None if main["sigma"] is None else main["sigma"] - out["sigma_hopf"]),
-        "margin_relative_deviation": _f(mdev),
-        "tolerance": tol,
-        "verdict": verdict,
-        "conservative": None if dev is None else bool(dev >= 0),
-        "non_monotone": main["non_monotone"],
-        "notes": notes,
-        "best_simulated": None
-        if best is None
-        else {"mu": best["mu"], "rho": best["rho"], "sigma": best["sigma"]},
-        "points": points,
-        "system": "full-order (linear primary + NES, eq:systprotec4), nes_repro.simulate.limits",
-    }
-    return {
-        "rho_limit_sim": rho_s,
-        "sigma_limit_sim": main["sigma"],
-        "rho_limit_sim_bracket": main["rho_bracket"],
-        "sigma_limit_sim_bracket": main["sigma_bracket"],
-        "validation": val,
-    }
+    return sim_keys(main, validation_record(out, main, points, tol))

@@ -32,9 +32,9 @@ prediction is checked with them: the time scales separate,
 
 :func:`check_reduction`, which sees the structure, adds the premise of the single-mode
 reduction itself (the other modes' contributions are negligible, LaTeX L290): every other
-mode of the primary decays at least ``MODE_DECAY_MIN`` times faster than the slow dynamics
-of the critical one, ``eps omega max(1, |rho|)``, over the parameter range from the Hopf
-point to the predicted limit (:func:`other_modes_decay`).
+mode of the primary decays at least ``MODE_DECAY_MIN`` times faster than the slow time
+scale of the critical one, ``eps omega`` (slow time ``tau = eps omega t``), over the
+parameter range from the Hopf point to the predicted limit (:func:`other_modes_decay`).
 """
 
 from __future__ import annotations
@@ -85,7 +85,7 @@ KAPPA_MAX = 1.0
 SEP_MAX = 0.1
 
 #: Smallest decay rate of every non-critical mode, in units of the critical mode's slow
-#: rate ``eps omega max(1, |rho|)``, for which the single-mode reduction is used.  The
+#: rate ``eps omega``, for which the single-mode reduction is used.  The
 #: reduction slaves those modes to the critical one; they follow the slowly modulated NES
 #: force adiabatically only when they relax much faster than the modulation.  The factor
 #: is the one-decade convention of :data:`SEP_MAX` (``1 / SEP_MAX``), not derived.
@@ -395,7 +395,7 @@ def other_modes_decay(red, rho_ref: float, n_sigma: int = 5) -> tuple[float, flo
     -------
     (ratio, decay, sigma) : tuple of float
         ``decay = min -Re lambda_k`` over the other modes, the sigma where it is reached,
-        and ``ratio = decay / (eps omega max(1, |rho_ref|))`` (``inf`` for a 1-DOF primary).
+        and ``ratio = decay / (eps omega)`` (``inf`` for a 1-DOF primary).
     """
     import numpy as np
 
@@ -419,7 +419,7 @@ def other_modes_decay(red, rho_ref: float, n_sigma: int = 5) -> tuple[float, flo
         d = float(np.min(-other.real))
         if d < worst:
             worst, where = d, float(sg)
-    return worst / (red.eps * red.omega * max(1.0, abs(rho))), worst, where
+    return worst / (red.eps * red.omega), worst, where
 
 
 def check_reduction(red, rho_pred: float | None = None) -> MechanismCheck:
@@ -428,7 +428,7 @@ def check_reduction(red, rho_pred: float | None = None) -> MechanismCheck:
     ``rho_pred`` is the predicted limit (``rho^U_eps``); ``None`` or ``nan`` judges the
     fold passage at the zeroth-order limit eq:laidNES.  Adds the condition
     ``"single_mode"``: the other modes decay at least :data:`MODE_DECAY_MIN` times faster
-    than the critical mode's slow rate (:func:`other_modes_decay`).
+    than the critical mode's slow time scale ``eps omega`` (:func:`other_modes_decay`).
     """
     chk = check_mechanism(red.a, red.b, red.mu, red.alpha, red.eps, rho_pred=rho_pred)
     ratio, decay, where = other_modes_decay(red, chk.rho_ref)
@@ -439,9 +439,8 @@ def check_reduction(red, rho_pred: float | None = None) -> MechanismCheck:
         reasons.append(
             "paper mechanism does not apply: the single-mode reduction's premise fails: another "
             f"mode decays at only {decay / unit:.3g} eps omega ({red.primary.parameter_name}="
-            f"{where:.5g}, Re lambda={-decay:.4g}), less than {MODE_DECAY_MIN:g} x the critical "
-            f"mode's slow rate eps omega max(1, |rho|) at rho={chk.rho_ref:.6g}; its response to the "
-            "NES is not negligible"
+            f"{where:.5g}, Re lambda={-decay:.4g}), less than {MODE_DECAY_MIN:g} eps omega (the "
+            f"slow time scale) up to rho={chk.rho_ref:.6g}; its response to the NES is not negligible"
         )
     return MechanismCheck(
         applies=chk.applies and ok,
