@@ -47,12 +47,12 @@ def wing_design(wing_spec):
 def test_wing_design_reproduces_the_core(wing_design, wing_red):
     d = wing_design
     assert set(DESIGN_KEYS) <= set(d)
-    assert d["theta_hopf"] == d["sigma_hopf"]
+    assert "theta_hopf" not in d  # names follow the parameter: sigma_hopf + parameter_name
     assert abs(d["sigma_hopf"] - wing_red.sigma_hopf) < 1e-12
     assert abs(d["omega"] - wing_red.omega) < 1e-12
     assert abs(complex(d["a_re"], d["a_im"]) - wing_red.a) < 1e-12
     assert abs(complex(d["b_re"], d["b_im"]) - wing_red.b) < 1e-12
-    assert d["theta_hopf"] == pytest.approx(0.933046, abs=5e-7)
+    assert d["sigma_hopf"] == pytest.approx(0.933046, abs=5e-7)
     assert d["omega"] == pytest.approx(0.829361, abs=5e-7)
     assert (d["a_re"], d["a_im"]) == pytest.approx((0.052984, 1.251766), abs=5e-7)
     assert d["alpha"] == pytest.approx(5.0 / wing_red.omega**2)
@@ -123,6 +123,7 @@ def vdp(m=2.0, k=8.0, c0=0.1, A=1.0, Bt=1.0, m_h=1.0):
         [A],
         [Bt],
         sigma_range=(0.0, 0.5),
+        coupling=None if A == Bt else "non-lagrangian",
         name="vdp",
         m_h=m_h,
         xi_h=4.0,
@@ -223,7 +224,7 @@ def test_nes_at_the_chain_tip_has_no_eps_corrected_limit():
     # input error (issue 9): the eps quantities are null with the reason, the design
     # point is the zeroth-order optimum
     spec = load_structure(SYSTEMS / "chain3.yaml")
-    d = design(spec.primary, [1, 1, 1], [1, 1, 1], EPS)
+    d = design(spec.primary, [1, 1, 1], [1, 1, 1], EPS, optimise="theory")
     assert d["optimum"] == "zeroth_order" and d["rho_eps_U_max"] is None and d["sigma_limit"] is None
     assert d["mu_design"] == pytest.approx(DEFAULT_MU_RANGE[1])
     assert "f^LF changing sign" in d["reasons"]["rho_eps_U_max"]
@@ -233,7 +234,7 @@ def test_nes_at_the_chain_tip_has_no_eps_corrected_limit():
 
 def test_printed_coupling_sign_has_its_optimum_at_mu_to_zero(wing):
     n = wing_nes(EPS, 0.25, coupling="paper_eq")
-    d = design(wing, n.A, n.B_tilde, EPS, xi_h=5.0, n_mu=21)
+    d = design(wing, n.A, n.B_tilde, EPS, xi_h=5.0, n_mu=21, optimise="theory")
     assert d["optimum"] == "boundary" and d["mu_eps_opt"] is None and d["mu0_opt"] is None
     assert d["mu_design"] == DEFAULT_MU_RANGE[0]
     assert any("no interior optimum" in w and "added mass" in w for w in d["warnings"])
@@ -241,11 +242,26 @@ def test_printed_coupling_sign_has_its_optimum_at_mu_to_zero(wing):
 
 def test_no_interior_optimum_below_one_over_sqrt3(wing):
     # NES at delta = +1 (behind the elastic axis): rho^U_eps(mu) increases up to 1/sqrt(3)
-    d = design(wing, [1.0, -1.0], [1.0, -1.0], EPS, xi_h=5.0, n_mu=31)
+    d = design(wing, [1.0, -1.0], [1.0, -1.0], EPS, xi_h=5.0, n_mu=31, optimise="theory")
     assert d["optimum"] == "boundary" and d["mu_eps_opt"] is None
     assert d["mu_design"] == DEFAULT_MU_RANGE[1] < MU_MAX
     assert any("mu >= 1/sqrt(3)" in w for w in d["warnings"])
     assert d["rho_eps_U_max"] > 0 and d["sigma_limit"] > d["sigma_hopf"]
+
+
+@pytest.mark.slow
+def test_boundary_optimum_of_the_theory_is_replaced_by_the_simulated_one(wing):
+    # NES at delta = +1: the theory's optimum sits at 1/sqrt(3), where the fold passage is
+    # not of Airy type; the simulated optimum is interior and beats the boundary's limit
+    d = design(wing, [1.0, -1.0], [1.0, -1.0], EPS, xi_h=5.0, n_mu=31, validation_options={"progress": False})
+    so = d["simulated_optimum"]
+    assert d["design_source"] == "simulation" and d["limit_source"] == "simulated full order, maximum over mu"
+    lo, hi = DEFAULT_MU_RANGE
+    assert lo < so["mu_bracket"][0] <= d["mu_design"] <= so["mu_bracket"][1] < hi
+    at_end = [p for p in d["validation"]["points"] if p["mu"] == hi]
+    assert at_end and d["rho_limit_answer"] > at_end[0]["rho"]
+    assert d["sigma_margin_answer"] == pytest.approx(d["sigma_limit_sim"] - d["sigma_hopf"], rel=1e-12)
+    assert so["n_limits"] <= 14
 
 
 def test_restricted_mu_range_reports_the_end(wing_spec):
@@ -308,7 +324,17 @@ def test_chain3_full_order_validation():
 
 
 def test_boundary_optimum_is_validated_at_the_boundary_adjacent_mu(wing):
-    d = design(wing, [1.0, -1.0], [1.0, -1.0], EPS, xi_h=5.0, n_mu=21, validate=True, validate_mu=())
+    d = design(
+        wing,
+        [1.0, -1.0],
+        [1.0, -1.0],
+        EPS,
+        xi_h=5.0,
+        n_mu=21,
+        validate=True,
+        validate_mu=(),
+        optimise="theory",
+    )
     v = d["validation"]
     assert v["mu"] == DEFAULT_MU_RANGE[1]
     assert any("boundary-adjacent" in n for n in v["notes"])
@@ -341,7 +367,7 @@ def test_cli_design_json_and_files(capsys, tmp_path, wing_design):
     assert code == 0, err
     d = json.loads(out)
     for k in (
-        "theta_hopf",
+        "sigma_hopf",
         "omega",
         "a_re",
         "a_im",
@@ -414,7 +440,7 @@ def test_cli_done_when_wing_validate(capsys, tmp_path):
     )
     assert code == 0, err
     d = json.loads(out)
-    assert d["theta_hopf"] == pytest.approx(0.933046, abs=5e-7)
+    assert d["sigma_hopf"] == pytest.approx(0.933046, abs=5e-7)
     assert d["validation"]["verdict"].startswith("confirmed")
 
 

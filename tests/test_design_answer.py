@@ -55,7 +55,7 @@ def _issue9_structure():
 
 def test_issue9_placement_says_the_paper_limit_does_not_apply():
     primary, nes = _issue9_structure()
-    out = design(primary, nes.A, nes.B_tilde, eps=0.01, m_h=2.0, xi_h=3.0)
+    out = design(primary, nes.A, nes.B_tilde, eps=0.01, m_h=2.0, xi_h=3.0, optimise="theory")
     assert out["paper_mechanism"] is False and "does not apply" in out["paper_mechanism_reason"]
     assert out["limit_source"] is None and out["rho_limit_answer"] is None
     assert any("--validate" in w for w in out["warnings"])
@@ -74,6 +74,21 @@ def test_issue9_placement_validated_answer_is_the_simulated_limit():
         xi_h=3.0,
         validate=True,
         validation_options={"progress": False},
+        optimise="theory",
     )
     assert out["limit_source"] == "simulated full order"
     assert out["rho_limit_answer"] == out["rho_limit_sim"] is not None
+
+
+@pytest.mark.slow
+def test_issue9_placement_answer_is_the_simulated_optimum():
+    primary, nes = _issue9_structure()
+    out = design(
+        primary, nes.A, nes.B_tilde, eps=0.01, m_h=2.0, xi_h=3.0, validation_options={"progress": False}
+    )
+    assert out["limit_source"] == "simulated full order, maximum over mu"
+    assert out["rho_limit_answer"] == out["rho_limit_sim"] is not None
+    assert out["rho_limit_answer"] >= max(
+        p["rho"] for p in out["validation"]["points"] if p["rho"] is not None
+    )
+    assert out["rho_limit_answer_uncertainty"] is not None

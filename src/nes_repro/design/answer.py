@@ -28,8 +28,8 @@ ANSWER_KEYS = (
 def _theory(out: dict[str, Any]) -> tuple[str, Any, Any, Any]:
     eps_law = out.get("rho_eps_U_max") is not None
     if eps_law:
-        return "eq:defNewrhoml (theory)", out.get("rho_eps_U_max"), out.get("sigma_limit"), None
-    return "eq:laidNES (theory)", out.get("rho0_U_max"), out.get("sigma0_limit"), None
+        return "eq:defNewrhoml", out.get("rho_eps_U_max"), out.get("sigma_limit"), None
+    return "eq:laidNES", out.get("rho0_U_max"), out.get("sigma0_limit"), None
 
 
 def limit_answer(out: dict[str, Any]) -> dict[str, Any]:
@@ -49,7 +49,7 @@ def limit_answer(out: dict[str, Any]) -> dict[str, Any]:
         :data:`ANSWER_KEYS`.  ``limit_source`` names where ``rho_limit_answer`` (at
         ``mu_design``) and every value derived from it come from:
         ``"simulated full order, maximum over mu"`` (the optimum was simulated),
-        ``"eq:defNewrhoml (theory)"`` / ``"eq:laidNES (theory)"`` (the mechanism holds or
+        ``"eq:defNewrhoml"`` / ``"eq:laidNES"`` (the mechanism holds or
         was not assessed), ``"simulated full order"`` (it does not hold, the theory's
         optimum was simulated) or ``None`` (it does not hold and nothing was simulated).
         The margin ``sigma_limit_answer - sigma_hopf`` is the answer's own.

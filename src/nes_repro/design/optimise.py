@@ -318,7 +318,7 @@ def design(
     out.update(limit_answer(out))
     if out["paper_mechanism"] is False and out["limit_source"] is None:
         warnings.append(
-            "the paper's limit does not apply here: run design without optimise='theory' for the simulated limit"
+            "the paper's limit does not apply here: run design with optimise='auto' for the simulated limit"
         )
     out["reasons"] = _null_reasons(out, warnings, red.a, red.b)
     return out
