@@ -7,9 +7,14 @@ import json
 import os
 from typing import Any
 
+import numpy as np
+
 from nes_repro.cli.common import _num, add_force_option, require
 from nes_repro.design.optimise import design_structure
+from nes_repro.design.placement import N_PLACEMENTS, mass_curve, placement_map, placement_values
 from nes_repro.design.report import _complex_str, write_design_json, write_design_pdf
+from nes_repro.design.report_map import write_map_pdf
+from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure_file import load_structure
 from nes_repro.model.structure_spec import check_mu_range
 
@@ -89,29 +94,116 @@ def _print_summary(r: dict[str, Any]) -> None:
         print(f"warning: {w}")
 
 
+def _parse_vary(text: str) -> tuple[str, float, float]:
+    """``NAME=LO:HI`` of ``--vary``."""
+    name, sep, rng = text.partition("=")
+    lo, sep2, hi = rng.partition(":")
+    try:
+        if not (sep and sep2 and name):
+            raise ValueError
+        return name.strip(), float(lo), float(hi)
+    except ValueError:
+        raise ParameterError(f"--vary {text!r}: expected NAME=LO:HI, e.g. delta=-1.5:1.5") from None
+
+
+def _write(result: dict[str, Any], out_dir: str, stem: str, pdf_writer: Any) -> tuple[str, str]:
+    json_path = os.path.join(out_dir, stem + ".json")
+    pdf_path = os.path.join(out_dir, stem + ".pdf")
+    result["outputs"] = {"json": json_path, "pdf": pdf_path}
+    write_design_json(result, json_path)
+    pdf_writer(result, pdf_path)
+    return json_path, pdf_path
+
+
+def _print_sweep(m: dict[str, Any], p: str) -> None:
+    """One line per cell of a map or mass curve, then the recommendation."""
+    name = m["parameter"]
+    print(f"{name:>10} {'source':>10} {'mu':>8} {'rho':>9} {'+-':>8} {p + '_limit':>12} {'margin_%':>9}")
+    for c in m["cells"]:
+        if c["source"] == "no design":
+            print(f"{c['value']:>10.4g} {'no design':>10}  {c['error']}")
+            continue
+        vals = [
+            c["mu_design"],
+            c["rho_limit_answer"],
+            c["rho_limit_answer_uncertainty"],
+            c["sigma_limit_answer"],
+            c["sigma_margin_percent_answer"],
+        ]
+        txt = [f"{v:.4g}" if v is not None else "--" for v in vals]
+        print(
+            f"{c['value']:>10.4g} {c['source']:>10} {txt[0]:>8} {txt[1]:>9} {txt[2]:>8} "
+            f"{txt[3]:>12} {txt[4]:>9}"
+        )
+    b = m["best"]
+    print(
+        f"{m['n_theory']} cells from theory, {m['n_simulated']} simulated: {m['n_limits']} limit searches, "
+        f"{m['n_simulations']} runs, {m['wall_s']:.1f} s"
+    )
+    if b is None:
+        print("best: none (no cell has a limit)")
+        return
+    print(
+        f"best: {name} = {b['value']:.6g}, mu = {b['mu_design']:.6g} ({b['limit_source']}): rho = "
+        f"{b['rho_limit_answer']:.6g}, {p}_limit = {b['sigma_limit_answer']:.6g}, "
+        f"margin {b['sigma_margin_percent_answer']:.4g} %"
+    )
+    for w in m.get("warnings", []):
+        print(f"warning: {w}")
+
+
+def _cmd_sweep(args: argparse.Namespace, spec: Any, kw: dict[str, Any], opts: dict[str, Any]) -> int:
+    """``--vary`` or ``--eps-range``."""
+    if args.vary is not None:
+        name, lo, hi = _parse_vary(args.vary)
+        vals = placement_values(spec, name, lo, hi, args.n_vary)
+        m = placement_map(spec, args.eps, name, vals, opts, **kw)
+        stem = f"design_{spec.name}_vary_{name}"
+    else:
+        lo, hi = args.eps_range
+        require("--eps-range LO", lo, positive=True, below=1.0)
+        require("--eps-range HI", hi, positive=True, below=1.0)
+        if not lo < hi:
+            raise ParameterError(f"--eps-range {lo} {hi}: expected LO < HI")
+        m = mass_curve(spec, [float(x) for x in np.geomspace(lo, hi, args.n_vary)], opts, **kw)
+        stem = f"design_{spec.name}_mass"
+    m["system"] = spec.name
+    m["warnings"] = []
+    b = m["best"]
+    if b is not None and m["cells"] and b["value"] in (m["cells"][0]["value"], m["cells"][-1]["value"]):
+        m["warnings"].append(f"the best {m['parameter']} is at the end of the range searched: widen it")
+    json_path, pdf_path = _write(m, args.out, stem, lambda r, path: write_map_pdf(r, path, spec.name))
+    if args.json:
+        print(json.dumps(m, indent=2))
+    else:
+        _print_sweep(m, spec.primary.parameter_name)
+        print(f"wrote {pdf_path} and {json_path}")
+    return 0
+
+
 def _cmd_design(args: argparse.Namespace) -> int:
+    if args.eps is None and args.eps_range is None:
+        raise ParameterError("--eps is required (or --eps-range LO HI for the mass curve)")
+    if args.vary is not None and args.eps_range is not None:
+        raise ParameterError("--vary and --eps-range: give one of them")
     require("--eps", args.eps, positive=True, below=1.0)
     require("--xi-h", args.xi_h, positive=True, magnitude=True)
     require("--mh", args.mh, positive=True, magnitude=True)
+    if not (isinstance(args.n_vary, int) and 2 <= args.n_vary <= 200):
+        raise ParameterError(f"--n-vary must be an integer in [2, 200], got {args.n_vary}")
     mu_range = None
     if args.mu_range is not None:
         mu_range = check_mu_range(args.mu_range, "--mu-range")
     spec = load_structure(args.system)
+    kw = {"m_h": args.mh, "xi_h": args.xi_h, "mu_range": mu_range}
+    opts = {"force": args.force, "progress": args.progress}
+    if args.vary is not None or args.eps_range is not None:
+        return _cmd_sweep(args, spec, kw, opts)
+    optimise = "theory" if args.theory_only else "auto"
     result = design_structure(
-        spec,
-        args.eps,
-        m_h=args.mh,
-        xi_h=args.xi_h,
-        mu_range=mu_range,
-        validate=args.validate,
-        validation_options={"force": args.force, "progress": args.progress},
+        spec, args.eps, validate=args.validate, validation_options=opts, optimise=optimise, **kw
     )
-    stem = f"design_{spec.name}"
-    json_path = os.path.join(args.out, stem + ".json")
-    pdf_path = os.path.join(args.out, stem + ".pdf")
-    result["outputs"] = {"json": json_path, "pdf": pdf_path}
-    write_design_json(result, json_path)
-    write_design_pdf(result, pdf_path)
+    json_path, pdf_path = _write(result, args.out, f"design_{spec.name}", write_design_pdf)
     if args.json:
         print(json.dumps(result, indent=2))
     else:
@@ -132,7 +224,32 @@ def add_design_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument(
         "--system", required=True, metavar="FILE", help="structure YAML (see docs/design.md, config/systems/)"
     )
-    p.add_argument("--eps", required=True, type=_num, metavar="E", help="small parameter")
+    p.add_argument("--eps", type=_num, metavar="E", default=None, help="NES mass ratio (small parameter)")
+    p.add_argument(
+        "--vary",
+        metavar="NAME=LO:HI",
+        default=None,
+        help="map the limit over a placement parameter of the file x mu and recommend the best",
+    )
+    p.add_argument(
+        "--eps-range",
+        nargs=2,
+        type=_num,
+        metavar=("LO", "HI"),
+        default=None,
+        help="the limit at the optimal mu against the mass ratio eps (geometric grid)",
+    )
+    p.add_argument(
+        "--n-vary",
+        type=int,
+        default=N_PLACEMENTS,
+        help=f"points of --vary / --eps-range (default {N_PLACEMENTS})",
+    )
+    p.add_argument(
+        "--theory-only",
+        action="store_true",
+        help="never simulate the optimum (the theory's optimum even where its mechanism fails)",
+    )
     p.add_argument(
         "--mu-range",
         nargs=2,

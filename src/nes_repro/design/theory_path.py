@@ -108,15 +108,19 @@ def reduce_for_design(
     return red, float(slope)
 
 
-def _mechanism_on_grid(red: ModalReduction, grid: np.ndarray, rho_eps: np.ndarray) -> tuple[bool, ...]:
-    """:func:`~nes_repro.theory.mechanism.check_reduction`'s flag at each mu of the grid."""
+def _mechanism_on_grid(red: ModalReduction, grid: np.ndarray, rho: np.ndarray) -> tuple[bool, ...]:
+    """:func:`~nes_repro.theory.mechanism.check_reduction`'s flag at each mu of the grid.
+
+    The single-mode premise is checked once, up to the largest limit on the grid (the
+    widest parameter range any mu uses): the eigenvalues do not depend on mu.
+    """
+    fin = rho[np.isfinite(rho)]
+    top = float(np.max(fin)) if fin.size else None
+    premise = other_modes_decay(red, top)[0] >= MODE_DECAY_MIN
     flags = []
-    for mu, r in zip(grid, rho_eps):
+    for mu, r in zip(grid, rho):
         rp = float(r) if math.isfinite(r) else None
-        ok = check_mechanism(red.a, red.b, float(mu), red.alpha, red.eps, rho_pred=rp).applies
-        if ok:
-            ref = rp if rp is not None else mitigation_limit_zeroth_order(red.a, red.b, float(mu))
-            ok = other_modes_decay(red, ref)[0] >= MODE_DECAY_MIN
+        ok = premise and check_mechanism(red.a, red.b, float(mu), red.alpha, red.eps, rho_pred=rp).applies
         flags.append(bool(ok))
     return tuple(flags)
 

@@ -1,0 +1,223 @@
+"""Where to attach the NES and how heavy to make it: the placement x mu map and the mass curve.
+
+:func:`placement_map` designs the NES for each value of a placement parameter of a
+structure file (a constant the NES vectors depend on, declared under ``placement``, e.g.
+the wing's offset ``delta``; ``nes-repro design --vary NAME=LO:HI``) and
+:func:`mass_curve` for each mass ratio ``eps`` (``--eps-range LO HI``).  Each cell follows
+the rule of :func:`nes_repro.design.optimise.design`: the theory where the paper's
+mechanism holds, the simulated optimum over mu elsewhere, labelled by its source.
+
+A map runs many optimisations, so its simulated searches use the coarser
+:data:`MAP_OPTIONS` (a looser limit tolerance, fewer verification runs, a wider final mu
+bracket): a cell's limit is then known to about 0.3 %, which is what the map's
+recommendation carries; ``nes-repro design`` at the recommended placement gives it at the
+full accuracy.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from typing import Any
+
+import numpy as np
+
+from nes_repro.design.optimise import design_structure
+from nes_repro.design.theory_path import DesignError, reduce_for_design
+from nes_repro.design.validate import _check_validation_work, validation_settings
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure_file import with_constants
+from nes_repro.model.structure_spec import StructureSpec
+from nes_repro.simulate.progress import ProgressBar
+
+__all__ = ["MAP_OPTIONS", "N_PLACEMENTS", "mass_curve", "placement_map", "placement_values"]
+
+#: Search options of the simulated cells of a map: limit tolerance ``rtol = 3e-3`` (three
+#: times the single design's), 2 verification runs, final mu bracket 0.04, at most 8 limit
+#: searches per cell (benchmarks/design_map_cost.py measures the cost against the plain
+#: search).
+MAP_OPTIONS = {"rtol": 3e-3, "n_verify": 2, "mu_tolerance": 0.04, "n_limits_max": 8}
+
+#: Number of placements of a continuous ``--vary`` range.
+N_PLACEMENTS = 20
+
+#: Keys of a design result kept in each cell of a map.
+CELL_KEYS = (
+    "design_source",
+    "limit_source",
+    "paper_mechanism",
+    "mu_theory",
+    "mu_design",
+    "rho_eps_U_max",
+    "rho_limit_answer",
+    "rho_limit_answer_uncertainty",
+    "sigma_limit_answer",
+    "sigma_margin_answer",
+    "sigma_margin_percent_answer",
+)
+
+
+def placement_values(
+    spec: StructureSpec, name: str, lo: float, hi: float, n: int = N_PLACEMENTS
+) -> list[float]:
+    """The placements of ``--vary name=lo:hi``: ``n`` evenly spaced, or the declared values.
+
+    Raises
+    ------
+    ParameterError
+        ``name`` is not a placement parameter of the file, or ``[lo, hi]`` leaves its range
+        (or holds none of its values).
+    """
+    decl = spec.placement.get(name)
+    if decl is None:
+        known = ", ".join(spec.placement) or "none declared (see docs/design.md, placement)"
+        raise ParameterError(
+            f"--vary {name}: not a placement parameter of {spec.source} (placement: {known})"
+        )
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise ParameterError(f"--vary {name}={lo:g}:{hi:g}: expected LO < HI")
+    if "values" in decl:
+        vals = [v for v in decl["values"] if lo <= v <= hi]
+        if not vals:
+            raise ParameterError(f"--vary {name}={lo:g}:{hi:g}: none of the values {list(decl['values'])}")
+        return vals
+    r_lo, r_hi = decl["range"]
+    if lo < r_lo or hi > r_hi:
+        raise ParameterError(f"--vary {name}={lo:g}:{hi:g}: outside the declared range [{r_lo:g}, {r_hi:g}]")
+    return [float(x) for x in np.linspace(lo, hi, n)]
+
+
+def _cell(value: float, res: dict[str, Any] | None, error: str | None, wall: float) -> dict[str, Any]:
+    cell: dict[str, Any] = {"value": float(value), "wall_s": wall}
+    if res is None:
+        cell.update({k: None for k in CELL_KEYS}, source="no design", error=error)
+        return cell
+    so = res.get("simulated_optimum") or {}
+    pts = (res.get("validation") or {}).get("points", []) if res["design_source"] == "simulation" else []
+    cell.update({k: res.get(k) for k in CELL_KEYS})
+    cell.update(
+        source="simulation" if res["design_source"] == "simulation" else "theory",
+        error=None,
+        mu_bracket=so.get("mu_bracket"),
+        n_limits=so.get("n_limits", 0),
+        n_simulations=so.get("n_simulations", 0),
+        curve={k: res["curve"][k] for k in ("mu", "rho_eps", "rho0", "paper_mechanism")},
+        points=[{"mu": p["mu"], "rho": p["rho"]} for p in pts],
+    )
+    return cell
+
+
+def _run_cells(jobs: list[tuple[float, Any]], label: str, progress: bool | None) -> list[dict[str, Any]]:
+    """Run ``(value, thunk)`` jobs; a structure that admits no design is a cell saying why."""
+    bar = ProgressBar(progress, label, "design", total=len(jobs))
+    cells = []
+    try:
+        for value, thunk in jobs:
+            bar.set_postfix_str(f"{value:.4g}")
+            t0 = time.perf_counter()
+            try:
+                res, err = thunk(), None
+            except DesignError as exc:
+                res, err = None, str(exc)
+            cells.append(_cell(value, res, err, time.perf_counter() - t0))
+            bar.update(1)
+    finally:
+        bar.close()
+    return cells
+
+
+def _best(cells: list[dict[str, Any]]) -> dict[str, Any] | None:
+    ok = [c for c in cells if c.get("rho_limit_answer") is not None]
+    return dict(max(ok, key=lambda c: c["rho_limit_answer"])) if ok else None
+
+
+def _guard(spec: StructureSpec, eps: float, n_cells: int, options: dict[str, Any]) -> None:
+    """Cost guard of a map: every cell assumed to need its full simulated search."""
+    settings, _, force, _ = validation_settings(options)
+    red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
+    _check_validation_work(spec.primary, red, settings, n_cells * int(options["n_limits_max"]), force)
+
+
+def _summary(cells: list[dict[str, Any]], t0: float) -> dict[str, Any]:
+    return {
+        "cells": cells,
+        "best": _best(cells),
+        "n_theory": sum(c["source"] == "theory" for c in cells),
+        "n_simulated": sum(c["source"] == "simulation" for c in cells),
+        "n_limits": int(sum(c.get("n_limits") or 0 for c in cells)),
+        "n_simulations": int(sum(c.get("n_simulations") or 0 for c in cells)),
+        "wall_s": time.perf_counter() - t0,
+    }
+
+
+def placement_map(
+    spec: StructureSpec,
+    eps: float,
+    name: str,
+    values: list[float],
+    options: dict[str, Any] | None = None,
+    **design_kw: Any,
+) -> dict[str, Any]:
+    """The mitigation limit over placement x mu, and the best placement with its mu.
+
+    Parameters
+    ----------
+    spec : StructureSpec
+        Read from a file declaring ``name`` under ``placement``.
+    eps : float
+    name : str
+        Placement parameter (a constant of the file).
+    values : list of float
+        Its values (:func:`placement_values`).
+    options : dict, optional
+        ``validation_options`` of the cells (default :data:`MAP_OPTIONS` with ``force``,
+        ``progress`` as given).
+    **design_kw
+        Passed to :func:`~nes_repro.design.optimise.design_structure` (``m_h``, ``mu_range``, ...).
+
+    Returns
+    -------
+    dict
+        ``parameter``, ``eps``, ``cells`` (one per value: its source ``"theory"`` /
+        ``"simulation"`` / ``"no design"``, the answer, the theory's curve over mu with the
+        mechanism flag, the simulated points), ``best`` (the cell with the largest
+        ``rho_limit_answer``; the primary is the same in every cell, so rho ranks the
+        parameter limit too), counts and wall time.
+    """
+    opts = {**MAP_OPTIONS, **(options or {})}
+    progress = opts.pop("progress", None)
+    _guard(spec, eps, len(values), opts)
+    cell_opts = {**opts, "progress": False, "force": True}  # guarded once for the map
+    jobs = [
+        (
+            v,
+            lambda v=v: design_structure(
+                with_constants(spec, {name: v}), eps, validation_options=cell_opts, **design_kw
+            ),
+        )
+        for v in values
+    ]
+    t0 = time.perf_counter()
+    cells = _run_cells(jobs, f"design --vary {name}", progress)
+    return {"kind": "placement", "parameter": name, "eps": eps, **_summary(cells, t0)}
+
+
+def mass_curve(
+    spec: StructureSpec, eps_values: list[float], options: dict[str, Any] | None = None, **design_kw: Any
+) -> dict[str, Any]:
+    """The limit at the optimal mu against the NES mass ratio eps (same rule as a map)."""
+    opts = {**MAP_OPTIONS, **(options or {})}
+    progress = opts.pop("progress", None)
+    _guard(spec, max(eps_values), len(eps_values), opts)
+    cell_opts = {**opts, "progress": False, "force": True}
+    jobs = [
+        (e, lambda e=e: design_structure(spec, e, validation_options=cell_opts, **design_kw))
+        for e in eps_values
+    ]
+    t0 = time.perf_counter()
+    cells = _run_cells(jobs, "design --eps-range", progress)
+    out = {"kind": "mass", "parameter": "eps", **_summary(cells, t0)}
+    # rho is normalised by eps: across masses the physical margin is what a designer trades
+    ok = [c for c in cells if c.get("sigma_margin_answer") is not None]
+    out["best"] = dict(max(ok, key=lambda c: c["sigma_margin_answer"])) if ok else None
+    return out
