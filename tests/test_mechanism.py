@@ -183,11 +183,14 @@ def test_issue9_placement_fails_the_fold_passage_condition():
     d = chk.to_dict()
     assert d["mechanism_applies"] is False and d["rho0_branch"] == "rho0_U"
     d_red = check_reduction(_red("issue9", eps=0.01)[2]).to_dict()
-    assert d_red["mechanism_conditions"] == {**d["mechanism_conditions"], "single_mode": True}
-    assert d_red["mode_decay_ratio"] > 10
-    assert {k: v for k, v in d_red.items() if k not in ("mechanism_conditions", "mode_decay_ratio")} == {
-        k: v for k, v in d.items() if k != "mechanism_conditions"
-    }
+    from nes_repro.theory.mechanism import MODE_DECAY_MIN
+
+    ok = d_red["mode_decay_ratio"] >= MODE_DECAY_MIN
+    assert d_red["mechanism_conditions"] == {**d["mechanism_conditions"], "single_mode": ok}
+    assert d_red["mode_decay_ratio"] == pytest.approx(21.3, abs=0.1)  # 0.176 / (0.01 x 0.829)
+    skip = ("mechanism_conditions", "mode_decay_ratio", "mechanism_reasons")
+    assert {k: v for k, v in d_red.items() if k not in skip} == {k: v for k, v in d.items() if k not in skip}
+    assert d_red["mechanism_reasons"][: len(d["mechanism_reasons"])] == d["mechanism_reasons"]
 
 
 @pytest.mark.parametrize("name", ["fold_A", "fold_B"])
@@ -247,7 +250,7 @@ def test_issue9_full_order_limit_is_far_above_the_papers_and_the_check_says_so()
 
 def test_single_mode_premise_fails_for_a_weakly_damped_second_mode(tmp_path):
     # chain3 with light damping: the second mode (-0.07 + 0.69j) decays at about
-    # 6 eps omega at eps = 0.02, less than the 10 eps omega the reduction needs
+    # 6 eps omega at eps = 0.02, less than the 40 eps omega the reduction needs
     import yaml
 
     from nes_repro.model.structure_file import load_structure

@@ -53,15 +53,29 @@ def _f(x: Any) -> float | None:
 
 
 def _sigma(red: ModalReduction, rho: float | None, warnings: list[str]) -> float | None:
+    """The parameter at ``rho`` (eq:rhodef inverted) inside the file's range, else ``None``.
+
+    A limit beyond the range, or one the eigenvalue curve does not reach, gets one plain
+    warning saying so.
+    """
     if rho is None or not math.isfinite(rho):
         return None
+    p = red.primary.parameter_name
+    lo, hi = red.primary.sigma_range
     try:
-        return red.sigma(rho)
-    except ParameterError as err:
-        msg = str(err)
-        if msg not in warnings:
-            warnings.append(msg)
-        return None
+        s = red.sigma(rho)
+    except ParameterError:
+        s = None
+    if s is not None and lo <= s <= hi:
+        return s
+    where = f"{p}={s:.6g}" if s is not None else f"no {p} on the eigenvalue curve"
+    msg = (
+        f"{p}: the limit rho={float(rho):.6g} lies beyond the parameter range [{lo:g}, {hi:g}] of the "
+        f"structure file ({where}); widen parameter.range to map it"
+    )
+    if msg not in warnings:
+        warnings.append(msg)
+    return None
 
 
 def auto_validation_mu(lo: float, hi: float, mu_design: float, n: int = 4) -> list[float]:

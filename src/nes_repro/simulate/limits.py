@@ -55,7 +55,19 @@ def reachable_rho_max(red: ModalReduction, n_grid: int = 161) -> tuple[float, fl
     span = max(hi - lo, 1.0)
     grid = red.sigma_hopf + np.linspace(0.0, 4.0 * span, n_grid)[1:]
     scale = 1.0 / (red.eps * red.omega)
-    vals = np.array([growth_rate(red.primary, g) for g in grid]) * scale
+    rates = []
+    for g in grid:
+        try:
+            rates.append(growth_rate(red.primary, g))
+        except ParameterError:  # the critical pair has left the oscillatory regime here:
+            break  # the curve ends at the last oscillatory point
+    if len(rates) < 3:
+        raise ParameterError(
+            f"{red.primary.parameter_name}: the critical mode stops oscillating just past the Hopf point "
+            f"({red.primary.parameter_name}={grid[len(rates)]:.6g}); no mitigation limit to search"
+        )
+    grid = grid[: len(rates)]
+    vals = np.array(rates) * scale
     dec = np.flatnonzero(np.diff(vals) < 0)
     if dec.size == 0:
         return float(vals[-1]), float(grid[-1])

@@ -85,11 +85,14 @@ KAPPA_MAX = 1.0
 SEP_MAX = 0.1
 
 #: Smallest decay rate of every non-critical mode, in units of the critical mode's slow
-#: rate ``eps omega``, for which the single-mode reduction is used.  The
-#: reduction slaves those modes to the critical one; they follow the slowly modulated NES
-#: force adiabatically only when they relax much faster than the modulation.  The factor
-#: is the one-decade convention of :data:`SEP_MAX` (``1 / SEP_MAX``), not derived.
-MODE_DECAY_MIN = 1.0 / SEP_MAX
+#: rate ``eps omega``, for which the single-mode reduction is used.  The reduction slaves
+#: those modes to the critical one; they follow the slowly modulated NES force
+#: adiabatically only when they relax much faster than the modulation, and the full-order
+#: limit departs from the slow flow's as the ratio falls.  The value is set from that
+#: measured departure (benchmarks/design_textbook.py, docs/design.md): below 5 % at ratios
+#: of 42 and more (the paper's wing at eps = 0.005: 1.6 %), 4.9 % at 33 and 9.4 % at 13
+#: (Ziegler's pendulum, NES at the tip, eps = 0.002 and 0.005).
+MODE_DECAY_MIN = 40.0
 
 
 def time_scale_ratio(rho: float, a: complex, mu: float, eps: float) -> float:
