@@ -7,6 +7,7 @@ Time options are in slow time ``tau = eps omega t``; bad input raises
 from __future__ import annotations
 
 import argparse
+import math
 
 from nes_repro.cli.common import _emit, _int, _num, _wing, _wing_options, add_force_option
 from nes_repro.cli.common import require as _require
@@ -46,10 +47,20 @@ def add_limit_parser(subparsers) -> argparse.ArgumentParser:
     sub = lim.add_subparsers(dest="system", required=True, parser_class=type(lim))
     for name, helptext in (
         ("slow", "slow flow (eq:slowRealSlow2 by default)"),
-        ("full", "full-order linear wing + NES (eq:airfiolnodim2a)"),
+        ("full", "full-order linear primary + NES (eq:airfiolnodim2a; --system FILE for any structure)"),
     ):
         p = sub.add_parser(name, help=helptext)
         _wing_options(p, operating_point=False)
+        p.add_argument(
+            "--system",
+            dest="structure_file",
+            metavar="FILE",
+            default=None,
+            help="structure file (docs/design.md) instead of the paper's wing; needs --mu or --zeta-h, "
+            "takes m_h and xi_h from the file unless --mh / --xi-h are given",
+        )
+        # None marks "not given": the wing's defaults are filled in by _primary_nes
+        p.set_defaults(xi_h=None, mh=None, delta=None)
         p.add_argument(
             "--rtol", type=_num, default=d.rtol, help=f"relative tolerance on rho (default {d.rtol:g})"
         )
@@ -124,6 +135,42 @@ def _guard(args: argparse.Namespace, settings, red, n_dof: int) -> None:
     check_work(est, force=args.force)
 
 
+def _primary_nes(args: argparse.Namespace):
+    """``(primary, nes, reduction)`` of the wing, or of ``--system FILE``."""
+    from nes_repro.model.structure_file import load_structure
+    from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
+
+    if args.structure_file is None:
+        args.xi_h = 5.0 if args.xi_h is None else args.xi_h
+        args.mh = 1.0 if args.mh is None else args.mh
+        args.delta = -0.8 if args.delta is None else args.delta
+        return _wing(args)
+    if args.delta is not None or args.coupling != "lagrangian":
+        raise ParameterError("--delta and --coupling set the wing's NES; with --system the file's nes does")
+    if args.mu is None and args.zeta_h is None:
+        raise ParameterError("--system: give the NES damping, --mu or --zeta-h")
+    _require("--eps", args.eps, positive=True, below=1.0)
+    _require("--xi-h", args.xi_h, positive=True, magnitude=True)
+    _require("--mh", args.mh, positive=True, magnitude=True)
+    _require("--mu", args.mu, positive=True, magnitude=True)
+    _require("--zeta-h", args.zeta_h, nonnegative=True, magnitude=True)
+    spec = load_structure(args.structure_file)
+    primary = spec.primary
+    sh = hopf_point(primary)
+    zeta = args.zeta_h if args.mu is None else args.mu * critical_eigenpair(primary, sh)[0].imag
+    nes = spec.nes(args.eps, zeta, m_h=args.mh, xi_h=args.xi_h)
+    return primary, nes, reduce_system(primary, nes, sh)
+
+
+def _parameter_limit(red, rho: float | None) -> tuple[float | None, str]:
+    """The parameter at ``rho`` inside the structure's range, or why there is none."""
+    from nes_repro.design.validate import _sigma
+
+    notes: list[str] = []
+    s = _sigma(red, rho, notes) if rho is not None else None
+    return s, "; ".join(notes)
+
+
 def run_limit(args: argparse.Namespace) -> int:
     """``func`` of ``limit {slow,full}``."""
     from nes_repro.simulate.limit_search import LimitSettings
@@ -152,7 +199,7 @@ def run_limit(args: argparse.Namespace) -> int:
     _require("--rho-max", args.rho_max, magnitude=True)
     if args.rho_min is not None and args.rho_max is not None and args.rho_min >= args.rho_max:
         raise ParameterError(f"--rho-min {args.rho_min} must be < --rho-max {args.rho_max}")
-    primary, nes, red = _wing(args)
+    primary, nes, red = _primary_nes(args)
     _check_scan_range(args, red)
     if not 0 < red.mu < MU_MAX:
         opt = "--mu" if args.mu is not None else "--zeta-h"
@@ -177,20 +224,26 @@ def run_limit(args: argparse.Namespace) -> int:
     _guard(args, settings, red, primary.n_dof)
     res = mitigation_limit(args.system, primary, nes, settings, red, progress=args.progress)
     out = res.to_dict()
+    pname = primary.parameter_name
+    p_lim, why = _parameter_limit(red, out["rho_limit"] if math.isfinite(out["rho_limit"]) else None)
     summary = {
+        "structure": primary.name if args.structure_file else "wing",
+        "parameter_name": pname,
         "rho_limit": out["rho_limit"],
-        "theta_limit": out["theta_limit"],
+        ("theta_limit" if args.structure_file is None else f"{pname}_limit"): (
+            out["theta_limit"] if args.structure_file is None else p_lim
+        ),
         "n_simulations": out["n_simulations"],
         "wall_s": out["wall_s"],
         "tolerance": out["tolerance"],
         "rho_harmful": out["rho_harmful"],
         "non_monotone": out["non_monotone"],
-        "band": out["band"],
+        "band": sorted(out["band"]),  # [low, high]
         "system": args.system,
         "eps": red.eps,
         "mu": red.mu,
         "zeta_h": nes.damping,
-        "message": out["message"],
+        "message": "; ".join(m for m in (out["message"], why) if m),
         "settings": out["settings"],
     }
     _emit(summary, args.json)

@@ -172,7 +172,10 @@ def mitigation_limit(
         out["message"] = "; ".join(m for m in (note, out["message"]) if m)
     wall = time.perf_counter() - t0
     rho_lim = out["rho_limit"]
-    theta = red.sigma(rho_lim) if math.isfinite(rho_lim) else math.nan
+    try:
+        theta = red.sigma(rho_lim) if math.isfinite(rho_lim) else math.nan
+    except ParameterError:  # the limit lies where the eigenvalue curve does not reach
+        theta = math.nan
     return LimitResult(
         rho_limit=rho_lim,
         rho_harmful=out["rho_harmful"],
