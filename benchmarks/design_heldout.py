@@ -106,7 +106,8 @@ def main() -> None:
     cases = _draw("wing", WING, args.n_wing) + _draw("chain3", CHAIN, args.n_chain)
     lo = DEFAULT_MU_RANGE[0] + 0.04
     print(
-        f"{len(cases)} held-out placements, fine grid of {args.n_grid} mu on [{lo:.3f}, {DEFAULT_MU_RANGE[1]:.3f}]"
+        f"{len(cases)} held-out placements, fine grid of {args.n_grid} mu "
+        f"on [{lo:.3f}, {DEFAULT_MU_RANGE[1]:.3f}]"
     )
     print(
         "struct  placement mh      xi      eps       mu_theo  mu_rec  rho_rec  mu_grid rho_grid     gap  "
