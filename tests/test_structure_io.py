@@ -347,3 +347,11 @@ def test_placement_parameter_rebuilds_the_attachment():
     moved = with_constants(spec, {"delta": 1.0})
     assert moved.A.tolist() == [1.0, -1.0] and moved.B_tilde.tolist() == [1.0, -1.0]
     assert spec.A.tolist() == [1.0, 0.8]
+
+
+def test_ziegler_pendulum_hopf_point_is_the_routh_hurwitz_closed_form():
+    from nes_repro.theory.reduction import hopf_point
+
+    spec = load_structure("config/systems/ziegler.yaml")
+    c = spec.constants["c_h"]
+    assert hopf_point(spec.primary) == pytest.approx((41 + 14 * c**2) / 28, rel=1e-10)

@@ -1,0 +1,48 @@
+"""``nes-repro limit {slow,full} --system FILE``: any structure file, not only the wing."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from nes_repro.cli.main import main
+
+
+@pytest.mark.parametrize(
+    "args, needle",
+    [
+        ([], "--mu or --zeta-h"),
+        (["--mu", "0.3", "--delta", "0.5"], "--delta and --coupling set the wing's NES"),
+    ],
+)
+def test_limit_system_bad_input(capsys, args, needle):
+    code = main(["limit", "full", "--system", "config/systems/ziegler.yaml", "--eps", "0.005", *args])
+    err = capsys.readouterr().err
+    assert code == 2 and needle in err and len(err.strip().splitlines()) == 1
+
+
+def test_limit_full_on_the_ziegler_pendulum_names_its_parameter(capsys):
+    code = main(
+        [
+            "limit",
+            "full",
+            "--system",
+            "config/systems/ziegler.yaml",
+            "--eps",
+            "0.005",
+            "--mu",
+            "0.408",
+            "--rtol",
+            "0.01",
+            "--n-verify",
+            "0",
+            "--json",
+            "--no-progress",
+        ]
+    )
+    d = json.loads(capsys.readouterr().out)
+    assert code == 0 and d["structure"] == "ziegler" and "theta_limit" not in d
+    assert 1.4645 < d["P_limit"] <= 2.0  # inside the file's range, past the Hopf point
+    assert d["rho_limit"] == pytest.approx(0.466, rel=0.02)
+    assert d["band"] == sorted(d["band"])

@@ -1,0 +1,84 @@
+"""Placement x mu maps and mass curves (theory cells here: the simulated ones are benchmarked)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from nes_repro.cli.main import main
+from nes_repro.design.placement import mass_curve, placement_map, placement_values
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure_file import load_structure
+
+
+@pytest.fixture(scope="module")
+def wing_spec():
+    return load_structure("config/systems/wing.yaml")
+
+
+def test_placement_values(wing_spec):
+    assert placement_values(wing_spec, "delta", -1.5, 1.5, 4) == pytest.approx([-1.5, -0.5, 0.5, 1.5])
+    chain = load_structure("config/systems/chain3.yaml")
+    assert placement_values(chain, "joint", 1.5, 3) == [2.0, 3.0]
+    with pytest.raises(ParameterError, match="--vary gamma: not a placement parameter.*placement: delta"):
+        placement_values(wing_spec, "gamma", 0, 1)
+    with pytest.raises(ParameterError, match=r"outside the declared range \[-1.5, 1.5\]"):
+        placement_values(wing_spec, "delta", -2, 1)
+
+
+def test_theory_map_labels_cells_and_picks_the_best(wing_spec):
+    m = placement_map(
+        wing_spec, 0.005, "delta", [-0.6, -0.4], {"progress": False}, optimise="theory", n_mu=21
+    )
+    assert [c["source"] for c in m["cells"]] == ["theory", "theory"]
+    assert m["n_theory"] == 2 and m["n_simulations"] == 0
+    best = max(m["cells"], key=lambda c: c["rho_limit_answer"])
+    assert m["best"]["value"] == best["value"] == -0.6
+    assert len(m["cells"][0]["curve"]["mu"]) == 21
+    json.dumps(m)
+
+
+def test_mass_curve_ranks_by_the_physical_margin(wing_spec):
+    m = mass_curve(wing_spec, [0.002, 0.004], {"progress": False}, optimise="theory", n_mu=21)
+    margins = [c["sigma_margin_answer"] for c in m["cells"]]
+    assert margins[1] > margins[0] > 0
+    assert m["best"]["value"] == 0.004
+
+
+def test_cli_vary_writes_the_map(tmp_path, capsys):
+    code = main(
+        [
+            "design",
+            "--system",
+            "config/systems/chain3.yaml",
+            "--eps",
+            "0.005",
+            "--vary",
+            "joint=2:2.5",
+            "--theory-only",
+            "--out",
+            str(tmp_path),
+        ]
+    )
+    out = capsys.readouterr().out
+    assert code == 0
+    assert "best: joint = 2" in out
+    d = json.loads((tmp_path / "design_chain3_vary_joint.json").read_text())
+    assert d["best"]["value"] == 2.0 and (tmp_path / "design_chain3_vary_joint.pdf").stat().st_size > 0
+
+
+@pytest.mark.parametrize(
+    "args, needle",
+    [
+        (["--vary", "delta"], "expected NAME=LO:HI"),
+        (["--vary", "offset=0:1"], "not a placement parameter"),
+        (["--vary", "delta=0:1", "--eps-range", "0.001", "0.01"], "give one of them"),
+        (["--eps-range", "0.01", "0.001"], "expected LO < HI"),
+    ],
+)
+def test_cli_sweep_bad_input(tmp_path, capsys, args, needle):
+    eps = [] if "--eps-range" in args else ["--eps", "0.01"]
+    code = main(["design", "--system", "config/systems/wing.yaml", *eps, *args, "--out", str(tmp_path)])
+    err = capsys.readouterr().err
+    assert code == 2 and needle in err and len(err.strip().splitlines()) == 1
