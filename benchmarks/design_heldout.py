@@ -54,7 +54,9 @@ def _draw(name: str, strategy: st.SearchStrategy, n: int) -> list[dict]:
     base = load_structure(f"config/systems/{name}.yaml")
     found: list[dict] = []
 
-    @settings(max_examples=400, derandomize=True, database=None, suppress_health_check=list(HealthCheck))
+    @settings(
+        max_examples=400, derandomize=True, database=None, deadline=None, suppress_health_check=list(HealthCheck)
+    )
     @given(strategy)
     def collect(p: dict) -> None:
         if len(found) >= n:

@@ -46,6 +46,7 @@ from scipy.optimize import brentq
 
 from nes_repro.theory.centre_manifold import _fold_state, centre_manifold_coefficients
 from nes_repro.theory.roots import largest_fixed_point, rho_f_zero, solve_rho0_limit
+from nes_repro.theory.single_mode import MODE_DECAY_MIN, other_modes_decay, with_single_mode
 from nes_repro.theory.zeroth_order import (
     check_mu,
     critical_manifold_derivative,
@@ -83,16 +84,6 @@ KAPPA_MAX = 1.0
 #: Largest ratio of the slow rate to the fast one (:func:`time_scale_ratio`) for which the
 #: eps -> 0 picture is used: an order-of-magnitude convention (one decade), not derived.
 SEP_MAX = 0.1
-
-#: Smallest decay rate of every non-critical mode, in units of the critical mode's slow
-#: rate ``eps omega``, for which the single-mode reduction is used.  The reduction slaves
-#: those modes to the critical one; they follow the slowly modulated NES force
-#: adiabatically only when they relax much faster than the modulation, and the full-order
-#: limit departs from the slow flow's as the ratio falls.  The value is set from that
-#: measured departure (benchmarks/design_textbook.py, docs/design.md): below 5 % at ratios
-#: of 42 and more (the paper's wing at eps = 0.005: 1.6 %), 4.9 % at 33 and 9.4 % at 13
-#: (Ziegler's pendulum, NES at the tip, eps = 0.002 and 0.005).
-MODE_DECAY_MIN = 40.0
 
 
 def time_scale_ratio(rho: float, a: complex, mu: float, eps: float) -> float:
@@ -386,45 +377,6 @@ def check_mechanism(
     )
 
 
-def other_modes_decay(red, rho_ref: float, n_sigma: int = 5) -> tuple[float, float, float]:
-    """Slowest decay of the non-critical modes from the Hopf point to ``rho_ref``.
-
-    The eigenvalues of the bare primary's state matrix (eq:matA) are computed at
-    ``n_sigma`` values of the parameter evenly spaced from ``sigma_Hopf`` to the value at
-    ``rho_ref`` (eq:rhodef inverted; the end of the file's range if ``rho_ref`` lies
-    beyond it); the pair with the largest real part is the critical one.
-
-    Returns
-    -------
-    (ratio, decay, sigma) : tuple of float
-        ``decay = min -Re lambda_k`` over the other modes, the sigma where it is reached,
-        and ``ratio = decay / (eps omega)`` (``inf`` for a 1-DOF primary).
-    """
-    import numpy as np
-
-    from nes_repro.model.errors import ParameterError
-    from nes_repro.theory.reduction import state_matrix
-
-    primary = red.primary
-    if primary.n_dof < 2:
-        return math.inf, math.inf, float(red.sigma_hopf)
-    s0 = float(red.sigma_hopf)
-    rho = float(rho_ref) if rho_ref is not None and math.isfinite(rho_ref) else 1.0
-    try:
-        s1 = float(red.sigma(rho))
-    except ParameterError:
-        s1 = float(primary.sigma_range[1])
-    worst, where = math.inf, s0
-    for sg in np.linspace(s0, s1, n_sigma):
-        ev = np.linalg.eigvals(state_matrix(primary, float(sg)))
-        ev = ev[np.argsort(-ev.real)]
-        other = ev[2:]  # the critical pair first (complex conjugates share the real part)
-        d = float(np.min(-other.real))
-        if d < worst:
-            worst, where = d, float(sg)
-    return worst / (red.eps * red.omega), worst, where
-
-
 def check_reduction(red, rho_pred: float | None = None) -> MechanismCheck:
     """:func:`check_mechanism` for a :class:`~nes_repro.theory.reduction.ModalReduction`.
 
@@ -434,29 +386,7 @@ def check_reduction(red, rho_pred: float | None = None) -> MechanismCheck:
     than the critical mode's slow time scale ``eps omega`` (:func:`other_modes_decay`).
     """
     chk = check_mechanism(red.a, red.b, red.mu, red.alpha, red.eps, rho_pred=rho_pred)
-    ratio, decay, where = other_modes_decay(red, chk.rho_ref)
-    ok = ratio >= MODE_DECAY_MIN
-    reasons = list(chk.reasons)
-    if not ok:
-        unit = red.eps * red.omega
-        reasons.append(
-            "paper mechanism does not apply: the single-mode reduction's premise fails: another "
-            f"mode decays at only {decay / unit:.3g} eps omega ({red.primary.parameter_name}="
-            f"{where:.5g}, Re lambda={-decay:.4g}), less than {MODE_DECAY_MIN:g} eps omega (the "
-            f"slow time scale) up to rho={chk.rho_ref:.6g}; its response to the NES is not negligible"
-        )
-    return MechanismCheck(
-        applies=chk.applies and ok,
-        conditions={**chk.conditions, "single_mode": ok},
-        reasons=reasons,
-        rho_F=chk.rho_F,
-        kappa=chk.kappa,
-        rho_ref=chk.rho_ref,
-        sep=chk.sep,
-        rho0_limit=chk.rho0_limit,
-        rho0_branch=chk.rho0_branch,
-        extra={**chk.extra, "mode_decay_ratio": ratio},
-    )
+    return with_single_mode(chk, red)
 
 
 def paper_mechanism(red, rho_ref: float) -> tuple[bool, str]:
