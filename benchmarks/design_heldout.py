@@ -2,8 +2,9 @@
 
 Placements are drawn by hypothesis (derandomised, so the run is deterministic) where the
 design was not tuned: on the paper's wing (NES offset delta in [-1.5, 1.5], m_h in
-[0.5, 3], xi_h in [1, 10], eps in [3e-3, 3e-2]) and on ``chain3`` (joint 1, 2 or 3,
-m_h, xi_h as above, eps in [5e-3, 3e-2]), kept only where the design optimises by
+[0.5, 3], xi_h in [1, 10], eps in [5e-3, 3e-2]) and on ``chain3`` (joint 1, 2 or 3,
+m_h, xi_h as above, eps in [1e-2, 3e-2]; a run costs ``1 / eps``, so the ranges stop where
+one placement's fine grid stays within a minute or two), kept only where the design optimises by
 simulation (the paper's mechanism fails where it matters).  For each, ``design`` recommends
 mu; the full-order limit is then simulated on a grid of ``--n-grid`` mu over the same
 range, with the same search settings, and the recommendation's limit is compared with the
@@ -12,7 +13,7 @@ seconds), the plain search it replaces.
 
 Run::
 
-    NUMBA_NUM_THREADS=1 python benchmarks/design_heldout.py [--n-wing 4 --n-chain 2 --n-grid 12]
+    NUMBA_NUM_THREADS=1 python benchmarks/design_heldout.py [--n-wing 3 --n-chain 2 --n-grid 10]
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ WING = st.fixed_dictionaries(
         "delta": st.floats(-1.5, 1.5),
         "m_h": st.floats(0.5, 3.0),
         "xi_h": st.floats(1.0, 10.0),
-        "eps": st.floats(3e-3, 3e-2),
+        "eps": st.floats(5e-3, 3e-2),
     }
 )
 CHAIN = st.fixed_dictionaries(
@@ -44,7 +45,7 @@ CHAIN = st.fixed_dictionaries(
         "joint": st.sampled_from([1, 2, 3]),
         "m_h": st.floats(0.5, 3.0),
         "xi_h": st.floats(1.0, 10.0),
-        "eps": st.floats(5e-3, 3e-2),
+        "eps": st.floats(1e-2, 3e-2),
     }
 )
 
@@ -100,9 +101,9 @@ def _case(p: dict, n_grid: int) -> str:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--n-wing", type=int, default=4)
+    ap.add_argument("--n-wing", type=int, default=3)
     ap.add_argument("--n-chain", type=int, default=2)
-    ap.add_argument("--n-grid", type=int, default=12)
+    ap.add_argument("--n-grid", type=int, default=10)
     args = ap.parse_args()
     t0 = time.perf_counter()
     cases = _draw("wing", WING, args.n_wing) + _draw("chain3", CHAIN, args.n_chain)

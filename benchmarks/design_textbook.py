@@ -10,7 +10,7 @@ with its source.  Where the flag is True the deviation must stay within 5 %.
 
 Run::
 
-    NUMBA_NUM_THREADS=1 python benchmarks/design_textbook.py [--eps 0.005]
+    NUMBA_NUM_THREADS=1 python benchmarks/design_textbook.py [--eps 0.005] [--only ziegler]
 """
 
 from __future__ import annotations
@@ -57,11 +57,14 @@ def _row(name: str, joint: int | None, eps: float) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--eps", type=float, default=0.005)
+    ap.add_argument("--only", default=None, help="one structure of the list (e.g. ziegler)")
     args = ap.parse_args()
     t0 = time.perf_counter()
     print(f"eps = {args.eps}")
     print("structure joint    sig_H   flag   decay mu_theo  rho_th  sim@th     dev  mu_des  answer  source")
     for name, joint in CASES:
+        if args.only not in (None, name):
+            continue
         print(_row(name, joint, args.eps), flush=True)
     print(f"{time.perf_counter() - t0:.0f} s")
 
