@@ -1,6 +1,6 @@
 """Generality benchmark: predicted against simulated full-order mitigation limits.
 
-The paper's NES, the moved NES of issue 9, random NES placements on the paper's wing and
+The paper's NES, a moved NES (delta = 0.5, m_h = 2, xi_h = 3, zeta_h = 0.3), random NES placements on the paper's wing and
 random primary structures (N = 1..4 DOF,
 polynomial damping/stiffness in the parameter, a Hopf point in range), all at
 ``eps = 0.005``, from a deterministic generator (:func:`wing_case`, :func:`random_case`;
@@ -62,16 +62,16 @@ WEAK_COUPLING = 0.05
 
 
 def named_cases() -> list[tuple[str, PrimaryStructure, NES]]:
-    """The paper's NES (Fig. 5, zeta_h = 0.25) and the moved NES of issue 9."""
+    """The paper's NES (Fig. 5, zeta_h = 0.25) and a moved NES (delta = 0.5, m_h = 2, xi_h = 3)."""
     primary = wing_primary()
     return [
         ("wing paper NES zeta_h=0.25", primary, wing_nes(EPS, 0.25)),
-        ("wing issue9 d=+0.5 mh=2 xi=3 zh=0.3", primary, wing_nes(EPS, 0.3, xi_h=3.0, m_h=2.0, delta=0.5)),
+        ("wing moved d=+0.5 mh=2 xi=3 zh=0.3 ", primary, wing_nes(EPS, 0.3, xi_h=3.0, m_h=2.0, delta=0.5)),
     ]
 
 
 def wing_case(seed: int) -> tuple[str, PrimaryStructure, NES]:
-    """NES placement ``seed`` on the paper's wing: delta, m_h, xi_h, mu uniform (issue 9)."""
+    """NES placement ``seed`` on the paper's wing: delta, m_h, xi_h, mu uniform."""
     rng = np.random.default_rng(1000 + seed)
     primary = wing_primary()
     d = rng.uniform(-1.5, 1.5)

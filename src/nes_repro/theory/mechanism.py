@@ -42,16 +42,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from scipy.optimize import brentq
-
 from nes_repro.theory.centre_manifold import _fold_state, centre_manifold_coefficients
+from nes_repro.theory.fold_singular import rho_fold_singular_numeric
 from nes_repro.theory.roots import largest_fixed_point, rho_f_zero, solve_rho0_limit
 from nes_repro.theory.single_mode import MODE_DECAY_MIN, other_modes_decay, with_single_mode
 from nes_repro.theory.zeroth_order import (
     check_mu,
     critical_manifold_derivative,
     f_on_manifold,
-    fixed_points,
     fold_points,
     mitigation_limit_zeroth_order,
     rho0_U,
@@ -122,36 +120,6 @@ def rho_fold_singular(a: complex, b: complex, mu: float, alpha: float) -> float:
     """
     check_mu(mu)
     return rho_f_zero(a, b, mu, alpha)
-
-
-def rho_fold_singular_numeric(a: complex, b: complex, mu: float, alpha: float) -> float:
-    """``rho^F`` as the rho where a fixed point of eq:eqPFSF equals ``s^LF`` (Brent).
-
-    Independent of the closed form: ``s^e_1(rho) - s^LF`` (and ``s^e_2``) are scanned over
-    ``(rho^S - 40 (1 + |rho^S|), rho^S)``, each sign change refined and kept only if the
-    residual vanishes there.  ``nan`` if neither fixed point crosses the fold.
-    """
-    check_mu(mu)
-    sLF = fold_points(mu, alpha)["s_LF"]
-    rS = rho_S(a, b, mu)
-    span = 40.0 * (1.0 + abs(rS))
-    n = 4001
-    grid = [rS - span + span * k / (n - 1) for k in range(n - 1)]
-    for idx in (0, 1):
-
-        def g(rho: float, idx: int = idx) -> float:
-            return fixed_points(rho, a, b, mu, alpha)[idx] - sLF
-
-        vals = [g(x) for x in grid]
-        for i in range(len(grid) - 1):
-            v0, v1 = vals[i], vals[i + 1]
-            if math.isfinite(v0) and math.isfinite(v1) and v0 * v1 <= 0:
-                root = float(brentq(g, grid[i], grid[i + 1], xtol=1e-13))
-                # a sign change across the point where s^e_1 appears (s^2 = 0) is a jump
-                # of the sorted pair, not a crossing: keep only true roots
-                if abs(g(root)) < 1e-9 * max(1.0, sLF):
-                    return root
-    return math.nan
 
 
 def fold_slope(a: complex, b: complex, mu: float, alpha: float) -> float:
