@@ -37,9 +37,11 @@ def _map_panel(ax: Any, fig: Any, m: dict[str, Any]) -> None:
     sim = [
         (c["value"], p["mu"], p["rho"]) for c in cells for p in c.get("points", []) if p["rho"] is not None
     ]
-    all_r = [x for x in rho[valid]] + [s[2] for s in sim]
+    all_r = [x for x in rho[np.isfinite(rho)]] + [s[2] for s in sim]
     vmin, vmax = (min(all_r), max(all_r)) if all_r else (0.0, 1.0)
     if mu.size and vals.size > 1:
+        # the theory's field everywhere, faded where its mechanism fails
+        ax.pcolormesh(mu, vals, rho, shading="nearest", cmap="viridis", vmin=vmin, vmax=vmax, alpha=0.3)
         shown = np.where(valid, rho, np.nan)
         im = ax.pcolormesh(mu, vals, shown, shading="nearest", cmap="viridis", vmin=vmin, vmax=vmax)
         ax.contourf(mu, vals, (~valid).astype(float), levels=[0.5, 1.5], colors="none", hatches=["//"])
@@ -81,8 +83,8 @@ def _map_panel(ax: Any, fig: Any, m: dict[str, Any]) -> None:
         ax.plot([b["mu_design"]], [b["value"]], "*", color="tab:red", ms=16, mec="k", label="recommended")
     ax.set_xlabel(r"NES damping $\mu = \eta_h/\omega$")
     ax.set_ylabel(f"placement {m['parameter']}")
-    ax.set_title("theory's limit where its mechanism holds (hatched: it fails)", fontsize=10)
-    ax.legend(fontsize=7.5, loc="upper right")
+    ax.set_title("theory's limit (eq:defNewrhoml); faded and hatched where its mechanism fails", fontsize=10)
+    ax.legend(fontsize=7, loc="upper left", framealpha=0.9)
 
 
 def _best_panel(ax: Any, m: dict[str, Any], xkey: str, ykey: str, ylabel: str) -> None:
