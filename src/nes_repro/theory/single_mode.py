@@ -21,7 +21,7 @@ __all__ = ["MODE_DECAY_MIN", "other_modes_decay", "with_single_mode"]
 #: adiabatically only when they relax much faster than the modulation, and the full-order
 #: limit departs from the slow flow's as the ratio falls.  The value is set from that
 #: measured departure (benchmarks/design_textbook.py, docs/design.md): below 5 % at ratios
-#: of 42 and more (the paper's wing at eps = 0.005: 1.6 %), 4.9 % at 33 and 9.4 % at 13
+#: of 42 and more (the paper's wing at eps = 0.005: 1.6 %), 5.0 % at 32.7 and 9.4 % at 13.1
 #: (Ziegler's pendulum, NES at the tip, eps = 0.002 and 0.005).
 MODE_DECAY_MIN = 40.0
 
