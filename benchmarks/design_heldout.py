@@ -56,7 +56,11 @@ def _draw(name: str, strategy: st.SearchStrategy, n: int) -> list[dict]:
     found: list[dict] = []
 
     @settings(
-        max_examples=400, derandomize=True, database=None, deadline=None, suppress_health_check=list(HealthCheck)
+        max_examples=400,
+        derandomize=True,
+        database=None,
+        deadline=None,
+        suppress_health_check=list(HealthCheck),
     )
     @given(strategy)
     def collect(p: dict) -> None:

@@ -1,7 +1,7 @@
 """Generality benchmark: predicted against simulated full-order mitigation limits.
 
-The paper's NES, a moved NES (delta = 0.5, m_h = 2, xi_h = 3, zeta_h = 0.3), random NES placements on the paper's wing and
-random primary structures (N = 1..4 DOF,
+The paper's NES, a moved NES (delta = 0.5, m_h = 2, xi_h = 3, zeta_h = 0.3), random NES
+placements on the paper's wing and random primary structures (N = 1..4 DOF,
 polynomial damping/stiffness in the parameter, a Hopf point in range), all at
 ``eps = 0.005``, from a deterministic generator (:func:`wing_case`, :func:`random_case`;
 seeds ``0..n-1``).  For each case:
