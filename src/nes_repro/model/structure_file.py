@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import math
 import os
-import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -48,6 +47,7 @@ from nes_repro.model.structure_spec import (
     _trim_matrix,
     check_mu_range,
 )
+from nes_repro.model.structure_yaml import MAX_FILE_BYTES, _Loader
 
 __all__ = [
     "MAX_FILE_BYTES",
@@ -120,56 +120,6 @@ def _matrix_coeffs(
 # --------------------------------------------------------------------------------------
 # YAML loading and schema validation
 # --------------------------------------------------------------------------------------
-
-
-#: Largest structure file read: a structure of a few dozen DOF takes a few kB; anything
-#: larger is refused before it is parsed.
-MAX_FILE_BYTES = 1_000_000
-
-
-class _Loader(yaml.SafeLoader):
-    """Safe loader with YAML 1.2 floats (``1e-3``), duplicate-key detection, no anchors."""
-
-    def compose_node(self, parent, index):  # type: ignore[no-untyped-def]
-        # aliases let a few hundred bytes expand into gigabytes (a "billion laughs" file);
-        # a structure file never needs them, so the first anchor or alias is refused
-        event = self.peek_event()
-        if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None) is not None:
-            kind = "alias" if isinstance(event, yaml.AliasEvent) else "anchor"
-            raise ParameterError(
-                f"YAML {kind} {'*' if kind == 'alias' else '&'}{event.anchor} at line "
-                f"{event.start_mark.line + 1}: anchors and aliases are not allowed in structure files"
-            )
-        return super().compose_node(parent, index)
-
-
-_Loader.add_implicit_resolver(  # class-local copy: does not touch yaml.SafeLoader
-    "tag:yaml.org,2002:float",
-    re.compile(
-        r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
-        |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
-        |[-+]?\.[0-9_]+(?:[eE][-+]?[0-9]+)?
-        |[-+]?\.(?:inf|Inf|INF)
-        |\.(?:nan|NaN|NAN))$""",
-        re.X,
-    ),
-    list("-+0123456789."),
-)
-
-
-def _construct_mapping(loader: _Loader, node: yaml.MappingNode, deep: bool = False):
-    seen: dict[Any, int] = {}
-    for key_node, _ in node.value:
-        key = loader.construct_object(key_node, deep=True)
-        if key in seen:
-            raise ParameterError(
-                f"duplicate key {key!r} (lines {seen[key] + 1} and {key_node.start_mark.line + 1})"
-            )
-        seen[key] = key_node.start_mark.line
-    return loader.construct_mapping(node, deep=deep)
-
-
-_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 
 
 def structure_schema() -> dict[str, Any]:
