@@ -59,8 +59,9 @@ def add_limit_parser(subparsers) -> argparse.ArgumentParser:
             help="structure file (docs/design.md) instead of the paper's wing; needs --mu or --zeta-h, "
             "takes m_h and xi_h from the file unless --mh / --xi-h are given",
         )
-        # None marks "not given": the wing's defaults are filled in by _primary_nes
-        p.set_defaults(xi_h=None, mh=None, delta=None)
+        for action in p._actions:  # record which NES options were given (--system keeps the file's)
+            if action.dest in _FILE_NES_OPTIONS:
+                action.__class__ = _Given
         p.add_argument(
             "--rtol", type=_num, default=d.rtol, help=f"relative tolerance on rho (default {d.rtol:g})"
         )
@@ -135,17 +136,27 @@ def _guard(args: argparse.Namespace, settings, red, n_dof: int) -> None:
     check_work(est, force=args.force)
 
 
+#: Options whose wing default gives way to the structure file's value under --system.
+_FILE_NES_OPTIONS = ("xi_h", "mh", "delta")
+
+
+class _Given(argparse._StoreAction):
+    """``store`` that also records the option as given on the command line."""
+
+    def __call__(self, parser, namespace, values, option_string=None):  # noqa: D102
+        super().__call__(parser, namespace, values, option_string)
+        namespace.given_options = (*getattr(namespace, "given_options", ()), self.dest)
+
+
 def _primary_nes(args: argparse.Namespace):
     """``(primary, nes, reduction)`` of the wing, or of ``--system FILE``."""
     from nes_repro.model.structure_file import load_structure
     from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 
     if args.structure_file is None:
-        args.xi_h = 5.0 if args.xi_h is None else args.xi_h
-        args.mh = 1.0 if args.mh is None else args.mh
-        args.delta = -0.8 if args.delta is None else args.delta
         return _wing(args)
-    if args.delta is not None or args.coupling != "lagrangian":
+    given = getattr(args, "given_options", ())
+    if "delta" in given or args.coupling != "lagrangian":
         raise ParameterError("--delta and --coupling set the wing's NES; with --system the file's nes does")
     if args.mu is None and args.zeta_h is None:
         raise ParameterError("--system: give the NES damping, --mu or --zeta-h")
@@ -158,7 +169,9 @@ def _primary_nes(args: argparse.Namespace):
     primary = spec.primary
     sh = hopf_point(primary)
     zeta = args.zeta_h if args.mu is None else args.mu * critical_eigenpair(primary, sh)[0].imag
-    nes = spec.nes(args.eps, zeta, m_h=args.mh, xi_h=args.xi_h)
+    nes = spec.nes(
+        args.eps, zeta, m_h=args.mh if "mh" in given else None, xi_h=args.xi_h if "xi_h" in given else None
+    )
     return primary, nes, reduce_system(primary, nes, sh)
 
 
