@@ -150,7 +150,7 @@ def write_map_pdf(m: dict[str, Any], path: str, system: str) -> None:
         head = f"mass curve of '{system}'"
     fig.suptitle(
         f"{head}: {m['n_theory']} cells from theory, {m['n_simulated']} simulated "
-        f"({m['n_limits']} limit searches, {m['n_simulations']} runs, {m['wall_s']:.0f} s)",
+        f"({m['n_limits']} limit searches, {m['n_simulations']} runs)",  # no wall time: deterministic
         fontsize=11,
     )
     save_pdf(fig, path, f"NES {m['kind']} map: {system}")
