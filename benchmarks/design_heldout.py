@@ -67,13 +67,17 @@ def _draw(name: str, strategy: st.SearchStrategy, n: int) -> list[dict]:
         if len(found) >= n:
             return
         key = "delta" if "delta" in p else "joint"
+        # the derandomised draw starts from the simplest examples: keep distinct placements
+        sig = (round(p[key], 1), round(p["m_h"], 1), round(p["eps"], 3))
+        if any(f["sig"] == sig for f in found):
+            return
         spec = with_constants(base, {key: p[key]})
         try:
             out = design_structure(spec, p["eps"], m_h=p["m_h"], xi_h=p["xi_h"], optimise="theory")
         except DesignError:
             return
         if _needs_simulation(out, "auto")[0]:
-            found.append({"structure": name, **p, "spec": spec})
+            found.append({"structure": name, **p, "spec": spec, "sig": sig})
 
     collect()
     return found

@@ -170,7 +170,8 @@ def _cmd_sweep(args: argparse.Namespace, spec: Any, kw: dict[str, Any], opts: di
     m["system"] = spec.name
     m["warnings"] = []
     b = m["best"]
-    if b is not None and m["cells"] and b["value"] in (m["cells"][0]["value"], m["cells"][-1]["value"]):
+    ends = (m["cells"][0]["value"], m["cells"][-1]["value"]) if m["cells"] else ()
+    if m["kind"] == "placement" and b is not None and b["value"] in ends:  # more mass always helps
         m["warnings"].append(f"the best {m['parameter']} is at the end of the range searched: widen it")
     json_path, pdf_path = _write(m, args.out, stem, lambda r, path: write_map_pdf(r, path, spec.name))
     if args.json:
