@@ -11,8 +11,9 @@ maximum over ``mu`` is found by a bracketing search:
 3. golden-section refinement of the bracket ``(a, c, b)``, ``f(c) >= f(a), f(b)``.
 
 It stops when the bracket is narrower than ``mu_tolerance`` or when the three bracket
-values lie within the simulated limits' own uncertainty (the search tolerance, or the
-interleaving band of a non-monotone transition, :func:`~nes_repro.design.validate._uncertainty`):
+best end's value lies within the middle's, within their simulated limits' uncertainty (the
+search tolerance, or the interleaving band of a non-monotone transition,
+:func:`~nes_repro.design.validate._uncertainty`):
 the simulation cannot rank them, so any of them is as good as the others.  Each limit search
 is seeded with the nearest simulated limit (a few simulations fewer than the theory's seed
 where the theory is off).  The best simulated point is the optimum; its uncertainty is the
@@ -94,8 +95,10 @@ def _golden(f: _Evaluator, a: float, c: float, b: float, mu_tol: float) -> tuple
             return a, c, b, "no simulated limit in the bracket"
         if b - a <= mu_tol:
             return a, c, b, f"bracket narrower than {mu_tol:g} in mu"
-        ends = max(x for x in (fa, fb) if x is not None)
-        if math.isfinite(ends) and fc - ends <= f.unc(a, c, b):
+        ends, end = max((fa, a), (fb, b))
+        # the uncertainty of the two best points: a noisy far end (e.g. an interleaving band
+        # at mu -> 0) must not stop the search
+        if math.isfinite(ends) and fc - ends <= f.unc(c, end):
             return a, c, b, "bracket values within the simulated limits' uncertainty"
         if len(f.points) >= f.n_max:
             return a, c, b, f"limit of {f.n_max} searches reached"
