@@ -48,14 +48,14 @@ def test_answer_keys_are_design_keys():
     assert set(ANSWER_KEYS) <= set(DESIGN_KEYS)
 
 
-def _issue9_structure():
-    # the placement of issue 9: NES at delta = 0.5, m_h = 2, k_h = 3 on the paper's wing
+def _offset_structure():
+    # the offset placement: NES at delta = 0.5, m_h = 2, k_h = 3 on the paper's wing
     return wing_primary(), wing_nes(0.01, 0.3, xi_h=3.0, m_h=2.0, delta=0.5)
 
 
-def test_issue9_placement_says_the_paper_limit_does_not_apply():
-    primary, nes = _issue9_structure()
-    out = design(primary, nes.A, nes.B_tilde, eps=0.01, m_h=2.0, xi_h=3.0)
+def test_offset_placement_says_the_paper_limit_does_not_apply():
+    primary, nes = _offset_structure()
+    out = design(primary, nes.A, nes.B_tilde, eps=0.01, m_h=2.0, xi_h=3.0, optimise="theory")
     assert out["paper_mechanism"] is False and "does not apply" in out["paper_mechanism_reason"]
     assert out["limit_source"] is None and out["rho_limit_answer"] is None
     assert any("--validate" in w for w in out["warnings"])
@@ -63,8 +63,8 @@ def test_issue9_placement_says_the_paper_limit_does_not_apply():
 
 
 @pytest.mark.slow
-def test_issue9_placement_validated_answer_is_the_simulated_limit():
-    primary, nes = _issue9_structure()
+def test_offset_placement_validated_answer_is_the_simulated_limit():
+    primary, nes = _offset_structure()
     out = design(
         primary,
         nes.A,
@@ -74,6 +74,21 @@ def test_issue9_placement_validated_answer_is_the_simulated_limit():
         xi_h=3.0,
         validate=True,
         validation_options={"progress": False},
+        optimise="theory",
     )
     assert out["limit_source"] == "simulated full order"
     assert out["rho_limit_answer"] == out["rho_limit_sim"] is not None
+
+
+@pytest.mark.slow
+def test_offset_placement_answer_is_the_simulated_optimum():
+    primary, nes = _offset_structure()
+    out = design(
+        primary, nes.A, nes.B_tilde, eps=0.01, m_h=2.0, xi_h=3.0, validation_options={"progress": False}
+    )
+    assert out["limit_source"] == "simulated full order, maximum over mu"
+    assert out["rho_limit_answer"] == out["rho_limit_sim"] is not None
+    assert out["rho_limit_answer"] >= max(
+        p["rho"] for p in out["validation"]["points"] if p["rho"] is not None
+    )
+    assert out["rho_limit_answer_uncertainty"] is not None

@@ -22,14 +22,6 @@ MAX_BODY = 80
 #: Numba decorators: their kernels are exempt from the body limit (a kernel is one loop nest).
 NUMBA_DECORATORS = {"njit", "jit", "vectorize", "guvectorize", "cfunc", "stencil"}
 
-#: Functions and modules being split on another branch (to be removed on merge).
-BEING_SPLIT = {
-    "design/optimise.py",
-    "design/optimise.py:design",
-    "design/report.py:write_design_pdf",
-    "design/validate.py:_validate",
-    "figures/fig03_wing_sketch.py:make_figure",
-}
 
 #: rank of each subpackage: a module may import its own subpackage or a lower rank only
 #: (products share a rank: they may use each other, without cycles)
@@ -153,8 +145,6 @@ def _rel(path: Path) -> str:
 def test_module_size(module):
     path = dict(_modules())[module]
     n = len(path.read_text().splitlines())
-    if _rel(path) in BEING_SPLIT:
-        pytest.skip(f"{_rel(path)}: being split")
     assert n <= MAX_LINES, f"{_rel(path)}: {n} lines (one concern per module, {MAX_LINES} at most)"
 
 
@@ -193,11 +183,7 @@ def _body_lengths(source: str) -> dict[str, int]:
 @pytest.mark.parametrize("module", sorted(GRAPH))
 def test_function_size(module):
     path = dict(_modules())[module]
-    long = {
-        name: n
-        for name, n in _body_lengths(path.read_text()).items()
-        if n > MAX_BODY and f"{_rel(path)}:{name}" not in BEING_SPLIT
-    }
+    long = {name: n for name, n in _body_lengths(path.read_text()).items() if n > MAX_BODY}
     assert not long, f"{_rel(path)}: function bodies over {MAX_BODY} lines (docstring excluded): {long}"
 
 

@@ -182,7 +182,15 @@ def test_offset_placement_fails_the_fold_passage_condition():
     assert chk.kappa > 5
     d = chk.to_dict()
     assert d["mechanism_applies"] is False and d["rho0_branch"] == "rho0_U"
-    assert check_reduction(_red("offset", eps=0.01)[2]).to_dict() == d
+    d_red = check_reduction(_red("offset", eps=0.01)[2]).to_dict()
+    from nes_repro.theory.mechanism import MODE_DECAY_MIN
+
+    ok = d_red["mode_decay_ratio"] >= MODE_DECAY_MIN
+    assert d_red["mechanism_conditions"] == {**d["mechanism_conditions"], "single_mode": ok}
+    assert d_red["mode_decay_ratio"] == pytest.approx(21.3, abs=0.1)  # 0.176 / (0.01 x 0.829)
+    skip = ("mechanism_conditions", "mode_decay_ratio", "mechanism_reasons")
+    assert {k: v for k, v in d_red.items() if k not in skip} == {k: v for k, v in d.items() if k not in skip}
+    assert d_red["mechanism_reasons"][: len(d["mechanism_reasons"])] == d["mechanism_reasons"]
 
 
 @pytest.mark.parametrize("name", ["fold_A", "fold_B"])
@@ -238,3 +246,30 @@ def test_offset_full_order_limit_is_far_above_the_papers_and_the_check_says_so()
     res = mitigation_limit("full", primary, nes, st, red, progress=False)
     assert res.rho_limit > 1.15 * rho0_U(a, b, mu)
     assert not check_reduction(red).applies
+
+
+def test_single_mode_premise_fails_for_a_weakly_damped_second_mode(tmp_path):
+    # chain3 with light damping: the second mode (-0.07 + 0.69j) decays at about
+    # 6 eps omega at eps = 0.02, less than the 40 eps omega the reduction needs
+    import yaml
+
+    from nes_repro.model.structure_file import load_structure
+    from nes_repro.theory.mechanism import MODE_DECAY_MIN, other_modes_decay
+    from nes_repro.theory.reduction import reduce_system
+
+    d = yaml.safe_load(open("config/systems/chain3.yaml"))
+    d["constants"].update(c_e=0.05, c_h=0.02)
+    f = tmp_path / "light.yaml"
+    f.write_text(yaml.safe_dump(d))
+    spec = load_structure(f)
+    red = reduce_system(spec.primary, spec.nes(0.02, 0.3 * 0.563))
+    ratio, decay, _ = other_modes_decay(red, 1.0)
+    assert decay == pytest.approx(0.07, abs=0.01)
+    assert ratio < MODE_DECAY_MIN
+    chk = check_reduction(red)
+    assert chk.conditions["single_mode"] is False and not chk.applies
+    assert any("single-mode reduction's premise" in r for r in chk.reasons)
+    # the shipped damping separates the modes
+    spec = load_structure("config/systems/chain3.yaml")
+    red = reduce_system(spec.primary, spec.nes(0.005, 0.15))
+    assert check_reduction(red).conditions["single_mode"] is True

@@ -16,17 +16,13 @@ ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
 PYTHON_BLOCK = re.compile(r"^```python\n(.*?)^```", re.S | re.M)
 
-#: Blocks being fixed on another branch (to be removed on merge).
-KNOWN_BROKEN = {"docs/design.md": "fixed on design branch"}
-
 
 def _python_blocks() -> list:
     out = []
     for path in [README, *sorted((ROOT / "docs").glob("*.md"))]:
         rel = path.relative_to(ROOT).as_posix()
         for i, m in enumerate(PYTHON_BLOCK.finditer(path.read_text())):
-            marks = [pytest.mark.xfail(reason=KNOWN_BROKEN[rel], strict=False)] if rel in KNOWN_BROKEN else []
-            out.append(pytest.param(rel, m.group(1), id=f"{rel}[{i}]", marks=marks))
+            out.append(pytest.param(rel, m.group(1), id=f"{rel}[{i}]"))
     return out
 
 

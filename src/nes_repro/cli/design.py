@@ -7,9 +7,14 @@ import json
 import os
 from typing import Any
 
+import numpy as np
+
 from nes_repro.cli.common import _num, add_force_option, require
 from nes_repro.design.optimise import design_structure
+from nes_repro.design.placement import N_PLACEMENTS, mass_curve, placement_map, placement_values
 from nes_repro.design.report import _complex_str, write_design_json, write_design_pdf
+from nes_repro.design.report_map import write_map_pdf
+from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure_file import load_structure
 from nes_repro.model.structure_spec import check_mu_range
 
@@ -23,70 +28,183 @@ __all__ = [
 # --------------------------------------------------------------------------------------
 
 
-def _print_summary(r: dict[str, Any]) -> None:
+def _summary_rows(r: dict[str, Any]) -> list[tuple[str, Any]]:
+    """Rows of the printed summary: theory, simulation and the answer, each under its source."""
     p = r["parameter_name"]
-    rows = [
+    rows: list[tuple[str, Any]] = [
         (f"{p}_Hopf", r["sigma_hopf"]),
         ("omega", r["omega"]),
         ("a", _complex_str(r["a_re"], r["a_im"])),
         ("b", _complex_str(r["b_re"], r["b_im"])),
+        ("coupling", r["coupling"]),
+        ("-- theory", "eq:laidNES, eq:defNewrhoml"),
         ("mu_star", r["mu_star"]),
         ("mu0_opt", r["mu0_opt"]),
         ("rho0_U_max", r["rho0_U_max"]),
-        (f"{p}0_limit", r["sigma0_limit"]),
         ("mu_eps_opt", r["mu_eps_opt"]),
         ("optimum", r["optimum"]),
-        ("mu_design", r["mu_design"]),
+        ("mu_theory", r["mu_theory"]),
         ("rho_eps_U_max", r["rho_eps_U_max"]),
         (f"{p}_limit", r["sigma_limit"]),
         (f"{p}_margin", r["sigma_margin"]),
         ("margin_percent", r["sigma_margin_percent"]),
-        ("zeta_h", r["zeta_h"]),
-        ("c_h_tilde", r["c_h_tilde"]),
+        ("paper_mechanism", r.get("paper_mechanism")),
     ]
-    if r.get("validated"):
+    so = r.get("simulated_optimum")
+    if so:
         rows += [
+            ("-- simulation", "full order, maximum over mu"),
+            ("mu_sim_opt", so.get("mu")),
+            ("mu_bracket", "[" + ", ".join(f"{x:.4g}" for x in so["mu_bracket"]) + "]"),
+            ("limit_searches", so["n_limits"]),
+            ("simulations", so["n_simulations"]),
+            ("time_s", round(so["wall_s"], 1)),
+            ("stopped", so["stopped"]),
+        ]
+    elif r.get("validated"):
+        rows += [
+            ("-- simulation", "full order at mu_theory"),
             ("rho_limit_sim", r.get("rho_limit_sim")),
             (f"{p}_limit_sim", r.get("sigma_limit_sim")),
             ("verdict", (r.get("validation") or {}).get("verdict")),
         ]
     rows += [
-        ("paper_mechanism", r.get("paper_mechanism")),
-        ("limit_source", r.get("limit_source")),
+        ("-- answer", r.get("limit_source") or "none"),
+        ("mu_design", r["mu_design"]),
+        ("zeta_h", r["zeta_h"]),
+        ("c_h_tilde", r["c_h_tilde"]),
         ("rho_limit_answer", r.get("rho_limit_answer")),
+        ("+- rho", r.get("rho_limit_answer_uncertainty")),
         (f"{p}_limit_answer", r.get("sigma_limit_answer")),
+        (f"{p}_margin_answer", r.get("sigma_margin_answer")),
+        ("margin_%_answer", r.get("sigma_margin_percent_answer")),
     ]
-    for k, v in rows:
+    return rows
+
+
+def _print_summary(r: dict[str, Any]) -> None:
+    for k, v in _summary_rows(r):
         if isinstance(v, float):
             v = f"{v:.10g}"
-        print(f"{k:>16} = {v}")
+        if k.startswith("-- "):
+            print(f"{k} ({v})")
+        else:
+            print(f"{k:>18} = {v}")
     for w in r["warnings"]:
         print(f"warning: {w}")
 
 
+def _parse_vary(text: str) -> tuple[str, float, float]:
+    """``NAME=LO:HI`` of ``--vary``."""
+    name, sep, rng = text.partition("=")
+    lo, sep2, hi = rng.partition(":")
+    try:
+        if not (sep and sep2 and name):
+            raise ValueError
+        return name.strip(), float(lo), float(hi)
+    except ValueError:
+        raise ParameterError(f"--vary {text!r}: expected NAME=LO:HI, e.g. delta=-1.5:1.5") from None
+
+
+def _write(result: dict[str, Any], out_dir: str, stem: str, pdf_writer: Any) -> tuple[str, str]:
+    json_path = os.path.join(out_dir, stem + ".json")
+    pdf_path = os.path.join(out_dir, stem + ".pdf")
+    result["outputs"] = {"json": json_path, "pdf": pdf_path}
+    write_design_json(result, json_path)
+    pdf_writer(result, pdf_path)
+    return json_path, pdf_path
+
+
+def _print_sweep(m: dict[str, Any], p: str) -> None:
+    """One line per cell of a map or mass curve, then the recommendation."""
+    name = m["parameter"]
+    print(f"{name:>10} {'source':>10} {'mu':>8} {'rho':>9} {'+-':>8} {p + '_limit':>12} {'margin_%':>9}")
+    for c in m["cells"]:
+        if c["source"] == "no design":
+            print(f"{c['value']:>10.4g} {'no design':>10}  {c['error']}")
+            continue
+        vals = [
+            c["mu_design"],
+            c["rho_limit_answer"],
+            c["rho_limit_answer_uncertainty"],
+            c["sigma_limit_answer"],
+            c["sigma_margin_percent_answer"],
+        ]
+        txt = [f"{v:.4g}" if v is not None else "--" for v in vals]
+        print(
+            f"{c['value']:>10.4g} {c['source']:>10} {txt[0]:>8} {txt[1]:>9} {txt[2]:>8} "
+            f"{txt[3]:>12} {txt[4]:>9}"
+        )
+    b = m["best"]
+    print(
+        f"{m['n_theory']} cells from theory, {m['n_simulated']} simulated: {m['n_limits']} limit searches, "
+        f"{m['n_simulations']} runs, {m['wall_s']:.1f} s"
+    )
+    if b is None:
+        print("best: none (no cell has a limit)")
+        return
+    print(
+        f"best: {name} = {b['value']:.6g}, mu = {b['mu_design']:.6g} ({b['limit_source']}): rho = "
+        f"{b['rho_limit_answer']:.6g}, {p}_limit = {b['sigma_limit_answer']:.6g}, "
+        f"margin {b['sigma_margin_percent_answer']:.4g} %"
+    )
+    for w in m.get("warnings", []):
+        print(f"warning: {w}")
+
+
+def _cmd_sweep(args: argparse.Namespace, spec: Any, kw: dict[str, Any], opts: dict[str, Any]) -> int:
+    """``--vary`` or ``--eps-range``."""
+    if args.vary is not None:
+        name, lo, hi = _parse_vary(args.vary)
+        vals = placement_values(spec, name, lo, hi, args.n_vary)
+        m = placement_map(spec, args.eps, name, vals, opts, **kw)
+        stem = f"design_{spec.name}_vary_{name}"
+    else:
+        lo, hi = args.eps_range
+        require("--eps-range LO", lo, positive=True, below=1.0)
+        require("--eps-range HI", hi, positive=True, below=1.0)
+        if not lo < hi:
+            raise ParameterError(f"--eps-range {lo} {hi}: expected LO < HI")
+        m = mass_curve(spec, [float(x) for x in np.geomspace(lo, hi, args.n_vary)], opts, **kw)
+        stem = f"design_{spec.name}_mass"
+    m["system"] = spec.name
+    m["warnings"] = []
+    b = m["best"]
+    ends = (m["cells"][0]["value"], m["cells"][-1]["value"]) if m["cells"] else ()
+    if m["kind"] == "placement" and b is not None and b["value"] in ends:  # more mass always helps
+        m["warnings"].append(f"the best {m['parameter']} is at the end of the range searched: widen it")
+    json_path, pdf_path = _write(m, args.out, stem, lambda r, path: write_map_pdf(r, path, spec.name))
+    if args.json:
+        print(json.dumps(m, indent=2))
+    else:
+        _print_sweep(m, spec.primary.parameter_name)
+        print(f"wrote {pdf_path} and {json_path}")
+    return 0
+
+
 def _cmd_design(args: argparse.Namespace) -> int:
+    if args.eps is None and args.eps_range is None:
+        raise ParameterError("--eps is required (or --eps-range LO HI for the mass curve)")
+    if args.vary is not None and args.eps_range is not None:
+        raise ParameterError("--vary and --eps-range: give one of them")
     require("--eps", args.eps, positive=True, below=1.0)
     require("--xi-h", args.xi_h, positive=True, magnitude=True)
     require("--mh", args.mh, positive=True, magnitude=True)
+    if not (isinstance(args.n_vary, int) and 2 <= args.n_vary <= 200):
+        raise ParameterError(f"--n-vary must be an integer in [2, 200], got {args.n_vary}")
     mu_range = None
     if args.mu_range is not None:
         mu_range = check_mu_range(args.mu_range, "--mu-range")
     spec = load_structure(args.system)
+    kw = {"m_h": args.mh, "xi_h": args.xi_h, "mu_range": mu_range}
+    opts = {"force": args.force, "progress": args.progress}
+    if args.vary is not None or args.eps_range is not None:
+        return _cmd_sweep(args, spec, kw, opts)
+    optimise = "theory" if args.theory_only else "auto"
     result = design_structure(
-        spec,
-        args.eps,
-        m_h=args.mh,
-        xi_h=args.xi_h,
-        mu_range=mu_range,
-        validate=args.validate,
-        validation_options={"force": args.force, "progress": args.progress},
+        spec, args.eps, validate=args.validate, validation_options=opts, optimise=optimise, **kw
     )
-    stem = f"design_{spec.name}"
-    json_path = os.path.join(args.out, stem + ".json")
-    pdf_path = os.path.join(args.out, stem + ".pdf")
-    result["outputs"] = {"json": json_path, "pdf": pdf_path}
-    write_design_json(result, json_path)
-    write_design_pdf(result, pdf_path)
+    json_path, pdf_path = _write(result, args.out, f"design_{spec.name}", write_design_pdf)
     if args.json:
         print(json.dumps(result, indent=2))
     else:
@@ -107,7 +225,32 @@ def add_design_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument(
         "--system", required=True, metavar="FILE", help="structure YAML (see docs/design.md, config/systems/)"
     )
-    p.add_argument("--eps", required=True, type=_num, metavar="E", help="small parameter")
+    p.add_argument("--eps", type=_num, metavar="E", default=None, help="NES mass ratio (small parameter)")
+    p.add_argument(
+        "--vary",
+        metavar="NAME=LO:HI",
+        default=None,
+        help="map the limit over a placement parameter of the file x mu and recommend the best",
+    )
+    p.add_argument(
+        "--eps-range",
+        nargs=2,
+        type=_num,
+        metavar=("LO", "HI"),
+        default=None,
+        help="the limit at the optimal mu against the mass ratio eps (geometric grid)",
+    )
+    p.add_argument(
+        "--n-vary",
+        type=int,
+        default=N_PLACEMENTS,
+        help=f"points of --vary / --eps-range (default {N_PLACEMENTS})",
+    )
+    p.add_argument(
+        "--theory-only",
+        action="store_true",
+        help="never simulate the optimum (the theory's optimum even where its mechanism fails)",
+    )
     p.add_argument(
         "--mu-range",
         nargs=2,

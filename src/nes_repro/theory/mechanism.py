@@ -29,6 +29,12 @@ must hold for that picture (derivation and evidence: docs/mechanism.md):
 gives the zeroth-order limit that applies.  A fourth, generic condition of every slow-flow
 prediction is checked with them: the time scales separate,
 ``eps |rho - a_R| / mu <= SEP_MAX`` (:func:`time_scale_ratio`).
+
+:func:`check_reduction`, which sees the structure, adds the premise of the single-mode
+reduction itself (the other modes' contributions are negligible, LaTeX L290): every other
+mode of the primary decays at least ``MODE_DECAY_MIN`` times faster than the slow time
+scale of the critical one, ``eps omega`` (slow time ``tau = eps omega t``), over the
+parameter range from the Hopf point to the predicted limit (:func:`other_modes_decay`).
 """
 
 from __future__ import annotations
@@ -36,15 +42,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from scipy.optimize import brentq
-
 from nes_repro.theory.centre_manifold import _fold_state, centre_manifold_coefficients
+from nes_repro.theory.fold_singular import rho_fold_singular_numeric
 from nes_repro.theory.roots import largest_fixed_point, rho_f_zero, solve_rho0_limit
+from nes_repro.theory.single_mode import MODE_DECAY_MIN, other_modes_decay, with_single_mode
 from nes_repro.theory.zeroth_order import (
     check_mu,
     critical_manifold_derivative,
     f_on_manifold,
-    fixed_points,
     fold_points,
     mitigation_limit_zeroth_order,
     rho0_U,
@@ -53,6 +58,8 @@ from nes_repro.theory.zeroth_order import (
 
 __all__ = [
     "KAPPA_MAX",
+    "MODE_DECAY_MIN",
+    "other_modes_decay",
     "SEP_MAX",
     "MechanismCheck",
     "check_mechanism",
@@ -95,7 +102,6 @@ def _f_LF(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
 
 def _s_e2(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
     # the larger root of eq:eqPFSF, also where only one root has s^2 > 0
-    # (zeroth_order.fixed_points returns that one in the s^e_1 slot)
     return float(largest_fixed_point(rho, a, b, mu, alpha))
 
 
@@ -113,36 +119,6 @@ def rho_fold_singular(a: complex, b: complex, mu: float, alpha: float) -> float:
     """
     check_mu(mu)
     return rho_f_zero(a, b, mu, alpha)
-
-
-def rho_fold_singular_numeric(a: complex, b: complex, mu: float, alpha: float) -> float:
-    """``rho^F`` as the rho where a fixed point of eq:eqPFSF equals ``s^LF`` (Brent).
-
-    Independent of the closed form: ``s^e_1(rho) - s^LF`` (and ``s^e_2``) are scanned over
-    ``(rho^S - 40 (1 + |rho^S|), rho^S)``, each sign change refined and kept only if the
-    residual vanishes there.  ``nan`` if neither fixed point crosses the fold.
-    """
-    check_mu(mu)
-    sLF = fold_points(mu, alpha)["s_LF"]
-    rS = rho_S(a, b, mu)
-    span = 40.0 * (1.0 + abs(rS))
-    n = 4001
-    grid = [rS - span + span * k / (n - 1) for k in range(n - 1)]
-    for idx in (0, 1):
-
-        def g(rho: float, idx: int = idx) -> float:
-            return fixed_points(rho, a, b, mu, alpha)[idx] - sLF
-
-        vals = [g(x) for x in grid]
-        for i in range(len(grid) - 1):
-            v0, v1 = vals[i], vals[i + 1]
-            if math.isfinite(v0) and math.isfinite(v1) and v0 * v1 <= 0:
-                root = float(brentq(g, grid[i], grid[i + 1], xtol=1e-13))
-                # a sign change across the point where s^e_1 appears (s^2 = 0) is a jump
-                # of the sorted pair, not a crossing: keep only true roots
-                if abs(g(root)) < 1e-9 * max(1.0, sLF):
-                    return root
-    return math.nan
 
 
 def fold_slope(a: complex, b: complex, mu: float, alpha: float) -> float:
@@ -285,6 +261,11 @@ class MechanismCheck:
             "time_scale_ratio": c(self.sep),
             "rho0_limit": c(self.rho0_limit),
             "rho0_branch": self.rho0_branch,
+            **(
+                {"mode_decay_ratio": c(self.extra["mode_decay_ratio"])}
+                if "mode_decay_ratio" in self.extra
+                else {}
+            ),
         }
 
 
@@ -367,9 +348,12 @@ def check_reduction(red, rho_pred: float | None = None) -> MechanismCheck:
     """:func:`check_mechanism` for a :class:`~nes_repro.theory.reduction.ModalReduction`.
 
     ``rho_pred`` is the predicted limit (``rho^U_eps``); ``None`` or ``nan`` judges the
-    fold passage at the zeroth-order limit eq:laidNES.
+    fold passage at the zeroth-order limit eq:laidNES.  Adds the condition
+    ``"single_mode"``: the other modes decay at least :data:`MODE_DECAY_MIN` times faster
+    than the critical mode's slow time scale ``eps omega`` (:func:`other_modes_decay`).
     """
-    return check_mechanism(red.a, red.b, red.mu, red.alpha, red.eps, rho_pred=rho_pred)
+    chk = check_mechanism(red.a, red.b, red.mu, red.alpha, red.eps, rho_pred=rho_pred)
+    return with_single_mode(chk, red)
 
 
 def paper_mechanism(red, rho_ref: float) -> tuple[bool, str]:
@@ -383,6 +367,12 @@ def paper_mechanism(red, rho_ref: float) -> tuple[bool, str]:
     if chk.applies:
         return True, (
             f"the paper's mechanism holds: s^e_2 is a threshold, f^LF > 0, kappa={chk.kappa:.3g} "
-            f"<= {KAPPA_MAX:g}, eps |rho - a_R| / mu={chk.sep:.3g} <= {SEP_MAX:g} at rho={chk.rho_ref:.6g}"
+            f"<= {KAPPA_MAX:g}, eps |rho - a_R| / mu={chk.sep:.3g} <= {SEP_MAX:g}, other modes decay "
+            f"{_fmt_ratio(chk.extra.get('mode_decay_ratio'))} x faster (>= {MODE_DECAY_MIN:g}) at "
+            f"rho={chk.rho_ref:.6g}"
         )
     return False, "; ".join(chk.reasons)
+
+
+def _fmt_ratio(x: float | None) -> str:
+    return "inf" if x is None or not math.isfinite(x) else f"{x:.3g}"
