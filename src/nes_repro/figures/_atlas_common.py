@@ -1,10 +1,17 @@
-"""Shared pieces of the two atlas figures: cell edges on the (eps, mu) grid and hatching."""
+"""Shared pieces of the two atlas figures: a table column on the (eps, mu) grid, cell edges, hatching."""
 
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 from matplotlib.axes import Axes
 from matplotlib.patches import Rectangle
+
+
+def grid_of(df: pd.DataFrame, column: str, eps: np.ndarray, mu: np.ndarray) -> np.ndarray:
+    """One column of an atlas table on the (eps, mu) grid (NaN where the table has no row)."""
+    piv = df.pivot(index="eps [-]", columns="mu [-]", values=column)
+    return piv.reindex(index=eps, columns=mu).to_numpy(dtype=float)
 
 
 def cell_edges(eps: np.ndarray, mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

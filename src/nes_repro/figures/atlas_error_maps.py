@@ -17,7 +17,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from ._atlas_common import cell_edges, hatch_cells
+from ._atlas_common import cell_edges, grid_of, hatch_cells
 from ._style import eq, new_figure
 
 _TITLES = {
@@ -45,12 +45,6 @@ def make_figure(atlas: xr.Dataset) -> Figure:
     return draw(table(atlas))
 
 
-def _grid(df: pd.DataFrame, column: str, eps: np.ndarray, mu: np.ndarray) -> np.ndarray:
-    """One column of the table on the (eps, mu) grid (NaN where the table has no row)."""
-    piv = df.pivot(index="eps [-]", columns="mu [-]", values=column)
-    return piv.reindex(index=eps, columns=mu).to_numpy(dtype=float)
-
-
 def draw(df: pd.DataFrame) -> Figure:
     """Error maps, one panel per (reference, law), from the table of :func:`table`.
 
@@ -72,8 +66,8 @@ def draw(df: pd.DataFrame) -> Figure:
         for c, law in enumerate(laws):
             ax = axes[r, c]
             one = df[(df["law"] == law) & (df["reference"] == ref)]
-            err = np.abs(_grid(one, "rel_error [%]", eps, mu)) / 100.0  # (eps, mu)
-            nm = _grid(one, "non_monotone [bool]", eps, mu) > 0
+            err = np.abs(grid_of(one, "rel_error [%]", eps, mu)) / 100.0  # (eps, mu)
+            nm = grid_of(one, "non_monotone [bool]", eps, mu) > 0
             ax.set_facecolor("0.8")  # undefined prediction (no root of eq:defNewrhoml)
             mesh = ax.pcolormesh(
                 ee, em, np.clip(err, 1e-3, 1.0).T, norm=norm, cmap="viridis", shading="flat", rasterized=True

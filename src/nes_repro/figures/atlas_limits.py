@@ -14,7 +14,7 @@ import pandas as pd
 import xarray as xr
 from matplotlib.figure import Figure
 
-from ._atlas_common import cell_edges, hatch_cells
+from ._atlas_common import cell_edges, grid_of, hatch_cells
 from ._style import BLACK, BLUE, GRAY, GREEN, ORANGE, eq, new_figure
 
 SYSTEM = "full"
@@ -61,11 +61,6 @@ def make_figure(atlas: xr.Dataset) -> Figure:
     return draw(table(atlas))
 
 
-def _grid(cells: pd.DataFrame, column: str, eps: np.ndarray, mu: np.ndarray) -> np.ndarray:
-    piv = cells.pivot(index="eps [-]", columns="mu [-]", values=column)
-    return piv.reindex(index=eps, columns=mu).to_numpy(dtype=float)
-
-
 def draw(df: pd.DataFrame) -> Figure:
     """(a) full-order limit rho, (b) the same in Theta, with the optimal-mu curves.
 
@@ -87,13 +82,13 @@ def draw(df: pd.DataFrame) -> Figure:
         (axes[0], "rho_limit [-]", r"full-order limit $\rho$", "magma"),
         (axes[1], theta_col, rf"full-order limit ${sym}$", "cividis"),
     ):
-        z = _grid(cells, col, eps, mu)
+        z = grid_of(cells, col, eps, mu)
         ax.set_facecolor("0.8")
         mesh = ax.pcolormesh(ee, em, z.T, cmap=cmap, shading="flat", rasterized=True)
         if eps.size > 1 and mu.size > 1 and np.isfinite(z).sum() > 3:
             cs = ax.contour(eps, mu, z.T, levels=8, colors="w", linewidths=0.6, alpha=0.8)
             ax.clabel(cs, fmt="%.3g", fontsize=6)
-        nm = _grid(cells, "non_monotone [bool]", eps, mu) > 0
+        nm = grid_of(cells, "non_monotone [bool]", eps, mu) > 0
         hatch_cells(ax, eps, mu, nm, label="non-monotone band")
         for key, (clab, kw) in _CURVES.items():
             curve = df[df["series"] == key]
