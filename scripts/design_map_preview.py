@@ -4,7 +4,7 @@ Usage::
 
     nes-repro design --system config/systems/wing.yaml --eps 0.01 --vary delta=-1.5:1.5
     python scripts/design_map_preview.py results/design/design_wing_vary_delta.json \\
-        docs/figures/design_map_wing.png
+        docs/design/map_wing.png
 
 The PNG is the first page of the map's PDF (:func:`nes_repro.design.report_map.write_map_pdf`)
 at 110 dpi, drawn from the JSON the command wrote.
