@@ -6,11 +6,19 @@ joint (the files' ``joint`` placement parameter), and the paper's wing for refer
 each case: the mechanism flag (:func:`nes_repro.theory.mechanism.check_reduction`), the
 decay ratio of the other modes (``min -Re lambda_k / (eps omega)``), the theory's limit at
 its optimum, the simulated full-order limit there, their deviation, and the design's answer
-with its source.  Where the flag is True the deviation must stay within 5 %.
+with its source.  ``flag`` is the a priori mechanism check (``paper_mechanism``), ``holds``
+the design's ``theory_holds`` (the flag, unless the simulation at the theory's optimum
+refutes it): where ``holds`` is True the deviation must stay within 5 %.
+
+``--gap`` instead measures, on ``chain4`` with the NES at joints 2 and 3 (mu = 0.3), the
+theory, the slow flow's and the full order's limits against eps, and fits the full order's
+relative gap to the slow flow as ``g0 + g1 eps``: an ``g0 != 0`` is a departure of the
+single-mode reduction that does not vanish with eps.
 
 Run::
 
     NUMBA_NUM_THREADS=1 python benchmarks/design_textbook.py [--eps 0.005] [--only ziegler]
+    NUMBA_NUM_THREADS=1 python benchmarks/design_textbook.py --gap
 """
 
 from __future__ import annotations
@@ -38,7 +46,7 @@ def _row(name: str, joint: int | None, eps: float) -> str:
         return f"{label}  refused: {str(err).split(': ', 1)[1][:90]}"
     red = reduce_system(spec.primary, spec.nes(eps, r["mu_theory"] * r["omega"]))
     ratio = check_reduction(red, r["rho_eps_U_max"]).extra["mode_decay_ratio"]
-    v = r.get("validation") or {}
+    v = r.get("theory_validation") or r.get("validation") or {}
     pts = {round(p["mu"], 12): p for p in v.get("points", [])}
     at_theory = pts.get(round(r["mu_theory"], 12), {}).get("rho")
     pred = r["rho_eps_U_max"] if r["rho_eps_U_max"] is not None else r["rho0_U_max"]
@@ -48,20 +56,64 @@ def _row(name: str, joint: int | None, eps: float) -> str:
         return "--" if x is None else format(x, f)
 
     return (
-        f"{label} {r['sigma_hopf']:8.4f} {str(r['paper_mechanism']):>6} {ratio:7.1f} {r['mu_theory']:7.4f} "
+        f"{label} {r['sigma_hopf']:8.4f} {str(r['paper_mechanism']):>6} {str(r['theory_holds']):>6} "
+        f"{ratio:7.1f} {r['mu_theory']:7.4f} "
         f"{g(pred):>8} {g(at_theory):>8} {dev:>7} {r['mu_design']:7.4f} {g(r['rho_limit_answer']):>8}  "
         f"{r['limit_source']}"
     )
+
+
+GAP_EPS = (0.0005, 0.001, 0.002, 0.005, 0.01)
+
+
+def _gap(joint: int, mu: float = 0.3) -> None:
+    """Theory, slow flow and full order against eps on chain4 (the ``--gap`` table)."""
+    import numpy as np
+
+    from nes_repro.simulate.limit_search import LimitSettings
+    from nes_repro.simulate.limits import mitigation_limit
+    from nes_repro.theory.scaling_law import rho_eps_U
+
+    spec = with_constants(load_structure("config/systems/chain4.yaml"), {"joint": joint})
+    omega = reduce_system(spec.primary, spec.nes(GAP_EPS[0], 0.1)).omega
+    gaps = []
+    for eps in GAP_EPS:
+        nes = spec.nes(eps, mu * omega)
+        red = reduce_system(spec.primary, nes)
+        pred = rho_eps_U(red.a, red.b, mu, red.alpha, eps)
+        lim = {
+            s: mitigation_limit(
+                s, spec.primary, nes, LimitSettings.for_system(s), red, progress=False
+            ).rho_limit
+            for s in ("slow", "full")
+        }
+        gaps.append((lim["full"] - lim["slow"]) / lim["slow"])
+        dev = {s: f"{v:.4f} ({(v - pred) / pred:+.2%})" for s, v in lim.items()}
+        print(
+            f"chain4 joint {joint} mu={mu} eps={eps:<7g} theory {pred:.4f}  slow {dev['slow']}  "
+            f"full {dev['full']}  full/slow {gaps[-1]:+.2%}",
+            flush=True,
+        )
+    g1, g0 = np.polyfit(GAP_EPS, gaps, 1)
+    print(f"chain4 joint {joint}: full/slow gap = {g0:+.2%} {g1:+.2f} eps (least squares over eps)")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--eps", type=float, default=0.005)
     ap.add_argument("--only", default=None, help="one structure of the list (e.g. ziegler)")
+    ap.add_argument("--gap", action="store_true", help="the full-order gap to the slow flow against eps")
     args = ap.parse_args()
     t0 = time.perf_counter()
+    if args.gap:
+        for joint in (2, 3):
+            _gap(joint)
+        print(f"{time.perf_counter() - t0:.0f} s")
+        return
     print(f"eps = {args.eps}")
-    print("structure joint    sig_H   flag   decay mu_theo  rho_th  sim@th     dev  mu_des  answer  source")
+    print(
+        "structure joint    sig_H   flag  holds   decay mu_theo  rho_th  sim@th     dev  mu_des  answer  src"
+    )
     for name, joint in CASES:
         if args.only not in (None, name):
             continue

@@ -96,17 +96,7 @@ def section_invariance() -> None:
 SECTIONS = {"slow_vs_full": section_slow_vs_full, "invariance": section_invariance}
 
 
-def main(argv: list[str]) -> int:
-    names = argv or list(SECTIONS)
-    unknown = [n for n in names if n not in SECTIONS]
-    if unknown:
-        print(f"unknown section(s) {unknown}; choose from {list(SECTIONS)}", file=sys.stderr)
-        return 2
-    for n in names:
-        print(f"\n## {n}\n")
-        SECTIONS[n]()
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    from _sections import run_sections
+
+    sys.exit(run_sections(SECTIONS, sys.argv[1:]))

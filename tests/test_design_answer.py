@@ -92,3 +92,58 @@ def test_offset_placement_answer_is_the_simulated_optimum():
         p["rho"] for p in out["validation"]["points"] if p["rho"] is not None
     )
     assert out["rho_limit_answer_uncertainty"] is not None
+
+
+def test_theory_holds_is_the_flag_unless_a_simulation_refutes_it():
+    assert limit_answer(_out(True))["theory_holds"] is True
+    assert limit_answer(_out(False))["theory_holds"] is False
+    assert limit_answer(_out(None))["theory_holds"] is None
+    refuted = dict(_out(True, validated=True, sim=1.2), theory_validation={"verdict": "refuted"})
+    assert limit_answer(refuted)["theory_holds"] is False
+
+
+def _fake_limit(scale):
+    """A stand-in for the full-order search: the theory's rho^U_eps times ``scale``."""
+    from nes_repro.theory.scaling_law import rho_eps_U
+
+    def sim(primary, red, mu, nes0, settings, progress=False, seed=None):
+        rho = scale * rho_eps_U(red.a, red.b, mu, red.alpha, red.eps) * (1.0 - (mu - 0.3) ** 2)
+        return {
+            "mu": mu,
+            "rho": rho,
+            "rho_bracket": [rho, rho * 1.001],
+            "sigma": None,
+            "sigma_bracket": [None, None],
+            "rho_predicted": None,
+            "non_monotone": False,
+            "band": [None, None],
+            "uncertainty": rho * 1e-3,
+            "n_simulations": 10,
+            "wall_s": 0.1,
+            "message": "",
+            "settings": {},
+        }
+
+    return sim
+
+
+@pytest.mark.parametrize("scale, refuted", [(0.999, False), (0.9, True)])
+def test_a_refuting_validation_sends_the_design_to_the_simulated_optimum(monkeypatch, scale, refuted):
+    import nes_repro.design.optimise as optimise
+    import nes_repro.design.validate as validate
+
+    monkeypatch.setattr(validate, "_simulated_limit", _fake_limit(scale))
+    monkeypatch.setattr(optimise, "_simulated_limit", _fake_limit(scale))
+    nes = wing_nes(0.005, 0.3)
+    out = design(wing_primary(), nes.A, nes.B_tilde, eps=0.005, validate=True, validate_mu=())
+    assert out["paper_mechanism"] is True  # the a priori conditions hold on the wing
+    assert out["theory_holds"] is (not refuted)
+    assert (out["design_source"] == "simulation") is refuted
+    if refuted:
+        assert out["theory_validation"]["mu"] == out["mu_theory"]
+        dev = scale * (1.0 - (out["mu_theory"] - 0.3) ** 2) - 1.0
+        assert f"refutes the theory (deviation {dev:+.1%}, beyond 5%)" in " ".join(out["warnings"])
+        assert out["limit_source"] == "simulated full order, maximum over mu"
+        assert out["rho_limit_answer"] == max(p["rho"] for p in out["validation"]["points"])
+    else:
+        assert out["limit_source"] == "eq:defNewrhoml" and out["theory_validation"] is None

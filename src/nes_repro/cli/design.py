@@ -50,6 +50,10 @@ def _summary_rows(r: dict[str, Any]) -> list[tuple[str, Any]]:
         ("margin_percent", r["sigma_margin_percent"]),
         ("paper_mechanism", r.get("paper_mechanism")),
     ]
+    tv = r.get("theory_validation")
+    if tv:
+        rows += [("theory_at_mu_theory", f"simulated {tv['rho_simulated']:.6g}: {tv['verdict']}")]
+    rows += [("theory_holds", r.get("theory_holds"))]
     so = r.get("simulated_optimum")
     if so:
         rows += [

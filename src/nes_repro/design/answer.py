@@ -16,6 +16,7 @@ from typing import Any
 ANSWER_KEYS = (
     "paper_mechanism",
     "paper_mechanism_reason",
+    "theory_holds",
     "limit_source",
     "rho_limit_answer",
     "rho_limit_answer_uncertainty",
@@ -53,6 +54,10 @@ def limit_answer(out: dict[str, Any]) -> dict[str, Any]:
         was not assessed), ``"simulated full order"`` (it does not hold, the theory's
         optimum was simulated) or ``None`` (it does not hold and nothing was simulated).
         The margin ``sigma_limit_answer - sigma_hopf`` is the answer's own.
+        ``theory_holds`` is the mechanism flag ``paper_mechanism`` (necessary conditions,
+        assessed without simulation) and, where the theory's optimum was simulated, the
+        simulation's confirmation within the validation tolerance: a refuted theory
+        (``theory_validation`` set) does not hold whatever the flag says.
     """
     at = out.get("at_optimum") or {}
     applies = at.get("paper_mechanism")
@@ -72,9 +77,11 @@ def limit_answer(out: dict[str, Any]) -> dict[str, Any]:
         src, rho, sigma = None, None, None
     h = out.get("sigma_hopf")
     margin = None if sigma is None or h is None else sigma - h
+    holds = None if applies is None else bool(applies) and out.get("theory_validation") is None
     return {
         "paper_mechanism": applies,
         "paper_mechanism_reason": reason,
+        "theory_holds": holds,
         "limit_source": src,
         "rho_limit_answer": rho,
         "rho_limit_answer_uncertainty": unc,

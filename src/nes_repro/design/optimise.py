@@ -21,7 +21,12 @@ Given a linear primary structure that loses stability through a Hopf bifurcation
    limit over mu instead (:mod:`nes_repro.design.sim_search`, ``optimise="auto"``);
 5. optionally (``validate=True``) runs the full-order mitigation-limit search of
    :mod:`nes_repro.simulate.limits` at the theory's optimum and reports the simulated limit
-   next to the predicted one.
+   next to the predicted one; where that simulation refutes the theory (beyond the
+   validation tolerance) the theory does not hold (``theory_holds`` False, the refuting
+   validation kept as ``theory_validation``) and, with ``optimise="auto"``, the optimum is
+   simulated as in step 4.  The mechanism flag is a set of necessary conditions; this
+   self-check is what catches a structure on which they all hold and the theory is still
+   off (docs/design.md, section 8).
 
 The modules: :mod:`~nes_repro.design.theory_path` (steps 1-3),
 :mod:`~nes_repro.design.sim_search` (the simulated optimum),
@@ -135,6 +140,7 @@ DESIGN_KEYS = (
     "curve",
     "simulated_optimum",
     "validated",
+    "theory_validation",
     "warnings",
     *ANSWER_KEYS,
 )
@@ -165,11 +171,31 @@ def _needs_simulation(out: dict[str, Any], optimise: str) -> tuple[bool, str]:
     return False, ""
 
 
+def _refutation(out: dict[str, Any]) -> str:
+    """Why the validation at the theory's optimum refutes the theory ("" if it does not)."""
+    val = out.get("validation") or {}
+    dev, tol = val.get("relative_deviation"), val.get("tolerance")
+    if dev is None or tol is None or abs(dev) <= tol or val.get("mu") != out.get("mu_theory"):
+        return ""
+    return (
+        f"the full-order simulation at the theory's optimum mu={out['mu_theory']:.4g} refutes the "
+        f"theory (deviation {dev:+.1%}, beyond {tol:.0%})"
+    )
+
+
 def _simulated_design(
-    primary: PrimaryStructure, red: Any, out: dict[str, Any], options: dict[str, Any]
+    primary: PrimaryStructure,
+    red: Any,
+    out: dict[str, Any],
+    options: dict[str, Any],
+    known: list[dict[str, Any]] = (),
 ) -> dict[str, Any]:
-    """Maximise the simulated full-order limit over the mu range; the keys it sets."""
+    """Maximise the simulated full-order limit over the mu range; the keys it sets.
+
+    ``known`` holds points already simulated (the validation's), reused by mu.
+    """
     settings, tol, force, progress = validation_settings(options)
+    done = {float(p["mu"]): p for p in known}
     n_max = int(options.get("n_limits_max", N_LIMITS_MAX))
     mu_tol = float(options.get("mu_tolerance", MU_TOLERANCE))
     _check_validation_work(primary, red, settings, n_max, force)
@@ -177,7 +203,9 @@ def _simulated_design(
     bar = ProgressBar(progress, "design: simulated optimum", "limit", total=n_max)
     try:
         res = simulated_optimum(
-            lambda m, seed: _simulated_limit(primary, red, m, red.nes, settings, progress=False, seed=seed),
+            lambda m, seed: (
+                done.get(m) or _simulated_limit(primary, red, m, red.nes, settings, progress=False, seed=seed)
+            ),
             lo,
             hi,
             out["mu_theory"],
@@ -297,7 +325,7 @@ def design(
     red, slope = reduce_for_design(primary, A, B_tilde, eps, m_h, xi_h)
     tc = theory_curves(red, lo, hi, n_mu, default_range, warnings)
     out = theory_result(primary, A, B_tilde, red, slope, tc, (lo, hi), warnings)
-    out.update(design_source="theory", simulated_optimum=None)
+    out.update(design_source="theory", simulated_optimum=None, theory_validation=None)
     simulate, why = _needs_simulation(out, optimise)
     options = dict(validation_options or {})
     if simulate:
@@ -314,6 +342,11 @@ def design(
         extra = None if validate_mu is None else list(validate_mu)
         out.update(_validate(primary, red, ref, nes_opt, extra, options))
         out["validated"] = True
+        why = _refutation(out) if optimise == "auto" else ""
+        if why:
+            warnings.append(f"optimum by simulation: {why}")
+            out["theory_validation"] = out["validation"]
+            out.update(_simulated_design(primary, red, out, options, out["validation"]["points"]))
     _nes_values(out, red.omega)
     out.update(limit_answer(out))
     if out["paper_mechanism"] is False and out["limit_source"] is None:

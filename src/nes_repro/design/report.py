@@ -191,6 +191,8 @@ def _text_columns(r: dict[str, Any]) -> list[list[str]]:
     ]
     if val.get("verdict") and r.get("design_source") != "simulation":
         col2.append(f"  simulated at mu_theory: {val['verdict']}")
+    if r.get("theory_validation"):
+        col2.append(f"  simulated at mu_theory: {r['theory_validation']['verdict'].split(',')[0]})")
     col3 = [
         "NES at mu_design (rescaled / unscaled)",
         f"  eta_h = zeta_h = mu omega = {r['zeta_h']:.5f}",
