@@ -10,10 +10,12 @@ with its source.  ``flag`` is the a priori mechanism check (``paper_mechanism``)
 the design's ``theory_holds`` (the flag, unless the simulation at the theory's optimum
 refutes it): where ``holds`` is True the deviation must stay within 5 %.
 
-``--gap`` instead measures, on ``chain4`` with the NES at joints 2 and 3 (mu = 0.3), the
-theory, the slow flow's and the full order's limits against eps, and fits the full order's
-relative gap to the slow flow as ``g0 + g1 eps``: an ``g0 != 0`` is a departure of the
-single-mode reduction that does not vanish with eps.
+``--gap`` instead measures, on ``chain4`` with the NES at joints 2 and 3 and on the 1-DOF
+``van_der_pol`` (no other mode at all; mu = 0.3), the theory, the slow flow's and the full
+order's limits against eps, and fits the full order's relative gap to the slow flow as
+``g0 + g1 eps``: ``g0 != 0`` is a departure of the first-order averaged slow flow that
+does not vanish with eps.  ``slow@th`` in the main table is the slow flow's limit at the
+theory's optimum (the scaling law's own error, without the reduction's).
 
 Run::
 
@@ -28,6 +30,8 @@ import time
 
 from nes_repro.design.optimise import DesignError, design_structure
 from nes_repro.model.structure_file import load_structure, with_constants
+from nes_repro.simulate.limit_search import LimitSettings
+from nes_repro.simulate.limits import mitigation_limit
 from nes_repro.theory.mechanism import check_reduction
 from nes_repro.theory.reduction import reduce_system
 
@@ -44,8 +48,10 @@ def _row(name: str, joint: int | None, eps: float) -> str:
         r = design_structure(spec, eps, validate=True, validate_mu=(), validation_options={"progress": False})
     except DesignError as err:
         return f"{label}  refused: {str(err).split(': ', 1)[1][:90]}"
-    red = reduce_system(spec.primary, spec.nes(eps, r["mu_theory"] * r["omega"]))
+    nes = spec.nes(eps, r["mu_theory"] * r["omega"])
+    red = reduce_system(spec.primary, nes)
     ratio = check_reduction(red, r["rho_eps_U_max"]).extra["mode_decay_ratio"]
+    slow = mitigation_limit("slow", spec.primary, nes, LimitSettings.for_system("slow"), red, progress=False)
     v = r.get("theory_validation") or r.get("validation") or {}
     pts = {round(p["mu"], 12): p for p in v.get("points", [])}
     at_theory = pts.get(round(r["mu_theory"], 12), {}).get("rho")
@@ -58,7 +64,8 @@ def _row(name: str, joint: int | None, eps: float) -> str:
     return (
         f"{label} {r['sigma_hopf']:8.4f} {str(r['paper_mechanism']):>6} {str(r['theory_holds']):>6} "
         f"{ratio:7.1f} {r['mu_theory']:7.4f} "
-        f"{g(pred):>8} {g(at_theory):>8} {dev:>7} {r['mu_design']:7.4f} {g(r['rho_limit_answer']):>8}  "
+        f"{g(pred):>8} {g(slow.rho_limit):>8} {g(at_theory):>8} {dev:>7} {r['mu_design']:7.4f} "
+        f"{g(r['rho_limit_answer']):>8}  "
         f"{r['limit_source']}"
     )
 
@@ -66,15 +73,19 @@ def _row(name: str, joint: int | None, eps: float) -> str:
 GAP_EPS = (0.0005, 0.001, 0.002, 0.005, 0.01)
 
 
-def _gap(joint: int, mu: float = 0.3) -> None:
-    """Theory, slow flow and full order against eps on chain4 (the ``--gap`` table)."""
+GAP_CASES = (("chain4", 2), ("chain4", 3), ("van_der_pol", None))
+
+
+def _gap(name: str, joint: int | None, mu: float = 0.3) -> None:
+    """Theory, slow flow and full order against eps (the ``--gap`` table)."""
     import numpy as np
 
-    from nes_repro.simulate.limit_search import LimitSettings
-    from nes_repro.simulate.limits import mitigation_limit
     from nes_repro.theory.scaling_law import rho_eps_U
 
-    spec = with_constants(load_structure("config/systems/chain4.yaml"), {"joint": joint})
+    spec = load_structure(f"config/systems/{name}.yaml")
+    if joint is not None:
+        spec = with_constants(spec, {"joint": joint})
+    label = name if joint is None else f"{name} joint {joint}"
     omega = reduce_system(spec.primary, spec.nes(GAP_EPS[0], 0.1)).omega
     gaps = []
     for eps in GAP_EPS:
@@ -90,12 +101,12 @@ def _gap(joint: int, mu: float = 0.3) -> None:
         gaps.append((lim["full"] - lim["slow"]) / lim["slow"])
         dev = {s: f"{v:.4f} ({(v - pred) / pred:+.2%})" for s, v in lim.items()}
         print(
-            f"chain4 joint {joint} mu={mu} eps={eps:<7g} theory {pred:.4f}  slow {dev['slow']}  "
+            f"{label} mu={mu} eps={eps:<7g} theory {pred:.4f}  slow {dev['slow']}  "
             f"full {dev['full']}  full/slow {gaps[-1]:+.2%}",
             flush=True,
         )
     g1, g0 = np.polyfit(GAP_EPS, gaps, 1)
-    print(f"chain4 joint {joint}: full/slow gap = {g0:+.2%} {g1:+.2f} eps (least squares over eps)")
+    print(f"{label}: full/slow gap = {g0:+.2%} {g1:+.2f} eps (least squares over eps)")
 
 
 def main() -> None:
@@ -106,14 +117,13 @@ def main() -> None:
     args = ap.parse_args()
     t0 = time.perf_counter()
     if args.gap:
-        for joint in (2, 3):
-            _gap(joint)
+        for name, joint in GAP_CASES:
+            _gap(name, joint)
         print(f"{time.perf_counter() - t0:.0f} s")
         return
     print(f"eps = {args.eps}")
-    print(
-        "structure joint    sig_H   flag  holds   decay mu_theo  rho_th  sim@th     dev  mu_des  answer  src"
-    )
+    head = "structure joint    sig_H   flag  holds   decay mu_theo  rho_th slow@th  sim@th     dev  mu_des"
+    print(head + "  answer  source")
     for name, joint in CASES:
         if args.only not in (None, name):
             continue
