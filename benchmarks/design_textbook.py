@@ -15,7 +15,10 @@ refutes it): where ``holds`` is True the deviation must stay within 5 %.
 order's limits against eps, and fits the full order's relative gap to the slow flow as
 ``g0 + g1 eps``: ``g0 != 0`` is a departure of the first-order averaged slow flow that
 does not vanish with eps.  ``slow@th`` in the main table is the slow flow's limit at the
-theory's optimum (the scaling law's own error, without the reduction's).
+theory's optimum (the scaling law's own error, without the reduction's); ``drifted`` is
+eq:defNewrhoml with the coefficients taken at the limit's own sigma
+(:func:`nes_repro.theory.coefficient_drift.drifted_limit`) and ``dev_dr`` the simulation's
+deviation from it.
 
 Run::
 
@@ -32,6 +35,7 @@ from nes_repro.design.optimise import DesignError, design_structure
 from nes_repro.model.structure_file import load_structure, with_constants
 from nes_repro.simulate.limit_search import LimitSettings
 from nes_repro.simulate.limits import mitigation_limit
+from nes_repro.theory.coefficient_drift import drifted_limit
 from nes_repro.theory.mechanism import check_reduction
 from nes_repro.theory.reduction import reduce_system
 
@@ -56,17 +60,19 @@ def _row(name: str, joint: int | None, eps: float) -> str:
     pts = {round(p["mu"], 12): p for p in v.get("points", [])}
     at_theory = pts.get(round(r["mu_theory"], 12), {}).get("rho")
     pred = r["rho_eps_U_max"] if r["rho_eps_U_max"] is not None else r["rho0_U_max"]
-    dev = "--" if at_theory is None or not pred else f"{(at_theory - pred) / pred:+.1%}"
+    drifted = drifted_limit(red, r["rho_eps_U_max"])
+
+    def dev(ref: float | None) -> str:
+        return "--" if at_theory is None or not ref else f"{(at_theory - ref) / ref:+.1%}"
 
     def g(x: float | None, f: str = ".4f") -> str:
         return "--" if x is None else format(x, f)
 
     return (
         f"{label} {r['sigma_hopf']:8.4f} {str(r['paper_mechanism']):>6} {str(r['theory_holds']):>6} "
-        f"{ratio:7.1f} {r['mu_theory']:7.4f} "
-        f"{g(pred):>8} {g(slow.rho_limit):>8} {g(at_theory):>8} {dev:>7} {r['mu_design']:7.4f} "
-        f"{g(r['rho_limit_answer']):>8}  "
-        f"{r['limit_source']}"
+        f"{ratio:7.1f} {r['mu_theory']:7.4f} {g(pred):>8} {g(slow.rho_limit):>8} {g(drifted):>8} "
+        f"{g(at_theory):>8} {dev(pred):>7} {dev(drifted):>7} {r['mu_design']:7.4f} "
+        f"{g(r['rho_limit_answer']):>8}  {r['limit_source']}"
     )
 
 
@@ -122,8 +128,8 @@ def main() -> None:
         print(f"{time.perf_counter() - t0:.0f} s")
         return
     print(f"eps = {args.eps}")
-    head = "structure joint    sig_H   flag  holds   decay mu_theo  rho_th slow@th  sim@th     dev  mu_des"
-    print(head + "  answer  source")
+    head = "structure joint    sig_H   flag  holds   decay mu_theo  rho_th slow@th  drifted  sim@th"
+    print(head + "     dev  dev_dr  mu_des  answer  source")
     for name, joint in CASES:
         if args.only not in (None, name):
             continue

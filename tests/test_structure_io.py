@@ -121,6 +121,8 @@ def test_schema_is_packaged_and_strict():
         ("3", [3.0]),
         ("Theta - Theta", [0.0]),
         ("1e-3*Theta", [0.0, 1e-3]),
+        ("cos(pi/3)*Theta + sqrt(eta*10)", [2.0, 0.5]),
+        ("Theta*sin(gamma)**2 + exp(0) - log(1)", [1.0, np.sin(0.2) ** 2]),
     ],
 )
 def test_parse_polynomial(expr, expected):
@@ -132,8 +134,11 @@ def test_parse_polynomial(expr, expected):
     "expr, needle",
     [
         ("Theta^2", "use **"),
-        ("sin(Theta)", "unsupported syntax Call"),
-        ("__import__('os').system('true')", "unsupported"),
+        ("sin(Theta)", "sin() of an expression in Theta is not a polynomial"),
+        ("__import__('os').system('true')", "unknown function"),
+        ("np.cos(1)", "unknown function 'np.cos'"),
+        ("sqrt(-gamma)", "math domain error"),
+        ("cos(1, 2)", "cos() takes one argument"),
         ("1/Theta", "division by a polynomial"),
         ("Theta**0.5", "not an integer"),
         ("Theta**Theta", "exponent depends"),
@@ -355,3 +360,24 @@ def test_ziegler_pendulum_hopf_point_is_the_routh_hurwitz_closed_form():
     spec = load_structure("config/systems/ziegler.yaml")
     c = spec.constants["c_h"]
     assert hopf_point(spec.primary) == pytest.approx((41 + 14 * c**2) / 28, rel=1e-10)
+
+
+def test_hoffmann_friction_model_flutters_where_the_closed_form_says():
+    # M = I, C = c I: lambda = j omega needs kappa = omega^2 - j c omega for an eigenvalue
+    # kappa of K~(mu_f), i.e. omega^2 = (k11 + k22)/2 and
+    # mu_f = (k12 + ((k11 - k22)^2 + 4 c^2 omega^2) / (4 k21)) / kn
+    spec = load_structure(SYSTEMS / "hoffmann.yaml")
+    k = spec.constants
+    w2 = (k["k11"] + k["k22"]) / 2
+    mu_f = (k["k12"] + ((k["k11"] - k["k22"]) ** 2 + 4 * k["c"] ** 2 * w2) / (4 * k["k21"])) / k["kn"]
+    red = reduce_system(spec.primary, spec.nes(0.005, 0.1))
+    assert red.sigma_hopf == pytest.approx(mu_f, abs=1e-9)
+    assert red.omega == pytest.approx(np.sqrt(w2), abs=1e-9)
+
+
+def test_hoffmann_mode_coupling_fails_the_single_mode_premise():
+    from nes_repro.design import design_structure
+
+    out = design_structure(load_structure(SYSTEMS / "hoffmann.yaml"), 0.005, optimise="theory")
+    assert out["paper_mechanism"] is False
+    assert "single-mode reduction's premise fails" in out["paper_mechanism_reason"]

@@ -219,9 +219,7 @@ def _notes(ax: Any, warnings: list[str]) -> None:
     for w in list(warnings)[:3]:
         lines += textwrap.wrap("note: " + w, 170)
     if lines:
-        ax.text(
-            0.0, 0.0, "\n".join(lines[:6]), fontsize=7.5, va="bottom", color="0.25", transform=ax.transAxes
-        )
+        ax.text(0.0, 1.0, "\n".join(lines[:6]), fontsize=7.5, va="top", color="0.25", transform=ax.transAxes)
 
 
 def save_pdf(fig: Any, path: str, title: str) -> None:
@@ -247,10 +245,12 @@ def write_design_pdf(result: dict[str, Any], path: str) -> None:
 
     r = result
     fig = Figure(figsize=(11.69, 8.27), layout="constrained")
-    gs = fig.add_gridspec(2, 2, height_ratios=[3.0, 1.3])
+    # the notes get a row of their own: the summary columns are up to 13 lines long
+    gs = fig.add_gridspec(3, 2, height_ratios=[3.0, 1.45, 0.55])
     ax_r, ax_s = fig.add_subplot(gs[0, 0]), fig.add_subplot(gs[0, 1])
-    ax_t = fig.add_subplot(gs[1, :])
+    ax_t, ax_n = fig.add_subplot(gs[1, :]), fig.add_subplot(gs[2, :])
     ax_t.axis("off")
+    ax_n.axis("off")
     fig.suptitle(
         f"NES design for '{r['system']}' ({r['n_dof']} DOF), eps = {r['eps']:g}, "
         f"m_h = {r['m_h']:g}, xi_h = {r['xi_h']:g}",
@@ -271,5 +271,5 @@ def write_design_pdf(result: dict[str, Any], path: str) -> None:
             transform=ax_t.transAxes,
             linespacing=1.3,
         )
-    _notes(ax_t, r.get("warnings", []))
+    _notes(ax_n, r.get("warnings", []))
     save_pdf(fig, path, f"NES design: {r['system']}")

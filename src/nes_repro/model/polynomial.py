@@ -8,6 +8,7 @@ in increasing powers, walking Python's ``ast`` (no ``eval``).
 from __future__ import annotations
 
 import ast
+import math
 from collections.abc import Mapping
 
 import numpy as np
@@ -46,6 +47,35 @@ def _pmul(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     return np.convolve(p, q)
 
 
+#: functions an expression may apply to a constant (never to the parameter: the result would
+#: not be a polynomial); textbook structures need them for angles and square roots
+FUNCTIONS = {
+    "sqrt": math.sqrt,
+    "sin": math.sin,
+    "cos": math.cos,
+    "tan": math.tan,
+    "exp": math.exp,
+    "log": math.log,
+}
+
+
+def _call(node: ast.Call, walk, parameter: str, fail) -> np.ndarray:
+    """A function of :data:`FUNCTIONS` applied to a constant sub-expression."""
+    name = node.func.id if isinstance(node.func, ast.Name) else None
+    if name not in FUNCTIONS:
+        allowed = ", ".join(sorted(FUNCTIONS))
+        raise fail(f"unknown function {ast.unparse(node.func)!r} (allowed, on constants only: {allowed})")
+    if len(node.args) != 1 or node.keywords:
+        raise fail(f"{name}() takes one argument")
+    arg = _trim(walk(node.args[0]))
+    if arg.size > 1:
+        raise fail(f"{name}() of an expression in {parameter} is not a polynomial")
+    try:
+        return np.array([FUNCTIONS[name](float(arg[0]))])
+    except (ValueError, OverflowError) as err:
+        raise fail(f"{name}({float(arg[0])!r}): {err}") from None
+
+
 def parse_polynomial(
     expr: str,
     parameter: str,
@@ -58,8 +88,9 @@ def parse_polynomial(
     ----------
     expr : str
         E.g. ``"r_phi**2 - eta*gamma*Theta**2"``.  Allowed: numbers, the parameter name,
-        the constants, ``+ - * / **`` and parentheses.  Powers must be integers in
-        ``[0, MAX_DEGREE]``; division only by a constant.
+        the constants, ``pi``, ``+ - * / **``, parentheses and the functions of
+        :data:`FUNCTIONS` applied to constant sub-expressions (``k*cos(alpha)**2``).
+        Powers must be integers in ``[0, MAX_DEGREE]``; division only by a constant.
     parameter : str
         Name of sigma.
     constants : mapping, optional
@@ -103,6 +134,8 @@ def parse_polynomial(
                 return np.array([0.0, 1.0])
             if node.id in consts:
                 return np.array([float(consts[node.id])])
+            if node.id == "pi":
+                return np.array([math.pi])
             known = ", ".join([parameter, *sorted(consts)])
             raise fail(f"unknown name {node.id!r} (known: {known})")
         if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
@@ -134,6 +167,8 @@ def parse_polynomial(
                 for _ in range(int(k)):
                     out = _pmul(out, lhs)
                 return out
+        if isinstance(node, ast.Call):
+            return _call(node, walk, parameter, fail)
         raise fail(f"unsupported syntax {type(node).__name__}")
 
     coeffs = _trim(walk(tree))
