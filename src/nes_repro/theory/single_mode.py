@@ -19,10 +19,13 @@ __all__ = ["MODE_DECAY_MIN", "other_modes_decay", "with_single_mode"]
 #: rate ``eps omega``, for which the single-mode reduction is used.  The reduction slaves
 #: those modes to the critical one; they follow the slowly modulated NES force
 #: adiabatically only when they relax much faster than the modulation, and the full-order
-#: limit departs from the slow flow's as the ratio falls.  The value is set from that
-#: measured departure (benchmarks/design_textbook.py, docs/design.md): below 5 % at ratios
-#: of 42 and more (the paper's wing at eps = 0.005: 1.6 %), 5.0 % at 32.7 and 9.4 % at 13.1
-#: (Ziegler's pendulum, NES at the tip, eps = 0.002 and 0.005).
+#: limit departs from the slow flow's as the ratio falls: the lightly damped 3-link column
+#: of docs/design.md section 3.3 (second mode at a ratio of about 25 at eps = 0.005) is 7 %
+#: off, the shipped structures at ratios of 42 and more are within 2 % of the slow flow
+#: once the first-harmonic floor is removed (benchmarks/design_textbook.py).  Ziegler's
+#: pendulum (ratio 13.1) is off by -9 % to +14 %, but that is mostly the coefficient drift
+#: of its flat eigenvalue curve (:mod:`nes_repro.theory.coefficient_drift`: within 1.5 % of
+#: the simulation), so it does not measure this threshold.
 MODE_DECAY_MIN = 40.0
 
 
