@@ -20,6 +20,7 @@ from nes_repro.simulate.cost import (
     check_work,
     estimate_limit,
     estimate_runs,
+    format_duration,
     limit_simulations,
     step_cost_s,
     steps_per_run,
@@ -204,3 +205,10 @@ def test_duration_text():
     assert "s" in WorkEstimate(1, 1.0, 1.0).describe()
     assert "days" in WorkEstimate(1, 86400.0 * 5, 1.0).describe()
     assert math.isfinite(WorkEstimate(1, 1e300, 1.0).seconds)
+
+
+def test_format_duration_units():
+    assert format_duration(42.0) == "42 s"
+    assert format_duration(600.0) == "10 min"
+    assert format_duration(3 * 3600.0) == "3.0 h"
+    assert format_duration(math.inf) == "forever"

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from nes_repro.model.errors import ParameterError
-from nes_repro.simulate.cost import limit_simulations, step_cost_s
+from nes_repro.simulate.cost import format_duration, limit_simulations, step_cost_s
 
 __all__ = ["WorkItem", "pipeline_work", "check_budget"]
 
@@ -119,15 +119,13 @@ def check_budget(items: list[WorkItem], budget: dict[str, Any], cores: int) -> f
     ParameterError
         One line naming the largest part, its config keys, the estimate and the budget.
     """
-    from nes_repro.simulate.cost import _duration
-
     cores = max(1, int(cores))
     wall = sum(i.seconds for i in items) / cores
     limit = 60.0 * float(budget["max_minutes"])
     if wall > limit and not budget.get("allow_over_budget", False):
         top = max(items, key=lambda i: i.seconds)
         raise ParameterError(
-            f"config {top.keys}: this run is estimated at ~{_duration(wall)} on {cores} core(s), "
+            f"config {top.keys}: this run is estimated at ~{format_duration(wall)} on {cores} core(s), "
             f"most of it the {top.label} (nes_repro.pipeline.budget), over budget.max_minutes = "
             f"{float(budget['max_minutes']):g}; make them smaller or set budget.allow_over_budget: true"
         )

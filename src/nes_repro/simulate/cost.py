@@ -60,6 +60,7 @@ __all__ = [
     "check_work",
     "estimate_limit",
     "estimate_runs",
+    "format_duration",
     "limit_simulations",
     "step_cost_s",
     "steps_per_run",
@@ -168,12 +169,13 @@ class WorkEstimate:
     def describe(self) -> str:
         """``~T: n runs x steps RK4 steps (formula) x cost/step``."""
         return (
-            f"~{_duration(self.seconds)} here: {self.n_runs} simulation(s) x "
+            f"~{format_duration(self.seconds)} here: {self.n_runs} simulation(s) x "
             f"{self.steps_per_run:.3g} RK4 steps ({self.formula}) x {self.step_s * 1e9:.0f} ns/step"
         )
 
 
-def _duration(s: float) -> str:
+def format_duration(s: float) -> str:
+    """A wall time for a message: ``"42 s"``, ``"7 min"``, ``"1.5 h"``, ``"3 days"``, ``"forever"``."""
     if not math.isfinite(s):
         return "forever"
     if s < 120:
