@@ -14,12 +14,14 @@ include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/atlas.smk"
+include: "workflow/rules/design.smk"
 
 
 rule all:
     input:
         expand("figures/{fig}.pdf", fig=FIGURES),
         CLAIMS_OUTPUTS,
+        DESIGN_MAP_OUTPUTS,
 
 
 rule atlas:

@@ -107,6 +107,14 @@ fig08:                    # eq:muopt0, eq:drho1, eq:muoptEpsAs, Fig. 8
   eps_max: 0.1
   n_eps: 40
 
+design_map:               # placement map of the design tool (docs/design.md, section 7): the command
+                          # `nes-repro design --system SYSTEM --eps EPS --vary VARY --n-vary N_VARY`
+  system: config/systems/wing.yaml
+  eps: 0.01
+  vary: delta=-1.5:1.5    # NAME=LO:HI, a placement parameter of the file and a part of its range
+  n_vary: 13              # placements (delta steps of 0.25); 20, the command's default, takes ~1.6x longer
+  search: {}              # overrides of the map's search options (nes_repro.design.placement.MAP_OPTIONS)
+
 atlas:                    # validity atlas over (eps, mu), beyond the paper: `snakemake --cores 2 atlas`
   eps_min: 0.0005
   eps_max: 0.2

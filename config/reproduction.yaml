@@ -63,6 +63,38 @@ tolerances:
       through the best grid point): limits within one bracket can move the best grid
       point to its neighbour, so the maximiser agrees to one grid step,
       ((1 - 1e-3) / sqrt(3) - 0.05) / 19 = 0.028.
+  design_map_limit:
+    rtol_from: design_map.search.rtol
+    reason: >
+      A simulated limit of the design map (and the upper end of its uncertainty, the
+      bracket's harmful end) comes from a limit search stopped at the map's own tolerance
+      (nes_repro.design.placement.MAP_OPTIONS rtol, with config design_map.search): as
+      limit_search, two runs whose oracles differ by round-off end within one bracket.
+      The parameter limit (Theta) follows rho through eq:rhodef, whose slope keeps its
+      relative change below that of rho. A cell answered by the theory is analytic and
+      well inside this bound.
+  design_map_margin:
+    atol_from: design_map.search.rtol
+    factor: 200.0
+    reason: >
+      Margin in percent over the Hopf point, 100 (Theta_limit / Theta_H - 1): a limit moved
+      by one bracket (rtol) moves it by 100 rtol (1 + margin / 100), at most 200 rtol
+      percentage points for margins under 100 %.
+  design_map_mu:
+    atol_from: design_map.search.mu_tolerance
+    reason: >
+      The mu of a simulated point and of a placement's optimum follow from the theory's
+      optimum (the seed) and from comparisons of simulated limits; rebuilds on one machine
+      are identical. Where two compared limits lie within one search tolerance the
+      comparison may fall the other way on another machine, and the search then stops on
+      another point of its final bracket, whose width is at most the map's mu tolerance
+      (MAP_OPTIONS mu_tolerance). A changed search path also changes the number of points,
+      reported as rows on one side only.
+  exact_count:
+    atol: 0.0
+    reason: >
+      Numbers of limit searches and simulations: integers fixed by the search path; a
+      different count means the search went another way, which is to be looked at.
 
 tables:                        # figures/data/<name>.csv: row key, then a tolerance per quantity
   fig01_critical_manifold:
@@ -114,3 +146,12 @@ tables:                        # figures/data/<name>.csv: row key, then a tolera
       - {series: [full_order_limit], columns: ["rho_limit [-]", "rho_lo [-]", "rho_hi [-]", "Theta_limit [-]"], tolerance: atlas_limit}
       - {series: [mu_opt_sim_full, mu_opt_sim_slow], columns: ["mu [-]"], tolerance: argmax_mu_grid}
       - {columns: ["mu [-]"], tolerance: analytic}
+  design_map_wing:
+    key: [series, "delta [-]"]
+    quantities:
+      - {columns: ["eps [-]"], tolerance: analytic}
+      - {series: [theory], columns: ["mu [-]", "rho [-]"], tolerance: analytic}
+      - {series: [simulated, optimum, best], columns: ["mu [-]"], tolerance: design_map_mu}
+      - {series: [simulated, optimum, best], columns: ["rho [-]", "rho_upper [-]", "Theta_limit [-]"], tolerance: design_map_limit}
+      - {series: [optimum, best], columns: ["margin [%]"], tolerance: design_map_margin}
+      - {series: [optimum, best], columns: ["n_limits [-]", "n_simulations [-]"], tolerance: exact_count}

@@ -44,3 +44,39 @@ def test_budget_grows_with_the_work():
     cfg["fig06"]["n_mu_sim"] *= 2
     cfg["search"] = {"full": {"dt": DEFAULT_DT["full"] / 2}}
     assert sum(i.seconds for i in pipeline_work(cfg, OMEGA)) > 1.9 * base
+
+
+def test_design_map_jump_scaling_and_claims_data_are_counted():
+    items = {i.label: i for i in pipeline_work(CONFIG, OMEGA)}
+    assert {"design map", "jump scaling runs", "claims data runs"} <= set(items)
+    assert all(items[k].seconds > 0 for k in ("design map", "jump scaling runs", "claims data runs"))
+    cfg = copy.deepcopy(CONFIG)
+    cfg["design_map"]["n_vary"] = 2 * CONFIG["design_map"]["n_vary"]
+    cfg["jump_scaling"]["eps"] = [e / 2 for e in CONFIG["jump_scaling"]["eps"]]
+    more = {i.label: i.seconds for i in pipeline_work(cfg, OMEGA)}
+    assert more["design map"] == pytest.approx(2 * items["design map"].seconds)
+    assert more["jump scaling runs"] == pytest.approx(2 * items["jump scaling runs"].seconds)
+
+
+def test_design_map_estimate_is_the_cost_guard_s():
+    """The budget counts what the map's cost guard checks (n_limits_max searches a cell)."""
+    from nes_repro.design.placement import MAP_OPTIONS, map_work_seconds
+    from nes_repro.model.structure_file import load_structure
+
+    spec = load_structure(ROOT / CONFIG["design_map"]["system"])
+    one = map_work_seconds(spec, CONFIG["design_map"]["eps"], 1)
+    item = next(i for i in pipeline_work(CONFIG, OMEGA) if i.label == "design map")
+    assert item.seconds == pytest.approx(CONFIG["design_map"]["n_vary"] * one)
+    fewer = map_work_seconds(
+        spec, CONFIG["design_map"]["eps"], 1, {"n_limits_max": MAP_OPTIONS["n_limits_max"] // 2}
+    )
+    assert fewer == pytest.approx(one / 2, rel=0.01)
+
+
+def test_over_budget_design_map_names_its_keys():
+    cfg = copy.deepcopy(CONFIG)
+    cfg["design_map"]["n_vary"] = 200
+    cfg["design_map"]["eps"] = 1e-4
+    cfg["budget"]["max_minutes"] = 1
+    with pytest.raises(ParameterError, match=r"design_map\.n_vary.*design map"):
+        check_budget(pipeline_work(cfg, OMEGA), cfg["budget"], 2)

@@ -175,6 +175,19 @@ properties:
       eps_min: {$ref: "#/definitions/eps"}
       eps_max: {$ref: "#/definitions/eps"}
       n_eps: {type: integer, minimum: 2}
+  design_map:
+    type: object
+    additionalProperties: false
+    required: [system, eps, vary, n_vary, search]
+    properties:
+      system: {type: string, pattern: "\\.ya?ml$"}
+      eps: {$ref: "#/definitions/eps"}
+      vary: {type: string, pattern: "^[A-Za-z_][A-Za-z0-9_]*=[^:]+:[^:]+$"}
+      n_vary: {type: integer, minimum: 2, maximum: 200}
+      search:
+        # keys of MAP_OPTIONS (rtol, n_verify, mu_tolerance, n_limits_max) or any other
+        # LimitSettings field; checked by name when the map runs
+        type: object
   atlas:
     type: object
     additionalProperties: false
@@ -202,4 +215,4 @@ properties:
             items: {$ref: "#/definitions/mu"}
           fit_eps_max: {$ref: "#/definitions/eps"}
           tolerance: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-required: [model, search, budget, wing, nes, fig01, fig02, fig04, fig05, fig06, jump_scaling, claims_data, fig07, fig08, atlas]
+required: [model, search, budget, wing, nes, fig01, fig02, fig04, fig05, fig06, jump_scaling, claims_data, fig07, fig08, design_map, atlas]

@@ -30,7 +30,16 @@ from nes_repro.model.structure_file import with_constants
 from nes_repro.model.structure_spec import StructureSpec
 from nes_repro.simulate.progress import ProgressBar
 
-__all__ = ["MAP_OPTIONS", "N_PLACEMENTS", "mass_curve", "placement_map", "placement_values"]
+__all__ = [
+    "MAP_OPTIONS",
+    "N_PLACEMENTS",
+    "map_options",
+    "map_work_seconds",
+    "mass_curve",
+    "parse_vary",
+    "placement_map",
+    "placement_values",
+]
 
 #: Search options of the simulated cells of a map: limit tolerance ``rtol = 3e-3`` (three
 #: times the single design's), 2 verification runs, final mu bracket 0.04, at most 8 limit
@@ -55,6 +64,38 @@ CELL_KEYS = (
     "sigma_margin_answer",
     "sigma_margin_percent_answer",
 )
+
+
+def parse_vary(text: str) -> tuple[str, float, float]:
+    """``(name, lo, hi)`` of a ``NAME=LO:HI`` placement range (``--vary``, ``design_map.vary``).
+
+    Raises
+    ------
+    ParameterError
+        The text is not of that form.
+    """
+    name, sep, rng = str(text).partition("=")
+    lo, sep2, hi = rng.partition(":")
+    try:
+        if not (sep and sep2 and name.strip()):
+            raise ValueError
+        return name.strip(), float(lo), float(hi)
+    except ValueError:
+        raise ParameterError(f"vary {text!r}: expected NAME=LO:HI, e.g. delta=-1.5:1.5") from None
+
+
+def map_options(overrides: dict[str, Any] | None = None) -> dict[str, Any]:
+    """:data:`MAP_OPTIONS` with ``overrides`` (search options of a map's simulated cells).
+
+    Raises
+    ------
+    ParameterError
+        An override that is neither a key of :data:`MAP_OPTIONS` nor a field of
+        :class:`~nes_repro.simulate.limit_search.LimitSettings`.
+    """
+    opts = {**MAP_OPTIONS, **(overrides or {})}
+    validation_settings(opts)  # refuses an unknown limit-search field by name
+    return opts
 
 
 def placement_values(
@@ -102,7 +143,7 @@ def _cell(value: float, res: dict[str, Any] | None, error: str | None, wall: flo
         n_limits=so.get("n_limits", 0),
         n_simulations=so.get("n_simulations", 0),
         curve={k: res["curve"][k] for k in ("mu", "rho_eps", "rho0", "paper_mechanism")},
-        points=[{"mu": p["mu"], "rho": p["rho"]} for p in pts],
+        points=[{"mu": p["mu"], "rho": p["rho"], "uncertainty": p.get("uncertainty")} for p in pts],
     )
     return cell
 
@@ -136,6 +177,26 @@ def _guard(spec: StructureSpec, eps: float, n_cells: int, options: dict[str, Any
     settings, _, force, _ = validation_settings(options)
     red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
     _check_validation_work(spec.primary, red, settings, n_cells * int(options["n_limits_max"]), force)
+
+
+def map_work_seconds(
+    spec: StructureSpec, eps: float, n_cells: int, options: dict[str, Any] | None = None
+) -> float:
+    """CPU seconds (one core) the cost guard of a map assumes: the estimate it checks.
+
+    Every cell is counted with its largest simulated search (``n_limits_max`` full-order
+    limit searches, :func:`nes_repro.simulate.cost.estimate_limit`, every run over its whole
+    horizon): an upper bound, as in the guard.
+    """
+    from nes_repro.simulate.cost import estimate_limit
+
+    opts = map_options(options)
+    settings = validation_settings(opts)[0]
+    red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
+    lo = settings.rho_min if settings.rho_min is not None else 0.05
+    hi = settings.rho_max if settings.rho_max is not None else 1.5
+    n = n_cells * int(opts["n_limits_max"])
+    return estimate_limit("full", settings, lo, hi, red.eps * red.omega, spec.primary.n_dof, n).seconds
 
 
 def _summary(cells: list[dict[str, Any]], t0: float) -> dict[str, Any]:
@@ -199,7 +260,13 @@ def placement_map(
     ]
     t0 = time.perf_counter()
     cells = _run_cells(jobs, f"design --vary {name}", progress)
-    return {"kind": "placement", "parameter": name, "eps": eps, **_summary(cells, t0)}
+    return {
+        "kind": "placement",
+        "parameter": name,
+        "eps": eps,
+        "limit_parameter": spec.primary.parameter_name,
+        **_summary(cells, t0),
+    }
 
 
 def mass_curve(

@@ -4,7 +4,10 @@ The estimate uses the cost model of the command line (:mod:`nes_repro.simulate.c
 simulations x RK4 steps per simulation x the documented cost of one step, every run over
 its whole horizon (an upper bound: harmful runs stop early) and every limit search counted
 with the unseeded protocol (:func:`~nes_repro.simulate.cost.limit_simulations`; the seeded
-search usually needs fewer). The jobs share the machine's cores, so the wall time is the
+search usually needs fewer). Counted: the Fig. 6 sweeps, the Fig. 2, 4 and 5 runs, the
+jump-scaling and claims-data runs (at the defaults of the functions their rules call), the
+design map (its cost guard's estimate, every cell with its largest simulated search) and,
+when asked for, the atlas. The jobs share the machine's cores, so the wall time is the
 total divided by the cores. A configuration estimated above its ``budget.max_minutes``
 is refused with one line naming the config keys that drive the largest part, unless
 ``budget.allow_over_budget`` is set.
@@ -12,6 +15,7 @@ is refused with one line naming the config keys that drive the largest part, unl
 
 from __future__ import annotations
 
+import inspect
 from dataclasses import dataclass
 from typing import Any
 
@@ -57,6 +61,54 @@ def _search_seconds(config: dict[str, Any], systems, eps_values, n_mu: int, omeg
     return total
 
 
+def _default(func: Any, name: str) -> float:
+    """The default of argument ``name`` of ``func`` (the value its rule runs with)."""
+    return float(inspect.signature(func).parameters[name].default)
+
+
+def _slow_runs_seconds(eps_values, t_end: float, dt: float) -> float:
+    """Slow-flow runs, one per eps, over ``t_end`` slow time with step ``dt`` in fast time."""
+    return sum(t_end / (float(e) * dt) for e in eps_values) * step_cost_s("slow")
+
+
+def _jump_scaling_seconds(config: dict[str, Any]) -> float:
+    from nes_repro.simulate.jumps import measure_jump_scaling
+
+    js = config["jump_scaling"]
+    t_end, dt = _default(measure_jump_scaling, "t_end"), _default(measure_jump_scaling, "dt")
+    return _slow_runs_seconds(js["eps"], t_end, dt)
+
+
+def _claims_data_seconds(config: dict[str, Any], omega: float) -> float:
+    """fold passage (slow flows), paired runs (full order + slow flow, two rho), SMR bound."""
+    from nes_repro.claims.data import fold_passage_dataset, smr_bound_dataset
+    from nes_repro.simulate.integrate import simulate
+
+    c = config["claims_data"]
+    fp, pr, smr = c["fold_passage"], c["paired"], c["smr_bound"]
+    total = _slow_runs_seconds(
+        fp["eps"], _default(fold_passage_dataset, "tau_end"), _default(fold_passage_dataset, "dt")
+    )
+    dt = _default(simulate, "dt")
+    full = pr["tau_end"] / (pr["eps"] * omega * dt) * step_cost_s("full", 2)
+    total += 2 * (full + _slow_runs_seconds([pr["eps"]], pr["tau_end"], dt))
+    n_smr = len(smr["mu"]) * len(smr["rho"])
+    total += n_smr * _slow_runs_seconds([smr["eps"]], smr["tau_end"], _default(smr_bound_dataset, "dt"))
+    return total
+
+
+def _design_map_seconds(config: dict[str, Any]) -> float:
+    """The map's cost-guard estimate (:func:`nes_repro.design.placement.map_work_seconds`)."""
+    from nes_repro.design.placement import map_work_seconds, parse_vary, placement_values
+    from nes_repro.model.structure_file import load_structure
+
+    d = config["design_map"]
+    spec = load_structure(d["system"])
+    name, lo, hi = parse_vary(d["vary"])
+    n = len(placement_values(spec, name, lo, hi, d["n_vary"]))
+    return map_work_seconds(spec, float(d["eps"]), n, d["search"])
+
+
 def pipeline_work(config: dict[str, Any], omega: float, atlas_eps=None) -> list[WorkItem]:
     """The simulation work of ``config``, part by part.
 
@@ -94,6 +146,24 @@ def pipeline_work(config: dict[str, Any], omega: float, atlas_eps=None) -> list[
     )
     steps = max(0.0, f2["v_end"] - f2["v0"]) / (f2["eps_hat"] * f2["dt"])
     items.append(WorkItem("Fig. 2 run", "fig02.eps_hat, fig02.dt", steps * step_cost_s("normal-form")))
+    if "jump_scaling" in config:
+        items.append(WorkItem("jump scaling runs", "jump_scaling.eps", _jump_scaling_seconds(config)))
+    if "claims_data" in config:
+        items.append(
+            WorkItem(
+                "claims data runs",
+                "claims_data.fold_passage.eps, claims_data.paired, claims_data.smr_bound",
+                _claims_data_seconds(config, omega),
+            )
+        )
+    if "design_map" in config:
+        items.append(
+            WorkItem(
+                "design map",
+                "design_map.n_vary, design_map.eps, design_map.search",
+                _design_map_seconds(config),
+            )
+        )
     if atlas_eps is not None:
         a = config["atlas"]
         items.append(

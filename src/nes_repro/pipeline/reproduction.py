@@ -12,7 +12,8 @@ once in ``config/reproduction.yaml``:
   number or as a key of ``config/config.yaml`` (``rtol_from``, ``atol_from``, times
   ``factor``) so that a search tolerance is written once;
 * previews: each committed preview records the hash of the table and the figure code it
-  was drawn from, which must be those of the committed tree (so a preview is as
+  was drawn from (for a design map, ``design_map_<system>.png``, the map code
+  :data:`nes_repro.design.report_map.MAP_CODE`), which must be those of the committed tree (so a preview is as
   reproduced as its table); a fresh preview of the same hash must match its pixels
   within an RMS of ``previews.rms``.
 
@@ -32,6 +33,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
+from nes_repro.design.report_map import PREVIEW_PREFIX, map_source_hash
 from nes_repro.figures._style import SOURCE_KEY, source_hash
 
 __all__ = [
@@ -70,6 +72,22 @@ class Tolerance:
 
 
 def _dotted(cfg: dict, key: str) -> float:
+    if key.startswith("design_map.search."):
+        # a search option of the design map's simulated cells: the library's MAP_OPTIONS
+        # and LimitSettings with the config's overrides
+        from nes_repro.design.placement import map_options
+        from nes_repro.design.validate import validation_settings
+
+        field = key.split(".", 2)[2]
+        opts = map_options(cfg.get("design_map", {}).get("search", {}))
+        if field in opts:
+            return float(opts[field])
+        try:
+            return float(getattr(validation_settings(opts)[0], field))
+        except AttributeError:
+            raise ValueError(
+                f"reproduction config: {key!r} is not a search option of the design map"
+            ) from None
     if key.startswith("search."):
         # a limit-search setting: the config holds only overrides of the library's defaults
         from nes_repro.pipeline.config import search_settings
@@ -288,10 +306,14 @@ def compare_preview(rel: str, committed: Path, fresh: Path, rms_max: float) -> l
     table = committed / "figures" / "data" / f"{name}.csv"
     if not table.is_file():
         return [f"{rel}: no committed table figures/data/{name}.csv to have been drawn from"]
-    expected = source_hash(name, table, committed / "src" / "nes_repro" / "figures")
+    pkg = committed / "src" / "nes_repro"
+    if name.startswith(PREVIEW_PREFIX):
+        expected, code = map_source_hash(table, pkg), "map code"
+    else:
+        expected, code = source_hash(name, table, pkg / "figures"), "figure code"
     if src_a != expected:
         return [
-            f"{rel}: not drawn from the committed figures/data/{name}.csv and figure code "
+            f"{rel}: not drawn from the committed figures/data/{name}.csv and {code} "
             f"(preview records {src_a or 'no source hash'}, expected {expected})"
         ]
     b, src_b = _image(fresh / rel)

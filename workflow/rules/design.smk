@@ -1,0 +1,48 @@
+# The design tool's placement map (docs/design.md, section 7), a published result: the
+# command `nes-repro design --system FILE --eps E --vary NAME=LO:HI` run on the settings of
+# config `design_map`; its table, PDF and README-width preview drawn in one job from one table.
+from nes_repro.design.placement import map_options, parse_vary, placement_values
+from nes_repro.model.structure_file import load_structure
+
+DESIGN_MAP_NAME = f"design_map_{Path(config['design_map']['system']).stem}"
+DESIGN_MAP_OUTPUTS = [
+    f"figures/{DESIGN_MAP_NAME}.pdf",
+    f"figures/data/{DESIGN_MAP_NAME}.csv",
+    f"docs/figures/{DESIGN_MAP_NAME}.png",
+]
+# the map runs the whole design tool (theory path, simulated search, writers) on the engine
+DESIGN_SRC = ENGINE_SRC + _src("design") + STYLE_SRC
+
+
+def _check_design_map():
+    """Refuse, before any job starts, a map the command would refuse (one line)."""
+    d = config["design_map"]
+    try:
+        spec = load_structure(d["system"])
+        name, lo, hi = parse_vary(d["vary"])
+        placement_values(spec, name, lo, hi, d["n_vary"])
+        map_options(d["search"])
+    except (ParameterError, OSError) as exc:
+        refuse(f"config design_map: {exc}")
+
+
+_check_design_map()
+
+
+rule design_map:
+    input:
+        DESIGN_SRC,
+        system=config["design_map"]["system"],
+    output:
+        pdf=report(f"figures/{DESIGN_MAP_NAME}.pdf", category="Design"),
+        csv=f"figures/data/{DESIGN_MAP_NAME}.csv",
+        png=f"docs/figures/{DESIGN_MAP_NAME}.png",
+    params:
+        cfg=cfg_of("design_map"),
+    log:
+        f"logs/{DESIGN_MAP_NAME}.log",
+    benchmark:
+        f"benchmarks/results/{DESIGN_MAP_NAME}.tsv"
+    threads: 1
+    script:
+        "../scripts/design_map.py"
