@@ -191,8 +191,8 @@ def _map_panel(ax: Any, fig: Any, df: pd.DataFrame) -> None:
         ax.plot(b["mu [-]"], b[vcol], "*", color="tab:red", ms=16, mec="k", label="recommended")
     ax.set_xlabel(r"NES damping $\mu = \eta_h/\omega$")
     ax.set_ylabel(f"placement {name}")
-    ax.set_title("theory's limit (eq:defNewrhoml); faded and hatched where its mechanism fails", fontsize=10)
-    ax.legend(fontsize=7, loc="upper left", framealpha=0.9)
+    ax.set_title("colour: theory (eq:defNewrhoml), faded and\nhatched where its mechanism fails", fontsize=8)
+    ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, frameon=False)
 
 
 def _optimum_panel(ax: Any, df: pd.DataFrame) -> None:
@@ -229,8 +229,9 @@ def _optimum_panel(ax: Any, df: pd.DataFrame) -> None:
         )
     ax.set_xlabel(name)
     ax.set_ylabel(r"mitigation limit $\rho$ at the optimal $\mu$")
+    ax.set_title("each placement's optimum", fontsize=8)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
 
 
 def draw_map(df: pd.DataFrame) -> Any:
@@ -239,17 +240,17 @@ def draw_map(df: pd.DataFrame) -> Any:
 
     _, _, name = _names(df)
     opt = df[df["series"] == "optimum"]
-    fig = Figure(figsize=(11.69, 5.6), layout="constrained")
-    ax_m, ax_b = fig.subplots(1, 2, width_ratios=[1.35, 1.0])
+    fig = Figure(figsize=(8.0, 4.8), layout="constrained")
+    ax_m, ax_b = fig.subplots(1, 2, width_ratios=[1.45, 1.0])
     _map_panel(ax_m, fig, df)
     _optimum_panel(ax_b, df)
     n_th = int((opt["source"] == "theory").sum())
     n_sim = int((opt["source"] == "simulation").sum())
     fig.suptitle(
-        f"placement map of '{df['system'].iloc[0]}' over {name}, eps = {float(df['eps [-]'].iloc[0]):g}: "
+        f"placement map of '{df['system'].iloc[0]}' over {name}, eps = {float(df['eps [-]'].iloc[0]):g}\n"
         f"{n_th} cells from theory, {n_sim} simulated ({int(opt['n_limits [-]'].sum())} limit searches, "
         f"{int(opt['n_simulations [-]'].sum())} runs)",  # no wall time: deterministic
-        fontsize=11,
+        fontsize=10,
     )
     return fig
 
