@@ -69,9 +69,7 @@ def _wing_draws(n: int) -> list[dict]:
 
 def _chain_draws(n: int) -> list[dict]:
     u = qmc.LatinHypercube(d=2, seed=SEED).random(n)
-    return [
-        {"joint": 1 + min(2, int(3 * a)), "eps": float(10 ** (-2 + b * math.log10(3.0)))} for a, b in u
-    ]
+    return [{"joint": 1 + min(2, int(3 * a)), "eps": float(10 ** (-2 + b * math.log10(3.0)))} for a, b in u]
 
 
 def _kept(name: str, draws: list[dict]) -> tuple[list[dict], int]:

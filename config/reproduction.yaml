@@ -91,10 +91,11 @@ tolerances:
       (MAP_OPTIONS mu_tolerance). A changed search path also changes the number of points,
       reported as rows on one side only.
   exact_count:
-    atol: 0.0
+    atol: 0.5
     reason: >
-      Numbers of limit searches and simulations: integers fixed by the search path; a
-      different count means the search went another way, which is to be looked at.
+      Numbers of limit searches and simulations: integers fixed by the search path, so
+      compared exactly (two integers within 0.5 are equal); a different count means the
+      search went another way, which is to be looked at.
 
 tables:                        # figures/data/<name>.csv: row key, then a tolerance per quantity
   fig01_critical_manifold:

@@ -55,3 +55,40 @@ def test_search_budget_is_respected():
     sim, calls = _sim(lambda m: math.sin(40 * m))
     res = simulated_optimum(sim, 0.01, 0.57, 0.3, mu_tolerance=1e-9, n_limits_max=6)
     assert len(calls) <= 6 and res["n_limits"] <= 6
+
+
+def _sim_unc(f, unc):
+    """As :func:`_sim`, with an uncertainty depending on mu (a non-monotone band somewhere)."""
+
+    def sim(mu, seed):
+        return {"mu": mu, "rho": f(mu), "uncertainty": unc(mu), "n_simulations": 10}
+
+    return sim
+
+
+def test_two_equal_bracket_points_do_not_hide_the_peak_between_them():
+    """The held-out wing placement delta = +0.731, eps = 0.0289 (benchmarks/design_heldout.py):
+    the bracket (0.128, 0.316, 0.433) had equal limits at 0.128 (inside an interleaving band)
+    and 0.316, the far end well below; the peak between them is 5 % higher. Equal values at
+    two bracket points say nothing about the interior: only a flat bracket (both ends within
+    the uncertainty of the middle) may stop the search."""
+    peak = 0.22
+
+    def f(m):
+        return 2.22 - 12.0 * (m - peak) ** 2
+
+    sim = _sim_unc(f, lambda m: 0.0162 if m < 0.15 else 0.002)
+    res = simulated_optimum(sim, 1e-3, 0.5768, 0.5768, mu_tolerance=0.02)
+    assert res["rho"] >= 0.98 * f(peak), res["stopped"]
+    assert abs(res["mu"] - peak) < 0.05
+
+
+def test_a_noisy_far_end_does_not_stop_the_search():
+    """A wide interleaving band at mu -> 0 (large uncertainty) next to a clear interior peak."""
+
+    def f(m):
+        return 3.0 - 10.0 * (m - 0.35) ** 2
+
+    sim = _sim_unc(f, lambda m: 2.0 if m < 0.05 else 0.003)
+    res = simulated_optimum(sim, 1e-3, 0.5768, 0.02, mu_tolerance=0.02)
+    assert res["rho"] >= 0.995 * f(0.35) and abs(res["mu"] - 0.35) < 0.03

@@ -10,11 +10,13 @@ maximum over ``mu`` is found by a bracketing search:
    ratio, until the middle point is the best or the end of the range is reached;
 3. golden-section refinement of the bracket ``(a, c, b)``, ``f(c) >= f(a), f(b)``.
 
-It stops when the bracket is narrower than ``mu_tolerance`` or when the three bracket
-best end's value lies within the middle's, within their simulated limits' uncertainty (the
-search tolerance, or the interleaving band of a non-monotone transition,
-:func:`~nes_repro.design.validate._uncertainty`):
-the simulation cannot rank them, so any of them is as good as the others.  Each limit search
+It stops when the bracket is narrower than ``mu_tolerance`` or when both end values lie
+within the middle's, each within the uncertainty of its own and the middle's simulated
+limit (the search tolerance, or the interleaving band of a non-monotone transition,
+:func:`~nes_repro.design.validate._uncertainty`): the simulation cannot rank them, and for
+a concave limit the peak inside such a flat bracket exceeds the middle by at most a few
+uncertainties.  One end level with the middle is not enough: the peak may lie between
+them, well above both.  Each limit search
 is seeded with the nearest simulated limit (a few simulations fewer than the theory's seed
 where the theory is off).  The best simulated point is the optimum; its uncertainty is the
 bracket in mu and the uncertainty of its limit in rho.
@@ -95,10 +97,12 @@ def _golden(f: _Evaluator, a: float, c: float, b: float, mu_tol: float) -> tuple
             return a, c, b, "no simulated limit in the bracket"
         if b - a <= mu_tol:
             return a, c, b, f"bracket narrower than {mu_tol:g} in mu"
-        ends, end = max((fa, a), (fb, b))
-        # the uncertainty of the two best points: a noisy far end (e.g. an interleaving band
-        # at mu -> 0) must not stop the search
-        if math.isfinite(ends) and fc - ends <= f.unc(c, end):
+        # flat bracket: each end within the uncertainty of itself and the middle.  Two equal
+        # points alone do not bound the interior (a concave limit equal at a and c peaks
+        # between them); both ends level with c do: the peak then exceeds f(c) by at most
+        # (b - a) / min(c - a, b - c) uncertainties.  Each end is judged with its own
+        # uncertainty, so a noisy end (an interleaving band at mu -> 0) cannot stop it alone.
+        if all(math.isfinite(fe) and fc - fe <= f.unc(c, e) for fe, e in ((fa, a), (fb, b))):
             return a, c, b, "bracket values within the simulated limits' uncertainty"
         if len(f.points) >= f.n_max:
             return a, c, b, f"limit of {f.n_max} searches reached"
