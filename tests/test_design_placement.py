@@ -7,7 +7,15 @@ import json
 import pytest
 
 from nes_repro.cli.main import main
-from nes_repro.design.placement import mass_curve, placement_map, placement_values
+from nes_repro.design.placement import (
+    MAP_OPTIONS,
+    map_options,
+    mass_curve,
+    parse_vary,
+    placement_map,
+    placement_values,
+)
+from nes_repro.design.report_map import draw_map, map_table
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure_file import load_structure
 
@@ -37,6 +45,29 @@ def test_theory_map_labels_cells_and_picks_the_best(wing_spec):
     assert m["best"]["value"] == best["value"] == -0.6
     assert len(m["cells"][0]["curve"]["mu"]) == 21
     json.dumps(m)
+
+
+def test_theory_map_table_and_figure(wing_spec):
+    m = placement_map(
+        wing_spec, 0.005, "delta", [-0.6, -0.4], {"progress": False}, optimise="theory", n_mu=21
+    )
+    df = map_table(m, "wing")
+    assert list(df.columns[:3]) == ["series", "system", "delta [-]"] and "Theta_limit [-]" in df.columns
+    assert (df["series"] == "theory").sum() == 2 * 21 and (df["series"] == "simulated").sum() == 0
+    opt = df[df["series"] == "optimum"]
+    assert list(opt["source"]) == ["theory", "theory"]
+    assert list(df[df["series"] == "best"]["delta [-]"]) == [-0.6]
+    fig = draw_map(df)
+    assert "2 cells from theory, 0 simulated" in fig._suptitle.get_text()
+
+
+def test_parse_vary_and_map_options():
+    assert parse_vary("delta=-1.5:1.5") == ("delta", -1.5, 1.5)
+    with pytest.raises(ParameterError, match="expected NAME=LO:HI"):
+        parse_vary("delta=-1.5")
+    assert map_options({"rtol": 1e-3}) == {**MAP_OPTIONS, "rtol": 1e-3}
+    with pytest.raises(ParameterError, match="validation_options"):
+        map_options({"no_such_option": 1})
 
 
 def test_mass_curve_ranks_by_the_physical_margin(wing_spec):
