@@ -80,3 +80,16 @@ def test_over_budget_design_map_names_its_keys():
     cfg["budget"]["max_minutes"] = 1
     with pytest.raises(ParameterError, match=r"design_map\.n_vary.*design map"):
         check_budget(pipeline_work(cfg, OMEGA), cfg["budget"], 2)
+
+
+def test_claims_data_defaults_are_those_of_the_functions():
+    import inspect
+
+    from nes_repro.claims.data import fold_passage_dataset, smr_bound_dataset
+    from nes_repro.pipeline.budget import CLAIMS_DATA_DEFAULTS
+
+    fp = inspect.signature(fold_passage_dataset).parameters
+    assert CLAIMS_DATA_DEFAULTS["fold_passage"] == (fp["tau_end"].default, fp["dt"].default)
+    assert (
+        CLAIMS_DATA_DEFAULTS["smr_bound_dt"] == inspect.signature(smr_bound_dataset).parameters["dt"].default
+    )

@@ -79,21 +79,24 @@ def _jump_scaling_seconds(config: dict[str, Any]) -> float:
     return _slow_runs_seconds(js["eps"], t_end, dt)
 
 
+#: Defaults of the claims-data functions the rule calls (nes_repro.claims.data, which
+#: imports this package, so they are restated here; tests/test_budget.py checks them):
+#: fold passage (tau_end, dt) and the SMR-bound step dt.
+CLAIMS_DATA_DEFAULTS = {"fold_passage": (4.0, 0.05), "smr_bound_dt": 0.5}
+
+
 def _claims_data_seconds(config: dict[str, Any], omega: float) -> float:
     """fold passage (slow flows), paired runs (full order + slow flow, two rho), SMR bound."""
-    from nes_repro.claims.data import fold_passage_dataset, smr_bound_dataset
     from nes_repro.simulate.integrate import simulate
 
     c = config["claims_data"]
     fp, pr, smr = c["fold_passage"], c["paired"], c["smr_bound"]
-    total = _slow_runs_seconds(
-        fp["eps"], _default(fold_passage_dataset, "tau_end"), _default(fold_passage_dataset, "dt")
-    )
+    total = _slow_runs_seconds(fp["eps"], *CLAIMS_DATA_DEFAULTS["fold_passage"])
     dt = _default(simulate, "dt")
     full = pr["tau_end"] / (pr["eps"] * omega * dt) * step_cost_s("full", 2)
     total += 2 * (full + _slow_runs_seconds([pr["eps"]], pr["tau_end"], dt))
     n_smr = len(smr["mu"]) * len(smr["rho"])
-    total += n_smr * _slow_runs_seconds([smr["eps"]], smr["tau_end"], _default(smr_bound_dataset, "dt"))
+    total += n_smr * _slow_runs_seconds([smr["eps"]], smr["tau_end"], CLAIMS_DATA_DEFAULTS["smr_bound_dt"])
     return total
 
 
