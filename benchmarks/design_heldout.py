@@ -26,7 +26,7 @@ grid's best is at an end of the grid the parabola is not defined (``--``).
 
 Run::
 
-    NUMBA_NUM_THREADS=1 python benchmarks/design_heldout.py [--n-wing 16 --n-chain 3 --n-grid 10]
+    NUMBA_NUM_THREADS=1 python benchmarks/design_heldout.py [--n-wing 10 --n-chain 3 --n-grid 10]
 """
 
 from __future__ import annotations
@@ -139,7 +139,7 @@ def _case(p: dict, n_grid: int) -> tuple[str, float, str]:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--n-wing", type=int, default=16, help="wing draws (before keeping)")
+    ap.add_argument("--n-wing", type=int, default=10, help="wing draws (before keeping)")
     ap.add_argument("--n-chain", type=int, default=3, help="chain3 draws (before keeping)")
     ap.add_argument("--n-grid", type=int, default=10)
     ap.add_argument("--draw-only", action="store_true", help="print the kept draws and stop")
