@@ -13,3 +13,5 @@ atlas:                    # `snakemake --profile profiles/quick atlas`: 4 eps x 
   eps_max: 0.2
   n_eps: 4
   n_mu: 4
+design_map:               # 5 placements instead of 13, same code
+  n_vary: 5
