@@ -1,44 +1,78 @@
 #!/usr/bin/env bash
 # The README's test command. On a fresh machine it installs the locked environment
 # (scripts/install.sh: requirements.lock, then the package, into the active virtual
-# environment or ./.venv), lints (ruff check, ruff format --check), runs the test suite, then
-# the quick-profile pipeline and the claims check (every claim must have the verdict
-# recorded in config/claims.yaml), then the reproduction check: the full configuration
-# (and the atlas, when its tables or previews are committed) is rebuilt
-# in a second scratch copy from which the published results (REPORT.md, figures/data/*.csv,
-# docs/figures/*.png) were removed, and scripts/check_reproduction.py compares each
-# committed one with its fresh rebuild within the tolerances of config/reproduction.yaml.
-# The pipelines run in scratch copies of the tree so that they never overwrite the
-# results/ and figures/ of the main job; the quick run's report, claims and PDFs are copied
-# to ci-artifacts/, the reproduction check's differences to ci-artifacts/reproduction.txt.
+# environment or ./.venv), lints (ruff check, ruff format --check), then runs, side by side
+# so that both cores stay busy, the test suite (pytest-xdist, 2 workers; it includes the
+# quick-profile build and its claims check, tests/test_workflow_plan.py) and the
+# reproduction build: the full configuration (and the atlas, when its tables or previews
+# are committed), in one Snakemake invocation, in a scratch copy of the tree from which
+# the published results (REPORT.md, figures/data/*.csv, docs/figures/*.png) were removed.
+# Then the claims check (every claim of the full build must have the verdict recorded in
+# config/claims.yaml) and scripts/check_reproduction.py, which compares each committed
+# published result with its fresh rebuild within the tolerances of config/reproduction.yaml.
+# The build runs in a scratch copy so that it never overwrites the results/ and figures/ of
+# the main tree; its report, claims, PDFs and console log are copied to ci-artifacts/, the
+# reproduction check's differences to ci-artifacts/reproduction.txt. Each stage prints its
+# wall time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 top=$(pwd)
+t_all=$SECONDS
+t_stage=$SECONDS
+stage_done() {
+  echo "== $1: $((SECONDS - t_stage)) s (total $((SECONDS - t_all)) s)"
+  t_stage=$SECONDS
+}
+
 bash scripts/install.sh
 if [ -z "${VIRTUAL_ENV:-}" ]; then
   # shellcheck disable=SC1091
   . .venv/bin/activate
 fi
+stage_done install
 ruff check .
 ruff format --check .
-python3 -m pytest -q
-work=$(mktemp -d)
-full=$(mktemp -d)
-trap 'rm -rf "$work" "$full"' EXIT
-git ls-files -co --exclude-standard -z | xargs -0 cp --parents -t "$work"
-(cd "$work" && snakemake --cores 2 --profile profiles/quick)
-mkdir -p ci-artifacts/figures
-cp "$work"/REPORT.md "$work"/results/claims.json ci-artifacts/
-cp "$work"/figures/*.pdf ci-artifacts/figures/
-nes-repro check-claims ci-artifacts/claims.json
+stage_done lint
 
-git ls-files -co --exclude-standard -z | xargs -0 cp --parents -t "$full"
-(
-  cd "$full"
-  rm -f REPORT.md figures/data/*.csv docs/figures/*.png
-  snakemake --cores 2
-  if [ -n "$(git -C "$top" ls-files figures/data/atlas_\*.csv docs/figures/atlas_\*.png)" ]; then
-    snakemake atlas --cores 2
+full=$(mktemp -d)
+build_pid=
+cleanup() {
+  if [ -n "$build_pid" ] && kill -0 "$build_pid" 2>/dev/null; then
+    kill "$build_pid" 2>/dev/null || true # Snakemake stops its running jobs on SIGTERM
+    wait "$build_pid" 2>/dev/null || true
   fi
-)
+  rm -rf "$full"
+}
+trap cleanup EXIT
+mkdir -p ci-artifacts/figures
+git ls-files -co --exclude-standard -z | xargs -0 cp --parents -t "$full"
+targets=(all)
+if [ -n "$(git ls-files figures/data/atlas_\*.csv docs/figures/atlas_\*.png)" ]; then
+  targets+=(atlas)
+fi
+rm -f "$full"/REPORT.md "$full"/figures/data/*.csv "$full"/docs/figures/*.png
+build_log="$top/ci-artifacts/build.log"
+echo "build: snakemake ${targets[*]} --cores 2 in a scratch copy (console in ci-artifacts/build.log)"
+(cd "$full" && exec snakemake "${targets[@]}" --cores 2) >"$build_log" 2>&1 &
+build_pid=$!
+t_build=$SECONDS
+
+python3 -m pytest -q -n 2 --dist loadfile
+stage_done "tests (beside the build)"
+build_rc=0
+wait "$build_pid" || build_rc=$?
+build_pid=
+cat "$build_log"
+echo "== build: $((SECONDS - t_build)) s from its start (total $((SECONDS - t_all)) s)"
+if [ "$build_rc" -ne 0 ]; then
+  echo "build failed (exit $build_rc)" >&2
+  exit "$build_rc"
+fi
+t_stage=$SECONDS
+
+cp "$full"/REPORT.md "$full"/results/claims.json ci-artifacts/
+cp "$full"/figures/*.pdf ci-artifacts/figures/
+nes-repro check-claims ci-artifacts/claims.json
+stage_done "claims check"
 python3 scripts/check_reproduction.py . "$full" | tee ci-artifacts/reproduction.txt
+stage_done "reproduction check"

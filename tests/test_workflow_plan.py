@@ -2,7 +2,9 @@
 
 One quick-profile build in a scratch copy of the tree, then a dry run per edit (merged on
 top with --configfile): the planned jobs must be exactly those whose own parameters,
-code or inputs' content the edit changes. Slow (one real build, ~1 min).
+code or inputs' content the edit changes. The same build is the CI check of the quick
+profile's claims: each verdict must be the registry's expectation for that profile. Slow
+(one real build, ~1 min).
 """
 
 from __future__ import annotations
@@ -62,6 +64,14 @@ def planned(work: Path, edit: dict | None) -> set[str]:
 
 def _quick(key: str, sub: str):
     return yaml.safe_load((ROOT / "config/config.yaml").read_text())[key][sub]
+
+
+def test_quick_build_claims_have_their_expected_verdicts(built):
+    from nes_repro.claims.report import check_verdicts
+
+    n, bad, _ = check_verdicts(built / "results" / "claims.json")
+    assert n > 0
+    assert bad == []
 
 
 def test_nothing_to_do_after_a_build(built):
