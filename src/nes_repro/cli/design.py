@@ -11,7 +11,7 @@ import numpy as np
 
 from nes_repro.cli.common import _num, add_force_option, require
 from nes_repro.design.optimise import design_structure
-from nes_repro.design.placement import N_PLACEMENTS, mass_curve, placement_map, placement_values
+from nes_repro.design.placement import N_PLACEMENTS, mass_curve, parse_vary, placement_map, placement_values
 from nes_repro.design.report import _complex_str, write_design_json, write_design_pdf
 from nes_repro.design.report_map import write_map_pdf
 from nes_repro.model.errors import ParameterError
@@ -99,15 +99,11 @@ def _print_summary(r: dict[str, Any]) -> None:
 
 
 def _parse_vary(text: str) -> tuple[str, float, float]:
-    """``NAME=LO:HI`` of ``--vary``."""
-    name, sep, rng = text.partition("=")
-    lo, sep2, hi = rng.partition(":")
+    """``NAME=LO:HI`` of ``--vary`` (:func:`~nes_repro.design.placement.parse_vary`, named as the option)."""
     try:
-        if not (sep and sep2 and name):
-            raise ValueError
-        return name.strip(), float(lo), float(hi)
-    except ValueError:
-        raise ParameterError(f"--vary {text!r}: expected NAME=LO:HI, e.g. delta=-1.5:1.5") from None
+        return parse_vary(text)
+    except ParameterError as err:
+        raise ParameterError(f"--{err}") from None
 
 
 def _write(result: dict[str, Any], out_dir: str, stem: str, pdf_writer: Any) -> tuple[str, str]:

@@ -188,7 +188,7 @@ def _simulated_design(
     red: Any,
     out: dict[str, Any],
     options: dict[str, Any],
-    known: list[dict[str, Any]] = (),
+    known: Sequence[dict[str, Any]] = (),
 ) -> dict[str, Any]:
     """Maximise the simulated full-order limit over the mu range; the keys it sets.
 
