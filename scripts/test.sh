@@ -6,7 +6,8 @@
 # quick-profile build and its claims check, tests/test_workflow_plan.py) and the
 # reproduction build: the full configuration (and the atlas, when its tables or previews
 # are committed), in one Snakemake invocation, in a scratch copy of the tree from which
-# the published results (REPORT.md, figures/data/*.csv, docs/figures/*.png) were removed.
+# the published results (REPORT.md, figures/data/*.csv, docs/figures/*.png) were removed,
+# in another numerical environment than the one that made the committed results.
 # Then the claims check (every claim of the full build must have the verdict recorded in
 # config/claims.yaml) and scripts/check_reproduction.py, which compares each committed
 # published result with its fresh rebuild within the tolerances of config/reproduction.yaml.
@@ -52,8 +53,13 @@ if [ -n "$(git ls-files figures/data/atlas_\*.csv docs/figures/atlas_\*.png)" ];
 fi
 rm -f "$full"/REPORT.md "$full"/figures/data/*.csv "$full"/docs/figures/*.png
 build_log="$top/ci-artifacts/build.log"
-echo "build: snakemake ${targets[*]} --cores 2 in a scratch copy (console in ci-artifacts/build.log)"
-(cd "$full" && exec snakemake "${targets[@]}" --cores 2) >"$build_log" 2>&1 &
+# The reproduction build runs in another numerical environment than the one that made the
+# committed results (OPENBLAS_CORETYPE=Haswell, numba's host target; README): another
+# OpenBLAS kernel family and numba's generic target, so that every run proves that the
+# published results reproduce on another machine, within config/reproduction.yaml.
+ci_env=(OPENBLAS_CORETYPE=Sandybridge NUMBA_CPU_NAME=generic)
+echo "build: ${ci_env[*]} snakemake ${targets[*]} --cores 2 in a scratch copy (console in ci-artifacts/build.log)"
+(cd "$full" && exec env -u OPENBLAS_L2_SIZE "${ci_env[@]}" snakemake "${targets[@]}" --cores 2) >"$build_log" 2>&1 &
 build_pid=$!
 t_build=$SECONDS
 

@@ -214,6 +214,7 @@ def synthetic_atlas(red):
                         "rho_hi": ("mu", rho * 1.001),
                         "theta_limit": ("mu", [red.sigma(r) for r in rho]),
                         "non_monotone": ("mu", np.array([0, 0, 0, e == 0.1], dtype="i1")),
+                        "roundoff_sensitive": ("mu", np.array([0, 0, e == 0.1, 0], dtype="i1")),
                         "n_simulations": ("mu", np.full(4, 30)),
                     },
                     coords={"mu": mus},
@@ -247,6 +248,7 @@ def test_atlas_limits(synthetic_atlas, tmp_path):
     assert set(df.series) >= {"full_order_limit", "mu_opt_solved", "mu_opt_sim_full", "mu_opt_zeroth"}
     cells = df[df.series == "full_order_limit"]
     assert len(cells) == 12 and cells["non_monotone [bool]"].sum() == 1
+    assert cells["roundoff_sensitive [bool]"].sum() == 1
 
 
 # ------------------------------------------------------------ one source: drawn from the table

@@ -105,8 +105,12 @@ def test_seeded_search_keeps_the_verification_and_falls_back():
     harmless = [r for r, h in zip(out["scan_rho"], out["scan_harmful"]) if not h]
     assert out["non_monotone"] and 1.02 < max(harmless) < 1.04
     harmful = [r for r, h in zip(out["scan_rho"], out["scan_harmful"]) if h]
-    assert out["band"] == (min(min(harmful), out["rho_limit"]), max(max(harmless), out["rho_harmful"]))
-    assert out["band"][0] == pytest.approx(1.0, rel=2e-2)
+    # the band: the cells that enclose the interleaving (last harmless below the lowest
+    # harmful, first harmful above the highest harmless)
+    low = max(r for r in harmless if r < min(harmful))
+    high = min(r for r in harmful if r > max(harmless))
+    assert out["band"] == pytest.approx((low, high), rel=2e-9)  # a probe counts at its end
+    assert low < 1.0 < min(harmful) and out["band"][0] == pytest.approx(1.0, rel=2e-2)
     # a seed in a range without any transition: the coarse scan takes over
     out = search_limit(Threshold(1e9), 0.1, 1.0, LimitSettings(max_extend=0), seed=0.5)
     assert math.isnan(out["rho_limit"]) and "coarse scan" in out["message"]

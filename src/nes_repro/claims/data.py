@@ -16,8 +16,8 @@ from collections.abc import Sequence
 
 import numpy as np
 import xarray as xr
-from scipy.optimize import brentq
 
+from nes_repro.model.rootfind import refine_root
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.simulate.integrate import simulate
 from nes_repro.simulate.jumps import detect_jumps
@@ -101,7 +101,7 @@ def regime_thresholds(red: ModalReduction, eps: float) -> dict[str, float]:
     grid = np.linspace(min(0.0, rho_S(a, b, mu) - 10.0), rho_S(a, b, mu) * (1 - 1e-9), 2001)
     gv = np.array([g(x) for x in grid])
     ok = np.flatnonzero((gv[:-1] < 0) & (gv[1:] >= 0))
-    rho_p = brentq(g, grid[ok[0]], grid[ok[0] + 1], xtol=1e-12) if ok.size else math.nan
+    rho_p = refine_root(g, grid[ok[0]], grid[ok[0] + 1], xtol=1e-12) if ok.size else math.nan
     rho_u = rho_eps_U(a, b, mu, alpha, eps)
     return {"rho_T": _rho_trivial(a, b, mu, eps, rho_u), "rho_P": float(rho_p), "rho_U": float(rho_u)}
 

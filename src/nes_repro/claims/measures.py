@@ -12,10 +12,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import brentq
 
 from nes_repro.claims.pointwise import categorical, judge
 from nes_repro.claims.registry import ClaimInputs
+from nes_repro.model.rootfind import refine_root
 from nes_repro.theory.centre_manifold import (
     airy_zeros,
     centre_manifold_coefficients_numeric,
@@ -100,8 +100,12 @@ def _extrema(mu: float, alpha: float) -> list[tuple[float, float]]:
     dh = critical_manifold_derivative(grid, mu, alpha)
     out = []
     for i in np.flatnonzero(np.sign(dh[:-1]) != np.sign(dh[1:])):
-        s = brentq(
-            lambda x: float(critical_manifold_derivative(x, mu, alpha)), grid[i], grid[i + 1], xtol=1e-15
+        s = refine_root(
+            lambda x: float(critical_manifold_derivative(x, mu, alpha)),
+            grid[i],
+            grid[i + 1],
+            xtol=1e-15,
+            sign_hint=(dh[i], dh[i + 1]),
         )
         h = 1e-6 * s
         d2 = float(
@@ -180,8 +184,8 @@ def projections_eq_N2(d: ClaimInputs):
         def h_minus(x, level, m=m):
             return float(critical_manifold(x, m, alpha)) - level
 
-        num_d = brentq(h_minus, 1e-9, fp["s_LF"], args=(fp["r_RF"],), xtol=1e-15)
-        num_u = brentq(h_minus, fp["s_RF"], 4.0 / math.sqrt(alpha), args=(fp["r_LF"],), xtol=1e-15)
+        num_d = refine_root(h_minus, 1e-9, fp["s_LF"], args=(fp["r_RF"],), xtol=1e-15)
+        num_u = refine_root(h_minus, fp["s_RF"], 4.0 / math.sqrt(alpha), args=(fp["r_LF"],), xtol=1e-15)
         order = num_d < fp["s_LF"] < fp["s_RF"] < num_u
         dev = max(abs(s_d - num_d), abs(s_u - num_u)) / fp["s_LF"]
         det = {"s_D": s_d, "s_U": s_u, "root_D": num_d, "root_U": num_u}
@@ -198,7 +202,7 @@ def _roots_f(rho, a, b, m, alpha) -> list[float]:
     v = f_on_manifold(grid, rho, a, b, m, alpha) / grid
     idx = np.flatnonzero(np.sign(v[:-1]) != np.sign(v[1:]))
     f = lambda x: float(f_on_manifold(x, rho, a, b, m, alpha)) / x  # noqa: E731
-    return [brentq(f, grid[i], grid[i + 1], xtol=1e-15) for i in idx]
+    return [refine_root(f, grid[i], grid[i + 1], xtol=1e-15, sign_hint=(v[i], v[i + 1])) for i in idx]
 
 
 def fixed_points_closed_form(d: ClaimInputs):

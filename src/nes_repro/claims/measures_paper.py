@@ -12,11 +12,11 @@ import math
 
 import numpy as np
 from scipy.integrate import solve_ivp
-from scipy.optimize import brentq
 from scipy.special import airy
 
 from nes_repro.claims.pointwise import categorical, judge
 from nes_repro.claims.registry import ClaimInputs
+from nes_repro.model.rootfind import refine_root
 from nes_repro.theory.centre_manifold import centre_manifold_coefficients, fold_jacobian_printed
 from nes_repro.theory.scaling_law import fold_scaling
 from nes_repro.theory.zeroth_order import critical_manifold, fixed_points, fold_points, rho_S
@@ -129,7 +129,7 @@ def _K_relation(d: ClaimInputs, which: str):
             def g(u, fs=fs):
                 return airy(-(fs.eps_hat ** (-2 / 3)) * fs.a2 / fs.a1 * u)[1 if k else 0]
 
-            u = brentq(g, x_lo * scale, x_hi * scale, xtol=1e-15 * scale)
+            u = refine_root(g, x_lo * scale, x_hi * scale, xtol=1e-15 * scale)
             k_num, k_pr = u / eps ** (2 / 3), _K_printed(z, fs.a1, fs.a2, fs.f_LF)
             pts.append(
                 judge(

@@ -6,10 +6,11 @@ The solved eq:defNewrhoml (root tolerance 1e-12) is the reference of every compa
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
+from scipy.optimize import minimize_scalar
 
 from nes_repro.claims.pointwise import judge
 from nes_repro.claims.registry import ClaimInputs
+from nes_repro.model.rootfind import refine_root
 from nes_repro.theory.scaling_law import fold_scaling, rho_eps_U, rho_eps_U_asymptotic
 from nes_repro.theory.zeroth_order import critical_manifold, fixed_points, fold_points, rho0_U
 
@@ -80,7 +81,13 @@ def drho1_zero_gives_optimum(d: ClaimInputs):
         grid = np.linspace(0.2, 0.55, 36)
         nums = np.array([_drho1(a, b, alpha, eps, m)[0] for m in grid])
         k = int(np.flatnonzero(np.sign(nums[:-1]) != np.sign(nums[1:]))[0])
-        root = brentq(lambda m, e=eps: _drho1(a, b, alpha, e, m)[0], grid[k], grid[k + 1], xtol=1e-9)
+        root = refine_root(
+            lambda m, e=eps: _drho1(a, b, alpha, e, m)[0],
+            grid[k],
+            grid[k + 1],
+            xtol=1e-9,
+            sign_hint=(nums[k], nums[k + 1]),
+        )
         pts.append(
             judge(
                 {"eps": eps},

@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from nes_repro.cli.check_claims import add_check_claims_parser
 from nes_repro.cli.common import _Parser, add_wing_options
 from nes_repro.cli.predict import _cmd_predict
-from nes_repro.model.errors import ParameterError
+from nes_repro.model.errors import NumericalError, ParameterError
 
 __all__ = [
     "main",
@@ -58,6 +58,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args.func(args) or 0)
     except ParameterError as err:
         print(f"nes-repro: error: {err}", file=sys.stderr)
+        return 2
+    except NumericalError as err:  # a root or an integration that cannot be completed
+        print(f"nes-repro: error: numerical failure: {err}", file=sys.stderr)
         return 2
     except OSError as err:  # an output path that cannot be written (--out)
         where = f": {err.filename}" if err.filename else ""

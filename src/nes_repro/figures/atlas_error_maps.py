@@ -137,6 +137,9 @@ def table(atlas: xr.Dataset) -> pd.DataFrame:
                             "rel_error_lo [%]": 100 * float(e.err_lo.values[i, j]),
                             "rel_error_hi [%]": 100 * float(e.err_hi.values[i, j]),
                             "non_monotone [bool]": bool(sim.non_monotone.values[i, j]),
+                            "roundoff_sensitive [bool]": bool(sim.roundoff_sensitive.values[i, j])
+                            if "roundoff_sensitive" in sim
+                            else False,
                         }
                     )
     return pd.DataFrame(rows)

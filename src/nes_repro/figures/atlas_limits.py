@@ -131,6 +131,9 @@ def table(atlas: xr.Dataset) -> pd.DataFrame:
                     "rho_hi [-]": float(sim.rho_hi.values[i, j]),
                     f"{name}_limit [-]": float(sim.theta_limit.values[i, j]),
                     "non_monotone [bool]": bool(sim.non_monotone.values[i, j]),
+                    "roundoff_sensitive [bool]": bool(sim.roundoff_sensitive.values[i, j])
+                    if "roundoff_sensitive" in sim
+                    else False,
                 }
             )
     for key, y in _curves(atlas):

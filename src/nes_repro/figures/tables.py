@@ -171,6 +171,9 @@ def fig06_table(limits: xr.Dataset, sweeps: Sequence[xr.Dataset] = ()) -> pd.Dat
                     "non_monotone [bool]": sw.non_monotone.values.astype(bool)
                     if "non_monotone" in sw
                     else False,
+                    "roundoff_sensitive [bool]": sw.roundoff_sensitive.values.astype(bool)
+                    if "roundoff_sensitive" in sw
+                    else False,
                 },
             )
         )

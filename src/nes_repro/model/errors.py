@@ -10,6 +10,8 @@ import math
 import re
 
 __all__ = [
+    "IntegrationError",
+    "NumericalError",
     "ParameterError",
 ]
 
@@ -32,6 +34,22 @@ class ParameterError(ValueError):
 
     def __init__(self, message: object = "", *args: object) -> None:
         super().__init__(plain_numbers(str(message)), *args)
+
+
+class NumericalError(ArithmeticError):
+    """A computation that cannot be completed to its stated precision (no root in a bracket,
+    a non-finite intermediate): a numerical failure of one quantity, not a bad input.
+
+    Callers that null a quantity on failure catch this type (with
+    :class:`ParameterError`), never a bare ``ValueError``.
+    """
+
+    def __init__(self, message: object = "", *args: object) -> None:
+        super().__init__(plain_numbers(str(message)), *args)
+
+
+class IntegrationError(NumericalError):
+    """An integration failed numerically (a non-finite state below the amplitude bound)."""
 
 
 def _finite(name: str, value: float) -> float:

@@ -10,7 +10,6 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import brentq
 
 from nes_repro.model.errors import (
     ParameterError,
@@ -18,6 +17,7 @@ from nes_repro.model.errors import (
     check_nonnegative,
     check_positive,
 )
+from nes_repro.model.rootfind import refine_root
 from nes_repro.model.structure import NES, PrimaryStructure, state_matrix
 
 __all__ = [
@@ -125,7 +125,7 @@ def wing_hopf_frequency(params: WingParameters | None = None) -> float:
 
     vals = np.array([max_real(x) for x in grid])
     k = int(np.flatnonzero(vals >= 0)[0])
-    theta = brentq(max_real, grid[k - 1], grid[k], xtol=1e-13, rtol=4 * np.finfo(float).eps)
+    theta = refine_root(max_real, grid[k - 1], grid[k], xtol=1e-13, sign_hint=(vals[k - 1], vals[k]))
     lam = np.linalg.eigvals(state_matrix(primary, theta))
     upper = lam[lam.imag > 1e-12]
     return float(upper[np.argmax(upper.real)].imag)

@@ -28,7 +28,7 @@ from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import MU_MAX
 from nes_repro.pipeline.analytics import _var as _v
 from nes_repro.pipeline.config import search_settings
-from nes_repro.pipeline.sweeps import N_SIMULATIONS_ATTRS, NON_MONOTONE_ATTRS
+from nes_repro.pipeline.sweeps import N_SIMULATIONS_ATTRS, NON_MONOTONE_ATTRS, ROUNDOFF_ATTRS
 from nes_repro.theory.scaling_law import mu_eps_opt, mu_eps_opt_asymptotic, rho_eps_U, rho_eps_U_asymptotic
 from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order, mu0_opt
 
@@ -51,7 +51,16 @@ LAWS = {
     "solved": ("rho_eps_U", "eq:defNewrhoml"),
     "asymptotic": ("rho_eps_U_asym", "eq:mitlimEps"),
 }
-_CHUNK_VARS = ("rho_limit", "rho_harmful", "rho_lo", "rho_hi", "theta_limit", "non_monotone", "n_simulations")
+_CHUNK_VARS = (
+    "rho_limit",
+    "rho_harmful",
+    "rho_lo",
+    "rho_hi",
+    "theta_limit",
+    "non_monotone",
+    "roundoff_sensitive",
+    "n_simulations",
+)
 
 
 def atlas_eps_grid(eps_min: float, eps_max: float, n_eps: int) -> np.ndarray:
@@ -244,6 +253,9 @@ def _simulated_vars(sim: dict) -> dict:
         "theta_limit": _v(sim["theta_limit"], d3, "1", "physical parameter Theta at the limit"),
         "non_monotone": xr.Variable(
             d3, np.nan_to_num(sim["non_monotone"]).astype("i1"), attrs=NON_MONOTONE_ATTRS
+        ),
+        "roundoff_sensitive": xr.Variable(
+            d3, np.nan_to_num(sim["roundoff_sensitive"]).astype("i1"), attrs=ROUNDOFF_ATTRS
         ),
         "n_simulations": xr.Variable(
             d3, np.nan_to_num(sim["n_simulations"]).astype("i8"), attrs=N_SIMULATIONS_ATTRS

@@ -40,6 +40,10 @@ NON_MONOTONE_ATTRS = {
     "units": "1",
     "long_name": "1 where the search found the harmless/harmful boundary non-monotone in rho, else 0",
 }
+ROUNDOFF_ATTRS = {
+    "units": "1",
+    "long_name": "1 where a round-off probe (a bracket end nudged by 1e-9) had the other verdict, else 0",
+}
 N_SIMULATIONS_ATTRS = {"units": "1", "long_name": "number of simulations the limit search ran"}
 
 
@@ -267,6 +271,9 @@ def limit_sweep_dataset(
             "theta_limit": _v(f("theta_limit"), ("mu",), "1", "Theta at the limit"),
             "non_monotone": xr.Variable(
                 ("mu",), np.array([r.non_monotone for r in rows], dtype="i1"), attrs=NON_MONOTONE_ATTRS
+            ),
+            "roundoff_sensitive": xr.Variable(
+                ("mu",), np.array([r.roundoff_sensitive for r in rows], dtype="i1"), attrs=ROUNDOFF_ATTRS
             ),
             "n_simulations": xr.Variable(
                 ("mu",), np.array([r.n_simulations for r in rows], dtype="i8"), attrs=N_SIMULATIONS_ATTRS

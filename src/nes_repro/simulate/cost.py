@@ -125,13 +125,16 @@ def bisection_rounds(lo: float, hi: float, n_scan: int, rtol: float, points_per_
 
 
 def limit_simulations(settings, lo: float, hi: float) -> int:
-    """Simulations of one limit search: scan + refinement rounds + verification scan.
+    """Simulations of one limit search: scan + refinement rounds + dense local check (its
+    cells and the two round-off probes) + verification scan.
 
     Range extensions of the scan (when the range holds no transition) are not counted;
-    each adds ``n_scan`` simulations.
+    each adds ``n_scan`` simulations. Points the dense check shares with the bracket or the
+    verification are counted twice (an upper bound).
     """
     rounds = bisection_rounds(lo, hi, settings.n_scan, settings.rtol, settings.points_per_round)
-    return settings.n_scan + rounds * settings.points_per_round + settings.n_verify
+    local = 2 * settings.n_dense + 2
+    return settings.n_scan + rounds * settings.points_per_round + local + settings.n_verify
 
 
 @dataclass(frozen=True)

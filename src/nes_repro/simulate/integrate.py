@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from nes_repro.model.errors import ParameterError
+from nes_repro.model.errors import IntegrationError, ParameterError
 from nes_repro.simulate.full_order import System
 from nes_repro.simulate.rk4 import BLOWUP, NONFINITE, _rk4_batch
 
@@ -26,10 +26,6 @@ __all__ = [
     "integrate_batch",
     "simulate",
 ]
-
-
-class IntegrationError(RuntimeError):
-    """The integration failed numerically (non-finite state below the amplitude bound)."""
 
 
 @dataclass(frozen=True, eq=False)

@@ -38,12 +38,17 @@ Without a seed:
 2. refinement of the *first* harmless -> harmful transition of the scan by bisection
    (or k-section with ``points_per_round`` parallel simulations per round) until the
    bracket ``(rho_limit, rho_harmful)`` is narrower than ``rtol * rho_limit``;
-3. a verification scan of ``n_verify`` points on
-   ``[rho_limit (1 - verify_width), rho_harmful (1 + verify_width)]``.
-Any harmless value above a harmful one (in the scan, a refinement round or the
-verification) sets ``non_monotone``; ``band = (low, high)`` is the bracket widened to the
-interleaving (lowest harmful to highest harmless rho seen), the band that Fig. 6 draws as
-an error bar (``rho_lo``, ``rho_hi`` of the sweep files) when it is wider than the tolerance.
+3. the dense local check (:mod:`nes_repro.simulate.local_check`): ``n_dense`` grid cells
+   on each side of the bracket and round-off probes of its ends (each nudged by 1e-9
+   towards the other);
+4. a verification scan of ``n_verify`` points on
+   ``[rho_limit (1 - verify_width), rho_harmful (1 + verify_width)]``, outside the dense
+   cells.
+Any harmless value above a harmful one (in the scan, a refinement round, the dense check or
+the verification) sets ``non_monotone``; a probe that disagrees with its end sets
+``roundoff_sensitive``. ``band = (low, high)`` is the bracket widened to the cells that
+enclose every interleaving and every ambiguous end, the band that Fig. 6 draws as an error
+bar (``rho_lo``, ``rho_hi`` of the sweep files) when it is wider than the tolerance.
 The returned ``rho_limit`` is always the last harmless value of the refined transition
 (path-independent given the scan grid, or the seeded grid).  The oracles are in
 :mod:`nes_repro.simulate.oracles` (re-exported here).
@@ -58,9 +63,10 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from nes_repro.model.errors import ParameterError
+from nes_repro.simulate.local_check import LocalCheck, decide_band, dense_points, probe_points
 from nes_repro.simulate.oracles import FullOrderOracle, SlowFlowOracle, _OracleBase  # noqa: F401
 from nes_repro.simulate.progress import ProgressBar
-from nes_repro.simulate.seeded_search import seeded_bracket
+from nes_repro.simulate.seeded_search import grid_step, seeded_bracket
 
 __all__ = [
     "DEFAULT_DT",
@@ -99,9 +105,14 @@ class LimitSettings:
     rho_min, rho_max : float, optional
         Scan range (default ``[0.05, 1.5] x rho*_0``).
     n_verify : int
-        Points of the verification scan (0 disables it).
+        Points of the verification scan (0 disables it); those within the dense local
+        check are not simulated again.
     verify_width : float
         Relative half-width of the verification scan.
+    n_dense : int
+        Grid cells (ratio ``1 + rtol``) simulated on each side of the final bracket by the
+        dense local check, with the round-off probes of its ends
+        (:mod:`nes_repro.simulate.local_check`); a limit is monotone only after it.
     points_per_round : int
         Simulations per refinement round (1 = bisection).
     variant : {"radial", "complex"}
@@ -127,6 +138,7 @@ class LimitSettings:
     rho_max: float | None = None
     n_verify: int = 8
     verify_width: float = 0.05
+    n_dense: int = 3
     points_per_round: int = 1
     variant: str = "radial"
     max_extend: int = 4
@@ -162,8 +174,11 @@ class LimitSettings:
             raise ParameterError(f"bound_factor must be > 1, got {self.bound_factor!r}")
         if self.n_scan < 3:
             raise ParameterError(f"n_scan must be >= 3, got {self.n_scan!r}")
-        if self.n_verify < 0 or self.points_per_round < 1 or self.max_extend < 0:
-            raise ParameterError("n_verify >= 0, points_per_round >= 1, max_extend >= 0 required")
+        if self.n_verify < 0 or self.points_per_round < 1 or self.max_extend < 0 or self.n_dense < 1:
+            raise ParameterError(
+                "n_verify >= 0, points_per_round >= 1, max_extend >= 0, n_dense >= 1 required, got "
+                f"{self.n_verify}, {self.points_per_round}, {self.max_extend}, {self.n_dense}"
+            )
         if self.variant not in ("radial", "complex"):
             raise ParameterError(f"variant must be 'radial' or 'complex', got {self.variant!r}")
         for name in ("rho_min", "rho_max"):
@@ -190,11 +205,14 @@ class LimitResult:
         Absolute tolerance ``rtol * rho_limit`` reached by the bracket.
     non_monotone : bool
         A harmless value was found above a harmful one.
+    roundoff_sensitive : bool
+        A round-off probe of a bracket end (nudged by 1e-9 towards the other) gave the other verdict:
+        the limit's cell can differ on another machine; the band covers it.
     band : (float, float)
         ``(low, high)``: the rho interval the limit is known within, the refined bracket
-        ``[rho_limit, rho_harmful]`` widened to every rho where harmless and harmful
-        values interleave (``low = min(rho_limit, lowest harmful rho seen)``,
-        ``high = max(rho_harmful, highest harmless rho seen)``); ``(nan, nan)`` when no
+        ``[rho_limit, rho_harmful]`` widened to the grid cells that enclose every
+        harmless/harmful interleaving and every ambiguous end found by the dense local
+        check (:func:`nes_repro.simulate.local_check.decide_band`); ``(nan, nan)`` when no
         transition was found.
     n_simulations : int
     wall_s : float
@@ -223,6 +241,7 @@ class LimitResult:
     mu: float
     settings: LimitSettings
     message: str = ""
+    roundoff_sensitive: bool = False
 
     def to_dict(self) -> dict:
         """JSON-serialisable dict (the CLI keys plus the diagnostics)."""
@@ -267,8 +286,8 @@ def search_limit(
     Returns
     -------
     dict
-        ``rho_limit, rho_harmful, non_monotone, band, scan_rho, scan_harmful,
-        n_simulations, message``.
+        ``rho_limit, rho_harmful, non_monotone, roundoff_sensitive, band, scan_rho,
+        scan_harmful, message``.
     """
     if not (math.isfinite(rho_min) and math.isfinite(rho_max) and rho_min < rho_max):
         raise ParameterError(f"invalid scan range [{rho_min}, {rho_max}]")
@@ -301,37 +320,43 @@ def search_limit(
                 rho_limit=math.nan,
                 rho_harmful=math.nan,
                 non_monotone=False,
+                roundoff_sensitive=False,
                 band=(math.nan, math.nan),
                 scan_rho=tuple(seen_r),
                 scan_harmful=tuple(seen_h),
                 message="; ".join(messages) + "; no harmless -> harmful transition found",
             )
         b_lo, b_hi, non_monotone = found
-        if settings.n_verify > 0:
-            w = settings.verify_width
-            pts = np.linspace(b_lo * (1 - w), b_hi * (1 + w), settings.n_verify)
-            h = run(pts)
-            if np.any(h & (pts <= b_lo)) or np.any(~h & (pts >= b_hi)):
-                non_monotone = True
-        R = np.array(seen_r)
-        H = np.array(seen_h)
-        lowest_harmful = float(R[H].min()) if H.any() else math.nan
-        highest_harmless = float(R[~H].max()) if (~H).any() else math.nan
-        if highest_harmless > lowest_harmful:
-            non_monotone = True
-        # the limit is known within [low, high]: the bracket, widened to the interleaving
-        band = (float(np.fmin(lowest_harmful, b_lo)), float(np.fmax(highest_harmless, b_hi)))
+        check = _local_check(run, seen_r, seen_h, b_lo, b_hi, non_monotone, settings)
         return dict(
             rho_limit=b_lo,
             rho_harmful=b_hi,
-            non_monotone=non_monotone,
-            band=band,
+            non_monotone=check.non_monotone,
+            roundoff_sensitive=check.roundoff_sensitive,
+            band=check.band,
             scan_rho=tuple(seen_r),
             scan_harmful=tuple(seen_h),
             message="; ".join(messages),
         )
     finally:
         bar.close()
+
+
+def _local_check(run, seen_r, seen_h, b_lo, b_hi, flagged, settings: LimitSettings) -> LocalCheck:
+    """Dense cells and round-off probes around the bracket, then the verification scan
+    outside them (:mod:`nes_repro.simulate.local_check`)."""
+    q = grid_step(settings.rtol)
+    dense = dense_points(b_lo, b_hi, q, settings.n_dense, seen_r)
+    run(dense + probe_points(b_lo, b_hi))
+    if settings.n_verify > 0:
+        w = settings.verify_width
+        pts = np.linspace(b_lo * (1 - w), b_hi * (1 + w), settings.n_verify)
+        inside = (pts >= b_lo * math.exp(-settings.n_dense * q)) & (
+            pts <= b_hi * math.exp(settings.n_dense * q)
+        )
+        if np.any(~inside):
+            run(pts[~inside])
+    return decide_band(seen_r, seen_h, b_lo, b_hi, q, flagged)
 
 
 def _scan_bracket(run, rho_min: float, rho_max: float, settings: LimitSettings, messages: list):

@@ -99,7 +99,7 @@ def theory_seed(red: ModalReduction) -> float | None:
     """
     try:
         v = rho_eps_U(red.a, red.b, red.mu, red.alpha, red.eps)
-    except (ParameterError, ValueError, ArithmeticError):
+    except (ParameterError, ArithmeticError):  # NumericalError is an ArithmeticError
         return None
     return float(v) if v is not None and math.isfinite(v) and v > 0 else None
 
@@ -192,4 +192,5 @@ def mitigation_limit(
         mu=red.mu,
         settings=settings,
         message=out["message"],
+        roundoff_sensitive=out["roundoff_sensitive"],
     )

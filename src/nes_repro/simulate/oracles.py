@@ -12,7 +12,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from nes_repro.model.errors import ParameterError
+from nes_repro.model.errors import IntegrationError, ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.simulate.full_order import FullOrderSystem
 from nes_repro.simulate.integrate import simulate
@@ -61,7 +61,10 @@ class _OracleBase:
         self.n_simulations += len(systems)
         self.n_nonfinite += int(np.sum(res.status == NONFINITE))
         if np.any(res.status == NONFINITE):
-            raise ParameterError(f"{what} became non-finite below the bound for rho={list(rhos)}; reduce dt")
+            raise IntegrationError(
+                f"{what} became non-finite below the amplitude bound for rho={list(rhos)} "
+                f"(RK4 step {st.dt:g}): reduce dt"
+            )
         return res.status == BLOWUP
 
 

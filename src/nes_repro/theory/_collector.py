@@ -11,10 +11,13 @@ from typing import Any
 
 import numpy as np
 
-from nes_repro.model.errors import ParameterError
+from nes_repro.model.errors import NumericalError, ParameterError
 from nes_repro.theory.roots import Root
 
-NUMERIC_ERRORS = (ParameterError, ArithmeticError, ValueError, np.linalg.LinAlgError)
+#: A quantity that fails with one of these is nulled with the reason; anything else (a bug)
+#: propagates. ``NumericalError`` is the deliberate type of the root finders; a bare
+#: ``ValueError`` is not caught.
+NUMERIC_ERRORS = (ParameterError, NumericalError, ArithmeticError, np.linalg.LinAlgError)
 
 
 class Collector:

@@ -15,9 +15,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import brentq
 
 from nes_repro.model.errors import ParameterError
+from nes_repro.model.rootfind import refine_root
 from nes_repro.theory.reduction import ModalReduction, growth_rate, reduce_system
 from nes_repro.theory.scaling_law import rho_eps_U
 
@@ -29,7 +29,7 @@ def _mismatch(red: ModalReduction, sigma: float) -> float:
     loc = reduce_system(red.primary, red.nes, sigma)
     try:
         law = rho_eps_U(loc.a, loc.b, loc.mu, loc.alpha, loc.eps)
-    except (ParameterError, ValueError, ArithmeticError):
+    except (ParameterError, ArithmeticError):  # NumericalError is an ArithmeticError
         return math.nan
     if law is None or not math.isfinite(law):
         return math.nan
@@ -69,7 +69,9 @@ def drifted_limit(red: ModalReduction, rho_pred: float, n_scan: int = 24) -> flo
     for s in grid[1:]:
         g = _mismatch(red, float(s))
         if math.isfinite(prev_g) and math.isfinite(g) and prev_g * g <= 0:
-            root = brentq(lambda x: _mismatch(red, x), prev_s, float(s), xtol=1e-12)
+            root = refine_root(
+                lambda x: _mismatch(red, x), prev_s, float(s), xtol=1e-12, sign_hint=(prev_g, g)
+            )
             return float(red.rho(root))
         prev_s, prev_g = float(s), g
     return None

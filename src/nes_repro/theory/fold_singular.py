@@ -8,8 +8,7 @@ from __future__ import annotations
 
 import math
 
-from scipy.optimize import brentq
-
+from nes_repro.model.rootfind import refine_root
 from nes_repro.theory.zeroth_order import check_mu, fixed_points, fold_points, rho_S
 
 __all__ = ["rho_fold_singular_numeric"]
@@ -37,7 +36,7 @@ def rho_fold_singular_numeric(a: complex, b: complex, mu: float, alpha: float) -
         for i in range(len(grid) - 1):
             v0, v1 = vals[i], vals[i + 1]
             if math.isfinite(v0) and math.isfinite(v1) and v0 * v1 <= 0:
-                root = float(brentq(g, grid[i], grid[i + 1], xtol=1e-13))
+                root = refine_root(g, grid[i], grid[i + 1], xtol=1e-13, sign_hint=(v0, v1))
                 # a sign change across the point where s^e_1 appears (s^2 = 0) is a jump
                 # of the sorted pair, not a crossing: keep only true roots
                 if abs(g(root)) < 1e-9 * max(1.0, sLF):

@@ -24,9 +24,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from nes_repro.model.errors import ParameterError, check_positive
+from nes_repro.model.rootfind import refine_root
 from nes_repro.model.structure import (
     NES,
     PrimaryStructure,
@@ -113,7 +113,7 @@ def hopf_point(primary: PrimaryStructure, n_scan: int = 401, xtol: float = 1e-13
     if idx.size == 0:
         raise ParameterError(f"no instability found for {name} in [{lo}, {hi}]")
     k = idx[0]
-    root = brentq(max_real, grid[k - 1], grid[k], xtol=xtol, rtol=4 * np.finfo(float).eps)
+    root = refine_root(max_real, grid[k - 1], grid[k], xtol=xtol, sign_hint=(g[k - 1], g[k]))
     lam = np.linalg.eigvals(state_matrix(primary, root + 1e-7 * max(1.0, abs(root))))
     crossing = lam[lam.real > 0]
     if crossing.size and np.all(np.abs(crossing.imag) < 1e-9):
@@ -295,7 +295,7 @@ def sigma_of_rho(
     while step <= limit:
         b_ = sigma_hopf + direction * step
         if g(a_) * g(b_) <= 0:
-            return float(brentq(g, min(a_, b_), max(a_, b_), xtol=xtol))
+            return refine_root(g, min(a_, b_), max(a_, b_), xtol=xtol)
         a_ = b_
         step *= 1.6
     raise ParameterError(

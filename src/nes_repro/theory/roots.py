@@ -23,8 +23,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
+from nes_repro.model.rootfind import refine_root
 from nes_repro.model.structure import MU_MAX
 from nes_repro.theory.centre_manifold import airy_zeros, centre_manifold_coefficients
 from nes_repro.theory.zeroth_order import (
@@ -197,7 +197,13 @@ def solve_mu0_opt(a: complex, b: complex, n_scan: int = 800) -> Root:
     best: tuple[float, float] | None = None
     h = 1e-6
     for i in np.flatnonzero(np.sign(phi[:-1]) * np.sign(phi[1:]) < 0):
-        m = float(brentq(lambda x: float(stationary_rho0_U(x, b)), grid[i], grid[i + 1], xtol=1e-14))
+        m = refine_root(
+            lambda x: float(stationary_rho0_U(x, b)),
+            grid[i],
+            grid[i + 1],
+            xtol=1e-14,
+            sign_hint=(phi[i], phi[i + 1]),
+        )
         lo, hi = max(m - h, 1e-12), min(m + h, MU_MAX * (1 - 1e-14))
         r0, rl, rh = rho0_U(a, b, m), rho0_U(a, b, lo), rho0_U(a, b, hi)
         if r0 >= max(rl, rh) and (best is None or r0 > best[1]):
@@ -356,10 +362,16 @@ def _first_crossing(a, b, mu, alpha, eps, xtol, n_scan) -> Root:
         return Root(float(hi), float(vals[-1]), "F > 0 up to rho^S: the limit is rho^S (eq:exPF)", "end")
     j = cross[0]
     x0, x1 = float(grid[idx[j]]), float(grid[idx[j + 1]])
+    hint = (float(v[j]), float(v[j + 1]))
     if not np.all(fin[idx[j] : idx[j + 1] + 1]):
         # a NaN gap inside the bracket: bisect around it on finite values
-        x0, x1 = _shrink_gap(F, x0, x1)
-    root = float(brentq(lambda x: float(F(x)), x0, x1, xtol=xtol))
+        x0, x1, hint = _shrink_gap(F, x0, x1, hint)
+    # the scan's own zero is a root; otherwise refine with the vectorised F on one point,
+    # the function that bracketed it (the scalar path may round the ends differently)
+    if hint[1] == 0.0:
+        root = x1
+    else:
+        root = refine_root(lambda x: float(F(np.array([x]))[0]), x0, x1, xtol=xtol, sign_hint=hint)
     if eps == 0 and abs(root - r0) <= 1e-9 * (1 + abs(r0)):
         root = r0  # the crossing is the closed form eq:rho10
     res = _check_substitution(root, a, b, mu, alpha, eps)
@@ -373,11 +385,12 @@ def _first_crossing(a, b, mu, alpha, eps, xtol, n_scan) -> Root:
     return Root(root, res, note, "root")
 
 
-def _shrink_gap(F, x0: float, x1: float, n: int = 60) -> tuple[float, float]:
+def _shrink_gap(F, x0: float, x1: float, hint: tuple[float, float], n: int = 60):
+    """A bracket inside ``[x0, x1]`` with finite values between its ends, with its values."""
     xs = np.linspace(x0, x1, n)
     v = F(xs)
     ok = np.flatnonzero(np.isfinite(v))
     for k in range(ok.size - 1):
         if v[ok[k]] > 0 >= v[ok[k + 1]] and ok[k + 1] == ok[k] + 1:
-            return float(xs[ok[k]]), float(xs[ok[k + 1]])
-    return x0, x1
+            return float(xs[ok[k]]), float(xs[ok[k + 1]]), (float(v[ok[k]]), float(v[ok[k + 1]]))
+    return x0, x1, hint

@@ -18,7 +18,8 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 from scipy.special import airy
 
-from nes_repro.model.errors import ParameterError
+from nes_repro.model.errors import NumericalError, ParameterError
+from nes_repro.model.rootfind import refine_root
 from nes_repro.theory.centre_manifold import (
     _fold_state,
     airy_zeros,
@@ -236,18 +237,39 @@ def mu_eps_opt(
         # a maximum can hide in the last grid cell: accept it only if it beats the end
         j = 1 if k == 0 else n_grid - 2
         a_, b_ = sorted((grid[j], grid[k]))
-        res = minimize_scalar(
-            lambda m: -rho_eps_U(a, b, m, alpha, eps),
-            bounds=(a_, b_),
-            method="bounded",
-            options={"xatol": 1e-9},
-        )
-        x = float(res.x)
+        x = _maximiser(a, b, alpha, eps, a_, b_)
         inside = min(x - a_, b_ - x) > 1e-6 * (b_ - a_)
-        if inside and -res.fun > vals[k] + 1e-12 * (1 + abs(vals[k])):
+        if inside and rho_eps_U(a, b, x, alpha, eps) > vals[k] + 1e-12 * (1 + abs(vals[k])):
             return x
         return float(grid[k])
-    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
+    return _maximiser(a, b, alpha, eps, grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)])
+
+
+#: Step of the centred differences of the slope at the maximiser: truncation (h^2) and
+#: round-off (1e-16 / h) are both ~1e-11 there.
+_SLOPE_STEP = 1e-5
+
+
+def _maximiser(a: complex, b: complex, alpha: float, eps: float, lo: float, hi: float) -> float:
+    """Maximiser of ``rho^U_eps(mu)`` on ``[lo, hi]``, as the root of ``d rho / d mu``.
+
+    A bounded minimiser stops where the function is flat to round-off, so its answer is
+    known only to ``sqrt(1e-16)`` of the scale and moves with the BLAS kernel; the root of
+    the slope (:func:`drho_dmu`, implicit differentiation of eq:defNewrhoml) is known to
+    about 1e-11. Where the slope does not change sign from + to - on the cell (no interior
+    maximum there, or the slope is undefined), the bounded minimiser's answer is returned.
+    """
+
+    def slope(m: float) -> float:
+        return float(drho_dmu(a, b, m, alpha, eps, h=_SLOPE_STEP))
+
+    with np.errstate(all="ignore"):
+        s_lo, s_hi = slope(lo), slope(hi)
+    if s_lo > 0 > s_hi:
+        try:
+            return refine_root(slope, lo, hi, xtol=1e-13)
+        except NumericalError:
+            pass
     res = minimize_scalar(
         lambda m: -rho_eps_U(a, b, m, alpha, eps),
         bounds=(lo, hi),
@@ -290,6 +312,8 @@ def drho_dmu(a: complex, b: complex, mu: float, alpha: float, eps: float, h: flo
     differences of step ``h``.
     """
     rho = rho_eps_U(a, b, mu, alpha, eps)
+    if rho is None or not math.isfinite(rho):
+        return math.nan  # no limit at this mu: no slope
     e23 = eps ** (2.0 / 3.0)
 
     def f1(r, m):

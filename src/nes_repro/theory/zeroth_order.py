@@ -11,9 +11,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
+from scipy.optimize import minimize_scalar
 
 from nes_repro.model.errors import ParameterError
+from nes_repro.model.rootfind import refine_root
 from nes_repro.model.structure import MU_MAX
 
 __all__ = [
@@ -219,7 +220,7 @@ def rho0_U_numeric(a: complex, b: complex, mu: float, alpha: float, n_scan: int 
     vals = np.array([F(x) for x in grid])
     for i in range(n_scan - 1, 0, -1):  # the crossing closest to rho^S
         if np.isfinite(vals[i]) and np.isfinite(vals[i - 1]) and vals[i] * vals[i - 1] <= 0:
-            x = float(brentq(F, grid[i - 1], grid[i], xtol=1e-13))
+            x = refine_root(F, grid[i - 1], grid[i], xtol=1e-13, sign_hint=(vals[i - 1], vals[i]))
             # a jump of s^e_2 (at rho = a_R a root passes through infinity) is not a root
             if abs(F(x)) <= 1e-8 * sU:
                 return x
@@ -297,7 +298,12 @@ def mu_star_numeric(a: complex, b: complex, n_grid: int = 2000, margin: float = 
         sign_changes = np.flatnonzero(np.diff(np.sign(diff)))
         if sign_changes.size:
             i = sign_changes[0]
-            return float(brentq(lambda x: rho0_U(a, b, x) - rho_S(a, b, x), grid[i], grid[i + 1]))
+            return refine_root(
+                lambda x: rho0_U(a, b, x) - rho_S(a, b, x),
+                grid[i],
+                grid[i + 1],
+                sign_hint=(diff[i], diff[i + 1]),
+            )
         return math.nan
     return m
 

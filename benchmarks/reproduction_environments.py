@@ -1,0 +1,239 @@
+"""The published results rebuilt under three numerical environments, and how far they move.
+
+    python benchmarks/reproduction_environments.py [--targets all atlas] [--work DIR] [--publish]
+                                                   [--only NAME ...] [--reuse]
+
+Each environment is a choice of OpenBLAS kernel family (``OPENBLAS_CORETYPE``) and of numba
+compile target (``NUMBA_CPU_NAME``), the two things that make sums and FMAs round
+differently on another processor (``../shared/notes`` of the project: invariance to the
+machine). For each, a scratch copy of the tree (tracked and untracked files, as
+``scripts/test.sh`` makes it, with the published results removed) is rebuilt with
+``snakemake <targets> --cores 2``; then every published table of the other environments is
+compared with the one of ``publish`` (the environment that made the committed results), and
+one markdown row is printed per quantity of ``config/reproduction.yaml``: the largest
+difference found, the tolerance, and their ratio (for a simulated limit, the largest
+distance of one side's value outside the other side's band, in search-grid cells, and
+whether every pair of bands overlaps). The tolerances of ``config/reproduction.yaml`` cite
+this table (docs/reproduction.md). Finally ``scripts/check_reproduction.py`` is run on each
+pair, so the table and the check's verdict are printed together.
+
+``--publish`` copies the published files of the ``publish`` build into this tree (what the
+repository commits). ``--reuse`` keeps builds already in ``--work``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: name -> environment variables set for the build (absent = unset).
+ENVIRONMENTS = {
+    "publish": {"OPENBLAS_CORETYPE": "Haswell"},
+    "ci": {"OPENBLAS_CORETYPE": "Sandybridge", "NUMBA_CPU_NAME": "generic"},
+    "machine": {},
+}
+_VARS = ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE", "NUMBA_CPU_NAME")
+#: The published (committed) results: what the reproduction check compares.
+PUBLISHED = ("REPORT.md", "figures/data/*.csv", "docs/figures/*.png")
+
+
+def _env(name: str) -> dict:
+    env = {k: v for k, v in os.environ.items() if k not in _VARS}
+    env.update(ENVIRONMENTS[name])
+    return env
+
+
+def _kernel(env: dict) -> str:
+    """The OpenBLAS kernel numpy really uses in ``env`` (threadpoolctl)."""
+    code = (
+        "import numpy, threadpoolctl; i = [x for x in threadpoolctl.threadpool_info() "
+        "if x.get('internal_api') == 'openblas']; print(i[0].get('architecture') if i else '?')"
+    )
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    return out.stdout.strip() or "?"
+
+
+def _scratch(dest: Path) -> None:
+    files = subprocess.run(
+        ["git", "ls-files", "-co", "--exclude-standard", "-z"], cwd=ROOT, capture_output=True, check=True
+    ).stdout.split(b"\0")
+    for f in filter(None, files):
+        src = ROOT / f.decode()
+        if src.is_file():
+            (dest / f.decode()).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, dest / f.decode())
+    for pat in PUBLISHED:
+        for p in dest.glob(pat):
+            p.unlink()
+
+
+def build(name: str, work: Path, targets: list[str], reuse: bool) -> Path:
+    """Rebuild ``targets`` in a scratch copy under ``work/name`` in environment ``name``."""
+    dest = work / name
+    if reuse and (dest / "REPORT.md").is_file():
+        return dest
+    shutil.rmtree(dest, ignore_errors=True)
+    dest.mkdir(parents=True)
+    _scratch(dest)
+    env = _env(name)
+    env["PYTHONPATH"] = str(dest / "src")
+    t0, log = time.perf_counter(), dest / "build.log"
+    with open(log, "w") as fh:
+        rc = subprocess.run(["snakemake", *targets, "--cores", "2"], cwd=dest, env=env, stdout=fh, stderr=fh)
+    if rc.returncode != 0:
+        sys.exit(f"build {name} failed, see {log}")
+    print(
+        f"- {name}: {ENVIRONMENTS[name] or 'nothing set'}, OpenBLAS kernel {_kernel(env)}, "
+        f"{time.perf_counter() - t0:.0f} s"
+    )
+    return dest
+
+
+def _rows(path: Path, key: list[str]) -> pd.DataFrame:
+    df = pd.read_csv(path)
+    df["_n"] = df.groupby(key, dropna=False).cumcount()
+    return df.set_index([*key, "_n"])
+
+
+def _band_cols(cols: list[str]) -> tuple[str, str, str] | None:
+    """``(value, lo, hi)`` column names when ``cols`` hold a limit with its band."""
+    for v in cols:
+        stem = v.removesuffix(" [-]")
+        lo, hi = f"{stem}_lo [-]", f"{stem}_hi [-]"
+        if lo in cols and hi in cols:
+            return v, lo, hi
+        if stem.endswith("_limit") and "rho_lo [-]" in cols and "rho_hi [-]" in cols:
+            return v, "rho_lo [-]", "rho_hi [-]"
+    if "rho [-]" in cols and "rho_lo [-]" in cols:
+        return "rho [-]", "rho_lo [-]", "rho_hi [-]"
+    return None
+
+
+def _cells_outside(v, lo, hi, q: float) -> np.ndarray:
+    """How many grid cells (log step ``q``) ``v`` lies outside ``[lo, hi]`` (0 inside)."""
+    with np.errstate(all="ignore"):
+        below = np.log(lo / v) / q
+        above = np.log(v / hi) / q
+    return np.nan_to_num(np.fmax(np.fmax(below, above), 0.0), nan=0.0)
+
+
+def spread(committed: Path, fresh: Path, cfg: dict, search_rtol: float) -> list[dict]:
+    """One record per (table, quantity): the largest difference of ``fresh`` against ``committed``."""
+    out = []
+    q = math.log1p(search_rtol)
+    for table, spec in cfg["tables"].items():
+        c_path, f_path = committed / "figures/data" / f"{table}.csv", fresh / "figures/data" / f"{table}.csv"
+        if not (c_path.is_file() and f_path.is_file()):
+            continue
+        c, f = _rows(c_path, spec["key"]), _rows(f_path, spec["key"])
+        common = c.index.intersection(f.index)
+        for qty in spec["quantities"]:
+            sel = common
+            if "series" in qty:
+                sel = common[common.get_level_values("series").isin(qty["series"])]
+            cols = [x for x in qty["columns"] if x in c.columns and x in f.columns]
+            rec = {
+                "table": table,
+                "tolerance": qty["tolerance"],
+                "columns": ", ".join(cols),
+                "rows": len(sel),
+            }
+            a = c.loc[sel, cols].to_numpy(float)
+            b = f.loc[sel, cols].to_numpy(float)
+            with np.errstate(all="ignore"):
+                d = np.where(np.isnan(a) & np.isnan(b), 0.0, np.abs(b - a))
+                r = np.where(d == 0, 0.0, d / np.abs(a))
+            rec["max_abs"] = float(np.nanmax(d)) if d.size else 0.0
+            rec["max_rel"] = float(np.nanmax(r)) if r.size else 0.0
+            band = _band_cols(cols)
+            if band is not None and sel.size:
+                v, lo, hi = band
+                cv, cl, ch = (c.loc[sel, x].to_numpy(float) for x in (v, lo, hi))
+                fv, fl, fh = (f.loc[sel, x].to_numpy(float) for x in (v, lo, hi))
+                rec["cells"] = float(
+                    max(_cells_outside(fv, cl, ch, q).max(), _cells_outside(cv, fl, fh, q).max())
+                )
+                rec["disjoint"] = int(np.sum((fl > ch) | (cl > fh)))
+            out.append(rec)
+        extra = len(c.index.symmetric_difference(f.index))
+        if extra:
+            out.append({"table": table, "tolerance": "rows", "columns": "one side only", "rows": extra})
+    return out
+
+
+def _print(records: list[dict], name: str) -> None:
+    print(f"\n### {name} against publish\n")
+    print(
+        "| table | quantity (tolerance) | rows | max abs diff | max rel diff "
+        "| limit: cells outside the band | disjoint bands |"
+    )
+    print("|---|---|---|---|---|---|---|")
+    for r in records:
+        cells = f"{r['cells']:.2f}" if "cells" in r else ""
+        disj = str(r.get("disjoint", ""))
+        print(
+            f"| {r['table']} | {r['columns']} ({r['tolerance']}) | {r['rows']} | "
+            f"{r.get('max_abs', math.nan):.3g} | {r.get('max_rel', math.nan):.3g} | {cells} | {disj} |"
+        )
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--targets", nargs="+", default=["all", "atlas"])
+    ap.add_argument("--work", type=Path, default=Path(tempfile.gettempdir()) / "nes-repro-environments")
+    ap.add_argument("--only", nargs="+", choices=list(ENVIRONMENTS), default=list(ENVIRONMENTS))
+    ap.add_argument("--reuse", action="store_true")
+    ap.add_argument("--publish", action="store_true")
+    args = ap.parse_args(argv)
+    names = ["publish", *[n for n in args.only if n != "publish"]]
+    print(f"## Rebuilds: snakemake {' '.join(args.targets)} --cores 2\n")
+    trees = {n: build(n, args.work, args.targets, args.reuse) for n in names}
+    cfg = yaml.safe_load((ROOT / "config/reproduction.yaml").read_text())
+    rtol = float(
+        yaml.safe_load((ROOT / "config/config.yaml").read_text()).get("search", {}).get("rtol", 1e-3)
+    )
+    rc = 0
+    for n in names[1:]:
+        _print(spread(trees["publish"], trees[n], cfg, rtol), n)
+        chk = subprocess.run(
+            [
+                sys.executable,
+                str(ROOT / "scripts/check_reproduction.py"),
+                str(trees["publish"]),
+                str(trees[n]),
+            ],
+            capture_output=True,
+            text=True,
+        )
+        print(f"\nscripts/check_reproduction.py publish {n}: exit {chk.returncode}")
+        print("\n".join("    " + x for x in (chk.stdout + chk.stderr).strip().splitlines()[-15:]))
+        rc |= chk.returncode
+    if args.publish:
+        _copy_published(trees["publish"])
+    return rc
+
+
+def _copy_published(src: Path) -> None:
+    for pat in PUBLISHED:
+        for p in src.glob(pat):
+            dest = ROOT / p.relative_to(src)
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(p, dest)
+    print(f"\npublished files of {src.name} copied into the tree")
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,108 @@
+"""The dense local check of a mitigation limit: what the band around a bracket really is.
+
+A bracket ``(b_lo, b_hi)`` of adjacent grid cells says that ``b_lo`` was harmless and
+``b_hi`` harmful. Near a limit the harmless/harmful verdict need not be a function of rho
+alone at machine precision: harmless islands a fraction of a percent wide can sit just
+above the transition (measured at eps = 0.1), and a verdict right at the boundary can flip
+under a change of round-off (another BLAS kernel, another compiled target). A bisection
+then ends on another cell on another machine. This module decides, after the bracket:
+
+* **dense points**: ``n_dense`` grid cells of ratio ``1 + rtol`` on each side of the
+  bracket (the grid of :mod:`nes_repro.simulate.seeded_search`, so that a point the
+  bracket already simulated is not simulated again);
+* **round-off probes**: each bracket end again, nudged by ``ROUNDOFF`` towards the other
+  end (``b_lo (1 + ROUNDOFF)``, ``b_hi (1 - ROUNDOFF)``: the direction in which a verdict
+  at a boundary flips); a verdict that differs from its end's makes that end *ambiguous*
+  (both verdicts), and the limit is flagged ``roundoff_sensitive``;
+* **the band** from every point simulated for this limit, each end's probes counted at
+  that end: ``low`` is the highest point that is only harmless below the lowest point with
+  a harmful verdict, ``high`` the lowest point that is only harmful above the highest point
+  with a harmless verdict (one grid cell beyond the last seen when there is none). A clean
+  monotone transition gives ``(b_lo, b_hi)``; an island or an ambiguous end widens the band
+  to the cells that enclose it. ``non_monotone``: a harmless verdict above a harmful one.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["ROUNDOFF", "LocalCheck", "dense_points", "probe_points", "decide_band"]
+
+#: Relative size of the round-off probes: far above the 1e-16 by which two machines'
+#: coefficients differ, far below the search grid's cell (rtol >= 1e-4).
+ROUNDOFF = 1e-9
+
+#: Two simulated rho closer than this (relative) are the same point.
+_SAME = 1e-12
+
+
+@dataclass(frozen=True)
+class LocalCheck:
+    """Outcome of the dense local check.
+
+    Attributes
+    ----------
+    band : (float, float)
+        ``(low, high)``: the interval the limit is known within.
+    non_monotone : bool
+        A harmless verdict was seen above a harmful one.
+    roundoff_sensitive : bool
+        A round-off probe of a bracket end disagreed with that end.
+    """
+
+    band: tuple[float, float]
+    non_monotone: bool
+    roundoff_sensitive: bool
+
+
+def dense_points(b_lo: float, b_hi: float, q: float, n_dense: int, seen: list[float]) -> list[float]:
+    """The ``n_dense`` grid cells (log step ``q``) below ``b_lo`` and above ``b_hi`` not in ``seen``."""
+    pts = [b_lo * math.exp(-j * q) for j in range(1, n_dense + 1)]
+    pts += [b_hi * math.exp(j * q) for j in range(1, n_dense + 1)]
+    seen_a = np.asarray(seen, dtype=float)
+    return sorted(p for p in pts if not np.any(np.abs(seen_a - p) <= _SAME * p))
+
+
+def probe_points(b_lo: float, b_hi: float) -> list[float]:
+    """The bracket ends nudged towards each other: ``b_lo (1 + ROUNDOFF)``, ``b_hi (1 - ROUNDOFF)``."""
+    return [b_lo * (1 + ROUNDOFF), b_hi * (1 - ROUNDOFF)]
+
+
+def decide_band(
+    rhos: list[float], harmful: list[bool], b_lo: float, b_hi: float, q: float, flagged: bool = False
+) -> LocalCheck:
+    """The band and flags from every simulated point of one limit (see the module docstring).
+
+    Parameters
+    ----------
+    rhos, harmful : lists
+        Every simulated rho and its verdict (probes included).
+    b_lo, b_hi : float
+        The refined bracket (last harmless, first harmful).
+    q : float
+        Log step of one grid cell (:func:`nes_repro.simulate.seeded_search.grid_step`).
+    flagged : bool
+        Interleaving already seen by the bracket search.
+    """
+    verdicts: dict[float, set[bool]] = {}
+    for r, h in zip(rhos, harmful):
+        base = r
+        for end in (b_lo, b_hi):  # a probe counts at its end
+            if abs(r - end) <= 2 * ROUNDOFF * end:
+                base = end
+        verdicts.setdefault(base, set()).add(bool(h))
+    roundoff = len(verdicts.get(b_lo, set())) > 1 or len(verdicts.get(b_hi, set())) > 1
+    bases = sorted(verdicts)
+    any_harmful = [r for r in bases if True in verdicts[r]]
+    any_harmless = [r for r in bases if False in verdicts[r]]
+    first_h = any_harmful[0] if any_harmful else b_hi
+    last_s = any_harmless[-1] if any_harmless else b_lo
+    only_s_below = [r for r in bases if verdicts[r] == {False} and r < first_h]
+    only_h_above = [r for r in bases if verdicts[r] == {True} and r > last_s]
+    low = only_s_below[-1] if only_s_below else first_h * math.exp(-q)
+    high = only_h_above[0] if only_h_above else last_s * math.exp(q)
+    non_monotone = flagged or last_s > first_h
+    return LocalCheck((float(min(low, b_lo)), float(max(high, b_hi))), bool(non_monotone), bool(roundoff))

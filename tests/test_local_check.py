@@ -1,0 +1,82 @@
+"""The dense local check of a mitigation limit (nes_repro.simulate.local_check)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from nes_repro.simulate.limit_search import LimitSettings, search_limit
+from nes_repro.simulate.local_check import ROUNDOFF, decide_band, dense_points, probe_points
+from nes_repro.simulate.seeded_search import grid_step
+
+Q = grid_step(1e-3)
+
+
+def _cells(k0, pattern):
+    """rho on the search grid from cell k0 on, with the verdicts of ``pattern`` (1 = harmful)."""
+    return [math.exp((k0 + i) * Q) for i in range(len(pattern))], [bool(int(c)) for c in pattern]
+
+
+def test_a_clean_transition_is_its_bracket():
+    r, h = _cells(100, "00001111")
+    check = decide_band(r, h, r[3], r[4], Q)
+    assert check.band == (r[3], r[4]) and not check.non_monotone and not check.roundoff_sensitive
+
+
+def test_an_island_just_above_the_limit_widens_the_band_to_the_cells_around_it():
+    # the verdicts measured at eps 0.1: limit x (1 + k 1e-3), k = -1..6 -> 0 0 1 0 0 0 1 1
+    r, h = _cells(100, "00100011")
+    check = decide_band(r, h, r[1], r[2], Q)
+    assert check.non_monotone and check.band == (r[1], r[6])
+
+
+def test_an_end_that_flips_under_round_off_is_ambiguous_and_flagged():
+    r, h = _cells(100, "000111")
+    lo, hi = r[2], r[3]
+    probes = probe_points(lo, hi)
+    check = decide_band(r + probes, h + [True, True], lo, hi, Q)
+    assert check.roundoff_sensitive and not check.non_monotone
+    assert check.band == (r[1], hi)  # one cell below the ambiguous lower end
+    check = decide_band(r + probes, h + [False, False], lo, hi, Q)
+    assert check.roundoff_sensitive and check.band == (lo, r[4])
+
+
+def test_dense_points_skip_what_the_bracket_simulated():
+    lo, hi = math.exp(100 * Q), math.exp(101 * Q)
+    pts = dense_points(lo, hi, Q, 3, [math.exp(99 * Q), lo, hi])
+    assert len(pts) == 5 and all(abs(p / math.exp(99 * Q) - 1) > 1e-9 for p in pts)
+    assert probe_points(1.0, 2.0) == [1 + ROUNDOFF, 2 * (1 - ROUNDOFF)]
+
+
+class _Islands:
+    """Harmful above 1.0003 (off the search grid) except on narrow harmless islands, and a
+    verdict that a round-off perturbation flips just above one point."""
+
+    def __init__(self, holes=(), fuzzy=None):
+        self.holes, self.fuzzy = holes, fuzzy
+
+    def __call__(self, rhos):
+        out = []
+        for r in rhos:
+            h = r > 1.0003 and not any(a < r < b for a, b in self.holes)
+            if self.fuzzy is not None and 0 < self.fuzzy - r < 2 * ROUNDOFF * self.fuzzy:
+                h = not h
+            out.append(h)
+        return np.array(out)
+
+
+def test_the_search_sees_an_island_the_coarse_verification_misses():
+    st = LimitSettings(n_verify=8)
+    out = search_limit(_Islands(holes=[(1.0018, 1.0048)]), 0.1, 3.0, st, seed=1.0)
+    # whichever edge of the island the bisection ends on, the band holds both transitions
+    assert out["non_monotone"] and out["band"][0] < 1.0003 and out["band"][1] > 1.0048
+    plain = search_limit(_Islands(), 0.1, 3.0, st, seed=1.0)
+    assert not plain["non_monotone"] and plain["band"] == (plain["rho_limit"], plain["rho_harmful"])
+
+
+def test_the_search_flags_a_limit_whose_end_flips_under_round_off():
+    st = LimitSettings()
+    plain = search_limit(_Islands(), 0.1, 3.0, st, seed=1.0)
+    fuzzy = search_limit(_Islands(fuzzy=plain["rho_harmful"]), 0.1, 3.0, st, seed=1.0)
+    assert fuzzy["roundoff_sensitive"] and not plain["roundoff_sensitive"]
+    assert fuzzy["band"][1] == pytest.approx(plain["rho_harmful"] * math.exp(grid_step(st.rtol)), rel=1e-12)
