@@ -31,6 +31,7 @@ import xarray as xr
 from scipy import stats
 
 from nes_repro._atomic import atomic_write_text
+from nes_repro.claims.pointwise import extremum_index
 from nes_repro.claims.registry import read_claim_records
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.io import to_jsonable
@@ -82,7 +83,8 @@ def fit_power_law(x, y, level: float = 0.95) -> dict[str, Any]:
 
 def _fit_mu(atlas: xr.Dataset, settings: Mapping[str, Any]) -> list[float]:
     mus = atlas.mu.values
-    return sorted({float(mus[int(np.argmin(np.abs(mus - m)))]) for m in settings["fit_mu"]})
+    # half-way between two grid mu: the smaller one, on any machine
+    return sorted({float(mus[extremum_index(np.abs(mus - m))]) for m in settings["fit_mu"]})
 
 
 def _exponent_claim(atlas, settings, amin_of, amax_of) -> tuple[dict[str, Any], str]:

@@ -9,7 +9,7 @@ import math
 import numpy as np
 from scipy.stats import t as student_t
 
-from nes_repro.claims.pointwise import categorical, judge
+from nes_repro.claims.pointwise import categorical, extremum_index, judge
 from nes_repro.claims.registry import ClaimInputs, NotEvaluated
 from nes_repro.simulate.jumps import fit_power_law
 from nes_repro.theory.scaling_law import fold_scaling, mu_eps_opt
@@ -213,7 +213,7 @@ def fig8_premise_optimum(d: ClaimInputs):
     pts = []
     for eps in d.fig6_eps("full"):
         mu, lim, lo, hi = d.band("full", eps)
-        k = int(np.argmax(lim))
+        k = extremum_index(lim, largest=True)  # a flat top: the first mu, on any machine
         # the argmax is known to the grid: any mu whose band reaches the top limit's band
         cand = mu[hi >= lo[k]]
         h = float(np.max(np.diff(mu)))

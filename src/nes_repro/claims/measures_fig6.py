@@ -12,7 +12,7 @@ import itertools
 
 import numpy as np
 
-from nes_repro.claims.pointwise import Point, distance_band, judge
+from nes_repro.claims.pointwise import Point, distance_band, extremum_index, judge
 from nes_repro.claims.registry import ClaimInputs, NotEvaluated
 
 __all__ = ["MEASURES_FIG6"]
@@ -242,14 +242,14 @@ def fig6_no_interior_max_eps01(d: ClaimInputs):
         judge(_w(mu=f"{mu[i]:.4f}->{mu[i + 1]:.4f}"), y[i + 1] - y[i], above=0.0, name="d rho^U_eps")
         for i in range(mu.size - 1)
     ]
-    return pts, {"argmax_mu": float(mu[int(np.nanargmax(y))]), "mu_max_grid": float(mu[-1])}
+    return pts, {"argmax_mu": float(mu[extremum_index(y, largest=True)]), "mu_max_grid": float(mu[-1])}
 
 
 def fig6_interior_max_smaller_eps(d: ClaimInputs):
     pts = []
     for eps in (0.001, 0.005, 0.02):
         mu, y, _ = _analytic(d, eps)
-        k = int(np.nanargmax(y))
+        k = extremum_index(y, largest=True)
         # a local maximum inside the grid: both ends lower than the maximum
         q = float(min(y[k] - y[0], y[k] - y[-1]))
         pts.append(judge(_w(eps=eps), q, above=0.0, name="max - max(ends)", detail={"argmax_mu": mu[k]}))
@@ -271,7 +271,7 @@ def fig6_limit_is_rho_eps_U(d: ClaimInputs):
     pts = []
     for k, eps in enumerate(lim.eps.values):
         gap = (lim.rho_S.values - lim.rho_eps_U.values[k]) / np.abs(lim.rho_S.values)
-        j = int(np.nanargmin(gap))
+        j = extremum_index(gap)
         det = {"closest_mu": lim.mu.values[j]}
         pts.append(
             judge(

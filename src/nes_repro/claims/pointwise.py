@@ -18,8 +18,11 @@ otherwise, and ``undecided`` when no point is decided.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any
+
+from nes_repro.claims.report_md import by_printed_margin
 
 __all__ = [
     "Point",
@@ -28,6 +31,7 @@ __all__ = [
     "distance_band",
     "verdict_of",
     "summary_line",
+    "extremum_index",
     "VERDICTS",
 ]
 
@@ -220,6 +224,35 @@ def _runs_of(points: list[Point], status: str) -> list[str]:
 
 
 def worst(points: list[Point]) -> Point | None:
-    """The decided point with the smallest margin (the closest call)."""
+    """The decided point with the smallest margin (the closest call).
+
+    Margins are compared as the report prints them
+    (:func:`nes_repro.claims.report_md.margin_as_printed`); among equal ones the first
+    point in the claim's order wins, so that round-off cannot change the point named.
+    """
     cand = [p for p in points if p.status != "undecided" and math.isfinite(p.margin)]
-    return min(cand, key=lambda p: p.margin) if cand else None
+    ranked = by_printed_margin([p.to_dict() | {"point": p} for p in cand])
+    return ranked[0]["point"] if ranked else None
+
+
+#: Significant digits at which :func:`extremum_index` compares: round-off (1e-16) and the
+#: root solves (xtol 1e-12 to 1e-14) lie far below, any difference the claims speak of far above.
+TIE_DIGITS = 9
+
+
+def extremum_index(values: Iterable[float], *, largest: bool = False, digits: int = TIE_DIGITS) -> int:
+    """Index of the smallest (``largest``: the largest) non-NaN value; ties to the first.
+
+    Values are compared rounded to ``digits`` significant digits, so that two values equal
+    but for round-off (a flat maximum, a point half-way between two grid points) tie, and
+    the first in the grid's order wins on every machine; ``np.argmin`` would pick by the
+    last bits.  Raises ``ValueError`` when every value is NaN.
+    """
+    keys = [
+        (-r if largest else r, i)
+        for i, v in enumerate(values)
+        if not math.isnan(r := float(f"{float(v):.{digits}g}"))
+    ]
+    if not keys:
+        raise ValueError("extremum of no value (all NaN)")
+    return min(keys)[1]

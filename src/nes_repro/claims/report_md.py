@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Mapping, Sequence
 from typing import Any
 
-__all__ = ["report_markdown", "coverage_rows", "fmt"]
+__all__ = ["report_markdown", "coverage_rows", "fmt", "as_printed", "margin_as_printed", "by_printed_margin"]
 
 TINY = 1e-11
 TABLE_MAX = 40  # longer point lists get the compact line and the closest points only
@@ -48,6 +49,18 @@ def _where(w: dict) -> str:
     return ", ".join(f"{k} = {fmt(v)}" for k, v in w.items())
 
 
+def as_printed(x: float) -> float:
+    """``x`` rounded as :func:`fmt` prints it: 3 significant digits, round-off as 0.
+
+    Two numbers that print alike compare equal here, so a choice made on them (the closest
+    point) falls to a tie-break that is the same on every machine.
+    """
+    x = float(x)
+    if not math.isfinite(x):
+        return x
+    return 0.0 if abs(x) < TINY else float(f"{x:.3g}")
+
+
 def _detail(p: dict) -> str:
     return ", ".join(f"{k} {fmt(v)}" for k, v in p["detail"].items())
 
@@ -80,6 +93,28 @@ def _margin(p: dict) -> str:
     return fmt(p["margin"])
 
 
+def margin_as_printed(p: Mapping[str, Any]) -> float:
+    """A point's margin as :func:`_margin` prints it, as a number (see :func:`as_printed`).
+
+    For a negligible value that is the threshold's scale, with the margin's sign (a
+    negligible value failing ``0.5 < q`` has margin ~-0.5, not ~0.5).
+    """
+    if _small(p["value"], p.get("scale")) is not None:
+        return math.copysign(as_printed(p["scale"]), float(p["margin"]))
+    return as_printed(p["margin"])
+
+
+def by_printed_margin(pts: Sequence[Mapping[str, Any]]) -> list[Mapping[str, Any]]:
+    """Points with a margin, smallest printed margin first; equal ones in the claim's order.
+
+    Margins are compared as printed, not at full precision: two margins that differ by
+    round-off only (the same quantity at several eps, say) would otherwise be ordered by
+    the machine's last bits, and another machine would name another point.
+    """
+    ranked = [(margin_as_printed(p), i, p) for i, p in enumerate(pts) if p["margin"] is not None]
+    return [p for _, _, p in sorted(ranked, key=lambda t: (math.inf if math.isnan(t[0]) else t[0], t[1]))]
+
+
 def _point_row(p: dict) -> str:
     lo, hi = p["band"]
     sc = p.get("scale")
@@ -101,7 +136,7 @@ def _points_md(pts: list[dict]) -> list[str]:
         show = pts
         lines = []
         if len(pts) > TABLE_MAX:
-            show = sorted((p for p in pts if p["margin"] is not None), key=lambda p: p["margin"])[:8]
+            show = by_printed_margin(pts)[:8]
             lines = ["", f"{len(pts)} points; the 8 with the smallest margin:"]
         lines += [
             "",
