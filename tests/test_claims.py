@@ -1,4 +1,5 @@
 import json
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -6,6 +7,7 @@ import pytest
 import xarray as xr
 
 from nes_repro.claims import measures, measures_fig6, measures_figs, registry, report
+from nes_repro.claims.run_config import describe_config, shipped_configs
 from nes_repro.cli.main import main
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.io import write_dataset
@@ -124,8 +126,11 @@ def test_analytic_claims_on_the_model(model_files):
 
 
 def _registry(tmp_path, expected="reproduced", quick=None):
+    """A one-claim registry; ``tmp_path`` becomes a config dir (``check-claims --config-dir``)."""
     extra = f"    expected_verdict_quick: {quick}\n" if quick else ""
-    p = tmp_path / "c.yaml"
+    for f in ("config.yaml", "quick.yaml"):
+        shutil.copy(ROOT / "config" / f, tmp_path / f)
+    p = tmp_path / "claims.yaml"
     p.write_text(
         "verdict_rule: &rule the rule\nclaims:\n"
         "  - id: airy_zeros\n    section: '4.2'\n    labels: eq:0Aip\n    tex_line: 742\n"
@@ -136,8 +141,13 @@ def _registry(tmp_path, expected="reproduced", quick=None):
     return report.load_registry(p)
 
 
+def _shipped_full():
+    shipped = shipped_configs(ROOT / "config/config.yaml", ROOT / "config/quick.yaml")
+    return describe_config(shipped["full"], shipped, ["config/config.yaml"])
+
+
 def test_report_json_and_the_ci_guard(tmp_path, capsys):
-    res = report.evaluate_claims(_registry(tmp_path), registry.ClaimInputs({}))
+    res = report.evaluate_claims(_registry(tmp_path), registry.ClaimInputs({}), config=_shipped_full())
     report.write_report(res, tmp_path / "c.json", tmp_path / "R.md")
     doc = json.loads((tmp_path / "c.json").read_text())
     c = doc["claims"][0]
@@ -149,14 +159,19 @@ def test_report_json_and_the_ci_guard(tmp_path, capsys):
     assert first.startswith("**1 claims evaluated: 1 reproduced, 0 partly, 0 not reproduced, 0 undecided")
     assert md.index("1 claims evaluated") < md.index("Regression check: 1 of the 1 evaluated")
     assert "| point | value | band |" in md and "why not" in md
-    assert main(["check-claims", str(tmp_path / "c.json")]) == 0
-    # a verdict that differs from the recorded one makes the guard fail
-    res = report.evaluate_claims(_registry(tmp_path, expected="partly"), registry.ClaimInputs({}))
-    report.write_report(res, tmp_path / "d.json", tmp_path / "R.md")
-    assert main(["check-claims", str(tmp_path / "d.json")]) == 1
-    assert "claim mismatch: airy_zeros" in capsys.readouterr().err
+    gate = ["check-claims", "--config-dir", str(tmp_path)]
+    assert main([*gate, str(tmp_path / "c.json")]) == 0
+    # a verdict that differs from the registry's expectation makes the guard fail
+    reg = _registry(tmp_path, expected="partly")
+    report.write_report(
+        report.evaluate_claims(reg, registry.ClaimInputs({}), config=_shipped_full()),
+        tmp_path / "d.json",
+        tmp_path / "R.md",
+    )
+    assert main([*gate, str(tmp_path / "d.json")]) == 1
+    assert "airy_zeros: verdict 'reproduced', the registry expects 'partly'" in capsys.readouterr().err
     # against a reference file: the verdicts, not the expectations, are compared
-    assert main(["check-claims", str(tmp_path / "d.json"), "--reference", str(tmp_path / "c.json")]) == 0
+    assert main([*gate, str(tmp_path / "d.json"), "--reference", str(tmp_path / "c.json")]) == 0
 
 
 def test_quick_profile_expectation(tmp_path):
@@ -177,7 +192,7 @@ def _full_registry():
     return report.load_registry(ROOT / "config/claims.yaml")
 
 
-def test_absent_data_is_not_evaluated_and_skipped_by_the_guard(tmp_path, model_files, capsys):
+def test_absent_data_is_not_evaluated_with_its_reason(tmp_path, model_files):
     full = _full_registry()
     keep = ("hopf_point", "fig6_no_interior_max_eps01", "fig4_regimes")
     one = {**full, "claims": [c for c in full["claims"] if c["id"] in keep]}
@@ -198,8 +213,7 @@ def test_absent_data_is_not_evaluated_and_skipped_by_the_guard(tmp_path, model_f
     md = (tmp_path / "R.md").read_text()
     assert "1 claims evaluated: 1 reproduced" in md and "2 not evaluated here" in md
     assert "**not evaluated here**: eps = 0.1 is not in" in md
-    assert main(["check-claims", str(tmp_path / "c.json")]) == 0
-    assert "1 passed, 0 failed, 2 not evaluated" in capsys.readouterr().out
+    # which configurations may leave which claims unevaluated: tests/test_claims_check.py
 
 
 def test_a_measure_that_raises_fails_the_step(monkeypatch, tmp_path):
@@ -211,10 +225,3 @@ def test_a_measure_that_raises_fails_the_step(monkeypatch, tmp_path):
     monkeypatch.setitem(report.MEASURES, "airy_zeros", broken)
     with pytest.raises(registry.MeasureError, match="claim airy_zeros: TypeError: bad data"):
         report.evaluate_claims(reg, registry.ClaimInputs({}))
-
-
-def test_check_claims_rejects_a_foreign_file(tmp_path):
-    p = tmp_path / "x.json"
-    p.write_text("[]")
-    with pytest.raises(ParameterError, match="not a claims file"):
-        report.check_verdicts(p)

@@ -67,11 +67,13 @@ def _quick(key: str, sub: str):
 
 
 def test_quick_build_claims_have_their_expected_verdicts(built):
-    from nes_repro.claims.report import check_verdicts
+    from nes_repro.claims.check import check_claims
 
-    n, bad, _ = check_verdicts(built / "results" / "claims.json")
-    assert n > 0
-    assert bad == []
+    # the gate of nes-repro check-claims: every claim there once, evaluated (the shipped
+    # quick profile decides every claim), with the registry's quick expectation
+    res = check_claims(built / "results" / "claims.json", config_dir=built / "config")
+    assert res.failures == ()
+    assert res.passed > 0 and res.not_evaluated == 0
 
 
 def test_nothing_to_do_after_a_build(built):

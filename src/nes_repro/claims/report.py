@@ -1,4 +1,7 @@
-"""Evaluate the registry, write ``results/claims.json`` and ``REPORT.md``, and check verdicts."""
+"""Evaluate the registry and write ``results/claims.json`` and ``REPORT.md``.
+
+The gate of ``nes-repro check-claims`` that reads them back is :mod:`nes_repro.claims.check`.
+"""
 
 from __future__ import annotations
 
@@ -26,7 +29,7 @@ __all__ = [
     "load_registry",
     "evaluate_claims",
     "write_report",
-    "check_verdicts",
+    "expected_for",
 ]
 
 MEASURES = MEASURES_THEORY | MEASURES_FIG6 | MEASURES_FIGS | MEASURES_PAPER | MEASURES_SERIES | MEASURES_DATA
@@ -102,8 +105,15 @@ def _judged(c: dict, inputs: ClaimInputs) -> tuple[list, dict, str]:
     return points, extra, verdict_of(points)
 
 
+def expected_for(c: dict, profile: str) -> str:
+    """The registry's expected verdict of claim ``c`` for a profile: ``expected_verdict``
+    (the full configuration's), or ``expected_verdict_<profile>`` where one is recorded."""
+    if profile == "full":
+        return c["expected_verdict"]
+    return c.get(f"expected_verdict_{profile}", c["expected_verdict"])
+
+
 def _record(c: dict, profile: str) -> dict[str, Any]:
-    expected = c.get(f"expected_verdict_{profile}", c["expected_verdict"]) if profile != "full" else None
     return {
         "id": c["id"],
         "source": _source(c),
@@ -119,7 +129,7 @@ def _record(c: dict, profile: str) -> dict[str, Any]:
         "why": c["why"],
         "note": c.get("note", ""),
         "figure": FIGURE_OF.get(c["id"].split("_", 1)[0]),
-        "expected_verdict": expected or c["expected_verdict"],
+        "expected_verdict": expected_for(c, profile),
     }
 
 
@@ -178,38 +188,3 @@ def write_report(results: dict[str, Any], json_path: str | Path, md_path: str | 
     """Write ``claims.json`` and the human report ``REPORT.md`` (atomically)."""
     atomic_write_text(Path(json_path), json.dumps(results, indent=1) + "\n")
     atomic_write_text(Path(md_path), report_markdown(results))
-
-
-def _load_claims(path: str | Path) -> dict[str, dict]:
-    try:
-        doc = json.loads(Path(path).read_text())
-    except (OSError, ValueError) as err:
-        raise ParameterError(f"{path}: not readable as a claims file ({err})") from None
-    if not isinstance(doc, dict) or not isinstance(doc.get("claims"), list):
-        raise ParameterError(f"{path}: not a claims file (no 'claims' list)")
-    return {r["id"]: r for r in doc["claims"]}
-
-
-def check_verdicts(json_path: str | Path, reference: str | Path | None = None) -> tuple[int, list[str], int]:
-    """``(number compared, mismatches, number not evaluated)``.
-
-    Without ``reference`` each evaluated claim's verdict is compared with its expected one;
-    with ``reference`` (another claims.json) the verdicts of the claims evaluated in both.
-    Claims not evaluated (in either file) are skipped and counted.
-    """
-    run = _load_claims(json_path)
-    ref = _load_claims(reference) if reference is not None else None
-    bad, n, skipped = [], 0, 0
-    for cid, r in run.items():
-        other = ref.get(cid) if ref is not None else None
-        if r["verdict"] == NOT_EVALUATED or (
-            ref is not None and (other is None or other["verdict"] == NOT_EVALUATED)
-        ):
-            skipped += 1
-            continue
-        n += 1
-        want = other["verdict"] if other is not None else r["expected_verdict"]
-        if r["verdict"] != want:
-            what = "in the reference" if other is not None else "expected"
-            bad.append(f"{cid}: verdict {r['verdict']!r}, {what} {want!r} ({r['summary']})")
-    return n, bad, skipped
