@@ -85,9 +85,6 @@ def build(name: str, work: Path, targets: list[str], reuse: bool) -> Path:
     dest = work / name
     if reuse and (dest / "REPORT.md").is_file():
         return dest
-    shutil.rmtree(dest, ignore_errors=True)
-    dest.mkdir(parents=True)
-    _scratch(dest)
     env = _env(name)
     env["PYTHONPATH"] = str(dest / "src")
     t0, log = time.perf_counter(), dest / "build.log"
@@ -193,6 +190,12 @@ def _print(records: list[dict], name: str) -> None:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--targets", nargs="+", default=["all", "atlas"])
+    ap.add_argument(
+        "--machine-targets",
+        nargs="+",
+        default=None,
+        help="targets of the 'machine' build (default: --targets)",
+    )
     ap.add_argument("--work", type=Path, default=Path(tempfile.gettempdir()) / "nes-repro-environments")
     ap.add_argument("--only", nargs="+", choices=list(ENVIRONMENTS), default=list(ENVIRONMENTS))
     ap.add_argument("--reuse", action="store_true")
@@ -200,7 +203,20 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     names = ["publish", *[n for n in args.only if n != "publish"]]
     print(f"## Rebuilds: snakemake {' '.join(args.targets)} --cores 2\n")
-    trees = {n: build(n, args.work, args.targets, args.reuse) for n in names}
+    for n in names:  # every copy first: an edit of the tree during the builds changes none
+        if not (args.reuse and (args.work / n / "REPORT.md").is_file()):
+            shutil.rmtree(args.work / n, ignore_errors=True)
+            (args.work / n).mkdir(parents=True)
+            _scratch(args.work / n)
+    trees = {
+        n: build(
+            n,
+            args.work,
+            (args.machine_targets or args.targets) if n == "machine" else args.targets,
+            args.reuse,
+        )
+        for n in names
+    }
     cfg = yaml.safe_load((ROOT / "config/reproduction.yaml").read_text())
     rtol = float(
         yaml.safe_load((ROOT / "config/config.yaml").read_text()).get("search", {}).get("rtol", 1e-3)
