@@ -1,12 +1,59 @@
 # The reproduction check (scripts/check_reproduction.py, nes_repro.pipeline.reproduction):
-# what a committed tree must share with a fresh `snakemake --cores 2` (+ `atlas`) build,
-# and how closely. Each tolerance is written once, for one quantity, with its reason;
-# `*_from` takes the value from config/config.yaml (times `factor`) so that a search
-# tolerance lives in one place.
+# what a committed tree (HEAD of the checkout) must share with a fresh `snakemake --cores 2`
+# (+ `atlas`) build, and how closely. Each tolerance is written once, for one quantity, with
+# its reason; `*_from` takes the value from config/config.yaml (times `factor`) so that a
+# search tolerance lives in one place.
 
-texts:                         # compared exactly, line by line, where committed
-  - REPORT.md
-  - results/atlas/REPORT_atlas.md
+reports:                       # compared where committed, line by line
+  files:
+    - REPORT.md
+    - results/atlas/REPORT_atlas.md
+  digits: 3
+  rtol_from: search.rtol
+  factor: 2.0
+  reason: >
+    Each line is split into numbers and the text between them. The text (every word, verdict
+    (reproduced / partly / not_reproduced / not evaluated), point status (holds / fails /
+    undecided), mark "(!)" and identifier) and the count and places of the numbers are
+    compared exactly. A number may differ by one unit of its last printed digit (the report
+    prints 3 significant digits, and a value on a rounding edge prints either way) plus 2
+    search.rtol relative: a number computed from simulated limits by products and ratios
+    moves relatively by at most the two cells the limit-band rule allows (the fresh limit in
+    the committed band, one cell wide, widened by one cell). A number computed as a
+    difference of such numbers (a relative error, its growth, a distance to a threshold)
+    moves by the same absolute amount, which can be many times its own relative digits; in
+    a row of a point table its band is that image of the limits' bands, so the value, band,
+    margin and inputs ("numbers") of the row, and the closest-decided-point line that names
+    the row, may also differ by twice the wider of the two printed bands of the row (the
+    band, plus one cell on either side of it). The atlas report prints its measured numbers
+    in full (JSON); they are held to the same 3 digits.
+  counts:
+    patterns:
+      - '^\*\*\d+ claims evaluated: .*$'
+      - 'Regression check: \d+ of the \d+'
+      - '\| \d+ / \d+ / \d+ \|'
+      - '(?:holds|fails) at \d+ of \d+ decided points'
+      - '\(\d+ points\)'
+      - '^\d+ points; the \d+ with'
+      - '^\| (?:\d+|all) \|(?: \d+ \|){5}$'
+      - '\d+(?:\.\d+)*, l\. \d+'
+      - 'tex line \d+'
+      - '^\*\*\d+ of \d+ verdicts match'
+    reason: >
+      Tallies of claims (evaluated, per verdict, matching the registry), of a claim's points
+      (holds / fails / undecided, decided, in a range of exceptions, listed) and the coverage
+      table are compared exactly, as are sections and tex line numbers (identifiers). A
+      point's status is a pass/fail mark, compared exactly, and these counts are its tallies.
+      Under the limit-band rule the two bands of a limit overlap, and so do the bands of a
+      point computed from them: no point can go from holds to fails. It can go between
+      decided and undecided where its band ends within about one cell of its threshold; the
+      report then says something else about that point, its status word and its claim's
+      counts change with it, and that is reported, for a look, not allowed for.
+  exact_lines:
+    containing: [configuration hash]
+    reason: >
+      The configuration line names the hash of the merged configuration: compared exactly
+      (what a hash may differ by is not this check's to decide).
 
 previews:                      # the README previews, drawn from the tables below
   pattern: docs/figures/*.png
@@ -37,25 +84,53 @@ tolerances:
       Fixed-step RK4 trajectories (Figs. 2, 4, 5): the same steps in the same order, so
       only round-off differs, amplified by the flow over the horizon; rebuilds on one
       machine are identical, the bound leaves room for another machine's libm.
-  limit_search:
-    rtol_from: search.rtol
+  limit_band:
+    kind: band
+    cell_from: search.rtol
     reason: >
-      A simulated mitigation limit is the last harmless rho of a bisection stopped when
-      its bracket is narrower than search.rtol * rho; two runs whose oracles disagree
-      only by round-off at the boundary end in brackets that overlap, so their limits
-      (and bracket ends) differ by at most one bracket width.
-  atlas_limit:
-    rtol_from: search.rtol
+      A simulated mitigation limit is the last harmless rho of a search on a geometric grid
+      of ratio 1 + search.rtol, stopped when its bracket (limit, first harmful rho) is one
+      cell wide; its band low <= limit < harmful <= high is the bracket widened to every
+      harmless/harmful interleaving found by a dense local check. Two runs whose oracles
+      disagree only by round-off at the boundary differ by one cell. So, with W the band
+      widened by one cell (search.rtol |x|) on each side, a limit reproduces when (a) the
+      fresh value lies in W(committed band), (b) the committed value in W(fresh band),
+      (c) the two bands overlap (they touch when the runs disagree at one grid point) and
+      (d) each end of either band lies in W of the other: the ends are published (Fig. 6
+      draws them, the design map's upper end is the harmful rho), and in the monotone case
+      both are bracket ends, moving by one cell at most. A non-monotone band found elsewhere
+      is a difference to look at (so is its flag, compared exactly).
+  atlas_error_band:
+    kind: band
+    cell_from: search.rtol
+    offset: 100.0
     reason: >
-      As limit_search (the atlas uses the same search block); the limit in Theta follows
-      rho through eq:rhodef, whose slope keeps the relative change below that of rho.
-  atlas_error_points:
-    atol_from: search.rtol
-    factor: 200.0
+      Relative error of a prediction in percent, x = 100 (prediction / limit - 1), with its
+      band from the limit's band: x + 100 = 100 prediction / limit changes relatively as
+      much as the limit does, so one cell of the limit is search.rtol |x + 100| percentage
+      points, and the limit-band rule (a)-(d) applies with that cell.
+  follows_limit:
+    kind: follows
+    rtol: 1.0e-9
+    atol: 1.0e-12
     reason: >
-      Relative error in percent, 100 (prediction / limit - 1): a limit moved by one
-      bracket (rtol) moves it by 100 rtol (1 + error), i.e. at most 200 rtol percentage
-      points for errors under 100 %.
+      The limit in Theta of a simulated limit rho (eq:rhodef), a column with no band of its
+      own: rho = lambda_R(Theta) / (eps omega), and along the Fig. 7 curves (eps up to 0.1,
+      rho up to 3) the log-slope d ln Theta / d ln rho is at most 0.67, so Theta changes
+      relatively less than rho. It may therefore move, relative to its value, at most as
+      much as its limit moved in that row (which the limit-band rule judges), plus its own
+      round-off (a root solve; 10 significant digits).
+  follows_margin:
+    kind: follows
+    offset: 100.0
+    rtol: 1.0e-9
+    atol: 1.0e-12
+    reason: >
+      The design map's margin over the Hopf point in percent, x = 100 (Theta_limit /
+      Theta_H - 1), with Theta_H fixed by the structure: x + 100 = 100 Theta_limit / Theta_H
+      changes relatively as Theta_limit does, i.e. at most as much as its limit (see
+      follows_limit). The margin itself can change relatively more (the log-slope of
+      Theta - Theta_H in rho reaches 1.5 on Fig. 7 at eps rho = 0.3), hence the offset.
   argmax_mu_grid:
     atol: 0.03
     reason: >
@@ -63,39 +138,24 @@ tolerances:
       through the best grid point): limits within one bracket can move the best grid
       point to its neighbour, so the maximiser agrees to one grid step,
       ((1 - 1e-3) / sqrt(3) - 0.05) / 19 = 0.028.
-  design_map_limit:
-    rtol_from: design_map.search.rtol
+  design_map_band:
+    kind: band
+    cell_from: design_map.search.rtol
     reason: >
-      A simulated limit of the design map (and the upper end of its uncertainty, the
-      bracket's harmful end) comes from a limit search stopped at the map's own tolerance
-      (nes_repro.design.placement.MAP_OPTIONS rtol, with config design_map.search): as
-      limit_search, two runs whose oracles differ by round-off end within one bracket.
-      The parameter limit (Theta) follows rho through eq:rhodef, whose slope keeps its
-      relative change below that of rho. A cell answered by the theory is analytic and
-      well inside this bound.
-  design_map_margin:
-    atol_from: design_map.search.rtol
-    factor: 200.0
-    reason: >
-      Margin in percent over the Hopf point, 100 (Theta_limit / Theta_H - 1): a limit moved
-      by one bracket (rtol) moves it by 100 rtol (1 + margin / 100), at most 200 rtol
-      percentage points for margins under 100 %.
+      A simulated limit of the design map comes from a limit search stopped at the map's
+      own tolerance (nes_repro.design.placement.MAP_OPTIONS rtol, with config
+      design_map.search): as limit_band, one cell of that search. The table holds the limit
+      (its band's low end) and the upper end of its uncertainty (the bracket's harmful end,
+      or the top of a non-monotone band). A cell answered by the theory has no bracket: its
+      band is its value, analytic and well inside one cell.
   design_map_mu:
     atol_from: design_map.search.mu_tolerance
     reason: >
-      The mu of a simulated point and of a placement's optimum follow from the theory's
-      optimum (the seed) and from comparisons of simulated limits; rebuilds on one machine
-      are identical. Where two compared limits lie within one search tolerance the
-      comparison may fall the other way on another machine, and the search then stops on
-      another point of its final bracket, whose width is at most the map's mu tolerance
-      (MAP_OPTIONS mu_tolerance). A changed search path also changes the number of points,
-      reported as rows on one side only.
-  exact_count:
-    atol: 0.5
-    reason: >
-      Numbers of limit searches and simulations: integers fixed by the search path, so
-      compared exactly (two integers within 0.5 are equal); a different count means the
-      search went another way, which is to be looked at.
+      The mu of a placement's optimum follows from the theory's optimum (the seed) and from
+      comparisons of simulated limits; rebuilds on one machine are identical. Where two
+      compared limits lie within one search tolerance the comparison may fall the other way
+      on another machine, and the search then stops on another point of its final bracket,
+      whose width is at most the map's mu tolerance (MAP_OPTIONS mu_tolerance).
 
 tables:                        # figures/data/<name>.csv: row key, then a tolerance per quantity
   fig01_critical_manifold:
@@ -124,7 +184,7 @@ tables:                        # figures/data/<name>.csv: row key, then a tolera
   fig06_mitigation_limits:
     key: [series, "eps [-]", "mu [-]"]
     quantities:
-      - {series: [full order, slow flow], columns: ["rho [-]", "rho_lo [-]", "rho_hi [-]"], tolerance: limit_search}
+      - {series: [full order, slow flow], band: {value: "rho [-]", lo: "rho_lo [-]", hi: "rho_hi [-]"}, tolerance: limit_band}
       - {columns: ["rho [-]"], tolerance: analytic}
   fig07_theta_vs_rho:
     key: [series, "eps [-]"]
@@ -138,21 +198,43 @@ tables:                        # figures/data/<name>.csv: row key, then a tolera
     key: [law, reference, "eps [-]", "mu [-]"]
     quantities:
       - {columns: ["rho_predicted [-]"], tolerance: analytic}
-      - {columns: ["rho_simulated [-]", "rho_simulated_lo [-]", "rho_simulated_hi [-]"], tolerance: atlas_limit}
-      - {columns: ["rel_error [%]", "rel_error_lo [%]", "rel_error_hi [%]"], tolerance: atlas_error_points}
+      - {band: {value: "rho_simulated [-]", lo: "rho_simulated_lo [-]", hi: "rho_simulated_hi [-]"}, tolerance: limit_band}
+      - {band: {value: "rel_error [%]", lo: "rel_error_lo [%]", hi: "rel_error_hi [%]"}, tolerance: atlas_error_band}
   atlas_limits:
     key: [series, "eps [-]"]
     quantities:
       - {series: [full_order_limit], columns: ["mu [-]"], tolerance: analytic}
-      - {series: [full_order_limit], columns: ["rho_limit [-]", "rho_lo [-]", "rho_hi [-]", "Theta_limit [-]"], tolerance: atlas_limit}
+      - {series: [full_order_limit], band: {value: "rho_limit [-]", lo: "rho_lo [-]", hi: "rho_hi [-]"}, tolerance: limit_band}
+      - {series: [full_order_limit], columns: ["Theta_limit [-]"], follows: "rho_limit [-]", tolerance: follows_limit}
       - {series: [mu_opt_sim_full, mu_opt_sim_slow], columns: ["mu [-]"], tolerance: argmax_mu_grid}
       - {columns: ["mu [-]"], tolerance: analytic}
   design_map_wing:
     key: [series, "delta [-]"]
+    search_points:
+      series: simulated
+      by: "mu [-]"
+      reason: >
+        The simulated points of a placement are the path of its search over mu: rows are
+        matched by mu (to 10 digits), not by their order. Where a comparison of two limits
+        within one cell falls the other way, the search goes another way and the two sides
+        hold other points (and another number of them). A point at the same mu on both
+        sides is judged by the limit-band rule; a point on one side only is reported only
+        if it contradicts the other side's points: its band, widened by one cell, lies
+        wholly above every band of the other search (which then missed a better mu), or
+        wholly below both neighbouring points of the other search (the limit over mu has
+        one maximum, which the search finds). Each placement's optimum and the
+        recommended placement (series optimum, best) are one row each and must match.
+    not_compared:
+      columns: ["n_limits [-]", "n_simulations [-]"]
+      reason: >
+        Numbers of limit searches and of simulations of a placement: the cost of its search,
+        not a result. They follow the search path, which a comparison of two limits within
+        one cell can change on another machine without changing the optimum beyond its
+        tolerances.
     quantities:
       - {columns: ["eps [-]"], tolerance: analytic}
       - {series: [theory], columns: ["mu [-]", "rho [-]"], tolerance: analytic}
-      - {series: [simulated, optimum, best], columns: ["mu [-]"], tolerance: design_map_mu}
-      - {series: [simulated, optimum, best], columns: ["rho [-]", "rho_upper [-]", "Theta_limit [-]"], tolerance: design_map_limit}
-      - {series: [optimum, best], columns: ["margin [%]"], tolerance: design_map_margin}
-      - {series: [optimum, best], columns: ["n_limits [-]", "n_simulations [-]"], tolerance: exact_count}
+      - {series: [optimum, best], columns: ["mu [-]"], tolerance: design_map_mu}
+      - {series: [simulated, optimum, best], band: {value: "rho [-]", hi: "rho_upper [-]"}, tolerance: design_map_band}
+      - {series: [optimum, best], columns: ["Theta_limit [-]"], follows: "rho [-]", tolerance: follows_limit}
+      - {series: [optimum, best], columns: ["margin [%]"], follows: "rho [-]", tolerance: follows_margin}

@@ -8,8 +8,9 @@
 # are committed), in one Snakemake invocation, in a scratch copy of the tree from which
 # the published results (REPORT.md, figures/data/*.csv, docs/figures/*.png) were removed.
 # Then the claims check (every claim of the full build must have the verdict recorded in
-# config/claims.yaml) and scripts/check_reproduction.py, which compares each committed
-# published result with its fresh rebuild within the tolerances of config/reproduction.yaml.
+# config/claims.yaml) and scripts/check_reproduction.py, which compares each published
+# result committed in HEAD (read from git, not from the working tree) with its fresh rebuild
+# as config/reproduction.yaml states.
 # The build runs in a scratch copy so that it never overwrites the results/ and figures/ of
 # the main tree; its report, claims, PDFs and console log are copied to ci-artifacts/, the
 # reproduction check's differences to ci-artifacts/reproduction.txt. Each stage prints its

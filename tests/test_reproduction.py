@@ -71,18 +71,50 @@ def test_identical_trees_pass(tmp_path, fig06_table):
     assert reproduction.check_trees(a, b, CONFIG) == ([], 3)
 
 
-def test_a_simulated_limit_beyond_its_search_tolerance_fails_naming_the_point(tmp_path, fig06_table):
+def test_a_simulated_limit_beyond_its_band_fails_naming_the_point(tmp_path, fig06_table):
     a = _tree(tmp_path / "a", fig06_table)
     b = _tree(tmp_path / "b", _moved(fig06_table, "full order", "rho [-]", 1.003))
     diffs, _ = reproduction.check_trees(a, b, CONFIG)
-    line = next(d for d in diffs if d.startswith(TABLE) and ": rho [-] " in d)
-    assert line == (
-        f"{TABLE}: series 'full order', point eps [-]=0.005, mu [-]=0.4 #0: rho [-] committed 2.2, "
-        "fresh 2.2066 (tolerance rtol=0.001, atol=0 [limit_search])"
+    (line,) = [d for d in diffs if d.startswith(TABLE)]
+    assert line.startswith(
+        f"{TABLE}: series 'full order', point eps [-]=0.005, mu [-]=0.4 #0: rho [-] in [rho_lo [-], "
+        "rho_hi [-]] committed 2.2 [2.199, 2.2022], fresh 2.2066 [2.205597, 2.2088066]: (a) the fresh "
+        "value is outside the committed band widened by one cell; (b) "
     )
-    # within one bracket width the table passes (the preview is compared on its own)
+    assert line.endswith("(limit band, one cell = 0.001 |x| [limit_band])")
+    # within one cell the table passes (the preview is compared on its own)
     c = _tree(tmp_path / "c", _moved(fig06_table, "full order", "rho [-]", 1.0005))
     assert [d for d in reproduction.check_trees(a, c, CONFIG)[0] if d.startswith(TABLE)] == []
+
+
+def _shifted(df: pd.DataFrame, cells: int) -> pd.DataFrame:
+    """The full-order limit at eps 0.005, mu 0.4 found ``cells`` grid cells higher: its
+    bracket (limit, harmful) one cell wide on the grid of ratio 1 + rtol."""
+    out = df.copy()
+    i = out.index[(out.series == "full order") & np.isclose(out["mu [-]"], 0.4)]
+    r = 1 + LimitSettings().rtol
+    rho = 2.2 * r**cells
+    out.loc[i, ["rho [-]", "rho_lo [-]", "rho_hi [-]"]] = [rho, rho, rho * r]
+    return out
+
+
+def test_a_limit_one_grid_cell_away_reproduces_two_cells_do_not():
+    spec, tols = CONFIG["tables"]["fig06_mitigation_limits"], CONFIG["tolerances"]
+    red = reduce_system(wing_primary(), wing_nes(0.005, 0.25))
+    lim = analytics.analytic_limits_dataset(red.a, red.b, red.alpha, [0.005], n_mu=3)
+    sweep = xr.Dataset(
+        {"rho_limit": ("mu", [2.2]), "rho_lo": ("mu", [2.2]), "rho_hi": ("mu", [2.2 * 1.001])},
+        coords={"mu": [0.4]},
+        attrs={"system": "full", "eps": 0.005},
+    )
+    df = tables.fig06_table(lim, [sweep])
+    # two runs that disagree at one grid point: their brackets touch
+    assert reproduction.compare_table("t.csv", df, _shifted(df, 1), spec, tols) == []
+    assert reproduction.compare_table("t.csv", _shifted(df, 1), df, spec, tols) == []
+    # two cells: the fresh limit is at the committed harmful end widened by one cell (a and b
+    # hold, just), but the brackets are disjoint
+    (line,) = reproduction.compare_table("t.csv", df, _shifted(df, 2), spec, tols)
+    assert "(a)" not in line and "(c) the bands do not overlap" in line
 
 
 def test_an_analytic_curve_moved_by_round_off_plus_fails(tmp_path, fig06_table):
@@ -99,7 +131,7 @@ def test_a_changed_report_line_fails_naming_the_line(tmp_path, fig06_table):
     diffs, _ = reproduction.check_trees(a, b, CONFIG)
     assert diffs == [
         "REPORT.md: line 2: committed 'verdict: reproduced', fresh 'verdict: partly reproduced' "
-        "(text, compared exactly)"
+        "(text differs: compared exactly)"
     ]
 
 
@@ -170,33 +202,49 @@ def test_every_committed_table_has_a_key_and_a_tolerance_per_numeric_column():
 
 
 def test_every_tolerance_states_its_reason_and_config_keys_resolve(tmp_path):
-    assert all(t.reason and (t.rtol > 0 or t.atol > 0) for t in CONFIG["tolerances"].values())
-    assert (
-        CONFIG["tolerances"]["limit_search"].rtol == LimitSettings().rtol
-    )  # the library default, not a copy
+    tols = CONFIG["tolerances"].values()
+    assert all(t.reason and (getattr(t, "cell", 0) > 0 or t.rtol > 0 or t.atol > 0) for t in tols)
+    assert CONFIG["tolerances"]["limit_band"].cell == LimitSettings().rtol  # the library's, not a copy
+    assert CONFIG["reports"]["rule"].rtol == 2 * LimitSettings().rtol
     bad = tmp_path / "r.yaml"
     bad.write_text(
-        "texts: []\npreviews: {pattern: x}\ntolerances: {t: {rtol_from: fig06.nope, reason: r}}\ntables: {}\n"
+        "reports: {files: [], digits: 3, reason: r}\npreviews: {pattern: x}\n"
+        "tolerances: {t: {rtol_from: fig06.nope, reason: r}}\ntables: {}\n"
     )
     with pytest.raises(ValueError, match="'fig06.nope' is not a key of the pipeline config"):
         reproduction.load_config(bad, ROOT / "config/config.yaml")
 
 
-def test_script_exit_codes(tmp_path, fig06_table, capsys):
+def _script():
     spec = importlib.util.spec_from_file_location("check_reproduction", SCRIPT)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    a = _tree(tmp_path / "a", fig06_table)
+    return mod
+
+
+def _with_config(root: Path) -> Path:
     for f in ("config.yaml", "reproduction.yaml"):
-        shutil.copy(ROOT / "config" / f, a / "config" / f)
+        shutil.copy(ROOT / "config" / f, root / "config" / f)
+    return root
+
+
+def test_script_exit_codes(tmp_path, fig06_table, capsys):
+    mod = _script()
+    a = _with_config(_tree(tmp_path / "a", fig06_table))
     b = _tree(tmp_path / "b", fig06_table, report="other\n")
-    assert mod.main([str(a), str(a)]) == 0
-    assert mod.main([str(a), str(b)]) == 1
+    assert mod.main([str(a), str(a), "--committed-worktree"]) == 0
+    assert mod.main([str(a), str(b), "--committed-worktree"]) == 1
     out = capsys.readouterr().out
     assert "REPORT.md: line 1: committed '# Report', fresh 'other'" in out
     assert (
         "REPORT.md: line 2: committed 'verdict: reproduced', fresh '<no line>'" in out
         and "2 difference line(s)" in out
+    )
+    # a committed tree that is not a checkout: one line, exit 2
+    assert mod.main([str(a), str(b)]) == 2
+    err = capsys.readouterr().err
+    assert err == (
+        f"error: {a} is not a git checkout: pass --committed-worktree to compare its files as they are\n"
     )
 
 
@@ -208,3 +256,68 @@ def test_every_committed_preview_is_drawn_from_the_committed_table_and_code():
         pytest.skip("no preview committed in this checkout")
     stale = [d for rel in tracked for d in reproduction.compare_preview(rel, ROOT, ROOT, 0.0)]
     assert stale == [], "regenerate the previews with the workflow (see scripts/test.sh)"
+
+
+def _commit(root: Path) -> Path:
+    """Make ``root`` a git checkout with everything in it committed."""
+    git = ["git", "-C", str(root), "-c", "user.name=t", "-c", "user.email=t@example.org"]
+    subprocess.run([*git, "init", "-q"], check=True)
+    subprocess.run([*git, "add", "-A"], check=True)
+    subprocess.run([*git, "-c", "commit.gpgsign=false", "commit", "-q", "-m", "results"], check=True)
+    return root
+
+
+def test_the_committed_side_is_head_not_the_working_tree(tmp_path, fig06_table, capsys):
+    mod = _script()
+    a = _commit(_with_config(_tree(tmp_path / "a", fig06_table)))
+    assert mod.main([str(a), str(a)]) == 0
+    assert "published files of HEAD " in capsys.readouterr().out
+    # a build in place rewrites the published files: the check compares them with HEAD's blobs
+    b = _tree(
+        tmp_path / "b", _moved(fig06_table, "full order", "rho [-]", 1.05), "# Report\nverdict: partly\n"
+    )
+    for rel in (TABLE, PREVIEW, "REPORT.md"):
+        shutil.copy(b / rel, a / rel)
+    assert mod.main([str(a), str(a)]) == 1
+    out = capsys.readouterr().out
+    assert "REPORT.md: line 2: committed 'verdict: reproduced', fresh 'verdict: partly'" in out
+    assert f"{TABLE}: series 'full order', point eps [-]=0.005, mu [-]=0.4 #0: rho [-] in " in out
+    # the working tree compared with itself (the option for plain directories) sees nothing
+    assert mod.main([str(a), str(a), "--committed-worktree"]) == 0
+
+
+def test_deleted_and_missing_published_files_are_one_line_each(tmp_path, fig06_table, capsys):
+    mod = _script()
+    a = _commit(_with_config(_tree(tmp_path / "a", fig06_table)))
+    fresh = _tree(tmp_path / "fresh", fig06_table)
+    (fresh / TABLE).unlink()  # deleted in the fresh tree
+    (a / PREVIEW).unlink()  # in HEAD, deleted from the committed working tree
+    assert mod.main([str(a), str(fresh)]) == 1
+    lines = capsys.readouterr().out.splitlines()
+    # HEAD still holds the preview, which is compared (and reproduced)
+    assert lines[:-1] == [f"{TABLE}: committed but not produced by the fresh run"]
+    assert lines[-1].startswith("reproduction check: compared 2 published files of HEAD ")
+    assert mod.main([str(a), str(fresh), "--committed-worktree"]) == 1
+    out = capsys.readouterr().out
+    assert f"{PREVIEW}: tracked by git but missing from the committed tree (not compared)\n" in out
+    assert f"{TABLE}: committed but not produced by the fresh run\n" in out and "Traceback" not in out
+
+
+def test_an_unreadable_file_and_a_missing_blob_are_one_line_each(tmp_path, fig06_table, capsys):
+    a = _commit(_with_config(_tree(tmp_path / "a", fig06_table)))
+    fresh = _tree(tmp_path / "fresh", fig06_table)
+    (fresh / TABLE).write_bytes(b'"unclosed\n')
+    diffs, _ = reproduction.check_head(a, fresh)
+    (line,) = [d for d in diffs if d.startswith(TABLE)]
+    assert line.startswith(f"{TABLE}: cannot be read (ParserError: ")
+    sha = subprocess.run(
+        ["git", "-C", str(a), "rev-parse", "HEAD:REPORT.md"], capture_output=True, text=True, check=True
+    ).stdout.strip()
+    (a / ".git" / "objects" / sha[:2] / sha[2:]).unlink()  # as in a partial clone
+    diffs, _ = reproduction.check_head(a, fresh)
+    assert diffs[0] == "REPORT.md: in HEAD but its content is missing from the repository (not compared)"
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    subprocess.run(["git", "-C", str(empty), "init", "-q"], check=True)
+    with pytest.raises(reproduction.NotACheckout, match="has no commit"):
+        reproduction.check_head(empty, fresh)

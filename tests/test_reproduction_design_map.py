@@ -78,7 +78,7 @@ def _moved(m: dict, factor: float) -> dict:
 
 
 def test_the_map_tolerance_is_the_library_s_map_search_tolerance():
-    assert CONFIG["tolerances"]["design_map_limit"].rtol == MAP_OPTIONS["rtol"]
+    assert CONFIG["tolerances"]["design_map_band"].cell == MAP_OPTIONS["rtol"]
     assert CONFIG["tolerances"]["design_map_mu"].atol == MAP_OPTIONS["mu_tolerance"]
 
 
@@ -87,30 +87,78 @@ def test_identical_map_trees_pass(tmp_path, wing_map):
     assert reproduction.check_trees(a, b, CONFIG) == ([], 2)
 
 
-def test_a_simulated_map_limit_beyond_its_search_tolerance_fails_naming_the_point(tmp_path, wing_map):
+def test_a_simulated_map_limit_beyond_its_band_fails_naming_the_point(tmp_path, wing_map):
     a = _tree(tmp_path / "a", wing_map)
     b = _tree(tmp_path / "b", _moved(wing_map, 1.01))
     diffs, _ = reproduction.check_trees(a, b, CONFIG)
     assert (
-        f"{TABLE}: series 'simulated', point delta [-]=-1.5 #1: rho [-] committed 4.9, fresh 4.949 "
-        "(tolerance rtol=0.003, atol=0 [design_map_limit])" in diffs
+        f"{TABLE}: series 'simulated', point delta [-]=-1.5, mu [-]=0.3: rho [-] in [rho [-], rho_upper [-]] "
+        "committed 4.9 [4.9, 4.9147], fresh 4.949 [4.949, 4.9637]: (a) the fresh value is outside the "
+        "committed band widened by one cell; (b) the committed value is outside the fresh band widened by "
+        "one cell; (c) the bands do not overlap; (d) an end of one band is outside the other band widened by "
+        "one cell (limit band, one cell = 0.003 |x| [design_map_band])" in diffs
     )
     # within the map's search tolerance the table passes
     c = _tree(tmp_path / "c", _moved(wing_map, 1.002))
     assert [d for d in reproduction.check_trees(a, c, CONFIG)[0] if d.startswith(TABLE)] == []
 
 
-def test_a_changed_optimum_count_or_flag_fails(tmp_path, wing_map):
+def test_counts_of_searches_are_not_compared_flags_are(tmp_path, wing_map):
     a = _tree(tmp_path / "a", wing_map)
     m = {**wing_map, "cells": [dict(c) for c in wing_map["cells"]]}
-    m["cells"][1]["n_simulations"] += 1
+    m["cells"][1]["n_simulations"] += 5
+    m["cells"][1]["n_limits"] += 1
     m["cells"][2]["paper_mechanism"] = False
     diffs, _ = reproduction.check_trees(a, _tree(tmp_path / "b", m), CONFIG)
-    assert any(
-        "series 'optimum', point delta [-]=0.0 #0: n_simulations [-] committed 30, fresh 31" in d
-        for d in diffs
-    )
+    assert not any("n_simulations" in d or "n_limits" in d for d in diffs)
     assert any("series 'optimum', point delta [-]=1.5 #0: paper_mechanism [bool]" in d for d in diffs)
+
+
+def _path(m: dict, points: list[dict]) -> dict:
+    """The map with the first placement's search having visited ``points`` instead."""
+    out = {**m, "cells": [dict(c) for c in m["cells"]]}
+    out["cells"][0]["points"] = points
+    return out
+
+
+def test_another_search_path_reproduces_unless_its_points_contradict(wing_map):
+    spec, tols = CONFIG["tables"]["design_map_wing"], CONFIG["tolerances"]
+    pts = wing_map["cells"][0]["points"]
+    base = map_table(wing_map, "wing")
+    # one more intermediate point, on the curve: another path, the same answer
+    extra = {"mu": 0.2, "rho": 4.9 * (1 - 0.1**2) - 0.01, "uncertainty": 0.0147}
+    assert (
+        reproduction.compare_table(TABLE, base, map_table(_path(wing_map, [*pts, extra]), "wing"), spec, tols)
+        == []
+    )
+    # one point fewer
+    assert (
+        reproduction.compare_table(TABLE, base, map_table(_path(wing_map, pts[:2]), "wing"), spec, tols) == []
+    )
+    # a fresh point above every committed one: the committed search missed a better mu
+    high = {"mu": 0.35, "rho": 5.2, "uncertainty": 0.0147}
+    (line,) = reproduction.compare_table(
+        TABLE, base, map_table(_path(wing_map, [*pts, high]), "wing"), spec, tols
+    )
+    assert line.startswith(
+        f"{TABLE}: series 'simulated', point delta [-]=-1.5, mu [-]=0.35: point only in the fresh search, "
+        "rho [-] 5.2: above every point of the other search (its highest band top 4.9147)"
+    )
+    # a fresh point below both its committed neighbours: a dip the committed search did not see
+    low = {"mu": 0.2, "rho": 4.0, "uncertainty": 0.012}
+    (line,) = reproduction.compare_table(
+        TABLE, base, map_table(_path(wing_map, [*pts, low]), "wing"), spec, tols
+    )
+    assert "mu [-]=0.2: point only in the fresh search, rho [-] 4: below both neighbouring points" in line
+
+
+def test_the_optimum_and_the_best_placement_must_match(wing_map):
+    spec, tols = CONFIG["tables"]["design_map_wing"], CONFIG["tolerances"]
+    base = map_table(wing_map, "wing")
+    fresh = base[base["series"] != "best"]
+    assert reproduction.compare_table(TABLE, base, fresh, spec, tols) == [
+        f"{TABLE}: series 'best', point delta [-]=-1.5 #0: row only in the committed table"
+    ]
 
 
 def test_a_map_preview_not_drawn_from_the_committed_table_and_map_code_fails(tmp_path, wing_map):

@@ -1,76 +1,76 @@
 """Reproduction check: the published files of a committed tree against a freshly built one.
 
 Published files are the report(s), the table of every figure (``figures/data/*.csv``) and
-the README previews (``docs/figures/*.png``).  What is compared and how closely is stated
-once in ``config/reproduction.yaml``:
+the README previews (``docs/figures/*.png``).  The committed side is ``HEAD`` of the
+checkout (:func:`check_head`, through :mod:`~nes_repro.pipeline.reproduction_git`), so
+that a build made in place does not compare with itself; :func:`check_trees` compares two
+plain directories.  What is compared and how closely is stated once in
+``config/reproduction.yaml``:
 
-* texts: exactly, line by line;
-* tables: the same columns and the same row set (rows are identified by the table's key
-  columns, then by their order among rows of equal key); non-numeric columns exactly;
-  each numeric column within the tolerance of its quantity, ``|fresh - committed| <=
-  atol + rtol * |committed|`` (NaN equals NaN only), a tolerance being given either as a
-  number or as a key of ``config/config.yaml`` (``rtol_from``, ``atol_from``, times
-  ``factor``) so that a search tolerance is written once;
+* reports (:mod:`~nes_repro.pipeline.reproduction_reports`): words, marks and the count of
+  numbers of each line exactly, counts exactly, other numbers within the printed digits,
+  the band of their point and a relative tolerance;
+* tables (:mod:`~nes_repro.pipeline.reproduction_tables`): the same columns and rows;
+  non-numeric columns and flags exactly; each numeric column by the rule of its quantity:
+  a scalar tolerance, a simulated limit with its band (one search-grid cell), or a column
+  that moves with its limit; a tolerance is given as a number or as a key of
+  ``config/config.yaml`` (``*_from`` times ``factor``) so that a search tolerance is
+  written once;
 * previews: each committed preview records the hash of the table and the figure code it
   was drawn from (for a design map, ``design_map_<system>.png``, the map code
-  :data:`nes_repro.design.report_map.MAP_CODE`), which must be those of the committed tree (so a preview is as
-  reproduced as its table); a fresh preview of the same hash must match its pixels
-  within an RMS of ``previews.rms``.
+  :data:`nes_repro.design.report_map.MAP_CODE`), which must be those of the committed
+  tree (so a preview is as reproduced as its table); a fresh preview of the same hash
+  must match its pixels within an RMS of ``previews.rms``.
 
-Every difference is one line naming the file, the series, the point (row key), the
-committed and the fresh value and the tolerance.
+Every difference is one line naming the file, the series or claim, the point, the
+committed and the fresh value and the rule.
 """
 
 from __future__ import annotations
 
 import fnmatch
 import math
+import re
 import subprocess
-from dataclasses import dataclass
+import tempfile
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import yaml
 
 from nes_repro.design.report_map import PREVIEW_PREFIX, map_source_hash
 from nes_repro.figures._style import SOURCE_KEY, source_hash
+from nes_repro.pipeline.reproduction_bands import Follows, LimitBand, band_failures
+from nes_repro.pipeline.reproduction_git import NotACheckout, export_head, head_commit
+from nes_repro.pipeline.reproduction_reports import ReportRule, compare_report, compare_text
+from nes_repro.pipeline.reproduction_tables import MAX_LINES_PER_FILE, Tolerance, compare_table, read_table
 
 __all__ = [
+    "MAX_LINES_PER_FILE",
+    "Follows",
+    "LimitBand",
+    "NotACheckout",
+    "ReportRule",
     "Tolerance",
-    "load_config",
-    "compare_text",
-    "compare_table",
-    "compare_preview",
+    "band_failures",
+    "check_head",
     "check_trees",
+    "compare_preview",
+    "compare_report",
+    "compare_table",
+    "compare_text",
+    "head_commit",
+    "load_config",
+    "read_table",
 ]
 
-#: Columns of unit ``[bool]`` hold flags: compared exactly like text.
-_FLAG_SUFFIX = "[bool]"
-#: At most this many difference lines per file (then a count of the rest).
-MAX_LINES_PER_FILE = 12
+TABLES = "figures/data/*.csv"
+#: Code the committed previews are hashed with, read from the committed side too.
+CODE = "src/nes_repro"
 
 
-@dataclass(frozen=True)
-class Tolerance:
-    """``|fresh - committed| <= atol + rtol * |committed|``, with the reason for the bound."""
-
-    name: str
-    rtol: float
-    atol: float
-    reason: str
-
-    def accepts(self, committed: np.ndarray, fresh: np.ndarray) -> np.ndarray:
-        """Element-wise: within tolerance, or NaN on both sides."""
-        both_nan = np.isnan(committed) & np.isnan(fresh)
-        with np.errstate(invalid="ignore"):
-            close = np.abs(fresh - committed) <= self.atol + self.rtol * np.abs(committed)
-        return both_nan | (close & ~np.isnan(committed) & ~np.isnan(fresh))
-
-    def __str__(self) -> str:
-        return f"rtol={self.rtol:g}, atol={self.atol:g} [{self.name}]"
-
-
+# ----------------------------------------------------------------------------- config
 def _dotted(cfg: dict, key: str) -> float:
     if key.startswith("design_map.search."):
         # a search option of the design map's simulated cells: the library's MAP_OPTIONS
@@ -107,17 +107,70 @@ def _dotted(cfg: dict, key: str) -> float:
     return float(node)
 
 
-def _tolerance(name: str, spec: dict, pipeline_cfg: dict) -> Tolerance:
+def _value(spec: dict, t: str, pipeline_cfg: dict, default: float = 0.0) -> float:
+    """``spec[t]``, or ``factor`` times the pipeline-config value named by ``spec[t_from]``."""
+    if f"{t}_from" in spec:
+        return float(spec.get("factor", 1.0)) * _dotted(pipeline_cfg, spec[f"{t}_from"])
+    return float(spec.get(t, default))
+
+
+def _reason(what: str, spec: dict) -> str:
     if not str(spec.get("reason", "")).strip():
-        raise ValueError(f"reproduction config: tolerance {name!r} states no reason")
-    factor = float(spec.get("factor", 1.0))
-    vals = {}
-    for t in ("rtol", "atol"):
-        if f"{t}_from" in spec:
-            vals[t] = factor * _dotted(pipeline_cfg, spec[f"{t}_from"])
-        else:
-            vals[t] = float(spec.get(t, 0.0))
-    return Tolerance(name, vals["rtol"], vals["atol"], " ".join(str(spec["reason"]).split()))
+        raise ValueError(f"reproduction config: {what} states no reason")
+    return " ".join(str(spec["reason"]).split())
+
+
+def _tolerance(name: str, spec: dict, pipe: dict) -> Tolerance | LimitBand | Follows:
+    reason = _reason(f"tolerance {name!r}", spec)
+    kind = spec.get("kind", "scalar")
+    if kind == "band":
+        cell = _value(spec, "cell", pipe)
+        if not cell > 0:
+            raise ValueError(f"reproduction config: band tolerance {name!r} has no cell")
+        return LimitBand(name, cell, float(spec.get("offset", 0.0)), reason)
+    rtol, atol = _value(spec, "rtol", pipe), _value(spec, "atol", pipe)
+    if kind == "follows":
+        return Follows(name, float(spec.get("offset", 0.0)), rtol, atol, reason)
+    if kind != "scalar":
+        raise ValueError(f"reproduction config: tolerance {name!r} has an unknown kind {kind!r}")
+    return Tolerance(name, rtol, atol, reason)
+
+
+_KINDS = {"band": LimitBand, "follows": Follows, "columns": Tolerance}
+
+
+def _check_table_spec(name: str, spec: dict, tols: dict) -> None:
+    """Every rule names a tolerance of its kind; exclusions and search points state reasons."""
+    for rule in spec.get("quantities", []):
+        kind = "band" if "band" in rule else "follows" if "follows" in rule else "columns"
+        tol = tols.get(rule["tolerance"])
+        if not isinstance(tol, _KINDS[kind]):
+            raise ValueError(
+                f"reproduction config: table {name!r}: a {kind} rule names no {_KINDS[kind].__name__} "
+                f"tolerance {rule['tolerance']!r}"
+            )
+    for extra in ("not_compared", "search_points"):
+        if extra in spec:
+            _reason(f"table {name!r}: {extra}", spec[extra])
+    sp = spec.get("search_points")
+    banded = [r.get("series", [sp["series"]]) for r in spec["quantities"] if "band" in r] if sp else []
+    if sp and not any(sp["series"] in s for s in banded):
+        raise ValueError(f"reproduction config: table {name!r}: its search points have no band rule")
+
+
+def _report_rule(spec: dict, pipe: dict) -> ReportRule:
+    counts, exact = spec.get("counts", {}), spec.get("exact_lines", {})
+    if counts:
+        _reason("reports: counts", counts)
+    if exact:
+        _reason("reports: exact_lines", exact)
+    return ReportRule(
+        digits=int(spec["digits"]),
+        rtol=_value(spec, "rtol", pipe),
+        counts=tuple(re.compile(p) for p in counts.get("patterns", [])),
+        exact_lines=tuple(exact.get("containing", [])),
+        reason=_reason("reports", spec),
+    )
 
 
 def load_config(path: str | Path, pipeline_config: str | Path) -> dict:
@@ -126,161 +179,17 @@ def load_config(path: str | Path, pipeline_config: str | Path) -> dict:
     Returns
     -------
     dict
-        ``texts`` (list of paths), ``previews`` (``pattern``, ``rms``, ``reason``),
-        ``tolerances`` (name -> :class:`Tolerance`) and ``tables`` (name -> spec).
+        ``reports`` (``files`` and ``rule``, a :class:`ReportRule`), ``previews``
+        (``pattern``, ``rms``, ``reason``), ``tolerances`` (name -> :class:`Tolerance`,
+        :class:`LimitBand` or :class:`Follows`) and ``tables`` (name -> spec).
     """
     raw = yaml.safe_load(Path(path).read_text())
     pipe = yaml.safe_load(Path(pipeline_config).read_text())
     tols = {k: _tolerance(k, v, pipe) for k, v in raw["tolerances"].items()}
     for name, spec in raw["tables"].items():
-        for rule in spec.get("quantities", []):
-            if rule["tolerance"] not in tols:
-                raise ValueError(
-                    f"reproduction config: table {name!r} names no tolerance {rule['tolerance']!r}"
-                )
-    return {"texts": raw["texts"], "previews": raw["previews"], "tolerances": tols, "tables": raw["tables"]}
-
-
-# ------------------------------------------------------------------------------ texts
-def compare_text(
-    name: str, committed: str, fresh: str, sides: tuple[str, str] = ("committed", "fresh")
-) -> list[str]:
-    """One line per differing line (the first few), naming the line number and both texts.
-
-    ``sides`` names the two texts in the difference lines.
-    """
-    a, b = committed.splitlines(), fresh.splitlines()
-    out = []
-    for i in range(max(len(a), len(b))):
-        la = a[i] if i < len(a) else "<no line>"
-        lb = b[i] if i < len(b) else "<no line>"
-        if la != lb:
-            out.append(f"{name}: line {i + 1}: {sides[0]} {la!r}, {sides[1]} {lb!r} (text, compared exactly)")
-    return _capped(name, out)
-
-
-def _capped(name: str, lines: list[str]) -> list[str]:
-    if len(lines) <= MAX_LINES_PER_FILE:
-        return lines
-    return lines[:MAX_LINES_PER_FILE] + [
-        f"{name}: ... and {len(lines) - MAX_LINES_PER_FILE} more differences"
-    ]
-
-
-# ----------------------------------------------------------------------------- tables
-def _text(col: pd.Series) -> np.ndarray:
-    """A column as text, NaN as ``"nan"`` (pandas' string dtype keeps NaN through ``astype``)."""
-    return np.array([str(v) for v in col], dtype=object)
-
-
-def _keyed(df: pd.DataFrame, key: list[str]) -> pd.DataFrame:
-    """Index the table by its key columns (as text) plus the order among rows of equal key."""
-    k = pd.DataFrame({c: _text(df[c]) for c in key})
-    k["#"] = k.groupby(key, sort=False).cumcount().astype(str)
-    return df.set_index(pd.MultiIndex.from_frame(k))
-
-
-def _point(key: list[str], idx: tuple) -> tuple[str, str]:
-    """``(series, point)`` of a row key, for the difference line."""
-    parts = dict(zip([*key, "#"], idx, strict=True))
-    series = parts.pop("series", "-")
-    n = parts.pop("#")
-    coords = ", ".join(f"{k}={v}" for k, v in parts.items())
-    point = f"{coords} #{n}" if coords else f"#{n}"
-    return series, point
-
-
-def _tolerance_of(spec: dict, tols: dict, series: str, column: str) -> Tolerance | None:
-    """The first quantity rule of the table that covers (series, column)."""
-    for rule in spec.get("quantities", []):
-        if column in rule["columns"] and ("series" not in rule or series in rule["series"]):
-            return tols[rule["tolerance"]]
-    return None
-
-
-def _is_numeric(col: pd.Series) -> bool:
-    return not str(col.name).endswith(_FLAG_SUFFIX) and pd.api.types.is_numeric_dtype(col)
-
-
-def compare_table(
-    name: str, committed: pd.DataFrame, fresh: pd.DataFrame, spec: dict, tols: dict
-) -> list[str]:
-    """Differences between two versions of one figure table (see the module docstring).
-
-    Parameters
-    ----------
-    name : str
-        File name used in the difference lines.
-    committed, fresh : pandas.DataFrame
-        The table as committed and as rebuilt (read with :func:`read_table`).
-    spec : dict
-        The table's entry of the check config: ``key`` (columns identifying a row) and
-        ``quantities`` (rules ``{columns, tolerance, [series]}``, first match wins).
-    tols : dict
-        Tolerance name -> :class:`Tolerance`.
-    """
-    if list(committed.columns) != list(fresh.columns):
-        return [f"{name}: columns differ: committed {list(committed.columns)}, fresh {list(fresh.columns)}"]
-    key = list(spec["key"])
-    a, b = _keyed(committed, key), _keyed(fresh, key)
-    out = []
-    for idx in a.index.difference(b.index, sort=False):
-        out.append(
-            "{}: series {!r}, point {}: row only in the committed table".format(name, *_point(key, idx))
-        )
-    for idx in b.index.difference(a.index, sort=False):
-        out.append("{}: series {!r}, point {}: row only in the fresh table".format(name, *_point(key, idx)))
-    common = a.index.intersection(b.index, sort=False)
-    a, b = a.loc[common], b.loc[common]
-    series = _text(a["series"]) if "series" in a else np.full(len(a), "-", dtype=object)
-    for col in (c for c in committed.columns if c not in key):
-        if _is_numeric(committed[col]) and _is_numeric(fresh[col]):
-            out += _numeric_column(name, key, col, a, b, series, spec, tols)
-        else:
-            bad = _text(a[col]) != _text(b[col])
-            for i in np.flatnonzero(bad):
-                s, p = _point(key, a.index[i])
-                out.append(
-                    f"{name}: series {s!r}, point {p}: {col} committed {a[col].iloc[i]!r}, "
-                    f"fresh {b[col].iloc[i]!r} (compared exactly)"
-                )
-    return _capped(name, out)
-
-
-def _numeric_column(
-    name: str,
-    key: list[str],
-    col: str,
-    a: pd.DataFrame,
-    b: pd.DataFrame,
-    series: np.ndarray,
-    spec: dict,
-    tols: dict,
-) -> list[str]:
-    """One numeric column, series by series, within the tolerance of its quantity."""
-    ca, cb = a[col].to_numpy(float), b[col].to_numpy(float)
-    out = []
-    for s in pd.unique(series):
-        rows = np.flatnonzero(series == s)
-        tol = _tolerance_of(spec, tols, str(s), col)
-        if tol is None:
-            if np.array_equal(ca[rows], cb[rows], equal_nan=True) and np.isnan(ca[rows]).all():
-                continue  # a column the series does not use (NaN throughout) needs no tolerance
-            out.append(f"{name}: series {s!r}: column {col!r} has no tolerance in the reproduction config")
-            continue
-        ok = tol.accepts(ca[rows], cb[rows])
-        for i in rows[~ok]:
-            _s, p = _point(key, a.index[i])
-            out.append(
-                f"{name}: series {s!r}, point {p}: {col} committed {float(ca[i]):.10g}, "
-                f"fresh {float(cb[i]):.10g} (tolerance {tol})"
-            )
-    return out
-
-
-def read_table(path: str | Path) -> pd.DataFrame:
-    """A figure table as written by :func:`nes_repro.figures._style.save_csv`."""
-    return pd.read_csv(path, keep_default_na=True)
+        _check_table_spec(name, spec, tols)
+    reports = {"files": list(raw["reports"]["files"]), "rule": _report_rule(raw["reports"], pipe)}
+    return {"reports": reports, "previews": raw["previews"], "tolerances": tols, "tables": raw["tables"]}
 
 
 # --------------------------------------------------------------------------- previews
@@ -306,7 +215,7 @@ def compare_preview(rel: str, committed: Path, fresh: Path, rms_max: float) -> l
     table = committed / "figures" / "data" / f"{name}.csv"
     if not table.is_file():
         return [f"{rel}: no committed table figures/data/{name}.csv to have been drawn from"]
-    pkg = committed / "src" / "nes_repro"
+    pkg = committed / CODE
     if name.startswith(PREVIEW_PREFIX):
         expected, code = map_source_hash(table, pkg), "map code"
     else:
@@ -349,45 +258,98 @@ def _published(root: Path, pattern: str) -> set[str]:
     return {str(p.relative_to(root)) for p in root.glob(pattern) if p.is_file()}
 
 
-def _pair(committed: Path, fresh: Path, pattern: str, fresh_all: bool = True) -> tuple[list[str], list[str]]:
-    """Common files and 'only on one side' lines for one pattern."""
+def _pair(committed: Path, fresh: Path, pattern: str, fresh_only: bool = True) -> tuple[list[str], list[str]]:
+    """Files on both sides, and one line per file on one side only, for one pattern.
+
+    ``fresh_only``: a fresh file that is not committed is a difference (a report is
+    compared only where it is committed).
+    """
     a = _published(committed, pattern)
-    b = {str(p.relative_to(fresh)) for p in fresh.glob(pattern) if p.is_file()} if fresh_all else set()
-    lines = [f"{f}: committed but not produced by the fresh run" for f in sorted(a - b)]
-    lines += [f"{f}: produced by the fresh run but not committed" for f in sorted(b - a)]
+    lost = sorted(f for f in a if not (committed / f).is_file())  # tracked, deleted from the tree
+    a -= set(lost)
+    b = {str(p.relative_to(fresh)) for p in fresh.glob(pattern) if p.is_file()}
+    lines = [f"{f}: tracked by git but missing from the committed tree (not compared)" for f in lost]
+    lines += [f"{f}: committed but not produced by the fresh run" for f in sorted(a - b)]
+    if fresh_only:
+        lines += [f"{f}: produced by the fresh run but not committed" for f in sorted(b - a)]
     return sorted(a & b), lines
 
 
-def check_trees(committed: Path, fresh: Path, cfg: dict) -> tuple[list[str], int]:
-    """Every difference between the published files of two trees, and the files compared.
+def _guarded(rel: str, compare: Callable[[], list[str]]) -> list[str]:
+    """A file that cannot be read or parsed is one difference line, not a traceback."""
+    try:
+        return compare()
+    except (OSError, ValueError) as exc:  # UnicodeDecodeError, pandas' parser errors, PIL's
+        first = str(exc).strip().splitlines()
+        return [f"{rel}: cannot be read ({type(exc).__name__}: {first[0] if first else 'no detail'})"]
 
-    A text of ``cfg["texts"]`` is compared where it is committed; every table and preview
+
+def _table_lines(rel: str, committed: Path, fresh: Path, cfg: dict) -> list[str]:
+    name = Path(rel).stem
+    if name not in cfg["tables"]:
+        return [f"{rel}: no entry in the reproduction config (key and tolerances)"]
+    a, b = read_table(committed / rel), read_table(fresh / rel)
+    return compare_table(rel, a, b, cfg["tables"][name], cfg["tolerances"])
+
+
+def check_trees(committed: Path, fresh: Path, cfg: dict) -> tuple[list[str], int]:
+    """Every difference between the published files of two directories, and the files compared.
+
+    ``committed`` is read as it is (its files tracked by git, if it is a checkout): see
+    :func:`check_head` for the committed side of a checkout.  A report of
+    ``cfg["reports"]["files"]`` is compared where it is committed; every table and preview
     is compared, and one present on one side only is a difference.
     """
     out: list[str] = []
     n = 0
-    for rel in cfg["texts"]:
-        if rel not in _published(committed, rel):
-            continue
-        n += 1
-        if not (fresh / rel).is_file():
-            out.append(f"{rel}: committed but not produced by the fresh run")
-            continue
-        out += compare_text(rel, (committed / rel).read_text(), (fresh / rel).read_text())
-    tables, lines = _pair(committed, fresh, "figures/data/*.csv")
-    out += lines
-    for rel in tables:
-        n += 1
-        name = Path(rel).stem
-        if name not in cfg["tables"]:
-            out.append(f"{rel}: no entry in the reproduction config (key and tolerances)")
-            continue
-        out += compare_table(
-            rel, read_table(committed / rel), read_table(fresh / rel), cfg["tables"][name], cfg["tolerances"]
-        )
-    previews, lines = _pair(committed, fresh, cfg["previews"]["pattern"])
-    out += lines
-    for rel in previews:
-        n += 1
-        out += compare_preview(rel, committed, fresh, float(cfg["previews"]["rms"]))
+    rule = cfg["reports"]["rule"]
+    for rel in cfg["reports"]["files"]:
+        files, lines = _pair(committed, fresh, rel, fresh_only=False)
+        out += lines
+        n += len(files) + len(lines)
+        for f in files:
+            out += _guarded(
+                f, lambda f=f: compare_report(f, (committed / f).read_text(), (fresh / f).read_text(), rule)
+            )
+    rms = float(cfg["previews"]["rms"])
+    kinds: list[tuple[str, Callable[[str], list[str]]]] = [
+        (TABLES, lambda f: _table_lines(f, committed, fresh, cfg)),
+        (cfg["previews"]["pattern"], lambda f: compare_preview(f, committed, fresh, rms)),
+    ]
+    for pattern, compare in kinds:
+        files, lines = _pair(committed, fresh, pattern)
+        out += lines
+        n += len(files)
+        for f in files:
+            out += _guarded(f, lambda f=f, compare=compare: compare(f))
     return out, n
+
+
+def _roots(cfg: dict) -> list[str]:
+    """What the check reads on the committed side: published files and the previews' code."""
+    dirs = {str(Path(p).parent) for p in (TABLES, cfg["previews"]["pattern"])}
+    return [*cfg["reports"]["files"], *sorted(dirs), CODE]
+
+
+def check_head(repo: Path, fresh: Path, config: Path | None = None) -> tuple[list[str], int]:
+    """The published files of ``HEAD`` of the checkout ``repo`` against the tree ``fresh``.
+
+    The committed published files, and the figure and map code their previews are hashed
+    with, are read from ``HEAD``'s blobs, not from the working tree, which a build in place
+    has overwritten.  The check's rules (``config``, default ``repo/config/reproduction.yaml``,
+    and the pipeline config its tolerances refer to) are read from the working tree, as is
+    the code that applies them.
+
+    Raises
+    ------
+    NotACheckout
+        If ``repo`` is not the top of a git checkout with a commit.
+    ValueError, OSError
+        If the check's config cannot be read or is invalid.
+    """
+    head_commit(repo)
+    cfg = load_config(config or repo / "config" / "reproduction.yaml", repo / "config" / "config.yaml")
+    with tempfile.TemporaryDirectory(prefix="nes-repro-head-") as tmp:
+        lost = export_head(repo, Path(tmp), _roots(cfg))
+        diffs, n = check_trees(Path(tmp), fresh, cfg)
+    return lost + diffs, n

@@ -1,0 +1,126 @@
+"""The reproduction check's table rules on the committed tables: a 5 % change of any one
+value fails, naming the file, the series, the point and the column; limits are intervals."""
+
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from nes_repro.pipeline import reproduction
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = reproduction.load_config(ROOT / "config/reproduction.yaml", ROOT / "config/config.yaml")
+TOLS = CONFIG["tolerances"]
+
+#: (table, series, column) whose reproducible precision is coarser than 5 % of its values.
+COARSE = {
+    # the maximiser over the atlas mu grid agrees to one grid step (0.028), the values are <= 0.58
+    ("atlas_limits", "mu_opt_sim_full", "mu [-]"),
+    ("atlas_limits", "mu_opt_sim_slow", "mu [-]"),
+    # a placement's optimal mu agrees to the map's mu tolerance (0.04), the values are <= 0.58
+    ("design_map_wing", "optimum", "mu [-]"),
+    ("design_map_wing", "best", "mu [-]"),
+    # the abscissa of a point of a search path: another point of another path, judged by
+    # whether its limit contradicts the other path's points (test_reproduction_design_map)
+    ("design_map_wing", "simulated", "mu [-]"),
+}
+
+
+def _tracked() -> list[str]:
+    out = subprocess.run(
+        ["git", "-C", str(ROOT), "ls-files", "figures/data/*.csv"], capture_output=True, text=True
+    ).stdout.split()
+    return out or pytest.skip("no figure table committed in this checkout")
+
+
+def _cases(rel: str) -> list[tuple[str, str]]:
+    """(series, column) of every compared numeric value of a committed table."""
+    spec = CONFIG["tables"][Path(rel).stem]
+    df = reproduction.read_table(ROOT / rel)
+    skip = set(spec["key"]) | set(spec.get("not_compared", {}).get("columns", []))
+    series = df["series"].astype(str) if "series" in df else pd.Series("-", index=df.index)
+    cols = [c for c in df.columns if c not in skip and not c.endswith("[bool]")]
+    cols = [c for c in cols if pd.api.types.is_numeric_dtype(df[c])]
+    return [(s, c) for s in series.unique() for c in cols if df.loc[series == s, c].abs().gt(0).any()]
+
+
+def _window(df: pd.DataFrame, series: str, i: int) -> pd.DataFrame:
+    """The rows of one series (at most 200 around row ``i``: the rules are per series and row)."""
+    rows = df.index[(df["series"].astype(str) == series) if "series" in df else slice(None)]
+    if len(rows) > 500:
+        k = rows.get_loc(i)
+        rows = rows[max(0, k - 100) : k + 100]
+    return df.loc[rows]
+
+
+def test_a_five_percent_change_of_any_value_of_any_table_fails_naming_it():
+    checked = 0
+    for rel in _tracked():
+        name = Path(rel).stem
+        df = reproduction.read_table(ROOT / rel)
+        for s, col in _cases(rel):
+            if (name, s, col) in COARSE:
+                continue
+            sel = (df["series"].astype(str) == s) if "series" in df else np.ones(len(df), bool)
+            i = df.loc[sel, col].abs().idxmax()  # the largest value: 5 % of it is the largest change
+            moved = df.astype({col: float})
+            moved.loc[i, col] *= 1.05
+            a, b = _window(df, s, i), _window(moved, s, i)
+            lines = reproduction.compare_table(rel, a, b, CONFIG["tables"][name], TOLS)
+            assert any(ln.startswith(f"{rel}: series {s!r}, point ") and col in ln for ln in lines), (
+                rel,
+                s,
+                col,
+                lines,
+            )
+            checked += 1
+    assert checked > 60
+
+
+def test_the_line_of_a_moved_limit_names_both_values_bands_and_the_rule():
+    rel = "figures/data/atlas_limits.csv"
+    df = reproduction.read_table(ROOT / rel)
+    i = df.index[df["series"] == "full_order_limit"][0]
+    moved = df.copy()
+    moved.loc[i, ["rho_limit [-]", "rho_lo [-]", "rho_hi [-]"]] *= 1.05
+    lines = reproduction.compare_table(rel, df, moved, CONFIG["tables"]["atlas_limits"], TOLS)
+    r = df.loc[i]
+    assert lines == [
+        f"{rel}: series 'full_order_limit', point eps [-]={r['eps [-]']:.10g} #0: "
+        f"rho_limit [-] in [rho_lo [-], rho_hi [-]] committed {r['rho_limit [-]']:.10g} "
+        f"[{r['rho_lo [-]']:.10g}, {r['rho_hi [-]']:.10g}], fresh {1.05 * r['rho_limit [-]']:.10g} "
+        f"[{1.05 * r['rho_lo [-]']:.10g}, {1.05 * r['rho_hi [-]']:.10g}]: (a) the fresh value is outside "
+        "the committed band widened by one cell; (b) the committed value is outside the fresh band "
+        "widened by one cell; (c) the bands do not overlap; (d) an end of one band is outside the other "
+        "band widened by one cell (limit band, one cell = 0.001 |x| [limit_band])"
+    ]
+
+
+def test_a_column_computed_from_a_limit_moves_with_it():
+    rel = "figures/data/atlas_limits.csv"
+    df = reproduction.read_table(ROOT / rel)
+    i = df.index[df["series"] == "full_order_limit"][3]
+    spec = CONFIG["tables"]["atlas_limits"]
+    # the limit one cell up, its band with it: Theta may follow by as much, relatively
+    moved = df.copy()
+    moved.loc[i, ["rho_limit [-]", "rho_lo [-]", "rho_hi [-]", "Theta_limit [-]"]] *= 1.001
+    assert reproduction.compare_table(rel, df, moved, spec, TOLS) == []
+    # Theta moving with an unmoved limit fails, by its own rule
+    moved = df.copy()
+    moved.loc[i, "Theta_limit [-]"] *= 1 + 1e-6
+    (line,) = reproduction.compare_table(rel, df, moved, spec, TOLS)
+    assert "Theta_limit [-] committed" in line and "its limit rho_limit [-] moved by 0" in line
+    assert line.endswith("[follows_limit])")
+
+
+def test_a_band_is_closed_and_nan_equals_nan():
+    tol = reproduction.LimitBand("t", 1e-3, 0.0, "r")
+    v = np.array([1.0, np.nan, 1.0])
+    committed = (v, v, v * 1.001)
+    fresh = (np.array([1.001, np.nan, np.nan]), np.array([1.001, np.nan, np.nan]), np.array([1.002001, 1, 1]))
+    fails = reproduction.band_failures(committed, fresh, tol)
+    assert [bool(f[0]) for f in fails.values()] == [False] * 4  # touching brackets reproduce
+    assert [bool(f[1]) for f in fails.values()] == [False] * 4  # NaN on both sides
+    assert bool(fails["a"][2])  # NaN on one side only
