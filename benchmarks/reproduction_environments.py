@@ -105,20 +105,6 @@ def _rows(path: Path, key: list[str]) -> pd.DataFrame:
     return df.set_index([*key, "_n"])
 
 
-def _band_cols(cols: list[str]) -> tuple[str, str, str] | None:
-    """``(value, lo, hi)`` column names when ``cols`` hold a limit with its band."""
-    for v in cols:
-        stem = v.removesuffix(" [-]")
-        lo, hi = f"{stem}_lo [-]", f"{stem}_hi [-]"
-        if lo in cols and hi in cols:
-            return v, lo, hi
-        if stem.endswith("_limit") and "rho_lo [-]" in cols and "rho_hi [-]" in cols:
-            return v, "rho_lo [-]", "rho_hi [-]"
-    if "rho [-]" in cols and "rho_lo [-]" in cols:
-        return "rho [-]", "rho_lo [-]", "rho_hi [-]"
-    return None
-
-
 def _cells_outside(v, lo, hi, q: float) -> np.ndarray:
     """How many grid cells (log step ``q``) ``v`` lies outside ``[lo, hi]`` (0 inside)."""
     with np.errstate(all="ignore"):
@@ -127,10 +113,35 @@ def _cells_outside(v, lo, hi, q: float) -> np.ndarray:
     return np.nan_to_num(np.fmax(np.fmax(below, above), 0.0), nan=0.0)
 
 
-def spread(committed: Path, fresh: Path, cfg: dict, search_rtol: float) -> list[dict]:
+def _band_record(c, f, sel, band: dict, q: float, offset: float) -> dict:
+    get = lambda df, k: df.loc[sel, band[k]].to_numpy(float) + offset if k in band else None  # noqa: E731
+    cv, fv = get(c, "value"), get(f, "value")
+    cl, fl = (get(c, "lo"), get(f, "lo")) if "lo" in band else (cv, fv)
+    ch, fh = get(c, "hi"), get(f, "hi")
+    cells = np.fmax(_cells_outside(fv, cl, ch, q), _cells_outside(cv, fl, fh, q))
+    for a, b in ((cl, fl), (ch, fh)):  # each end in the other band, in cells
+        cells = np.fmax(cells, _cells_outside(a, fl, fh, q))
+        cells = np.fmax(cells, _cells_outside(b, cl, ch, q))
+    return {
+        "columns": ", ".join(band[k] for k in ("value", "lo", "hi") if k in band),
+        "cells": float(cells.max()) if cells.size else 0.0,
+        "disjoint": int(np.sum((fl > ch) | (cl > fh))),
+        "max_rel": float(np.nanmax(np.abs(fv / cv - 1))) if cv.size else 0.0,
+    }
+
+
+def _cell(tol: dict, config: dict) -> float:
+    src = tol.get("cell_from", "search.rtol")
+    if src.startswith("design_map."):
+        from nes_repro.design.placement import map_options
+
+        return float(map_options((config.get("design_map") or {}).get("search"))["rtol"])
+    return float((config.get("search") or {}).get("rtol", 1e-3))
+
+
+def spread(committed: Path, fresh: Path, cfg: dict, config: dict) -> list[dict]:
     """One record per (table, quantity): the largest difference of ``fresh`` against ``committed``."""
     out = []
-    q = math.log1p(search_rtol)
     for table, spec in cfg["tables"].items():
         c_path, f_path = committed / "figures/data" / f"{table}.csv", fresh / "figures/data" / f"{table}.csv"
         if not (c_path.is_file() and f_path.is_file()):
@@ -141,30 +152,25 @@ def spread(committed: Path, fresh: Path, cfg: dict, search_rtol: float) -> list[
             sel = common
             if "series" in qty:
                 sel = common[common.get_level_values("series").isin(qty["series"])]
-            cols = [x for x in qty["columns"] if x in c.columns and x in f.columns]
-            rec = {
-                "table": table,
-                "tolerance": qty["tolerance"],
-                "columns": ", ".join(cols),
-                "rows": len(sel),
-            }
-            a = c.loc[sel, cols].to_numpy(float)
-            b = f.loc[sel, cols].to_numpy(float)
-            with np.errstate(all="ignore"):
-                d = np.where(np.isnan(a) & np.isnan(b), 0.0, np.abs(b - a))
-                r = np.where(d == 0, 0.0, d / np.abs(a))
-            rec["max_abs"] = float(np.nanmax(d)) if d.size else 0.0
-            rec["max_rel"] = float(np.nanmax(r)) if r.size else 0.0
-            band = _band_cols(cols)
-            if band is not None and sel.size:
-                v, lo, hi = band
-                cv, cl, ch = (c.loc[sel, x].to_numpy(float) for x in (v, lo, hi))
-                fv, fl, fh = (f.loc[sel, x].to_numpy(float) for x in (v, lo, hi))
-                rec["cells"] = float(
-                    max(_cells_outside(fv, cl, ch, q).max(), _cells_outside(cv, fl, fh, q).max())
-                )
-                rec["disjoint"] = int(np.sum((fl > ch) | (cl > fh)))
+            rec = {"table": table, "tolerance": qty["tolerance"], "rows": len(sel)}
+            tol = cfg["tolerances"][qty["tolerance"]]
+            if "band" in qty:
+                q = math.log1p(_cell(tol, config))
+                rec.update(_band_record(c, f, sel, qty["band"], q, float(tol.get("offset", 0.0))))
+            else:
+                cols = [x for x in qty["columns"] if x in c.columns and x in f.columns]
+                a, b = c.loc[sel, cols].to_numpy(float), f.loc[sel, cols].to_numpy(float)
+                with np.errstate(all="ignore"):
+                    d = np.where(np.isnan(a) & np.isnan(b), 0.0, np.abs(b - a))
+                    r = np.where(d == 0, 0.0, d / np.abs(a))
+                rec.update(columns=", ".join(cols), max_abs=float(np.nanmax(d, initial=0.0)))
+                rec["max_rel"] = float(np.nanmax(r, initial=0.0))
             out.append(rec)
+        for col in [x for x in c.columns if x.endswith("[bool]") and x in f.columns]:
+            n = int(np.sum(c.loc[common, col].to_numpy(bool) != f.loc[common, col].to_numpy(bool)))
+            out.append(
+                {"table": table, "tolerance": "exact", "columns": col, "rows": len(common), "flips": n}
+            )
         extra = len(c.index.symmetric_difference(f.index))
         if extra:
             out.append({"table": table, "tolerance": "rows", "columns": "one side only", "rows": extra})
@@ -175,15 +181,15 @@ def _print(records: list[dict], name: str) -> None:
     print(f"\n### {name} against publish\n")
     print(
         "| table | quantity (tolerance) | rows | max abs diff | max rel diff "
-        "| limit: cells outside the band | disjoint bands |"
+        "| limit: cells outside the band | disjoint bands | flags flipped |"
     )
-    print("|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|")
+    fmt = lambda r, k, f: format(r[k], f) if k in r else ""  # noqa: E731
     for r in records:
-        cells = f"{r['cells']:.2f}" if "cells" in r else ""
-        disj = str(r.get("disjoint", ""))
         print(
-            f"| {r['table']} | {r['columns']} ({r['tolerance']}) | {r['rows']} | "
-            f"{r.get('max_abs', math.nan):.3g} | {r.get('max_rel', math.nan):.3g} | {cells} | {disj} |"
+            f"| {r['table']} | {r['columns']} ({r['tolerance']}) | {r['rows']} | {fmt(r, 'max_abs', '.3g')} | "
+            f"{fmt(r, 'max_rel', '.3g')} | {fmt(r, 'cells', '.2f')} | {fmt(r, 'disjoint', 'd')} | "
+            f"{fmt(r, 'flips', 'd')} |"
         )
 
 

@@ -46,7 +46,7 @@ def _f(x: Any) -> float:
 
 
 def _upper(rho: Any, unc: Any) -> float:
-    """Upper end of a simulated limit's uncertainty (its first harmful rho, or its band's top)."""
+    """Upper end of a simulated limit's uncertainty: the limit plus the width of its band."""
     return np.nan if rho is None or unc is None else float(rho) + float(unc)
 
 
@@ -61,7 +61,7 @@ def map_table(m: dict[str, Any], system: str) -> pd.DataFrame:
     Series ``theory`` (the theory's limit over mu for each placement: eq:defNewrhoml where
     it has a root, else eq:laidNES, ``source`` says which, with the mechanism flag),
     ``simulated`` (full-order limits of the simulated searches; ``rho_upper`` = limit +
-    its uncertainty: the bracket's harmful end, or the top of a non-monotone band),
+    its uncertainty, the width of its band: the bracket, widened by the dense local check),
     ``optimum`` (each placement's answer: mu, limit, ``rho_upper``, the parameter limit
     and margin, ``source`` ``theory`` / ``simulation`` / ``no design``, limit searches and
     runs) and ``best`` (the recommended placement, a copy of its optimum row).

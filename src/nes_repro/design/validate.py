@@ -131,8 +131,9 @@ def _simulated_limit(
         "sigma_bracket": [_f(s_l), _f(s_h)],
         "rho_predicted": _f(rho_pred),
         "non_monotone": bool(res.non_monotone),
+        "roundoff_sensitive": bool(res.roundoff_sensitive),
         "band": band,
-        "uncertainty": _uncertainty(_f(rho_l), _f(rho_h), band, bool(res.non_monotone)),
+        "uncertainty": _uncertainty(_f(rho_l), _f(rho_h), band),
         "n_simulations": int(res.n_simulations),
         "wall_s": float(res.wall_s),
         "message": "; ".join([m for m in [res.message, *warnings] if m]),
@@ -140,12 +141,13 @@ def _simulated_limit(
     }
 
 
-def _uncertainty(rho: float | None, rho_h: float | None, band: list, non_monotone: bool) -> float | None:
-    """Uncertainty of a simulated limit: its bracket width, or the interleaving band's."""
+def _uncertainty(rho: float | None, rho_h: float | None, band: list) -> float | None:
+    """Uncertainty of a simulated limit: the width of its band (the bracket widened to every
+    interleaving and ambiguous end the dense local check found), at least the bracket's."""
     if rho is None:
         return None
     u = (rho_h - rho) if rho_h is not None else 0.0
-    if non_monotone and band[0] is not None:
+    if band[0] is not None:
         u = max(u, band[1] - band[0])
     return float(abs(u))
 
