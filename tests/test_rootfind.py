@@ -49,3 +49,17 @@ def test_the_zeroth_order_limit_is_the_same_under_a_last_bit_change_of_the_scan(
         assert lim.ok, lim.reason
         if r0.kind == "s_e2":
             assert lim.value == pytest.approx(r0.value, abs=1e-9 * (1 + abs(r0.value)))
+
+
+def test_brent_is_called_through_refine_root_only():
+    from pathlib import Path
+
+    src = Path(__file__).resolve().parents[1] / "src" / "nes_repro"
+    users = [p.relative_to(src).as_posix() for p in src.rglob("*.py") if "brentq" in p.read_text()]
+    assert users == ["model/rootfind.py"]
+
+
+def test_prediction_failures_are_caught_by_type_not_as_any_value_error():
+    from nes_repro.theory._collector import NUMERIC_ERRORS
+
+    assert ValueError not in NUMERIC_ERRORS and NumericalError in NUMERIC_ERRORS

@@ -86,6 +86,12 @@ def add_limit_parser(subparsers) -> argparse.ArgumentParser:
             help=f"verification-scan points (default {d.n_verify})",
         )
         p.add_argument(
+            "--n-dense",
+            type=_int,
+            default=d.n_dense,
+            help=f"grid cells of the dense local check on each side of the limit (default {d.n_dense})",
+        )
+        p.add_argument(
             "--points-per-round",
             type=_int,
             default=d.points_per_round,
@@ -206,6 +212,8 @@ def run_limit(args: argparse.Namespace) -> int:
         raise ParameterError(f"--n-scan must be >= 3, got {args.n_scan}")
     if args.n_verify < 0:
         raise ParameterError(f"--n-verify must be >= 0, got {args.n_verify}")
+    if args.n_dense < 1:
+        raise ParameterError(f"--n-dense must be >= 1, got {args.n_dense}")
     if args.points_per_round < 1:
         raise ParameterError(f"--points-per-round must be >= 1, got {args.points_per_round}")
     _require("--rho-min", args.rho_min, magnitude=True)
@@ -229,6 +237,7 @@ def run_limit(args: argparse.Namespace) -> int:
         rtol=args.rtol,
         n_scan=args.n_scan,
         n_verify=args.n_verify,
+        n_dense=args.n_dense,
         points_per_round=args.points_per_round,
         rho_min=args.rho_min,
         rho_max=args.rho_max,
@@ -251,6 +260,7 @@ def run_limit(args: argparse.Namespace) -> int:
         "tolerance": out["tolerance"],
         "rho_harmful": out["rho_harmful"],
         "non_monotone": out["non_monotone"],
+        "roundoff_sensitive": out["roundoff_sensitive"],
         "band": sorted(out["band"]),  # [low, high]
         "system": args.system,
         "eps": red.eps,

@@ -291,6 +291,7 @@ def estimate_limit(
 _COUNT_OPTIONS = {
     "--n-scan": "n_scan",
     "--n-verify": "n_verify",
+    "--n-dense": "n_dense",
     "--points-per-round": "points_per_round",
     "--rtol": "rtol",
 }
