@@ -24,7 +24,6 @@ repository commits). ``--reuse`` keeps builds already in ``--work``.
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import shutil
 import subprocess
@@ -106,10 +105,12 @@ def _rows(path: Path, key: list[str]) -> pd.DataFrame:
 
 
 def _cells_outside(v, lo, hi, q: float) -> np.ndarray:
-    """How many grid cells (log step ``q``) ``v`` lies outside ``[lo, hi]`` (0 inside)."""
+    """How many cells ``v`` lies outside ``[lo, hi]`` (0 inside); a cell is ``q |x|`` at an end
+    ``x``, as the check widens a band (``reproduction_bands.LimitBand.widened``), so values of
+    either sign are measured."""
     with np.errstate(all="ignore"):
-        below = np.log(lo / v) / q
-        above = np.log(v / hi) / q
+        below = (lo - v) / (q * np.abs(lo))
+        above = (v - hi) / (q * np.abs(hi))
     return np.nan_to_num(np.fmax(np.fmax(below, above), 0.0), nan=0.0)
 
 
@@ -155,7 +156,7 @@ def spread(committed: Path, fresh: Path, cfg: dict, config: dict) -> list[dict]:
             rec = {"table": table, "tolerance": qty["tolerance"], "rows": len(sel)}
             tol = cfg["tolerances"][qty["tolerance"]]
             if "band" in qty:
-                q = math.log1p(_cell(tol, config))
+                q = _cell(tol, config)
                 rec.update(_band_record(c, f, sel, qty["band"], q, float(tol.get("offset", 0.0))))
             else:
                 cols = [x for x in qty["columns"] if x in c.columns and x in f.columns]
@@ -187,7 +188,8 @@ def _print(records: list[dict], name: str) -> None:
     fmt = lambda r, k, f: format(r[k], f) if k in r else ""  # noqa: E731
     for r in records:
         print(
-            f"| {r['table']} | {r['columns']} ({r['tolerance']}) | {r['rows']} | {fmt(r, 'max_abs', '.3g')} | "
+            f"| {r['table']} | {r['columns']} ({r['tolerance']}) | {r['rows']} | "
+            f"{fmt(r, 'max_abs', '.3g')} | "
             f"{fmt(r, 'max_rel', '.3g')} | {fmt(r, 'cells', '.2f')} | {fmt(r, 'disjoint', 'd')} | "
             f"{fmt(r, 'flips', 'd')} |"
         )
@@ -224,18 +226,17 @@ def main(argv: list[str] | None = None) -> int:
         for n in names
     }
     cfg = yaml.safe_load((ROOT / "config/reproduction.yaml").read_text())
-    rtol = float(
-        yaml.safe_load((ROOT / "config/config.yaml").read_text()).get("search", {}).get("rtol", 1e-3)
-    )
+    config = yaml.safe_load((ROOT / "config/config.yaml").read_text()) or {}
     rc = 0
     for n in names[1:]:
-        _print(spread(trees["publish"], trees[n], cfg, rtol), n)
+        _print(spread(trees["publish"], trees[n], cfg, config), n)
         chk = subprocess.run(
             [
                 sys.executable,
                 str(ROOT / "scripts/check_reproduction.py"),
                 str(trees["publish"]),
                 str(trees[n]),
+                "--committed-worktree",
             ],
             capture_output=True,
             text=True,
