@@ -56,10 +56,18 @@ def _env(name: str) -> dict:
 
 
 def _kernel(env: dict) -> str:
-    """The OpenBLAS kernel numpy really uses in ``env`` (threadpoolctl)."""
+    """The OpenBLAS kernel numpy really uses in ``env`` (asked of numpy's own OpenBLAS)."""
     code = (
-        "import numpy, threadpoolctl; i = [x for x in threadpoolctl.threadpool_info() "
-        "if x.get('internal_api') == 'openblas']; print(i[0].get('architecture') if i else '?')"
+        "import ctypes, numpy\n"
+        "libs = sorted({l.split()[-1] for l in open('/proc/self/maps') if 'openblas' in l.lower()})\n"
+        "names = ('scipy_openblas_get_corename64_', 'scipy_openblas_get_corename', 'openblas_get_corename')\n"
+        "for p in libs:\n"
+        "    for n in names:\n"
+        "        f = getattr(ctypes.CDLL(p), n, None)\n"
+        "        if f:\n"
+        "            f.restype = ctypes.c_char_p\n"
+        "            print(f().decode())\n"
+        "            raise SystemExit\n"
     )
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
     return out.stdout.strip() or "?"
@@ -98,12 +106,6 @@ def build(name: str, work: Path, targets: list[str], reuse: bool) -> Path:
     return dest
 
 
-def _rows(path: Path, key: list[str]) -> pd.DataFrame:
-    df = pd.read_csv(path)
-    df["_n"] = df.groupby(key, dropna=False).cumcount()
-    return df.set_index([*key, "_n"])
-
-
 def _cells_outside(v, lo, hi, q: float) -> np.ndarray:
     """How many cells ``v`` lies outside ``[lo, hi]`` (0 inside); a cell is ``q |x|`` at an end
     ``x``, as the check widens a band (``reproduction_bands.LimitBand.widened``), so values of
@@ -119,13 +121,22 @@ def _band_record(c, f, sel, band: dict, q: float, offset: float) -> dict:
     cv, fv = get(c, "value"), get(f, "value")
     cl, fl = (get(c, "lo"), get(f, "lo")) if "lo" in band else (cv, fv)
     ch, fh = get(c, "hi"), get(f, "hi")
-    cells = np.fmax(_cells_outside(fv, cl, ch, q), _cells_outside(cv, fl, fh, q))
-    for a, b in ((cl, fl), (ch, fh)):  # each end in the other band, in cells
-        cells = np.fmax(cells, _cells_outside(a, fl, fh, q))
-        cells = np.fmax(cells, _cells_outside(b, cl, ch, q))
+    zone = np.zeros(len(cv), dtype=bool)
+    for col in band.get("flags", []):
+        zone |= (
+            c.loc[sel, col].astype(str).eq("True").to_numpy()
+            | f.loc[sel, col].astype(str).eq("True").to_numpy()
+        )
+    ends = np.zeros(len(cv))  # each end of either band outside the other band, in cells
+    for a, b in ((cl, fl), (ch, fh)):
+        ends = np.fmax(ends, np.fmax(_cells_outside(a, fl, fh, q), _cells_outside(b, cl, ch, q)))
+    values = np.fmax(_cells_outside(fv, cl, ch, q), _cells_outside(cv, fl, fh, q))
+    plain = np.fmax(ends, values)[~zone]
     return {
         "columns": ", ".join(band[k] for k in ("value", "lo", "hi") if k in band),
-        "cells": float(cells.max()) if cells.size else 0.0,
+        "cells": float(plain.max()) if plain.size else 0.0,
+        "flagged": int(zone.sum()),
+        "zone_cells": float(ends[zone].max()) if zone.any() else 0.0,
         "disjoint": int(np.sum((fl > ch) | (cl > fh))),
         "max_rel": float(np.nanmax(np.abs(fv / cv - 1))) if cv.size else 0.0,
     }
@@ -140,37 +151,77 @@ def _cell(tol: dict, config: dict) -> float:
     return float((config.get("search") or {}).get("rtol", 1e-3))
 
 
+def _tables(committed: Path, fresh: Path, table: str, spec: dict):
+    """Both versions of a table keyed as the check keys them: by ``key`` and order, the rows
+    of a search path (``search_points``) by their abscissa instead of their order."""
+    c_path, f_path = committed / "figures/data" / f"{table}.csv", fresh / "figures/data" / f"{table}.csv"
+    if not (c_path.is_file() and f_path.is_file()):
+        return None
+    frames = []
+    for path in (c_path, f_path):
+        df = pd.read_csv(path)
+        sp = spec.get("search_points")
+        if sp:
+            on = df["series"].astype(str).eq(sp["series"])
+            df.loc[on, "series"] = df.loc[on, "series"] + " @" + df.loc[on, sp["by"]].map("{:.10g}".format)
+        frames.append(_rows_of(df, spec["key"]))
+    return frames
+
+
+def _rows_of(df: pd.DataFrame, key: list[str]) -> pd.DataFrame:
+    df["_n"] = df.groupby(key, dropna=False).cumcount()
+    return df.set_index([*key, "_n"])
+
+
+def _series(idx: pd.Index) -> np.ndarray:
+    names = idx.get_level_values("series") if "series" in idx.names else np.full(len(idx), "-")
+    return np.array([str(x).split(" @")[0] for x in names], dtype=object)
+
+
 def spread(committed: Path, fresh: Path, cfg: dict, config: dict) -> list[dict]:
-    """One record per (table, quantity): the largest difference of ``fresh`` against ``committed``."""
+    """One record per (table, quantity): the largest difference of ``fresh`` against ``committed``,
+    each column of a series judged by the first rule that covers it, as the check does."""
     out = []
     for table, spec in cfg["tables"].items():
-        c_path, f_path = committed / "figures/data" / f"{table}.csv", fresh / "figures/data" / f"{table}.csv"
-        if not (c_path.is_file() and f_path.is_file()):
+        pair = _tables(committed, fresh, table, spec)
+        if pair is None:
             continue
-        c, f = _rows(c_path, spec["key"]), _rows(f_path, spec["key"])
+        c, f = pair
         common = c.index.intersection(f.index)
+        covered: dict[str, set] = {}
         for qty in spec["quantities"]:
-            sel = common
-            if "series" in qty:
-                sel = common[common.get_level_values("series").isin(qty["series"])]
-            rec = {"table": table, "tolerance": qty["tolerance"], "rows": len(sel)}
+            ser = _series(common)
+            sel = common[np.isin(ser, qty["series"])] if "series" in qty else common
             tol = cfg["tolerances"][qty["tolerance"]]
+            rec = {"table": table, "tolerance": qty["tolerance"], "rows": len(sel)}
             if "band" in qty:
-                q = _cell(tol, config)
-                rec.update(_band_record(c, f, sel, qty["band"], q, float(tol.get("offset", 0.0))))
-            else:
-                cols = [x for x in qty["columns"] if x in c.columns and x in f.columns]
-                a, b = c.loc[sel, cols].to_numpy(float), f.loc[sel, cols].to_numpy(float)
+                rec.update(
+                    _band_record(c, f, sel, qty["band"], _cell(tol, config), float(tol.get("offset", 0.0)))
+                )
+                for k in ("value", "lo", "hi"):
+                    if k in qty["band"]:
+                        covered.setdefault(qty["band"][k], set()).update(_series(sel))
+                out.append(rec)
+                continue
+            cols = [x for x in qty["columns"] if x in c.columns and x in f.columns]
+            d_max = r_max = 0.0
+            n = 0
+            for col in cols:
+                rows = sel[~np.isin(_series(sel), list(covered.get(col, ())))]
+                covered.setdefault(col, set()).update(_series(sel))
+                a, b = c.loc[rows, col].to_numpy(float), f.loc[rows, col].to_numpy(float)
                 with np.errstate(all="ignore"):
                     d = np.where(np.isnan(a) & np.isnan(b), 0.0, np.abs(b - a))
                     r = np.where(d == 0, 0.0, d / np.abs(a))
-                rec.update(columns=", ".join(cols), max_abs=float(np.nanmax(d, initial=0.0)))
-                rec["max_rel"] = float(np.nanmax(r, initial=0.0))
+                d_max = max(d_max, float(np.nanmax(d, initial=0.0)))
+                r_max = max(r_max, float(np.nanmax(r, initial=0.0)))
+                n = max(n, len(rows))
+            rec.update(columns=", ".join(cols), rows=n, max_abs=d_max, max_rel=r_max)
             out.append(rec)
         for col in [x for x in c.columns if x.endswith("[bool]") and x in f.columns]:
-            n = int(np.sum(c.loc[common, col].to_numpy(bool) != f.loc[common, col].to_numpy(bool)))
+            k = int(np.sum(c.loc[common, col].to_numpy(bool) != f.loc[common, col].to_numpy(bool)))
             out.append(
-                {"table": table, "tolerance": "exact", "columns": col, "rows": len(common), "flips": n}
+                {"table": table, "tolerance": "exact", "columns": col, "rows": len(common), "flips": k}
             )
         extra = len(c.index.symmetric_difference(f.index))
         if extra:
@@ -182,15 +233,17 @@ def _print(records: list[dict], name: str) -> None:
     print(f"\n### {name} against publish\n")
     print(
         "| table | quantity (tolerance) | rows | max abs diff | max rel diff "
-        "| limit: cells outside the band | disjoint bands | flags flipped |"
+        "| unflagged limit: cells outside the band | flagged limits | flagged: zone ends, cells "
+        "| disjoint bands | flags flipped |"
     )
-    print("|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     fmt = lambda r, k, f: format(r[k], f) if k in r else ""  # noqa: E731
     for r in records:
         print(
             f"| {r['table']} | {r['columns']} ({r['tolerance']}) | {r['rows']} | "
             f"{fmt(r, 'max_abs', '.3g')} | "
-            f"{fmt(r, 'max_rel', '.3g')} | {fmt(r, 'cells', '.2f')} | {fmt(r, 'disjoint', 'd')} | "
+            f"{fmt(r, 'max_rel', '.3g')} | {fmt(r, 'cells', '.2f')} | {fmt(r, 'flagged', 'd')} | "
+            f"{fmt(r, 'zone_cells', '.2f')} | {fmt(r, 'disjoint', 'd')} | "
             f"{fmt(r, 'flips', 'd')} |"
         )
 

@@ -77,6 +77,15 @@ tolerances:
       Closed forms, grids and root solves (brentq at xtol 1e-12 to 1e-14): the same
       numbers on any machine up to floating-point round-off, far below 1e-9; the CSVs
       carry 10 significant digits.
+  series_derivative:
+    rtol: 1.0e-7
+    atol: 1.0e-12
+    reason: >
+      eq:muoptEpsAs (Fig. 8, atlas): mu^opt_0 minus eps^(2/3) rho_1'/rho^U_0'' with both
+      derivatives by fourth-order centred differences (step 1e-3) of functions that are
+      themselves differences of root solves, so round-off is amplified about 1e4 times:
+      under a 1e-15 change of the coefficients a and b it moves by up to 1.6e-8 relative
+      (tests/test_scaling.py), and across the three environments by MEASURED_SD.
   integration:
     rtol: 1.0e-6
     atol: 1.0e-8
@@ -184,7 +193,7 @@ tables:                        # figures/data/<name>.csv: row key, then a tolera
   fig06_mitigation_limits:
     key: [series, "eps [-]", "mu [-]"]
     quantities:
-      - {series: [full order, slow flow], band: {value: "rho [-]", lo: "rho_lo [-]", hi: "rho_hi [-]"}, tolerance: limit_band}
+      - {series: [full order, slow flow], band: {value: "rho [-]", lo: "rho_lo [-]", hi: "rho_hi [-]", flags: ["non_monotone [bool]", "roundoff_sensitive [bool]"]}, tolerance: limit_band}
       - {columns: ["rho [-]"], tolerance: analytic}
   fig07_theta_vs_rho:
     key: [series, "eps [-]"]
@@ -193,20 +202,22 @@ tables:                        # figures/data/<name>.csv: row key, then a tolera
   fig08_optimal_damping:
     key: [series]
     quantities:
+      - {series: ["mu^opt_eps asymptotic (eq:muoptEpsAs)"], columns: ["mu_opt [-]"], tolerance: series_derivative}
       - {columns: ["eps [-]", "mu_opt [-]"], tolerance: analytic}
   atlas_error_maps:
     key: [law, reference, "eps [-]", "mu [-]"]
     quantities:
       - {columns: ["rho_predicted [-]"], tolerance: analytic}
-      - {band: {value: "rho_simulated [-]", lo: "rho_simulated_lo [-]", hi: "rho_simulated_hi [-]"}, tolerance: limit_band}
-      - {band: {value: "rel_error [%]", lo: "rel_error_lo [%]", hi: "rel_error_hi [%]"}, tolerance: atlas_error_band}
+      - {band: {value: "rho_simulated [-]", lo: "rho_simulated_lo [-]", hi: "rho_simulated_hi [-]", flags: ["non_monotone [bool]", "roundoff_sensitive [bool]"]}, tolerance: limit_band}
+      - {band: {value: "rel_error [%]", lo: "rel_error_lo [%]", hi: "rel_error_hi [%]", flags: ["non_monotone [bool]", "roundoff_sensitive [bool]"]}, tolerance: atlas_error_band}
   atlas_limits:
     key: [series, "eps [-]"]
     quantities:
       - {series: [full_order_limit], columns: ["mu [-]"], tolerance: analytic}
-      - {series: [full_order_limit], band: {value: "rho_limit [-]", lo: "rho_lo [-]", hi: "rho_hi [-]"}, tolerance: limit_band}
+      - {series: [full_order_limit], band: {value: "rho_limit [-]", lo: "rho_lo [-]", hi: "rho_hi [-]", flags: ["non_monotone [bool]", "roundoff_sensitive [bool]"]}, tolerance: limit_band}
       - {series: [full_order_limit], columns: ["Theta_limit [-]"], follows: "rho_limit [-]", tolerance: follows_limit}
       - {series: [mu_opt_sim_full, mu_opt_sim_slow], columns: ["mu [-]"], tolerance: argmax_mu_grid}
+      - {series: [mu_opt_asym], columns: ["mu [-]"], tolerance: series_derivative}
       - {columns: ["mu [-]"], tolerance: analytic}
   design_map_wing:
     key: [series, "delta [-]"]

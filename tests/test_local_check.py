@@ -6,7 +6,14 @@ import numpy as np
 import pytest
 
 from nes_repro.simulate.limit_search import LimitSettings, search_limit
-from nes_repro.simulate.local_check import ROUNDOFF, decide_band, dense_points, probe_points
+from nes_repro.simulate.local_check import (
+    MAX_ZONE_CELLS,
+    ROUNDOFF,
+    decide_band,
+    dense_points,
+    probe_points,
+    zone_points,
+)
 from nes_repro.simulate.seeded_search import grid_step
 
 Q = grid_step(1e-3)
@@ -80,3 +87,45 @@ def test_the_search_flags_a_limit_whose_end_flips_under_round_off():
     fuzzy = search_limit(_Islands(fuzzy=plain["rho_harmful"]), 0.1, 3.0, st, seed=1.0)
     assert fuzzy["roundoff_sensitive"] and not plain["roundoff_sensitive"]
     assert fuzzy["band"][1] == pytest.approx(plain["rho_harmful"] * math.exp(grid_step(st.rtol)), rel=1e-12)
+
+
+def test_a_clean_transition_needs_no_zone_cells():
+    r, h = _cells(100, "0000111")
+    dense = dense_points(r[3], r[4], Q, 3, [])
+    r2, h2 = r + dense, h + [False] * 3 + [True] * 3
+    assert zone_points(r2, h2, r[3], r[4], Q, 3) == []
+
+
+def test_the_zone_of_an_interleaving_is_closed_by_clean_cells_on_both_sides():
+    # harmful at cell 2 below the bracket end and harmless 3 cells above the first harmful:
+    # the zone needs 3 clean cells under the lowest harmful and over the highest harmless
+    lo, hi = math.exp(100 * Q), math.exp(101 * Q)
+    r = [math.exp(k * Q) for k in range(97, 105)]
+    h = [bool(int(c)) for c in "01001101"]  # cells 97..104
+    need = zone_points(r, h, lo, hi, Q, 3)
+    assert [round(math.log(x) / Q) for x in need] == [95, 96, 105, 106]
+
+
+def test_the_search_closes_an_interleaving_zone_farther_than_the_dense_cells():
+    # harmless islands up to 10 cells above the transition, each less than 3 cells from the
+    # next: the three dense cells alone would stop inside them
+    holes = [(1.0018, 1.0048), (1.0060, 1.0075), (1.0090, 1.0105)]
+    st = LimitSettings(n_verify=8)
+    out = search_limit(_Islands(holes=holes), 0.1, 3.0, st, seed=1.0)
+    seen = sorted(zip(out["scan_rho"], out["scan_harmful"]))
+    first_harmful = min(r for r, h in seen if h)
+    last_harmless = max(r for r, h in seen if not h)
+    assert out["non_monotone"] and out["band"][0] < first_harmful and out["band"][1] > last_harmless
+    assert last_harmless > 1.0090 and out["band"][1] > 1.0105
+    # closed by three clean cells on each side
+    assert all(h for r, h in seen if last_harmless < r <= out["band"][1])
+    below = [h for r, h in seen if out["band"][0] * 0.996 < r < first_harmful]
+    assert below[-3:] == [False, False, False]
+
+
+def test_the_zone_stops_at_its_cap():
+    lo, hi = 1.0, math.exp(Q)
+    far = math.exp((MAX_ZONE_CELLS + 5) * Q)
+    below = [math.exp(-j * Q) for j in (1, 2)]
+    need = zone_points([lo, hi, far, *below], [False, True, False, False, False], lo, hi, Q, 3)
+    assert need == []  # the harmless point lies beyond the cap above: nothing more to run

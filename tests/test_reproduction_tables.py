@@ -124,3 +124,34 @@ def test_a_band_is_closed_and_nan_equals_nan():
     assert [bool(f[0]) for f in fails.values()] == [False] * 4  # touching brackets reproduce
     assert [bool(f[1]) for f in fails.values()] == [False] * 4  # NaN on both sides
     assert bool(fails["a"][2])  # NaN on one side only
+
+
+def _flagged_row(rel: str = "figures/data/atlas_limits.csv"):
+    df = reproduction.read_table(ROOT / rel)
+    rows = df.index[(df["series"] == "full_order_limit") & df["non_monotone [bool]"]]
+    if not len(rows):
+        pytest.skip("no flagged limit in the committed table")
+    return rel, df, rows[0]
+
+
+def test_a_flagged_limit_is_judged_by_its_zone_and_its_flags_may_flip():
+    rel, df, i = _flagged_row()
+    spec, tol = CONFIG["tables"]["atlas_limits"], TOLS["limit_band"]
+    k = tol.zone_cells * tol.cell
+    lo, hi = df.loc[i, "rho_lo [-]"], df.loc[i, "rho_hi [-]"]
+    # another path: the value anywhere in the zone, the ends within the zone tolerance, flags off
+    moved = df.copy()
+    moved.loc[i, ["rho_limit [-]", "rho_lo [-]", "rho_hi [-]"]] = [hi, lo * (1 - 0.9 * k), hi * (1 + 0.9 * k)]
+    moved.loc[i, ["non_monotone [bool]", "roundoff_sensitive [bool]"]] = False
+    moved.loc[i, "Theta_limit [-]"] *= moved.loc[i, "rho_limit [-]"] / df.loc[i, "rho_limit [-]"]
+    assert reproduction.compare_table(rel, df, moved, spec, TOLS) == []
+    # an end beyond the zone tolerance, or a value outside its own band, fails
+    far = df.copy()
+    far.loc[i, "rho_hi [-]"] = hi * (1 + 1.2 * k)
+    (line,) = reproduction.compare_table(rel, df, far, spec, TOLS)
+    assert "(z)" in line and "zone of a flagged limit" in line
+    out = df.copy()
+    out.loc[i, "rho_limit [-]"] = hi * (1 + 0.5 * k)
+    out.loc[i, "Theta_limit [-]"] *= out.loc[i, "rho_limit [-]"] / df.loc[i, "rho_limit [-]"]
+    (line,) = reproduction.compare_table(rel, df, out, spec, TOLS)
+    assert "(e) a value lies outside its own band" in line

@@ -186,3 +186,22 @@ def test_drho_dmu_corrected_formula(wing_red):
         h = 1e-5
         fd = (rho_eps_U(a, b, mu + h, alpha, eps) - rho_eps_U(a, b, mu - h, alpha, eps)) / (2 * h)
         assert drho_dmu(a, b, mu, alpha, eps) == pytest.approx(fd, rel=1e-3, abs=1e-4)
+
+
+def test_asymptotic_series_are_converged_and_insensitive_to_round_off(wing_red):
+    # what another machine changes is round-off: a relative 1e-15 in the coefficients may
+    # move eq:mitlimEps and eq:muoptEpsAs only far below the 1e-9 of an analytic curve, and
+    # halving the difference steps must not move them beyond it either
+    red = wing_red
+    a, b, alpha, eps = red.a, red.b, red.alpha, 0.02
+    a2, b2 = a * (1 + 1e-15), b * (1 - 1e-15)
+    # eq:muoptEpsAs differentiates a series that is itself a difference: known to ~2e-8 at
+    # eps = 0.1 (measured 1.3e-8 under the perturbation, 1.9e-8 when h is halved), the
+    # reason for its own reproduction tolerance (config/reproduction.yaml: series_derivative)
+    m = mu_eps_opt_asymptotic(a, b, alpha, 0.1)
+    assert mu_eps_opt_asymptotic(a2, b2, alpha, 0.1) == pytest.approx(m, rel=5e-8)
+    assert mu_eps_opt_asymptotic(a, b, alpha, 0.1, h=5e-4) == pytest.approx(m, rel=5e-8)
+    for mu in (0.1, 0.3, 0.5, 0.57):
+        r = rho_eps_U_asymptotic(a, b, mu, alpha, eps)
+        assert rho_eps_U_asymptotic(a2, b2, mu, alpha, eps) == pytest.approx(r, rel=1e-9)
+        assert rho_eps_U_asymptotic(a, b, mu, alpha, eps, h=5e-6) == pytest.approx(r, rel=1e-9)

@@ -127,7 +127,10 @@ def _tolerance(name: str, spec: dict, pipe: dict) -> Tolerance | LimitBand | Fol
         cell = _value(spec, "cell", pipe)
         if not cell > 0:
             raise ValueError(f"reproduction config: band tolerance {name!r} has no cell")
-        return LimitBand(name, cell, float(spec.get("offset", 0.0)), reason)
+        zone = float(spec.get("zone_cells", 1.0))
+        if not zone >= 1:
+            raise ValueError(f"reproduction config: band tolerance {name!r}: zone_cells must be >= 1")
+        return LimitBand(name, cell, float(spec.get("offset", 0.0)), reason, zone)
     rtol, atol = _value(spec, "rtol", pipe), _value(spec, "atol", pipe)
     if kind == "follows":
         return Follows(name, float(spec.get("offset", 0.0)), rtol, atol, reason)

@@ -3,7 +3,9 @@
 A simulated mitigation limit is published with its band ``lo <= value <= hi`` (the bracket
 of its search on a grid of ratio ``1 + rtol``, widened to every harmless/harmful interleaving
 found): :func:`band_failures` states when two versions of it agree within one cell of that
-grid, :func:`follows_lines` judges a column computed from the limit of its row, and
+grid; a limit flagged on either side (an interleaving zone, or an end whose verdict flips
+under round-off) is judged by its zone instead (:func:`zone_failures`);
+:func:`follows_lines` judges a column computed from the limit of its row, and
 :func:`path_failure` a point of a search path found on one side only.
 """
 
@@ -20,6 +22,7 @@ __all__ = [
     "Follows",
     "LimitBand",
     "band_failures",
+    "zone_failures",
     "band_line",
     "band_lines",
     "band_of",
@@ -43,10 +46,17 @@ class LimitBand:
     cell: float
     offset: float
     reason: str
+    #: For a flagged limit: how many cells an end of one zone may lie outside the other.
+    zone_cells: float = 1.0
 
     def widened(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The band ``[lo, hi]`` widened by one cell on each side."""
         return lo - self.cell * np.abs(lo + self.offset), hi + self.cell * np.abs(hi + self.offset)
+
+    def zone_widened(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The zone ``[lo, hi]`` widened by ``zone_cells`` cells on each side."""
+        k = self.zone_cells * self.cell
+        return lo - k * np.abs(lo + self.offset), hi + k * np.abs(hi + self.offset)
 
     def __str__(self) -> str:
         at = "|x|" if self.offset == 0 else f"|x + {self.offset:g}|"
@@ -124,6 +134,35 @@ def band_failures(
     return {k: ~(v | both_nan) for k, v in ok.items()}
 
 
+#: The conditions of :func:`zone_failures` (a limit flagged on either side).
+ZONE_RULES = {
+    "e": "a value lies outside its own band",
+    "z": "an end of one zone is outside the other zone widened by its zone tolerance",
+}
+
+
+def zone_failures(
+    committed: tuple[np.ndarray, ...], fresh: tuple[np.ndarray, ...], tol: LimitBand
+) -> dict[str, np.ndarray]:
+    """Per condition of :data:`ZONE_RULES`, the rows where it fails.
+
+    Where the verdicts interleave, which transition a bisection ends on depends on its path
+    and so on round-off; the zone ``[lo, hi]``, closed by clean cells on both sides
+    (:mod:`nes_repro.simulate.local_check`), is what reproduces: (e) each value lies in its
+    own band, (z) each end of either zone lies in the other zone widened by
+    ``zone_cells`` cells (which implies that the zones overlap).
+    """
+    (va, la, ha), (vb, lb, hb) = committed, fresh
+    wa, wb = tol.zone_widened(la, ha), tol.zone_widened(lb, hb)
+    with np.errstate(invalid="ignore"):
+        ok = {
+            "e": _inside(va, la, ha) & _inside(vb, lb, hb),
+            "z": _inside(lb, *wa) & _inside(hb, *wa) & _inside(la, *wb) & _inside(ha, *wb),
+        }
+    both_nan = np.isnan(va) & np.isnan(vb)
+    return {k: ~(v | both_nan) for k, v in ok.items()}
+
+
 def band_line(name: str, s: str, label: str, band: dict, committed: tuple, fresh: tuple, why: str) -> str:
     """One difference line of a limit with its band: file, series, point, both (value, band)."""
     (va, la, ha), (vb, lb, hb) = committed, fresh
@@ -134,18 +173,35 @@ def band_line(name: str, s: str, label: str, band: dict, committed: tuple, fresh
     )
 
 
+def flagged(a: pd.DataFrame, b: pd.DataFrame, band: dict) -> np.ndarray:
+    """Rows where either side raises one of the band's ``flags`` (columns of ``[bool]``)."""
+    out = np.zeros(len(a), dtype=bool)
+    for col in band.get("flags", []):
+        for df in (a, b):
+            if col in df:
+                out |= df[col].astype(str).str.lower().eq("true").to_numpy()
+    return out
+
+
 def band_lines(
     name: str, s: str, labels: list[str], a: pd.DataFrame, b: pd.DataFrame, band: dict, tol: LimitBand
 ) -> list[str]:
-    """One line per row (of rows matched one to one, named by ``labels``) failing the band rule."""
+    """One line per row (of rows matched one to one, named by ``labels``) failing the band
+    rule, or the zone rule where either side is flagged."""
     A, B = band_of(a, band), band_of(b, band)
-    fails = band_failures(A, B, tol)
+    plain, zone = band_failures(A, B, tol), zone_failures(A, B, tol)
+    is_zone = flagged(a, b, band)
     out = []
     for i in range(len(labels)):
-        why = "; ".join(f"({k}) {BAND_RULES[k]}" for k, f in fails.items() if f[i])
+        rules, fails, what = (
+            (ZONE_RULES, zone, f"zone of a flagged limit, {tol.zone_cells:g} cells")
+            if is_zone[i]
+            else (BAND_RULES, plain, "limit band")
+        )
+        why = "; ".join(f"({k}) {rules[k]}" for k, f in fails.items() if f[i])
         if why:
             row = (tuple(x[i] for x in A), tuple(x[i] for x in B))
-            out.append(band_line(name, s, labels[i], band, *row, f"{why} (limit band, {tol})"))
+            out.append(band_line(name, s, labels[i], band, *row, f"{why} ({what}, {tol})"))
     return out
 
 

@@ -1,7 +1,8 @@
 """Reproduction check, tables: a committed figure table against its fresh rebuild.
 
 A table's rows are identified by its key columns, then by their order among rows of equal
-key; non-numeric columns and flags are compared exactly.  Each numeric column is judged by
+key; non-numeric columns and flags are compared exactly, except the flags that choose a
+band's rule (``band: {flags: [...]}``).  Each numeric column is judged by
 the first rule of the table's ``quantities`` that covers its series, of one of three kinds:
 
 * :class:`Tolerance` (scalar): ``|fresh - committed| <= atol + rtol * |committed|``;
@@ -163,6 +164,8 @@ def _compare_matched(
 ) -> list[str]:
     """Every column but the key of rows matched one to one (``labels`` names their points)."""
     skip = set(key) | set(spec.get("not_compared", {}).get("columns", []))
+    # a band's flags choose its rule (band or zone): judged there, not compared exactly
+    skip |= {f for r in spec.get("quantities", []) for f in r.get("band", {}).get("flags", [])}
     cols = [c for c in a.columns if c not in skip]
     numeric = [c for c in cols if _is_numeric(a[c]) and _is_numeric(b[c])]
     series = _series_of(a)

@@ -63,7 +63,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from nes_repro.model.errors import ParameterError
-from nes_repro.simulate.local_check import LocalCheck, decide_band, dense_points, probe_points
+from nes_repro.simulate.local_check import LocalCheck, decide_band, dense_points, probe_points, zone_points
 from nes_repro.simulate.oracles import FullOrderOracle, SlowFlowOracle, _OracleBase  # noqa: F401
 from nes_repro.simulate.progress import ProgressBar
 from nes_repro.simulate.seeded_search import grid_step, seeded_bracket
@@ -343,8 +343,8 @@ def search_limit(
 
 
 def _local_check(run, seen_r, seen_h, b_lo, b_hi, flagged, settings: LimitSettings) -> LocalCheck:
-    """Dense cells and round-off probes around the bracket, then the verification scan
-    outside them (:mod:`nes_repro.simulate.local_check`)."""
+    """Dense cells and round-off probes around the bracket, the verification scan outside
+    them, then the interleaving zone closed (:mod:`nes_repro.simulate.local_check`)."""
     q = grid_step(settings.rtol)
     dense = dense_points(b_lo, b_hi, q, settings.n_dense, seen_r)
     run(dense + probe_points(b_lo, b_hi))
@@ -356,6 +356,8 @@ def _local_check(run, seen_r, seen_h, b_lo, b_hi, flagged, settings: LimitSettin
         )
         if np.any(~inside):
             run(pts[~inside])
+    while todo := zone_points(seen_r, seen_h, b_lo, b_hi, q, settings.n_dense):
+        run(todo)
     return decide_band(seen_r, seen_h, b_lo, b_hi, q, flagged)
 
 

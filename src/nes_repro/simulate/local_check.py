@@ -19,7 +19,13 @@ then ends on another cell on another machine. This module decides, after the bra
   a harmful verdict, ``high`` the lowest point that is only harmful above the highest point
   with a harmless verdict (one grid cell beyond the last seen when there is none). A clean
   monotone transition gives ``(b_lo, b_hi)``; an island or an ambiguous end widens the band
-  to the cells that enclose it. ``non_monotone``: a harmless verdict above a harmful one.
+  to the cells that enclose it. ``non_monotone``: a harmless verdict above a harmful one;
+* **the zone** of an interleaving: where the verdicts interleave, the cells around the
+  bracket are extended outwards (:func:`zone_points`) until ``n_dense`` consecutive grid
+  cells below the lowest harmful verdict are harmless and ``n_dense`` above the highest
+  harmless verdict are harmful (at most ``MAX_ZONE_CELLS`` cells on each side). Which
+  transition of an interleaving zone a bisection lands on depends on its path, and so on
+  round-off; the zone does not, so the band of a non-monotone limit is its zone.
 """
 
 from __future__ import annotations
@@ -29,11 +35,23 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["ROUNDOFF", "LocalCheck", "dense_points", "probe_points", "decide_band"]
+__all__ = [
+    "ROUNDOFF",
+    "MAX_ZONE_CELLS",
+    "LocalCheck",
+    "dense_points",
+    "probe_points",
+    "zone_points",
+    "decide_band",
+]
 
 #: Relative size of the round-off probes: far above the 1e-16 by which two machines'
 #: coefficients differ, far below the search grid's cell (rtol >= 1e-4).
 ROUNDOFF = 1e-9
+
+#: Farthest extension of an interleaving zone, in grid cells on each side of the bracket
+#: (10 % at the search tolerance 1e-3; the widest zone measured on the wing was about 7 %).
+MAX_ZONE_CELLS = 100
 
 #: Two simulated rho closer than this (relative) are the same point.
 _SAME = 1e-12
@@ -71,6 +89,40 @@ def probe_points(b_lo: float, b_hi: float) -> list[float]:
     return [b_lo * (1 + ROUNDOFF), b_hi * (1 - ROUNDOFF)]
 
 
+def _verdicts(rhos, harmful, b_lo: float, b_hi: float) -> dict[float, set[bool]]:
+    """Every simulated rho with the set of its verdicts, each probe counted at its end."""
+    verdicts: dict[float, set[bool]] = {}
+    for r, h in zip(rhos, harmful):
+        base = r
+        for end in (b_lo, b_hi):
+            if abs(r - end) <= 2 * ROUNDOFF * end:
+                base = end
+        verdicts.setdefault(base, set()).add(bool(h))
+    return verdicts
+
+
+def zone_points(
+    rhos: list[float], harmful: list[bool], b_lo: float, b_hi: float, q: float, n_clear: int
+) -> list[float]:
+    """The grid cells still to simulate before the interleaving zone is closed on both sides.
+
+    Below: the ``n_clear`` cells ``b_lo exp(-j q)`` (``j >= 0``) nearest under the lowest
+    harmful verdict; above: the ``n_clear`` cells ``b_hi exp(j q)`` nearest over the highest
+    harmless verdict; those not simulated yet are returned (none once both sides are clear,
+    or where the cells would pass ``MAX_ZONE_CELLS``). A clean transition whose dense cells
+    agree needs none.
+    """
+    verdicts = _verdicts(rhos, harmful, b_lo, b_hi)
+    first_h = min((r for r, v in verdicts.items() if True in v), default=b_hi)
+    last_s = max((r for r, v in verdicts.items() if False in v), default=b_lo)
+    below = [b_lo * math.exp(-j * q) for j in range(MAX_ZONE_CELLS + 1)]
+    above = [b_hi * math.exp(j * q) for j in range(MAX_ZONE_CELLS + 1)]
+    need = [g for g in below if g < first_h * (1 - _SAME)][:n_clear]
+    need += [g for g in above if g > last_s * (1 + _SAME)][:n_clear]
+    seen = np.asarray(sorted(verdicts), dtype=float)
+    return sorted(g for g in need if not np.any(np.abs(seen - g) <= _SAME * g))
+
+
 def decide_band(
     rhos: list[float], harmful: list[bool], b_lo: float, b_hi: float, q: float, flagged: bool = False
 ) -> LocalCheck:
@@ -87,13 +139,7 @@ def decide_band(
     flagged : bool
         Interleaving already seen by the bracket search.
     """
-    verdicts: dict[float, set[bool]] = {}
-    for r, h in zip(rhos, harmful):
-        base = r
-        for end in (b_lo, b_hi):  # a probe counts at its end
-            if abs(r - end) <= 2 * ROUNDOFF * end:
-                base = end
-        verdicts.setdefault(base, set()).add(bool(h))
+    verdicts = _verdicts(rhos, harmful, b_lo, b_hi)
     roundoff = len(verdicts.get(b_lo, set())) > 1 or len(verdicts.get(b_hi, set())) > 1
     bases = sorted(verdicts)
     any_harmful = [r for r in bases if True in verdicts[r]]

@@ -183,18 +183,30 @@ def rho_eps_U(a: complex, b: complex, mu: float, alpha: float, eps: float, xtol:
     return solve_rho_eps_U(a, b, mu, alpha, eps, xtol=xtol).value
 
 
+def _d1(f, x: float, h: float) -> float:
+    # fourth-order centred first derivative: truncation h^4, round-off 1e-16 / h
+    return (f(x - 2 * h) - 8 * f(x - h) + 8 * f(x + h) - f(x + 2 * h)) / (12 * h)
+
+
+def _d2(f, x: float, h: float) -> float:
+    # fourth-order centred second derivative: truncation h^4, round-off 1e-16 / h^2
+    return (-f(x - 2 * h) + 16 * f(x - h) - 30 * f(x) + 16 * f(x + h) - f(x + 2 * h)) / (12 * h * h)
+
+
 def rho_eps_U_asymptotic(
-    a: complex, b: complex, mu: float, alpha: float, eps: float, h: float = 1e-6
+    a: complex, b: complex, mu: float, alpha: float, eps: float, h: float = 1e-5
 ) -> float:
     """First-order expansion in ``nu = eps^(2/3)`` of ``rho^U_eps`` (eq:mitlimEps).
 
     ``rho^U_0 + eps^(2/3) K^inf(rho^U_0) / (H'(s^e_2) d_rho s^e_2)`` at ``rho = rho^U_0``;
-    ``d_rho s^e_2`` by a centred difference of step ``h``.
+    ``d_rho s^e_2`` by a fourth-order centred difference of step ``h``: on the wing the
+    series moves by at most 3e-10 (relative) under a 1e-15 change of ``a`` and ``b`` and by
+    1e-10 when ``h`` is halved (a larger step meets the curvature of ``s^e_2`` near mu*).
     """
     check_mu(mu)
     r0 = rho0_U(a, b, mu)
     s2 = _s_e2(r0, a, b, mu, alpha)
-    ds = (_s_e2(r0 + h, a, b, mu, alpha) - _s_e2(r0 - h, a, b, mu, alpha)) / (2 * h)
+    ds = _d1(lambda r: _s_e2(r, a, b, mu, alpha), r0, h)
     fs = fold_scaling(r0, a, b, mu, alpha, eps)
     dH = float(critical_manifold_derivative(s2, mu, alpha))
     return r0 + eps ** (2.0 / 3.0) * fs.Kinf / (dH * ds)
@@ -284,21 +296,24 @@ def _mu0(a: complex, b: complex) -> float:
     return solve_mu0_opt(a, b).value
 
 
-def mu_eps_opt_asymptotic(a: complex, b: complex, alpha: float, eps: float, h: float = 1e-4) -> float:
+def mu_eps_opt_asymptotic(a: complex, b: complex, alpha: float, eps: float, h: float = 1e-3) -> float:
     """Asymptotic optimal damping (eq:muoptEpsAs, with the sign derived here).
 
     Maximising ``rho^U_0(mu) + nu rho_1(mu)`` with ``mu = mu^opt_0 + nu mu_1`` gives
     ``mu_1 = -rho_1'(mu^opt_0) / rho^U_0''(mu^opt_0)``; the printed formula has ``+``
-    (docs/errata.md).  Derivatives by centred differences of step ``h``.  ``mu^opt_0`` is
+    (docs/errata.md).  Derivatives by fourth-order centred differences of step ``h``
+    (truncation ~h^4, round-off amplified by ``1 / h`` through ``rho_1``): on the wing the
+    answer moves by up to 1.6e-8 (relative, eps up to 0.2) under a 1e-15 change of ``a``
+    and ``b``, and by up to 2.4e-8 when ``h`` is halved.  ``mu^opt_0`` is
     eq:muopt0 where it is the maximiser, else the numeric root of the stationary equation
     (:func:`nes_repro.theory.roots.solve_mu0_opt`; eq:muopt0 is not real for ``b_I <= 0``);
     ``nan`` when ``rho^U_0(mu)`` has no interior maximum.
     """
     m0 = _mu0(a, b)
-    if not (math.isfinite(m0) and h < m0 < MU_MAX - h):
+    if not (math.isfinite(m0) and 2 * h < m0 < MU_MAX - 2 * h):
         return math.nan
-    d1 = (_rho1(a, b, m0 + h, alpha) - _rho1(a, b, m0 - h, alpha)) / (2 * h)
-    d2 = (rho0_U(a, b, m0 + h) - 2 * rho0_U(a, b, m0) + rho0_U(a, b, m0 - h)) / h**2
+    d1 = _d1(lambda m: _rho1(a, b, m, alpha), m0, h)
+    d2 = _d2(lambda m: rho0_U(a, b, m), m0, h)
     return m0 - eps ** (2.0 / 3.0) * d1 / d2
 
 
