@@ -75,7 +75,7 @@ def add_limit_parser(subparsers) -> argparse.ArgumentParser:
             default=d.bound_factor,
             help=f"harmful when |r| > factor * r^LF (default {d.bound_factor:g})",
         )
-        p.add_argument("--dt", type=_num, default=d.dt, help=f"RK4 step in fast time (default {d.dt:g})")
+        p.add_argument("--dt", type=_num, default=None, help=_dt_help(name, d.dt))
         p.add_argument(
             "--n-scan", type=_int, default=d.n_scan, help=f"coarse-scan points (default {d.n_scan})"
         )
@@ -115,6 +115,15 @@ def add_limit_parser(subparsers) -> argparse.ArgumentParser:
         add_force_option(p)
         p.set_defaults(func=run_limit)
     return lim
+
+
+def _dt_help(system: str, dt: float) -> str:
+    if system == "slow":
+        return f"RK4 step in fast time (default {dt:g})"
+    return (
+        f"RK4 step in the structure's time (default {dt:g} for the wing; with --system, "
+        f"{dt:g} x 2^k, between 1/80 and 1/40 of the fastest period the run meets)"
+    )
 
 
 def _check_scan_range(args: argparse.Namespace, red) -> None:
@@ -190,14 +199,27 @@ def _parameter_limit(red, rho: float | None) -> tuple[float | None, str]:
     return s, "; ".join(notes)
 
 
-def run_limit(args: argparse.Namespace) -> int:
-    """``func`` of ``limit {slow,full}``."""
-    from nes_repro.simulate.limit_search import LimitSettings
-    from nes_repro.simulate.limits import mitigation_limit
-    from nes_repro.theory.zeroth_order import MU_MAX
+def _step(args: argparse.Namespace, red) -> dict:
+    """The RK4 step: ``--dt``, the structure's for ``full --system FILE``, else the default.
 
+    The wing and the slow flow (in fast time ``T = omega t``, whatever the file's unit) keep
+    :data:`~nes_repro.simulate.limit_search.DEFAULT_DT`.
+    """
+    from nes_repro.simulate.limit_search import DEFAULT_DT
+    from nes_repro.simulate.step import full_order_step
+
+    if args.dt is not None:
+        return {"dt": float(args.dt), "source": "given"}
+    if args.system == "full" and args.structure_file is not None:
+        st = full_order_step(red, (red.mu,), args.bound_factor, args.r0)
+        return {**st.to_dict(), "source": "structure"}
+    return {"dt": DEFAULT_DT[args.system], "source": "default"}
+
+
+def _check_search_options(args: argparse.Namespace) -> None:
+    """One-line refusals of bad search options (named as on the command line)."""
     for opt, val in (("--rtol", args.rtol), ("--t-end", args.t_end), ("--r0", args.r0), ("--dt", args.dt)):
-        _require(opt, val, positive=True)
+        _require(opt, val, positive=True)  # a None (--dt not given) passes
     _require("--r0", args.r0, positive=True, magnitude=True)
     _require("--bound-factor", args.bound_factor, positive=True, magnitude=True)
     if args.bound_factor <= 1:
@@ -206,7 +228,7 @@ def run_limit(args: argparse.Namespace) -> int:
         raise ParameterError(f"--rtol must be < 0.5, got {args.rtol}")
     if args.rtol < RTOL_MIN:
         raise ParameterError(f"--rtol {args.rtol} is below the resolvable {RTOL_MIN:g} (double precision)")
-    if args.dt > DT_MAX:
+    if args.dt is not None and args.dt > DT_MAX:
         raise ParameterError(f"--dt {args.dt} is too large: the RK4 step must be <= {DT_MAX:g}")
     if args.n_scan < 3:
         raise ParameterError(f"--n-scan must be >= 3, got {args.n_scan}")
@@ -220,6 +242,15 @@ def run_limit(args: argparse.Namespace) -> int:
     _require("--rho-max", args.rho_max, magnitude=True)
     if args.rho_min is not None and args.rho_max is not None and args.rho_min >= args.rho_max:
         raise ParameterError(f"--rho-min {args.rho_min} must be < --rho-max {args.rho_max}")
+
+
+def run_limit(args: argparse.Namespace) -> int:
+    """``func`` of ``limit {slow,full}``."""
+    from nes_repro.simulate.limit_search import LimitSettings
+    from nes_repro.simulate.limits import mitigation_limit
+    from nes_repro.theory.zeroth_order import MU_MAX
+
+    _check_search_options(args)
     primary, nes, red = _primary_nes(args)
     _check_scan_range(args, red)
     if not 0 < red.mu < MU_MAX:
@@ -229,11 +260,12 @@ def run_limit(args: argparse.Namespace) -> int:
             f"{opt} {val}: mu={red.mu:.6g} is outside (0, 1/sqrt(3)); no fold points, "
             "no relaxation oscillations to bound the response (eq:rocond)"
         )
+    step = _step(args, red)
     settings = LimitSettings(
         t_end=args.t_end,
         r0=args.r0,
         bound_factor=args.bound_factor,
-        dt=args.dt,
+        dt=step["dt"],
         rtol=args.rtol,
         n_scan=args.n_scan,
         n_verify=args.n_verify,
@@ -268,6 +300,7 @@ def run_limit(args: argparse.Namespace) -> int:
         "zeta_h": nes.damping,
         "message": "; ".join(m for m in (out["message"], why) if m),
         "settings": out["settings"],
+        "step": step,
     }
     _emit(summary, args.json)
     return 0

@@ -1,0 +1,101 @@
+"""The full-order RK4 step from the structure's time scales, and answers that do not depend on units."""
+
+import math
+
+import pytest
+from scipy_baseline import ScipyFullOrderOracle
+
+from nes_repro.design.convergence import structure_step
+from nes_repro.design.optimise import DEFAULT_MU_RANGE
+from nes_repro.design.theory_path import reduce_for_design
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure_file import load_structure, with_constants
+from nes_repro.model.units import scaled_copy
+from nes_repro.simulate.limit_search import DEFAULT_DT, LimitSettings
+from nes_repro.simulate.limits import mitigation_limit
+from nes_repro.simulate.step import STEP_FRACTION, full_order_step, ladder_step
+from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
+
+WING = "config/systems/wing.yaml"
+
+
+@pytest.fixture(scope="module")
+def wing_spec():
+    return load_structure(WING)
+
+
+def _reduction(spec, eps, mu=0.3):
+    p = spec.primary
+    sh = hopf_point(p)
+    nes = spec.nes(eps, mu * critical_eigenpair(p, sh)[0].imag)
+    return nes, reduce_system(p, nes, sh)
+
+
+def test_ladder_step_is_the_largest_rung_below():
+    assert ladder_step(0.05) == (0.05, 0)
+    assert ladder_step(0.0999) == (0.05, 0)
+    assert ladder_step(0.1) == (0.1, 1)
+    assert ladder_step(0.0499) == (0.025, -1)
+    assert ladder_step(1.226) == (0.8, 4)
+    for bad in (0.0, -1.0, math.inf, math.nan):
+        with pytest.raises(ParameterError):
+            ladder_step(bad)
+
+
+@pytest.mark.parametrize("eps", [0.001, 0.01, 0.1])
+@pytest.mark.parametrize("delta", [-1.5, 0.0, 1.5])
+def test_wing_keeps_its_published_step(wing_spec, eps, delta):
+    spec = with_constants(wing_spec, {"delta": delta})
+    red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
+    opts, rec = structure_step(red, {}, DEFAULT_MU_RANGE)
+    assert opts["dt"] == DEFAULT_DT["full"] == 0.05  # bit for bit: the published step
+    assert rec["rung"] == 0 and rec["source"] == "structure"
+
+
+def test_a_given_step_is_kept(wing_spec):
+    red, _ = reduce_for_design(wing_spec.primary, wing_spec.A, wing_spec.B_tilde, 0.01, 1.0, 1.0)
+    opts, rec = structure_step(red, {"dt": 0.013}, DEFAULT_MU_RANGE)
+    assert opts["dt"] == 0.013 and rec == {"dt": 0.013, "source": "given"}
+
+
+@pytest.mark.parametrize("c", [32.0, 30.0, 7.3, 0.048, 1 / 16])
+def test_step_follows_the_time_unit(wing_spec, c):
+    _, red1 = _reduction(wing_spec, 0.01)
+    _, red = _reduction(scaled_copy(wing_spec, time=c), 0.01)
+    s1, s = full_order_step(red1, (0.001, 0.3, 0.577)), full_order_step(red, (0.001, 0.3, 0.577))
+    assert s.omega_fastest == pytest.approx(c * s1.omega_fastest, rel=1e-9)
+    assert STEP_FRACTION / 2 < s.fraction <= STEP_FRACTION
+    if math.log2(c).is_integer():  # a power-of-two copy gets exactly the scaled step
+        assert s.dt == s1.dt / c
+
+
+@pytest.fixture(scope="module")
+def wing_limit(wing_spec):
+    nes, red = _reduction(wing_spec, 0.05)
+    st = LimitSettings(dt=full_order_step(red, (0.3,)).dt, n_verify=0, n_dense=1)
+    return mitigation_limit("full", wing_spec.primary, nes, st, red, progress=False)
+
+
+@pytest.mark.parametrize("c, L", [(32.0, 1.0), (30.0, 1.0), (0.048, 1.0), (1.0, 10.0), (30.0, 1000.0)])
+def test_limit_does_not_depend_on_the_units(wing_spec, wing_limit, c, L):
+    spec = scaled_copy(wing_spec, time=c, length=L)
+    nes, red = _reduction(spec, 0.05)
+    st = LimitSettings(dt=full_order_step(red, (0.3,)).dt, n_verify=0, n_dense=1)
+    res = mitigation_limit("full", spec.primary, nes, st, red, progress=False)
+    tol = st.rtol * wing_limit.rho_limit + (wing_limit.rho_harmful - wing_limit.rho_limit)
+    assert res.rho_limit == pytest.approx(wing_limit.rho_limit, abs=tol)
+    assert res.theta_limit == pytest.approx(wing_limit.theta_limit, abs=1e-3 * wing_limit.theta_limit)
+
+
+def test_fixed_step_is_wrong_on_a_fast_copy_and_the_structure_step_agrees_with_lsoda(wing_spec):
+    """The defect: dt = 0.05 in seconds on omega = 25 moves the limit by +8 % (unsafe side)."""
+    spec = scaled_copy(wing_spec, time=30.0)
+    nes, red = _reduction(spec, 0.05)
+    st = LimitSettings(dt=full_order_step(red, (0.3,)).dt, n_verify=0, n_dense=1)
+    good = mitigation_limit("full", spec.primary, nes, st, red, progress=False)
+    old = LimitSettings(dt=0.05, n_verify=0, n_dense=1)
+    bad = mitigation_limit("full", spec.primary, nes, old, red, progress=False)
+    assert bad.rho_limit > 1.05 * good.rho_harmful
+    lsoda = ScipyFullOrderOracle(spec.primary, nes, red, st, method="LSODA", rtol=1e-9, atol=1e-12)
+    harmful = lsoda([good.rho_limit * (1 - 2 * st.rtol), good.rho_harmful * (1 + st.rtol)])
+    assert list(harmful) == [False, True]
