@@ -86,6 +86,34 @@ def _summary_rows(r: dict[str, Any]) -> list[tuple[str, Any]]:
     return rows
 
 
+def _simulation_lines(r: dict[str, Any]) -> list[str]:
+    """What the simulations found: the step, the validation's verdict, the convergence."""
+    lines = []
+    st = r.get("step")
+    if st:
+        why = (
+            "given"
+            if st["source"] == "given"
+            else f"1/{1 / st['fraction']:.3g} of the fastest period 2 pi/{st['omega_fastest']:.4g}"
+        )
+        lines.append(f"step: dt = {st['dt']:.4g} ({why})")
+    # the verdict on the theory: the refuting one, or the validation of the theory's answer
+    val = r.get("theory_validation")
+    if val is None and r.get("design_source") != "simulation":
+        val = r.get("validation")
+    if val and val.get("verdict"):
+        at = f" at dt = {val['dt']:.4g}" if val.get("dt") is not None else ""
+        lines.append(f"validation at mu_theory = {val['mu']:.4g}: {val['verdict']}{at}")
+    c = r.get("convergence")
+    if c and c.get("converged") is not None:
+        levels = ", ".join(
+            f"dt {lv['dt']:.4g}: rho {lv['rho']:.6g}" for lv in c["levels"] if lv["rho"] is not None
+        )
+        state = f"converged at dt = {c['dt']:.4g}" if c["converged"] else f"NOT converged ({c['reason']})"
+        lines.append(f"convergence: {state} [{levels}]")
+    return lines
+
+
 def _print_summary(r: dict[str, Any]) -> None:
     for k, v in _summary_rows(r):
         if isinstance(v, float):
@@ -94,6 +122,8 @@ def _print_summary(r: dict[str, Any]) -> None:
             print(f"{k} ({v})")
         else:
             print(f"{k:>18} = {v}")
+    for line in _simulation_lines(r):
+        print(line)
     for w in r["warnings"]:
         print(f"warning: {w}")
 
@@ -198,6 +228,9 @@ def _cmd_design(args: argparse.Namespace) -> int:
     spec = load_structure(args.system)
     kw = {"m_h": args.mh, "xi_h": args.xi_h, "mu_range": mu_range}
     opts = {"force": args.force, "progress": args.progress}
+    if args.dt is not None:
+        require("--dt", args.dt, positive=True, magnitude=True)
+        opts["dt"] = args.dt
     if args.vary is not None or args.eps_range is not None:
         return _cmd_sweep(args, spec, kw, opts)
     optimise = "theory" if args.theory_only else "auto"
@@ -269,6 +302,13 @@ def add_design_parser(subparsers: Any) -> argparse.ArgumentParser:
         "--validate",
         action="store_true",
         help="full-order simulations of the mitigation limit at the optimum",
+    )
+    p.add_argument(
+        "--dt",
+        type=_num,
+        default=None,
+        help="RK4 step of the full-order runs, in the file's time unit (default: 0.05 x 2^k, between "
+        "1/80 and 1/40 of the fastest period the runs meet; 0.05 for the wing)",
     )
     p.add_argument(
         "--progress",

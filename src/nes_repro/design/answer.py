@@ -33,6 +33,13 @@ def _theory(out: dict[str, Any]) -> tuple[str, Any, Any, Any]:
     return "eq:laidNES", out.get("rho0_U_max"), out.get("sigma0_limit"), None
 
 
+def _with_step_error(unc: float | None, conv: dict[str, Any] | None) -> float | None:
+    """A simulated limit's uncertainty, at least the move of its rerun at half the step."""
+    if not conv or conv.get("delta") is None:
+        return unc
+    return max(abs(float(conv["delta"])), unc or 0.0)
+
+
 def limit_answer(out: dict[str, Any]) -> dict[str, Any]:
     """The limit to report for a design result ``out`` (after any simulation).
 
@@ -53,7 +60,9 @@ def limit_answer(out: dict[str, Any]) -> dict[str, Any]:
         ``"eq:defNewrhoml"`` / ``"eq:laidNES"`` (the mechanism holds or
         was not assessed), ``"simulated full order"`` (it does not hold, the theory's
         optimum was simulated) or ``None`` (it does not hold and nothing was simulated).
-        The margin ``sigma_limit_answer - sigma_hopf`` is the answer's own.
+        The margin ``sigma_limit_answer - sigma_hopf`` is the answer's own.  The
+        uncertainty of a simulated answer is its band's width and at least the move of
+        its rerun at half the step (``convergence.delta``).
         ``theory_holds`` is the mechanism flag ``paper_mechanism`` (necessary conditions,
         assessed without simulation) and, where the theory's optimum was simulated, the
         simulation's confirmation within the validation tolerance: a refuted theory
@@ -75,6 +84,7 @@ def limit_answer(out: dict[str, Any]) -> dict[str, Any]:
         unc = None if None in br else br[1] - br[0]
     else:
         src, rho, sigma = None, None, None
+    unc = _with_step_error(unc, out.get("convergence") if src and src.startswith("simulated") else None)
     h = out.get("sigma_hopf")
     margin = None if sigma is None or h is None else sigma - h
     holds = None if applies is None else bool(applies) and out.get("theory_validation") is None

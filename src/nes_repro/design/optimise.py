@@ -60,22 +60,14 @@ from typing import Any
 import numpy as np
 
 from nes_repro.design.answer import ANSWER_KEYS, limit_answer
+from nes_repro.design.convergence import structure_step
 from nes_repro.design.reasons import _null_reasons
-from nes_repro.design.sim_search import MU_TOLERANCE, N_LIMITS_MAX, simulated_optimum
+from nes_repro.design.simulated import refutation, simulated_design, validated
 from nes_repro.design.theory_path import DesignError, reduce_for_design, theory_curves, theory_result
-from nes_repro.design.validate import (
-    _check_validation_work,
-    _f,
-    _simulated_limit,
-    _validate,
-    sim_keys,
-    validation_record,
-    validation_settings,
-)
+from nes_repro.design.validate import _f
 from nes_repro.model.errors import ParameterError, check_positive
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.model.structure_spec import StructureSpec, check_mu_range
-from nes_repro.simulate.progress import ProgressBar
 from nes_repro.theory.zeroth_order import MU_MAX
 
 __all__ = [
@@ -139,6 +131,8 @@ DESIGN_KEYS = (
     "at_optimum",
     "curve",
     "simulated_optimum",
+    "step",
+    "convergence",
     "validated",
     "theory_validation",
     "warnings",
@@ -169,66 +163,6 @@ def _needs_simulation(out: dict[str, Any], optimise: str) -> tuple[bool, str]:
             f"limit is within {1 - COMPETING_FRACTION:.0%} of its maximum"
         )
     return False, ""
-
-
-def _refutation(out: dict[str, Any]) -> str:
-    """Why the validation at the theory's optimum refutes the theory ("" if it does not)."""
-    val = out.get("validation") or {}
-    dev, tol = val.get("relative_deviation"), val.get("tolerance")
-    if dev is None or tol is None or abs(dev) <= tol or val.get("mu") != out.get("mu_theory"):
-        return ""
-    return (
-        f"the full-order simulation at the theory's optimum mu={out['mu_theory']:.4g} refutes the "
-        f"theory (deviation {dev:+.1%}, beyond {tol:.0%})"
-    )
-
-
-def _simulated_design(
-    primary: PrimaryStructure,
-    red: Any,
-    out: dict[str, Any],
-    options: dict[str, Any],
-    known: Sequence[dict[str, Any]] = (),
-) -> dict[str, Any]:
-    """Maximise the simulated full-order limit over the mu range; the keys it sets.
-
-    ``known`` holds points already simulated (the validation's), reused by mu.
-    """
-    settings, tol, force, progress = validation_settings(options)
-    done = {float(p["mu"]): p for p in known}
-    n_max = int(options.get("n_limits_max", N_LIMITS_MAX))
-    mu_tol = float(options.get("mu_tolerance", MU_TOLERANCE))
-    _check_validation_work(primary, red, settings, n_max, force)
-    lo, hi = out["mu_range"]
-    bar = ProgressBar(progress, "design: simulated optimum", "limit", total=n_max)
-    try:
-        res = simulated_optimum(
-            lambda m, seed: (
-                done.get(m) or _simulated_limit(primary, red, m, red.nes, settings, progress=False, seed=seed)
-            ),
-            lo,
-            hi,
-            out["mu_theory"],
-            mu_tolerance=mu_tol,
-            n_limits_max=n_max,
-            bar=bar,
-        )
-    finally:
-        bar.close()
-    summary = {k: v for k, v in res.items() if k not in ("points", "best")}
-    if res["best"] is None:
-        out["warnings"].append(
-            "simulated optimum: no harmless -> harmful transition found at any mu searched"
-        )
-        return {"simulated_optimum": summary}
-    out["mu_design"] = float(res["mu"])
-    out["design_source"] = "simulation"
-    if res["at_end"]:
-        out["warnings"].append(
-            f"simulated optimum at the end mu={res['mu']:.4g} of the mu range: widen the range"
-        )
-    main = res["best"]
-    return {"simulated_optimum": summary, **sim_keys(main, validation_record(out, main, res["points"], tol))}
 
 
 def _nes_values(out: dict[str, Any], omega: float) -> None:
@@ -268,6 +202,7 @@ def design(
     validate_mu: Sequence[float] | None = None,
     validation_options: dict[str, Any] | None = None,
     optimise: str = "auto",
+    check_convergence: bool = True,
 ) -> dict[str, Any]:
     """Optimal NES for ``primary`` and its predicted or simulated limit.
 
@@ -302,6 +237,9 @@ def design(
     optimise : {"auto", "theory", "simulation"}
         Source of the optimum: ``"auto"`` simulates where the mechanism fails (module
         docstring), ``"theory"`` never, ``"simulation"`` always.
+    check_convergence : bool
+        Rerun each reported simulated limit with the step halved and refine it until it
+        does not move (:mod:`nes_repro.design.convergence`); a map's cells skip it.
 
     Returns
     -------
@@ -325,12 +263,15 @@ def design(
     red, slope = reduce_for_design(primary, A, B_tilde, eps, m_h, xi_h)
     tc = theory_curves(red, lo, hi, n_mu, default_range, warnings)
     out = theory_result(primary, A, B_tilde, red, slope, tc, (lo, hi), warnings)
-    out.update(design_source="theory", simulated_optimum=None, theory_validation=None)
+    out.update(design_source="theory", simulated_optimum=None, theory_validation=None, step=None)
+    out["convergence"] = None
     simulate, why = _needs_simulation(out, optimise)
     options = dict(validation_options or {})
+    if simulate or validate:
+        options, out["step"] = structure_step(red, options, (lo, hi))
     if simulate:
         warnings.append(f"optimum by simulation: {why}")
-        out.update(_simulated_design(primary, red, out, options))
+        out.update(simulated_design(primary, red, out, options, check_convergence=check_convergence))
         out["validated"] = out.get("rho_limit_sim") is not None
     elif validate:
         ref = out
@@ -340,13 +281,15 @@ def design(
             warnings.append("validation: compared with the zeroth-order limit rho^U_0 (no eps-corrected one)")
         nes_opt = NES(eps=eps, mass=m_h, damping=tc.mu_opt * red.omega, stiffness=xi_h, A=A, B_tilde=B_tilde)
         extra = None if validate_mu is None else list(validate_mu)
-        out.update(_validate(primary, red, ref, nes_opt, extra, options))
+        out.update(validated(primary, red, ref, nes_opt, extra, options, check_convergence))
         out["validated"] = True
-        why = _refutation(out) if optimise == "auto" else ""
+        why = refutation(out) if optimise == "auto" else ""
         if why:
             warnings.append(f"optimum by simulation: {why}")
             out["theory_validation"] = out["validation"]
-            out.update(_simulated_design(primary, red, out, options, out["validation"]["points"]))
+            same_step = out["validation"].get("dt") in (None, options["dt"])
+            known = out["validation"]["points"] if same_step else ()
+            out.update(simulated_design(primary, red, out, options, known, check_convergence))
     _nes_values(out, red.omega)
     out.update(limit_answer(out))
     if out["paper_mechanism"] is False and out["limit_source"] is None:

@@ -11,7 +11,10 @@ A map runs many optimisations, so its simulated searches use the coarser
 :data:`MAP_OPTIONS` (a looser limit tolerance, fewer verification runs, a wider final mu
 bracket): a cell's limit is then known to about 0.3 %, which is what the map's
 recommendation carries; ``nes-repro design`` at the recommended placement gives it at the
-full accuracy.
+full accuracy.  The cells' searches run at the structure's step
+(:func:`nes_repro.simulate.step.full_order_step`) without the convergence rerun of a single
+design (:mod:`nes_repro.design.convergence`): ``nes-repro design`` at the recommended point
+checks it.
 """
 
 from __future__ import annotations
@@ -22,7 +25,8 @@ from typing import Any
 
 import numpy as np
 
-from nes_repro.design.optimise import design_structure
+from nes_repro.design.convergence import structure_step
+from nes_repro.design.optimise import DEFAULT_MU_RANGE, design_structure
 from nes_repro.design.theory_path import DesignError, reduce_for_design
 from nes_repro.design.validate import _check_validation_work, validation_settings
 from nes_repro.model.errors import ParameterError
@@ -172,10 +176,15 @@ def _best(cells: list[dict[str, Any]]) -> dict[str, Any] | None:
     return dict(max(ok, key=lambda c: c["rho_limit_answer"])) if ok else None
 
 
+def _mu_range(spec: StructureSpec) -> tuple[float, float]:
+    """The mu range a design of ``spec`` searches (the file's, else the default)."""
+    return tuple(spec.mu_range) if spec.mu_range is not None else DEFAULT_MU_RANGE
+
+
 def _guard(spec: StructureSpec, eps: float, n_cells: int, options: dict[str, Any]) -> None:
     """Cost guard of a map: every cell assumed to need its full simulated search."""
-    settings, _, force, _ = validation_settings(options)
     red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
+    settings, _, force, _ = validation_settings(structure_step(red, options, _mu_range(spec))[0])
     _check_validation_work(spec.primary, red, settings, n_cells * int(options["n_limits_max"]), force)
 
 
@@ -191,8 +200,8 @@ def map_work_seconds(
     from nes_repro.simulate.cost import estimate_limit
 
     opts = map_options(options)
-    settings = validation_settings(opts)[0]
     red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
+    settings = validation_settings(structure_step(red, opts, _mu_range(spec))[0])[0]
     lo = settings.rho_min if settings.rho_min is not None else 0.05
     hi = settings.rho_max if settings.rho_max is not None else 1.5
     n = n_cells * int(opts["n_limits_max"])
@@ -253,7 +262,11 @@ def placement_map(
         (
             v,
             lambda v=v: design_structure(
-                with_constants(spec, {name: v}), eps, validation_options=cell_opts, **design_kw
+                with_constants(spec, {name: v}),
+                eps,
+                validation_options=cell_opts,
+                check_convergence=False,
+                **design_kw,
             ),
         )
         for v in values
@@ -278,7 +291,12 @@ def mass_curve(
     _guard(spec, max(eps_values), len(eps_values), opts)
     cell_opts = {**opts, "progress": False, "force": True}
     jobs = [
-        (e, lambda e=e: design_structure(spec, e, validation_options=cell_opts, **design_kw))
+        (
+            e,
+            lambda e=e: design_structure(
+                spec, e, validation_options=cell_opts, check_convergence=False, **design_kw
+            ),
+        )
         for e in eps_values
     ]
     t0 = time.perf_counter()

@@ -1,0 +1,190 @@
+"""The simulated answers of a design, each at a step where it has converged.
+
+Two answers of :func:`nes_repro.design.optimise.design` come from full-order simulation:
+the validation at the theory's optimum (:func:`validated`) and the simulated optimum over
+mu (:func:`simulated_design`).  Each is recomputed until halving the step (and doubling the
+horizon of a lightly damped NES) no longer moves its limit beyond the search tolerance
+(:func:`nes_repro.design.convergence.converge`); one that does not settle is kept in the
+``convergence`` record and is not an answer: ``rho_limit_sim`` and ``sigma_limit_sim`` are
+then null, and the validation cannot refute the theory (``refutation``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from nes_repro.design.convergence import converge
+from nes_repro.design.sim_search import MU_TOLERANCE, N_LIMITS_MAX, simulated_optimum
+from nes_repro.design.validate import (
+    _check_validation_work,
+    _simulated_limit,
+    _validate,
+    sim_keys,
+    validation_record,
+    validation_settings,
+)
+from nes_repro.model.structure import NES, PrimaryStructure
+from nes_repro.simulate.progress import ProgressBar
+
+__all__ = ["refutation", "simulated_design", "validated"]
+
+Point = dict[str, Any]
+
+
+def refutation(out: dict[str, Any]) -> str:
+    """Why the validation at the theory's optimum refutes the theory ("" if it does not).
+
+    Only a converged simulation refutes: one whose limit moves when the step is halved says
+    nothing about the theory.
+    """
+    val = out.get("validation") or {}
+    dev, tol = val.get("relative_deviation"), val.get("tolerance")
+    if dev is None or tol is None or abs(dev) <= tol or val.get("mu") != out.get("mu_theory"):
+        return ""
+    if val.get("converged") is False:
+        return ""
+    step = f" at dt={val['dt']:.4g}" if val.get("dt") is not None else ""
+    return (
+        f"the full-order simulation{step} at the theory's optimum mu={out['mu_theory']:.4g} refutes "
+        f"the theory (deviation {dev:+.1%}, beyond {tol:.0%})"
+    )
+
+
+def _simulated_design(
+    primary: PrimaryStructure,
+    red: Any,
+    out: dict[str, Any],
+    options: dict[str, Any],
+    known: Sequence[dict[str, Any]] = (),
+) -> dict[str, Any]:
+    """Maximise the simulated full-order limit over the mu range; the keys it sets.
+
+    ``known`` holds points already simulated (the validation's), reused by mu.
+    """
+    settings, tol, force, progress = validation_settings(options)
+    done = {float(p["mu"]): p for p in known}
+    n_max = int(options.get("n_limits_max", N_LIMITS_MAX))
+    mu_tol = float(options.get("mu_tolerance", MU_TOLERANCE))
+    _check_validation_work(primary, red, settings, n_max, force)
+    lo, hi = out["mu_range"]
+    bar = ProgressBar(progress, "design: simulated optimum", "limit", total=n_max)
+    try:
+        res = simulated_optimum(
+            lambda m, seed: (
+                done.get(m) or _simulated_limit(primary, red, m, red.nes, settings, progress=False, seed=seed)
+            ),
+            lo,
+            hi,
+            out["mu_theory"],
+            mu_tolerance=mu_tol,
+            n_limits_max=n_max,
+            bar=bar,
+        )
+    finally:
+        bar.close()
+    summary = {k: v for k, v in res.items() if k not in ("points", "best")}
+    if res["best"] is None:
+        out["warnings"].append(
+            "simulated optimum: no harmless -> harmful transition found at any mu searched"
+        )
+        return {"simulated_optimum": summary}
+    out["mu_design"] = float(res["mu"])
+    out["design_source"] = "simulation"
+    if res["at_end"]:
+        out["warnings"].append(
+            f"simulated optimum at the end mu={res['mu']:.4g} of the mu range: widen the range"
+        )
+    main = res["best"]
+    return {"simulated_optimum": summary, **sim_keys(main, validation_record(out, main, res["points"], tol))}
+
+
+def _main_point(keys: dict[str, Any], mu: float | None) -> Point | None:
+    """The simulated point at ``mu`` among a validation's points."""
+    pts = (keys.get("validation") or {}).get("points", [])
+    return next((p for p in pts if p["mu"] == mu), None)
+
+
+def _checker(primary: PrimaryStructure, red: Any):
+    """``check(options, main)``: the main point's limit search at ``options``."""
+
+    def check(opts: dict[str, Any], main: Point) -> Point:
+        settings, _, force, _ = validation_settings(opts)
+        _check_validation_work(primary, red, settings, 1, force)
+        return _simulated_limit(primary, red, main["mu"], red.nes, settings, progress=False, seed=main["rho"])
+
+    return check
+
+
+def _with_convergence(keys: dict[str, Any], record: dict[str, Any], warnings: list[str]) -> dict[str, Any]:
+    """Keys of a simulated answer with its convergence; an unconverged limit is no answer."""
+    val = keys.get("validation")
+    if val is not None:
+        val.update(converged=record["converged"], dt=record["dt"])
+    if record["converged"] is False:
+        keys.update(rho_limit_sim=None, sigma_limit_sim=None)
+        if val is not None:
+            val["verdict"] = f"inconclusive: the simulation did not converge ({record['reason']})"
+        warnings.append(
+            f"the simulated limit did not converge: {record['reason']}; it is not reported as the answer "
+            "(the searches are under convergence.levels; give a smaller --dt)"
+        )
+    return {**keys, "convergence": record}
+
+
+def validated(
+    primary: PrimaryStructure,
+    red: Any,
+    ref: dict[str, Any],
+    nes_opt: NES,
+    extra_mu: Sequence[float] | None,
+    options: dict[str, Any],
+    check_convergence: bool = True,
+) -> dict[str, Any]:
+    """:func:`~nes_repro.design.validate._validate` with the main point's convergence.
+
+    A refinement reruns only the point at ``mu_design``; the other points stay at the
+    first step (they are drawn, not reported).
+    """
+    first = _validate(primary, red, ref, nes_opt, extra_mu, options)
+    if not check_convergence:
+        return first
+    tol = validation_settings(options)[1]
+    mu_d = ref["mu_design"]
+    others = [p for p in first["validation"]["points"] if p["mu"] != mu_d]
+
+    def solve(opts: dict[str, Any], known: list[Point]) -> tuple[dict[str, Any], Point | None]:
+        if not known:
+            return first, _main_point(first, mu_d)
+        main = known[0]
+        return sim_keys(main, validation_record(ref, main, [main, *others], tol)), main
+
+    keys, _, record = converge(solve, _checker(primary, red), options)
+    return _with_convergence(keys, record, ref["warnings"])
+
+
+def simulated_design(
+    primary: PrimaryStructure,
+    red: Any,
+    out: dict[str, Any],
+    options: dict[str, Any],
+    known: Sequence[Point] = (),
+    check_convergence: bool = True,
+) -> dict[str, Any]:
+    """:func:`_simulated_design` at a step where its answer has converged.
+
+    A refinement reruns the whole maximisation over mu at the finer step (the optimum may
+    move with it), reusing the check's point.
+    """
+    if not check_convergence:
+        return _simulated_design(primary, red, out, options, known)
+    warnings0 = list(out["warnings"])
+
+    def solve(opts: dict[str, Any], pts: list[Point]) -> tuple[Any, Point | None]:
+        o = {**out, "warnings": list(warnings0)}
+        keys = _simulated_design(primary, red, o, opts, [*known, *pts] if opts is options else pts)
+        return (o, keys), _main_point(keys, o["mu_design"]) if keys.get("validation") else None
+
+    (o, keys), _, record = converge(solve, _checker(primary, red), options)
+    out.update(o)
+    return _with_convergence(keys, record, out["warnings"])

@@ -1,0 +1,116 @@
+"""Every simulated answer of a design carries its convergence under step halving."""
+
+import pytest
+
+from nes_repro.design.answer import limit_answer
+from nes_repro.design.convergence import MAX_HALVINGS, MU_LIGHT, converge, finer, points_agree
+from nes_repro.design.simulated import _with_convergence, refutation
+from nes_repro.model.errors import ParameterError
+
+RTOL = 1e-3
+
+
+def _point(mu, rho, unc=None):
+    return {"mu": mu, "rho": rho, "sigma": None if rho is None else 1.0 + rho, "uncertainty": unc}
+
+
+def _fake(rho_of_dt, mu=0.3):
+    """``solve`` and ``check`` of a limit that depends on the step as ``rho_of_dt``."""
+    calls = []
+
+    def solve(opts, known):
+        calls.append(("solve", opts["dt"], opts.get("t_end")))
+        main = known[0] if known else _point(mu, rho_of_dt(opts["dt"]))
+        return {"rho": main["rho"], "dt": opts["dt"]}, main
+
+    def check(opts, main):
+        calls.append(("check", opts["dt"], opts.get("t_end")))
+        return _point(main["mu"], rho_of_dt(opts["dt"]))
+
+    return solve, check, calls
+
+
+def test_a_converged_limit_is_reported_at_its_step():
+    solve, check, calls = _fake(lambda dt: 1.0 + 1e-3 * dt**4)
+    result, opts, rec = converge(solve, check, {"dt": 0.05})
+    assert rec["converged"] is True and rec["dt"] == 0.05 and result["dt"] == 0.05
+    assert [c[0] for c in calls] == ["solve", "check"] and calls[1][1] == 0.025
+    assert abs(rec["delta"]) <= rec["tolerance"] == pytest.approx(RTOL)
+
+
+def test_a_step_dependent_limit_is_refined_until_it_settles():
+    # moves by 0.8 % between 0.05 and 0.025, by 0.05 % between 0.025 and 0.0125
+    solve, check, _ = _fake(lambda dt: 1.0 + 1365 * dt**4)
+    result, opts, rec = converge(solve, check, {"dt": 0.05})
+    assert rec["converged"] is True and rec["dt"] == 0.025 == opts["dt"]
+    assert result["rho"] == pytest.approx(1.0 + 1365 * 0.025**4)
+    assert [lv["dt"] for lv in rec["levels"]] == [0.05, 0.025, 0.0125]
+
+
+def test_a_limit_that_never_settles_is_unconverged():
+    solve, check, _ = _fake(lambda dt: 1.0 + 0.01 * dt**-1)
+    _, _, rec = converge(solve, check, {"dt": 0.05})
+    assert rec["converged"] is False and f"{MAX_HALVINGS} halvings" in rec["reason"]
+
+
+def test_the_horizon_of_a_light_nes_doubles_once():
+    solve, check, calls = _fake(lambda dt: 1.0 + 1e6 * dt**4, mu=0.5 * MU_LIGHT)
+    converge(solve, check, {"dt": 0.05, "t_end": 100.0})
+    assert {c[2] for c in calls if c[1] < 0.05} == {200.0}
+    assert finer({"dt": 0.05, "t_end": 100.0}, 0.3) == {"dt": 0.025, "t_end": 100.0}
+
+
+def test_a_refused_rerun_makes_the_limit_unconverged():
+    solve, _, _ = _fake(lambda dt: 1.0)
+
+    def check(opts, main):
+        raise ParameterError("estimated 3 hours")
+
+    _, _, rec = converge(solve, check, {"dt": 0.05})
+    assert rec["converged"] is False and "3 hours" in rec["reason"]
+
+
+def test_points_agree_within_the_band():
+    assert points_agree(_point(0.3, 1.0), _point(0.3, 1.0009), RTOL)[0]
+    assert not points_agree(_point(0.3, 1.0), _point(0.3, 1.002), RTOL)[0]
+    assert points_agree(_point(0.3, 1.0, unc=0.005), _point(0.3, 1.004), RTOL)[0]
+    assert not points_agree(_point(0.3, None), _point(0.3, 1.0), RTOL)[0]
+
+
+def _validated_out(converged):
+    val = {"mu": 0.2, "relative_deviation": 7.7, "tolerance": 0.05, "dt": 0.05}
+    if converged is not None:
+        val["converged"] = converged
+    return {"mu_theory": 0.2, "validation": val}
+
+
+def test_only_a_converged_simulation_refutes_the_theory():
+    assert refutation(_validated_out(False)) == ""
+    assert "refutes the theory" in refutation(_validated_out(True))
+    assert "at dt=0.05" in refutation(_validated_out(True))
+    assert "refutes the theory" in refutation(_validated_out(None))  # unchecked (a map's cell)
+
+
+def test_an_unconverged_limit_is_no_answer():
+    keys = {"rho_limit_sim": 4.4, "sigma_limit_sim": 17.5, "validation": {"verdict": "refuted"}}
+    rec = {"converged": False, "dt": 0.05, "reason": "it moves", "delta": 0.3, "levels": []}
+    warnings = []
+    out = _with_convergence(keys, rec, warnings)
+    assert out["rho_limit_sim"] is None and out["sigma_limit_sim"] is None
+    assert out["validation"]["verdict"].startswith("inconclusive") and out["convergence"] is rec
+    assert len(warnings) == 1 and "--dt" in warnings[0]
+
+
+def test_the_answer_uncertainty_includes_the_step_error():
+    out = {
+        "at_optimum": {"paper_mechanism": False},
+        "validated": True,
+        "rho_limit_sim": 1.0,
+        "sigma_limit_sim": 2.0,
+        "rho_limit_sim_bracket": [1.0, 1.001],
+        "sigma_hopf": 1.5,
+        "convergence": {"converged": True, "delta": -0.004},
+    }
+    assert limit_answer(out)["rho_limit_answer_uncertainty"] == pytest.approx(0.004)
+    out["convergence"] = None
+    assert limit_answer(out)["rho_limit_answer_uncertainty"] == pytest.approx(0.001)
