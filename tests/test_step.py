@@ -99,3 +99,25 @@ def test_fixed_step_is_wrong_on_a_fast_copy_and_the_structure_step_agrees_with_l
     lsoda = ScipyFullOrderOracle(spec.primary, nes, red, st, method="LSODA", rtol=1e-9, atol=1e-12)
     harmful = lsoda([good.rho_limit * (1 - 2 * st.rtol), good.rho_harmful * (1 + st.rtol)])
     assert list(harmful) == [False, True]
+
+
+def test_a_limit_beyond_the_range_keeps_its_value_with_one_note():
+    from nes_repro.design.answer import limit_answer
+    from nes_repro.design.optimise import design_structure
+
+    spec = load_structure("config/systems/tower_si.yaml")
+    out = design_structure(spec, 0.02, optimise="theory")
+    lo, hi = spec.primary.sigma_range
+    assert out["sigma_limit"] is not None and out["sigma_limit"] > hi
+    assert sum("beyond the parameter range" in w for w in out["warnings"]) == 1
+    c = out["curve"]  # every limit of the curve has its parameter value, beyond the range too
+    assert sum(v is not None for v in c["sigma_eps"]) == sum(v is not None for v in c["rho_eps"]) > 10
+    # the answer (here the theory's, as if its mechanism held) carries the note
+    answer = limit_answer({**out, "at_optimum": {"paper_mechanism": True}})
+    assert answer["sigma_limit_answer"] == out["sigma_limit"]
+    assert answer["sigma_limit_answer_note"].startswith(f"beyond parameter.range [{lo:g}, {hi:g}]")
+    inside = design_structure(spec, 0.005, optimise="theory")
+    assert lo <= inside["sigma_limit"] <= hi
+    assert (
+        limit_answer({**inside, "at_optimum": {"paper_mechanism": True}})["sigma_limit_answer_note"] is None
+    )

@@ -83,6 +83,8 @@ def _summary_rows(r: dict[str, Any]) -> list[tuple[str, Any]]:
         (f"{p}_margin_answer", r.get("sigma_margin_answer")),
         ("margin_%_answer", r.get("sigma_margin_percent_answer")),
     ]
+    if r.get("sigma_limit_answer_note"):
+        rows.append((f"{p}_limit_note", r["sigma_limit_answer_note"]))
     return rows
 
 

@@ -23,6 +23,7 @@ ANSWER_KEYS = (
     "sigma_limit_answer",
     "sigma_margin_answer",
     "sigma_margin_percent_answer",
+    "sigma_limit_answer_note",
 )
 
 
@@ -31,6 +32,17 @@ def _theory(out: dict[str, Any]) -> tuple[str, Any, Any, Any]:
     if eps_law:
         return "eq:defNewrhoml", out.get("rho_eps_U_max"), out.get("sigma_limit"), None
     return "eq:laidNES", out.get("rho0_U_max"), out.get("sigma0_limit"), None
+
+
+def _range_note(out: dict[str, Any], sigma: float | None) -> str | None:
+    """The note of a parameter limit beyond the file's ``parameter_range``, else ``None``."""
+    rng = out.get("parameter_range")
+    if sigma is None or not rng or rng[0] <= sigma <= rng[1]:
+        return None
+    return (
+        f"beyond parameter.range [{rng[0]:g}, {rng[1]:g}]: extrapolated along the eigenvalue curve of "
+        "the file's matrices"
+    )
 
 
 def _with_step_error(unc: float | None, conv: dict[str, Any] | None) -> float | None:
@@ -60,7 +72,9 @@ def limit_answer(out: dict[str, Any]) -> dict[str, Any]:
         ``"eq:defNewrhoml"`` / ``"eq:laidNES"`` (the mechanism holds or
         was not assessed), ``"simulated full order"`` (it does not hold, the theory's
         optimum was simulated) or ``None`` (it does not hold and nothing was simulated).
-        The margin ``sigma_limit_answer - sigma_hopf`` is the answer's own.  The
+        The margin ``sigma_limit_answer - sigma_hopf`` is the answer's own; a
+        ``sigma_limit_answer`` beyond the file's ``parameter_range`` keeps its value and
+        ``sigma_limit_answer_note`` says so (``None`` inside the range).  The
         uncertainty of a simulated answer is its band's width and at least the move of
         its rerun at half the step (``convergence.delta``).
         ``theory_holds`` is the mechanism flag ``paper_mechanism`` (necessary conditions,
@@ -98,4 +112,5 @@ def limit_answer(out: dict[str, Any]) -> dict[str, Any]:
         "sigma_limit_answer": sigma,
         "sigma_margin_answer": margin,
         "sigma_margin_percent_answer": None if margin is None or not h else 100.0 * margin / abs(h),
+        "sigma_limit_answer_note": _range_note(out, sigma),
     }

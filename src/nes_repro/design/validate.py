@@ -18,6 +18,7 @@ from nes_repro.theory.scaling_law import rho_eps_U
 
 __all__ = [
     "auto_validation_mu",
+    "beyond_range_note",
     "validation_settings",
     "verdict",
     "VALIDATION_KEYS",
@@ -53,29 +54,47 @@ def _f(x: Any) -> float | None:
 
 
 def _sigma(red: ModalReduction, rho: float | None, warnings: list[str]) -> float | None:
-    """The parameter at ``rho`` (eq:rhodef inverted) inside the file's range, else ``None``.
+    """The parameter at ``rho`` (eq:rhodef inverted along the eigenvalue curve), else ``None``.
 
-    A limit beyond the range, or one the eigenvalue curve does not reach, gets one plain
-    warning saying so.
+    A limit beyond the file's range keeps its value (the file's matrices extrapolated along
+    the eigenvalue curve) and adds, once, a plain warning saying so
+    (:func:`beyond_range_note`); ``None`` only where the curve does not reach ``rho``.
     """
     if rho is None or not math.isfinite(rho):
         return None
     p = red.primary.parameter_name
-    lo, hi = red.primary.sigma_range
     try:
         s = red.sigma(rho)
     except ParameterError:
-        s = None
-    if s is not None and lo <= s <= hi:
-        return s
-    where = f"{p}={s:.6g}" if s is not None else f"no {p} on the eigenvalue curve"
-    msg = (
-        f"{p}: the limit rho={float(rho):.6g} lies beyond the parameter range [{lo:g}, {hi:g}] of the "
-        f"structure file ({where}); widen parameter.range to map it"
+        msg = (
+            f"{p}: a limit lies where the critical eigenvalue's growth rate never reaches it "
+            "(no parameter value on the eigenvalue curve); it is given in rho only"
+        )
+        if msg not in warnings:
+            warnings.append(msg)
+        return None
+    note = beyond_range_note(red.primary, s)
+    if note:
+        msg = (
+            f"{p}: some limits lie beyond the parameter range of the structure file; they are "
+            f"reported with their value ({note}); widen parameter.range if the model holds there"
+        )
+        if msg not in warnings:
+            warnings.append(msg)
+    return s
+
+
+def beyond_range_note(primary: PrimaryStructure, sigma: float | None) -> str | None:
+    """``"beyond parameter.range [lo, hi]: ..."`` for a ``sigma`` outside the file's range, else ``None``."""
+    if sigma is None:
+        return None
+    lo, hi = primary.sigma_range
+    if lo <= sigma <= hi:
+        return None
+    return (
+        f"beyond parameter.range [{lo:g}, {hi:g}]: extrapolated along the eigenvalue curve of the "
+        "file's matrices"
     )
-    if msg not in warnings:
-        warnings.append(msg)
-    return None
 
 
 def auto_validation_mu(lo: float, hi: float, mu_design: float, n: int = 4) -> list[float]:
