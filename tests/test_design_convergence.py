@@ -114,3 +114,26 @@ def test_the_answer_uncertainty_includes_the_step_error():
     assert limit_answer(out)["rho_limit_answer_uncertainty"] == pytest.approx(0.004)
     out["convergence"] = None
     assert limit_answer(out)["rho_limit_answer_uncertainty"] == pytest.approx(0.001)
+
+
+def test_the_console_shows_the_step_the_verdicts_and_the_convergence():
+    from nes_repro.cli.design import _simulation_lines
+
+    val = {"mu": 0.2, "rho_simulated": 4.44, "rho_predicted": 0.408, "verdict": "refuted (deviation +988.2%)"}
+    r = {
+        "step": {"dt": 0.0015625, "source": "structure", "fraction": 1 / 45.6, "omega_fastest": 88.1},
+        "theory_validation": {**val, "dt": 0.0015625},
+        "validation": {**val, "mu": 0.36, "verdict": "confirmed (|deviation| = 2.0% <= 5%)"},
+        "convergence": {
+            "converged": False,
+            "dt": 0.0015625,
+            "reason": "it moves",
+            "levels": [{"dt": 0.0015625, "rho": 4.44}, {"dt": 0.00078125, "rho": 4.0}],
+        },
+    }
+    lines = _simulation_lines(r)
+    assert lines[0] == "step: dt = 0.001563 (1/45.6 of the fastest period 2 pi/88.1)"
+    assert lines[1].startswith("validation at mu = 0.2: simulated rho 4.44 vs predicted 0.408: refuted")
+    assert lines[1].endswith("(at dt = 0.001563)")
+    assert lines[2].startswith("validation at mu = 0.36:") and "confirmed" in lines[2]
+    assert lines[3] == "convergence: NOT converged (it moves) [dt 0.001563: rho 4.44, dt 0.0007813: rho 4]"

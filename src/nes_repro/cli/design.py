@@ -88,6 +88,19 @@ def _summary_rows(r: dict[str, Any]) -> list[tuple[str, Any]]:
     return rows
 
 
+def _verdict_line(val: dict[str, Any]) -> str:
+    """``validation at mu = ...: simulated ... vs predicted ...: verdict (at dt = ...)``."""
+
+    def g(x: Any) -> str:
+        return "none" if x is None else f"{x:.6g}"
+
+    at = f" (at dt = {val['dt']:.4g})" if val.get("dt") is not None else ""
+    return (
+        f"validation at mu = {val['mu']:.4g}: simulated rho {g(val.get('rho_simulated'))} vs predicted "
+        f"{g(val.get('rho_predicted'))}: {val['verdict']}{at}"
+    )
+
+
 def _simulation_lines(r: dict[str, Any]) -> list[str]:
     """What the simulations found: the step, the validation's verdict, the convergence."""
     lines = []
@@ -99,13 +112,10 @@ def _simulation_lines(r: dict[str, Any]) -> list[str]:
             else f"1/{1 / st['fraction']:.3g} of the fastest period 2 pi/{st['omega_fastest']:.4g}"
         )
         lines.append(f"step: dt = {st['dt']:.4g} ({why})")
-    # the verdict on the theory: the refuting one, or the validation of the theory's answer
-    val = r.get("theory_validation")
-    if val is None and r.get("design_source") != "simulation":
-        val = r.get("validation")
-    if val and val.get("verdict"):
-        at = f" at dt = {val['dt']:.4g}" if val.get("dt") is not None else ""
-        lines.append(f"validation at mu_theory = {val['mu']:.4g}: {val['verdict']}{at}")
+    # the verdicts on the theory: the refuting one at mu_theory, then the answer's at mu_design
+    for val in (r.get("theory_validation"), r.get("validation")):
+        if val and val.get("verdict"):
+            lines.append(_verdict_line(val))
     c = r.get("convergence")
     if c and c.get("converged") is not None:
         levels = ", ".join(

@@ -148,9 +148,8 @@ def theory_curves(
         warnings.append(_boundary_message(where0, mu0, lo, hi, "zeroth order", default_range, a.real))
     elif not math.isfinite(mu0_cf):
         warnings.append(
-            "the closed form eq:muopt0 is undefined for this b "
-            f"(b = {_complex_str(b.real, b.imag)}; it needs b_I > 0); mu0_opt is the "
-            "numeric maximiser of rho^U_0"
+            "mu0_opt is the numeric maximiser of rho^U_0 (the paper's closed form eq:muopt0 needs "
+            f"b_I > 0, here b = {_complex_str(b.real, b.imag)}); nothing to change in the design"
         )
     elif abs(mu0_cf - mu0) > 1e-6:
         warnings.append(
@@ -201,6 +200,8 @@ def _at_optimum(
     rho = tc.rho_max if tc.eps_law else None
     pred = predict(primary, nes_opt, rho=rho, reduction=red_opt, with_optimum=False)
     for w in pred.get("warnings", []):
+        if "eq:muopt0 has no real value" in w:  # said once above, in the design's words
+            continue
         if tc.eps_law or "no operating point" not in w:
             warnings.append(f"at the optimum: {w}")
     return {k: pred.get(k) for k in AT_OPTIMUM_KEYS}
