@@ -4,15 +4,16 @@ For each case ``nes-repro design --validate`` (:func:`nes_repro.design.design_st
 ``validate=True``: the structure's step, the convergence rerun at half the step) gives the
 recommended ``mu`` and its simulated limit; at that ``mu`` the limit is then bracketed
 independently by ``solve_ivp`` (LSODA, ``rtol = 1e-9``, ``atol = 1e-12``: no fixed step at
-all) with the same initial amplitude, horizon and amplitude bound, by bisection to the
-search tolerance; ``fixed`` is the engine's limit at the same ``mu`` with the old fixed step
+all) with the same initial amplitude, horizon and amplitude bound (all three in the
+structure's own scales), by bisection to the search tolerance; ``fixed`` is the engine's limit at the same ``mu`` with the old fixed step
 ``dt = 0.05`` in the file's time unit.  ``ok`` says whether the tool's limit lies in the
 LSODA bracket widened by the search tolerance plus the tool's stated uncertainty.
 
 Cases: the SI structures of ``config/systems/`` (``section_si``: omega = 27.4 rad/s,
-``tower_si``: omega = 6.40 rad/s, ``helicopter_si``: omega = 16.0 rad/s), the paper's wing (omega = 0.83) and copies of the wing
-with time rescaled (:func:`nes_repro.model.units.scaled_copy`) to omega = 24.9 and
-omega = 0.040, and the section written in milliseconds and millimetres (same ``U`` expected).
+``tower_si``: omega = 6.40 rad/s, ``helicopter_si``: omega = 16.0 rad/s), the paper's wing
+(omega = 0.83) and copies of the wing with time rescaled
+(:func:`nes_repro.model.units.scaled_copy`) to omega = 24.9 and omega = 0.040, and the
+section written in milliseconds and millimetres (same ``U`` expected).
 
 Run::
 
@@ -66,9 +67,9 @@ LSODA = {"method": "LSODA", "rtol": 1e-9, "atol": 1e-12}
 
 
 def _answer_settings(r: dict) -> LimitSettings:
-    """The settings of the design's answer (its step and horizon)."""
+    """The settings of the design's answer (its step, horizon and initial amplitude)."""
     conv = r.get("convergence") or {}
-    opts = {"dt": conv.get("dt") or r["step"]["dt"]}
+    opts = {"dt": conv.get("dt") or r["step"]["dt"], "r0": r["step"]["r0"]}
     level = next((lv for lv in conv.get("levels", []) if lv["dt"] == opts["dt"]), None)
     if level is not None:
         opts["t_end"] = level["t_end"]

@@ -13,7 +13,13 @@ from nes_repro.model.structure_file import load_structure, with_constants
 from nes_repro.model.units import scaled_copy
 from nes_repro.simulate.limit_search import DEFAULT_DT, LimitSettings
 from nes_repro.simulate.limits import mitigation_limit
-from nes_repro.simulate.step import STEP_FRACTION, full_order_step, ladder_step
+from nes_repro.simulate.step import (
+    R0_FRACTION,
+    STEP_FRACTION,
+    full_order_step,
+    initial_amplitude,
+    ladder_step,
+)
 from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 
 WING = "config/systems/wing.yaml"
@@ -22,6 +28,13 @@ WING = "config/systems/wing.yaml"
 @pytest.fixture(scope="module")
 def wing_spec():
     return load_structure(WING)
+
+
+def _settings(red):
+    """The design's settings of a search on ``red``: its step and initial amplitude."""
+    return LimitSettings(
+        dt=full_order_step(red, (0.3,)).dt, r0=initial_amplitude(red)[0], n_verify=0, n_dense=1
+    )
 
 
 def _reduction(spec, eps, mu=0.3):
@@ -53,9 +66,11 @@ def test_wing_keeps_its_published_step(wing_spec, eps, delta):
 
 
 def test_a_given_step_is_kept(wing_spec):
-    red, _ = reduce_for_design(wing_spec.primary, wing_spec.A, wing_spec.B_tilde, 0.01, 1.0, 1.0)
+    s = wing_spec
+    red, _ = reduce_for_design(s.primary, s.A, s.B_tilde, 0.01, s.m_h, s.xi_h)
     opts, rec = structure_step(red, {"dt": 0.013}, DEFAULT_MU_RANGE)
-    assert opts["dt"] == 0.013 and rec == {"dt": 0.013, "source": "given"}
+    assert opts["dt"] == 0.013 and rec["dt"] == 0.013 and rec["source"] == "given"
+    assert opts["r0"] == rec["r0"] == 1e-3  # the wing's
 
 
 @pytest.mark.parametrize("c", [32.0, 30.0, 7.3, 0.048, 1 / 16])
@@ -69,10 +84,22 @@ def test_step_follows_the_time_unit(wing_spec, c):
         assert s.dt == s1.dt / c
 
 
+@pytest.mark.parametrize("L", [1.0, 2.0**10, 1000.0, 1e-3])
+def test_initial_amplitude_follows_the_length_unit(wing_spec, L):
+    _, red1 = _reduction(wing_spec, 0.01)
+    _, red = _reduction(scaled_copy(wing_spec, time=7.3, length=L), 0.01)
+    r0, k = initial_amplitude(red)
+    assert initial_amplitude(red1) == (1e-3, 0)  # the wing's published r0
+    assert R0_FRACTION / 2 < r0 * math.sqrt(red.alpha) <= R0_FRACTION
+    if math.log2(L).is_integer():
+        assert r0 == 1e-3 * L and k == round(math.log2(L))
+
+
 @pytest.fixture(scope="module")
 def wing_limit(wing_spec):
     nes, red = _reduction(wing_spec, 0.05)
-    st = LimitSettings(dt=full_order_step(red, (0.3,)).dt, n_verify=0, n_dense=1)
+    st = _settings(red)
+    assert (st.dt, st.r0) == (0.05, 1e-3)  # the wing's published protocol
     return mitigation_limit("full", wing_spec.primary, nes, st, red, progress=False)
 
 
@@ -80,7 +107,7 @@ def wing_limit(wing_spec):
 def test_limit_does_not_depend_on_the_units(wing_spec, wing_limit, c, L):
     spec = scaled_copy(wing_spec, time=c, length=L)
     nes, red = _reduction(spec, 0.05)
-    st = LimitSettings(dt=full_order_step(red, (0.3,)).dt, n_verify=0, n_dense=1)
+    st = _settings(red)
     res = mitigation_limit("full", spec.primary, nes, st, red, progress=False)
     tol = st.rtol * wing_limit.rho_limit + (wing_limit.rho_harmful - wing_limit.rho_limit)
     assert res.rho_limit == pytest.approx(wing_limit.rho_limit, abs=tol)
@@ -91,7 +118,7 @@ def test_fixed_step_is_wrong_on_a_fast_copy_and_the_structure_step_agrees_with_l
     """The defect: dt = 0.05 in seconds on omega = 25 moves the limit by +8 % (unsafe side)."""
     spec = scaled_copy(wing_spec, time=30.0)
     nes, red = _reduction(spec, 0.05)
-    st = LimitSettings(dt=full_order_step(red, (0.3,)).dt, n_verify=0, n_dense=1)
+    st = _settings(red)
     good = mitigation_limit("full", spec.primary, nes, st, red, progress=False)
     old = LimitSettings(dt=0.05, n_verify=0, n_dense=1)
     bad = mitigation_limit("full", spec.primary, nes, old, red, progress=False)

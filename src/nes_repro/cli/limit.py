@@ -68,7 +68,7 @@ def add_limit_parser(subparsers) -> argparse.ArgumentParser:
         p.add_argument(
             "--t-end", type=_num, default=d.t_end, help=f"horizon in slow time tau (default {d.t_end:g})"
         )
-        p.add_argument("--r0", type=_num, default=d.r0, help=f"initial |phi1| (default {d.r0:g})")
+        p.add_argument("--r0", type=_num, default=None, help=_r0_help(name, d.r0))
         p.add_argument(
             "--bound-factor",
             type=_num,
@@ -123,6 +123,15 @@ def _dt_help(system: str, dt: float) -> str:
     return (
         f"RK4 step in the structure's time (default {dt:g} for the wing; with --system, "
         f"{dt:g} x 2^k, between 1/80 and 1/40 of the fastest period the run meets)"
+    )
+
+
+def _r0_help(system: str, r0: float) -> str:
+    if system == "slow":
+        return f"initial |phi1| (default {r0:g})"
+    return (
+        f"initial |phi1| (default {r0:g} for the wing; with --system, {r0:g} x 2^k, at most 3.5e-3 "
+        "of the structure's amplitude scale 1/sqrt(alpha))"
     )
 
 
@@ -199,7 +208,7 @@ def _parameter_limit(red, rho: float | None) -> tuple[float | None, str]:
     return s, "; ".join(notes)
 
 
-def _step(args: argparse.Namespace, red) -> dict:
+def _step(args: argparse.Namespace, red, r0: float) -> dict:
     """The RK4 step: ``--dt``, the structure's for ``full --system FILE``, else the default.
 
     The wing and the slow flow (in fast time ``T = omega t``, whatever the file's unit) keep
@@ -211,16 +220,28 @@ def _step(args: argparse.Namespace, red) -> dict:
     if args.dt is not None:
         return {"dt": float(args.dt), "source": "given"}
     if args.system == "full" and args.structure_file is not None:
-        st = full_order_step(red, (red.mu,), args.bound_factor, args.r0)
+        st = full_order_step(red, (red.mu,), args.bound_factor, r0)
         return {**st.to_dict(), "source": "structure"}
     return {"dt": DEFAULT_DT[args.system], "source": "default"}
+
+
+def _initial_amplitude(args: argparse.Namespace, red) -> float:
+    """``--r0``, the structure's for ``full --system FILE``, else the default 1e-3."""
+    from nes_repro.simulate.limit_search import LimitSettings
+    from nes_repro.simulate.step import initial_amplitude
+
+    if args.r0 is not None:
+        return float(args.r0)
+    if args.system == "full" and args.structure_file is not None:
+        return initial_amplitude(red)[0]
+    return LimitSettings().r0
 
 
 def _check_search_options(args: argparse.Namespace) -> None:
     """One-line refusals of bad search options (named as on the command line)."""
     for opt, val in (("--rtol", args.rtol), ("--t-end", args.t_end), ("--r0", args.r0), ("--dt", args.dt)):
         _require(opt, val, positive=True)  # a None (--dt not given) passes
-    _require("--r0", args.r0, positive=True, magnitude=True)
+    _require("--r0", args.r0, positive=True, magnitude=True)  # a None (not given) passes
     _require("--bound-factor", args.bound_factor, positive=True, magnitude=True)
     if args.bound_factor <= 1:
         raise ParameterError(f"--bound-factor must be > 1, got {args.bound_factor}")
@@ -260,10 +281,11 @@ def run_limit(args: argparse.Namespace) -> int:
             f"{opt} {val}: mu={red.mu:.6g} is outside (0, 1/sqrt(3)); no fold points, "
             "no relaxation oscillations to bound the response (eq:rocond)"
         )
-    step = _step(args, red)
+    r0 = _initial_amplitude(args, red)
+    step = _step(args, red, r0)
     settings = LimitSettings(
         t_end=args.t_end,
-        r0=args.r0,
+        r0=r0,
         bound_factor=args.bound_factor,
         dt=step["dt"],
         rtol=args.rtol,
@@ -300,7 +322,7 @@ def run_limit(args: argparse.Namespace) -> int:
         "zeta_h": nes.damping,
         "message": "; ".join(m for m in (out["message"], why) if m),
         "settings": out["settings"],
-        "step": step,
+        "step": {**step, "r0": r0},
     }
     _emit(summary, args.json)
     return 0

@@ -12,12 +12,13 @@ times; a limit that never settles is reported as unconverged, never as the answe
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import Any
 
 from nes_repro.design.validate import validation_settings
 from nes_repro.model.errors import ParameterError
-from nes_repro.simulate.step import full_order_step
+from nes_repro.simulate.step import full_order_step, initial_amplitude
 from nes_repro.theory.reduction import ModalReduction
 
 __all__ = ["MAX_HALVINGS", "MU_LIGHT", "converge", "finer", "points_agree", "structure_step"]
@@ -35,19 +36,23 @@ Point = dict[str, Any]
 def structure_step(
     red: ModalReduction, options: dict[str, Any], mu_range: tuple[float, float]
 ) -> tuple[dict[str, Any], dict[str, Any]]:
-    """``options`` with the structure's RK4 step (unless ``dt`` is given), and its record.
+    """``options`` with the structure's RK4 step and initial amplitude (unless given), and their record.
 
     The NES frequency is taken at the ends and the middle of ``mu_range``, so that every
     mu a design simulates uses one step and their limits compare on the same footing.
+    The initial amplitude is :func:`~nes_repro.simulate.step.initial_amplitude`.
     """
     opts = dict(options)
+    if "r0" not in opts:
+        opts["r0"] = initial_amplitude(red)[0]
+    rec = {"r0": float(opts["r0"]), "amplitude_scale": 1.0 / math.sqrt(red.alpha)}
     if "dt" in opts:
-        return opts, {"dt": float(opts["dt"]), "source": "given"}
+        return opts, {"dt": float(opts["dt"]), "source": "given", **rec}
     settings = validation_settings(opts)[0]
     lo, hi = mu_range
     st = full_order_step(red, (lo, 0.5 * (lo + hi), hi), settings.bound_factor, settings.r0)
     opts["dt"] = st.dt
-    return opts, {**st.to_dict(), "source": "structure"}
+    return opts, {**st.to_dict(), "source": "structure", **rec}
 
 
 def finer(options: dict[str, Any], mu: float, base: dict[str, Any] | None = None) -> dict[str, Any]:

@@ -27,6 +27,14 @@ scale is the NES at ``mu -> 1/sqrt 3`` (``omega_fastest = 2.67`` in wing time), 
 0.05 exactly at every mu, eps and NES placement (so are the shipped ``chain3``, ``chain4``
 and ``ziegler``; ``hoffmann`` gets 0.025 and ``van_der_pol`` 0.0125).  Halving the step, as
 the convergence check of a simulated limit does, is the next rung down.
+
+The initial amplitude follows the same rule in the structure's amplitude scale: the slow
+flow is invariant under ``phi -> phi / sqrt(alpha)`` (``alpha = k_h / omega**2``), so its
+amplitudes scale as ``1 / sqrt(alpha)``, whatever the file's length unit.
+:func:`initial_amplitude` takes the largest ``R0_REF * 2**k`` with
+``r0 sqrt(alpha) <= R0_FRACTION``: the wing's ``r0 = 1e-3`` (``sqrt(alpha) = 2.70``) is its
+``k = 0``; a copy in millimetres starts 1024 times higher in its own unit, the same
+fraction of its amplitudes.
 """
 
 from __future__ import annotations
@@ -46,6 +54,9 @@ from nes_repro.theory.zeroth_order import critical_manifold, fold_points, right_
 
 __all__ = [
     "DT_REF",
+    "R0_FRACTION",
+    "R0_REF",
+    "initial_amplitude",
     "STEP_FRACTION",
     "StepChoice",
     "full_order_step",
@@ -61,6 +72,13 @@ STEP_FRACTION = 1.0 / 40.0
 
 #: Reference rung of the step ladder ``DT_REF * 2**k``: the published step of the wing.
 DT_REF = DEFAULT_DT["full"]
+
+#: Reference rung of the initial amplitude ``R0_REF * 2**k``: the published ``r0`` of the wing.
+R0_REF = 1e-3
+
+#: Largest initial amplitude in the structure's amplitude scale ``1 / sqrt(alpha)``: the
+#: wing's ``r0 sqrt(alpha) = 2.70e-3`` is in ``(R0_FRACTION / 2, R0_FRACTION]``.
+R0_FRACTION = 3.5e-3
 
 
 @dataclass(frozen=True)
@@ -139,6 +157,11 @@ def ladder_step(dt_needed: float, dt_ref: float = DT_REF) -> tuple[float, int]:
     while math.ldexp(dt_ref, k + 1) <= dt_needed:
         k += 1
     return math.ldexp(dt_ref, k), k
+
+
+def initial_amplitude(red: ModalReduction, fraction: float = R0_FRACTION) -> tuple[float, int]:
+    """``(r0, k)``: the largest ``R0_REF * 2**k`` with ``r0 sqrt(alpha) <= fraction``."""
+    return ladder_step(fraction / math.sqrt(red.alpha), R0_REF)
 
 
 def full_order_step(
