@@ -137,3 +137,53 @@ def test_the_console_shows_the_step_the_verdicts_and_the_convergence():
     assert lines[1].endswith("(at dt = 0.001563)")
     assert lines[2].startswith("validation at mu = 0.36:") and "confirmed" in lines[2]
     assert lines[3] == "convergence: NOT converged (it moves) [dt 0.001563: rho 4.44, dt 0.0007813: rho 4]"
+
+
+def _refusing(monkeypatch, rho):
+    """design() whose theory refuses ("no mitigation") and whose simulation finds ``rho``."""
+    import nes_repro.design.optimise as optimise
+    import nes_repro.design.simulated as simulated
+    from nes_repro.design.theory_path import DesignError
+
+    def refuse(red, *args, **kw):
+        raise DesignError(f"{red.primary.name}: no mitigation: rho^U_0=-0.1; the NES cannot delay it")
+
+    calls = []
+
+    def sim(primary, red, mu, nes0, settings, progress=False, seed=None):
+        calls.append((mu, settings.dt))
+        return {"mu": mu, "rho": rho, "sigma": None if rho is None else 1.3}
+
+    monkeypatch.setattr(optimise, "theory_curves", refuse)
+    monkeypatch.setattr(simulated, "_simulated_limit", sim)
+    return calls
+
+
+@pytest.mark.parametrize("rho", [0.07, None])
+def test_a_refusal_where_the_premise_fails_is_checked_by_simulation(monkeypatch, rho):
+    from nes_repro.design.optimise import design_structure
+    from nes_repro.design.theory_path import DesignError
+    from nes_repro.model.structure_file import load_structure
+
+    calls = _refusing(monkeypatch, rho)
+    spec = load_structure("config/systems/hoffmann.yaml")  # other mode at 2.5 eps omega
+    with pytest.raises(DesignError) as err:
+        design_structure(spec, 0.005)
+    msg = str(err.value)
+    assert len(calls) == 1 and calls[0][1] == 0.025 and "premise fails" in msg and "\n" not in msg
+    if rho is None:
+        assert "cannot delay" in msg and "checked by a full-order simulation" in msg
+    else:
+        assert "cannot delay" not in msg and "does delay the instability: rho=0.07, mu_f=1.3" in msg
+
+
+def test_a_refusal_where_the_premise_holds_or_theory_only_is_not_simulated(monkeypatch):
+    from nes_repro.design.optimise import design_structure
+    from nes_repro.design.theory_path import DesignError
+    from nes_repro.model.structure_file import load_structure
+
+    calls = _refusing(monkeypatch, 0.07)
+    for name, kw in (("van_der_pol", {}), ("hoffmann", {"optimise": "theory"})):  # 1 DOF: no other mode
+        with pytest.raises(DesignError, match="cannot delay"):
+            design_structure(load_structure(f"config/systems/{name}.yaml"), 0.005, **kw)
+    assert calls == []

@@ -62,7 +62,7 @@ import numpy as np
 from nes_repro.design.answer import ANSWER_KEYS, limit_answer
 from nes_repro.design.convergence import structure_step
 from nes_repro.design.reasons import _null_reasons
-from nes_repro.design.simulated import refutation, simulated_design, validated
+from nes_repro.design.simulated import checked_refusal, refutation, simulated_design, validated
 from nes_repro.design.theory_path import DesignError, reduce_for_design, theory_curves, theory_result
 from nes_repro.design.validate import _f
 from nes_repro.model.errors import ParameterError, check_positive
@@ -261,7 +261,12 @@ def design(
     lo, hi = DEFAULT_MU_RANGE if default_range else check_mu_range(mu_range, "mu_range")
     warnings: list[str] = []
     red, slope = reduce_for_design(primary, A, B_tilde, eps, m_h, xi_h)
-    tc = theory_curves(red, lo, hi, n_mu, default_range, warnings)
+    try:
+        tc = theory_curves(red, lo, hi, n_mu, default_range, warnings)
+    except DesignError as err:
+        if optimise == "theory" or ": no mitigation:" not in str(err):
+            raise
+        raise checked_refusal(primary, red, err, dict(validation_options or {}), (lo, hi)) from None
     out = theory_result(primary, A, B_tilde, red, slope, tc, (lo, hi), warnings)
     out.update(design_source="theory", simulated_optimum=None, theory_validation=None, step=None)
     out["convergence"] = None

@@ -7,6 +7,8 @@ horizon of a lightly damped NES) no longer moves its limit beyond the search tol
 (:func:`nes_repro.design.convergence.converge`); one that does not settle is kept in the
 ``convergence`` record and is not an answer: ``rho_limit_sim`` and ``sigma_limit_sim`` are
 then null, and the validation cannot refute the theory (``refutation``).
+:func:`checked_refusal` checks the theory's "no mitigation" by simulation where the
+single-mode premise fails.
 """
 
 from __future__ import annotations
@@ -27,7 +29,7 @@ from nes_repro.design.validate import (
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.simulate.progress import ProgressBar
 
-__all__ = ["refutation", "simulated_design", "validated"]
+__all__ = ["checked_refusal", "refutation", "simulated_design", "validated"]
 
 Point = dict[str, Any]
 
@@ -188,3 +190,53 @@ def simulated_design(
     (o, keys), _, record = converge(solve, _checker(primary, red), options)
     out.update(o)
     return _with_convergence(keys, record, out["warnings"])
+
+
+def checked_refusal(
+    primary: PrimaryStructure,
+    red: Any,
+    err: Exception,
+    options: dict[str, Any],
+    mu_range: tuple[float, float],
+) -> Exception:
+    """The theory's "no mitigation" refusal, checked by simulation where its premise fails.
+
+    The single-mode theory finds no limit beyond the Hopf point.  Where the other modes
+    decay less than :data:`~nes_repro.theory.single_mode.MODE_DECAY_MIN` times faster than
+    ``eps omega`` the theory's premise fails, so one full-order limit search at the middle
+    of ``mu_range`` (the structure's step) decides: a limit beyond the Hopf point replaces
+    "cannot delay" by what the simulation found; otherwise the refusal says it was checked.
+    A check the work guard refuses is skipped, and the refusal says so.
+    """
+    from nes_repro.design.convergence import structure_step
+    from nes_repro.design.theory_path import DesignError
+    from nes_repro.model.errors import ParameterError
+    from nes_repro.theory.single_mode import MODE_DECAY_MIN, other_modes_decay
+
+    ratio = other_modes_decay(red, 0.0)[0]
+    if ratio >= MODE_DECAY_MIN:
+        return err
+    mu = 0.5 * (mu_range[0] + mu_range[1])
+    premise = (
+        f"the single-mode theory's premise fails here (another mode decays at only {ratio:.3g} eps "
+        f"omega, below {MODE_DECAY_MIN:g})"
+    )
+    opts, _ = structure_step(red, options, mu_range)
+    settings, _, force, _ = validation_settings(opts)
+    try:
+        _check_validation_work(primary, red, settings, 1, force)
+    except ParameterError as guard:
+        return DesignError(f"{err}; {premise}, and the check by simulation was not run: {guard}")
+    p = _simulated_limit(primary, red, mu, red.nes, settings, progress=False)
+    if p["rho"] is None or p["rho"] <= 0:
+        return DesignError(
+            f"{err}; {premise}: checked by a full-order simulation at mu={mu:.4g}, which finds no "
+            "harmless response beyond the Hopf point either"
+        )
+    where = f", {primary.parameter_name}={p['sigma']:.6g}" if p["sigma"] is not None else ""
+    head = str(err).split(": no mitigation:")[0]
+    return DesignError(
+        f"{head}: no mitigation by the theory, but {premise}, and a full-order simulation at "
+        f"mu={mu:.4g} does delay the instability: rho={p['rho']:.4g}{where} (dt={settings.dt:.4g}); "
+        f"the design cannot optimise it: map it with nes-repro limit full --system FILE --mu {mu:.4g}"
+    )
