@@ -173,7 +173,9 @@ def test_design_never_raises_but_for_an_undesignable_structure(p, q):
     omega = critical_eigenpair(p, sh)[0].imag
     nes = _nes(p, q, omega)
     try:
-        d = design(p, nes.A, nes.B_tilde, q["eps"], m_h=q["m_h"], xi_h=q["xi_h"], n_mu=9)
+        d = design(
+            p, nes.A, nes.B_tilde, q["eps"], m_h=q["m_h"], xi_h=q["xi_h"], n_mu=9, check_convergence=False
+        )  # its own tests: test_design_convergence.py
     except DesignError as err:
         msg = str(err)
         assert msg and "\n" not in msg

@@ -351,7 +351,9 @@ def test_predict_gives_every_quantity_that_exists(pl, dtheta):
 def test_design_never_raises_but_for_an_undesignable_structure(pl):
     p, nes, _ = _reduce(pl)
     try:
-        d = design(p, nes.A, nes.B_tilde, pl["eps"], m_h=pl["m_h"], xi_h=pl["xi_h"], n_mu=9)
+        d = design(
+            p, nes.A, nes.B_tilde, pl["eps"], m_h=pl["m_h"], xi_h=pl["xi_h"], n_mu=9, check_convergence=False
+        )  # its own tests: test_design_convergence.py
     except DesignError as err:
         msg = str(err)
         assert "\n" not in msg and "no mitigation" in msg
