@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 from scipy_baseline import ScipyFullOrderOracle
 
@@ -9,6 +10,7 @@ from nes_repro.design.convergence import structure_step
 from nes_repro.design.optimise import DEFAULT_MU_RANGE
 from nes_repro.design.theory_path import reduce_for_design
 from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure import state_matrix
 from nes_repro.model.structure_file import load_structure, with_constants
 from nes_repro.model.units import scaled_copy
 from nes_repro.simulate.limit_search import DEFAULT_DT, LimitSettings
@@ -148,3 +150,19 @@ def test_a_limit_beyond_the_range_keeps_its_value_with_one_note():
     assert (
         limit_answer({**inside, "at_optimum": {"paper_mechanism": True}})["sigma_limit_answer_note"] is None
     )
+
+
+def test_a_strongly_damped_mode_bounds_the_step_by_its_decay():
+    """An overdamped mode (lambda = -200) needs |Re lambda| dt <= 0.5, not 40 steps per e-fold."""
+    from nes_repro.model.structure_arrays import structure_from_arrays
+    from nes_repro.simulate.step import DECAY_STEP, mode_frequency
+
+    C = [np.diag([0.1, 200.0]), np.diag([-1.0, 0.0])]  # dof 1: Hopf at sigma = 0.1, omega = 2
+    spec = structure_from_arrays(np.eye(2), C, np.diag([4.0, 1.0]), [1.0, 0.0], [1.0, 0.0])
+    nes, red = _reduction(spec, 0.01)
+    fast = max(-np.linalg.eigvals(state_matrix(spec.primary, red.sigma_hopf)).real)
+    assert fast == pytest.approx(200.0, rel=1e-3)
+    w = mode_frequency(red)
+    assert w == pytest.approx(2 * math.pi * STEP_FRACTION / DECAY_STEP * fast, rel=1e-3)
+    dt = full_order_step(red, (0.3,)).dt
+    assert fast * dt <= DECAY_STEP < 2 * fast * dt

@@ -9,7 +9,9 @@ unit.  A fixed step is accurate only as a fraction of the shortest period the ru
 that does not exceed ``STEP_FRACTION * 2 pi / omega_fastest``, ``omega_fastest`` the larger of
 
 * the structure's fastest mode over the parameter range a limit search visits: the largest
-  ``|lambda|`` of the state matrix ``D(sigma)`` (eq:matA) on ``[sigma_Hopf, sigma_max]``,
+  ``|Im lambda|`` of the state matrix ``D(sigma)`` (eq:matA) on ``[sigma_Hopf, sigma_max]``,
+  and its largest decay rate ``|Re lambda|`` counted so that ``|Re lambda| dt <= 0.5``
+  (:func:`mode_frequency`),
   ``sigma_max`` where ``rho(sigma)`` (eq:rhodef) peaks
   (:func:`~nes_repro.simulate.limits.reachable_rho_max`): a search never maps rho beyond it;
 * the NES's own frequency at the largest amplitude a run reaches: its tangent frequency
@@ -53,6 +55,7 @@ from nes_repro.theory.reduction import ModalReduction
 from nes_repro.theory.zeroth_order import critical_manifold, fold_points, right_fold
 
 __all__ = [
+    "DECAY_STEP",
     "DT_REF",
     "R0_FRACTION",
     "R0_REF",
@@ -72,6 +75,10 @@ STEP_FRACTION = 1.0 / 40.0
 
 #: Reference rung of the step ladder ``DT_REF * 2**k``: the published step of the wing.
 DT_REF = DEFAULT_DT["full"]
+
+#: Largest ``|Re lambda| dt`` of any mode: RK4 multiplies a decaying mode by its
+#: exponential within 4e-4 per step there, far inside its stability limit 2.78.
+DECAY_STEP = 0.5
 
 #: Reference rung of the initial amplitude ``R0_REF * 2**k``: the published ``r0`` of the wing.
 R0_REF = 1e-3
@@ -110,19 +117,27 @@ class StepChoice:
         return asdict(self)
 
 
-def mode_frequency(red: ModalReduction, n_grid: int = 101) -> float:
-    """Largest ``|lambda|`` of ``D(sigma)`` (eq:matA) on ``[sigma_Hopf, sigma_max]``.
+def mode_frequency(red: ModalReduction, n_grid: int = 101, fraction: float = STEP_FRACTION) -> float:
+    """Fastest time scale of the modes of ``D(sigma)`` (eq:matA) on ``[sigma_Hopf, sigma_max]``.
 
-    ``sigma_max`` is where the searched rho peaks (:func:`reachable_rho_max`); where the
-    critical pair stops oscillating just past the Hopf point, the file's range end is used.
+    As an angular frequency: the largest ``max(|Im lambda|, |Re lambda| * 2 pi fraction /
+    DECAY_STEP)`` -- each oscillation resolved by ``1 / fraction`` steps per period, each decay
+    by ``|Re lambda| dt <= DECAY_STEP`` (a strongly damped mode needs stability and a decent
+    decay, not 40 steps per e-folding).  ``sigma_max`` is where the searched rho peaks
+    (:func:`reachable_rho_max`); where the critical pair stops oscillating just past the Hopf
+    point, the file's range end is used.
     """
     p = red.primary
     try:
         s_max = reachable_rho_max(red)[1]
     except ParameterError:  # no search possible there; still bound the modes of the file
         s_max = max(p.sigma_range[1], red.sigma_hopf)
-    grid = np.linspace(red.sigma_hopf, s_max, n_grid)
-    return float(max(np.max(np.abs(np.linalg.eigvals(state_matrix(p, s)))) for s in grid))
+    weight = 2.0 * math.pi * fraction / DECAY_STEP
+    worst = 0.0
+    for s in np.linspace(red.sigma_hopf, s_max, n_grid):
+        ev = np.linalg.eigvals(state_matrix(p, s))
+        worst = max(worst, float(np.max(np.maximum(np.abs(ev.imag), weight * np.abs(ev.real)))))
+    return worst
 
 
 def nes_frequency(red: ModalReduction, mu: float, bound_factor: float, r0: float) -> float:
@@ -190,7 +205,7 @@ def full_order_step(
     -------
     StepChoice
     """
-    w_modes = mode_frequency(red)
+    w_modes = mode_frequency(red, fraction=fraction)
     w_nes = max(nes_frequency(red, float(m), bound_factor, r0) for m in mu_values)
     w = max(w_modes, w_nes)
     period = 2.0 * math.pi / w
