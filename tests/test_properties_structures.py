@@ -173,9 +173,20 @@ def test_design_never_raises_but_for_an_undesignable_structure(p, q):
     omega = critical_eigenpair(p, sh)[0].imag
     nes = _nes(p, q, omega)
     try:
+        # the wing's step keeps the searches cheap (the structure's own step and the
+        # convergence rerun have their tests: test_structure_step_on_random_structures,
+        # test_design_convergence.py); the property is about exceptions and nulls
         d = design(
-            p, nes.A, nes.B_tilde, q["eps"], m_h=q["m_h"], xi_h=q["xi_h"], n_mu=9, check_convergence=False
-        )  # its own tests: test_design_convergence.py
+            p,
+            nes.A,
+            nes.B_tilde,
+            q["eps"],
+            m_h=q["m_h"],
+            xi_h=q["xi_h"],
+            n_mu=9,
+            validation_options={"dt": 0.05},
+            check_convergence=False,
+        )
     except DesignError as err:
         msg = str(err)
         assert msg and "\n" not in msg
@@ -185,3 +196,19 @@ def test_design_never_raises_but_for_an_undesignable_structure(p, q):
         if v is None:
             assert d["reasons"].get(k), f"{k} is null without a reason"
     assert math.isfinite(d["rho0_U_max"]) and d["rho0_U_max"] > 0
+
+
+@given(structures, nes_params)
+def test_structure_step_on_random_structures(p, q):
+    """The structure's step and initial amplitude exist and resolve every time scale."""
+    from nes_repro.design.convergence import structure_step
+    from nes_repro.design.optimise import DEFAULT_MU_RANGE
+    from nes_repro.simulate.step import R0_FRACTION, STEP_FRACTION
+
+    sh = hopf_point(p)
+    nes = _nes(p, q, critical_eigenpair(p, sh)[0].imag)
+    red = reduce_system(p, nes, sh)
+    opts, rec = structure_step(red, {}, DEFAULT_MU_RANGE)
+    assert STEP_FRACTION / 2 < rec["fraction"] <= STEP_FRACTION and opts["dt"] == rec["dt"] > 0
+    assert rec["omega_fastest"] >= max(rec["omega_modes"], rec["omega_nes"]) >= red.omega
+    assert R0_FRACTION / 2 < opts["r0"] * math.sqrt(red.alpha) <= R0_FRACTION
