@@ -116,18 +116,20 @@ def test_limit_does_not_depend_on_the_units(wing_spec, wing_limit, c, L):
     assert res.theta_limit == pytest.approx(wing_limit.theta_limit, abs=1e-3 * wing_limit.theta_limit)
 
 
-def test_fixed_step_is_wrong_on_a_fast_copy_and_the_structure_step_agrees_with_lsoda(wing_spec):
+@pytest.mark.parametrize("c", [30.0, 0.048])  # omega = 24.9 and omega = 0.040
+def test_structure_step_agrees_with_lsoda_and_the_fixed_step_does_not(wing_spec, c):
     """The defect: dt = 0.05 in seconds on omega = 25 moves the limit by +8 % (unsafe side)."""
-    spec = scaled_copy(wing_spec, time=30.0)
+    spec = scaled_copy(wing_spec, time=c)
     nes, red = _reduction(spec, 0.05)
     st = _settings(red)
     good = mitigation_limit("full", spec.primary, nes, st, red, progress=False)
-    old = LimitSettings(dt=0.05, n_verify=0, n_dense=1)
-    bad = mitigation_limit("full", spec.primary, nes, old, red, progress=False)
-    assert bad.rho_limit > 1.05 * good.rho_harmful
     lsoda = ScipyFullOrderOracle(spec.primary, nes, red, st, method="LSODA", rtol=1e-9, atol=1e-12)
     harmful = lsoda([good.rho_limit * (1 - 2 * st.rtol), good.rho_harmful * (1 + st.rtol)])
     assert list(harmful) == [False, True]
+    if c > 1:
+        old = LimitSettings(dt=0.05, n_verify=0, n_dense=1)
+        bad = mitigation_limit("full", spec.primary, nes, old, red, progress=False)
+        assert bad.rho_limit > 1.05 * good.rho_harmful
 
 
 def test_a_limit_beyond_the_range_keeps_its_value_with_one_note():
