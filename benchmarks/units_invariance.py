@@ -5,14 +5,15 @@ For each case ``nes-repro design --validate`` (:func:`nes_repro.design.design_st
 recommended ``mu`` and its simulated limit; at that ``mu`` the limit is then bracketed
 independently by ``solve_ivp`` (LSODA, ``rtol = 1e-9``, ``atol = 1e-12``: no fixed step at
 all) with the same initial amplitude, horizon and amplitude bound (all three in the
-structure's own scales), by bisection to the search tolerance; ``fixed`` is the engine's limit at the same ``mu`` with the old fixed step
-``dt = 0.05`` in the file's time unit.  ``ok`` says whether the tool's limit lies in the
-LSODA bracket widened by the search tolerance plus the tool's stated uncertainty.
+structure's own scales), by bisection to the search tolerance; ``fixed`` is the engine's
+limit at the same ``mu`` with the old fixed step ``dt = 0.05`` in the file's time unit.
+``ok`` says whether the tool's limit lies in the LSODA bracket widened by the search
+tolerance plus the tool's stated uncertainty.
 
 Cases: the SI structures of ``config/systems/`` (``section_si``: omega = 27.4 rad/s,
 ``tower_si``: omega = 6.40 rad/s, ``helicopter_si``: omega = 16.0 rad/s), the paper's wing
 (omega = 0.83) and copies of the wing with time rescaled
-(:func:`nes_repro.model.units.scaled_copy`) to omega = 24.9 and omega = 0.040, and the
+(:func:`nes_repro.design.units.scaled_copy`) to omega = 24.9 and omega = 0.040, and the
 section written in milliseconds and millimetres (same ``U`` expected).
 
 Run::
@@ -29,10 +30,10 @@ from dataclasses import dataclass, replace
 from scipy_baseline import ScipyFullOrderOracle
 
 from nes_repro.design import design_structure
+from nes_repro.design.units import scaled_copy
 from nes_repro.design.validate import validation_settings
 from nes_repro.model.structure_file import load_structure
 from nes_repro.model.structure_spec import StructureSpec
-from nes_repro.model.units import scaled_copy
 from nes_repro.simulate.limit_search import LimitSettings
 from nes_repro.simulate.limits import mitigation_limit
 from nes_repro.theory.reduction import ModalReduction, reduce_system

@@ -203,7 +203,7 @@ def test_structure_step_on_random_structures(p, q):
     """The structure's step and initial amplitude exist and resolve every time scale."""
     from nes_repro.design.convergence import structure_step
     from nes_repro.design.optimise import DEFAULT_MU_RANGE
-    from nes_repro.simulate.step import R0_FRACTION, STEP_FRACTION
+    from nes_repro.design.step import R0_FRACTION, STEP_FRACTION
 
     sh = hopf_point(p)
     nes = _nes(p, q, critical_eigenpair(p, sh)[0].imag)

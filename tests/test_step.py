@@ -8,20 +8,20 @@ from scipy_baseline import ScipyFullOrderOracle
 
 from nes_repro.design.convergence import structure_step
 from nes_repro.design.optimise import DEFAULT_MU_RANGE
-from nes_repro.design.theory_path import reduce_for_design
-from nes_repro.model.errors import ParameterError
-from nes_repro.model.structure import state_matrix
-from nes_repro.model.structure_file import load_structure, with_constants
-from nes_repro.model.units import scaled_copy
-from nes_repro.simulate.limit_search import DEFAULT_DT, LimitSettings
-from nes_repro.simulate.limits import mitigation_limit
-from nes_repro.simulate.step import (
+from nes_repro.design.step import (
     R0_FRACTION,
     STEP_FRACTION,
     full_order_step,
     initial_amplitude,
     ladder_step,
 )
+from nes_repro.design.theory_path import reduce_for_design
+from nes_repro.design.units import scaled_copy
+from nes_repro.model.errors import ParameterError
+from nes_repro.model.structure import state_matrix
+from nes_repro.model.structure_file import load_structure, with_constants
+from nes_repro.simulate.limit_search import DEFAULT_DT, LimitSettings
+from nes_repro.simulate.limits import mitigation_limit
 from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 
 WING = "config/systems/wing.yaml"
@@ -156,8 +156,8 @@ def test_a_limit_beyond_the_range_keeps_its_value_with_one_note():
 
 def test_a_strongly_damped_mode_bounds_the_step_by_its_decay():
     """An overdamped mode (lambda = -200) needs |Re lambda| dt <= 0.5, not 40 steps per e-fold."""
+    from nes_repro.design.step import DECAY_STEP, mode_frequency
     from nes_repro.model.structure_arrays import structure_from_arrays
-    from nes_repro.simulate.step import DECAY_STEP, mode_frequency
 
     C = [np.diag([0.1, 200.0]), np.diag([-1.0, 0.0])]  # dof 1: Hopf at sigma = 0.1, omega = 2
     spec = structure_from_arrays(np.eye(2), C, np.diag([4.0, 1.0]), [1.0, 0.0], [1.0, 0.0])

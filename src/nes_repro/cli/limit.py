@@ -214,8 +214,8 @@ def _step(args: argparse.Namespace, red, r0: float) -> dict:
     The wing and the slow flow (in fast time ``T = omega t``, whatever the file's unit) keep
     :data:`~nes_repro.simulate.limit_search.DEFAULT_DT`.
     """
+    from nes_repro.design.step import full_order_step
     from nes_repro.simulate.limit_search import DEFAULT_DT
-    from nes_repro.simulate.step import full_order_step
 
     if args.dt is not None:
         return {"dt": float(args.dt), "source": "given"}
@@ -227,8 +227,8 @@ def _step(args: argparse.Namespace, red, r0: float) -> dict:
 
 def _initial_amplitude(args: argparse.Namespace, red) -> float:
     """``--r0``, the structure's for ``full --system FILE``, else the default 1e-3."""
+    from nes_repro.design.step import initial_amplitude
     from nes_repro.simulate.limit_search import LimitSettings
-    from nes_repro.simulate.step import initial_amplitude
 
     if args.r0 is not None:
         return float(args.r0)

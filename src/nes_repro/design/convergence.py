@@ -1,7 +1,7 @@
 """The step of a design's full-order runs, and the convergence of its simulated answers.
 
 A design's simulations run with the step of the structure's own time scales
-(:func:`nes_repro.simulate.step.full_order_step`, unless ``dt`` is given) and every simulated
+(:func:`nes_repro.design.step.full_order_step`, unless ``dt`` is given) and every simulated
 limit a design reports is checked by a rerun with the step halved -- and, for a lightly
 damped NES (``mu <`` :data:`MU_LIGHT`, whose transients outlast the default horizon), the
 horizon doubled (:func:`converge`).  Where the rerun moves the limit by more than the
@@ -16,9 +16,9 @@ import math
 from collections.abc import Callable
 from typing import Any
 
+from nes_repro.design.step import full_order_step, initial_amplitude
 from nes_repro.design.validate import validation_settings
 from nes_repro.model.errors import ParameterError
-from nes_repro.simulate.step import full_order_step, initial_amplitude
 from nes_repro.theory.reduction import ModalReduction
 
 __all__ = ["MAX_HALVINGS", "MU_LIGHT", "converge", "finer", "points_agree", "structure_step"]
@@ -40,7 +40,7 @@ def structure_step(
 
     The NES frequency is taken at the ends and the middle of ``mu_range``, so that every
     mu a design simulates uses one step and their limits compare on the same footing.
-    The initial amplitude is :func:`~nes_repro.simulate.step.initial_amplitude`.
+    The initial amplitude is :func:`~nes_repro.design.step.initial_amplitude`.
     """
     opts = dict(options)
     if "r0" not in opts:

@@ -12,7 +12,7 @@ A map runs many optimisations, so its simulated searches use the coarser
 bracket): a cell's limit is then known to about 0.3 %, which is what the map's
 recommendation carries; ``nes-repro design`` at the recommended placement gives it at the
 full accuracy.  The cells' searches run at the structure's step
-(:func:`nes_repro.simulate.step.full_order_step`) without the convergence rerun of a single
+(:func:`nes_repro.design.step.full_order_step`) without the convergence rerun of a single
 design (:mod:`nes_repro.design.convergence`): ``nes-repro design`` at the recommended point
 checks it.
 """
