@@ -16,9 +16,15 @@ Cases: the SI structures of ``config/systems/`` (``section_si``: omega = 27.4 ra
 (:func:`nes_repro.design.units.scaled_copy`) to omega = 24.9 and omega = 0.040, and the
 section written in milliseconds and millimetres (same ``U`` expected).
 
+``--premise`` prints instead, for the same cases, the single-mode premise against the
+theory's error: the other modes' decay ratio ``min -Re lambda_k / (eps omega)`` (the
+mechanism check asks for 40), the theory's limit at its optimum and the converged
+full-order limit there, and their deviation: data for the premise's threshold.
+
 Run::
 
     NUMBA_NUM_THREADS=1 python benchmarks/units_invariance.py [--only section_si] [--eps 0.02]
+    NUMBA_NUM_THREADS=1 python benchmarks/units_invariance.py --premise
 """
 
 from __future__ import annotations
@@ -128,11 +134,54 @@ def _row(case: Case, eps: float) -> str:
     )
 
 
+def _separation(red: ModalReduction) -> float:
+    """``min |lambda_k - j omega| / (eps omega)`` over the other modes at the Hopf point."""
+    import numpy as np
+
+    from nes_repro.model.structure import state_matrix
+
+    ev = np.linalg.eigvals(state_matrix(red.primary, red.sigma_hopf))
+    ev = ev[np.argsort(-ev.real)][2:]
+    if ev.size == 0:
+        return float("inf")
+    return float(np.min(np.abs(ev - 1j * red.omega)) / (red.eps * red.omega))
+
+
+def _premise_row(case: Case, eps: float) -> str:
+    from nes_repro.theory.mechanism import check_reduction
+
+    spec = case.spec()
+    r = design_structure(
+        spec, eps, validate=True, validate_mu=(), optimise="theory", validation_options={"progress": False}
+    )
+    nes = spec.nes(eps, r["mu_theory"] * r["omega"])
+    red = reduce_system(spec.primary, nes, r["sigma_hopf"])
+    pred = r["rho_eps_U_max"] if r["rho_eps_U_max"] is not None else r["rho0_U_max"]
+    ratio = check_reduction(red, pred).extra["mode_decay_ratio"]
+    val = r["validation"]
+    sim, dev = val["rho_simulated"], val["relative_deviation"]
+    flags = [k for k, ok in check_reduction(red, pred).conditions.items() if not ok]
+    return (
+        f"{case.label:14s} {eps:6.3g} {ratio:7.3g} {_separation(red):7.3g} {r['mu_theory']:7.4f} {pred:8.4f} "
+        f"{'--' if sim is None else f'{sim:8.4f}'} {'--' if dev is None else f'{dev:+7.1%}'} "
+        f"{str((r.get('convergence') or {}).get('converged')):5s} {','.join(flags) or '-'}"
+    )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default=None, help="one case label")
     ap.add_argument("--eps", type=float, default=None, help="one mass ratio for every case")
+    ap.add_argument("--premise", action="store_true", help="the premise's decay ratio vs the theory's error")
     args = ap.parse_args()
+    if args.premise:
+        cols = f"{'ratio':>7s} {'sep':>7s} {'mu_th':>7s} {'theory':>8s} {'sim':>8s} {'dev':>7s}"
+        print(f"{'case':14s} {'eps':>6s} {cols} conv  failed")
+        for case in CASES:
+            if args.only is None or case.label == args.only:
+                for eps in (args.eps,) if args.eps is not None else case.eps:
+                    print(_premise_row(case, eps), flush=True)
+        return
     print(
         f"{'case':14s} {'omega':>8s} {'eps':>6s} {'mu':>7s} {'dt':>9s} {'sigma':>9s} {'rho':>7s} "
         f"{'+-':>7s} {'conv':5s} {'fixed':>9s} {'rho':>7s}  LSODA bracket (sigma, rho) ok runs time_s"
