@@ -46,3 +46,17 @@ def test_limit_full_on_the_ziegler_pendulum_names_its_parameter(capsys):
     assert 1.4645 < d["P_limit"] <= 2.0  # inside the file's range, past the Hopf point
     assert d["rho_limit"] == pytest.approx(0.466, rel=0.02)
     assert d["band"] == sorted(d["band"])
+
+
+@pytest.mark.parametrize(
+    "extra, dt, r0",
+    [([], 0.0015625, 0.0005), (["--dt", "0.003", "--r0", "0.001"], 0.003, 0.001)],
+)
+def test_limit_full_on_an_si_structure_runs_at_its_own_step(capsys, extra, dt, r0):
+    base = ["limit", "full", "--system", "config/systems/section_si.yaml", "--eps", "0.05", "--mu", "0.3"]
+    code = main([*base, "--n-verify", "0", "--json", *extra])
+    out = json.loads(capsys.readouterr().out)
+    assert code == 0 and out["step"]["dt"] == dt and out["step"]["r0"] == r0
+    assert out["step"]["source"] == ("given" if extra else "structure")
+    assert out["settings"]["dt"] == dt and out["settings"]["r0"] == r0
+    assert 21.97 < out["U_limit"] < 40.0  # beyond the Hopf point, within the file's range
