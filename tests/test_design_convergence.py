@@ -53,10 +53,10 @@ def test_a_limit_that_never_settles_is_unconverged():
     assert rec["converged"] is False and f"{MAX_HALVINGS} halvings" in rec["reason"]
 
 
-def test_the_horizon_of_a_light_nes_doubles_once():
+def test_the_horizon_of_a_light_nes_doubles_with_every_halving():
     solve, check, calls = _fake(lambda dt: 1.0 + 1e6 * dt**4, mu=0.5 * MU_LIGHT)
     converge(solve, check, {"dt": 0.05, "t_end": 100.0})
-    assert {c[2] for c in calls if c[1] < 0.05} == {200.0}
+    assert [c[1:] for c in calls if c[0] == "check"] == [(0.025, 200.0), (0.0125, 400.0), (0.00625, 800.0)]
     assert finer({"dt": 0.05, "t_end": 100.0}, 0.3) == {"dt": 0.025, "t_end": 100.0}
 
 

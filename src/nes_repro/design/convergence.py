@@ -55,16 +55,16 @@ def structure_step(
     return opts, {**st.to_dict(), "source": "structure", **rec}
 
 
-def finer(options: dict[str, Any], mu: float, base: dict[str, Any] | None = None) -> dict[str, Any]:
-    """``options`` with the step halved and, for ``mu < MU_LIGHT``, the horizon twice ``base``'s.
+def finer(options: dict[str, Any], mu: float) -> dict[str, Any]:
+    """``options`` with the step halved and, for ``mu < MU_LIGHT``, the horizon doubled.
 
-    ``base`` (default ``options``) holds the answer's first horizon: successive refinements
-    halve the step again but do not double the horizon again.
+    Each refinement is a rerun of the previous level: a light NES's horizon doubles at every
+    level with its step halved (the work guard refuses a rerun that would cost too much).
     """
     settings = validation_settings(options)[0]
     out = {**options, "dt": 0.5 * settings.dt}
     if mu < MU_LIGHT:
-        out["t_end"] = 2.0 * validation_settings(base if base is not None else options)[0].t_end
+        out["t_end"] = 2.0 * settings.t_end
     return out
 
 
@@ -112,7 +112,6 @@ def converge(
         each search), ``delta``, ``tolerance`` (of the last comparison) and ``reason``.
     """
     rtol = validation_settings(options)[0].rtol
-    first = options
     known: list[Point] = []
     levels: list[dict[str, Any]] = []
     rec: dict[str, Any] = {"converged": None, "dt": None, "delta": None, "tolerance": None, "reason": ""}
@@ -136,7 +135,7 @@ def converge(
             return failed("at the finer step the search found no limit")
         if not levels or levels[-1] != _level(options, main):
             levels.append(_level(options, main))
-        fine = finer(options, float(main["mu"]), first)
+        fine = finer(options, float(main["mu"]))
         try:
             chk = check(fine, main)
         except ParameterError as err:  # the work guard refuses the check
