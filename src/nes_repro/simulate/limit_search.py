@@ -63,10 +63,10 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from nes_repro.model.errors import ParameterError
-from nes_repro.simulate.local_check import LocalCheck, decide_band, dense_points, probe_points, zone_points
+from nes_repro.simulate.local_check import local_check
 from nes_repro.simulate.oracles import FullOrderOracle, SlowFlowOracle, _OracleBase  # noqa: F401
 from nes_repro.simulate.progress import ProgressBar
-from nes_repro.simulate.seeded_search import grid_step, seeded_bracket
+from nes_repro.simulate.seeded_search import seeded_bracket
 
 __all__ = [
     "DEFAULT_DT",
@@ -327,7 +327,16 @@ def search_limit(
                 message="; ".join(messages) + "; no harmless -> harmful transition found",
             )
         b_lo, b_hi, non_monotone = found
-        check = _local_check(run, seen_r, seen_h, b_lo, b_hi, non_monotone, settings)
+        check = local_check(
+            run,
+            seen_r,
+            seen_h,
+            (b_lo, b_hi),
+            non_monotone,
+            rtol=settings.rtol,
+            n_dense=settings.n_dense,
+            verify=(settings.n_verify, settings.verify_width),
+        )
         return dict(
             rho_limit=b_lo,
             rho_harmful=b_hi,
@@ -340,25 +349,6 @@ def search_limit(
         )
     finally:
         bar.close()
-
-
-def _local_check(run, seen_r, seen_h, b_lo, b_hi, flagged, settings: LimitSettings) -> LocalCheck:
-    """Dense cells and round-off probes around the bracket, the verification scan outside
-    them, then the interleaving zone closed (:mod:`nes_repro.simulate.local_check`)."""
-    q = grid_step(settings.rtol)
-    dense = dense_points(b_lo, b_hi, q, settings.n_dense, seen_r)
-    run(dense + probe_points(b_lo, b_hi))
-    if settings.n_verify > 0:
-        w = settings.verify_width
-        pts = np.linspace(b_lo * (1 - w), b_hi * (1 + w), settings.n_verify)
-        inside = (pts >= b_lo * math.exp(-settings.n_dense * q)) & (
-            pts <= b_hi * math.exp(settings.n_dense * q)
-        )
-        if np.any(~inside):
-            run(pts[~inside])
-    while todo := zone_points(seen_r, seen_h, b_lo, b_hi, q, settings.n_dense):
-        run(todo)
-    return decide_band(seen_r, seen_h, b_lo, b_hi, q, flagged)
 
 
 def _scan_bracket(run, rho_min: float, rho_max: float, settings: LimitSettings, messages: list):

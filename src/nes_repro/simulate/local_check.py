@@ -35,6 +35,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from nes_repro.simulate.seeded_search import grid_step
+
 __all__ = [
     "ROUNDOFF",
     "MAX_ZONE_CELLS",
@@ -152,3 +154,44 @@ def decide_band(
     high = only_h_above[0] if only_h_above else last_s * math.exp(q)
     non_monotone = flagged or last_s > first_h
     return LocalCheck((float(min(low, b_lo)), float(max(high, b_hi))), bool(non_monotone), bool(roundoff))
+
+
+def local_check(
+    run,
+    seen_r: list[float],
+    seen_h: list[bool],
+    bracket: tuple[float, float],
+    flagged: bool,
+    *,
+    rtol: float,
+    n_dense: int,
+    verify: tuple[int, float],
+) -> LocalCheck:
+    """Dense cells and round-off probes around ``bracket``, the verification scan outside
+    them, then the interleaving zone closed.
+
+    Parameters
+    ----------
+    run : callable
+        ``run(rhos) -> harmful`` simulates and appends to ``seen_r`` / ``seen_h``.
+    seen_r, seen_h : lists
+        Every rho simulated for this limit so far and its verdict.
+    bracket : (float, float)
+        The refined bracket (last harmless, first harmful).
+    flagged : bool
+        Interleaving already seen by the bracket search.
+    rtol, n_dense, verify
+        The search's tolerance, dense cells per side, and ``(n_verify, verify_width)``.
+    """
+    b_lo, b_hi = bracket
+    q = grid_step(rtol)
+    run(dense_points(b_lo, b_hi, q, n_dense, seen_r) + probe_points(b_lo, b_hi))
+    n_verify, w = verify
+    if n_verify > 0:
+        pts = np.linspace(b_lo * (1 - w), b_hi * (1 + w), n_verify)
+        outside = (pts < b_lo * math.exp(-n_dense * q)) | (pts > b_hi * math.exp(n_dense * q))
+        if np.any(outside):
+            run(pts[outside])
+    while todo := zone_points(seen_r, seen_h, b_lo, b_hi, q, n_dense):
+        run(todo)
+    return decide_band(seen_r, seen_h, b_lo, b_hi, q, flagged)
