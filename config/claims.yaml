@@ -613,9 +613,9 @@ claims:
     criterion: "sign(d pred) x d sim > 0 on every mu interval (the prediction rises and falls with the simulations)"
     band: "d sim over the two limits' bands: [lo_2 - hi_1, hi_2 - lo_1]"
     why: "'qualitatively' = the same trend in mu, whatever the size of the error"
-    note: "Added by the sentence-by-sentence pass. The prediction keeps rising with mu where both simulated limits fall (mu > 0.39 on the slow flow, mu > 0.31 on the full order): the trend holds at small mu only."
+    note: "Added by the sentence-by-sentence pass. The prediction keeps rising with mu where both simulated limits fall (mu > 0.39 on the slow flow, mu > 0.31 on the full order): the trend holds at small mu only, where every limit at eps = 0.1 is an interleaving zone known only to about 10 % across machines: those points are undecided, the failures at large mu are certain, so the verdict is not_reproduced."
     verdict_rule: *rule
-    expected_verdict: partly
+    expected_verdict: not_reproduced
 
   - id: fig6_no_interior_max_eps01
     section: "5.2"

@@ -33,4 +33,5 @@ claims:
     measure: "atlas_solved_within_5pct_eps: per atlas point, pass when |err|_max <= 0.05 over the simulated band, fail when |err|_min > 0.05 or the law has no root, undecided otherwise; eps_5 = largest grid eps with every smaller-or-equal eps passing at every mu"
     criterion: "reproduced when eps_5 exists and the next grid eps has a certain failure (the threshold is bracketed by adjacent grid points, undecided points named) or every eps passes; partly when undecided points lie between; not_reproduced when the smallest eps already fails"
     why: "a threshold is decided only if the grid brackets it with certain verdicts on both sides; the band of each simulated limit is the numerical uncertainty"
-    expected_verdict: reproduced
+    note: "The point eps = 0.00677, mu = 0.05 lies within two search cells of the 5 % threshold and its limit is round-off sensitive: on one machine it passes, on another it fails; decided on the band another machine may move it to, it is undecided everywhere, and eps_5 is bracketed by [0.00521, 0.00878] with it between."
+    expected_verdict: partly

@@ -49,6 +49,19 @@ reports:                       # compared where committed, line by line
       decided and undecided where its band ends within about one cell of its threshold; the
       report then says something else about that point, its status word and its claim's
       counts change with it, and that is reported, for a look, not allowed for.
+  status_moves:
+    allowed: true
+    reason: >
+      A point is decided where its band, widened by what another machine may move it (one
+      search cell, or CELLS_FLAGGED = 100 cells for a flagged limit:
+      nes_repro.simulate.local_check.reproducible_band), lies on one side of its
+      threshold. Rebuilt in another environment (docs/reproduction.md), zones of flagged
+      limits moved by up to 84 cells and a limit's flag itself flipped (201 of 2880 atlas
+      points), so a point near its threshold moved between decided and undecided (16 lines
+      of REPORT.md), while no verdict changed. Such lines (a point row, the summary after a
+      verdict, a claim's tallies and exceptions, its closest decided point) are compared in
+      what names the point and its test; a point's status may move between decided and
+      undecided, never between holds and fails; every verdict is compared exactly.
   exact_lines:
     containing: [configuration hash]
     reason: >
@@ -74,28 +87,34 @@ tolerances:
     rtol: 1.0e-9
     atol: 1.0e-12
     reason: >
-      Closed forms, grids and root solves (brentq at xtol 1e-12 to 1e-14): the same
-      numbers on any machine up to floating-point round-off, far below 1e-9; the CSVs
-      carry 10 significant digits.
+      Closed forms, grids and root solves (nes_repro.model.rootfind.refine_root at xtol
+      1e-12 to 1e-14, optima as roots of their slope): the same numbers on any machine up
+      to floating-point round-off; the CSVs carry 10 significant digits. Measured across
+      environments (docs/reproduction.md): at most 2.4e-10 relative.
   series_derivative:
     rtol: 1.0e-7
-    atol: 1.0e-12
+    atol: 1.0e-8
     reason: >
-      eq:muoptEpsAs (Fig. 8, atlas): mu^opt_0 minus eps^(2/3) rho_1'/rho^U_0'' with both
-      derivatives by fourth-order centred differences (step 1e-3) of functions that are
-      themselves differences of root solves, so round-off is amplified about 1e4 times:
-      under a 1e-15 change of the coefficients a and b it moves by up to 1.6e-8 relative
-      (tests/test_scaling.py), and across the three environments by MEASURED_SD.
+      The asymptotic series eq:mitlimEps (Fig. 6, atlas) and eq:muoptEpsAs (Fig. 8, atlas)
+      are built from finite differences (fourth-order centred, steps 1e-5 and 1e-3) of
+      quantities that are themselves root solves, so round-off is amplified: under a 1e-15
+      change of the coefficients a and b eq:muoptEpsAs moves by up to 1.6e-8 relative
+      (tests/test_scaling.py). Measured across environments (docs/reproduction.md):
+      eq:muoptEpsAs 3.3e-8 relative, eq:mitlimEps 3e-9 absolute (1.4e-8 relative, the
+      series crosses zero at large eps); the bound is three times that.
   integration:
     rtol: 1.0e-6
     atol: 1.0e-8
     reason: >
       Fixed-step RK4 trajectories (Figs. 2, 4, 5): the same steps in the same order, so
       only round-off differs, amplified by the flow over the horizon; rebuilds on one
-      machine are identical, the bound leaves room for another machine's libm.
+      machine are identical, the bound leaves room for another machine's libm. Measured
+      across environments (docs/reproduction.md): at most 9e-9 relative, 1e-10 absolute.
   limit_band:
     kind: band
     cell_from: search.rtol
+    zone_cells: 100
+    roundoff_cells: 2.5
     reason: >
       A simulated mitigation limit is the last harmless rho of a search on a geometric grid
       of ratio 1 + search.rtol, stopped when its bracket (limit, first harmful rho) is one
@@ -108,16 +127,31 @@ tolerances:
       (d) each end of either band lies in W of the other: the ends are published (Fig. 6
       draws them, the design map's upper end is the harmful rho), and in the monotone case
       both are bracket ends, moving by one cell at most. A non-monotone band found elsewhere
-      is a difference to look at (so is its flag, compared exactly).
+      is a difference to look at. A limit flagged on either side is judged by its zone
+      instead: each value in its own band, each end of either zone within zone_cells =
+      100 cells of the other for an interleaving (non_monotone; the zone's cap,
+      nes_repro.simulate.local_check.MAX_ZONE_CELLS), within roundoff_cells = 2.5 for an
+      end whose verdict flips under round-off (roundoff_sensitive only: its band moves by
+      two grid cells of ratio 1 + rtol, 2.001 rtol |x|, plus the tables' 10-digit
+      rounding). Measured across environments (docs/reproduction.md): unflagged limits
+      moved by at most 1.0 cell, round-off-sensitive ones by 2.0, the ends of interleaving
+      zones by up to 84.
   atlas_error_band:
     kind: band
     cell_from: search.rtol
+    slack: 1.0e-7
+    zone_cells: 100
+    roundoff_cells: 2.5
     offset: 100.0
     reason: >
       Relative error of a prediction in percent, x = 100 (prediction / limit - 1), with its
       band from the limit's band: x + 100 = 100 prediction / limit changes relatively as
       much as the limit does, so one cell of the limit is search.rtol |x + 100| percentage
-      points, and the limit-band rule (a)-(d) applies with that cell.
+      points, and the limit-band rule (a)-(d), or the zone rule of a flagged limit, applies
+      with that cell, every end widened by the prediction's own tolerance (slack 1e-7 of
+      |x + 100|: the asymptotic series moves by up to 1e-7 relative, series_derivative;
+      measured, a limit one cell away and its series 1.4e-8 away put an end 8e-9 beyond the
+      bare cell, and two touching bands 1e-9 apart).
   follows_limit:
     kind: follows
     rtol: 1.0e-9
@@ -150,13 +184,16 @@ tolerances:
   design_map_band:
     kind: band
     cell_from: design_map.search.rtol
+    zone_cells: 100
+    roundoff_cells: 2.5
     reason: >
       A simulated limit of the design map comes from a limit search stopped at the map's
       own tolerance (nes_repro.design.placement.MAP_OPTIONS rtol, with config
       design_map.search): as limit_band, one cell of that search. The table holds the limit
       (its band's low end) and the upper end of its uncertainty (the bracket's harmful end,
       or the top of a non-monotone band). A cell answered by the theory has no bracket: its
-      band is its value, analytic and well inside one cell.
+      band is its value, analytic and well inside one cell. A flagged limit is judged by the
+      zone rule of limit_band (zone_cells, roundoff_cells; measured on the map: docs/reproduction.md).
   design_map_mu:
     atol_from: design_map.search.mu_tolerance
     reason: >
@@ -193,7 +230,8 @@ tables:                        # figures/data/<name>.csv: row key, then a tolera
   fig06_mitigation_limits:
     key: [series, "eps [-]", "mu [-]"]
     quantities:
-      - {series: [full order, slow flow], band: {value: "rho [-]", lo: "rho_lo [-]", hi: "rho_hi [-]", flags: ["non_monotone [bool]", "roundoff_sensitive [bool]"]}, tolerance: limit_band}
+      - {series: ["rho^U_eps asymptotic (eq:mitlimEps)"], columns: ["rho [-]"], tolerance: series_derivative}
+      - {series: [full order, slow flow], band: {value: "rho [-]", lo: "rho_lo [-]", hi: "rho_hi [-]", flags: ["non_monotone [bool]"], roundoff_flags: ["roundoff_sensitive [bool]"]}, tolerance: limit_band}
       - {columns: ["rho [-]"], tolerance: analytic}
   fig07_theta_vs_rho:
     key: [series, "eps [-]"]
@@ -206,15 +244,17 @@ tables:                        # figures/data/<name>.csv: row key, then a tolera
       - {columns: ["eps [-]", "mu_opt [-]"], tolerance: analytic}
   atlas_error_maps:
     key: [law, reference, "eps [-]", "mu [-]"]
+    series_column: law
     quantities:
+      - {series: [asymptotic], columns: ["rho_predicted [-]"], tolerance: series_derivative}
       - {columns: ["rho_predicted [-]"], tolerance: analytic}
-      - {band: {value: "rho_simulated [-]", lo: "rho_simulated_lo [-]", hi: "rho_simulated_hi [-]", flags: ["non_monotone [bool]", "roundoff_sensitive [bool]"]}, tolerance: limit_band}
-      - {band: {value: "rel_error [%]", lo: "rel_error_lo [%]", hi: "rel_error_hi [%]", flags: ["non_monotone [bool]", "roundoff_sensitive [bool]"]}, tolerance: atlas_error_band}
+      - {band: {value: "rho_simulated [-]", lo: "rho_simulated_lo [-]", hi: "rho_simulated_hi [-]", flags: ["non_monotone [bool]"], roundoff_flags: ["roundoff_sensitive [bool]"]}, tolerance: limit_band}
+      - {band: {value: "rel_error [%]", lo: "rel_error_lo [%]", hi: "rel_error_hi [%]", flags: ["non_monotone [bool]"], roundoff_flags: ["roundoff_sensitive [bool]"]}, tolerance: atlas_error_band}
   atlas_limits:
     key: [series, "eps [-]"]
     quantities:
       - {series: [full_order_limit], columns: ["mu [-]"], tolerance: analytic}
-      - {series: [full_order_limit], band: {value: "rho_limit [-]", lo: "rho_lo [-]", hi: "rho_hi [-]", flags: ["non_monotone [bool]", "roundoff_sensitive [bool]"]}, tolerance: limit_band}
+      - {series: [full_order_limit], band: {value: "rho_limit [-]", lo: "rho_lo [-]", hi: "rho_hi [-]", flags: ["non_monotone [bool]"], roundoff_flags: ["roundoff_sensitive [bool]"]}, tolerance: limit_band}
       - {series: [full_order_limit], columns: ["Theta_limit [-]"], follows: "rho_limit [-]", tolerance: follows_limit}
       - {series: [mu_opt_sim_full, mu_opt_sim_slow], columns: ["mu [-]"], tolerance: argmax_mu_grid}
       - {series: [mu_opt_asym], columns: ["mu [-]"], tolerance: series_derivative}
@@ -246,6 +286,6 @@ tables:                        # figures/data/<name>.csv: row key, then a tolera
       - {columns: ["eps [-]"], tolerance: analytic}
       - {series: [theory], columns: ["mu [-]", "rho [-]"], tolerance: analytic}
       - {series: [optimum, best], columns: ["mu [-]"], tolerance: design_map_mu}
-      - {series: [simulated, optimum, best], band: {value: "rho [-]", hi: "rho_upper [-]"}, tolerance: design_map_band}
+      - {series: [simulated, optimum, best], band: {value: "rho [-]", hi: "rho_upper [-]", flags: ["non_monotone [bool]"], roundoff_flags: ["roundoff_sensitive [bool]"]}, tolerance: design_map_band}
       - {series: [optimum, best], columns: ["Theta_limit [-]"], follows: "rho [-]", tolerance: follows_limit}
       - {series: [optimum, best], columns: ["margin [%]"], follows: "rho [-]", tolerance: follows_margin}

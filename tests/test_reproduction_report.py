@@ -65,21 +65,24 @@ def test_verdicts_statuses_and_marks_are_words_compared_exactly():
     )
     fresh, n = _edit(committed, "- verdict: **reproduced**", "- verdict: **not_reproduced**")
     assert _compare(committed, fresh)[0].startswith(f"REPORT.md: line {n}, claim growth: committed '")
-    fresh, n = _edit(committed, ROW, ROW.replace("| holds |", "| undecided |"))
+    # a decided point may not change its status; it may become undecided (another machine
+    # moves a band near its threshold), and its claim's tallies with it
+    fresh, n = _edit(committed, ROW, ROW.replace("| holds |", "| fails |"))
     (line,) = _compare(committed, fresh)
     assert line.startswith(f"REPORT.md: line {n}, claim growth, point mu = 0.3: committed '")
+    assert line.endswith("(a decided point changed its status)")
+    fresh, n = _edit(committed, ROW, ROW.replace("| holds |", "| undecided |"))
+    assert _compare(committed, fresh) == []
+    fresh, n = _edit(committed, ROW, ROW.replace("| mu = 0.3 |", "| mu = 0.4 |"))
+    assert _compare(committed, fresh)[0].endswith("(text differs: compared exactly)")
 
 
-def test_counts_of_claims_and_points_are_exact():
+def test_counts_of_claims_are_exact_tallies_of_points_follow_their_statuses():
     committed = _synthetic(LIMITS)
     fresh, n = _edit(committed, "| 4 / 0 / 0 |", "| 3 / 0 / 1 |")
-    (line,) = _compare(committed, fresh)
-    assert line == (
-        f"REPORT.md: line {n}, claim growth: numbers committed -> fresh: "
-        f"count 4 -> 3 (compared exactly); count 0 -> 1 (compared exactly) ({RULE})"
-    )
+    assert _compare(committed, fresh) == []
     fresh, _ = _edit(committed, "holds at 4 of 4 decided points", "holds at 3 of 3 decided points")
-    assert "count 4 -> 3 (compared exactly)" in _compare(committed, fresh)[0]
+    assert _compare(committed, fresh) == []
     fresh, n = _edit(committed, "**1 claims evaluated: 1 reproduced", "**1 claims evaluated: 2 reproduced")
     assert _compare(committed, fresh)[0].startswith(
         f"REPORT.md: line {n}: numbers committed -> fresh: count 1 -> 2"

@@ -9,6 +9,7 @@ import pandas as pd
 import pytest
 
 from nes_repro.pipeline import reproduction
+from nes_repro.pipeline.reproduction_bands import zone_cells
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = reproduction.load_config(ROOT / "config/reproduction.yaml", ROOT / "config/config.yaml")
@@ -40,22 +41,33 @@ def _cases(rel: str) -> list[tuple[str, str]]:
     spec = CONFIG["tables"][Path(rel).stem]
     df = reproduction.read_table(ROOT / rel)
     skip = set(spec["key"]) | set(spec.get("not_compared", {}).get("columns", []))
-    series = df["series"].astype(str) if "series" in df else pd.Series("-", index=df.index)
+    by = spec.get("series_column", "series")
+    series = df[by].astype(str) if by in df else pd.Series("-", index=df.index)
     cols = [c for c in df.columns if c not in skip and not c.endswith("[bool]")]
     cols = [c for c in cols if pd.api.types.is_numeric_dtype(df[c])]
     return [(s, c) for s in series.unique() for c in cols if df.loc[series == s, c].abs().gt(0).any()]
 
 
-def _window(df: pd.DataFrame, series: str, i: int) -> pd.DataFrame:
+def _window(df: pd.DataFrame, series: str, i: int, by: str = "series") -> pd.DataFrame:
     """The rows of one series (at most 200 around row ``i``: the rules are per series and row)."""
-    rows = df.index[(df["series"].astype(str) == series) if "series" in df else slice(None)]
+    rows = df.index[(df[by].astype(str) == series) if by in df else slice(None)]
     if len(rows) > 500:
         k = rows.get_loc(i)
         rows = rows[max(0, k - 100) : k + 100]
     return df.loc[rows]
 
 
+def _zone_rows(df: pd.DataFrame, spec: dict, series: str, col: str) -> np.ndarray:
+    """Rows whose ``col`` is judged by the zone rule of a flagged limit."""
+    for rule in spec["quantities"]:
+        band = rule.get("band", {})
+        if col in band.values() and ("series" not in rule or series in rule["series"]):
+            return zone_cells(df, df, band, TOLS[rule["tolerance"]]) > 0
+    return np.zeros(len(df), bool)
+
+
 def test_a_five_percent_change_of_any_value_of_any_table_fails_naming_it():
+    # every value but those of a flagged limit, whose zone is known only to 10 %: 12 % there
     checked = 0
     for rel in _tracked():
         name = Path(rel).stem
@@ -63,11 +75,18 @@ def test_a_five_percent_change_of_any_value_of_any_table_fails_naming_it():
         for s, col in _cases(rel):
             if (name, s, col) in COARSE:
                 continue
-            sel = (df["series"].astype(str) == s) if "series" in df else np.ones(len(df), bool)
+            by = CONFIG["tables"][name].get("series_column", "series")
+            sel = (df[by].astype(str) == s) if by in df else np.ones(len(df), bool)
+            factor = 1.05
+            flagged = _zone_rows(df, CONFIG["tables"][name], s, col)
+            if flagged.any() and not flagged[sel].all():
+                sel = sel & ~flagged  # 5 % of a limit judged by the band rule
+            elif flagged.any():
+                factor = 1.12  # a zone is judged to its zone tolerance, 10 %
             i = df.loc[sel, col].abs().idxmax()  # the largest value: 5 % of it is the largest change
             moved = df.astype({col: float})
-            moved.loc[i, col] *= 1.05
-            a, b = _window(df, s, i), _window(moved, s, i)
+            moved.loc[i, col] *= factor
+            a, b = _window(df, s, i, by), _window(moved, s, i, by)
             lines = reproduction.compare_table(rel, a, b, CONFIG["tables"][name], TOLS)
             assert any(ln.startswith(f"{rel}: series {s!r}, point ") and col in ln for ln in lines), (
                 rel,

@@ -34,7 +34,9 @@ from nes_repro._atomic import atomic_write_text
 from nes_repro.claims.pointwise import extremum_index
 from nes_repro.claims.registry import read_claim_records
 from nes_repro.model.errors import ParameterError
+from nes_repro.pipeline.atlas import LAWS, abs_error_bounds, relative_error_bounds
 from nes_repro.pipeline.io import to_jsonable
+from nes_repro.simulate.local_check import reproducible_band
 
 __all__ = [
     "fit_power_law",
@@ -203,10 +205,35 @@ def load_atlas_registry(path: str | Path) -> list[dict[str, Any]]:
     return read_claim_records(path, _REQUIRED, ATLAS_MEASURES, "nes_repro.claims.atlas", check)["claims"]
 
 
+def reproducible_errors(atlas: xr.Dataset) -> xr.Dataset:
+    """The atlas with ``abs_err_*`` and ``abs_gap_*`` over every limit's band widened by what
+    another machine may move it (:func:`nes_repro.simulate.local_check.reproducible_band`):
+    a point decided on these bounds is decided on any machine."""
+    rtol = float(json.loads(atlas.attrs["search"])["rtol"])
+    nm, ro = atlas.non_monotone.values != 0, atlas.roundoff_sensitive.values != 0
+    lo, hi = reproducible_band(atlas.rho_lo.values, atlas.rho_hi.values, nm, ro, rtol)
+    out = atlas.copy(deep=True)
+    systems = [str(x) for x in atlas.system.values]
+    for law, (pred, _) in LAWS.items():
+        p = np.broadcast_to(atlas[pred].transpose(..., "mu").values, lo.shape[1:])
+        for ref in atlas.reference.values:
+            si = systems.index(str(ref))
+            amin, amax = abs_error_bounds(*relative_error_bounds(p, lo[si], hi[si]))
+            out["abs_err_min"].loc[{"law": law, "reference": ref}] = amin
+            out["abs_err_max"].loc[{"law": law, "reference": ref}] = amax
+    if "abs_gap_min" in atlas:
+        s_, f_ = systems.index("slow"), systems.index("full")
+        gmin, gmax = abs_error_bounds(*relative_error_bounds((lo[s_], hi[s_]), lo[f_], hi[f_]))
+        out["abs_gap_min"].values, out["abs_gap_max"].values = gmin, gmax
+    return out
+
+
 def evaluate_atlas_claims(
     registry: list[dict[str, Any]], atlas: xr.Dataset, settings: Mapping[str, Any]
 ) -> list[dict[str, Any]]:
-    """Measure every atlas claim (a measuring error is reported as ``not_reproduced``)."""
+    """Measure every atlas claim (a measuring error is reported as ``not_reproduced``), on
+    the error bounds of :func:`reproducible_errors`."""
+    atlas = reproducible_errors(atlas)
     out = []
     for c in registry:
         try:

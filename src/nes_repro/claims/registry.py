@@ -8,6 +8,7 @@ the intermediates through :class:`ClaimInputs` and return judged points
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -22,6 +23,7 @@ import yaml
 from nes_repro.claims.pointwise import VERDICTS
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.io import read_dataset
+from nes_repro.simulate.local_check import reproducible_band
 from nes_repro.theory.scaling_law import rho_eps_U, rho_eps_U_asymptotic
 from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order
 
@@ -118,7 +120,10 @@ class ClaimInputs:
 
         The band is the search bracket (last harmless, first harmful rho) widened to the
         non-monotone interleaving band where harmless and harmful rho alternate
-        (``rho_lo``, ``rho_hi`` of :func:`nes_repro.pipeline.sweeps.limit_sweep_dataset`).
+        (``rho_lo``, ``rho_hi`` of :func:`nes_repro.pipeline.sweeps.limit_sweep_dataset`),
+        then by what another machine may move it
+        (:func:`nes_repro.simulate.local_check.reproducible_band`), so that a point decided
+        here is decided on any machine.
         Raises :class:`NotEvaluated` when the configuration has no such sweep.
         """
         ds = self.sweep(system, eps)
@@ -127,7 +132,14 @@ class ClaimInputs:
         lim = ds.rho_limit.values.astype(float)
         lo = ds.rho_lo.values if "rho_lo" in ds else lim
         hi = ds.rho_hi.values if "rho_hi" in ds else ds.rho_harmful.values if "rho_harmful" in ds else lim
-        return ds.mu.values.astype(float), lim, np.fmin(lo, lim), np.fmax(hi, lim)
+        lo, hi = reproducible_band(
+            np.fmin(lo, lim),
+            np.fmax(hi, lim),
+            _flags(ds, "non_monotone"),
+            _flags(ds, "roundoff_sensitive"),
+            _rtol(ds),
+        )
+        return ds.mu.values.astype(float), lim, lo, hi
 
     def ab(self) -> tuple[complex, complex]:
         m = self["model"]
@@ -148,6 +160,16 @@ class ClaimInputs:
         """
         a, b = self.ab()
         return _predictions(a, b, self.alpha(), float(eps), tuple(float(m) for m in mu))
+
+
+def _flags(ds: xr.Dataset, name: str) -> np.ndarray:
+    """A flag of a limit dataset (``non_monotone``, ``roundoff_sensitive``) as booleans."""
+    return ds[name].values.astype(int) != 0 if name in ds else np.zeros(ds.rho_limit.shape, bool)
+
+
+def _rtol(ds: xr.Dataset) -> float:
+    """The limit search's grid step (``search`` attribute of a limit dataset)."""
+    return float(json.loads(ds.attrs["search"])["rtol"])
 
 
 @lru_cache(maxsize=64)

@@ -147,7 +147,10 @@ def _cell(value: float, res: dict[str, Any] | None, error: str | None, wall: flo
         n_limits=so.get("n_limits", 0),
         n_simulations=so.get("n_simulations", 0),
         curve={k: res["curve"][k] for k in ("mu", "rho_eps", "rho0", "paper_mechanism")},
-        points=[{"mu": p["mu"], "rho": p["rho"], "uncertainty": p.get("uncertainty")} for p in pts],
+        points=[
+            {k: p.get(k) for k in ("mu", "rho", "uncertainty", "non_monotone", "roundoff_sensitive")}
+            for p in pts
+        ],
     )
     return cell
 

@@ -39,6 +39,8 @@ MAP_CODE = ("design/report_map.py", "figures/_style.py")
 PREVIEW_PREFIX = "design_map_"
 
 _FLAG = "paper_mechanism [bool]"
+#: The dense local check's flags of a simulated limit (nes_repro.simulate.local_check).
+_LIMIT_FLAGS = ("non_monotone", "roundoff_sensitive")
 
 
 def _f(x: Any) -> float:
@@ -55,6 +57,21 @@ def _cols(m: dict[str, Any]) -> dict[str, str]:
     return {"value": f"{m['parameter']} [-]", "limit": f"{lim}_limit [-]"}
 
 
+def _limit_flags(point: dict[str, Any] | None) -> dict[str, Any]:
+    """The local check's flags of a simulated point as table cells ('' without a simulation)."""
+    return {
+        f"{k} [bool]": "" if point is None or point.get(k) is None else bool(point[k]) for k in _LIMIT_FLAGS
+    }
+
+
+def _answer_point(cell: dict[str, Any]) -> dict[str, Any] | None:
+    """The simulated point a placement's answer is (None for a theory answer)."""
+    if cell.get("source") != "simulation":
+        return None
+    mu = cell.get("mu_design")
+    return next((p for p in cell.get("points") or [] if mu is not None and p["mu"] == mu), None)
+
+
 def map_table(m: dict[str, Any], system: str) -> pd.DataFrame:
     """The tidy table of a placement map: one row per drawn point.
 
@@ -64,7 +81,8 @@ def map_table(m: dict[str, Any], system: str) -> pd.DataFrame:
     its uncertainty, the width of its band: the bracket, widened by the dense local check),
     ``optimum`` (each placement's answer: mu, limit, ``rho_upper``, the parameter limit
     and margin, ``source`` ``theory`` / ``simulation`` / ``no design``, limit searches and
-    runs) and ``best`` (the recommended placement, a copy of its optimum row).
+    runs) and ``best`` (the recommended placement, a copy of its optimum row). A simulated
+    limit carries the dense local check's ``non_monotone`` and ``roundoff_sensitive``.
     """
     c = _cols(m)
     rows: list[dict[str, Any]] = []
@@ -90,6 +108,7 @@ def map_table(m: dict[str, Any], system: str) -> pd.DataFrame:
                     "rho [-]": _f(p["rho"]),
                     "rho_upper [-]": _upper(p["rho"], p.get("uncertainty")),
                     "source": "simulated full order",
+                    **_limit_flags(p),
                 },
             )
     for series, cells in (("optimum", m["cells"]), ("best", [m["best"]] if m.get("best") else [])):
@@ -105,6 +124,7 @@ def map_table(m: dict[str, Any], system: str) -> pd.DataFrame:
                     "margin [%]": _f(cell["sigma_margin_percent_answer"]),
                     "source": cell["source"],
                     _FLAG: "" if cell["paper_mechanism"] is None else bool(cell["paper_mechanism"]),
+                    **_limit_flags(_answer_point(cell)),
                     "n_limits [-]": int(cell.get("n_limits") or 0),
                     "n_simulations [-]": int(cell.get("n_simulations") or 0),
                 },
@@ -121,6 +141,7 @@ def map_table(m: dict[str, Any], system: str) -> pd.DataFrame:
         "margin [%]",
         "source",
         _FLAG,
+        *(f"{k} [bool]" for k in _LIMIT_FLAGS),
         "n_limits [-]",
         "n_simulations [-]",
     ]

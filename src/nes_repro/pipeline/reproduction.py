@@ -130,7 +130,8 @@ def _tolerance(name: str, spec: dict, pipe: dict) -> Tolerance | LimitBand | Fol
         zone = float(spec.get("zone_cells", 1.0))
         if not zone >= 1:
             raise ValueError(f"reproduction config: band tolerance {name!r}: zone_cells must be >= 1")
-        return LimitBand(name, cell, float(spec.get("offset", 0.0)), reason, zone)
+        slack, ro = float(spec.get("slack", 0.0)), float(spec.get("roundoff_cells", 1.0))
+        return LimitBand(name, cell, float(spec.get("offset", 0.0)), reason, zone, slack, ro)
     rtol, atol = _value(spec, "rtol", pipe), _value(spec, "atol", pipe)
     if kind == "follows":
         return Follows(name, float(spec.get("offset", 0.0)), rtol, atol, reason)
@@ -167,12 +168,16 @@ def _report_rule(spec: dict, pipe: dict) -> ReportRule:
         _reason("reports: counts", counts)
     if exact:
         _reason("reports: exact_lines", exact)
+    moves = spec.get("status_moves") or {}
+    if moves:
+        _reason("reports: status_moves", moves)
     return ReportRule(
         digits=int(spec["digits"]),
         rtol=_value(spec, "rtol", pipe),
         counts=tuple(re.compile(p) for p in counts.get("patterns", [])),
         exact_lines=tuple(exact.get("containing", [])),
         reason=_reason("reports", spec),
+        status_moves=bool(moves.get("allowed", False)),
     )
 
 

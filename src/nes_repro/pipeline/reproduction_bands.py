@@ -46,17 +46,26 @@ class LimitBand:
     cell: float
     offset: float
     reason: str
-    #: For a flagged limit: how many cells an end of one zone may lie outside the other.
+    #: For a flagged limit: how many cells an end of one zone may lie outside the other
+    #: (``zone_cells`` for an interleaving zone, ``roundoff_cells`` for an ambiguous end).
     zone_cells: float = 1.0
+    #: The column's own tolerance beside its limit's, relative to ``|x + offset|`` (a
+    #: relative error also moves with its prediction): every end is widened by it.
+    slack: float = 0.0
+    roundoff_cells: float = 1.0
 
     def widened(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The band ``[lo, hi]`` widened by one cell on each side."""
-        return lo - self.cell * np.abs(lo + self.offset), hi + self.cell * np.abs(hi + self.offset)
+        """The band ``[lo, hi]`` widened by one cell (and the slack) on each side."""
+        return self.slack_widened(lo, hi, self.cell)
 
-    def zone_widened(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The zone ``[lo, hi]`` widened by ``zone_cells`` cells on each side."""
-        k = self.zone_cells * self.cell
+    def slack_widened(self, lo: np.ndarray, hi: np.ndarray, k: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+        """The band widened by ``k + slack`` times ``|x + offset|`` on each side."""
+        k = k + self.slack
         return lo - k * np.abs(lo + self.offset), hi + k * np.abs(hi + self.offset)
+
+    def zone_widened(self, lo: np.ndarray, hi: np.ndarray, cells) -> tuple[np.ndarray, np.ndarray]:
+        """The zone ``[lo, hi]`` widened by ``cells`` cells on each side."""
+        return self.slack_widened(lo, hi, np.asarray(cells) * self.cell)
 
     def __str__(self) -> str:
         at = "|x|" if self.offset == 0 else f"|x + {self.offset:g}|"
@@ -123,11 +132,12 @@ def band_failures(
     """
     (va, la, ha), (vb, lb, hb) = committed, fresh
     wa, wb = tol.widened(la, ha), tol.widened(lb, hb)
+    (sla, sha), (slb, shb) = tol.slack_widened(la, ha), tol.slack_widened(lb, hb)
     with np.errstate(invalid="ignore"):
         ok = {
             "a": _inside(vb, *wa),
             "b": _inside(va, *wb),
-            "c": _le(la, hb) & _le(lb, ha),
+            "c": _le(sla, shb) & _le(slb, sha),
             "d": _inside(lb, *wa) & _inside(hb, *wa) & _inside(la, *wb) & _inside(ha, *wb),
         }
     both_nan = np.isnan(va) & np.isnan(vb)
@@ -142,18 +152,18 @@ ZONE_RULES = {
 
 
 def zone_failures(
-    committed: tuple[np.ndarray, ...], fresh: tuple[np.ndarray, ...], tol: LimitBand
+    committed: tuple[np.ndarray, ...], fresh: tuple[np.ndarray, ...], tol: LimitBand, cells
 ) -> dict[str, np.ndarray]:
     """Per condition of :data:`ZONE_RULES`, the rows where it fails.
 
     Where the verdicts interleave, which transition a bisection ends on depends on its path
     and so on round-off; the zone ``[lo, hi]``, closed by clean cells on both sides
     (:mod:`nes_repro.simulate.local_check`), is what reproduces: (e) each value lies in its
-    own band, (z) each end of either zone lies in the other zone widened by
-    ``zone_cells`` cells (which implies that the zones overlap).
+    own band, (z) each end of either zone lies in the other zone widened by ``cells``
+    cells per row (which implies that the zones overlap).
     """
     (va, la, ha), (vb, lb, hb) = committed, fresh
-    wa, wb = tol.zone_widened(la, ha), tol.zone_widened(lb, hb)
+    wa, wb = tol.zone_widened(la, ha, cells), tol.zone_widened(lb, hb, cells)
     with np.errstate(invalid="ignore"):
         ok = {
             "e": _inside(va, la, ha) & _inside(vb, lb, hb),
@@ -173,14 +183,21 @@ def band_line(name: str, s: str, label: str, band: dict, committed: tuple, fresh
     )
 
 
-def flagged(a: pd.DataFrame, b: pd.DataFrame, band: dict) -> np.ndarray:
-    """Rows where either side raises one of the band's ``flags`` (columns of ``[bool]``)."""
+def _raised(a: pd.DataFrame, b: pd.DataFrame, cols: list[str]) -> np.ndarray:
     out = np.zeros(len(a), dtype=bool)
-    for col in band.get("flags", []):
-        for df in (a, b):
-            if col in df:
-                out |= df[col].astype(str).str.lower().eq("true").to_numpy()
+    for df in (a, b):
+        for col in (c for c in cols if c in df):
+            out |= df[col].astype(str).str.lower().eq("true").to_numpy()
     return out
+
+
+def zone_cells(a: pd.DataFrame, b: pd.DataFrame, band: dict, tol: LimitBand) -> np.ndarray:
+    """Per row, the zone tolerance in cells (0 for a limit judged by the band rule):
+    ``zone_cells`` where either side raises one of the band's ``flags`` (an interleaving
+    zone), else ``roundoff_cells`` where either side raises one of ``roundoff_flags``."""
+    zone = _raised(a, b, band.get("flags", []))
+    ambiguous = _raised(a, b, band.get("roundoff_flags", []))
+    return np.where(zone, tol.zone_cells, np.where(ambiguous, tol.roundoff_cells, 0.0))
 
 
 def band_lines(
@@ -189,13 +206,13 @@ def band_lines(
     """One line per row (of rows matched one to one, named by ``labels``) failing the band
     rule, or the zone rule where either side is flagged."""
     A, B = band_of(a, band), band_of(b, band)
-    plain, zone = band_failures(A, B, tol), zone_failures(A, B, tol)
-    is_zone = flagged(a, b, band)
+    cells = zone_cells(a, b, band, tol)
+    plain, zone = band_failures(A, B, tol), zone_failures(A, B, tol, cells)
     out = []
     for i in range(len(labels)):
         rules, fails, what = (
-            (ZONE_RULES, zone, f"zone of a flagged limit, {tol.zone_cells:g} cells")
-            if is_zone[i]
+            (ZONE_RULES, zone, f"zone of a flagged limit, {cells[i]:g} cells")
+            if cells[i] > 0
             else (BAND_RULES, plain, "limit band")
         )
         why = "; ".join(f"({k}) {rules[k]}" for k, f in fails.items() if f[i])

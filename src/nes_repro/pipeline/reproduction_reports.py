@@ -11,7 +11,11 @@ identifier must be the same.  Numbers are compared within :class:`ReportRule`:
   ``digits`` of them) plus ``rtol`` relative, plus, in a row of a point table (and in the
   line naming that point as the closest decided one), twice the wider of the two printed
   bands of the row for the value, band, margin and inputs (``numbers``) of the point;
-* a line containing one of ``exact_lines`` exactly.
+* a line containing one of ``exact_lines`` exactly;
+* with ``status_moves``, the lines that follow the status of points (a point row, a verdict
+  line after its verdict, a claim's tallies and exceptions, its closest decided point) only
+  in what names the point and its test, and a point's status only between its decided
+  values (holds / fails): a point may move between decided and undecided.
 
 See :mod:`nes_repro.claims.report_md` for the format, and ``config/reproduction.yaml``
 for the reasons.
@@ -21,7 +25,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from nes_repro.pipeline.reproduction_tables import capped
 
@@ -36,9 +40,17 @@ POINT_TABLES = {
     "| point | value | band | criterion | margin | status | numbers |": ((1, 2, 4, 6), 2),
     "| point | test | status | detail |": ((), None),  # categorical points: no band
 }
+#: Per point table: the cells that name the point and its test, and the status cell.
+_POINT_CELLS = {
+    "| point | value | band | criterion | margin | status | numbers |": ((0, 3), 5),
+    "| point | test | status | detail |": ((0, 1), 2),
+}
+_DECIDED = ("holds", "fails")
 _CLOSEST = "- closest decided point: "
 _PIPE = re.compile(r"(?<!\\)\|")
 _CLAIM_ROW = re.compile(r"^\| \[`([^`]+)`\]")
+#: The line before a table of the points with the smallest margins (a claim with many).
+_SELECTION = re.compile(r"^\d+ points; the \d+ with the smallest margin:$")
 
 
 @dataclass(frozen=True)
@@ -50,6 +62,8 @@ class ReportRule:
     counts: tuple[re.Pattern[str], ...]
     exact_lines: tuple[str, ...]
     reason: str
+    #: Points may move between decided and undecided (never between holds and fails).
+    status_moves: bool = False
 
     def __str__(self) -> str:
         return f"one unit of the last of {self.digits} significant digits + rtol={self.rtol:g} [reports]"
@@ -64,6 +78,8 @@ class _Line:
     point: str | None = None
     banded: tuple[tuple[int, int], ...] = ()  # character spans whose numbers move with the band
     width: float = 0.0  # width of the point's printed band
+    header: str | None = None  # the point table of a point row
+    selected: bool = False  # a row of a table of the points with the smallest margins
 
 
 def _cells(text: str) -> list[tuple[int, int]]:
@@ -86,21 +102,52 @@ def _point_row(text: str, claim: str | None, header: str) -> _Line:
         return _Line(text, claim)
     where = text[spans[0][0] + 1 : spans[0][1]].strip()
     if band is None:
-        return _Line(text, claim, where)
+        return _Line(text, claim, where, header=header)
     width = _band_width(text[spans[band][0] + 1 : spans[band][1]])
-    return _Line(text, claim, where, tuple(spans[i] for i in banded), width)
+    return _Line(text, claim, where, tuple(spans[i] for i in banded), width, header)
+
+
+def _cell_texts(text: str, which) -> tuple[str, ...]:
+    spans = _cells(text)
+    return tuple(text[spans[i][0] + 1 : spans[i][1]].strip() for i in which if i < len(spans))
+
+
+def _status_detail(ln: _Line) -> tuple[tuple[str, ...], str | None] | None:
+    """``(stable part, status)`` of a line whose rest follows the decided/undecided status
+    of points (None for any other line): a point row (its point and test; its status), a
+    verdict line (up to the verdict), a claim's row of the summary table (up to the expected
+    verdict), a closest-decided-point line and the measured numbers of a threshold claim
+    (an atlas claim listing its undecided points: nothing)."""
+    if ln.selected:  # which points have the smallest margins is itself a comparison
+        return (), None
+    if ln.header in _POINT_CELLS:
+        stable, status = _POINT_CELLS[ln.header]
+        return _cell_texts(ln.text, stable), _cell_texts(ln.text, (status,))[0]
+    if ln.text.startswith("- verdict: "):
+        return (ln.text.split("; ")[0],), None
+    if ln.text.startswith(_CLOSEST):
+        return (), None
+    if _CLAIM_ROW.match(ln.text):
+        return _cell_texts(ln.text, range(4)), None
+    if ln.text.startswith("- our numbers: ") and '"undecided_points"' in ln.text:
+        return (), None  # a threshold claim's measured numbers are its points by status
+    return None
 
 
 def _parse(text: str) -> list[_Line]:
     """The lines of a report, point rows and closest-point lines with their band width."""
     out: list[_Line] = []
-    claim, header = None, None
+    claim, header, selected = None, None, False
     for ln in text.splitlines():
         if ln.startswith("## "):  # a claim's section, or the closing list of unchecked statements
             claim = ln.split("`")[1] if ln.startswith("## `") else None
+        if _SELECTION.match(ln):
+            selected = True
         header = ln if ln in POINT_TABLES else header if ln.startswith("|") else None
+        selected = selected and (bool(header) or not ln.startswith(("|", "-", "#")))
         if header and ln != header:
-            out.append(_point_row(ln, claim, header))
+            row = _point_row(ln, claim, header)
+            out.append(replace(row, selected=selected) if row.header else row)
         elif m := _CLAIM_ROW.match(ln):
             out.append(_Line(ln, m.group(1)))
         else:
@@ -177,6 +224,23 @@ def _numbers_line(name: str, n: int, a: _Line, b: _Line, rule: ReportRule) -> st
     return f"{_where(name, n, a)}: numbers committed -> fresh: {'; '.join(bad)} ({rule})"
 
 
+def _status_move(la: _Line, lb: _Line) -> str | None:
+    """For two lines that follow point statuses: '' when they differ only by points moving
+    between decided and undecided (and what follows from it), the reason when they differ
+    otherwise; None for other lines and for a point row whose status did not move (compared
+    as any line, its numbers within their band)."""
+    da, db = _status_detail(la), _status_detail(lb)
+    if da is None or db is None:
+        return None
+    if da[0] != db[0]:
+        return "text differs: compared exactly"
+    if da[1] in _DECIDED and db[1] in _DECIDED and da[1] != db[1]:
+        return "a decided point changed its status"
+    if la.header in _POINT_CELLS and not la.selected and da[1] == db[1]:
+        return None  # a point row of the same status: its numbers within their tolerance
+    return ""
+
+
 def compare_report(name: str, committed: str, fresh: str, rule: ReportRule) -> list[str]:
     """One line per differing line of a report (the first few), naming line, claim and point."""
     a, b = _parse(committed), _parse(fresh)
@@ -188,6 +252,9 @@ def compare_report(name: str, committed: str, fresh: str, rule: ReportRule) -> l
             continue
         if any(s in la.text or s in lb.text for s in rule.exact_lines):
             out.append(_text_line(name, n, la, la.text, lb.text, "compared exactly"))
+        elif rule.status_moves and (why := _status_move(la, lb)) is not None:
+            if why:
+                out.append(_text_line(name, n, la, la.text, lb.text, why))
         elif NUMBER.sub("#", la.text) != NUMBER.sub("#", lb.text):
             out.append(_text_line(name, n, la, la.text, lb.text, "text differs: compared exactly"))
         elif d := _numbers_line(name, n, la, lb, rule):

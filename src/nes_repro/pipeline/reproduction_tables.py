@@ -104,8 +104,9 @@ def _is_numeric(col: pd.Series) -> bool:
     return not str(col.name).endswith(_FLAG_SUFFIX) and pd.api.types.is_numeric_dtype(col)
 
 
-def _series_of(df: pd.DataFrame) -> np.ndarray:
-    return _text(df["series"]) if "series" in df else np.full(len(df), "-", dtype=object)
+def _series_of(df: pd.DataFrame, column: str = "series") -> np.ndarray:
+    """The series of each row: the table's ``series_column`` (default ``series``), or ``-``."""
+    return _text(df[column]) if column in df else np.full(len(df), "-", dtype=object)
 
 
 # ----------------------------------------------------------------------------- tables
@@ -165,10 +166,15 @@ def _compare_matched(
     """Every column but the key of rows matched one to one (``labels`` names their points)."""
     skip = set(key) | set(spec.get("not_compared", {}).get("columns", []))
     # a band's flags choose its rule (band or zone): judged there, not compared exactly
-    skip |= {f for r in spec.get("quantities", []) for f in r.get("band", {}).get("flags", [])}
+    skip |= {
+        f
+        for r in spec.get("quantities", [])
+        for key in ("flags", "roundoff_flags")
+        for f in r.get("band", {}).get(key, [])
+    }
     cols = [c for c in a.columns if c not in skip]
     numeric = [c for c in cols if _is_numeric(a[c]) and _is_numeric(b[c])]
-    series = _series_of(a)
+    series = _series_of(a, spec.get("series_column", "series"))
     out = []
     for col in (c for c in cols if c not in numeric):
         for i in np.flatnonzero(_text(a[col]) != _text(b[col])):

@@ -55,6 +55,12 @@ ROUNDOFF = 1e-9
 #: (10 % at the search tolerance 1e-3; the widest zone measured on the wing was about 7 %).
 MAX_ZONE_CELLS = 100
 
+#: How many grid cells a limit's band is known to across numerical environments: rebuilt
+#: elsewhere (docs/reproduction.md), an unflagged limit moved by at most one cell, one with
+#: an end whose verdict flips under round-off by two, and the zone of an interleaving by up
+#: to 84 (bounded by the zone's cap).
+CELLS_PLAIN, CELLS_ROUNDOFF, CELLS_FLAGGED = 1, 2, MAX_ZONE_CELLS
+
 #: Two simulated rho closer than this (relative) are the same point.
 _SAME = 1e-12
 
@@ -195,3 +201,17 @@ def local_check(
     while todo := zone_points(seen_r, seen_h, b_lo, b_hi, q, n_dense):
         run(todo)
     return decide_band(seen_r, seen_h, b_lo, b_hi, q, flagged)
+
+
+def reproducible_band(lo, hi, non_monotone, roundoff, rtol: float) -> tuple[np.ndarray, np.ndarray]:
+    """The band ``[lo, hi]`` widened by what another machine may move it, in grid cells
+    (``rtol |x|`` each): :data:`CELLS_FLAGGED` for an interleaving zone (``non_monotone``),
+    :data:`CELLS_ROUNDOFF` for an end that flips under round-off, :data:`CELLS_PLAIN` else.
+
+    A claim decided on this band is decided on any machine (the reproduction check's
+    ``limit_band`` rule, ``config/reproduction.yaml``).
+    """
+    nm, ro = np.asarray(non_monotone, dtype=bool), np.asarray(roundoff, dtype=bool)
+    k = np.where(nm, CELLS_FLAGGED, np.where(ro, CELLS_ROUNDOFF, CELLS_PLAIN)) * float(rtol)
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    return lo - k * np.abs(lo), hi + k * np.abs(hi)
