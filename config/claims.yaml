@@ -514,6 +514,7 @@ claims:
     note: "Replaces fig6_closer_to_full_mid_eps (mean distance, reproduced). Per mu it fails at the smallest mu and next to 1/sqrt(3): partly."
     verdict_rule: *rule
     expected_verdict: partly
+    expected_verdict_quick: reproduced
 
   - id: fig6_full_below_slow
     section: "5.2"
@@ -616,6 +617,7 @@ claims:
     note: "Added by the sentence-by-sentence pass. The prediction keeps rising with mu where both simulated limits fall (mu > 0.39 on the slow flow, mu > 0.31 on the full order): the trend holds at small mu only, where every limit at eps = 0.1 is an interleaving zone known only to about 10 % across machines: those points are undecided, the failures at large mu are certain, so the verdict is not_reproduced."
     verdict_rule: *rule
     expected_verdict: not_reproduced
+    expected_verdict_quick: partly
 
   - id: fig6_no_interior_max_eps01
     section: "5.2"

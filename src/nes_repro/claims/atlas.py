@@ -36,6 +36,7 @@ from nes_repro.claims.registry import read_claim_records
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.atlas import LAWS, abs_error_bounds, relative_error_bounds
 from nes_repro.pipeline.io import to_jsonable
+from nes_repro.simulate.limit_search import LimitSettings
 from nes_repro.simulate.local_check import reproducible_band
 
 __all__ = [
@@ -208,9 +209,13 @@ def load_atlas_registry(path: str | Path) -> list[dict[str, Any]]:
 def reproducible_errors(atlas: xr.Dataset) -> xr.Dataset:
     """The atlas with ``abs_err_*`` and ``abs_gap_*`` over every limit's band widened by what
     another machine may move it (:func:`nes_repro.simulate.local_check.reproducible_band`):
-    a point decided on these bounds is decided on any machine."""
-    rtol = float(json.loads(atlas.attrs["search"])["rtol"])
-    nm, ro = atlas.non_monotone.values != 0, atlas.roundoff_sensitive.values != 0
+    a point decided on these bounds is decided on any machine. An atlas without the limits'
+    bands (``rho_lo``, ``rho_hi``) is returned as it is."""
+    if not {"rho_lo", "rho_hi", "system"} <= set(atlas.variables):
+        return atlas
+    rtol = float(json.loads(atlas.attrs.get("search", "{}")).get("rtol", LimitSettings().rtol))
+    flag = lambda k: atlas[k].values != 0 if k in atlas else np.zeros(atlas.rho_lo.shape, bool)  # noqa: E731
+    nm, ro = flag("non_monotone"), flag("roundoff_sensitive")
     lo, hi = reproducible_band(atlas.rho_lo.values, atlas.rho_hi.values, nm, ro, rtol)
     out = atlas.copy(deep=True)
     systems = [str(x) for x in atlas.system.values]

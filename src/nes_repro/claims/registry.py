@@ -23,6 +23,7 @@ import yaml
 from nes_repro.claims.pointwise import VERDICTS
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.io import read_dataset
+from nes_repro.simulate.limit_search import LimitSettings
 from nes_repro.simulate.local_check import reproducible_band
 from nes_repro.theory.scaling_law import rho_eps_U, rho_eps_U_asymptotic
 from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order
@@ -168,8 +169,9 @@ def _flags(ds: xr.Dataset, name: str) -> np.ndarray:
 
 
 def _rtol(ds: xr.Dataset) -> float:
-    """The limit search's grid step (``search`` attribute of a limit dataset)."""
-    return float(json.loads(ds.attrs["search"])["rtol"])
+    """The limit search's grid step (``search`` attribute of a limit dataset; the search's
+    default where a dataset does not record it)."""
+    return float(json.loads(ds.attrs.get("search", "{}")).get("rtol", LimitSettings().rtol))
 
 
 @lru_cache(maxsize=64)

@@ -48,6 +48,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from nes_repro.model.errors import ParameterError
+from nes_repro.model.rootfind import refine_root
 from nes_repro.model.structure import state_matrix
 from nes_repro.simulate.limit_search import DEFAULT_DT
 from nes_repro.simulate.limits import reachable_rho_max
@@ -147,15 +148,13 @@ def nes_frequency(red: ModalReduction, mu: float, bound_factor: float, r0: float
     ``bound_factor * max(r^LF, r0)`` (:class:`~nes_repro.simulate.oracles._OracleBase`);
     beyond it a run has stopped.
     """
-    from scipy.optimize import brentq
-
     alpha = red.alpha
     bound = bound_factor * max(fold_points(mu, alpha)["r_LF"], r0)
     s_rf = right_fold(mu, alpha)
     hi = 2.0 * s_rf
     while critical_manifold(hi, mu, alpha) < bound:  # H grows like s^3 on the right branch
         hi *= 2.0
-    s_max = brentq(lambda s: float(critical_manifold(s, mu, alpha)) - bound, s_rf, hi)
+    s_max = refine_root(lambda s: float(critical_manifold(s, mu, alpha)) - bound, s_rf, hi)
     return math.sqrt(3.0 * red.nes.stiffness) * s_max
 
 
