@@ -72,12 +72,19 @@ def test_a_file_with_the_registered_verdicts_passes(tmp_path, capsys, profile):
 
 
 def test_the_expected_verdicts_are_the_profiles(tmp_path, capsys):
-    # fig8_premise_optimum has its own quick expectation: quick verdicts under `full` fail
+    # three claims have their own quick expectation: quick verdicts under `full` fail
     doc = _as_registered("quick") | {"profile": "full", "config": _config("full")}
     for c in doc["claims"]:
         c.pop("expected_verdict")
-    out, _ = _fails(capsys, tmp_path, doc, "fig8_premise_optimum: verdict 'not_reproduced', the registry")
-    assert out.strip() == "claims: 72 passed, 1 failed"
+    out, _ = _fails(
+        capsys,
+        tmp_path,
+        doc,
+        "fig8_premise_optimum: verdict 'not_reproduced', the registry",
+        "fig6_closer_to_full_eps002: verdict 'reproduced', the registry",
+        "fig6_eps01_qualitative: verdict 'partly', the registry",
+    )
+    assert out.strip() == "claims: 70 passed, 3 failed"
 
 
 def test_empty_and_partial_files_fail_naming_the_missing_claims(tmp_path, capsys):
