@@ -15,7 +15,8 @@
 # The build runs in a scratch copy so that it never overwrites the results/ and figures/ of
 # the main tree; its report, claims, PDFs and console log are copied to ci-artifacts/, the
 # reproduction check's differences to ci-artifacts/reproduction.txt. Each stage prints its
-# wall time.
+# wall time and exit status; a failing test does not stop the build or the checks (which
+# need only the build), and the last line sums up every stage's outcome.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 top=$(pwd)
@@ -64,22 +65,32 @@ echo "build: ${ci_env[*]} snakemake ${targets[*]} --cores 2 in a scratch copy (c
 build_pid=$!
 t_build=$SECONDS
 
-python3 -m pytest -q -n 2 --dist loadfile
-stage_done "tests (beside the build)"
+test_rc=0
+python3 -m pytest -q -n 2 --dist loadfile || test_rc=$?
+stage_done "tests (beside the build, exit $test_rc)"
+# A failing test does not stop the build: every stage's outcome is reported, then the
+# command exits non-zero if any stage failed.
 build_rc=0
 wait "$build_pid" || build_rc=$?
 build_pid=
 cat "$build_log"
-echo "== build: $((SECONDS - t_build)) s from its start (total $((SECONDS - t_all)) s)"
-if [ "$build_rc" -ne 0 ]; then
-  echo "build failed (exit $build_rc)" >&2
-  exit "$build_rc"
-fi
+echo "== build: $((SECONDS - t_build)) s from its start, exit $build_rc (total $((SECONDS - t_all)) s)"
 t_stage=$SECONDS
-
-cp "$full"/REPORT.md "$full"/results/claims.json ci-artifacts/
-cp "$full"/figures/*.pdf ci-artifacts/figures/
-nes-repro check-claims ci-artifacts/claims.json
-stage_done "claims check"
-python3 scripts/check_reproduction.py . "$full" | tee ci-artifacts/reproduction.txt
-stage_done "reproduction check"
+claims_rc=skipped
+repro_rc=skipped
+if [ "$build_rc" -eq 0 ]; then
+  cp "$full"/REPORT.md "$full"/results/claims.json ci-artifacts/
+  cp "$full"/figures/*.pdf ci-artifacts/figures/
+  claims_rc=0
+  nes-repro check-claims ci-artifacts/claims.json || claims_rc=$?
+  stage_done "claims check (exit $claims_rc)"
+  repro_rc=0
+  python3 scripts/check_reproduction.py . "$full" | tee ci-artifacts/reproduction.txt || repro_rc=$?
+  stage_done "reproduction check (exit $repro_rc)"
+fi
+echo "== outcome: tests $test_rc, build $build_rc, claims check $claims_rc, reproduction check $repro_rc"
+for rc in "$test_rc" "$build_rc" "$claims_rc" "$repro_rc"; do
+  if [ "$rc" != 0 ]; then
+    exit 1
+  fi
+done
