@@ -1,6 +1,9 @@
 # Parameters of every paper figure (Bergeot 2021, JSV 503:116109).
 # Validated against workflow/schemas/config.schema.yaml before any job runs.
 
+output_root: "."          # where every output goes: "." writes the published results (REPORT.md,
+                          # figures/data/, docs/figures/); a side build sets its own root
+
 wing:                     # eq:airfoilpar
   zeta_x: 0.01
   zeta_phi: 0.01

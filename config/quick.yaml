@@ -1,4 +1,5 @@
 # Overrides merged over config/config.yaml by profiles/quick (CI): coarser, same code.
+output_root: build/quick  # its own output root: the quick build never overwrites the published results
 fig01:
   n_s: 300
 fig06:

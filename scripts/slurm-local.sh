@@ -366,7 +366,7 @@ copy_repo() {
     mkdir -p "$dst"
     git -C "$REPO" ls-files -co --exclude-standard -z | (cd "$REPO" && xargs -0 cp --parents -t "$dst")
     # Outputs of someone's earlier run are not part of the experiment.
-    rm -rf "$dst/results" "$dst/figures" "$dst/.snakemake"
+    rm -rf "$dst/results" "$dst/figures" "$dst/build" "$dst/.snakemake"
     git -C "$REPO" rev-parse HEAD >"$dst/.source_commit" 2>/dev/null || true
 }
 
@@ -416,11 +416,14 @@ compare_other() {
     return $bad
 }
 
+QUICK_OUT=build/quick
+
 compare() {
     local a=$1 b=$2 rc=0
     [ -f "$a/scripts/compare_results.py" ] || die "scripts/compare_results.py missing in the copy"
-    python3 "$a/scripts/compare_results.py" "$a" "$b" || rc=1
-    compare_other "$a" "$b" || rc=1
+    # the quick profile writes under its output root (config/quick.yaml: output_root)
+    python3 "$a/scripts/compare_results.py" "$a/$QUICK_OUT" "$b/$QUICK_OUT" || rc=1
+    compare_other "$a/$QUICK_OUT" "$b/$QUICK_OUT" || rc=1
     return $rc
 }
 

@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pytest
 
+from nes_repro._sources import imported_modules
+
 PKG = Path(__file__).resolve().parents[1] / "src" / "nes_repro"
 MAX_LINES = 400
 MAX_BODY = 80
@@ -28,6 +30,7 @@ NUMBA_DECORATORS = {"njit", "jit", "vectorize", "guvectorize", "cfunc", "stencil
 RANK = {
     "_root": 0,
     "_atomic": 0,
+    "_sources": 0,
     "model": 1,
     "theory": 2,
     "simulate": 3,
@@ -49,21 +52,8 @@ def _modules():
 
 
 def _imports(name: str, path: Path) -> set[str]:
-    tree = ast.parse(path.read_text())
-    out = set()
-    pkg = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            out |= {a.name for a in node.names if a.name.startswith("nes_repro")}
-        elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                base = pkg.rsplit(".", node.level - 1)[0] if node.level > 1 else pkg
-                mod = f"{base}.{node.module}" if node.module else base
-            else:
-                mod = node.module or ""
-            if mod.startswith("nes_repro"):
-                out.add(mod)
-    return out
+    # the same reading of imports as the workflow's rule inputs (nes_repro._sources)
+    return imported_modules(path, PKG.parent)
 
 
 def _layer(module: str) -> str | None:

@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 
 from nes_repro.design.placement import MAP_OPTIONS
-from nes_repro.design.report_map import MAP_CODE, map_table, write_map_outputs
+from nes_repro.design.report_map import map_table, write_map_outputs
 from nes_repro.pipeline import reproduction
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -58,9 +58,9 @@ def wing_map():
 
 def _tree(root: Path, m: dict) -> Path:
     """A tree holding the map's table and preview as the rule writes them, and the map code."""
-    for f in MAP_CODE:
-        (root / "src/nes_repro" / f).parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy(ROOT / "src/nes_repro" / f, root / "src/nes_repro" / f)
+    shutil.copytree(
+        ROOT / "src/nes_repro", root / "src/nes_repro", ignore=shutil.ignore_patterns("__pycache__")
+    )
     out = SimpleNamespace(
         csv=str(root / TABLE), png=str(root / PREVIEW), pdf=str(root / "figures/design_map_wing.pdf")
     )

@@ -110,11 +110,11 @@ def test_numbers_agree_to_their_printed_digits_and_their_band():
     )
 
 
-def test_the_configuration_hash_line_is_exact_and_missing_lines_are_named():
+def test_the_configuration_line_is_exact_and_missing_lines_are_named():
     committed = _synthetic(LIMITS)
-    fresh, n = _edit(committed, "configuration hash `0`", "configuration hash `1`")
+    fresh, n = _edit(committed, "(files merged: `config/config.yaml`)", "(files merged: `config/other.yaml`)")
     (line,) = _compare(committed, fresh)
-    assert line.startswith(f"REPORT.md: line {n}: committed '") and line.endswith("(compared exactly)")
+    assert line.startswith(f"REPORT.md: line {n}: committed '") and line.endswith("compared exactly)")
     lines = committed.splitlines(keepends=True)
     (line,) = _compare(committed, "".join(lines[:-1]))
     assert line.startswith(f"REPORT.md: line {len(lines)}: committed ") and "'<no line>'" in line
@@ -160,7 +160,7 @@ def _synthetic(limits: list[float], cell: float = 1e-3) -> str:
         "closest": worst(pts).to_dict(),
         "points": [p.to_dict() for p in pts],
     }
-    config = {"profile": "full", "files": [], "hash": "0", "changed": {}}
+    config = {"profile": "full", "files": ["config/config.yaml"], "hash": "0", "changed": {}}
     results = {"profile": "full", "config": config, "verdict_rule": "r", "claims": [claim], "unchecked": []}
     return report_markdown(results)
 

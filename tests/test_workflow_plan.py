@@ -22,6 +22,8 @@ ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = shutil.which("snakemake")
 pytestmark = [pytest.mark.slow, pytest.mark.skipif(SNAKEMAKE is None, reason="snakemake not installed")]
 QUICK = ["config/config.yaml", "config/quick.yaml"]
+#: the quick profile's own output root (config/quick.yaml: output_root)
+OUT = Path(yaml.safe_load((ROOT / "config/quick.yaml").read_text())["output_root"])
 
 
 def _run(cwd: Path, *args: str) -> subprocess.CompletedProcess:
@@ -42,8 +44,14 @@ def built(tmp_path_factory) -> Path:
         if src.is_file():
             (work / f.decode()).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, work / f.decode())
+    before = {p: p.read_bytes() for p in work.rglob("*") if p.is_file()}
     res = _run(work, "--configfile", *QUICK)
     assert res.returncode == 0, res.stderr[-3000:]
+    # a side build writes under its output root only (and Snakemake's .snakemake/ beside it)
+    after = {p for p in work.rglob("*") if p.is_file()}
+    written = {p for p in after if p not in before or p.read_bytes() != before[p]}
+    outside = {p.relative_to(work) for p in written if not p.is_relative_to(work / OUT)}
+    assert {p for p in outside if p.parts[0] != ".snakemake"} == set()
     return work
 
 
@@ -71,13 +79,43 @@ def test_quick_build_claims_have_their_expected_verdicts(built):
 
     # the gate of nes-repro check-claims: every claim there once, evaluated (the shipped
     # quick profile decides every claim), with the registry's quick expectation
-    res = check_claims(built / "results" / "claims.json", config_dir=built / "config")
+    res = check_claims(built / OUT / "results" / "claims.json", config_dir=built / "config")
     assert res.failures == ()
     assert res.passed > 0 and res.not_evaluated == 0
 
 
 def test_nothing_to_do_after_a_build(built):
     assert planned(built, None) == set()
+
+
+def planned_after_edit(work: Path, rel: str) -> set[str]:
+    """The dry run's jobs after a comment is appended to ``rel``; the file is then restored,
+    with its time stamp, so that the other tests see the built tree."""
+    path = work / rel
+    text, st = path.read_bytes(), path.stat()
+    try:
+        path.write_bytes(text + b"# an edit that changes no number\n")
+        return planned(work, None)
+    finally:
+        path.write_bytes(text)
+        os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
+
+
+def test_a_module_no_build_step_imports_plans_no_job(built):
+    assert planned_after_edit(built, "src/nes_repro/pipeline/reproduction.py") == set()
+
+
+def test_one_figure_module_edit_plans_that_figure_only(built):
+    rel = "src/nes_repro/figures/fig07_theta_vs_rho.py"
+    assert planned_after_edit(built, rel) == {"figures/fig07_theta_vs_rho.pdf"}
+
+
+def test_a_formula_edit_plans_the_jobs_that_import_it(built):
+    # the mechanism check (theory/mechanism.py) is run by the design tool's map only: the map
+    # reruns, the Fig. 6 sweeps and analytic predictions, which do not import it, do not
+    plan = planned_after_edit(built, "src/nes_repro/theory/mechanism.py")
+    assert "figures/design_map_wing.pdf" in plan
+    assert not any(p.startswith(("results/sweeps/", "results/analytics/")) for p in plan)
 
 
 def test_fig05_edit_reruns_fig05_and_the_claims_only(built):

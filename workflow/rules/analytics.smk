@@ -8,7 +8,7 @@ CRITICAL_MANIFOLD_KEYS = {
 
 rule critical_manifold:
     input:
-        CORE_SRC,
+        code("critical_manifold"),
     output:
         "results/analytics/critical_manifold_{which}.nc",
     wildcard_constraints:
@@ -25,7 +25,7 @@ rule critical_manifold:
 
 rule analytic_limits:
     input:
-        CORE_SRC,
+        code("analytic_limits"),
         model="results/model/wing_reduction.nc",
     output:
         "results/analytics/mitigation_limits.nc",
@@ -41,7 +41,7 @@ rule analytic_limits:
 
 rule theta_rho:
     input:
-        CORE_SRC,
+        code("theta_rho"),
         model="results/model/wing_reduction.nc",
     output:
         "results/analytics/theta_rho.nc",
@@ -57,7 +57,7 @@ rule theta_rho:
 
 rule optimal_damping:
     input:
-        CORE_SRC,
+        code("optimal_damping"),
         model="results/model/wing_reduction.nc",
     output:
         "results/analytics/optimal_damping.nc",
@@ -73,7 +73,7 @@ rule optimal_damping:
 
 rule scaling_law:
     input:
-        CORE_SRC,
+        code("scaling_law"),
     output:
         "results/analytics/scaling_law_fig05.nc",
     params:

@@ -17,7 +17,6 @@ ATLAS_OUTPUTS = (
     + [f"docs/figures/{f}.png" for f in ATLAS_FIGURES]
     + ["results/atlas/claims.json", "results/atlas/REPORT_atlas.md"]
 )
-ATLAS_SRC = CORE_SRC + [f"{PKG}/pipeline/atlas.py"]
 # What the simulations read: editing the claims block must not rerun them.
 ATLAS_SIM_CFG = cfg_of("wing", "nes", "search", "atlas.mu_min", "atlas.n_mu", "atlas.mu_margin")
 ATLAS_MERGE_CFG = cfg_of(
@@ -40,7 +39,7 @@ def atlas_chunk_priority(wildcards):
 
 rule atlas_chunk:
     input:
-        ENGINE_SRC,
+        code("atlas_chunk"),
         kernel="results/engine_kernel.txt",
     output:
         "results/atlas/limits_{system}_eps{eps}.nc",
@@ -60,7 +59,7 @@ rule atlas_chunk:
 
 rule atlas_merge:
     input:
-        ATLAS_SRC,
+        code("atlas_merge"),
         model="results/model/wing_reduction.nc",
         chunks=ATLAS_CHUNKS,
     output:
@@ -77,7 +76,7 @@ rule atlas_merge:
 
 rule atlas_error_maps:
     input:
-        figure_code("atlas_error_maps"),
+        code("atlas_error_maps"),
         atlas="results/atlas/atlas.nc",
     output:
         pdf=report("figures/atlas_error_maps.pdf", category="Atlas"),
@@ -93,7 +92,7 @@ rule atlas_error_maps:
 
 rule atlas_limits:
     input:
-        figure_code("atlas_limits"),
+        code("atlas_limits"),
         atlas="results/atlas/atlas.nc",
     output:
         pdf=report("figures/atlas_limits.pdf", category="Atlas"),
@@ -109,10 +108,10 @@ rule atlas_limits:
 
 rule atlas_claims:
     input:
-        CORE_SRC + [f"{PKG}/claims/atlas.py"],
-        registry="config/claims_atlas.yaml",
+        code("atlas_claims"),
+        registry=REPO / "config/claims_atlas.yaml",
         atlas="results/atlas/atlas.nc",
-        figures=[f"figures/{f}.pdf" for f in ATLAS_FIGURES],
+        figures=[ancient(f"figures/{f}.pdf") for f in ATLAS_FIGURES],  # linked, not read
     output:
         json=report("results/atlas/claims.json", category="Atlas"),
         report=report("results/atlas/REPORT_atlas.md", category="Atlas"),

@@ -15,8 +15,7 @@ CLAIMS_DATA = {
 rule claims_data:
     """Data the claims need and no figure does (nes_repro.claims.data)."""
     input:
-        ENGINE_SRC,
-        f"{PKG}/claims/data.py",
+        code("claims_data"),
     output:
         **CLAIMS_DATA,
     params:
@@ -31,10 +30,10 @@ rule claims_data:
 
 rule claims:
     input:
-        CLAIMS_SRC,
-        registry="config/claims.yaml",
-        shipped_full="config/config.yaml",
-        shipped_quick="config/quick.yaml",
+        code("claims"),
+        registry=REPO / "config/claims.yaml",
+        shipped_full=REPO / "config/config.yaml",
+        shipped_quick=REPO / "config/quick.yaml",
         model="results/model/wing_reduction.nc",
         limits="results/analytics/mitigation_limits.nc",
         optimal_damping="results/analytics/optimal_damping.nc",
@@ -46,7 +45,8 @@ rule claims:
         jump_scaling="results/sims/jump_scaling.nc",
         sweeps=SWEEP_FILES,
         **CLAIMS_DATA,
-        figures=expand("figures/{fig}.pdf", fig=FIGURES),
+        # the report links the PDFs, it does not read them: built first, not rerun with them
+        figures=[ancient(f) for f in expand("figures/{fig}.pdf", fig=FIGURES)],
     output:
         json=report("results/claims.json", category="Claims"),
         report=report("REPORT.md", category="Claims"),

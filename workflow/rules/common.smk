@@ -62,20 +62,14 @@ FIGURES = [
 ]
 
 PKG = "src/nes_repro"
-# Library modules each stage depends on: editing a formula reruns what uses it.
-def _src(*subpackages):
-    return sorted(str(p) for sub in subpackages for p in Path(PKG, sub).glob("*.py"))
 
 
-# Library sources each stage depends on (whole layers): editing a formula reruns what uses it.
-CORE_SRC = [f"{PKG}/__init__.py", f"{PKG}/_atomic.py"] + _src("model", "theory", "pipeline")
-ENGINE_SRC = CORE_SRC + _src("simulate")
-CLAIMS_SRC = ENGINE_SRC + _src("claims")
-STYLE_SRC = [f"{PKG}/figures/__init__.py", f"{PKG}/figures/_style.py"]
+def code(script):
+    """The library files workflow/scripts/<script>.py runs: the closure of its imports
+    (nes_repro._sources), so that an edit reruns exactly the jobs whose code it changes."""
+    from nes_repro._sources import source_closure
 
-
-def fig_src(name):
-    return [f"{PKG}/figures/{name}.py"] + STYLE_SRC
+    return source_closure([REPO / "workflow" / "scripts" / f"{script}.py"], REPO / "src")
 
 
 def eps_tag(e):
@@ -110,7 +104,7 @@ def _cores():
 
 HOPF_OMEGA = _hopf_omega()
 try:
-    check_budget(pipeline_work(config, HOPF_OMEGA), config["budget"], _cores())
+    check_budget(pipeline_work(config, HOPF_OMEGA, root=REPO), config["budget"], _cores())
 except ParameterError as exc:
     refuse(exc)
 
@@ -122,7 +116,7 @@ def atlas_budget(wildcards):
     a = config["atlas"]
     try:
         check_budget(
-            pipeline_work(config, HOPF_OMEGA, atlas_eps_grid(a["eps_min"], a["eps_max"], a["n_eps"])),
+            pipeline_work(config, HOPF_OMEGA, atlas_eps_grid(a["eps_min"], a["eps_max"], a["n_eps"]), root=REPO),
             config["budget"],
             _cores(),
         )

@@ -10,15 +10,13 @@ DESIGN_MAP_OUTPUTS = [
     f"figures/data/{DESIGN_MAP_NAME}.csv",
     f"docs/figures/{DESIGN_MAP_NAME}.png",
 ]
-# the map runs the whole design tool (theory path, simulated search, writers) on the engine
-DESIGN_SRC = ENGINE_SRC + _src("design") + STYLE_SRC
 
 
 def _check_design_map():
     """Refuse, before any job starts, a map the command would refuse (one line)."""
     d = config["design_map"]
     try:
-        spec = load_structure(d["system"])
+        spec = load_structure(REPO / d["system"])  # relative to the repository, not the output root
         name, lo, hi = parse_vary(d["vary"])
         placement_values(spec, name, lo, hi, d["n_vary"])
         map_options(d["search"])
@@ -31,8 +29,8 @@ _check_design_map()
 
 rule design_map:
     input:
-        DESIGN_SRC,
-        system=config["design_map"]["system"],
+        code("design_map"),
+        system=REPO / config["design_map"]["system"],
     output:
         pdf=report(f"figures/{DESIGN_MAP_NAME}.pdf", category="Design"),
         csv=f"figures/data/{DESIGN_MAP_NAME}.csv",

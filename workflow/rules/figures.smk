@@ -3,17 +3,9 @@
 # from the same table; each rule's inputs are exactly the data it plots.
 
 
-from nes_repro.figures._style import code_files
-
-
-def figure_code(name):
-    """The modules that draw figure `name` (the ones its preview's source hash covers)."""
-    return [f"{PKG}/figures/{f}" for f in code_files(name)]
-
-
 rule fig01_critical_manifold:
     input:
-        figure_code("fig01_critical_manifold"),
+        code("fig01_critical_manifold"),
         cm="results/analytics/critical_manifold_fig01.nc",
     output:
         pdf=report("figures/fig01_critical_manifold.pdf", category="Figures"),
@@ -29,7 +21,7 @@ rule fig01_critical_manifold:
 
 rule fig02_normal_form:
     input:
-        figure_code("fig02_normal_form"),
+        code("fig02_normal_form"),
         nf="results/sims/normal_form.nc",
     output:
         pdf=report("figures/fig02_normal_form.pdf", category="Figures"),
@@ -45,7 +37,7 @@ rule fig02_normal_form:
 
 rule fig03_wing_sketch:
     input:
-        figure_code("fig03_wing_sketch"),
+        code("fig03_wing_sketch"),
     output:
         pdf=report("figures/fig03_wing_sketch.pdf", category="Figures"),
         csv="figures/data/fig03_wing_sketch.csv",
@@ -60,7 +52,7 @@ rule fig03_wing_sketch:
 
 rule fig04_full_system_regimes:
     input:
-        figure_code("fig04_full_system_regimes"),
+        code("fig04_full_system_regimes"),
         runs="results/sims/fig04_regimes.nc",
     output:
         pdf=report("figures/fig04_full_system_regimes.pdf", category="Figures"),
@@ -76,7 +68,7 @@ rule fig04_full_system_regimes:
 
 rule fig05_slow_flow_scaling_law:
     input:
-        figure_code("fig05_slow_flow_scaling_law"),
+        code("fig05_slow_flow_scaling_law"),
         traj="results/sims/fig05_slow_flow.nc",
         law="results/analytics/scaling_law_fig05.nc",
         cm="results/analytics/critical_manifold_fig05.nc",
@@ -94,7 +86,7 @@ rule fig05_slow_flow_scaling_law:
 
 rule fig06_mitigation_limits:
     input:
-        figure_code("fig06_mitigation_limits"),
+        code("fig06_mitigation_limits"),
         limits="results/analytics/mitigation_limits.nc",
         sweeps=SWEEP_FILES,
     output:
@@ -111,7 +103,7 @@ rule fig06_mitigation_limits:
 
 rule fig07_theta_vs_rho:
     input:
-        figure_code("fig07_theta_vs_rho"),
+        code("fig07_theta_vs_rho"),
         tr="results/analytics/theta_rho.nc",
     output:
         pdf=report("figures/fig07_theta_vs_rho.pdf", category="Figures"),
@@ -127,7 +119,7 @@ rule fig07_theta_vs_rho:
 
 rule fig08_optimal_damping:
     input:
-        figure_code("fig08_optimal_damping"),
+        code("fig08_optimal_damping"),
         od="results/analytics/optimal_damping.nc",
     output:
         pdf=report("figures/fig08_optimal_damping.pdf", category="Figures"),

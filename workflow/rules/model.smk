@@ -3,7 +3,7 @@
 
 rule model:
     input:
-        CORE_SRC,
+        code("model"),
     output:
         "results/model/wing_reduction.nc",
     params:

@@ -11,7 +11,7 @@ import re
 # never makes an unchanged simulation look out of date.
 rule engine_kernel:
     input:
-        ENGINE_SRC,
+        code("engine_kernel"),
     output:
         "results/engine_kernel.txt",
     log:
@@ -24,7 +24,7 @@ rule engine_kernel:
 
 rule normal_form:
     input:
-        ENGINE_SRC,
+        code("normal_form"),
         kernel="results/engine_kernel.txt",
     output:
         "results/sims/normal_form.nc",
@@ -40,7 +40,7 @@ rule normal_form:
 
 rule fig04_runs:
     input:
-        ENGINE_SRC,
+        code("fig04_runs"),
         kernel="results/engine_kernel.txt",
     output:
         "results/sims/fig04_regimes.nc",
@@ -56,7 +56,7 @@ rule fig04_runs:
 
 rule fig05_slow_flow:
     input:
-        ENGINE_SRC,
+        code("fig05_slow_flow"),
         kernel="results/engine_kernel.txt",
     output:
         "results/sims/fig05_slow_flow.nc",
@@ -98,7 +98,7 @@ def _sweep_names(chunked):
 
 rule limit_sweep:
     input:
-        ENGINE_SRC,
+        code("limit_sweep"),
         kernel="results/engine_kernel.txt",
         model="results/model/wing_reduction.nc",
     output:
@@ -118,7 +118,7 @@ rule limit_sweep:
 
 rule limit_sweep_chunk:
     input:
-        ENGINE_SRC,
+        code("limit_sweep"),
         kernel="results/engine_kernel.txt",
         model="results/model/wing_reduction.nc",
     output:
@@ -140,7 +140,8 @@ rule limit_sweep_chunk:
 
 rule limit_sweep_merge:
     input:
-        lambda w: [
+        code("limit_sweep_merge"),
+        chunks=lambda w: [
             f"results/sweeps/chunks/limits_{w.sweep}_part{k}of{n}.nc"
             for n in [sweep_chunks(*w.sweep.split("_eps"))]
             for k in range(n)
@@ -161,7 +162,7 @@ rule limit_sweep_merge:
 
 rule jump_scaling:
     input:
-        ENGINE_SRC,
+        code("jump_scaling"),
         kernel="results/engine_kernel.txt",
     output:
         "results/sims/jump_scaling.nc",

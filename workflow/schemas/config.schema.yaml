@@ -12,6 +12,7 @@ definitions:
     items: {$ref: "#/definitions/eps"}
   mu: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5773502691896258}
 properties:
+  output_root: {type: string, minLength: 1}
   model:
     type: object
     additionalProperties: false
@@ -215,4 +216,4 @@ properties:
             items: {$ref: "#/definitions/mu"}
           fit_eps_max: {$ref: "#/definitions/eps"}
           tolerance: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-required: [model, search, budget, wing, nes, fig01, fig02, fig04, fig05, fig06, jump_scaling, claims_data, fig07, fig08, design_map, atlas]
+required: [output_root, model, search, budget, wing, nes, fig01, fig02, fig04, fig05, fig06, jump_scaling, claims_data, fig07, fig08, design_map, atlas]

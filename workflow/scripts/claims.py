@@ -15,7 +15,8 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
     cfg = describe_config(
         snakemake.config,  # noqa: F821
         shipped_configs(inp.shipped_full, inp.shipped_quick),
-        shown_files(snakemake.params.configfiles, os.getcwd()),  # noqa: F821
+        # named relative to the repository (workflow/scripts/..): the same in any output root
+        shown_files(snakemake.params.configfiles, os.path.dirname(os.path.dirname(snakemake.scriptdir))),  # noqa: F821
     )
     results = evaluate_claims(load_registry(inp.registry), ClaimInputs(paths), config=cfg)
     for r in results["claims"]:

@@ -7,7 +7,7 @@ from nes_repro.pipeline.io import read_dataset
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821
-    chunks = [read_dataset(f) for f in snakemake.input]  # noqa: F821
+    chunks = [read_dataset(f) for f in snakemake.input.chunks]  # noqa: F821
     for c in chunks[1:]:
         for key in ("system", "eps"):
             if c.attrs[key] != chunks[0].attrs[key]:

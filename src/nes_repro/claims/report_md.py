@@ -233,9 +233,9 @@ def _coverage_md(results: dict[str, Any]) -> list[str]:
 
 def _config_md(cfg: dict[str, Any]) -> list[str]:
     files = ", ".join(f"`{f}`" for f in cfg["files"]) or "-"
-    head = (
-        f"Configuration: **`{cfg['profile']}`** (files merged: {files}; configuration hash `{cfg['hash']}`)"
-    )
+    # named by meaning (profile, files, the keys that differ from the shipped profile), not by a
+    # hash: a key that changes no number leaves the report as it is
+    head = f"Configuration: **`{cfg['profile']}`** (files merged: {files})"
     if not cfg["changed"]:
         return [head + ", as shipped."]
     lines = [

@@ -18,10 +18,11 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from nes_repro._sources import drawing_code
 from nes_repro.design.report import save_pdf
 
 __all__ = [
-    "MAP_CODE",
+    "map_code",
     "PREVIEW_PREFIX",
     "draw_map",
     "map_source_hash",
@@ -32,9 +33,6 @@ __all__ = [
 
 _MARK = {"theory": "o", "simulation": "s"}
 
-#: Code a map preview is drawn by (paths inside the ``nes_repro`` package): its
-#: :func:`map_source_hash` covers them, as a figure preview's hash covers its figure code.
-MAP_CODE = ("design/report_map.py", "figures/_style.py")
 #: Previews named ``<PREVIEW_PREFIX><system>.png`` are placement maps.
 PREVIEW_PREFIX = "design_map_"
 
@@ -276,15 +274,23 @@ def draw_map(df: pd.DataFrame) -> Any:
     return fig
 
 
+def map_code(package_dir: str | Path | None = None) -> list[str]:
+    """Code a map preview is drawn by (paths inside the ``nes_repro`` package): this module
+    and the plotting modules it imports (:func:`nes_repro._sources.drawing_code`); its
+    :func:`map_source_hash` covers them, as a figure preview's hash covers its figure code."""
+    pkg = Path(package_dir) if package_dir is not None else Path(__file__).resolve().parents[1]
+    return drawing_code(pkg / "design" / "report_map.py")
+
+
 def map_source_hash(table_csv: str | Path, package_dir: str | Path | None = None) -> str:
-    """SHA-256 of a written map table and of :data:`MAP_CODE` (file contents only).
+    """SHA-256 of a written map table and of :func:`map_code` (file contents only).
 
     ``package_dir`` is the ``nes_repro`` directory whose code is hashed (default: this
     package), so that a committed tree can be checked without importing it.
     """
     pkg = Path(package_dir) if package_dir is not None else Path(__file__).resolve().parents[1]
     h = hashlib.sha256(Path(table_csv).read_bytes())
-    for f in MAP_CODE:
+    for f in map_code(pkg):
         h.update(f.encode() + b"\0" + (pkg / f).read_bytes())
     return "sha256:" + h.hexdigest()
 

@@ -10,6 +10,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from nes_repro._atomic import atomic_write
+from nes_repro._sources import drawing_code
 
 #: Colours named in the captions.
 BLUE = "tab:blue"
@@ -45,26 +46,21 @@ PNG_METADATA = {"Software": None}
 #: PNG text key holding :func:`source_hash` of the table and code a preview is drawn from.
 SOURCE_KEY = "nes-repro-source"
 
-#: Modules (besides the figure's own, ``__init__`` and ``_style``) each figure is drawn by.
-_EXTRA_CODE = {
-    "fig03_wing_sketch": ("_sketch_parts.py",),
-    "atlas_error_maps": ("_atlas_common.py",),
-    "atlas_limits": ("_atlas_common.py",),
-}
-
 #: Width of a README preview in pixels (the README's text column).
 PREVIEW_WIDTH_PX = 900
 #: Widest figure drawn as is in a preview (inches): at 900 px, 112 pixels per inch.
 PREVIEW_MAX_INCHES = 8.0
 
 
-def code_files(name: str) -> list[str]:
+def code_files(name: str, package_dir: str | Path | None = None) -> list[str]:
     """File names, in ``nes_repro/figures/``, of the code that draws figure ``name``.
 
-    The workflow's figure rules take them as inputs, and :func:`source_hash` hashes them.
+    The module ``<name>.py``, the modules of ``nes_repro.figures`` it imports, directly or
+    not (:func:`nes_repro._sources.drawing_code`), and this module, whose
+    :func:`write_outputs` renders every figure's files; :func:`source_hash` hashes them.
     """
-    base = ("__init__.py", "_style.py") + (() if name.startswith("atlas_") else ("tables.py",))
-    return sorted({f"{name}.py", *base, *_EXTRA_CODE.get(name, ())})
+    pkg = Path(package_dir) if package_dir is not None else Path(__file__).parent
+    return sorted({f.removeprefix("figures/") for f in drawing_code(pkg / f"{name}.py")} | {"_style.py"})
 
 
 def source_hash(name: str, table_csv: str | Path, package_dir: str | Path | None = None) -> str:
@@ -82,7 +78,7 @@ def source_hash(name: str, table_csv: str | Path, package_dir: str | Path | None
     """
     pkg = Path(package_dir) if package_dir is not None else Path(__file__).parent
     h = hashlib.sha256(Path(table_csv).read_bytes())
-    for f in code_files(name):
+    for f in code_files(name, pkg):
         h.update(f.encode() + b"\0" + (pkg / f).read_bytes())
     return "sha256:" + h.hexdigest()
 

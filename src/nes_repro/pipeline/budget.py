@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import inspect
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from nes_repro.model.errors import ParameterError
@@ -100,19 +101,21 @@ def _claims_data_seconds(config: dict[str, Any], omega: float) -> float:
     return total
 
 
-def _design_map_seconds(config: dict[str, Any]) -> float:
+def _design_map_seconds(config: dict[str, Any], root: str | Path) -> float:
     """The map's cost-guard estimate (:func:`nes_repro.design.placement.map_work_seconds`)."""
     from nes_repro.design.placement import map_work_seconds, parse_vary, placement_values
     from nes_repro.model.structure_file import load_structure
 
     d = config["design_map"]
-    spec = load_structure(d["system"])
+    spec = load_structure(Path(root) / d["system"])
     name, lo, hi = parse_vary(d["vary"])
     n = len(placement_values(spec, name, lo, hi, d["n_vary"]))
     return map_work_seconds(spec, float(d["eps"]), n, d["search"])
 
 
-def pipeline_work(config: dict[str, Any], omega: float, atlas_eps=None) -> list[WorkItem]:
+def pipeline_work(
+    config: dict[str, Any], omega: float, atlas_eps=None, root: str | Path = "."
+) -> list[WorkItem]:
     """The simulation work of ``config``, part by part.
 
     Parameters
@@ -123,6 +126,8 @@ def pipeline_work(config: dict[str, Any], omega: float, atlas_eps=None) -> list[
         The wing's Hopf frequency (the full order runs ``t_end / (eps omega dt)`` steps).
     atlas_eps : sequence of float, optional
         The atlas's eps grid; the atlas is counted only when it is given.
+    root : path-like, optional
+        The repository, which relative structure-file paths of the config are read from.
     """
     f6 = config["fig06"]
     items = [
@@ -164,7 +169,7 @@ def pipeline_work(config: dict[str, Any], omega: float, atlas_eps=None) -> list[
             WorkItem(
                 "design map",
                 "design_map.n_vary, design_map.eps, design_map.search",
-                _design_map_seconds(config),
+                _design_map_seconds(config, root),
             )
         )
     if atlas_eps is not None:

@@ -18,7 +18,7 @@ plain directories.  What is compared and how closely is stated once in
   written once;
 * previews: each committed preview records the hash of the table and the figure code it
   was drawn from (for a design map, ``design_map_<system>.png``, the map code
-  :data:`nes_repro.design.report_map.MAP_CODE`), which must be those of the committed
+  :func:`nes_repro.design.report_map.map_code`), which must be those of the committed
   tree (so a preview is as reproduced as its table); a fresh preview of the same hash
   must match its pixels within an RMS of ``previews.rms``.
 
