@@ -11,6 +11,7 @@ time, e.g. the structure-file schema) belong to every module of that package.
 from __future__ import annotations
 
 import ast
+import functools
 from collections.abc import Iterable
 from pathlib import Path
 
@@ -53,11 +54,19 @@ def imported_modules(path: str | Path, src: str | Path) -> set[str]:
         Dotted module names; ``from nes_repro.a import b`` names ``nes_repro.a.b`` when ``b``
         is a module, else ``nes_repro.a``.
     """
-    path, src = Path(path), Path(src)
+    path, src = Path(path).resolve(), Path(src).resolve()
+    st = path.stat()
+    return set(_imported(path, src, st.st_mtime_ns, st.st_size))
+
+
+@functools.lru_cache(maxsize=4096)
+def _imported(path: Path, src: Path, mtime_ns: int, size: int) -> frozenset[str]:
+    # keyed on the file's time stamp and size: the workflow asks for every rule's closure,
+    # and a file is read once per edit
     me = _module_name(path, src)
     pkg = me if (me and path.name == "__init__.py") else (me.rsplit(".", 1)[0] if me else "")
     out: set[str] = set()
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"), filename=str(path))):
+    for node in _statements(ast.parse(path.read_text(encoding="utf-8"), filename=str(path)).body):
         if isinstance(node, ast.Import):
             out |= {a.name for a in node.names if a.name.split(".")[0] == PACKAGE}
         elif isinstance(node, ast.ImportFrom):
@@ -71,7 +80,18 @@ def imported_modules(path: str | Path, src: str | Path) -> set[str]:
             for alias in node.names:
                 sub = f"{mod}.{alias.name}"
                 out.add(sub if _module_file(sub, src) is not None else mod)
-    return out
+    return frozenset(out)
+
+
+def _statements(body: list[ast.stmt]):
+    """Every statement, nested ones included (an import is a statement: expressions are not
+    walked, which keeps the reading of a file cheap)."""
+    for node in body:
+        yield node
+        for field in ("body", "orelse", "finalbody", "handlers", "cases"):
+            inner = getattr(node, field, None)
+            if isinstance(inner, list):
+                yield from _statements(inner)
 
 
 def source_closure(paths: Iterable[str | Path], src: str | Path) -> list[str]:
