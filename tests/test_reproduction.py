@@ -43,7 +43,10 @@ def fig06_table():
 def _tree(root: Path, df: pd.DataFrame, report: str = "# Report\nverdict: reproduced\n") -> Path:
     """A tree with the three kinds of published file, written as the figure rule writes them."""
     (root / "config").mkdir(parents=True)
-    shutil.copytree(ROOT / "src/nes_repro/figures", root / "src/nes_repro/figures")  # the figure code
+    # the figure code and the package modules it imports
+    shutil.copytree(
+        ROOT / "src/nes_repro", root / "src/nes_repro", ignore=shutil.ignore_patterns("__pycache__")
+    )
     (root / "REPORT.md").write_text(report)
     out = SimpleNamespace(
         csv=root / TABLE, png=root / PREVIEW, pdf=root / "figures/fig06_mitigation_limits.pdf"

@@ -1,10 +1,15 @@
-"""Reruns driven by what changed: the jobs Snakemake plans after a config edit, exactly.
+"""Reruns driven by what changed: the jobs Snakemake plans after an edit, exactly.
 
-One quick-profile build in a scratch copy of the tree, then a dry run per edit (merged on
-top with --configfile): the planned jobs must be exactly those whose own parameters,
-code or inputs' content the edit changes. The same build is the CI check of the quick
-profile's claims: each verdict must be the registry's expectation for that profile. Slow
-(one real build, ~1 min).
+One build in a scratch copy of the tree, then a dry run per edit (a config edit merged on
+top with --configfile, or a comment appended to a library module): the planned jobs must
+be exactly those whose own parameters, code or inputs' content the edit changes. The same
+build is the check of its profile's claims: each verdict must be the registry's
+expectation for that profile.
+
+The build is a quick-profile build of its own (~1 min), which also proves that a side build
+writes under its own output root only; or, when ``NES_REPRO_BUILT_TREE`` names a tree
+already built with the full configuration (scripts/test.sh passes its reproduction build,
+after the reproduction check), that tree, so that the test command pays for one build.
 """
 
 from __future__ import annotations
@@ -20,10 +25,18 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = shutil.which("snakemake")
-pytestmark = [pytest.mark.slow, pytest.mark.skipif(SNAKEMAKE is None, reason="snakemake not installed")]
+pytestmark = [
+    pytest.mark.slow,
+    pytest.mark.plan,
+    pytest.mark.skipif(SNAKEMAKE is None, reason="snakemake not installed"),
+]
 QUICK = ["config/config.yaml", "config/quick.yaml"]
 #: the quick profile's own output root (config/quick.yaml: output_root)
 OUT = Path(yaml.safe_load((ROOT / "config/quick.yaml").read_text())["output_root"])
+#: a tree built with the full configuration, to plan in instead of a quick build
+BUILT_TREE = os.environ.get("NES_REPRO_BUILT_TREE")
+CONFIGS = ["config/config.yaml"] if BUILT_TREE else QUICK
+ROOT_OUT = Path(".") if BUILT_TREE else OUT
 
 
 def _run(cwd: Path, *args: str) -> subprocess.CompletedProcess:
@@ -35,6 +48,8 @@ def _run(cwd: Path, *args: str) -> subprocess.CompletedProcess:
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory) -> Path:
+    if BUILT_TREE:
+        return Path(BUILT_TREE)
     files = subprocess.run(
         ["git", "ls-files", "-co", "--exclude-standard", "-z"], cwd=ROOT, capture_output=True, check=True
     ).stdout.split(b"\0")
@@ -61,7 +76,7 @@ def planned(work: Path, edit: dict | None) -> set[str]:
     if edit is not None:
         (work / "edit.yaml").write_text(yaml.safe_dump(edit))
         extra = ["edit.yaml"]
-    res = _run(work, "-n", "--configfile", *QUICK, *extra)
+    res = _run(work, "-n", "--configfile", *CONFIGS, *extra)
     assert res.returncode == 0, res.stderr[-3000:]
     out = res.stdout + res.stderr
     jobs = re.findall(r"^(?:local)?rule (\w+):\n(?:    .*\n)*?    output: ([^,\n]+)", out, flags=re.M)
@@ -74,12 +89,12 @@ def _quick(key: str, sub: str):
     return yaml.safe_load((ROOT / "config/config.yaml").read_text())[key][sub]
 
 
-def test_quick_build_claims_have_their_expected_verdicts(built):
+def test_built_claims_have_their_expected_verdicts(built):
     from nes_repro.claims.check import check_claims
 
-    # the gate of nes-repro check-claims: every claim there once, evaluated (the shipped
-    # quick profile decides every claim), with the registry's quick expectation
-    res = check_claims(built / OUT / "results" / "claims.json", config_dir=built / "config")
+    # the gate of nes-repro check-claims: every claim there once, evaluated (each shipped
+    # profile decides every claim), with the registry's expectation for the built profile
+    res = check_claims(built / ROOT_OUT / "results" / "claims.json", config_dir=built / "config")
     assert res.failures == ()
     assert res.passed > 0 and res.not_evaluated == 0
 

@@ -187,4 +187,8 @@ def state_matrix(primary: PrimaryStructure, sigma: float) -> np.ndarray:
     """State matrix ``D(sigma) = [[0, I], [-K, -C]]`` (eq:matA)."""
     C, K = mass_normalised_matrices(primary, sigma)
     n = primary.n_dof
-    return np.block([[np.zeros((n, n)), np.eye(n)], [-K, -C]])
+    D = np.zeros((2 * n, 2 * n))  # filled in place: np.block costs more than the eigensolve
+    D[:n, n:] = np.eye(n)
+    D[n:, :n] = -K
+    D[n:, n:] = -C
+    return D

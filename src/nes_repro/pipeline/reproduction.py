@@ -224,10 +224,13 @@ def compare_preview(rel: str, committed: Path, fresh: Path, rms_max: float) -> l
     if not table.is_file():
         return [f"{rel}: no committed table figures/data/{name}.csv to have been drawn from"]
     pkg = committed / CODE
-    if name.startswith(PREVIEW_PREFIX):
-        expected, code = map_source_hash(table, pkg), "map code"
-    else:
-        expected, code = source_hash(name, table, pkg / "figures"), "figure code"
+    try:
+        if name.startswith(PREVIEW_PREFIX):
+            expected, code = map_source_hash(table, pkg), "map code"
+        else:
+            expected, code = source_hash(name, table, pkg / "figures"), "figure code"
+    except (OSError, SyntaxError, ImportError) as exc:  # a committed tree whose code is broken
+        return [f"{rel}: the committed code that draws it cannot be read: {exc}"]
     if src_a != expected:
         return [
             f"{rel}: not drawn from the committed figures/data/{name}.csv and {code} "

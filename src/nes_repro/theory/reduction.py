@@ -66,19 +66,27 @@ def critical_eigenpair(primary: PrimaryStructure, sigma: float) -> tuple[complex
     lambda1 : complex
     r1, l1 : (2N,) complex arrays
     """
-    D = state_matrix(primary, sigma)
-    lam, R = np.linalg.eig(D)
-    upper = np.flatnonzero(lam.imag > 1e-12)
-    if upper.size == 0:
-        raise ParameterError(f"{primary.parameter_name}={sigma}: the state matrix has no oscillatory mode")
-    i = upper[np.argmax(lam.real[upper])]
+    lam, R, i = _critical_eig(primary, sigma)
     Lt = np.linalg.inv(R)
     return complex(lam[i]), R[:, i].copy(), Lt[i, :].copy()
 
 
+def _critical_eig(primary: PrimaryStructure, sigma: float) -> tuple[np.ndarray, np.ndarray, int]:
+    lam, R = np.linalg.eig(state_matrix(primary, sigma))
+    upper = np.flatnonzero(lam.imag > 1e-12)
+    if upper.size == 0:
+        raise ParameterError(f"{primary.parameter_name}={sigma}: the state matrix has no oscillatory mode")
+    return lam, R, int(upper[np.argmax(lam.real[upper])])
+
+
 def growth_rate(primary: PrimaryStructure, sigma: float) -> float:
-    """``Re lambda_1(sigma)``, the real part of the critical eigenvalue."""
-    return critical_eigenpair(primary, sigma)[0].real
+    """``Re lambda_1(sigma)``, the real part of the critical eigenvalue.
+
+    The same eigen-decomposition as :func:`critical_eigenpair` (so the same number to the
+    last bit), without the left eigenvectors, which root finding over sigma does not need.
+    """
+    lam, _, i = _critical_eig(primary, sigma)
+    return float(lam[i].real)
 
 
 def _unstable_pairs(primary: PrimaryStructure, sigma: float) -> int:
@@ -291,12 +299,14 @@ def sigma_of_rho(
     direction = 1.0 if rho > 0 else -1.0
     step = 1e-4 * span
     a_ = sigma_hopf
+    ga = g(a_)
     limit = 4 * span
     while step <= limit:
         b_ = sigma_hopf + direction * step
-        if g(a_) * g(b_) <= 0:
+        gb = g(b_)
+        if ga * gb <= 0:
             return refine_root(g, min(a_, b_), max(a_, b_), xtol=xtol)
-        a_ = b_
+        a_, ga = b_, gb  # each point of the growing bracket is evaluated once
         step *= 1.6
     raise ParameterError(
         f"rho={rho} is not reached by {primary.parameter_name} near the Hopf point (eps={eps})"
