@@ -1,25 +1,32 @@
-"""Wall and CPU time of the README's pipeline commands, from a fresh clone of this repository.
+"""Wall and CPU time of the README's pipeline commands, from fresh clones of two commits.
 
-    python benchmarks/pipeline_timing.py [--no-atlas] [--keep]
+    python benchmarks/pipeline_timing.py [--baseline REV] [--no-atlas] [--keep]
 
-Clones the committed HEAD into a scratch folder (so nothing of the work tree leaks in:
-no results/, no numba cache), then runs there, one after the other:
+Clones the committed HEAD and a baseline commit (default ``HEAD~1``) into scratch folders
+(so nothing of the work tree leaks in: no results/, no numba cache), then runs in each, one
+after the other:
 
 1. ``snakemake --cores 2``                         (the main job: the full configuration)
 2. ``snakemake --cores 2 atlas``                   (unless --no-atlas)
 3. ``snakemake --cores 2 --profile profiles/quick`` (in a second fresh clone)
 
-and prints one markdown row per command: wall time, CPU time of the jobs (children's
-rusage), lines printed, and whether every tracked file is unchanged afterwards
-(``git status``: the committed results equal the fresh ones byte for byte). The README's
-timing table is this script's output. The numbers depend on the machine and on its load;
-the ratio CPU / wall shows how much of the two cores the run used.
+and prints, for HEAD, one markdown row per command: wall time, CPU time of the jobs
+(children's rusage), lines printed, and whether every tracked file is unchanged afterwards
+(``git status``: the committed results equal the fresh ones byte for byte, and the quick
+profile writes under its own output root). Then the CPU-seconds per stage (the sum of the
+rules' Snakemake benchmark files, by rule file of ``workflow/rules/``: stable under load,
+unlike wall time) of HEAD and of the baseline with their ratio, and the job start-up: the
+CPU-seconds of importing what each workflow script imports, before any work. The README's
+timing table is this script's output. Wall times depend on the machine and its load.
 """
 
 from __future__ import annotations
 
 import argparse
+import ast
+import csv
 import os
+import re
 import resource
 import shutil
 import subprocess
@@ -31,8 +38,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _clone(dest: Path) -> Path:
+def _clone(dest: Path, rev: str = "HEAD") -> Path:
     subprocess.run(["git", "clone", "--quiet", str(ROOT), str(dest)], check=True)
+    subprocess.run(["git", "checkout", "--quiet", "--detach", rev], cwd=dest, check=True)
     return dest
 
 
@@ -60,28 +68,87 @@ def _timed(cwd: Path, *args: str) -> dict:
     }
 
 
+def _stage_of_benchmark(root: Path) -> list[tuple[str, str]]:
+    """(benchmark file name prefix, stage) of every rule: the stage is its rule file."""
+    out = []
+    for smk in sorted((root / "workflow" / "rules").glob("*.smk")):
+        for m in re.finditer(r'benchmarks/results/([^"{]*)', smk.read_text()):
+            out.append((m.group(1), smk.stem))
+    return sorted(out, key=lambda x: -len(x[0]))  # longest prefix first
+
+
+def stage_cpu(root: Path) -> dict[str, float]:
+    """CPU-seconds per stage: the ``cpu_time`` column of the rules' benchmark files."""
+    prefixes = _stage_of_benchmark(root)
+    totals: dict[str, float] = {}
+    for f in sorted((root / "benchmarks" / "results").glob("*.tsv")):
+        rows = list(csv.DictReader(f.open(), delimiter="\t"))
+        # a rule whose benchmark file is named by a variable alone (the design map) takes the rest
+        rest = [s for p, s in prefixes if not p]
+        fallback = rest[0] if len(rest) == 1 else "other"
+        stage = next((s for p, s in prefixes if p and f.name.startswith(p)), fallback)
+        totals[stage] = totals.get(stage, 0.0) + sum(float(r["cpu_time"] or 0) for r in rows)
+    return totals
+
+
+def startup_cpu(root: Path) -> list[tuple[str, float]]:
+    """CPU-seconds of each workflow script's imports (``import`` lines only), one process each."""
+    out = []
+    for script in sorted((root / "workflow" / "scripts").glob("*.py")):
+        tree = ast.parse(script.read_text())
+        imports = "\n".join(ast.unparse(n) for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom)))
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        env = {**os.environ, "PYTHONPATH": str(root / "src")}
+        subprocess.run([sys.executable, "-c", imports], cwd=root, env=env, check=True)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        out.append((script.stem, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)))
+    return out
+
+
+def _run_all(clone: Path, quick: Path, atlas: bool) -> list[dict]:
+    rows = [_timed(clone, "--cores", "2")]
+    if atlas:
+        rows.append(_timed(clone, "--cores", "2", "atlas"))
+    rows.append(_timed(quick, "--cores", "2", "--profile", "profiles/quick"))
+    return rows
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--baseline", default="HEAD~1", help="commit to compare with (default HEAD~1)")
     ap.add_argument("--no-atlas", action="store_true", help="skip the atlas target")
     ap.add_argument("--keep", action="store_true", help="keep the scratch clones")
     args = ap.parse_args(argv)
     scratch = Path(tempfile.mkdtemp(prefix="nes-repro-timing-"))
     try:
-        full = _clone(scratch / "full")
-        rows = [_timed(full, "--cores", "2")]
-        if not args.no_atlas:
-            rows.append(_timed(full, "--cores", "2", "atlas"))
-        rows.append(_timed(_clone(scratch / "quick"), "--cores", "2", "--profile", "profiles/quick"))
+        head, base = _clone(scratch / "head"), _clone(scratch / "base", args.baseline)
+        rows = _run_all(head, _clone(scratch / "head-quick"), not args.no_atlas)
+        _run_all(base, _clone(scratch / "base-quick", args.baseline), not args.no_atlas)
+        cpu_head, cpu_base = stage_cpu(head), stage_cpu(base)
+        starts = startup_cpu(head)
     finally:
         if not args.keep:
             shutil.rmtree(scratch, ignore_errors=True)
     print(f"{os.cpu_count()} cores; load average over the last 15 min: {os.getloadavg()[2]:.1f}\n")
-    head = "| command (fresh clone) | wall time | CPU time of jobs | lines printed | tracked files changed |"
-    print(head)
+    print("| command (fresh clone of HEAD) | wall time | CPU time of jobs | lines printed", end="")
+    print(" | tracked files changed |")
     print("|---|---|---|---|---|")
     for r in rows:
         changed = ", ".join(r["changed"]) or "none"
         print(f"| `{r['command']}` | {r['wall']:.0f} s | {r['cpu']:.0f} s | {r['lines']} | {changed} |")
+    print(f"\n| stage (rule file) | CPU-s, HEAD | CPU-s, {args.baseline} | ratio |")
+    print("|---|---|---|---|")
+    for stage in sorted(set(cpu_head) | set(cpu_base)):
+        a, b = cpu_head.get(stage, 0.0), cpu_base.get(stage, 0.0)
+        print(f"| {stage} | {a:.1f} | {b:.1f} | {a / b if b else float('nan'):.2f} |")
+    a, b = sum(cpu_head.values()), sum(cpu_base.values())
+    print(f"| all | {a:.1f} | {b:.1f} | {a / b if b else float('nan'):.2f} |")
+    sec = [s for _, s in starts]
+    print(
+        f"\njob start-up (imports of each of {len(sec)} workflow scripts): "
+        f"mean {sum(sec) / len(sec):.2f} CPU-s, "
+        f"max {max(sec):.2f} ({max(starts, key=lambda x: x[1])[0]})"
+    )
     return 1 if any(r["changed"] for r in rows) else 0
 
 
