@@ -53,7 +53,8 @@ rule claims:
     params:
         cfg=cfg_of(*config.keys()),
         # the config files merged, in Snakemake's order: the Snakefile's, then --configfile's
-        configfiles=list(dict.fromkeys(["config/config.yaml"] + [str(f) for f in workflow.overwrite_configfiles])),
+        # (relative to the repository: `--configfile config/config.yaml` names the same file)
+        configfiles=list(dict.fromkeys(repo_relative(f) for f in ["config/config.yaml", *workflow.overwrite_configfiles])),
     log:
         "logs/claims.log",
     benchmark:

@@ -72,6 +72,14 @@ def code(script):
     return source_closure([REPO / "workflow" / "scripts" / f"{script}.py"], REPO / "src")
 
 
+def repo_relative(path):
+    """``path`` relative to the repository when inside it (a config file named two ways is one);
+    a relative path is taken from the repository, where Snakemake is started."""
+    p = Path(path)
+    full = (p if p.is_absolute() else REPO / p).resolve()
+    return full.relative_to(REPO.resolve()).as_posix() if full.is_relative_to(REPO.resolve()) else str(path)
+
+
 def eps_tag(e):
     return f"{float(e):g}"
 
