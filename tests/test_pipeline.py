@@ -13,12 +13,9 @@ from nes_repro.pipeline.analytics import (
     mu_grid,
     reduction_dataset,
 )
-from nes_repro.pipeline.config import (
-    model_coefficients,
-    reduction_from_config,
-    write_with_provenance,
-)
+from nes_repro.pipeline.config import model_coefficients, reduction_from_config
 from nes_repro.pipeline.io import read_dataset
+from nes_repro.pipeline.job import write_with_provenance
 
 ROOT = Path(__file__).resolve().parents[1]
 CFG = yaml.safe_load((ROOT / "config/config.yaml").read_text())

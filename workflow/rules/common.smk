@@ -94,7 +94,7 @@ SWEEP_FILES = [
 def cfg_of(*keys):
     """The config keys a rule reads (sections or dotted paths), as its params value: editing
     one of them reruns the rule, editing anything else does not. Scripts read only this
-    (nes_repro.pipeline.config.rule_config), so a key missing here fails the job by name."""
+    (nes_repro.pipeline.job.rule_config), so a key missing here fails the job by name."""
     return pick(config, *keys)
 
 

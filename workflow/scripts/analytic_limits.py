@@ -1,8 +1,9 @@
 """Fig. 6 lines: zeroth-order, solved and asymptotic eps-corrected mitigation limits."""
 
 from nes_repro.pipeline.analytics import analytic_limits_dataset
-from nes_repro.pipeline.config import logged, model_coefficients, rule_config, write_with_provenance
+from nes_repro.pipeline.config import model_coefficients
 from nes_repro.pipeline.io import read_dataset
+from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821

@@ -1,8 +1,8 @@
 """Atlas claims (beyond the paper): measure config/claims_atlas.yaml on the merged atlas."""
 
 from nes_repro.claims.atlas import evaluate_atlas_claims, load_atlas_registry, write_atlas_report
-from nes_repro.pipeline.config import logged
 from nes_repro.pipeline.io import read_dataset
+from nes_repro.pipeline.job import logged
 
 cfg = snakemake.config  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821

@@ -5,8 +5,8 @@ The table first, then the PDF, the CSV and the README preview, all from that tab
 
 from nes_repro.figures import atlas_error_maps as figure
 from nes_repro.figures._style import write_outputs
-from nes_repro.pipeline.config import logged
 from nes_repro.pipeline.io import read_dataset
+from nes_repro.pipeline.job import logged
 
 with logged(snakemake.log[0]):  # noqa: F821
     inp = snakemake.input  # noqa: F821

@@ -1,8 +1,9 @@
 """Atlas merge: every (system, eps) chunk, the predictions, relative errors and optimal mu."""
 
 from nes_repro.pipeline.atlas import atlas_eps_grid, atlas_mu_grid, merge_atlas
-from nes_repro.pipeline.config import logged, model_coefficients, rule_config, write_with_provenance
+from nes_repro.pipeline.config import model_coefficients
 from nes_repro.pipeline.io import read_dataset
+from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821

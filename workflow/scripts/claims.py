@@ -5,7 +5,7 @@ import os
 from nes_repro.claims.registry import INPUT_FILES, ClaimInputs
 from nes_repro.claims.report import evaluate_claims, load_registry, write_report
 from nes_repro.claims.run_config import describe_config, shipped_configs, shown_files
-from nes_repro.pipeline.config import logged
+from nes_repro.pipeline.job import logged
 
 with logged(snakemake.log[0]) as log:  # noqa: F821
     inp = snakemake.input  # noqa: F821

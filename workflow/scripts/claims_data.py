@@ -6,13 +6,8 @@ from nes_repro.claims.data import (
     paired_runs_dataset,
     smr_bound_dataset,
 )
-from nes_repro.pipeline.config import (
-    logged,
-    nes_from_config,
-    reduction_from_config,
-    wing_from_config,
-    write_with_provenance,
-)
+from nes_repro.pipeline.config import nes_from_config, reduction_from_config, wing_from_config
+from nes_repro.pipeline.job import logged, write_with_provenance
 from nes_repro.pipeline.sweeps import regimes_dataset
 
 cfg = snakemake.config  # noqa: F821

@@ -1,12 +1,8 @@
 """Critical manifold H(s) (eq:RealCMa): Fig. 1 (mu, alpha from config) or Fig. 5 (the wing)."""
 
 from nes_repro.pipeline.analytics import critical_manifold_dataset
-from nes_repro.pipeline.config import (
-    logged,
-    reduction_from_config,
-    rule_config,
-    write_with_provenance,
-)
+from nes_repro.pipeline.config import reduction_from_config
+from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 which = snakemake.wildcards.which  # noqa: F821

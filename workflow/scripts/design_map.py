@@ -8,7 +8,7 @@ written from one table (nes_repro.design.report_map.write_map_outputs).
 from nes_repro.design.placement import map_options, parse_vary, placement_map, placement_values
 from nes_repro.design.report_map import write_map_outputs
 from nes_repro.model.structure_file import load_structure
-from nes_repro.pipeline.config import logged, rule_config
+from nes_repro.pipeline.job import logged, rule_config
 
 with logged(snakemake.log[0]) as log:  # noqa: F821
     d = rule_config(snakemake.params.cfg)["design_map"]  # noqa: F821

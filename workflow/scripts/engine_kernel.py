@@ -3,7 +3,7 @@
 import time
 
 from nes_repro._atomic import atomic_write_text
-from nes_repro.pipeline.config import logged
+from nes_repro.pipeline.job import logged
 
 with logged(snakemake.log[0]) as log:  # noqa: F821
     t0 = time.perf_counter()

@@ -1,12 +1,7 @@
 """Fig. 4 data: full-order wing (with primary cubic terms) with and without NES."""
 
-from nes_repro.pipeline.config import (
-    logged,
-    nes_from_config,
-    rule_config,
-    wing_from_config,
-    write_with_provenance,
-)
+from nes_repro.pipeline.config import nes_from_config, wing_from_config
+from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 from nes_repro.pipeline.sweeps import regimes_dataset
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821

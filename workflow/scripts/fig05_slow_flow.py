@@ -1,11 +1,7 @@
 """Fig. 5 data: slow-flow trajectory (eq:slowRealSlow2) from (s, r) = (0.15, 0.04)."""
 
-from nes_repro.pipeline.config import (
-    logged,
-    reduction_from_config,
-    rule_config,
-    write_with_provenance,
-)
+from nes_repro.pipeline.config import reduction_from_config
+from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 from nes_repro.pipeline.sweeps import slow_flow_trajectory_dataset
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821

@@ -1,10 +1,7 @@
 """The eps^(2/3) law measured: first-jump position over eps (nes_repro.simulate.jumps)."""
 
-from nes_repro.pipeline.config import (
-    logged,
-    reduction_from_config,
-    write_with_provenance,
-)
+from nes_repro.pipeline.config import reduction_from_config
+from nes_repro.pipeline.job import logged, write_with_provenance
 from nes_repro.pipeline.sweeps import jump_scaling_dataset
 
 cfg = snakemake.config  # noqa: F821

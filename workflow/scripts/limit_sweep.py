@@ -2,14 +2,8 @@
 
 import numpy as np
 
-from nes_repro.pipeline.config import (
-    logged,
-    nes_from_config,
-    rule_config,
-    search_settings,
-    wing_from_config,
-    write_with_provenance,
-)
+from nes_repro.pipeline.config import nes_from_config, search_settings, wing_from_config
+from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 from nes_repro.theory.zeroth_order import MU_MAX
 

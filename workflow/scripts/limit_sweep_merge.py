@@ -2,8 +2,8 @@
 
 import xarray as xr
 
-from nes_repro.pipeline.config import logged, rule_config, write_with_provenance
 from nes_repro.pipeline.io import read_dataset
+from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821

@@ -4,12 +4,8 @@ import numpy as np
 import xarray as xr
 
 from nes_repro.pipeline.analytics import reduction_dataset
-from nes_repro.pipeline.config import (
-    logged,
-    reduction_from_config,
-    rule_config,
-    write_with_provenance,
-)
+from nes_repro.pipeline.config import reduction_from_config
+from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 from nes_repro.theory.reduction import critical_eigenpair
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821

@@ -1,6 +1,6 @@
 """Fig. 2 data: RK4 integration of the normal form eq:slowRealSlow3 and the Airy law."""
 
-from nes_repro.pipeline.config import logged, rule_config, write_with_provenance
+from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 from nes_repro.pipeline.sweeps import normal_form_dataset
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821

@@ -1,12 +1,8 @@
 """Fig. 5 data: Airy scaling law s*(r) near the left fold (eq:srAi1) and r^LF, r^inf."""
 
 from nes_repro.pipeline.analytics import airy_law_dataset
-from nes_repro.pipeline.config import (
-    logged,
-    reduction_from_config,
-    rule_config,
-    write_with_provenance,
-)
+from nes_repro.pipeline.config import reduction_from_config
+from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821

@@ -1,8 +1,9 @@
 """Fig. 7 data: Theta(rho) for each eps (eq:rhodef)."""
 
 from nes_repro.pipeline.analytics import theta_rho_dataset
-from nes_repro.pipeline.config import logged, rule_config, wing_from_config, write_with_provenance
+from nes_repro.pipeline.config import wing_from_config
 from nes_repro.pipeline.io import read_dataset
+from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 with logged(snakemake.log[0]):  # noqa: F821

@@ -6,11 +6,7 @@ and call these helpers.  Everything here is a plain function of the config dict.
 
 from __future__ import annotations
 
-import contextlib
 import json
-import logging
-import sys
-from collections.abc import Iterator
 from typing import Any
 
 import xarray as xr
@@ -22,12 +18,9 @@ from nes_repro.theory.reduction import ModalReduction, hopf_point, reduce_system
 
 __all__ = [
     "pick",
-    "rule_config",
     "wing_from_config",
     "nes_from_config",
     "reduction_from_config",
-    "write_with_provenance",
-    "logged",
     "model_coefficients",
 ]
 
@@ -60,11 +53,6 @@ def pick(config: dict[str, Any], *keys: str) -> str:
         if isinstance(src, dict) and leaf in src:
             dst[leaf] = src[leaf]
     return json.dumps(out, sort_keys=True)
-
-
-def rule_config(params_cfg: str) -> dict[str, Any]:
-    """The sub-config a rule was given by :func:`pick` (the only config a script reads)."""
-    return json.loads(params_cfg)
 
 
 def wing_from_config(cfg: dict[str, Any], xi_x: float = 0.0, xi_phi: float = 0.0) -> PrimaryStructure:
@@ -104,60 +92,6 @@ def model_coefficients(model: xr.Dataset, cfg: dict[str, Any]) -> tuple[complex,
     a = complex(float(model.a_re), float(model.a_im))
     b = complex(float(model.b_re), float(model.b_im))
     return a, b, omega, cfg["nes"]["xi_h"] / omega**2
-
-
-def write_with_provenance(
-    ds: xr.Dataset, path: str, cfg: dict[str, Any], section: str | None = None, equation: str | None = None
-) -> None:
-    """Attach the config (as JSON) and write ``ds`` atomically to netCDF.
-
-    Parameters
-    ----------
-    ds : xarray.Dataset
-    path : str
-    cfg : dict
-        The whole pipeline config; stored as ``attrs["config"]``.
-    section : str, optional
-        The config section the dataset was made from; stored as ``attrs["parameters"]``.
-    equation : str, optional
-        Paper equation label(s) the dataset implements.
-    """
-    from nes_repro.pipeline.io import write_dataset
-
-    ds = ds.copy()
-    ds.attrs["config"] = json.dumps(cfg, sort_keys=True)
-    if section is not None:
-        ds.attrs["parameters"] = json.dumps(cfg.get(section, {}), sort_keys=True)
-        ds.attrs["config_section"] = section
-    write_dataset(ds, path, equation=equation)
-
-
-@contextlib.contextmanager
-def logged(log_path: str | None) -> Iterator[logging.Logger]:
-    """Send the library's log records and warnings to ``log_path`` for one job."""
-    logger = logging.getLogger("nes_repro")
-    handler: logging.Handler
-    if log_path:
-        handler = logging.FileHandler(log_path, mode="w")
-    else:
-        handler = logging.StreamHandler(sys.stderr)
-    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
-    logger.addHandler(handler)
-    logger.setLevel(logging.INFO)
-    logging.captureWarnings(True)
-    try:
-        yield logger
-    except ParameterError as exc:
-        # a bad input or an unreadable intermediate: its one-line message is the whole story
-        logger.error("job failed: %s", exc)
-        print(f"nes-repro: {exc}", file=sys.stderr)
-        raise SystemExit(1) from None
-    except Exception:
-        logger.exception("job failed")
-        raise
-    finally:
-        logger.removeHandler(handler)
-        handler.close()
 
 
 def search_settings(search: dict, system: str):
