@@ -210,7 +210,8 @@ def test_unevaluated_claims_of_a_changed_configuration(tmp_path, capsys):
     ("text", "problem"),
     [
         ("{not json", "not JSON (Expecting property name"),
-        (b"\xff\xfe{}", "not UTF-8 text (byte 0xff at offset 0)"),
+        (b"\xff\xfe{}", "is UTF-16 text, not UTF-8"),
+        (b'{"claims": [\xc3\x28]}', "not UTF-8 text (byte 0xc3 at offset 12)"),
         ('"claims"', "not a claims file: the top level is a string"),
         ("3", "not a claims file: the top level is a number"),
         ("null", "not a claims file: the top level is null"),

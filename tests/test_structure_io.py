@@ -381,3 +381,63 @@ def test_hoffmann_mode_coupling_fails_the_single_mode_premise():
     out = design_structure(load_structure(SYSTEMS / "hoffmann.yaml"), 0.005, optimise="theory")
     assert out["paper_mechanism"] is False
     assert "single-mode reduction's premise fails" in out["paper_mechanism_reason"]
+
+
+@pytest.mark.parametrize(
+    "expr",
+    [
+        "+".join(["0.001*Theta"] * 1500),  # a sum: a tree 1500 deep, evaluated without recursion
+        "*".join(["1.0"] * 1200) + " * Theta",
+        "-" * 400 + "Theta",
+    ],
+)
+def test_long_expressions_are_evaluated_without_recursion(expr):
+    from nes_repro.model.polynomial import parse_polynomial
+
+    c = parse_polynomial(expr, "Theta")
+    assert c.size == 2 and c[0] == 0.0
+    assert abs(c[1]) == pytest.approx(1.5 if expr.startswith("0.001") else 1.0)
+
+
+@pytest.mark.parametrize(
+    "expr", ["-" * 5000 + "Theta", "(" * 250 + "Theta" + ")" * 250, "Theta + " * 4000 + "1"]
+)
+def test_too_deep_or_too_long_expressions_are_one_line_refusals(expr):
+    from nes_repro.model.polynomial import parse_polynomial
+
+    with pytest.raises(ParameterError) as err:
+        parse_polynomial(expr, "Theta", where="stiffness[0][0]")
+    msg = str(err.value)
+    assert "\n" not in msg and msg.startswith("stiffness[0][0]: ") and len(msg) < 300
+
+
+def _fifo(tmp_path):
+    import os
+
+    p = tmp_path / "pipe.yaml"
+    os.mkfifo(p)
+    return p
+
+
+@pytest.mark.parametrize(
+    ("make", "expected"),
+    [
+        (_fifo, "not a regular file"),  # opening a FIFO to read would wait for a writer forever
+        (lambda tmp: pathlib.Path("/dev/null"), "not a regular file"),
+        (lambda tmp: tmp, "is a directory"),
+        (lambda tmp: _write(tmp, "\ufeffname: x\n".encode("utf-16")), "UTF-16 text, not UTF-8"),
+        (lambda tmp: _write(tmp, b"name: caf\xe9\n"), "not UTF-8 text (byte 0xe9 at offset 9)"),
+    ],
+)
+def test_a_structure_file_that_is_not_regular_utf8_text_is_one_line(tmp_path, make, expected):
+    from nes_repro.model.structure_file import load_structure
+
+    with pytest.raises(ParameterError) as err:
+        load_structure(make(tmp_path))
+    assert expected in str(err.value) and "\n" not in str(err.value)
+
+
+def _write(tmp, data: bytes):
+    p = tmp / "s.yaml"
+    p.write_bytes(data)
+    return p

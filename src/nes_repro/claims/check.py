@@ -58,8 +58,12 @@ from nes_repro.claims.pointwise import VERDICTS
 from nes_repro.claims.report import NOT_EVALUATED, PROFILES, expected_for, load_registry
 from nes_repro.claims.run_config import config_hash, flatten, shipped_configs
 from nes_repro.model.errors import ParameterError
+from nes_repro.model.user_files import read_user_text
 
 __all__ = ["ClaimEntry", "ClaimsFile", "CheckResult", "RunRecord", "read_claims_file", "check_claims"]
+
+#: The largest claims file read (the full build writes about 0.7 MB).
+MAX_CLAIMS_BYTES = 20_000_000
 
 REGISTRY = {"paper": "claims.yaml", "atlas": "claims_atlas.yaml"}
 KIND = {"paper": "a paper", "atlas": "an atlas"}
@@ -132,15 +136,7 @@ def _type(x: Any) -> str:
 
 
 def _read_json(path: str | Path) -> Any:
-    try:
-        raw = Path(path).read_bytes()
-    except OSError as err:
-        raise ParameterError(f"{path}: cannot read the claims file ({err.strerror or err})") from None
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as err:
-        what = f"byte 0x{raw[err.start]:02x} at offset {err.start}"
-        raise ParameterError(f"{path}: not UTF-8 text ({what})") from None
+    text = read_user_text(path, "claims file", MAX_CLAIMS_BYTES)
     try:
         return json.loads(text)
     except json.JSONDecodeError as err:

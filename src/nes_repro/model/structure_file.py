@@ -48,6 +48,7 @@ from nes_repro.model.structure_spec import (
     check_mu_range,
 )
 from nes_repro.model.structure_yaml import MAX_FILE_BYTES, _Loader
+from nes_repro.model.user_files import read_user_text
 
 __all__ = [
     "MAX_FILE_BYTES",
@@ -195,16 +196,7 @@ def load_structure(path: str | os.PathLike[str]) -> StructureSpec:
         non-physical value.
     """
     path = os.fspath(path)
-    try:
-        size = os.path.getsize(path)
-        if size > MAX_FILE_BYTES:
-            raise ParameterError(
-                f"{path}: {size} bytes is over the {MAX_FILE_BYTES} bytes a structure file may have"
-            )
-        with open(path, encoding="utf-8") as fh:
-            text = fh.read()
-    except OSError as err:
-        raise ParameterError(f"cannot read structure file {path!r}: {err.strerror}") from None
+    text = read_user_text(path, "structure file", MAX_FILE_BYTES)
     try:
         data = yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
     except ParameterError as err:
