@@ -1,3 +1,5 @@
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -96,3 +98,38 @@ def test_non_hopf_and_stable_systems_rejected():
     )
     with pytest.raises(ParameterError, match="not a Hopf"):
         hopf_point(divergence)
+
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("sigma_range", [[0.0, 3.0], [0.0, 2.0]])
+def test_an_undamped_structure_is_neutral_not_unstable(tmp_path, sigma_range):
+    # Ziegler's pendulum without hinge damping: Re lambda = 0 up to flutter, and its
+    # round-off (1e-16) must neither place a Hopf point at P = 6e-9 nor call it unstable
+    import yaml
+
+    from nes_repro.model.structure_file import load_structure
+
+    d = yaml.safe_load((ROOT / "config/systems/ziegler.yaml").read_text())
+    d["constants"]["c_h"] = 0
+    d["parameter"]["range"] = sigma_range
+    f = tmp_path / "undamped.yaml"
+    f.write_text(yaml.safe_dump(d))
+    with pytest.raises(ParameterError, match="neutrally stable at P=0.0 .* no damping"):
+        hopf_point(load_structure(f).primary)
+
+
+def test_a_lightly_damped_structure_keeps_its_hopf_point(tmp_path):
+    # a damping ratio far above round-off (c_h = 1e-4) is a damped structure: its Hopf point
+    # is found, near the undamped flutter load 2.086 (the destabilisation paradox, P < 41/28)
+    import yaml
+
+    from nes_repro.model.structure_file import load_structure
+
+    d = yaml.safe_load((ROOT / "config/systems/ziegler.yaml").read_text())
+    d["constants"]["c_h"] = 1e-4
+    f = tmp_path / "light.yaml"
+    f.write_text(yaml.safe_dump(d))
+    p = hopf_point(load_structure(f).primary)
+    assert 1.3 < p < 41 / 28 + 1e-3

@@ -94,6 +94,11 @@ def _unstable_pairs(primary: PrimaryStructure, sigma: float) -> int:
     return int(np.sum((lam.real > 0) & (lam.imag > 1e-12)))
 
 
+#: ``Re lambda`` within this fraction of ``max |lambda|`` (at least 1) is zero: round-off of an
+#: undamped structure's eigenvalues, far below any physical damping (a damping ratio of 1e-9).
+NEUTRAL_RTOL = 1e-9
+
+
 def hopf_point(primary: PrimaryStructure, n_scan: int = 401, xtol: float = 1e-13) -> float:
     """First Hopf point ``sigma_Hopf`` of the primary structure: ``Re lambda_1 = 0``.
 
@@ -114,14 +119,36 @@ def hopf_point(primary: PrimaryStructure, n_scan: int = 401, xtol: float = 1e-13
     def max_real(s: float) -> float:
         return float(np.max(np.linalg.eigvals(state_matrix(primary, s)).real))
 
-    g = np.array([max_real(s) for s in grid])
-    if g[0] >= 0:
+    def signed(s: float) -> tuple[float, float]:
+        # 0 where Re lambda is zero within round-off of the eigenvalues' size: an undamped
+        # structure is neutral, not unstable, and its round-off must not place a Hopf point
+        ev = np.linalg.eigvals(state_matrix(primary, s))
+        re = float(np.max(ev.real))
+        return (0.0 if abs(re) <= NEUTRAL_RTOL * max(1.0, float(np.max(np.abs(ev)))) else re), re
+
+    vals = [signed(s) for s in grid]
+    g = np.array([v[0] for v in vals])
+    if g[0] > 0:
         raise ParameterError(f"the primary structure is already unstable at {name}={lo}")
-    idx = np.flatnonzero(g >= 0)
+    if g[0] == 0:
+        raise ParameterError(
+            f"the primary structure is neutrally stable at {name}={lo} (max Re lambda = {vals[0][1]:.3g}, "
+            "zero within round-off: no damping?); its loss of stability is then not a Hopf "
+            "bifurcation of a damped structure: give it damping, or start the range where it is damped"
+        )
+    idx = np.flatnonzero(g > 0)
     if idx.size == 0:
         raise ParameterError(f"no instability found for {name} in [{lo}, {hi}]")
     k = idx[0]
-    root = refine_root(max_real, grid[k - 1], grid[k], xtol=xtol, sign_hint=(g[k - 1], g[k]))
+    j = k - 1
+    if g[j] == 0:  # g[0] < 0, so j >= 1
+        if g[j - 1] == 0:
+            raise ParameterError(
+                f"the primary structure is neutrally stable on {name} around {grid[j]:.6g} before it "
+                "loses stability: not a Hopf bifurcation of a damped structure"
+            )
+        j -= 1  # a grid point on the crossing itself
+    root = refine_root(max_real, grid[j], grid[k], xtol=xtol, sign_hint=(vals[j][1], vals[k][1]))
     lam = np.linalg.eigvals(state_matrix(primary, root + 1e-7 * max(1.0, abs(root))))
     crossing = lam[lam.real > 0]
     if crossing.size and np.all(np.abs(crossing.imag) < 1e-9):
