@@ -174,3 +174,15 @@ def test_a_flagged_limit_is_judged_by_its_zone_and_its_flags_may_flip():
     out.loc[i, "Theta_limit [-]"] *= out.loc[i, "rho_limit [-]"] / df.loc[i, "rho_limit [-]"]
     (line,) = reproduction.compare_table(rel, df, out, spec, TOLS)
     assert "(e) a value lies outside its own band" in line
+
+
+def test_an_infinity_is_reproduced_by_the_same_infinity_only():
+    inf = np.inf
+    tol = reproduction.Tolerance("t", 1e-6, 0.0, "r")
+    ok = tol.accepts(np.array([inf, -inf, inf, 1.0]), np.array([inf, -inf, 1e308, inf]))
+    assert ok.tolist() == [True, True, False, False]
+    band = reproduction.LimitBand("t", 1e-3, 0.0, "r")
+    v = np.array([inf, inf])
+    fails = reproduction.band_failures((v, v, v), (v, v, np.array([inf, 2.0])), band)
+    assert not any(bool(f[0]) for f in fails.values())  # the same infinite limit and band
+    assert any(bool(f[1]) for f in fails.values())  # a band end that moved is a difference

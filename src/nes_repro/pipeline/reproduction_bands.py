@@ -61,7 +61,8 @@ class LimitBand:
     def slack_widened(self, lo: np.ndarray, hi: np.ndarray, k: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
         """The band widened by ``k + slack`` times ``|x + offset|`` on each side."""
         k = k + self.slack
-        return lo - k * np.abs(lo + self.offset), hi + k * np.abs(hi + self.offset)
+        with np.errstate(invalid="ignore"):  # an infinite end stays infinite (inf - inf: NaN)
+            return lo - k * np.abs(lo + self.offset), hi + k * np.abs(hi + self.offset)
 
     def zone_widened(self, lo: np.ndarray, hi: np.ndarray, cells) -> tuple[np.ndarray, np.ndarray]:
         """The zone ``[lo, hi]`` widened by ``cells`` cells on each side."""
@@ -140,8 +141,18 @@ def band_failures(
             "c": _le(sla, shb) & _le(slb, sha),
             "d": _inside(lb, *wa) & _inside(hb, *wa) & _inside(la, *wb) & _inside(ha, *wb),
         }
-    both_nan = np.isnan(va) & np.isnan(vb)
-    return {k: ~(v | both_nan) for k, v in ok.items()}
+    return {k: ~(v | _unchanged(committed, fresh)) for k, v in ok.items()}
+
+
+def _unchanged(committed: tuple[np.ndarray, ...], fresh: tuple[np.ndarray, ...]) -> np.ndarray:
+    """Rows whose value is NaN on both sides, or whose value and band are the same on both
+    sides (an infinite limit included, where the band arithmetic gives NaN)."""
+    (va, la, ha), (vb, lb, hb) = committed, fresh
+
+    def same(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        return (x == y) | (np.isnan(x) & np.isnan(y))
+
+    return (np.isnan(va) & np.isnan(vb)) | (same(va, vb) & same(la, lb) & same(ha, hb))
 
 
 #: The conditions of :func:`zone_failures` (a limit flagged on either side).
@@ -169,8 +180,7 @@ def zone_failures(
             "e": _inside(va, la, ha) & _inside(vb, lb, hb),
             "z": _inside(lb, *wa) & _inside(hb, *wa) & _inside(la, *wb) & _inside(ha, *wb),
         }
-    both_nan = np.isnan(va) & np.isnan(vb)
-    return {k: ~(v | both_nan) for k, v in ok.items()}
+    return {k: ~(v | _unchanged(committed, fresh)) for k, v in ok.items()}
 
 
 def band_line(name: str, s: str, label: str, band: dict, committed: tuple, fresh: tuple, why: str) -> str:
@@ -231,7 +241,7 @@ def follows_lines(
     with np.errstate(invalid="ignore", divide="ignore"):
         moved = np.where(ra == rb, 0.0, np.abs(rb - ra) / np.abs(ra))
         allowed = np.abs(xa + tol.offset) * moved + tol.atol + tol.rtol * np.abs(xa)
-        ok = (np.abs(xb - xa) <= allowed) | (np.isnan(xa) & np.isnan(xb))
+        ok = (np.abs(xb - xa) <= allowed) | (xa == xb) | (np.isnan(xa) & np.isnan(xb))
         own = np.abs(xb - xa) / np.abs(xa + tol.offset)
     return [
         f"{name}: series {s!r}, point {labels[i]}: {col} committed {xa[i]:.10g}, fresh {xb[i]:.10g}, "

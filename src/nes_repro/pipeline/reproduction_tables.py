@@ -53,11 +53,12 @@ class Tolerance:
     reason: str
 
     def accepts(self, committed: np.ndarray, fresh: np.ndarray) -> np.ndarray:
-        """Element-wise: within tolerance, or NaN on both sides."""
-        both_nan = np.isnan(committed) & np.isnan(fresh)
+        """Element-wise: within tolerance, or the same on both sides (NaN or an infinity too)."""
+        same = (committed == fresh) | (np.isnan(committed) & np.isnan(fresh))
         with np.errstate(invalid="ignore"):
             close = np.abs(fresh - committed) <= self.atol + self.rtol * np.abs(committed)
-        return both_nan | (close & ~np.isnan(committed) & ~np.isnan(fresh))
+        # an infinite value is reproduced only by the same infinity (rtol * inf would accept anything)
+        return same | (close & np.isfinite(committed) & np.isfinite(fresh))
 
     def __str__(self) -> str:
         return f"rtol={self.rtol:g}, atol={self.atol:g} [{self.name}]"
