@@ -64,6 +64,10 @@ def test_shipped_configs_validate(files):
         (lambda c: c["search"].update(slow={"dt": "x"}), "config search.slow.dt"),
         (lambda c: c["search"].update(n_scan=2), r"config search \(slow\): n_scan must be >= 3, got 2"),
         (lambda c: c.update(figure9={}), "config top level: .*'figure9'"),
+        # a list whose repeated value would be drawn or computed twice
+        (lambda c: c["fig06"].update(eps=[0.005, 0.02, 0.005]), r"config fig06.eps: .* non-unique"),
+        (lambda c: c["fig04"].update(thetas=[0.9, 0.9]), r"config fig04.thetas: .* non-unique"),
+        (lambda c: c["fig06"].update(systems=["full", "full"]), r"config fig06.systems: .* non-unique"),
     ],
 )
 def test_bad_config_names_the_key(edit, named):
@@ -83,3 +87,13 @@ def test_messages_show_plain_numbers():
     msg = f"exponent {np.float64(99999999.0)!r} bad, n={np.int64(3)!r}, {np.True_!r}"
     assert plain_numbers(msg) == "exponent 99999999.0 bad, n=3, True"
     assert str(ParameterError(msg)) == "exponent 99999999.0 bad, n=3, True"
+
+
+@pytest.mark.parametrize(
+    ("key", "value"), [("rtol", 1), ("rtol", 0.1), ("seed_width", 1.5), ("verify_width", 1)]
+)
+def test_a_search_tolerance_that_is_no_tolerance_is_refused(key, value):
+    cfg = copy.deepcopy(CONFIG)
+    cfg["search"] = {key: value}
+    with pytest.raises(ParameterError, match=rf"config search \(slow\): {key} must be < .* got {value}"):
+        validate_config(cfg, SCHEMA)

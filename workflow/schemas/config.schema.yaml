@@ -8,6 +8,7 @@ definitions:
   eps: {type: number, exclusiveMinimum: 0, maximum: 0.5}
   epslist:
     type: array
+    uniqueItems: true
     minItems: 1
     items: {$ref: "#/definitions/eps"}
   mu: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5773502691896258}
@@ -81,7 +82,7 @@ properties:
       xi_h: {$ref: "#/definitions/pos"}
       xi_x: {$ref: "#/definitions/nonneg"}
       xi_phi: {$ref: "#/definitions/nonneg"}
-      thetas: {type: array, minItems: 1, items: {$ref: "#/definitions/pos"}}
+      thetas: {type: array, uniqueItems: true, minItems: 1, items: {$ref: "#/definitions/pos"}}
       t_end: {$ref: "#/definitions/pos"}
       dt: {$ref: "#/definitions/pos"}
       x0: {$ref: "#/definitions/pos"}
@@ -109,6 +110,7 @@ properties:
       mu_margin: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5}
       systems:
         type: array
+        uniqueItems: true
         minItems: 1
         items: {enum: [slow, full]}
   jump_scaling:
@@ -120,6 +122,7 @@ properties:
       rho: {type: number}
       eps:
         type: array
+        uniqueItems: true
         minItems: 3
         items: {$ref: "#/definitions/eps"}
   claims_data:
@@ -136,10 +139,12 @@ properties:
           rho: {type: number}
           eps:
             type: array
+            uniqueItems: true
             minItems: 6
             items: {$ref: "#/definitions/eps"}
       fig04_xi_h:
         type: array
+        uniqueItems: true
         minItems: 1
         items: {$ref: "#/definitions/pos"}
       paired:
@@ -158,8 +163,8 @@ properties:
         required: [eps, mu, rho, tau_end]
         properties:
           eps: {$ref: "#/definitions/eps"}
-          mu: {type: array, minItems: 2, items: {$ref: "#/definitions/pos"}}
-          rho: {type: array, minItems: 2, items: {type: number}}
+          mu: {type: array, uniqueItems: true, minItems: 2, items: {$ref: "#/definitions/pos"}}
+          rho: {type: array, uniqueItems: true, minItems: 2, items: {type: number}}
           tau_end: {$ref: "#/definitions/pos"}
   fig07:
     type: object
@@ -212,6 +217,7 @@ properties:
         properties:
           fit_mu:
             type: array
+            uniqueItems: true
             minItems: 1
             items: {$ref: "#/definitions/mu"}
           fit_eps_max: {$ref: "#/definitions/eps"}

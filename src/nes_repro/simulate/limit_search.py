@@ -70,6 +70,7 @@ from nes_repro.simulate.seeded_search import seeded_bracket
 
 __all__ = [
     "DEFAULT_DT",
+    "RTOL_MAX",
     "LimitSettings",
     "LimitResult",
     "SlowFlowOracle",
@@ -82,6 +83,10 @@ __all__ = [
 #: the full order in wing time ``t``; the slow flow in fast time ``T``, stable below ~1.6 at
 #: every mu and with limits unchanged under halving (docs/engine.md).
 DEFAULT_DT = {"slow": 0.5, "full": 0.05}
+
+
+#: Largest relative tolerance of a limit search: a bracket over 10 % of the limit is no limit.
+RTOL_MAX = 0.1
 
 
 @dataclass(frozen=True)
@@ -168,6 +173,9 @@ class LimitSettings:
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
                 raise ParameterError(f"{name} must be a finite number > 0, got {v!r}")
+        for name, top in (("rtol", RTOL_MAX), ("verify_width", 1.0), ("seed_width", 1.0)):
+            if (v := getattr(self, name)) >= top:  # fractions of the limit
+                raise ParameterError(f"{name} must be < {top:g} (a fraction of the limit), got {v!r}")
         if not (math.isfinite(self.s0) and self.s0 >= 0):
             raise ParameterError(f"s0 must be >= 0, got {self.s0!r}")
         if self.bound_factor <= 1:
