@@ -262,3 +262,68 @@ def test_out_path_errors_are_one_line(capsys, tmp_path):
     code, _, err = _run(capsys, _design(blocker / "sub") + ["--eps", "0.005"])
     assert code == 2 and "cannot write output" in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1
+
+
+def test_design_out_that_cannot_be_written_is_refused_before_the_work(tmp_path, capsys, monkeypatch):
+    import nes_repro.cli.design as cli_design
+
+    def never(*a, **k):
+        raise AssertionError("the design ran before --out was checked")
+
+    monkeypatch.setattr(cli_design, "design_structure", never)
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    for out, said in ((str(blocker / "sub"), "cannot write output"), ("", "--out must name a directory")):
+        code, _, err = _run(capsys, ["design", "--system", WING, "--eps", "0.005", "--out", out])
+        assert code == 2 and said in err and "Traceback" not in err
+
+
+def test_atomic_files_leave_every_target_as_it_was_when_the_block_fails(tmp_path):
+    from nes_repro._atomic import atomic_files
+
+    old = tmp_path / "design.pdf"
+    old.write_text("the previous answer")
+    with pytest.raises(OSError):
+        with atomic_files([tmp_path / "design.json", old]) as tmp:
+            (tmp_path / "x").write_text("")
+            with open(tmp[str(tmp_path / "design.json")], "w") as fh:
+                fh.write("{}")
+            raise OSError(28, "No space left on device")  # the second file cannot be written
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["design.pdf", "x"]
+    assert old.read_text() == "the previous answer"
+    with atomic_files([tmp_path / "a.json", tmp_path / "b.pdf"]) as tmp:
+        for p in tmp.values():
+            with open(p, "w") as fh:
+                fh.write("new")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.json", "b.pdf", "design.pdf", "x"]
+
+
+def test_design_stopped_by_sigterm_leaves_no_output_and_no_traceback(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "out"
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "nes_repro.cli",
+            "design",
+            "--system",
+            WING,
+            "--eps",
+            "0.005",
+            "--out",
+            str(out),
+        ],
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(4.0)  # past the imports, inside the design (a full design takes longer)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert "interrupted" in err and "Traceback" not in err
+    assert not out.exists() or list(out.iterdir()) == []

@@ -7,9 +7,10 @@ target (``os.replace``) only once it is complete.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 
 
@@ -62,3 +63,52 @@ def atomic_write_text(path: str | os.PathLike, text: str, *, make_parents: bool 
             fh.write(text)
 
     return atomic_write(path, _write, make_parents=make_parents)
+
+
+@contextlib.contextmanager
+def atomic_files(paths: Iterable[str | os.PathLike]) -> Iterator[dict[str, str]]:
+    """Write several files as one: each to a temporary path, all renamed only once every one is complete.
+
+    Yields ``{path: temporary path}`` (the temporary files sit in the targets' directories,
+    which are created). When the block ends normally the temporary files are renamed onto
+    their targets, one after the other with nothing in between; when it ends otherwise (an
+    error, Ctrl-C, a handled SIGTERM, a full disk) they are removed and no target changes.
+    """
+    staged: dict[str, str] = {}
+    try:
+        for p in map(Path, paths):
+            p.parent.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=p.suffix or ".tmp", dir=p.parent)
+            os.close(fd)
+            staged[str(p)] = tmp
+        yield dict(staged)
+        umask = os.umask(0)
+        os.umask(umask)
+        for tmp in staged.values():
+            os.chmod(tmp, 0o666 & ~umask)
+        for target, tmp in staged.items():
+            os.replace(tmp, target)
+    finally:
+        for tmp in staged.values():
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)  # only the ones not renamed remain
+
+
+def check_writable_dir(path: str | os.PathLike, option: str) -> Path:
+    """Create directory ``path`` if needed and prove a file can be written in it, before any work.
+
+    Raises
+    ------
+    OSError
+        With the directory as its filename, when it cannot be created or written.
+    ValueError
+        When ``path`` is empty.
+    """
+    if not str(path).strip():
+        raise ValueError(f"{option} must name a directory, got {str(path)!r}")
+    d = Path(path)
+    d.mkdir(parents=True, exist_ok=True)
+    fd, probe = tempfile.mkstemp(prefix=".write-test.", dir=d)
+    os.close(fd)
+    os.unlink(probe)
+    return d

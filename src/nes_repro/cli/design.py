@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from nes_repro._atomic import atomic_files, check_writable_dir
 from nes_repro.cli.common import _num, add_force_option, require
 from nes_repro.design.optimise import design_structure
 from nes_repro.design.placement import N_PLACEMENTS, mass_curve, parse_vary, placement_map, placement_values
@@ -152,8 +153,10 @@ def _write(result: dict[str, Any], out_dir: str, stem: str, pdf_writer: Any) -> 
     json_path = os.path.join(out_dir, stem + ".json")
     pdf_path = os.path.join(out_dir, stem + ".pdf")
     result["outputs"] = {"json": json_path, "pdf": pdf_path}
-    write_design_json(result, json_path)
-    pdf_writer(result, pdf_path)
+    # the JSON and the PDF are one answer: both appear, or neither changes
+    with atomic_files([json_path, pdf_path]) as tmp:
+        write_design_json(result, tmp[json_path])
+        pdf_writer(result, tmp[pdf_path])
     return json_path, pdf_path
 
 
@@ -238,6 +241,10 @@ def _cmd_design(args: argparse.Namespace) -> int:
     if args.mu_range is not None:
         mu_range = check_mu_range(args.mu_range, "--mu-range")
     spec = load_structure(args.system)
+    try:  # before the work: a folder that cannot be written is said now, not after minutes
+        check_writable_dir(args.out, "--out")
+    except ValueError as err:
+        raise ParameterError(str(err)) from None
     kw = {"m_h": args.mh, "xi_h": args.xi_h, "mu_range": mu_range}
     opts = {"force": args.force, "progress": args.progress}
     if args.dt is not None:

@@ -8,6 +8,7 @@ whose work estimate exceeds 10 minutes without ``--force`` (:mod:`nes_repro.simu
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from collections.abc import Sequence
 
@@ -50,12 +51,24 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _terminate(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``nes-repro`` console script."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    # SIGTERM ends the run as Ctrl-C does: through the handlers that remove partial outputs
+    try:
+        previous = signal.signal(signal.SIGTERM, _terminate)
+    except ValueError:  # not the main thread (an embedding program): its own handlers stay
+        previous = None
     try:
         return int(args.func(args) or 0)
+    except KeyboardInterrupt:
+        print("nes-repro: interrupted; no partial output was left", file=sys.stderr)
+        return 130
     except ParameterError as err:
         print(f"nes-repro: error: {err}", file=sys.stderr)
         return 2
@@ -66,3 +79,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         where = f": {err.filename}" if err.filename else ""
         print(f"nes-repro: error: cannot write output{where}: {err.strerror or err}", file=sys.stderr)
         return 2
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)

@@ -137,18 +137,21 @@ def hopf_point(primary: PrimaryStructure, n_scan: int = 401, xtol: float = 1e-13
             "bifurcation of a damped structure: give it damping, or start the range where it is damped"
         )
     idx = np.flatnonzero(g > 0)
-    if idx.size == 0:
+    if idx.size == 0 and g[-1] == 0 and g[-2] < 0:
+        root = float(grid[-1])  # the crossing is the end of the range, within round-off
+    elif idx.size == 0:
         raise ParameterError(f"no instability found for {name} in [{lo}, {hi}]")
-    k = idx[0]
-    j = k - 1
-    if g[j] == 0:  # g[0] < 0, so j >= 1
-        if g[j - 1] == 0:
-            raise ParameterError(
-                f"the primary structure is neutrally stable on {name} around {grid[j]:.6g} before it "
-                "loses stability: not a Hopf bifurcation of a damped structure"
-            )
-        j -= 1  # a grid point on the crossing itself
-    root = refine_root(max_real, grid[j], grid[k], xtol=xtol, sign_hint=(vals[j][1], vals[k][1]))
+    else:
+        k = idx[0]
+        j = k - 1
+        if g[j] == 0:  # g[0] < 0, so j >= 1
+            if g[j - 1] == 0:
+                raise ParameterError(
+                    f"the primary structure is neutrally stable on {name} around {grid[j]:.6g} before "
+                    "it loses stability: not a Hopf bifurcation of a damped structure"
+                )
+            j -= 1  # a grid point on the crossing itself
+        root = refine_root(max_real, grid[j], grid[k], xtol=xtol, sign_hint=(vals[j][1], vals[k][1]))
     lam = np.linalg.eigvals(state_matrix(primary, root + 1e-7 * max(1.0, abs(root))))
     crossing = lam[lam.real > 0]
     if crossing.size and np.all(np.abs(crossing.imag) < 1e-9):
