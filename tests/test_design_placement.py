@@ -113,3 +113,34 @@ def test_cli_sweep_bad_input(tmp_path, capsys, args, needle):
     code = main(["design", "--system", "config/systems/wing.yaml", *eps, *args, "--out", str(tmp_path)])
     err = capsys.readouterr().err
     assert code == 2 and needle in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_cell_whose_search_fails_is_kept_with_its_reason_and_the_map_goes_on(monkeypatch):
+    import nes_repro.design.placement as placement
+    from nes_repro.model.errors import NumericalError, WorkLimitError
+
+    real = placement.design_structure
+
+    def failing_inside(spec, eps, **kw):
+        delta = spec.constants["delta"]
+        if delta == -0.4:
+            raise ParameterError("rho=23.41 is not reached by Theta near the Hopf point")
+        if delta == 0.0:
+            raise NumericalError("no root in the bracket")
+        return real(spec, eps, **kw)
+
+    spec = load_structure("config/systems/wing.yaml")
+    monkeypatch.setattr(placement, "design_structure", failing_inside)
+    values = [-0.8, -0.4, 0.0]
+    m = placement.placement_map(spec, 0.01, "delta", values, {"progress": False}, optimise="theory")
+    errors = {c["value"]: c.get("error") for c in m["cells"]}
+    assert errors[-0.8] is None and m["cells"][0]["rho_eps_U_max"] is not None  # finished, kept
+    assert "not reached" in errors[-0.4] and "no root" in errors[0.0]
+    assert all(c["source"] == "no design" for c in m["cells"][1:])
+
+    def guard(spec, eps, **kw):
+        raise WorkLimitError("--eps 1e-05 makes this run too long")
+
+    monkeypatch.setattr(placement, "design_structure", guard)
+    with pytest.raises(WorkLimitError):  # a cost guard refuses the command, not a cell
+        placement.placement_map(spec, 0.01, "delta", [-0.5, 0.0], {"progress": False})

@@ -29,7 +29,7 @@ from nes_repro.design.convergence import structure_step
 from nes_repro.design.optimise import DEFAULT_MU_RANGE, design_structure
 from nes_repro.design.theory_path import DesignError, reduce_for_design
 from nes_repro.design.validate import _check_validation_work, validation_settings
-from nes_repro.model.errors import ParameterError
+from nes_repro.model.errors import NumericalError, ParameterError, WorkLimitError
 from nes_repro.model.structure_file import with_constants
 from nes_repro.model.structure_spec import StructureSpec
 from nes_repro.simulate.progress import ProgressBar
@@ -156,7 +156,8 @@ def _cell(value: float, res: dict[str, Any] | None, error: str | None, wall: flo
 
 
 def _run_cells(jobs: list[tuple[float, Any]], label: str, progress: bool | None) -> list[dict[str, Any]]:
-    """Run ``(value, thunk)`` jobs; a structure that admits no design is a cell saying why."""
+    """Run ``(value, thunk)`` jobs; a structure that admits no design, or whose searches fail
+    on a bad value or a numerical failure, is a cell saying why."""
     bar = ProgressBar(progress, label, "design", total=len(jobs))
     cells = []
     try:
@@ -167,6 +168,12 @@ def _run_cells(jobs: list[tuple[float, Any]], label: str, progress: bool | None)
                 res, err = thunk(), None
             except DesignError as exc:
                 res, err = None, str(exc)
+            except WorkLimitError:
+                raise  # a cost guard refuses the command, not a cell
+            except (ParameterError, NumericalError) as exc:
+                # a failure inside one cell's searches is that cell's answer, with its reason:
+                # the finished cells of the map are kept
+                res, err = None, f"{type(exc).__name__.replace('Error', ' error').lower()}: {exc}"
             cells.append(_cell(value, res, err, time.perf_counter() - t0))
             bar.update(1)
     finally:

@@ -36,6 +36,11 @@ class ParameterError(ValueError):
         super().__init__(plain_numbers(str(message)), *args)
 
 
+class WorkLimitError(ParameterError):
+    """A run refused by a cost guard (estimated over its limit without ``--force``): a refusal
+    of the whole command, never the answer of one cell of a map."""
+
+
 class NumericalError(ArithmeticError):
     """A computation that cannot be completed to its stated precision (no root in a bracket,
     a non-finite intermediate): a numerical failure of one quantity, not a bad input.

@@ -47,7 +47,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from nes_repro.model.errors import ParameterError
+from nes_repro.model.errors import ParameterError, WorkLimitError
 
 __all__ = [
     "FULL_STEP_S",
@@ -308,7 +308,8 @@ def _ratio(opt: str, values: dict[str, float], settings, d) -> float:
 
 
 def check_work(estimate: WorkEstimate, force: bool = False, max_seconds: float | None = None) -> None:
-    """Raise :class:`ParameterError` if ``estimate`` exceeds ``max_seconds`` and not ``force``.
+    """Raise :class:`WorkLimitError` (a :class:`ParameterError`) if ``estimate`` exceeds
+    ``max_seconds`` and not ``force``.
 
     ``max_seconds`` defaults to :data:`MAX_SECONDS` (read at call time).  The one-line
     message names the estimate, the option that drives it and ``--force``.
@@ -319,7 +320,7 @@ def check_work(estimate: WorkEstimate, force: bool = False, max_seconds: float |
         return
     opt = estimate.driver
     named = opt if estimate.driver_value is None else f"{opt} {estimate.driver_value:g}"
-    raise ParameterError(
+    raise WorkLimitError(
         f"{named} makes this run too long: {estimate.describe()}, over the "
         f"{max_seconds / 60:.0f}-minute limit; change {opt} or pass --force"
     )
