@@ -144,3 +144,24 @@ def test_a_cell_whose_search_fails_is_kept_with_its_reason_and_the_map_goes_on(m
     monkeypatch.setattr(placement, "design_structure", guard)
     with pytest.raises(WorkLimitError):  # a cost guard refuses the command, not a cell
         placement.placement_map(spec, 0.01, "delta", [-0.5, 0.0], {"progress": False})
+
+
+@pytest.mark.parametrize(
+    ("extra", "said"),
+    [
+        (["--eps", "0.005", "--eps-range", "0.002", "0.02"], "--eps and --eps-range"),
+        (["--eps", "0.005", "--vary", "delta=-0.8:0", "--validate"], "--validate applies to one design"),
+        (["--eps-range", "0.002", "0.02", "--validate"], "--validate applies to one design"),
+    ],
+)
+def test_options_a_map_cannot_honour_are_refused(capsys, tmp_path, extra, said):
+    code = main(["design", "--system", "config/systems/wing.yaml", *extra, "--out", str(tmp_path)])
+    err = capsys.readouterr().err
+    assert code == 2 and said in err and len(err.strip().splitlines()) == 1
+
+
+def test_theory_only_is_honoured_by_a_map(capsys, tmp_path):
+    argv = ["design", "--system", "config/systems/wing.yaml", "--eps", "0.01", "--vary", "delta=-0.8:0"]
+    code = main([*argv, "--n-vary", "2", "--theory-only", "--json", "--out", str(tmp_path)])
+    m = json.loads(capsys.readouterr().out)
+    assert code == 0 and m["n_simulations"] == 0 and m["n_simulated"] == 0

@@ -232,6 +232,14 @@ def _cmd_design(args: argparse.Namespace) -> int:
         raise ParameterError("--eps is required (or --eps-range LO HI for the mass curve)")
     if args.vary is not None and args.eps_range is not None:
         raise ParameterError("--vary and --eps-range: give one of them")
+    # an option is honoured or refused, never ignored
+    if args.eps_range is not None and args.eps is not None:
+        raise ParameterError("--eps and --eps-range: give one of them (--eps-range sets every eps)")
+    if args.validate and (args.vary is not None or args.eps_range is not None):
+        raise ParameterError(
+            "--validate applies to one design: a map's cells are simulated where the theory fails; "
+            "run design --validate at the value the map chose"
+        )
     require("--eps", args.eps, positive=True, below=1.0)
     require("--xi-h", args.xi_h, positive=True, magnitude=True)
     require("--mh", args.mh, positive=True, magnitude=True)
@@ -250,9 +258,9 @@ def _cmd_design(args: argparse.Namespace) -> int:
     if args.dt is not None:
         require("--dt", args.dt, positive=True, magnitude=True)
         opts["dt"] = args.dt
-    if args.vary is not None or args.eps_range is not None:
-        return _cmd_sweep(args, spec, kw, opts)
     optimise = "theory" if args.theory_only else "auto"
+    if args.vary is not None or args.eps_range is not None:
+        return _cmd_sweep(args, spec, {**kw, "optimise": optimise}, opts)
     result = design_structure(
         spec, args.eps, validate=args.validate, validation_options=opts, optimise=optimise, **kw
     )

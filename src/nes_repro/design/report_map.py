@@ -250,7 +250,8 @@ def _optimum_panel(ax: Any, df: pd.DataFrame) -> None:
     ax.set_ylabel(r"mitigation limit $\rho$ at the optimal $\mu$")
     ax.set_title("each placement's optimum", fontsize=8)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
+    if ax.get_legend_handles_labels()[0]:  # a map without labelled cells has no legend
+        ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
 
 
 def draw_map(df: pd.DataFrame) -> Any:
