@@ -165,3 +165,12 @@ def test_theory_only_is_honoured_by_a_map(capsys, tmp_path):
     code = main([*argv, "--n-vary", "2", "--theory-only", "--json", "--out", str(tmp_path)])
     m = json.loads(capsys.readouterr().out)
     assert code == 0 and m["n_simulations"] == 0 and m["n_simulated"] == 0
+
+
+def test_a_mass_curve_is_guarded_at_its_dearest_eps(capsys, tmp_path):
+    # a full-order run costs ~1/eps: the curve from 1e-5 is refused as --eps 1e-5 alone is,
+    # not judged at its cheapest end (it ran silently for minutes)
+    argv = ["design", "--system", "config/systems/hoffmann.yaml", "--out", str(tmp_path)]
+    code = main([*argv, "--eps-range", "1e-5", "0.02", "--n-vary", "2"])
+    err = capsys.readouterr().err
+    assert code == 2 and "--eps 1e-05" in err and "too long" in err

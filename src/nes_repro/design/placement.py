@@ -298,7 +298,8 @@ def mass_curve(
     """The limit at the optimal mu against the NES mass ratio eps (same rule as a map)."""
     opts = {**MAP_OPTIONS, **(options or {})}
     progress = opts.pop("progress", None)
-    _guard(spec, max(eps_values), len(eps_values), opts)
+    # a full-order run costs ~1/eps: every cell counted at the lightest NES, the dearest one
+    _guard(spec, min(eps_values), len(eps_values), opts)
     cell_opts = {**opts, "progress": False, "force": True}
     jobs = [
         (
