@@ -173,4 +173,11 @@ def test_a_mass_curve_is_guarded_at_its_dearest_eps(capsys, tmp_path):
     argv = ["design", "--system", "config/systems/hoffmann.yaml", "--out", str(tmp_path)]
     code = main([*argv, "--eps-range", "1e-5", "0.02", "--n-vary", "2"])
     err = capsys.readouterr().err
-    assert code == 2 and "--eps 1e-05" in err and "too long" in err
+    assert code == 2 and "--eps-range LO 1e-05 makes this run too long" in err
+
+
+def test_a_map_over_its_budget_names_the_option_that_sets_its_work(capsys, tmp_path):
+    argv = ["design", "--system", "config/systems/wing.yaml", "--eps", "0.005", "--out", str(tmp_path)]
+    code = main([*argv, "--vary", "delta=-0.8:0", "--n-vary", "200"])
+    err = capsys.readouterr().err
+    assert code == 2 and "--n-vary 200 makes this run too long" in err and "validation_options" not in err

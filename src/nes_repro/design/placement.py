@@ -191,11 +191,15 @@ def _mu_range(spec: StructureSpec) -> tuple[float, float]:
     return tuple(spec.mu_range) if spec.mu_range is not None else DEFAULT_MU_RANGE
 
 
-def _guard(spec: StructureSpec, eps: float, n_cells: int, options: dict[str, Any]) -> None:
-    """Cost guard of a map: every cell assumed to need its full simulated search."""
+def _guard(
+    spec: StructureSpec, eps: float, n_cells: int, options: dict[str, Any], driver: tuple[str, float]
+) -> None:
+    """Cost guard of a map: every cell assumed to need its full simulated search; a refusal
+    names ``driver``, the option of the command that sets the work."""
     red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
     settings, _, force, _ = validation_settings(structure_step(red, options, _mu_range(spec))[0])
-    _check_validation_work(spec.primary, red, settings, n_cells * int(options["n_limits_max"]), force)
+    n = n_cells * int(options["n_limits_max"])
+    _check_validation_work(spec.primary, red, settings, n, force, driver=driver)
 
 
 def map_work_seconds(
@@ -266,7 +270,7 @@ def placement_map(
     """
     opts = {**MAP_OPTIONS, **(options or {})}
     progress = opts.pop("progress", None)
-    _guard(spec, eps, len(values), opts)
+    _guard(spec, eps, len(values), opts, ("--n-vary", len(values)))
     cell_opts = {**opts, "progress": False, "force": True}  # guarded once for the map
     jobs = [
         (
@@ -299,7 +303,7 @@ def mass_curve(
     opts = {**MAP_OPTIONS, **(options or {})}
     progress = opts.pop("progress", None)
     # a full-order run costs ~1/eps: every cell counted at the lightest NES, the dearest one
-    _guard(spec, min(eps_values), len(eps_values), opts)
+    _guard(spec, min(eps_values), len(eps_values), opts, ("--eps-range LO", min(eps_values)))
     cell_opts = {**opts, "progress": False, "force": True}
     jobs = [
         (

@@ -172,9 +172,17 @@ def _uncertainty(rho: float | None, rho_h: float | None, band: list) -> float | 
 
 
 def _check_validation_work(
-    primary: PrimaryStructure, red: ModalReduction, settings: Any, n_searches: int, force: bool
+    primary: PrimaryStructure,
+    red: ModalReduction,
+    settings: Any,
+    n_searches: int,
+    force: bool,
+    driver: tuple[str, float] | None = None,
 ) -> None:
     """Refuse (one line) a validation estimated above 10 minutes unless ``force``.
+
+    ``driver`` (option, value) names what the user set that makes the work, where it is not
+    one of the estimate's own (a map's ``--n-vary``, a mass curve's ``--eps-range``).
 
     :mod:`nes_repro.simulate.cost`: ``n_searches`` full-order searches of
     :func:`~nes_repro.simulate.cost.limit_simulations` runs each, over ``t_end`` with
@@ -195,7 +203,9 @@ def _check_validation_work(
         n_searches=n_searches,
         values={"--eps": red.eps},
     )
-    if est.driver != "--eps":  # the other drivers are validation_options of design()
+    if driver is not None:
+        est = replace(est, driver=driver[0], driver_value=driver[1])
+    elif est.driver != "--eps":  # the other drivers are validation_options of design()
         key = est.driver.lstrip("-").replace("-", "_")
         est = replace(est, driver=f"validation_options[{key!r}] =")
     check_work(est, force=force)
