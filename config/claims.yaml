@@ -712,9 +712,9 @@ claims:
     criterion: "max relative deviation <= 1e-9 for each of f, g~1, the eps = 0 part of g~2 and the O(eps) bracket of g~2"
     band: "none: round-off (1e-14)"
     why: "an exact change of variables"
-    note: "The O(eps) bracket of g~2 fails: printed b_I cos(Delta)/r + b_R sin(Delta)/r, the conversion gives (b_I cos Delta + b_R sin Delta) s/r (docs/errata.md E5). The other three terms hold to 1e-14: partly."
+    note: "Judged as written, two of the four terms fail. The eps = 0 part of g~2: the conversion of the printed eq:slowcomplex2b gives -3 alpha s^2/8 where g~2 has +3 alpha s^2/8 (the printed cubic sign, docs/errata.md E4; eq:slowReal is right with the corrected sign). The O(eps) bracket of g~2: printed b_I cos(Delta)/r + b_R sin(Delta)/r, the conversion gives (b_I cos Delta + b_R sin Delta) s/r (E5). f and g~1 hold to 1e-14."
     verdict_rule: *rule
-    expected_verdict: partly
+    expected_verdict: not_reproduced
 
   - id: critical_manifold_eq_RealCM
     section: "3.2"

@@ -39,11 +39,18 @@ def test_the_papers_algebra_holds_on_the_wing(inputs, name):
     assert pts and verdict_of(pts) == "reproduced"
 
 
-def test_polar_form_finds_the_missing_factor_s(inputs):
+def test_polar_form_finds_the_cubic_sign_and_the_missing_factor_s(inputs):
     pts, _ = measures_paper.polar_form_f_g(inputs)
     status = {p.where["term"]: p.status for p in pts}
-    assert status.pop("g~2 (O(eps) bracket)") == "fails"  # docs/errata.md E5
-    assert set(status.values()) == {"holds"}
+    # eq:slowcomplex2b as printed has the cubic sign opposite to the one eq:slowReal needs
+    # (docs/errata.md E4), and the printed eps-term of g~2 lacks a factor s (E5)
+    assert status == {
+        "f": "holds",
+        "g~1": "holds",
+        "g~2 (eps = 0 part)": "fails",
+        "g~2 (O(eps) bracket)": "fails",
+    }
+    assert verdict_of(pts) == "not_reproduced"  # two of four terms fail
 
 
 def test_a_misprinted_jacobian_entry_fails(inputs, monkeypatch):

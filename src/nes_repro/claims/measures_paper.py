@@ -40,7 +40,11 @@ def _g_printed(r, s, D, mu, alpha, eps=0.0, a=0j, b=0j):
 
 
 def polar_form_f_g(d: ClaimInputs):
-    """eq:slowcomplex2 converted to polar coordinates against the printed f, g~1, g~2."""
+    """eq:slowcomplex2 converted to polar coordinates against the printed f, g~1, g~2.
+
+    The derived phase rate ``Delta'`` is split into its ``eps = 0`` part (``phi1' = 0``) and
+    its ``O(eps)`` part, each compared with the printed one on its own, so that either can fail.
+    """
     a, b = d.ab()
     alpha, eps = d.alpha(), 0.01
     rng = np.random.default_rng(12345)
@@ -53,16 +57,17 @@ def polar_form_f_g(d: ClaimInputs):
         d1 = -eps * ((a - rho) * p1 + b * p2)
         d2 = -0.5 * p1 - 0.5 * (mu + 1j) * p2 - 1j * 0.375 * alpha * p2 * abs(p2) ** 2
         e1, e2 = d1 * cmath.exp(-1j * th1), d2 * cmath.exp(-1j * (th1 + D))
-        rdot, sdot, Ddot = e1.real, e2.real, e2.imag / s - e1.imag / r
+        rdot, sdot = e1.real, e2.real
+        # the derived phase rate, split: its eps = 0 part (d1 = 0) and its O(eps) part
+        D_0, d_eps = e2.imag / s, -e1.imag / r
         f = (rho - a.real) * r - (b.real * math.cos(D) - b.imag * math.sin(D)) * s
         _, g1, g2_0 = _g_printed(r, s, D, mu, alpha)
         _, _, g2_e = _g_printed(r, s, D, mu, alpha, eps, a, b)
-        d_eps = Ddot - g2_0  # the O(eps) part of the derived phase rate
         worst["f"] = max(worst["f"], abs(rdot - eps * f) / (eps * (abs(f) + 1e-3)))
         worst["g~1"] = max(worst["g~1"], abs(sdot - g1) / (abs(g1) + 1e-3))
-        worst["g~2 (eps = 0 part)"] = max(worst["g~2 (eps = 0 part)"], abs(Ddot - d_eps - g2_0))
+        worst["g~2 (eps = 0 part)"] = max(worst["g~2 (eps = 0 part)"], abs(D_0 - g2_0) / (abs(g2_0) + 1e-3))
         worst["g~2 (O(eps) bracket)"] = max(
-            worst["g~2 (O(eps) bracket)"], abs(d_eps - (g2_e - g2_0)) / abs(d_eps)
+            worst["g~2 (O(eps) bracket)"], abs(d_eps - (g2_e - g2_0)) / (abs(d_eps) + eps * 1e-3)
         )
     pts = [judge({"term": k}, v, below=1e-9, name="max rel. deviation") for k, v in worst.items()]
     return pts, {"eps": eps, "n_states": 200}
