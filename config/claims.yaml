@@ -210,7 +210,7 @@ claims:
   - id: aa_closed_form
     section: "4.1"
     labels: "eq:aa, eq:slowRealSlow3"
-    tex_line: 693
+    tex_line: 687
     statement: "G_1 ~ a1 q_a^2 + a2 u with a1 = [...] and a2 = [...] (eq:aa)"
     measure: "aa_closed_form: eq:aa against the independent numeric tangent-space reduction (centre_manifold_coefficients_numeric, r_a = (., 1), docs/errata.md E8), Richardson-extrapolated over the difference steps h = 1e-4 and 5e-5, 11 mu"
     evidence: [model, limits]
@@ -692,7 +692,7 @@ claims:
   - id: averaged_ab_demodulated
     section: "3.1"
     labels: "eq:slowcomplex2, eq:slowcomplex, eq:SlowFastPart"
-    tex_line: 369
+    tex_line: 377
     statement: "ignoring the terms of the order of magnitude of eps in (eq:slowcomplexb), (eq:slowcomplex) reduces to (eq:slowcomplex2) with the complex coefficients a and b [the averaged slow flow describes the envelope of the full-order motion]"
     measure: "averaged_ab_demodulated: the wing with the NES of Fig. 5 (eps = 0.005, zeta_h = 0.25) at rho = 0.5, full order eq:airfiolnodim2a demodulated into (phi1, phi2) (FullOrderSystem.slow_flow_phases) against eq:slowcomplex2 with the model's a, b from the same initial phases, 60 slow-time units; mean r and s over the last third (claims_data.paired, results/claims/paired_runs.nc)"
     evidence: [paired_runs]
@@ -705,7 +705,7 @@ claims:
   - id: polar_form_f_g
     section: "3.1"
     labels: "eq:slowReal, eq:slowcomplex2"
-    tex_line: 384
+    tex_line: 393
     statement: "substituting phi1 and phi2 by their polar coordinates [...] new equations of motion for r, s and Delta can be obtained as (eq:slowReal) with f, g~1 and g~2 [as printed]"
     measure: "polar_form_f_g: at 200 random states (r, s in [0.05, 0.6], phases, mu in [0.05, 0.55], rho in [-1, 3], seeded), eq:slowcomplex2 (eps = 0.01) converted to r', s', Delta' against the printed f, g~1, g~2 of tex lines 396-400, the O(eps) bracket of g~2 separately"
     evidence: [model, limits]
@@ -719,7 +719,7 @@ claims:
   - id: critical_manifold_eq_RealCM
     section: "3.2"
     labels: "eq:RealCM, eq:RealCMa, eq:slowsubsys"
-    tex_line: 456
+    tex_line: 470
     statement: "Combining (eq:slowsubsysa, eq:slowsubsysb) leads to the following modulus and argument equations r = s sqrt(mu^2 + (1 - 3 alpha s^2/4)^2) = H(s), tan Delta = (3 alpha s^2 - 4)/(4 mu)"
     measure: "critical_manifold_eq_RealCM: at 60 s in (0, 2/sqrt alpha] for 5 mu, the printed g~1, g~2 (eps = 0) evaluated at r = H(s) and at the Delta of the printed tan Delta (of its two branches, the better)"
     evidence: [model, limits]
@@ -758,7 +758,7 @@ claims:
   - id: normal_form_rescaling
     section: "4.1"
     labels: "eq:slowRealSlow3, eq:vepsh"
-    tex_line: 709
+    tex_line: 712
     statement: "v = (a_2/a_1) u, eps_hat = eps f^LF a_2/a_1^2 and the time switching tau -> (a_2 f^LF/a_1) tau [turn eps q_a' = a_1 q_a^2 + a_2 u, u' = f^LF into the normal form eq:slowRealSlow3]"
     measure: "normal_form_rescaling: eps q_a' = a_1 q_a^2 + a_2 u, u' = f^LF integrated in the original variables (LSODA, rtol 1e-10) from the attracting branch; the first zero of q_a, mapped by v = (a_2/a_1) u, against the normal form's 1.01879 eps_hat^(2/3) with the printed eps_hat; a_1, a_2, f^LF of the wing at rho = 1.8, 4 mu x 3 eps"
     evidence: [model, limits]

@@ -76,6 +76,25 @@ def test_sources_point_at_the_sentence(reg):
         assert _section_of(u["tex_line"], sections) == u["section"], u["statement"]
 
 
+_STRUCTURE = re.compile(r"^\s*(\\(begin|end|label)\{|\\\[|\\\]|%|$)")
+
+
+def _has_text(line: str) -> bool:
+    """A word of three letters or more outside inline math and LaTeX commands."""
+    bare = re.sub(r"\\[A-Za-z]+", " ", re.sub(r"\$[^$]*\$", " ", line))
+    return re.search(r"[A-Za-z]{3,}", bare) is not None
+
+
+@pytest.mark.skipif(TEX is None, reason=TEX_MISSING)
+def test_every_cited_line_is_prose(reg):
+    # a claim or a "not checkable" entry cites the line of its sentence: a line of text, not
+    # an \end{subequations}, a commented line or a display equation near it
+    lines = TEX.read_text().splitlines()
+    for e in [*reg["claims"], *reg["unchecked"]]:
+        line = lines[e["tex_line"] - 1]
+        assert not _STRUCTURE.match(line) and _has_text(line), (e.get("id", e["statement"]), line)
+
+
 def _write(tmp_path, body: str) -> Path:
     p = tmp_path / "c.yaml"
     p.write_text("verdict_rule: &rule the rule\nclaims:\n" + body)
@@ -121,7 +140,7 @@ def test_coverage_adds_up_and_names_the_statements_checked_nowhere_before(reg):
     lines = {c["tex_line"] for c in reg["claims"]}
     # the normal form's rescaling and branches, s^e_2's derivative, Fig. 4 against the theory
     # and at xi_h = 5, the SMR bound, the series, Fig. 8's premise, the conclusion
-    assert {709, 716, 849, 977, 981, 1005, 1007, 1023, 1040} <= lines
+    assert {712, 716, 849, 977, 981, 1005, 1007, 1023, 1040} <= lines
     parents = {c["part_of"] for c in reg["claims"] if c.get("part_of")}
     assert parents <= {c["id"] for c in reg["claims"] if not c.get("part_of")}
 
