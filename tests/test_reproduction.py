@@ -324,3 +324,15 @@ def test_an_unreadable_file_and_a_missing_blob_are_one_line_each(tmp_path, fig06
     subprocess.run(["git", "-C", str(empty), "init", "-q"], check=True)
     with pytest.raises(reproduction.NotACheckout, match="has no commit"):
         reproduction.check_head(empty, fresh)
+
+
+def test_a_table_without_an_expected_column_and_a_corrupt_preview_are_one_line_each(tmp_path, fig06_table):
+    a = _commit(_with_config(_tree(tmp_path / "a", fig06_table)))
+    fresh = _tree(tmp_path / "fresh", fig06_table)
+    fig06_table.drop(columns=["series"]).to_csv(fresh / TABLE, index=False)
+    (fresh / PREVIEW).write_bytes(b"\x89PNG\r\n\x1a\n not a picture")
+    diffs, _ = reproduction.check_head(a, fresh)
+    table = [d for d in diffs if d.startswith(TABLE)]
+    assert len(table) == 1 and ("series" in table[0]) and "\n" not in table[0], diffs
+    png = [d for d in diffs if d.startswith(PREVIEW)]
+    assert len(png) == 1 and "cannot be read" in png[0], diffs

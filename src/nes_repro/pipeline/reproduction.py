@@ -293,6 +293,8 @@ def _guarded(rel: str, compare: Callable[[], list[str]]) -> list[str]:
     except (OSError, ValueError) as exc:  # UnicodeDecodeError, pandas' parser errors, PIL's
         first = str(exc).strip().splitlines()
         return [f"{rel}: cannot be read ({type(exc).__name__}: {first[0] if first else 'no detail'})"]
+    except KeyError as exc:  # a column config/reproduction.yaml names, missing from the table
+        return [f"{rel}: has no column {exc} (named by config/reproduction.yaml or expected of the table)"]
 
 
 def _table_lines(rel: str, committed: Path, fresh: Path, cfg: dict) -> list[str]:
