@@ -305,23 +305,17 @@ def test_design_stopped_by_sigterm_leaves_no_output_and_no_traceback(tmp_path):
     import time
 
     out = tmp_path / "out"
+    # a map of 12 placements runs for minutes: the signal surely lands inside the work
+    argv = ["design", "--system", WING, "--eps", "0.005", "--vary", "delta=-0.8:0.8", "--n-vary", "12"]
     proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "nes_repro.cli",
-            "design",
-            "--system",
-            WING,
-            "--eps",
-            "0.005",
-            "--out",
-            str(out),
-        ],
+        [sys.executable, "-m", "nes_repro.cli", *argv, "--force", "--no-progress", "--out", str(out)],
         stderr=subprocess.PIPE,
         text=True,
     )
-    time.sleep(4.0)  # past the imports, inside the design (a full design takes longer)
+    deadline = time.monotonic() + 60
+    while not out.exists() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.1)  # --out is created once the arguments are checked, before the work
+    time.sleep(1.0)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
