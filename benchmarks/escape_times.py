@@ -23,7 +23,8 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from nes_repro.pipeline.config import nes_from_config, search_settings, wing_from_config
+from nes_repro.pipeline.config import nes_from_config, wing_from_config
+from nes_repro.pipeline.settings import search_settings
 from nes_repro.simulate.full_order import SlowFlowSystem
 from nes_repro.simulate.integrate import simulate
 from nes_repro.simulate.limit_search import FullOrderOracle, SlowFlowOracle

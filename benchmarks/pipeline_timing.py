@@ -12,8 +12,9 @@ after the other:
 
 and prints, for HEAD, one markdown row per command: wall time, CPU time of the jobs
 (children's rusage), lines printed, and whether every tracked file is unchanged afterwards
-(``git status``: the committed results equal the fresh ones byte for byte, and the quick
-profile writes under its own output root). Then the CPU-seconds per stage (the sum of the
+(``git status``: the committed results equal the fresh ones byte for byte -- the builds run in
+the environment that made them, ``OPENBLAS_CORETYPE=Haswell`` -- and the quick profile writes
+under its own output root). Then the CPU-seconds per stage (the sum of the
 rules' Snakemake benchmark files, by rule file of ``workflow/rules/``: stable under load,
 unlike wall time) of HEAD and of the baseline with their ratio, and the job start-up: the
 CPU-seconds of importing what each workflow script imports, before any work. The README's
@@ -36,6 +37,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+#: The numerical environment of the committed results (benchmarks/reproduction_environments.py).
+PUBLISH_ENV = {"OPENBLAS_CORETYPE": "Haswell"}
 
 
 def _clone(dest: Path, rev: str = "HEAD") -> Path:
@@ -48,7 +51,9 @@ def _timed(cwd: Path, *args: str) -> dict:
     exe = shutil.which("snakemake")
     if exe is None:
         sys.exit("snakemake is not on PATH: activate the environment of scripts/install.sh first")
-    env = {**os.environ, "PYTHONPATH": str(cwd / "src")}
+    # the environment that made the committed results (reproduction_environments.py, README):
+    # there a fresh build leaves every tracked file as it is, byte for byte
+    env = {**os.environ, "PYTHONPATH": str(cwd / "src"), **PUBLISH_ENV}
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     res = subprocess.run([exe, *args], cwd=cwd, env=env, capture_output=True, text=True)

@@ -12,7 +12,8 @@ import pytest
 import yaml
 
 from nes_repro.model.errors import ParameterError, plain_numbers
-from nes_repro.pipeline.config import pick, search_schema, search_settings, validate_config
+from nes_repro.pipeline.config import pick
+from nes_repro.pipeline.settings import search_schema, search_settings, validate_config
 from nes_repro.simulate.limit_search import DEFAULT_DT, LimitSettings
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -188,3 +188,24 @@ def test_github_workflow_wraps_ci_run():
     assert "scripts/test.sh" in ci
     readme = (ROOT / "README.md").read_text()
     assert "bash scripts/test.sh" in readme
+
+
+def test_every_rule_that_simulates_waits_for_the_compiled_kernel():
+    # a job whose code runs the RK4 kernel takes results/engine_kernel.txt as an input, so that
+    # numba compiles the kernel once, in its own job, instead of in whichever job starts first
+    import re
+
+    from nes_repro._sources import source_closure
+
+    root = Path(__file__).resolve().parents[1]
+    missing = []
+    for smk in sorted((root / "workflow" / "rules").glob("*.smk")):
+        for block in re.split(r"(?m)^(?=rule )", smk.read_text())[1:]:
+            m = re.search(r'script:\s*\n\s*"\.\./scripts/(\w+)\.py"', block)
+            if m is None or m.group(1) == "engine_kernel":
+                continue
+            closure = source_closure([root / "workflow" / "scripts" / f"{m.group(1)}.py"], root / "src")
+            runs_kernel = any(p.endswith("simulate/rk4.py") for p in closure)
+            if runs_kernel and "engine_kernel.txt" not in block:
+                missing.append(block.split(":", 1)[0])
+    assert missing == []

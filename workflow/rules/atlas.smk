@@ -60,6 +60,7 @@ rule atlas_chunk:
 rule atlas_merge:
     input:
         code("atlas_merge"),
+        kernel="results/engine_kernel.txt",  # its code imports the engine
         model="results/model/wing_reduction.nc",
         chunks=ATLAS_CHUNKS,
     output:
@@ -109,6 +110,7 @@ rule atlas_limits:
 rule atlas_claims:
     input:
         code("atlas_claims"),
+        kernel="results/engine_kernel.txt",  # its code imports the engine
         registry=REPO / "config/claims_atlas.yaml",
         atlas="results/atlas/atlas.nc",
         figures=[ancient(f"figures/{f}.pdf") for f in ATLAS_FIGURES],  # linked, not read

@@ -16,6 +16,7 @@ rule claims_data:
     """Data the claims need and no figure does (nes_repro.claims.data)."""
     input:
         code("claims_data"),
+        kernel="results/engine_kernel.txt",  # it simulates: the kernel compiled once, first
     output:
         **CLAIMS_DATA,
     params:
@@ -31,6 +32,7 @@ rule claims_data:
 rule claims:
     input:
         code("claims"),
+        kernel="results/engine_kernel.txt",  # its code imports the engine
         registry=REPO / "config/claims.yaml",
         shipped_full=REPO / "config/config.yaml",
         shipped_quick=REPO / "config/quick.yaml",

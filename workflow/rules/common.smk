@@ -10,7 +10,8 @@ from snakemake.exceptions import WorkflowError
 
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.budget import check_budget, pipeline_work
-from nes_repro.pipeline.config import pick, search_settings, validate_config
+from nes_repro.pipeline.config import pick
+from nes_repro.pipeline.settings import search_settings, validate_config
 
 # Jobs run side by side (--cores 2, or on a cluster); the engine's numba kernels are
 # parallel over a batch, so give each job one thread unless the user says otherwise.

@@ -30,6 +30,7 @@ _check_design_map()
 rule design_map:
     input:
         code("design_map"),
+        kernel="results/engine_kernel.txt",  # it simulates: the kernel compiled once, first
         system=REPO / config["design_map"]["system"],
     output:
         pdf=report(f"figures/{DESIGN_MAP_NAME}.pdf", category="Design"),

@@ -1,8 +1,9 @@
 """Atlas job: simulated mitigation limits of one (system, eps) on the atlas mu grid."""
 
 from nes_repro.pipeline.atlas import atlas_chunk_dataset, atlas_mu_grid
-from nes_repro.pipeline.config import nes_from_config, search_settings, wing_from_config
+from nes_repro.pipeline.config import nes_from_config, wing_from_config
 from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
+from nes_repro.pipeline.settings import search_settings
 from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821

@@ -2,8 +2,9 @@
 
 import numpy as np
 
-from nes_repro.pipeline.config import nes_from_config, search_settings, wing_from_config
+from nes_repro.pipeline.config import nes_from_config, wing_from_config
 from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
+from nes_repro.pipeline.settings import search_settings
 from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 from nes_repro.theory.zeroth_order import MU_MAX
 

@@ -50,7 +50,7 @@ class WorkItem:
 
 
 def _search_seconds(config: dict[str, Any], systems, eps_values, n_mu: int, omega: float) -> float:
-    from nes_repro.pipeline.config import search_settings
+    from nes_repro.pipeline.settings import search_settings
 
     total = 0.0
     for system in systems:

@@ -90,7 +90,7 @@ def _dotted(cfg: dict, key: str) -> float:
             ) from None
     if key.startswith("search."):
         # a limit-search setting: the config holds only overrides of the library's defaults
-        from nes_repro.pipeline.config import search_settings
+        from nes_repro.pipeline.settings import search_settings
 
         field = key.split(".", 1)[1]
         try:
