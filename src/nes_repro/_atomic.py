@@ -14,6 +14,13 @@ from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 
 
+def _plain_mode(tmp: str) -> None:
+    # mkstemp makes the file private (0600); give it the mode a plain open() would
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)
+
+
 def atomic_write(
     path: str | os.PathLike, write: Callable[[str], None], *, make_parents: bool = False
 ) -> Path:
@@ -41,10 +48,7 @@ def atomic_write(
     os.close(fd)
     try:
         write(tmp)
-        # mkstemp makes the file private (0600); give it the mode a plain open() would
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
+        _plain_mode(tmp)
         os.replace(tmp, path)
     except BaseException:
         try:
@@ -82,10 +86,8 @@ def atomic_files(paths: Iterable[str | os.PathLike]) -> Iterator[dict[str, str]]
             os.close(fd)
             staged[str(p)] = tmp
         yield dict(staged)
-        umask = os.umask(0)
-        os.umask(umask)
         for tmp in staged.values():
-            os.chmod(tmp, 0o666 & ~umask)
+            _plain_mode(tmp)
         for target, tmp in staged.items():
             os.replace(tmp, target)
     finally:

@@ -144,15 +144,17 @@ def band_failures(
     return {k: ~(v | _unchanged(committed, fresh)) for k, v in ok.items()}
 
 
+def same_values(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Element-wise: equal (an infinity to the same infinity) or NaN on both sides."""
+    return (x == y) | (np.isnan(x) & np.isnan(y))
+
+
 def _unchanged(committed: tuple[np.ndarray, ...], fresh: tuple[np.ndarray, ...]) -> np.ndarray:
     """Rows whose value is NaN on both sides, or whose value and band are the same on both
     sides (an infinite limit included, where the band arithmetic gives NaN)."""
     (va, la, ha), (vb, lb, hb) = committed, fresh
-
-    def same(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        return (x == y) | (np.isnan(x) & np.isnan(y))
-
-    return (np.isnan(va) & np.isnan(vb)) | (same(va, vb) & same(la, lb) & same(ha, hb))
+    both_nan = np.isnan(va) & np.isnan(vb)
+    return both_nan | (same_values(va, vb) & same_values(la, lb) & same_values(ha, hb))
 
 
 #: The conditions of :func:`zone_failures` (a limit flagged on either side).
@@ -241,7 +243,7 @@ def follows_lines(
     with np.errstate(invalid="ignore", divide="ignore"):
         moved = np.where(ra == rb, 0.0, np.abs(rb - ra) / np.abs(ra))
         allowed = np.abs(xa + tol.offset) * moved + tol.atol + tol.rtol * np.abs(xa)
-        ok = (np.abs(xb - xa) <= allowed) | (xa == xb) | (np.isnan(xa) & np.isnan(xb))
+        ok = (np.abs(xb - xa) <= allowed) | same_values(xa, xb)
         own = np.abs(xb - xa) / np.abs(xa + tol.offset)
     return [
         f"{name}: series {s!r}, point {labels[i]}: {col} committed {xa[i]:.10g}, fresh {xb[i]:.10g}, "

@@ -28,6 +28,7 @@ from nes_repro.pipeline.reproduction_bands import (
     band_of,
     follows_lines,
     path_failure,
+    same_values,
 )
 
 __all__ = [
@@ -54,7 +55,7 @@ class Tolerance:
 
     def accepts(self, committed: np.ndarray, fresh: np.ndarray) -> np.ndarray:
         """Element-wise: within tolerance, or the same on both sides (NaN or an infinity too)."""
-        same = (committed == fresh) | (np.isnan(committed) & np.isnan(fresh))
+        same = same_values(committed, fresh)
         with np.errstate(invalid="ignore"):
             close = np.abs(fresh - committed) <= self.atol + self.rtol * np.abs(committed)
         # an infinite value is reproduced only by the same infinity (rtol * inf would accept anything)
