@@ -32,11 +32,10 @@ from scipy import stats
 
 from nes_repro._atomic import atomic_write_text
 from nes_repro.claims.pointwise import extremum_index
-from nes_repro.claims.registry import read_claim_records
+from nes_repro.claims.registry import limit_flag, read_claim_records, search_rtol
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.atlas import LAWS, abs_error_bounds, relative_error_bounds
 from nes_repro.pipeline.io import to_jsonable
-from nes_repro.simulate.limit_search import LimitSettings
 from nes_repro.simulate.local_check import reproducible_band
 
 __all__ = [
@@ -213,10 +212,9 @@ def reproducible_errors(atlas: xr.Dataset) -> xr.Dataset:
     bands (``rho_lo``, ``rho_hi``) is returned as it is."""
     if not {"rho_lo", "rho_hi", "system"} <= set(atlas.variables):
         return atlas
-    rtol = float(json.loads(atlas.attrs.get("search", "{}")).get("rtol", LimitSettings().rtol))
-    flag = lambda k: atlas[k].values != 0 if k in atlas else np.zeros(atlas.rho_lo.shape, bool)  # noqa: E731
-    nm, ro = flag("non_monotone"), flag("roundoff_sensitive")
-    lo, hi = reproducible_band(atlas.rho_lo.values, atlas.rho_hi.values, nm, ro, rtol)
+    shape = atlas.rho_lo.shape
+    nm, ro = (limit_flag(atlas, k, shape) for k in ("non_monotone", "roundoff_sensitive"))
+    lo, hi = reproducible_band(atlas.rho_lo.values, atlas.rho_hi.values, nm, ro, search_rtol(atlas))
     out = atlas.copy(deep=True)
     systems = [str(x) for x in atlas.system.values]
     for law, (pred, _) in LAWS.items():

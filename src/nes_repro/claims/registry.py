@@ -136,9 +136,9 @@ class ClaimInputs:
         lo, hi = reproducible_band(
             np.fmin(lo, lim),
             np.fmax(hi, lim),
-            _flags(ds, "non_monotone"),
-            _flags(ds, "roundoff_sensitive"),
-            _rtol(ds),
+            limit_flag(ds, "non_monotone", lim.shape),
+            limit_flag(ds, "roundoff_sensitive", lim.shape),
+            search_rtol(ds),
         )
         return ds.mu.values.astype(float), lim, lo, hi
 
@@ -163,12 +163,13 @@ class ClaimInputs:
         return _predictions(a, b, self.alpha(), float(eps), tuple(float(m) for m in mu))
 
 
-def _flags(ds: xr.Dataset, name: str) -> np.ndarray:
-    """A flag of a limit dataset (``non_monotone``, ``roundoff_sensitive``) as booleans."""
-    return ds[name].values.astype(int) != 0 if name in ds else np.zeros(ds.rho_limit.shape, bool)
+def limit_flag(ds: xr.Dataset, name: str, shape: tuple[int, ...]) -> np.ndarray:
+    """A flag of the limits of a dataset (``non_monotone``, ``roundoff_sensitive``) as
+    booleans; all False, of ``shape``, where the dataset does not record it."""
+    return ds[name].values.astype(int) != 0 if name in ds else np.zeros(shape, bool)
 
 
-def _rtol(ds: xr.Dataset) -> float:
+def search_rtol(ds: xr.Dataset) -> float:
     """The limit search's grid step (``search`` attribute of a limit dataset; the search's
     default where a dataset does not record it)."""
     return float(json.loads(ds.attrs.get("search", "{}")).get("rtol", LimitSettings().rtol))
