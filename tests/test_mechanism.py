@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from nes_repro.model.structure import state_matrix
 from nes_repro.model.wing import wing_nes, wing_primary
 from nes_repro.simulate.limit_search import LimitSettings
 from nes_repro.simulate.limits import mitigation_limit
@@ -183,12 +184,19 @@ def test_offset_placement_fails_the_fold_passage_condition():
     d = chk.to_dict()
     assert d["mechanism_applies"] is False and d["rho0_branch"] == "rho0_U"
     d_red = check_reduction(_red("offset", eps=0.01)[2]).to_dict()
-    from nes_repro.theory.mechanism import MODE_DECAY_MIN
+    from nes_repro.theory.mechanism import MODE_SEPARATION_MIN
 
-    ok = d_red["mode_decay_ratio"] >= MODE_DECAY_MIN
+    ok = d_red["mode_separation_ratio"] >= MODE_SEPARATION_MIN
     assert d_red["mechanism_conditions"] == {**d["mechanism_conditions"], "single_mode": ok}
     assert d_red["mode_decay_ratio"] == pytest.approx(21.3, abs=0.1)  # 0.176 / (0.01 x 0.829)
-    skip = ("mechanism_conditions", "mode_decay_ratio", "mechanism_reasons")
+    # the wing's other pair at the Hopf point, by numpy directly: |lambda_2 - lambda_1| / (eps omega)
+    red = _red("offset", eps=0.01)[2]
+    ev = np.linalg.eigvals(state_matrix(red.primary, red.sigma_hopf))
+    lam1 = ev[np.argmin(np.abs(ev - 1j * red.omega))]
+    lam2 = ev[(ev.imag > 0) & (np.abs(ev - lam1) > 1e-9)][0]
+    assert d_red["mode_separation_ratio"] <= abs(lam2 - lam1) / (0.01 * red.omega) * (1 + 1e-12)
+    assert d_red["mode_separation_ratio"] == pytest.approx(abs(lam2 - lam1) / (0.01 * red.omega), rel=0.05)
+    skip = ("mechanism_conditions", "mode_decay_ratio", "mode_separation_ratio", "mechanism_reasons")
     assert {k: v for k, v in d_red.items() if k not in skip} == {k: v for k, v in d.items() if k not in skip}
     assert d_red["mechanism_reasons"][: len(d["mechanism_reasons"])] == d["mechanism_reasons"]
 
@@ -249,8 +257,9 @@ def test_offset_full_order_limit_is_far_above_the_papers_and_the_check_says_so()
 
 
 def test_single_mode_premise_fails_for_a_weakly_damped_second_mode(tmp_path):
-    # chain3 with light damping: the second mode (-0.07 + 0.69j) decays at about
-    # 6 eps omega at eps = 0.02, less than the 40 eps omega the reduction needs
+    # chain3 with light damping: the second mode (-0.07 + 0.69j) decays at about 6 eps omega
+    # at eps = 0.02 and lies about 13 eps omega from the critical one (0.563j), less than the
+    # 30 eps omega the reduction needs
     import yaml
 
     from nes_repro.model.structure_file import load_structure
@@ -273,3 +282,41 @@ def test_single_mode_premise_fails_for_a_weakly_damped_second_mode(tmp_path):
     spec = load_structure("config/systems/chain3.yaml")
     red = reduce_system(spec.primary, spec.nes(0.005, 0.15))
     assert check_reduction(red).conditions["single_mode"] is True
+
+
+def _two_modes(omega2: float, zeta2: float):
+    """A 2-DOF primary of two uncoupled modes: mode 1 (omega 1) loses stability at sigma = 0.02
+    (damping 0.02 - sigma), mode 2 at ``omega2`` with damping ratio ``zeta2``, its own."""
+    from nes_repro.model.structure import PrimaryStructure
+
+    zero = np.zeros((2, 2))
+    return PrimaryStructure(
+        mass=np.eye(2),
+        damping=(np.diag([0.02, 2 * zeta2 * omega2]), np.diag([-1.0, 0.0])),
+        stiffness=(np.diag([1.0, omega2**2]), zero),
+        sigma_range=(0.0, 0.2),
+    )
+
+
+@pytest.mark.parametrize(
+    ("omega2", "zeta2", "holds"),
+    [
+        (3.0, 0.001, True),  # barely damped (decay ratio 0.6) but far in frequency: the premise holds
+        (1.05, 0.001, False),  # as barely damped and close in frequency: it fails
+        (1.05, 0.5, True),  # close in frequency but strongly damped: far in the complex plane
+    ],
+)
+def test_single_mode_premise_is_the_distance_in_the_complex_plane(omega2, zeta2, holds):
+    from nes_repro.theory.single_mode import MODE_SEPARATION_MIN, other_modes_separation
+
+    primary = _two_modes(omega2, zeta2)
+    from nes_repro.model.structure import NES
+
+    unit = np.array([1.0, 0.0])
+    nes = NES(eps=0.005, mass=1.0, damping=0.2, stiffness=4 / 3, A=unit, B_tilde=unit)
+    red = reduce_system(primary, nes)
+    ratio, dist, _ = other_modes_separation(red, 1.0)
+    lam2 = complex(-zeta2 * omega2, omega2 * math.sqrt(1 - zeta2**2))
+    assert dist == pytest.approx(abs(lam2 - 1j * red.omega), rel=0.05)
+    assert (ratio >= MODE_SEPARATION_MIN) is holds
+    assert check_reduction(red, 1.0).conditions["single_mode"] is holds

@@ -202,8 +202,8 @@ def checked_refusal(
     """The theory's "no mitigation" refusal, checked by simulation where its premise fails.
 
     The single-mode theory finds no limit beyond the Hopf point.  Where the other modes
-    decay less than :data:`~nes_repro.theory.single_mode.MODE_DECAY_MIN` times faster than
-    ``eps omega`` the theory's premise fails, so one full-order limit search at the middle
+    lie closer than :data:`~nes_repro.theory.single_mode.MODE_SEPARATION_MIN` times
+    ``eps omega`` to the critical one the theory's premise fails, so one full-order limit search at the middle
     of ``mu_range`` (the structure's step) decides: a limit beyond the Hopf point replaces
     "cannot delay" by what the simulation found; otherwise the refusal says it was checked.
     A check the work guard refuses is skipped, and the refusal says so.
@@ -211,15 +211,15 @@ def checked_refusal(
     from nes_repro.design.convergence import structure_step
     from nes_repro.design.theory_path import DesignError
     from nes_repro.model.errors import ParameterError
-    from nes_repro.theory.single_mode import MODE_DECAY_MIN, other_modes_decay
+    from nes_repro.theory.single_mode import MODE_SEPARATION_MIN, other_modes_separation
 
-    ratio = other_modes_decay(red, 0.0)[0]
-    if ratio >= MODE_DECAY_MIN:
+    ratio = other_modes_separation(red, 0.0)[0]
+    if ratio >= MODE_SEPARATION_MIN:
         return err
     mu = 0.5 * (mu_range[0] + mu_range[1])
     premise = (
-        f"the single-mode theory's premise fails here (another mode decays at only {ratio:.3g} eps "
-        f"omega, below {MODE_DECAY_MIN:g})"
+        f"the single-mode theory's premise fails here (another eigenvalue lies only {ratio:.3g} eps "
+        f"omega from the critical one, below {MODE_SEPARATION_MIN:g})"
     )
     opts, _ = structure_step(red, options, mu_range)
     settings, _, force, _ = validation_settings(opts)

@@ -19,7 +19,7 @@ from nes_repro.design.validate import _f, _sigma
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.model.structure_spec import is_lagrangian
-from nes_repro.theory.mechanism import MODE_DECAY_MIN, check_mechanism, other_modes_decay
+from nes_repro.theory.mechanism import MODE_SEPARATION_MIN, check_mechanism, other_modes_separation
 from nes_repro.theory.predict import predict
 from nes_repro.theory.reduction import ModalReduction, growth_rate, hopf_point, reduce_system
 from nes_repro.theory.roots import solve_rho_eps_U
@@ -116,7 +116,7 @@ def _mechanism_on_grid(red: ModalReduction, grid: np.ndarray, rho: np.ndarray) -
     """
     fin = rho[np.isfinite(rho)]
     top = float(np.max(fin)) if fin.size else None
-    premise = other_modes_decay(red, top)[0] >= MODE_DECAY_MIN
+    premise = other_modes_separation(red, top)[0] >= MODE_SEPARATION_MIN
     flags = []
     for mu, r in zip(grid, rho):
         rp = float(r) if math.isfinite(r) else None

@@ -32,9 +32,11 @@ prediction is checked with them: the time scales separate,
 
 :func:`check_reduction`, which sees the structure, adds the premise of the single-mode
 reduction itself (the other modes' contributions are negligible, LaTeX L290): every other
-mode of the primary decays at least ``MODE_DECAY_MIN`` times faster than the slow time
-scale of the critical one, ``eps omega`` (slow time ``tau = eps omega t``), over the
-parameter range from the Hopf point to the predicted limit (:func:`other_modes_decay`).
+eigenvalue of the primary lies at least ``MODE_SEPARATION_MIN`` times the slow rate of the
+critical mode, ``eps omega`` (slow time ``tau = eps omega t``), from the critical one, over
+the parameter range from the Hopf point to the predicted limit
+(:func:`other_modes_separation`; the other modes answer the NES force through
+``1 / (lambda_1 - lambda_k)``, :mod:`nes_repro.theory.single_mode`).
 """
 
 from __future__ import annotations
@@ -45,7 +47,13 @@ from dataclasses import dataclass, field
 from nes_repro.theory.centre_manifold import _fold_state, centre_manifold_coefficients
 from nes_repro.theory.fold_singular import rho_fold_singular_numeric
 from nes_repro.theory.roots import largest_fixed_point, rho_f_zero, solve_rho0_limit
-from nes_repro.theory.single_mode import MODE_DECAY_MIN, other_modes_decay, with_single_mode
+from nes_repro.theory.single_mode import (
+    MODE_DECAY_MIN,
+    MODE_SEPARATION_MIN,
+    other_modes_decay,
+    other_modes_separation,
+    with_single_mode,
+)
 from nes_repro.theory.zeroth_order import (
     check_mu,
     critical_manifold_derivative,
@@ -59,7 +67,9 @@ from nes_repro.theory.zeroth_order import (
 __all__ = [
     "KAPPA_MAX",
     "MODE_DECAY_MIN",
+    "MODE_SEPARATION_MIN",
     "other_modes_decay",
+    "other_modes_separation",
     "SEP_MAX",
     "MechanismCheck",
     "check_mechanism",
@@ -261,11 +271,7 @@ class MechanismCheck:
             "time_scale_ratio": c(self.sep),
             "rho0_limit": c(self.rho0_limit),
             "rho0_branch": self.rho0_branch,
-            **(
-                {"mode_decay_ratio": c(self.extra["mode_decay_ratio"])}
-                if "mode_decay_ratio" in self.extra
-                else {}
-            ),
+            **{k: c(self.extra[k]) for k in ("mode_separation_ratio", "mode_decay_ratio") if k in self.extra},
         }
 
 
@@ -349,8 +355,9 @@ def check_reduction(red, rho_pred: float | None = None) -> MechanismCheck:
 
     ``rho_pred`` is the predicted limit (``rho^U_eps``); ``None`` or ``nan`` judges the
     fold passage at the zeroth-order limit eq:laidNES.  Adds the condition
-    ``"single_mode"``: the other modes decay at least :data:`MODE_DECAY_MIN` times faster
-    than the critical mode's slow time scale ``eps omega`` (:func:`other_modes_decay`).
+    ``"single_mode"``: every other eigenvalue lies at least :data:`MODE_SEPARATION_MIN` times
+    the critical mode's slow rate ``eps omega`` from the critical one
+    (:func:`other_modes_separation`).
     """
     chk = check_mechanism(red.a, red.b, red.mu, red.alpha, red.eps, rho_pred=rho_pred)
     return with_single_mode(chk, red)
@@ -367,8 +374,9 @@ def paper_mechanism(red, rho_ref: float) -> tuple[bool, str]:
     if chk.applies:
         return True, (
             f"the paper's mechanism holds: s^e_2 is a threshold, f^LF > 0, kappa={chk.kappa:.3g} "
-            f"<= {KAPPA_MAX:g}, eps |rho - a_R| / mu={chk.sep:.3g} <= {SEP_MAX:g}, other modes decay "
-            f"{_fmt_ratio(chk.extra.get('mode_decay_ratio'))} x faster (>= {MODE_DECAY_MIN:g}) at "
+            f"<= {KAPPA_MAX:g}, eps |rho - a_R| / mu={chk.sep:.3g} <= {SEP_MAX:g}, other eigenvalues "
+            f"{_fmt_ratio(chk.extra.get('mode_separation_ratio'))} eps omega away "
+            f"(>= {MODE_SEPARATION_MIN:g}) at "
             f"rho={chk.rho_ref:.6g}"
         )
     return False, "; ".join(chk.reasons)

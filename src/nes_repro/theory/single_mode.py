@@ -1,10 +1,16 @@
-"""The single-mode reduction's premise: the other modes decay much faster than the slow flow.
+"""The single-mode reduction's premise: the other modes stay far from the critical one.
 
 The reduction of Section 2 keeps the critical pair of the primary and drops the other modes'
-contributions (LaTeX L290).  They respond to the NES force, which the full-order model keeps;
-that response is negligible only when they relax much faster than the slowly modulated
-critical mode.  :func:`other_modes_decay` measures it; :func:`nes_repro.theory.mechanism.check_reduction`
+contributions (LaTeX L290).  They respond to the NES force, which the full-order model keeps.
+That force oscillates at the critical frequency, ``lambda_1 ~ j omega``, slowly modulated on
+the time scale ``1 / (eps omega)``; mode ``k`` answers it through ``1 / (lambda_1 - lambda_k)``,
+while the critical mode's own answer, resonant, scales as ``1 / (eps omega)``.  The dropped
+response is therefore ``eps omega / |lambda_1 - lambda_k|`` of the kept one: small when every
+other eigenvalue is far from the critical one, in decay rate *or* in frequency.
+:func:`other_modes_separation` measures that distance; :func:`nes_repro.theory.mechanism.check_reduction`
 uses it as the condition ``"single_mode"`` of the paper's mechanism.
+:func:`other_modes_decay` (the decay rate alone) is kept as information: a lightly damped
+mode far from the critical frequency does not break the reduction.
 """
 
 from __future__ import annotations
@@ -13,19 +19,26 @@ import math
 from dataclasses import replace
 from typing import Any
 
-__all__ = ["MODE_DECAY_MIN", "other_modes_decay", "with_single_mode"]
+__all__ = [
+    "MODE_DECAY_MIN",
+    "MODE_SEPARATION_MIN",
+    "other_modes_decay",
+    "other_modes_separation",
+    "with_single_mode",
+]
 
-#: Smallest decay rate of every non-critical mode, in units of the critical mode's slow
-#: rate ``eps omega``, for which the single-mode reduction is used.  The reduction slaves
-#: those modes to the critical one; they follow the slowly modulated NES force
-#: adiabatically only when they relax much faster than the modulation, and the full-order
-#: limit departs from the slow flow's as the ratio falls: the lightly damped 3-link column
-#: of docs/design.md section 3.3 (second mode at a ratio of about 25 at eps = 0.005) is 7 %
-#: off, the shipped structures at ratios of 42 and more are within 2 % of the slow flow
-#: once the first-harmonic floor is removed (benchmarks/design_textbook.py).  Ziegler's
-#: pendulum (ratio 13.1) is off by -9 % to +14 %, but that is mostly the coefficient drift
-#: of its flat eigenvalue curve (:mod:`nes_repro.theory.coefficient_drift`: within 1.5 % of
-#: the simulation), so it does not measure this threshold.
+#: Smallest distance ``min_k |lambda_k - lambda_1|`` of every non-critical eigenvalue from
+#: the critical one, in units of the slow rate ``eps omega``, for which the single-mode
+#: reduction is used: the dropped response is about ``1 / ratio`` of the kept one (module
+#: docstring).  Calibrated on the converged full-order limits at the theory's optimum of
+#: docs/design.md ("The single-mode premise, measured"; ``benchmarks/units_invariance.py
+#: --premise``): the theory's error there is about ``1.5 / ratio`` -- ratios 324 and 88
+#: within 1 %, 20.9 (the wing at eps = 0.02) 6.9 % and 15.8 (the helicopter) 12 % off -- so
+#: a ratio of 30 keeps the premise's share of the error under about 5 %.  The decay ratio
+#: alone does not order these cases (the tower at a decay ratio of 6.3 is within 0.1 %).
+MODE_SEPARATION_MIN = 30.0
+#: The former premise (the decay rate alone, in units of ``eps omega``), kept for
+#: :func:`other_modes_decay`'s readers; the premise is :data:`MODE_SEPARATION_MIN`.
 MODE_DECAY_MIN = 40.0
 
 
@@ -45,20 +58,14 @@ def other_modes_decay(red, rho_ref: float, n_sigma: int = 5) -> tuple[float, flo
     """
     import numpy as np
 
-    from nes_repro.model.errors import ParameterError
     from nes_repro.theory.reduction import state_matrix
 
     primary = red.primary
     if primary.n_dof < 2:
         return math.inf, math.inf, float(red.sigma_hopf)
     s0 = float(red.sigma_hopf)
-    rho = float(rho_ref) if rho_ref is not None and math.isfinite(rho_ref) else 1.0
-    try:
-        s1 = float(red.sigma(rho))
-    except ParameterError:
-        s1 = float(primary.sigma_range[1])
     worst, where = math.inf, s0
-    for sg in np.linspace(s0, s1, n_sigma):
+    for sg in np.linspace(s0, _sigma_at(red, rho_ref), n_sigma):
         ev = np.linalg.eigvals(state_matrix(primary, float(sg)))
         ev = ev[np.argsort(-ev.real)]
         other = ev[2:]  # the critical pair first (complex conjugates share the real part)
@@ -68,27 +75,75 @@ def other_modes_decay(red, rho_ref: float, n_sigma: int = 5) -> tuple[float, flo
     return worst / (red.eps * red.omega), worst, where
 
 
+def other_modes_separation(red, rho_ref: float, n_sigma: int = 5) -> tuple[float, float, float]:
+    """Smallest distance of the other eigenvalues from the critical one, Hopf point to ``rho_ref``.
+
+    The eigenvalues of the bare primary's state matrix (eq:matA) are computed at ``n_sigma``
+    values of the parameter evenly spaced from ``sigma_Hopf`` to the value at ``rho_ref`` (the
+    end of the file's range if ``rho_ref`` lies beyond it); the critical eigenvalue is the
+    one of largest real part with ``Im > 0``, and it and its conjugate are left out.
+
+    Returns
+    -------
+    (ratio, distance, sigma) : tuple of float
+        ``distance = min_k |lambda_k - lambda_1|`` over the other eigenvalues and the sampled
+        parameter values, the sigma where it is reached, and ``ratio = distance / (eps omega)``
+        (``inf`` for a 1-DOF primary).
+    """
+    import numpy as np
+
+    from nes_repro.theory.reduction import state_matrix
+
+    primary = red.primary
+    if primary.n_dof < 2:
+        return math.inf, math.inf, float(red.sigma_hopf)
+    worst, where = math.inf, float(red.sigma_hopf)
+    for sg in np.linspace(float(red.sigma_hopf), _sigma_at(red, rho_ref), n_sigma):
+        ev = np.linalg.eigvals(state_matrix(primary, float(sg)))
+        upper = np.flatnonzero(ev.imag > 1e-12)
+        i = upper[np.argmax(ev.real[upper])]
+        j = int(np.argmin(np.abs(ev - np.conj(ev[i]))))  # its conjugate
+        other = np.delete(ev, [i, j])
+        d = float(np.min(np.abs(other - ev[i])))
+        if d < worst:
+            worst, where = d, float(sg)
+    return worst / (red.eps * red.omega), worst, where
+
+
+def _sigma_at(red, rho_ref: float | None) -> float:
+    from nes_repro.model.errors import ParameterError
+
+    rho = float(rho_ref) if rho_ref is not None and math.isfinite(rho_ref) else 1.0
+    try:
+        return float(red.sigma(rho))
+    except ParameterError:
+        return float(red.primary.sigma_range[1])
+
+
 def with_single_mode(chk: Any, red) -> Any:
     """A :class:`~nes_repro.theory.mechanism.MechanismCheck` with the condition ``"single_mode"``.
 
-    The other modes must decay at least :data:`MODE_DECAY_MIN` times faster than
-    ``eps omega`` up to ``chk.rho_ref``; where they do not, the check fails with the reason.
+    Every other eigenvalue must lie at least :data:`MODE_SEPARATION_MIN` times ``eps omega``
+    from the critical one up to ``chk.rho_ref`` (:func:`other_modes_separation`); where one
+    does not, the check fails with the reason.  The decay ratio of
+    :func:`other_modes_decay` is reported beside it.
     """
-    ratio, decay, where = other_modes_decay(red, chk.rho_ref)
-    ok = ratio >= MODE_DECAY_MIN
+    ratio, dist, where = other_modes_separation(red, chk.rho_ref)
+    decay_ratio = other_modes_decay(red, chk.rho_ref)[0]
+    ok = ratio >= MODE_SEPARATION_MIN
     reasons = list(chk.reasons)
     if not ok:
-        unit = red.eps * red.omega
         reasons.append(
             "paper mechanism does not apply: the single-mode reduction's premise fails: another "
-            f"mode decays at only {decay / unit:.3g} eps omega ({red.primary.parameter_name}="
-            f"{where:.5g}, Re lambda={-decay:.4g}), less than {MODE_DECAY_MIN:g} eps omega (the "
-            f"slow time scale) up to rho={chk.rho_ref:.6g}; its response to the NES is not negligible"
+            f"eigenvalue lies only {ratio:.3g} eps omega from the critical one "
+            f"({red.primary.parameter_name}={where:.5g}, |lambda_k - lambda_1|={dist:.4g}), less than "
+            f"{MODE_SEPARATION_MIN:g} eps omega up to rho={chk.rho_ref:.6g}; its response to the NES "
+            f"is about {1 / ratio:.0%} of the critical mode's"
         )
     return replace(
         chk,
         applies=chk.applies and ok,
         conditions={**chk.conditions, "single_mode": ok},
         reasons=reasons,
-        extra={**chk.extra, "mode_decay_ratio": ratio},
+        extra={**chk.extra, "mode_separation_ratio": ratio, "mode_decay_ratio": decay_ratio},
     )
