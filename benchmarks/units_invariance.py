@@ -16,10 +16,12 @@ Cases: the SI structures of ``config/systems/`` (``section_si``: omega = 27.4 ra
 (:func:`nes_repro.design.units.scaled_copy`) to omega = 24.9 and omega = 0.040, and the
 section written in milliseconds and millimetres (same ``U`` expected).
 
-``--premise`` prints instead, for the same cases, the single-mode premise against the
-theory's error: the other modes' decay ratio ``min -Re lambda_k / (eps omega)`` (the
-mechanism check asks for 40), the theory's limit at its optimum and the converged
-full-order limit there, and their deviation: data for the premise's threshold.
+``--premise`` prints instead, for the same cases, the reduction's premises against the
+theory's error: the other modes' decay ratio ``min -Re lambda_k / (eps omega)`` (information),
+their separation ``min |lambda_k - lambda_1| / (eps omega)`` (the mechanism check asks for
+20), the coefficient drift (at most 5 %), the theory's limit at its optimum, the drifted
+limit, the converged full-order limit there, and its deviation from both: data for the
+premises' thresholds.
 
 Run::
 
@@ -134,20 +136,8 @@ def _row(case: Case, eps: float) -> str:
     )
 
 
-def _separation(red: ModalReduction) -> float:
-    """``min |lambda_k - j omega| / (eps omega)`` over the other modes at the Hopf point."""
-    import numpy as np
-
-    from nes_repro.model.structure import state_matrix
-
-    ev = np.linalg.eigvals(state_matrix(red.primary, red.sigma_hopf))
-    ev = ev[np.argsort(-ev.real)][2:]
-    if ev.size == 0:
-        return float("inf")
-    return float(np.min(np.abs(ev - 1j * red.omega)) / (red.eps * red.omega))
-
-
 def _premise_row(case: Case, eps: float) -> str:
+    from nes_repro.theory.coefficient_drift import drifted_limit
     from nes_repro.theory.mechanism import check_reduction
 
     spec = case.spec()
@@ -157,13 +147,21 @@ def _premise_row(case: Case, eps: float) -> str:
     nes = spec.nes(eps, r["mu_theory"] * r["omega"])
     red = reduce_system(spec.primary, nes, r["sigma_hopf"])
     pred = r["rho_eps_U_max"] if r["rho_eps_U_max"] is not None else r["rho0_U_max"]
-    ratio = check_reduction(red, pred).extra["mode_decay_ratio"]
+    chk = check_reduction(red, pred)
+    drifted = drifted_limit(red, r["rho_eps_U_max"])
     val = r["validation"]
     sim, dev = val["rho_simulated"], val["relative_deviation"]
-    flags = [k for k, ok in check_reduction(red, pred).conditions.items() if not ok]
+    flags = [k for k, ok in chk.conditions.items() if not ok]
+
+    def g(x: float | None, f: str) -> str:
+        return "--" if x is None else format(x, f)
+
+    dev_dr = None if sim is None or drifted is None else sim / drifted - 1.0
     return (
-        f"{case.label:14s} {eps:6.3g} {ratio:7.3g} {_separation(red):7.3g} {r['mu_theory']:7.4f} {pred:8.4f} "
-        f"{'--' if sim is None else f'{sim:8.4f}'} {'--' if dev is None else f'{dev:+7.1%}'} "
+        f"{case.label:14s} {eps:6.3g} {chk.extra['mode_decay_ratio']:6.3g} "
+        f"{chk.extra['mode_separation_ratio']:6.3g} {chk.extra['coefficient_drift']:+7.1%} "
+        f"{r['mu_theory']:7.4f} {pred:8.4f} {g(drifted, '8.4f'):>8} {g(sim, '8.4f'):>8} "
+        f"{g(dev, '+7.1%'):>7} {g(dev_dr, '+7.1%'):>7} "
         f"{str((r.get('convergence') or {}).get('converged')):5s} {','.join(flags) or '-'}"
     )
 
@@ -175,7 +173,8 @@ def main() -> None:
     ap.add_argument("--premise", action="store_true", help="the premise's decay ratio vs the theory's error")
     args = ap.parse_args()
     if args.premise:
-        cols = f"{'ratio':>7s} {'sep':>7s} {'mu_th':>7s} {'theory':>8s} {'sim':>8s} {'dev':>7s}"
+        cols = f"{'decay':>6s} {'sep':>6s} {'drift':>7s} {'mu_th':>7s} {'theory':>8s} {'drifted':>8s}"
+        cols += f" {'sim':>8s} {'dev':>7s} {'dev_dr':>7s}"
         print(f"{'case':14s} {'eps':>6s} {cols} conv  failed")
         for case in CASES:
             if args.only is None or case.label == args.only:

@@ -187,3 +187,26 @@ def test_a_refusal_where_the_premise_holds_or_theory_only_is_not_simulated(monke
         with pytest.raises(DesignError, match="cannot delay"):
             design_structure(load_structure(f"config/systems/{name}.yaml"), 0.005, **kw)
     assert calls == []
+
+
+def test_a_refusal_is_checked_by_a_real_simulation_where_the_premise_fails():
+    # chain4 with the NES at the tip: the theory finds no mitigation (a_R < 0) at any eps; at
+    # eps = 0.02 the second eigenvalue lies 16.9 eps omega from the critical one (premise
+    # fails), at eps = 0.005 67.7 (premise holds: the refusal stands without a simulation)
+    import re
+
+    from nes_repro.design.optimise import design_structure
+    from nes_repro.design.theory_path import DesignError
+    from nes_repro.model.structure_file import load_structure, with_constants
+    from nes_repro.theory.reduction import hopf_point
+
+    spec = with_constants(load_structure("config/systems/chain4.yaml"), {"joint": 4})
+    with pytest.raises(DesignError) as err:
+        design_structure(spec, 0.02)
+    msg = str(err.value)
+    found = re.search(r"simulation at mu=([0-9.]+) does delay the instability: rho=([0-9.]+), P=([0-9.]+)", msg)
+    assert "premise fails" in msg and found is not None, msg
+    assert float(found.group(2)) > 0 and float(found.group(3)) > hopf_point(spec.primary)
+    with pytest.raises(DesignError, match="cannot delay") as err:
+        design_structure(spec, 0.005)
+    assert "simulation" not in str(err.value)

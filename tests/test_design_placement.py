@@ -181,3 +181,26 @@ def test_a_map_over_its_budget_names_the_option_that_sets_its_work(capsys, tmp_p
     code = main([*argv, "--vary", "delta=-0.8:0", "--n-vary", "200"])
     err = capsys.readouterr().err
     assert code == 2 and "--n-vary 200 makes this run too long" in err and "validation_options" not in err
+
+
+def test_the_recommended_cell_is_rerun_at_half_the_step(wing_spec):
+    from nes_repro.design.convergence import structure_step
+    from nes_repro.design.placement import recommendation_convergence
+    from nes_repro.design.simulated import limit_checker
+    from nes_repro.design.theory_path import reduce_for_design
+
+    opts = {**MAP_OPTIONS, "progress": False, "force": True}
+    s = wing_spec
+    red, _ = reduce_for_design(s.primary, s.A, s.B_tilde, 0.01, s.m_h, s.xi_h)
+    cell_opts = structure_step(red, opts, (0.001, 0.577))[0]
+    first = limit_checker(s.primary, red)(cell_opts, {"mu": 0.4, "rho": 2.1})
+    best = {"source": "simulation", "mu_design": 0.4, "points": [first]}
+    rec = recommendation_convergence(s, 0.01, best, opts, {"mu_range": (0.001, 0.577)})
+    assert rec["converged"] is True and rec["dt_check"] == pytest.approx(0.5 * rec["dt"])
+    assert abs(rec["rho_check"] - first["rho"]) <= rec["tolerance"]
+    # a cell whose limit the finer step does not confirm is said to be unconverged
+    off = {**first, "rho": 1.05 * first["rho"], "uncertainty": 0.0}
+    rec = recommendation_convergence(s, 0.01, {**best, "points": [off]}, opts, {"mu_range": (0.001, 0.577)})
+    assert rec["converged"] is False and rec["delta"] < -0.04 * off["rho"]
+    # nothing simulated, nothing to check
+    assert recommendation_convergence(s, 0.01, {"source": "theory", "mu_design": 0.4}, opts, {}) is None

@@ -41,5 +41,8 @@ def test_hoffmann_numbers_in_the_docs_are_the_design_tool_s():
         f"{so['n_limits']} limit searches ({so['n_simulations']} runs"
     )
     assert text in DESIGN_MD
-    ratio = re.search(r"another mode decays at only ([0-9.]+) eps omega", r["paper_mechanism_reason"])
-    assert f"decays at only {ratio.group(1)} eps omega" in DESIGN_MD
+    reason = r["paper_mechanism_reason"]
+    ratio = re.search(r"another eigenvalue lies only ([0-9.]+) eps omega", reason)
+    assert f"another eigenvalue lies only {ratio.group(1)} eps omega" in DESIGN_MD
+    drift = re.search(r"moves the limit by ([-+0-9.]+%)", reason)
+    assert f"moves the limit by {drift.group(1)}" in DESIGN_MD

@@ -184,10 +184,15 @@ def test_offset_placement_fails_the_fold_passage_condition():
     d = chk.to_dict()
     assert d["mechanism_applies"] is False and d["rho0_branch"] == "rho0_U"
     d_red = check_reduction(_red("offset", eps=0.01)[2]).to_dict()
-    from nes_repro.theory.mechanism import MODE_SEPARATION_MIN
+    from nes_repro.theory.mechanism import DRIFT_MAX, MODE_SEPARATION_MIN
 
     ok = d_red["mode_separation_ratio"] >= MODE_SEPARATION_MIN
-    assert d_red["mechanism_conditions"] == {**d["mechanism_conditions"], "single_mode": ok}
+    frozen = abs(d_red["coefficient_drift"]) <= DRIFT_MAX
+    assert d_red["mechanism_conditions"] == {
+        **d["mechanism_conditions"],
+        "single_mode": ok,
+        "frozen_coefficients": frozen,
+    }
     assert d_red["mode_decay_ratio"] == pytest.approx(21.3, abs=0.1)  # 0.176 / (0.01 x 0.829)
     # the wing's other pair at the Hopf point, by numpy directly: |lambda_2 - lambda_1| / (eps omega)
     red = _red("offset", eps=0.01)[2]
@@ -196,7 +201,8 @@ def test_offset_placement_fails_the_fold_passage_condition():
     lam2 = ev[(ev.imag > 0) & (np.abs(ev - lam1) > 1e-9)][0]
     assert d_red["mode_separation_ratio"] <= abs(lam2 - lam1) / (0.01 * red.omega) * (1 + 1e-12)
     assert d_red["mode_separation_ratio"] == pytest.approx(abs(lam2 - lam1) / (0.01 * red.omega), rel=0.05)
-    skip = ("mechanism_conditions", "mode_decay_ratio", "mode_separation_ratio", "mechanism_reasons")
+    skip = ("mechanism_conditions", "mode_decay_ratio", "mode_separation_ratio", "coefficient_drift")
+    skip += ("mechanism_reasons",)
     assert {k: v for k, v in d_red.items() if k not in skip} == {k: v for k, v in d.items() if k not in skip}
     assert d_red["mechanism_reasons"][: len(d["mechanism_reasons"])] == d["mechanism_reasons"]
 
@@ -259,11 +265,11 @@ def test_offset_full_order_limit_is_far_above_the_papers_and_the_check_says_so()
 def test_single_mode_premise_fails_for_a_weakly_damped_second_mode(tmp_path):
     # chain3 with light damping: the second mode (-0.07 + 0.69j) decays at about 6 eps omega
     # at eps = 0.02 and lies about 13 eps omega from the critical one (0.563j), less than the
-    # 30 eps omega the reduction needs
+    # 20 eps omega the reduction needs
     import yaml
 
     from nes_repro.model.structure_file import load_structure
-    from nes_repro.theory.mechanism import MODE_DECAY_MIN, other_modes_decay
+    from nes_repro.theory.mechanism import MODE_SEPARATION_MIN, other_modes_decay, other_modes_separation
     from nes_repro.theory.reduction import reduce_system
 
     d = yaml.safe_load(open("config/systems/chain3.yaml"))
@@ -274,7 +280,8 @@ def test_single_mode_premise_fails_for_a_weakly_damped_second_mode(tmp_path):
     red = reduce_system(spec.primary, spec.nes(0.02, 0.3 * 0.563))
     ratio, decay, _ = other_modes_decay(red, 1.0)
     assert decay == pytest.approx(0.07, abs=0.01)
-    assert ratio < MODE_DECAY_MIN
+    assert ratio == pytest.approx(decay / (0.02 * red.omega))
+    assert other_modes_separation(red, 1.0)[0] < MODE_SEPARATION_MIN
     chk = check_reduction(red)
     assert chk.conditions["single_mode"] is False and not chk.applies
     assert any("single-mode reduction's premise" in r for r in chk.reasons)

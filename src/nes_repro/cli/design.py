@@ -193,6 +193,14 @@ def _print_sweep(m: dict[str, Any], p: str) -> None:
         f"{b['rho_limit_answer']:.6g}, {p}_limit = {b['sigma_limit_answer']:.6g}, "
         f"margin {b['sigma_margin_percent_answer']:.4g} %"
     )
+    conv = b.get("convergence")
+    if conv is not None:
+        rerun = "--" if conv["rho_check"] is None else f"{conv['rho_check']:.6g}"
+        verdict = "converged" if conv["converged"] else "NOT converged: check it with nes-repro design there"
+        print(
+            f"best, rerun at half the step (dt {conv['dt']:.4g} -> {conv['dt_check']:.4g}): rho = {rerun}, "
+            f"{verdict}"
+        )
     for w in m.get("warnings", []):
         print(f"warning: {w}")
 

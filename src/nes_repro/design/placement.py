@@ -12,9 +12,10 @@ A map runs many optimisations, so its simulated searches use the coarser
 bracket): a cell's limit is then known to about 0.3 %, which is what the map's
 recommendation carries; ``nes-repro design`` at the recommended placement gives it at the
 full accuracy.  The cells' searches run at the structure's step
-(:func:`nes_repro.design.step.full_order_step`) without the convergence rerun of a single
-design (:mod:`nes_repro.design.convergence`): ``nes-repro design`` at the recommended point
-checks it.
+(:func:`nes_repro.design.step.full_order_step`); the recommended cell's simulated limit is
+rerun at half the step (:func:`recommendation_convergence`, the ``convergence`` record of
+``best``), the other cells are not: ``nes-repro design`` at a point refines it fully
+(:mod:`nes_repro.design.convergence`).
 """
 
 from __future__ import annotations
@@ -25,8 +26,9 @@ from typing import Any
 
 import numpy as np
 
-from nes_repro.design.convergence import structure_step
+from nes_repro.design.convergence import finer, points_agree, structure_step
 from nes_repro.design.optimise import DEFAULT_MU_RANGE, design_structure
+from nes_repro.design.simulated import limit_checker
 from nes_repro.design.theory_path import DesignError, reduce_for_design
 from nes_repro.design.validate import _check_validation_work, validation_settings
 from nes_repro.model.errors import NumericalError, ParameterError, WorkLimitError
@@ -43,6 +45,7 @@ __all__ = [
     "parse_vary",
     "placement_map",
     "placement_values",
+    "recommendation_convergence",
 ]
 
 #: Search options of the simulated cells of a map: limit tolerance ``rtol = 3e-3`` (three
@@ -287,13 +290,19 @@ def placement_map(
     ]
     t0 = time.perf_counter()
     cells = _run_cells(jobs, f"design --vary {name}", progress)
-    return {
+    out = {
         "kind": "placement",
         "parameter": name,
         "eps": eps,
         "limit_parameter": spec.primary.parameter_name,
         **_summary(cells, t0),
     }
+    b = out["best"]
+    if b is not None:
+        at_best = with_constants(spec, {name: b["value"]})
+        b["convergence"] = recommendation_convergence(at_best, eps, b, cell_opts, design_kw)
+    out["wall_s"] = time.perf_counter() - t0
+    return out
 
 
 def mass_curve(
@@ -319,5 +328,42 @@ def mass_curve(
     out = {"kind": "mass", "parameter": "eps", **_summary(cells, t0)}
     # rho is normalised by eps: across masses the physical margin is what a designer trades
     ok = [c for c in cells if c.get("sigma_margin_answer") is not None]
-    out["best"] = dict(max(ok, key=lambda c: c["sigma_margin_answer"])) if ok else None
+    b = out["best"] = dict(max(ok, key=lambda c: c["sigma_margin_answer"])) if ok else None
+    if b is not None:
+        b["convergence"] = recommendation_convergence(spec, b["value"], b, cell_opts, design_kw)
+    out["wall_s"] = time.perf_counter() - t0
     return out
+
+
+def recommendation_convergence(
+    spec: StructureSpec, eps: float, best: dict[str, Any], options: dict[str, Any], design_kw: dict[str, Any]
+) -> dict[str, Any] | None:
+    """The recommended cell's simulated limit rerun at half the step (and, for a lightly damped
+    NES, twice the horizon): one limit search, seeded by the cell's limit.
+
+    Returns
+    -------
+    dict or None
+        ``converged`` (the rerun within the search tolerance, or the band of either search,
+        :func:`~nes_repro.design.convergence.points_agree`), ``dt`` (the cells' step),
+        ``dt_check``, ``rho_check``, ``delta`` and ``tolerance``; ``None`` for a cell answered
+        by the theory (nothing simulated to check).
+    """
+    main = next((p for p in best.get("points") or [] if p["mu"] == best["mu_design"]), None)
+    if best.get("source") != "simulation" or main is None or main.get("rho") is None:
+        return None
+    m_h = design_kw.get("m_h") or spec.m_h
+    xi_h = design_kw.get("xi_h") or spec.xi_h
+    red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, m_h, xi_h)
+    opts = structure_step(red, options, design_kw.get("mu_range") or _mu_range(spec))[0]
+    fine = finer(opts, float(main["mu"]))
+    chk = limit_checker(spec.primary, red)(fine, main)
+    ok, delta, tol = points_agree(main, chk, validation_settings(opts)[0].rtol)
+    return {
+        "converged": ok,
+        "dt": validation_settings(opts)[0].dt,
+        "dt_check": validation_settings(fine)[0].dt,
+        "rho_check": chk.get("rho"),
+        "delta": delta,
+        "tolerance": tol,
+    }

@@ -29,7 +29,7 @@ from nes_repro.design.validate import (
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.simulate.progress import ProgressBar
 
-__all__ = ["checked_refusal", "refutation", "simulated_design", "validated"]
+__all__ = ["checked_refusal", "limit_checker", "refutation", "simulated_design", "validated"]
 
 Point = dict[str, Any]
 
@@ -107,7 +107,7 @@ def _main_point(keys: dict[str, Any], mu: float | None) -> Point | None:
     return next((p for p in pts if p["mu"] == mu), None)
 
 
-def _checker(primary: PrimaryStructure, red: Any):
+def limit_checker(primary: PrimaryStructure, red: Any):
     """``check(options, main)``: the main point's limit search at ``options``."""
 
     def check(opts: dict[str, Any], main: Point) -> Point:
@@ -161,7 +161,7 @@ def validated(
         main = known[0]
         return sim_keys(main, validation_record(ref, main, [main, *others], tol)), main
 
-    keys, _, record = converge(solve, _checker(primary, red), options)
+    keys, _, record = converge(solve, limit_checker(primary, red), options)
     return _with_convergence(keys, record, ref["warnings"])
 
 
@@ -187,7 +187,7 @@ def simulated_design(
         keys = _simulated_design(primary, red, o, opts, [*known, *pts] if opts is options else pts)
         return (o, keys), _main_point(keys, o["mu_design"]) if keys.get("validation") else None
 
-    (o, keys), _, record = converge(solve, _checker(primary, red), options)
+    (o, keys), _, record = converge(solve, limit_checker(primary, red), options)
     out.update(o)
     return _with_convergence(keys, record, out["warnings"])
 

@@ -19,6 +19,7 @@ from nes_repro.design.validate import _f, _sigma
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.model.structure_spec import is_lagrangian
+from nes_repro.theory.coefficient_drift import with_frozen_coefficients, with_mu
 from nes_repro.theory.mechanism import MODE_SEPARATION_MIN, check_mechanism, other_modes_separation
 from nes_repro.theory.predict import predict
 from nes_repro.theory.reduction import ModalReduction, growth_rate, hopf_point, reduce_system
@@ -112,7 +113,9 @@ def _mechanism_on_grid(red: ModalReduction, grid: np.ndarray, rho: np.ndarray) -
     """:func:`~nes_repro.theory.mechanism.check_reduction`'s flag at each mu of the grid.
 
     The single-mode premise is checked once, up to the largest limit on the grid (the
-    widest parameter range any mu uses): the eigenvalues do not depend on mu.
+    widest parameter range any mu uses): the eigenvalues do not depend on mu.  The
+    coefficient drift is solved for each mu where every other condition holds, to a
+    relative tolerance of 1e-6 in sigma (the flag compares it with a 5 % threshold).
     """
     fin = rho[np.isfinite(rho)]
     top = float(np.max(fin)) if fin.size else None
@@ -120,7 +123,10 @@ def _mechanism_on_grid(red: ModalReduction, grid: np.ndarray, rho: np.ndarray) -
     flags = []
     for mu, r in zip(grid, rho):
         rp = float(r) if math.isfinite(r) else None
-        ok = premise and check_mechanism(red.a, red.b, float(mu), red.alpha, red.eps, rho_pred=rp).applies
+        chk = check_mechanism(red.a, red.b, float(mu), red.alpha, red.eps, rho_pred=rp)
+        ok = premise and chk.applies
+        if ok:
+            ok = with_frozen_coefficients(chk, with_mu(red, float(mu)), xtol_rel=1e-6).applies
         flags.append(bool(ok))
     return tuple(flags)
 

@@ -6,29 +6,48 @@ limit is sought (LaTeX L290, eq:rhodef).  Where the eigenvalue curve is flat
 (``d Re lambda_1 / d sigma`` small) the limit lies far from the Hopf point in sigma and the
 coefficients have drifted there.  :func:`drifted_limit` solves eq:defNewrhoml with every
 coefficient taken at the sigma of the limit itself; its relative distance to the frozen
-prediction measures that premise (a diagnostic: benchmarks/design_textbook.py, docs/design.md
-section 8).
+prediction (:func:`coefficient_drift`) is the premise :func:`with_frozen_coefficients` adds
+to the mechanism check (docs/mechanism.md, section 4b).
 """
 
 from __future__ import annotations
 
 import math
-
-import numpy as np
+from dataclasses import replace
+from typing import Any
 
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.rootfind import refine_root
 from nes_repro.theory.reduction import ModalReduction, growth_rate, reduce_system
 from nes_repro.theory.scaling_law import rho_eps_U
+from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order
 
-__all__ = ["drifted_limit"]
+__all__ = ["DRIFT_MAX", "coefficient_drift", "drifted_limit", "with_frozen_coefficients", "with_mu"]
+
+#: Largest relative move ``|rho_drifted / rho^U_eps - 1|`` for which the frozen coefficients
+#: are used: the 5 % tolerance of a design's self-check (``--validate``).  On every structure
+#: measured the full-order limit lies within 3.3 % of the drifted one (docs/design.md,
+#: "The single-mode premise, measured"), so a drift beyond this is an error of the frozen
+#: theory of about its own size: Ziegler's pendulum +15.9 % / -8.5 %, the helicopter -9.2 %,
+#: the wing at eps = 0.02 -6.3 % (the simulations -6.9 % to +14.1 %).
+DRIFT_MAX = 0.05
+
+#: Multiples of ``sigma(rho_pred) - sigma_Hopf`` at which the root is bracketed, outward.
+_BRACKET_STEPS = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0)
 
 
-def _mismatch(red: ModalReduction, sigma: float) -> float:
-    """``Re lambda_1(sigma) / (eps omega(sigma)) - rho^U_eps(coefficients at sigma)``."""
+def _law(red: ModalReduction, order: str) -> float:
+    """eq:defNewrhoml (``order="eps"``) or eq:laidNES (``"zeroth"``) with ``red``'s coefficients."""
+    if order == "eps":
+        return rho_eps_U(red.a, red.b, red.mu, red.alpha, red.eps)
+    return mitigation_limit_zeroth_order(red.a, red.b, red.mu)
+
+
+def _mismatch(red: ModalReduction, sigma: float, order: str = "eps") -> float:
+    """``Re lambda_1(sigma) / (eps omega(sigma)) - rho^U(coefficients at sigma)``."""
     loc = reduce_system(red.primary, red.nes, sigma)
     try:
-        law = rho_eps_U(loc.a, loc.b, loc.mu, loc.alpha, loc.eps)
+        law = _law(loc, order)
     except (ParameterError, ArithmeticError):  # NumericalError is an ArithmeticError
         return math.nan
     if law is None or not math.isfinite(law):
@@ -36,7 +55,9 @@ def _mismatch(red: ModalReduction, sigma: float) -> float:
     return growth_rate(red.primary, sigma) / (red.eps * loc.omega) - law
 
 
-def drifted_limit(red: ModalReduction, rho_pred: float, n_scan: int = 24) -> float | None:
+def drifted_limit(
+    red: ModalReduction, rho_pred: float, xtol_rel: float = 1e-10, order: str = "eps"
+) -> float | None:
     """eq:defNewrhoml with ``a, b, omega, mu, alpha`` evaluated at the limit's own sigma.
 
     Parameters
@@ -45,10 +66,13 @@ def drifted_limit(red: ModalReduction, rho_pred: float, n_scan: int = 24) -> flo
         The reduction at the Hopf point (its NES fixes eps, the damping ``eta_h`` and the
         stiffness; ``mu = eta_h / omega(sigma)`` follows ``omega``).
     rho_pred : float
-        The frozen prediction ``rho^U_eps`` (eq:defNewrhoml); the root is sought for sigma
-        from the Hopf point to three times the distance of ``sigma(rho_pred)``.
-    n_scan : int
-        Points of the scan that brackets the root before Brent's method.
+        The frozen prediction ``rho^U_eps`` (eq:defNewrhoml) of ``red`` (``rho^U_0``,
+        eq:laidNES, for ``order="zeroth"``, which solves that law instead).  At the Hopf point
+        the mismatch is ``-rho_pred`` (no growth); the root is bracketed outward from
+        ``sigma(rho_pred)`` up to three times its distance from the Hopf point, then refined
+        by Brent's method.
+    xtol_rel : float
+        Tolerance on the root in sigma, relative to ``|sigma(rho_pred) - sigma_Hopf|``.
 
     Returns
     -------
@@ -61,17 +85,77 @@ def drifted_limit(red: ModalReduction, rho_pred: float, n_scan: int = 24) -> flo
         return None
     s0 = red.sigma_hopf
     try:
-        s1 = s0 + 3.0 * (red.sigma(rho_pred) - s0)
+        d = red.sigma(rho_pred) - s0
     except ParameterError:
         return None
-    grid = np.linspace(s0, s1, n_scan + 1)
-    prev_s, prev_g = s0, _mismatch(red, s0)
-    for s in grid[1:]:
-        g = _mismatch(red, float(s))
-        if math.isfinite(prev_g) and math.isfinite(g) and prev_g * g <= 0:
+    prev_s, prev_g = s0, -float(rho_pred)
+    for k in _BRACKET_STEPS:
+        s = s0 + k * d
+        g = _mismatch(red, s, order)
+        if not math.isfinite(g):
+            continue
+        if g >= 0:
             root = refine_root(
-                lambda x: _mismatch(red, x), prev_s, float(s), xtol=1e-12, sign_hint=(prev_g, g)
+                lambda x: _mismatch(red, x, order),
+                prev_s,
+                s,
+                xtol=xtol_rel * abs(d),
+                sign_hint=(prev_g, g),
             )
             return float(red.rho(root))
-        prev_s, prev_g = float(s), g
+        prev_s, prev_g = s, g
     return None
+
+
+def coefficient_drift(red: ModalReduction, xtol_rel: float = 1e-10) -> tuple[float, str]:
+    """``rho_drifted / rho_frozen - 1`` (:func:`drifted_limit`) and the law it is measured on.
+
+    The law is eq:defNewrhoml where it has a positive root with ``red``'s coefficients,
+    else eq:laidNES (``"zeroth"``); the drift is ``nan`` where neither has one, or the
+    drifted law has no root.
+    """
+    for order in ("eps", "zeroth"):
+        try:
+            frozen = _law(red, order)
+        except (ParameterError, ArithmeticError):
+            continue
+        if frozen is not None and math.isfinite(frozen) and frozen > 0:
+            drifted = drifted_limit(red, frozen, xtol_rel, order)
+            return (math.nan if drifted is None else drifted / frozen - 1.0), order
+    return math.nan, "none"
+
+
+def with_mu(red: ModalReduction, mu: float) -> ModalReduction:
+    """``red`` with the NES damping ``eta_h = mu omega`` (the coefficients do not depend on it)."""
+    return replace(red, nes=replace(red.nes, damping=mu * red.omega), mu=float(mu))
+
+
+def with_frozen_coefficients(chk: Any, red: ModalReduction, xtol_rel: float = 1e-10) -> Any:
+    """A :class:`~nes_repro.theory.mechanism.MechanismCheck` with the condition ``"frozen_coefficients"``.
+
+    ``red``'s limit with the coefficients taken at its own sigma (:func:`coefficient_drift`)
+    must lie within :data:`DRIFT_MAX` of the frozen one; where it does not, or has no root,
+    the check fails with the reason.  The drift is reported as ``extra["coefficient_drift"]``.
+    """
+    drift, order = coefficient_drift(red, xtol_rel)
+    ok = math.isfinite(drift) and abs(drift) <= DRIFT_MAX
+    reasons = list(chk.reasons)
+    if not ok:
+        law = "eq:laidNES" if order == "zeroth" else "eq:defNewrhoml"
+        found = (
+            f"moves the limit by {drift:+.1%}"
+            if math.isfinite(drift)
+            else "has no root within three times the distance to the Hopf point"
+        )
+        reasons.append(
+            "paper mechanism does not apply: the coefficients a, b, omega drift along the "
+            f"parameter: {law} with them taken at the limit's own {red.primary.parameter_name} "
+            f"{found} (more than {DRIFT_MAX:.0%})"
+        )
+    return replace(
+        chk,
+        applies=chk.applies and ok,
+        conditions={**chk.conditions, "frozen_coefficients": ok},
+        reasons=reasons,
+        extra={**chk.extra, "coefficient_drift": drift},
+    )

@@ -36,7 +36,10 @@ eigenvalue of the primary lies at least ``MODE_SEPARATION_MIN`` times the slow r
 critical mode, ``eps omega`` (slow time ``tau = eps omega t``), from the critical one, over
 the parameter range from the Hopf point to the predicted limit
 (:func:`other_modes_separation`; the other modes answer the NES force through
-``1 / (lambda_1 - lambda_k)``, :mod:`nes_repro.theory.single_mode`).
+``1 / (lambda_1 - lambda_k)``, :mod:`nes_repro.theory.single_mode`), and the premise of
+frozen coefficients: ``a``, ``b``, ``omega`` taken at the Hopf point describe the limit,
+i.e. eq:defNewrhoml with them taken at the limit's own parameter value moves the limit by at
+most ``DRIFT_MAX`` (:mod:`nes_repro.theory.coefficient_drift`).
 """
 
 from __future__ import annotations
@@ -45,10 +48,10 @@ import math
 from dataclasses import dataclass, field
 
 from nes_repro.theory.centre_manifold import _fold_state, centre_manifold_coefficients
+from nes_repro.theory.coefficient_drift import DRIFT_MAX, with_frozen_coefficients
 from nes_repro.theory.fold_singular import rho_fold_singular_numeric
 from nes_repro.theory.roots import largest_fixed_point, rho_f_zero, solve_rho0_limit
 from nes_repro.theory.single_mode import (
-    MODE_DECAY_MIN,
     MODE_SEPARATION_MIN,
     other_modes_decay,
     other_modes_separation,
@@ -65,8 +68,8 @@ from nes_repro.theory.zeroth_order import (
 )
 
 __all__ = [
+    "DRIFT_MAX",
     "KAPPA_MAX",
-    "MODE_DECAY_MIN",
     "MODE_SEPARATION_MIN",
     "other_modes_decay",
     "other_modes_separation",
@@ -223,6 +226,10 @@ def zeroth_order_limit(a: complex, b: complex, mu: float, alpha: float) -> tuple
     return v, "root", ""
 
 
+#: Diagnostics of :func:`check_reduction` that :meth:`MechanismCheck.to_dict` reports.
+_REPORTED_EXTRA = ("mode_separation_ratio", "mode_decay_ratio", "coefficient_drift")
+
+
 @dataclass(frozen=True)
 class MechanismCheck:
     """Outcome of :func:`check_mechanism`.
@@ -271,7 +278,7 @@ class MechanismCheck:
             "time_scale_ratio": c(self.sep),
             "rho0_limit": c(self.rho0_limit),
             "rho0_branch": self.rho0_branch,
-            **{k: c(self.extra[k]) for k in ("mode_separation_ratio", "mode_decay_ratio") if k in self.extra},
+            **{k: c(self.extra[k]) for k in _REPORTED_EXTRA if k in self.extra},
         }
 
 
@@ -357,10 +364,12 @@ def check_reduction(red, rho_pred: float | None = None) -> MechanismCheck:
     fold passage at the zeroth-order limit eq:laidNES.  Adds the condition
     ``"single_mode"``: every other eigenvalue lies at least :data:`MODE_SEPARATION_MIN` times
     the critical mode's slow rate ``eps omega`` from the critical one
-    (:func:`other_modes_separation`).
+    (:func:`other_modes_separation`), and ``"frozen_coefficients"``: the limit with the
+    coefficients taken at its own parameter value moves by at most :data:`DRIFT_MAX`
+    (:func:`~nes_repro.theory.coefficient_drift.with_frozen_coefficients`).
     """
     chk = check_mechanism(red.a, red.b, red.mu, red.alpha, red.eps, rho_pred=rho_pred)
-    return with_single_mode(chk, red)
+    return with_frozen_coefficients(with_single_mode(chk, red), red)
 
 
 def paper_mechanism(red, rho_ref: float) -> tuple[bool, str]:
@@ -376,8 +385,8 @@ def paper_mechanism(red, rho_ref: float) -> tuple[bool, str]:
             f"the paper's mechanism holds: s^e_2 is a threshold, f^LF > 0, kappa={chk.kappa:.3g} "
             f"<= {KAPPA_MAX:g}, eps |rho - a_R| / mu={chk.sep:.3g} <= {SEP_MAX:g}, other eigenvalues "
             f"{_fmt_ratio(chk.extra.get('mode_separation_ratio'))} eps omega away "
-            f"(>= {MODE_SEPARATION_MIN:g}) at "
-            f"rho={chk.rho_ref:.6g}"
+            f"(>= {MODE_SEPARATION_MIN:g}), coefficient drift "
+            f"{chk.extra.get('coefficient_drift', 0.0):+.1%} (<= {DRIFT_MAX:.0%}) at rho={chk.rho_ref:.6g}"
         )
     return False, "; ".join(chk.reasons)
 

@@ -20,7 +20,6 @@ from dataclasses import replace
 from typing import Any
 
 __all__ = [
-    "MODE_DECAY_MIN",
     "MODE_SEPARATION_MIN",
     "other_modes_decay",
     "other_modes_separation",
@@ -29,17 +28,15 @@ __all__ = [
 
 #: Smallest distance ``min_k |lambda_k - lambda_1|`` of every non-critical eigenvalue from
 #: the critical one, in units of the slow rate ``eps omega``, for which the single-mode
-#: reduction is used: the dropped response is about ``1 / ratio`` of the kept one (module
-#: docstring).  Calibrated on the converged full-order limits at the theory's optimum of
-#: docs/design.md ("The single-mode premise, measured"; ``benchmarks/units_invariance.py
-#: --premise``): the theory's error there is about ``1.5 / ratio`` -- ratios 324 and 88
-#: within 1 %, 20.9 (the wing at eps = 0.02) 6.9 % and 15.8 (the helicopter) 12 % off -- so
-#: a ratio of 30 keeps the premise's share of the error under about 5 %.  The decay ratio
-#: alone does not order these cases (the tower at a decay ratio of 6.3 is within 0.1 %).
-MODE_SEPARATION_MIN = 30.0
-#: The former premise (the decay rate alone, in units of ``eps omega``), kept for
-#: :func:`other_modes_decay`'s readers; the premise is :data:`MODE_SEPARATION_MIN`.
-MODE_DECAY_MIN = 40.0
+#: reduction is used: the dropped response is at most about ``1 / ratio`` of the kept one
+#: (module docstring), so 20 bounds it by the 5 % tolerance of a design's self-check.  The
+#: bound is conservative: once the coefficient drift is taken out
+#: (:mod:`nes_repro.theory.coefficient_drift`), the converged full-order limits at the
+#: theory's optimum lie within 3.3 % of the drifted law at ratios from 3.9 to 324
+#: (docs/design.md, "The single-mode premise, measured"; ``benchmarks/units_invariance.py
+#: --premise``).  The decay rate alone does not order these cases (the tower, whose other
+#: mode decays at only 6.3 eps omega, is within 1 %).
+MODE_SEPARATION_MIN = 20.0
 
 
 def other_modes_decay(red, rho_ref: float, n_sigma: int = 5) -> tuple[float, float, float]:
@@ -138,7 +135,7 @@ def with_single_mode(chk: Any, red) -> Any:
             f"eigenvalue lies only {ratio:.3g} eps omega from the critical one "
             f"({red.primary.parameter_name}={where:.5g}, |lambda_k - lambda_1|={dist:.4g}), less than "
             f"{MODE_SEPARATION_MIN:g} eps omega up to rho={chk.rho_ref:.6g}; its response to the NES "
-            f"is about {1 / ratio:.0%} of the critical mode's"
+            f"may be up to about {1 / ratio:.0%} of the critical mode's"
         )
     return replace(
         chk,
