@@ -204,7 +204,8 @@ def test_a_refusal_is_checked_by_a_real_simulation_where_the_premise_fails():
     with pytest.raises(DesignError) as err:
         design_structure(spec, 0.02)
     msg = str(err.value)
-    found = re.search(r"simulation at mu=([0-9.]+) does delay the instability: rho=([0-9.]+), P=([0-9.]+)", msg)
+    pattern = r"simulation at mu=([0-9.]+) does delay the instability: rho=([0-9.]+), P=([0-9.]+)"
+    found = re.search(pattern, msg)
     assert "premise fails" in msg and found is not None, msg
     assert float(found.group(2)) > 0 and float(found.group(3)) > hopf_point(spec.primary)
     with pytest.raises(DesignError, match="cannot delay") as err:
