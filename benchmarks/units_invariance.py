@@ -32,6 +32,7 @@ Run::
 from __future__ import annotations
 
 import argparse
+import math
 import time
 from dataclasses import dataclass, replace
 
@@ -136,6 +137,10 @@ def _row(case: Case, eps: float) -> str:
     )
 
 
+def _finite(x: float) -> float | None:
+    return x if math.isfinite(x) else None
+
+
 def _premise_row(case: Case, eps: float) -> str:
     from nes_repro.theory.coefficient_drift import drifted_limit
     from nes_repro.theory.mechanism import check_reduction
@@ -159,7 +164,7 @@ def _premise_row(case: Case, eps: float) -> str:
     dev_dr = None if sim is None or drifted is None else sim / drifted - 1.0
     return (
         f"{case.label:14s} {eps:6.3g} {chk.extra['mode_decay_ratio']:6.3g} "
-        f"{chk.extra['mode_separation_ratio']:6.3g} {chk.extra['coefficient_drift']:+7.1%} "
+        f"{chk.extra['mode_separation_ratio']:6.3g} {g(_finite(chk.extra['coefficient_drift']), '+7.1%'):>7} "
         f"{r['mu_theory']:7.4f} {pred:8.4f} {g(drifted, '8.4f'):>8} {g(sim, '8.4f'):>8} "
         f"{g(dev, '+7.1%'):>7} {g(dev_dr, '+7.1%'):>7} "
         f"{str((r.get('convergence') or {}).get('converged')):5s} {','.join(flags) or '-'}"

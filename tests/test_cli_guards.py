@@ -56,6 +56,7 @@ CASES = [
     (PRED, "--xi-h", "1e-300"),
     (PRED, "--xi-h", "0"),
     (PRED, "--mh", "1e300"),
+    (PRED, "--mh", "1e10"),  # finite, but the NES heavier than the structure it is on
     (PRED, "--mh", "-1"),
     (PRED, "--zeta-h", "1e308"),
     (PRED, "--zeta-h", "-1e308"),
@@ -157,7 +158,14 @@ def test_extreme_input_is_a_one_line_exit_2(capsys, base, opt, value):
 
 @pytest.mark.parametrize(
     "opt, value",
-    [("--eps", "1"), ("--eps", "1e308"), ("--eps", "0"), ("--xi-h", "1e308"), ("--mh", "1e300")],
+    [
+        ("--eps", "1"),
+        ("--eps", "1e308"),
+        ("--eps", "0"),
+        ("--xi-h", "1e308"),
+        ("--mh", "1e300"),
+        ("--mh", "1e10"),
+    ],
 )
 def test_design_extreme_input_is_a_one_line_exit_2(capsys, tmp_path, opt, value):
     argv = _design(tmp_path) + (["--eps", "0.005"] if opt != "--eps" else []) + [f"{opt}={value}"]
@@ -262,6 +270,20 @@ def test_out_path_errors_are_one_line(capsys, tmp_path):
     code, _, err = _run(capsys, _design(blocker / "sub") + ["--eps", "0.005"])
     assert code == 2 and "cannot write output" in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1
+    # a loop of symbolic links is named as such, not as "File exists"
+    (tmp_path / "a").symlink_to(tmp_path / "b")
+    (tmp_path / "b").symlink_to(tmp_path / "a")
+    code, _, err = _run(capsys, _design(tmp_path / "a") + ["--eps", "0.005"])
+    assert code == 2 and "symbolic link" in err and "loop" in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_name_taken_from_the_file_name_follows_the_name_pattern(tmp_path):
+    from nes_repro.model.structure_file import load_structure
+
+    text = open(WING).read()
+    f = tmp_path / "my wing (v2)!.yaml"
+    f.write_text("\n".join(line for line in text.splitlines() if not line.startswith("name:")))
+    assert load_structure(f).name == "my_wing_v2"
 
 
 def test_design_out_that_cannot_be_written_is_refused_before_the_work(tmp_path, capsys, monkeypatch):

@@ -8,6 +8,7 @@ target (``os.replace``) only once it is complete.
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import tempfile
 from collections.abc import Callable, Iterable, Iterator
@@ -109,6 +110,10 @@ def check_writable_dir(path: str | os.PathLike, option: str) -> Path:
     if not str(path).strip():
         raise ValueError(f"{option} must name a directory, got {str(path)!r}")
     d = Path(path)
+    if d.is_symlink() and not d.exists():
+        # a dangling link or a loop of links: mkdir would say "File exists"
+        why = "a symbolic link that resolves to no directory (dangling, or a loop)"
+        raise OSError(errno.ENOENT, why, str(d))
     d.mkdir(parents=True, exist_ok=True)
     fd, probe = tempfile.mkstemp(prefix=".write-test.", dir=d)
     os.close(fd)

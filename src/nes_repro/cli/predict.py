@@ -9,10 +9,12 @@ from nes_repro.cli.common import _print_table, wing_from_args
 
 
 def _cmd_predict(args: argparse.Namespace) -> int:
+    from nes_repro.model.structure import check_light_nes
     from nes_repro.theory.equations import number_refs
     from nes_repro.theory.predict import predict
 
     primary, nes, red = wing_from_args(args)
+    check_light_nes(primary, nes.A, nes.eps, nes.mass)
     out = predict(primary, nes, theta=args.theta, rho=args.rho, reduction=red)
     # the messages name equations by label and by their number in the paper
     out["warnings"] = [number_refs(w) for w in out["warnings"]]

@@ -17,7 +17,7 @@ from nes_repro.design.maximise import _boundary_message, _maximise
 from nes_repro.design.report import _complex_str
 from nes_repro.design.validate import _f, _sigma
 from nes_repro.model.errors import ParameterError
-from nes_repro.model.structure import NES, PrimaryStructure
+from nes_repro.model.structure import NES, PrimaryStructure, check_light_nes
 from nes_repro.model.structure_spec import is_lagrangian
 from nes_repro.theory.coefficient_drift import with_frozen_coefficients, with_mu
 from nes_repro.theory.mechanism import MODE_SEPARATION_MIN, check_mechanism, other_modes_separation
@@ -95,6 +95,7 @@ def reduce_for_design(
         sigma_h = hopf_point(primary)
     except ParameterError as err:
         raise DesignError(f"{name}: {err}") from None
+    check_light_nes(primary, A, eps, m_h)
     nes0 = NES(eps=eps, mass=m_h, damping=0.0, stiffness=xi_h, A=A, B_tilde=B_tilde)
     red = reduce_system(primary, nes0, sigma_h)
     rU = red.r1[: primary.n_dof]

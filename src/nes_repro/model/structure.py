@@ -33,6 +33,8 @@ __all__ = [
     "state_matrix",
     "mass_normalised_matrices",
     "coupling_vector",
+    "attachment_mass",
+    "check_light_nes",
 ]
 
 
@@ -181,6 +183,34 @@ def coupling_vector(primary: PrimaryStructure, nes: NES) -> np.ndarray:
     if nes.A.shape[0] != primary.n_dof:
         raise ParameterError(f"NES vectors have {nes.A.shape[0]} entries, primary has {primary.n_dof} DOFs")
     return nes.mass * np.linalg.solve(primary.mass, nes.B_tilde)
+
+
+def attachment_mass(primary: PrimaryStructure, A: Sequence[float] | np.ndarray) -> float:
+    """``1 / (A M~^-1 A^T)``: the primary's mass seen at the NES, the effective mass of ``A x``."""
+    a = np.asarray(A, dtype=float)
+    return float(1.0 / (a @ np.linalg.solve(primary.mass, a)))
+
+
+def check_light_nes(
+    primary: PrimaryStructure, A: Sequence[float] | np.ndarray, eps: float, m_h: float
+) -> None:
+    """Refuse an NES as heavy as the structure at its attachment (``eps m_h >= 1 / (A M~^-1 A^T)``).
+
+    The slow flow is an expansion in a light NES (eq:systprotec4: ``m~_h = eps m_h``); an
+    absorber heavier than what it is attached to is outside it.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``eps``, ``m_h`` and the attachment mass.
+    """
+    m_att = attachment_mass(primary, A)
+    if not eps * m_h < m_att:
+        raise ParameterError(
+            f"eps m_h = {eps:g} x {m_h:g} = {eps * m_h:.4g}: the NES would be as heavy as the structure "
+            f"at its attachment (1/(A M~^-1 A^T) = {m_att:.4g}); the theory and the design need a light "
+            "NES (lower --eps or --mh)"
+        )
 
 
 def state_matrix(primary: PrimaryStructure, sigma: float) -> np.ndarray:

@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -206,7 +207,9 @@ def load_structure(path: str | os.PathLike[str]) -> StructureSpec:
         loc = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
         problem = getattr(err, "problem", None) or str(err).splitlines()[0]
         raise ParameterError(f"{path}: invalid YAML{loc}: {problem}") from None
-    default_name = os.path.splitext(os.path.basename(path))[0]
+    # the name makes output file names: the file's stem, cut to the schema's name pattern
+    default_name = re.sub(r"[^A-Za-z0-9_.-]+", "_", os.path.splitext(os.path.basename(path))[0]).strip("._")
+    default_name = default_name or "structure"
     try:
         return parse_structure(data, source=path, default_name=default_name)
     except ParameterError as err:
