@@ -11,7 +11,7 @@ limit at the same ``mu`` with the old fixed step ``dt = 0.05`` in the file's tim
 tolerance plus the tool's stated uncertainty.
 
 Cases: the SI structures of ``config/systems/`` (``section_si``: omega = 27.4 rad/s,
-``tower_si``: omega = 6.40 rad/s, ``helicopter_si``: omega = 16.0 rad/s), the paper's wing
+``tower_si``: omega = 6.40 rad/s, ``helicopter_si``: omega = 16.0 rad/s, ``jeffcott_si``: omega = 200 rad/s), the paper's wing
 (omega = 0.83) and copies of the wing with time rescaled
 (:func:`nes_repro.design.units.scaled_copy`) to omega = 24.9 and omega = 0.040, and the
 section written in milliseconds and millimetres (same ``U`` expected).
@@ -68,6 +68,7 @@ CASES = (
     Case("section ms mm", "section_si", time=1e-3, length=1e3, eps=(0.02,)),
     Case("tower_si", "tower_si", eps=(0.005,)),
     Case("helicopter_si", "helicopter_si", eps=(0.005, 0.02)),
+    Case("jeffcott_si", "jeffcott_si", eps=(0.01,)),
     Case("wing", "wing", eps=(0.02,)),
     Case("wing x30", "wing", time=30.0, eps=(0.02,)),
     Case("wing x0.048", "wing", time=0.048, eps=(0.02,)),

@@ -31,6 +31,26 @@ def test_tower_hopf_point_is_den_hartog_s_criterion():
     assert hopf_point(p) == pytest.approx(u_h, rel=1e-9)
 
 
+def test_jeffcott_whirl_onset_is_kimball_s_closed_form():
+    """Omega_H = omega_n (1 + c_e / c_i), whirling at omega_n; the backward whirl decays at
+    (c_e + c_i) / m at the same frequency, so the single-mode premise fails."""
+    from nes_repro.theory.mechanism import MODE_SEPARATION_MIN, check_reduction
+    from nes_repro.theory.reduction import reduce_system
+
+    spec = load_structure(SYSTEMS + "jeffcott_si.yaml")
+    c = spec.constants
+    wn = np.sqrt(c["k"] / c["m"])
+    sh = hopf_point(spec.primary)
+    assert sh == pytest.approx(wn * (1 + c["c_e"] / c["c_i"]), rel=1e-9)
+    assert critical_eigenpair(spec.primary, sh)[0].imag == pytest.approx(wn, rel=1e-9)
+    ev = np.linalg.eigvals(state_matrix(spec.primary, sh))
+    assert np.min(np.abs(ev - complex(-(c["c_e"] + c["c_i"]) / c["m"], wn))) < 1e-6 * wn
+    red = reduce_system(spec.primary, spec.nes(0.01, 0.3 * wn), sh)
+    chk = check_reduction(red, 0.5)
+    assert chk.extra["mode_separation_ratio"] == pytest.approx(6.0 / (0.01 * wn), rel=1e-3)
+    assert chk.extra["mode_separation_ratio"] < MODE_SEPARATION_MIN and not chk.conditions["single_mode"]
+
+
 def _blade_by_blade(c, omega_rotor, t_end, y0_multiblade):
     """The N-blade model in the rotating frame, integrated blade by blade (periodic coefficients)."""
     n, S, I = int(c["N"]), c["S"], c["I"]
