@@ -26,7 +26,8 @@ __all__ = ["DRIFT_MAX", "coefficient_drift", "drifted_limit", "with_frozen_coeff
 
 #: Largest relative move ``|rho_drifted / rho^U_eps - 1|`` for which the frozen coefficients
 #: are used: the 5 % tolerance of a design's self-check (``--validate``).  On every structure
-#: measured the full-order limit lies within 3.3 % of the drifted one (docs/design.md,
+#: measured where the other conditions hold the full-order limit lies within 3.5 % (SI
+#: structures, the wing) to 4.8 % (a textbook column) of the drifted one (docs/design.md,
 #: "The single-mode premise, measured"), so a drift beyond this is an error of the frozen
 #: theory of about its own size: Ziegler's pendulum +15.9 % / -8.5 %, the helicopter -9.2 %,
 #: the wing at eps = 0.02 -6.3 % (the simulations -6.9 % to +14.1 %).

@@ -32,7 +32,8 @@ __all__ = [
 #: (module docstring), so 20 bounds it by the 5 % tolerance of a design's self-check.  The
 #: bound is conservative: once the coefficient drift is taken out
 #: (:mod:`nes_repro.theory.coefficient_drift`), the converged full-order limits at the
-#: theory's optimum lie within 3.3 % of the drifted law at ratios from 3.9 to 324
+#: theory's optimum of the SI structures and the wing lie within 3.5 % of the drifted law at
+#: ratios from 3 to 324
 #: (docs/design.md, "The single-mode premise, measured"; ``benchmarks/units_invariance.py
 #: --premise``).  The decay rate alone does not order these cases (the tower, whose other
 #: mode decays at only 6.3 eps omega, is within 1 %).
