@@ -76,6 +76,10 @@ def test_fig02_and_fig05_from_engine(red):
     assert _labels(fig) == [("$s$", "$r$"), ("$\\tau$", "amplitude")]
 
 
+#: The attrs of a Fig. 4 runs dataset (nes_repro.pipeline.sweeps.regime_runs_dataset).
+RUN_ATTRS = {"eps": 0.01, "zeta_h": 0.3, "xi_h": 4.0, "m_h": 1.0, "xi_primary": np.array([4.0, 8.0])}
+
+
 def test_fig04_titles_carry_regimes():
     from nes_repro.figures.fig04_full_system_regimes import make_figure
 
@@ -87,6 +91,7 @@ def test_fig04_titles_carry_regimes():
             "regime": ("theta", np.array(["periodic", "smr"], dtype=object)),
         },
         coords={"theta": [0.945, 0.97], "t": t},
+        attrs=RUN_ATTRS,
     )
     fig = make_figure(ds)
     titles = [a.get_title() for a in fig.axes if a.get_visible()]
@@ -165,7 +170,7 @@ def test_fig02_fig04_fig05_tables(red, tmp_path):
     law = analytics.airy_law_dataset(red, rho, n_r=50)
     cm = analytics.critical_manifold_dataset(red.mu, red.alpha, 100)
     df = _check_table(tables.fig05_table(traj, law, cm), 500, tmp_path, "fig05")
-    assert set(df.panel) == {"a", "b"} and np.isclose(
+    assert set(df[df.series != "parameters"].panel) == {"a", "b"} and np.isclose(
         df[df.series == "r^inf"]["r [-]"].item(), float(law.r_inf)
     )
     t = np.linspace(0, 10, 50)
@@ -176,9 +181,11 @@ def test_fig02_fig04_fig05_tables(red, tmp_path):
             "regime": ("theta", np.array(["periodic", "smr"], dtype=object)),
         },
         coords={"theta": [0.945, 0.97], "t": t},
+        attrs=RUN_ATTRS,
     )
     df = _check_table(tables.fig04_table(runs), 200, tmp_path, "fig04")
-    assert len(df) == 2 * 2 * 50 and set(df.regime) == {"periodic", "smr"}
+    assert len(df) == 2 * 2 * 50 + 1 and set(df.regime.dropna()) == {"periodic", "smr"}
+    assert df[df.series == "parameters"][["eps [-]", "xi_phi [-]"]].values.tolist() == [[0.01, 8.0]]
 
 
 def test_fig03_table_is_the_drawn_geometry(tmp_path):
@@ -357,6 +364,7 @@ def test_engine_figures_and_sketch_are_drawn_from_their_tables(red):
             "regime": ("theta", np.array(["periodic", "smr"], dtype=object)),
         },
         coords={"theta": [0.945, 0.97], "t": np.linspace(0, 10, 50)},
+        attrs=RUN_ATTRS,
     )
     _moves(fig04_full_system_regimes, tables.fig04_table(runs), "with NES", "x [-]")
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import ast
 import functools
+import hashlib
 from collections.abc import Iterable
 from pathlib import Path
 
@@ -154,3 +155,15 @@ def drawing_code(module_file: str | Path) -> list[str]:
     files = {module_file, *map(Path, source_closure([module_file], pkg.parent))}
     rel = {f.relative_to(pkg).as_posix() for f in files}
     return sorted(r for r in rel if r == module_file.relative_to(pkg).as_posix() or r.startswith("figures/"))
+
+
+def content_hash(table: str | Path, root: str | Path, files: Iterable[str]) -> str:
+    """``"sha256:..."`` of a written table and of ``files`` (paths relative to ``root``).
+
+    Each file enters with its name, so a rename changes the hash; contents only (no times),
+    so that a committed tree and a fresh build of it hash alike.
+    """
+    h = hashlib.sha256(Path(table).read_bytes())
+    for f in files:
+        h.update(f.encode() + b"\0" + (Path(root) / f).read_bytes())
+    return "sha256:" + h.hexdigest()

@@ -10,7 +10,6 @@ the preview recording :func:`map_source_hash` for the reproduction check.
 
 from __future__ import annotations
 
-import hashlib
 import io
 from pathlib import Path
 from typing import Any
@@ -18,7 +17,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from nes_repro._sources import drawing_code
+from nes_repro._sources import content_hash, drawing_code
 from nes_repro.design.report import save_pdf
 
 __all__ = [
@@ -211,7 +210,7 @@ def _map_panel(ax: Any, fig: Any, df: pd.DataFrame) -> None:
     ax.set_xlabel(r"NES damping $\mu = \eta_h/\omega$")
     ax.set_ylabel(f"placement {name}")
     ax.set_title("colour: theory (eq:defNewrhoml), faded and\nhatched where its mechanism fails", fontsize=8)
-    ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, frameon=False)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, frameon=False)
 
 
 def _optimum_panel(ax: Any, df: pd.DataFrame) -> None:
@@ -251,7 +250,7 @@ def _optimum_panel(ax: Any, df: pd.DataFrame) -> None:
     ax.set_title("each placement's optimum", fontsize=8)
     ax.grid(alpha=0.3)
     if ax.get_legend_handles_labels()[0]:  # a map without labelled cells has no legend
-        ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
 
 
 def draw_map(df: pd.DataFrame) -> Any:
@@ -290,10 +289,7 @@ def map_source_hash(table_csv: str | Path, package_dir: str | Path | None = None
     package), so that a committed tree can be checked without importing it.
     """
     pkg = Path(package_dir) if package_dir is not None else Path(__file__).resolve().parents[1]
-    h = hashlib.sha256(Path(table_csv).read_bytes())
-    for f in map_code(pkg):
-        h.update(f.encode() + b"\0" + (pkg / f).read_bytes())
-    return "sha256:" + h.hexdigest()
+    return content_hash(table_csv, pkg, map_code(pkg))
 
 
 def write_map_outputs(m: dict[str, Any], system: str, output: Any) -> pd.DataFrame:

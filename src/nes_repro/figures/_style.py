@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import hashlib
 from pathlib import Path
 
 import numpy as np
@@ -10,7 +9,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from nes_repro._atomic import atomic_write
-from nes_repro._sources import drawing_code
+from nes_repro._sources import content_hash, drawing_code
 
 #: Colours named in the captions.
 BLUE = "tab:blue"
@@ -20,6 +19,9 @@ MAGENTA = "#ff00ff"  # myMagenta (1, 0, 1)
 RED = "tab:red"
 GRAY = "0.55"
 BLACK = "k"
+#: Darker shades for an envelope drawn over its own curve.
+DARK_GREEN = "#006400"
+NAVY = "navy"
 
 #: Equation numbers of the paper for the labels the figures cite (legends speak in numbers,
 #: the tables and docstrings also give the LaTeX label).
@@ -34,7 +36,10 @@ EQ = {
     "eq:defNewrhoml": "58",
     "eq:mitlimEps": "64",
     "eq:muoptEpsAs": "65",
+    "eq:airfiolnodim": "67",
     "eq:airfiolnodim2a": "69",
+    "eq:airfoilpar": "70",
+    "eq:NESpar": "71",
 }
 
 #: Metadata that make matplotlib's PDF output byte-identical between runs.
@@ -77,10 +82,7 @@ def source_hash(name: str, table_csv: str | Path, package_dir: str | Path | None
         so that a committed tree can be checked without importing it.
     """
     pkg = Path(package_dir) if package_dir is not None else Path(__file__).parent
-    h = hashlib.sha256(Path(table_csv).read_bytes())
-    for f in code_files(name, pkg):
-        h.update(f.encode() + b"\0" + (pkg / f).read_bytes())
-    return "sha256:" + h.hexdigest()
+    return content_hash(table_csv, pkg, code_files(name, pkg))
 
 
 def eq(label: str) -> str:
@@ -100,6 +102,45 @@ def rows(df: pd.DataFrame, series: str, *columns: str) -> tuple[np.ndarray, ...]
     if sel.empty:
         raise KeyError(f"figure table has no series {series!r}")
     return tuple(sel[c].to_numpy(dtype=float) for c in columns)
+
+
+#: How a parameter of a ``parameters`` row is written on a figure.
+_SYMBOLS = {
+    "eps": r"\epsilon",
+    "zeta_h": r"\zeta_h",
+    "xi_h": r"\xi_h",
+    "xi_x": r"\xi_x",
+    "xi_phi": r"\xi_\varphi",
+    "m_h": r"m_h",
+    "delta": r"\delta",
+    "Theta": r"\Theta",
+    "rho": r"\rho",
+    "mu": r"\mu",
+    "alpha": r"\alpha",
+}
+
+
+def parameters(df: pd.DataFrame) -> dict[str, float]:
+    """The values of the table's one ``parameters`` row (column ``"name [-]"`` -> ``name``)."""
+    row = df[df["series"] == "parameters"]
+    if len(row) != 1:
+        raise ValueError(f"the table has {len(row)} 'parameters' rows, expected 1")
+    return {
+        c.removesuffix(" [-]"): float(v) for c, v in row.iloc[0].items() if c.endswith(" [-]") and pd.notna(v)
+    }
+
+
+def coefficient_text(values: dict[str, float]) -> str:
+    """``$a=... + ...j$, $b=...$, $\\alpha=...$`` from a ``parameters`` row's ``a_re`` ... ``alpha``."""
+    a, b = (complex(values[f"{k}_re"], values[f"{k}_im"]) for k in ("a", "b"))
+    return rf"$a={a.real:.4g}{a.imag:+.4g}j$, $b={b.real:.4g}{b.imag:+.4g}j$, " + parameter_text(
+        values, "alpha"
+    )
+
+
+def parameter_text(values: dict[str, float], *names: str) -> str:
+    """``$\\epsilon=0.01$, $\\zeta_h=0.3$, ...`` for ``names`` (4 significant digits)."""
+    return ", ".join(f"${_SYMBOLS.get(k, k)}={values[k]:.4g}$" for k in names)
 
 
 def new_figure(width: float, height: float) -> Figure:

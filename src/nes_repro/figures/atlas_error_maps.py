@@ -2,9 +2,11 @@
 
 Rows: reference = full-order system (eq:airfiolnodim2a), slow flow (eq:slowRealSlow2);
 columns: zeroth order (eq:laidNES), solved eq:defNewrhoml, asymptotic eq:mitlimEps.
-Colour: |prediction / simulated limit - 1| on a log scale; lines: the 2 %, 5 % and 10 %
-contours; hatched cells: the reference's limit search found harmless and harmful rho
-interleaved (non-monotone band).
+Colour: the signed relative error prediction / simulated limit - 1 on a symmetric log scale
+(red: the prediction is above the simulation, unsafe; blue: below; white: within 0.1 %),
+saturated at +-100 % (the colour bar's arrows); lines: the 2 %, 5 % and 10 % contours of its
+magnitude, labelled on a white ground; hatched cells: the reference's limit search found
+harmless and harmful rho interleaved (non-monotone band).
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import xarray as xr
-from matplotlib.colors import LogNorm
+from matplotlib.colors import SymLogNorm
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
@@ -31,7 +33,10 @@ _EQ = {"zeroth": "eq:laidNES", "solved": "eq:defNewrhoml", "asymptotic": "eq:mit
 _PRED = {"zeroth": "rho0_star", "solved": "rho_eps_U", "asymptotic": "rho_eps_U_asym"}
 #: Contour levels of |relative error| (fractions).
 LEVELS = (0.02, 0.05, 0.10)
-_CONTOUR_COLORS = ("w", "tab:orange", "tab:red")
+_CONTOUR_COLORS = ("k", "tab:green", "tab:purple")
+_COLORBAR_LABEL = (
+    "relative error, prediction / simulation $-$ 1\n(red: above the simulation; saturates at $\\pm$100 %)"
+)
 
 
 def make_figure(atlas: xr.Dataset) -> Figure:
@@ -60,21 +65,30 @@ def draw(df: pd.DataFrame) -> Figure:
     ee, em = cell_edges(eps, mu)
     fig = new_figure(3.3 * len(laws) + 0.8, 2.9 * len(refs) + 0.3)
     axes = fig.subplots(len(refs), len(laws), squeeze=False, sharex=True, sharey=True)
-    norm = LogNorm(vmin=1e-3, vmax=1.0)
+    # signed: a sign change of the error is a white band, not a dark streak of |error|
+    norm = SymLogNorm(linthresh=1e-3, linscale=0.3, vmin=-1.0, vmax=1.0, base=10)
     mesh = None
     for r, ref in enumerate(refs):
         for c, law in enumerate(laws):
             ax = axes[r, c]
             one = df[(df["law"] == law) & (df["reference"] == ref)]
-            err = np.abs(grid_of(one, "rel_error [%]", eps, mu)) / 100.0  # (eps, mu)
+            signed = grid_of(one, "rel_error [%]", eps, mu) / 100.0  # (eps, mu)
+            err = np.abs(signed)
             nm = grid_of(one, "non_monotone [bool]", eps, mu) > 0
-            ax.set_facecolor("0.8")  # undefined prediction (no root of eq:defNewrhoml)
+            ax.set_facecolor("0.55")  # undefined prediction (no root of eq:defNewrhoml)
             mesh = ax.pcolormesh(
-                ee, em, np.clip(err, 1e-3, 1.0).T, norm=norm, cmap="viridis", shading="flat", rasterized=True
+                ee,
+                em,
+                np.clip(signed, -1.0, 1.0).T,
+                norm=norm,
+                cmap="RdBu_r",
+                shading="flat",
+                rasterized=True,
             )
             if eps.size > 1 and mu.size > 1 and np.isfinite(err).sum() > 3:
                 cs = ax.contour(eps, mu, err.T, levels=LEVELS, colors=_CONTOUR_COLORS, linewidths=1.2)
-                ax.clabel(cs, fmt=lambda v: f"{100 * v:.0f} %", fontsize=7)
+                for label in ax.clabel(cs, fmt=lambda v: f"{100 * v:.0f} %", fontsize=8, inline_spacing=2):
+                    label.set_bbox(dict(facecolor="white", edgecolor="none", alpha=0.85, pad=0.6))
             hatch_cells(ax, eps, mu, nm)
             ax.set_xscale("log")
             ax.set_xlim(ee[0], ee[-1])
@@ -88,7 +102,16 @@ def draw(df: pd.DataFrame) -> Figure:
             if c == 0:
                 ax.set_ylabel(r"$\mu$")
     _legend(fig)
-    fig.colorbar(mesh, ax=axes, label=r"|relative error| (prediction / simulation $-$ 1)", shrink=0.85)
+    ticks = [-1.0, -0.1, -0.01, 0.0, 0.01, 0.1, 1.0]
+    cbar = fig.colorbar(
+        mesh,
+        ax=axes,
+        extend="both",
+        shrink=0.85,
+        ticks=ticks,
+        label=_COLORBAR_LABEL,
+    )
+    cbar.ax.set_yticklabels([f"{100 * t:+.0f} %" if t else "0" for t in ticks])
     return fig
 
 
@@ -100,13 +123,12 @@ def _legend(fig: Figure) -> None:
     handles.append(
         Patch(fill=False, hatch="////", edgecolor="k", lw=0.0, label="non-monotone band of the reference")
     )
-    handles.append(Patch(facecolor="0.8", edgecolor="k", lw=0.5, label="prediction undefined"))
+    handles.append(Patch(facecolor="0.55", edgecolor="k", lw=0.5, label="prediction undefined"))
     fig.legend(
         handles=handles,
         loc="outside lower center",
         ncol=len(handles),
-        fontsize=7,
-        facecolor="0.6",
+        fontsize=8,
         framealpha=1.0,
     )
 

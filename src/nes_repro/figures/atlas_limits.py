@@ -24,7 +24,10 @@ SYSTEM = "full"
 _CURVES = {
     "mu_opt_zeroth": (rf"$\mu^{{opt}}_0$ ({eq('eq:muopt0')})", dict(color=BLUE, lw=1.5)),
     "mu_opt_solved": (r"max of solved $\rho^U_\epsilon$", dict(color=GREEN, lw=1.8)),
-    "mu_opt_asym": (rf"$\mu^{{opt}}_\epsilon$ ({eq('eq:muoptEpsAs')})", dict(color=ORANGE, lw=1.5, ls="--")),
+    "mu_opt_asym": (
+        rf"$\mu^{{opt}}_\epsilon$ ({eq('eq:muoptEpsAs')}, sign corrected: errata E10)",
+        dict(color=ORANGE, lw=1.5, ls="--"),
+    ),
     "mu_opt_sim_full": (
         "max of simulated limit (full order)",
         dict(color=BLACK, marker="o", ms=4, lw=0.8, mfc="w"),
@@ -87,7 +90,9 @@ def draw(df: pd.DataFrame) -> Figure:
         mesh = ax.pcolormesh(ee, em, z.T, cmap=cmap, shading="flat", rasterized=True)
         if eps.size > 1 and mu.size > 1 and np.isfinite(z).sum() > 3:
             cs = ax.contour(eps, mu, z.T, levels=8, colors="w", linewidths=0.6, alpha=0.8)
-            ax.clabel(cs, fmt="%.3g", fontsize=6)
+            for label in ax.clabel(cs, fmt="%.3g", fontsize=7, inline_spacing=2):
+                label.set_color("k")
+                label.set_bbox(dict(facecolor="white", edgecolor="none", alpha=0.8, pad=0.4))
         nm = grid_of(cells, "non_monotone [bool]", eps, mu) > 0
         hatch_cells(ax, eps, mu, nm, label="non-monotone band")
         for key, (clab, kw) in _CURVES.items():

@@ -28,8 +28,8 @@ def make_figure(nf: xr.Dataset) -> Figure:
 def draw(df: pd.DataFrame) -> Figure:
     """Integrated trajectory (red dashed) vs the Airy law q_a*(v) (blue) in the (q_a, v) plane.
 
-    Horizontal lines: first zero (orange) and first singularity (green) of q_a*; the
-    dashed blue part is the asymptote v = 2.338 eps_hat^(2/3).  M_0: attracting branch
+    Horizontal lines: first zero (orange) and first singularity (green, wide, under the
+    dashed blue asymptote v = 2.338 eps_hat^(2/3) of q_a*, which it coincides with).  M_0: attracting branch
     q_a = -sqrt(-v) (black), repelling branch q_a = +sqrt(-v) (gray).
 
     Parameters
@@ -57,9 +57,18 @@ def draw(df: pd.DataFrame) -> Figure:
         *rows(df, "Airy law q_a*", "q_a [-]", "v [-]"), color=BLUE, lw=2.0, label=r"$q_a^\star(v)$ (Airy law)"
     )
     xmax = 1.2
-    ax.plot([-1.2, xmax], [vs, vs], color=BLUE, lw=1.2, ls="--")
+    # the first singularity and the asymptote of q_a* are one line: the green is drawn wide
+    # underneath, the blue dashes on top of it, so that both stay visible
+    ax.axhline(
+        vs,
+        color=GREEN,
+        lw=4.0,
+        alpha=0.55,
+        zorder=1,
+        label=r"first singularity, $v=2.33811\,\hat\epsilon^{2/3}$",
+    )
+    ax.plot([-1.2, xmax], [vs, vs], color=BLUE, lw=1.2, ls="--", zorder=2, label=r"asymptote of $q_a^\star$")
     ax.axhline(vz, color=ORANGE, lw=1.2, label=r"first zero, $v=1.01879\,\hat\epsilon^{2/3}$")
-    ax.axhline(vs, color=GREEN, lw=1.0, ls=":", label=r"first singularity, $v=2.33811\,\hat\epsilon^{2/3}$")
     q, v = rows(df, "integration", "q_a [-]", "v [-]")
     keep = np.abs(q) < 5  # the blow-up after the jump leaves the frame
     ax.plot(q[keep], v[keep], color=RED, ls="--", lw=1.6, label="integration")

@@ -6,7 +6,7 @@ import pandas as pd
 import xarray as xr
 from matplotlib.figure import Figure
 
-from ._style import BLACK, BLUE, GRAY, GREEN, MAGENTA, RED, eq, new_figure, rows
+from ._style import BLACK, BLUE, GRAY, GREEN, MAGENTA, RED, eq, new_figure, parameter_text, parameters, rows
 from .tables import fig05_table as table
 
 __all__ = ["make_figure", "draw", "table"]
@@ -32,14 +32,24 @@ def draw(df: pd.DataFrame) -> Figure:
     """(a) M_0, the slow-flow trajectory, s*(r), r^LF and r^inf; (b) s(tau), r(tau).
 
     The slow flow is a solid red line as in the paper; the asymptote of s*(r) at r^inf
-    (blue dashes) is drawn over a wide pale r^inf line so that both stay visible.
+    (blue dashes, over the whole width) is drawn over a wide pale r^inf line so that both
+    stay visible.  The parameters are stated on top.
 
     Parameters
     ----------
     df : pandas.DataFrame
         The figure's table, :func:`nes_repro.figures.tables.fig05_table`.
     """
-    fig = new_figure(8.0, 3.8)
+    par = parameters(df)
+    fig = new_figure(8.0, 4.0)
+    fig.suptitle(
+        f"wing {eq('eq:airfoilpar')}, NES {eq('eq:NESpar')}: "
+        + parameter_text(par, "eps", "zeta_h", "Theta")
+        + " (slow flow: "
+        + parameter_text(par, "rho", "mu", "alpha")
+        + ")",
+        fontsize=9,
+    )
     gs = fig.add_gridspec(1, 2, width_ratios=[1.35, 1])
     ax, bx = fig.add_subplot(gs[0]), fig.add_subplot(gs[1])
     a = df[df["panel"] == "a"]
@@ -59,8 +69,9 @@ def draw(df: pd.DataFrame) -> Figure:
     smax = float(s.max())
     ax.axhline(rLF, color=MAGENTA, lw=1.1, label=r"$r^{LF}$")
     ax.axhline(rinf, color=GREEN, lw=3.0, alpha=0.5, label=r"$r^\infty = r^{LF} + K^\infty\epsilon^{2/3}$")
+    # the asymptote of s*(r) is the r^inf line itself: dashes over the whole width, on top
     ax.plot(
-        [float(s_star.max()), smax],
+        [0.0, smax],
         [rinf, rinf],
         color=BLUE,
         lw=1.2,

@@ -10,7 +10,7 @@ import xarray as xr
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from ._style import BLACK, BLUE, GRAY, GREEN, ORANGE, eq, new_figure
+from ._style import BLACK, BLUE, GRAY, GREEN, ORANGE, coefficient_text, eq, new_figure, parameters
 from .tables import fig06_table as table
 
 __all__ = ["make_figure", "draw", "table"]
@@ -74,6 +74,23 @@ def _simulated(ax: Axes, sim: pd.DataFrame) -> float:
     return min(lows)
 
 
+def _clip_note(ax: Axes, here: pd.DataFrame, lo: float, hi: float) -> None:
+    """Say where a predicted curve leaves the panel's rho range, instead of clipping silently."""
+    notes = []
+    for series, (label, _) in _PREDICTED.items():
+        one = here[here["series"] == series]
+        mu, y = one["mu [-]"].to_numpy(float), one["rho [-]"].to_numpy(float)
+        out = np.isfinite(y) & ((y < lo) | (y > hi))
+        if not out.any():
+            continue
+        # contiguous runs of clipped points, as mu intervals
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], out.astype(int), [0]])))
+        spans = ", ".join(f"[{mu[i]:.2f}, {mu[j - 1]:.2f}]" for i, j in zip(edges[::2], edges[1::2]))
+        notes.append(f"{label.split(' (')[0]} leaves the panel for $\\mu$ in {spans}")
+    if notes:
+        ax.text(0.02, 0.02, "\n".join(notes), transform=ax.transAxes, fontsize=6, va="bottom", color=ORANGE)
+
+
 def draw(df: pd.DataFrame) -> Figure:
     """One panel per eps: the three predictions as lines, the simulations as points with bands.
 
@@ -88,7 +105,12 @@ def draw(df: pd.DataFrame) -> Figure:
     pred = df[df["series"].isin(list(_PREDICTED))]
     eps = list(pd.unique(pred["eps [-]"]))
     n = len(eps)
-    fig = new_figure(7.5, 6.0)
+    par = parameters(df)
+    fig = new_figure(7.5, 6.2)
+    fig.suptitle(
+        f"wing {eq('eq:airfoilpar')}, NES {eq('eq:NESpar')}; slow flow: " + coefficient_text(par),
+        fontsize=9,
+    )
     axes = fig.subplots(2, (n + 1) // 2, squeeze=False).ravel()
     for k, ax in enumerate(axes):
         if k >= n:
@@ -104,11 +126,16 @@ def draw(df: pd.DataFrame) -> Figure:
                 top = max(top, float(np.nanmax(y)))
         bottom = _simulated(ax, here[here["series"].isin(list(_SIMULATED))])
         ax.set_ylim(bottom, 1.1 * top)
+        _clip_note(ax, here, bottom, 1.1 * top)
         ax.set_xlim(0, 1 / np.sqrt(3))
         ax.set_title(f"({'abcdefgh'[k]}) $\\epsilon={eps[k]:g}$", fontsize=10)
         ax.set_xlabel(r"$\mu$")
         ax.set_ylabel(r"mitigation limit $\rho$")
         ax.grid(alpha=0.3)
-        if k == 0:
-            ax.legend(fontsize=7, loc="lower right")
+    # one legend for every series of every panel (a panel may lack a simulated series)
+    seen: dict[str, object] = {}
+    for ax in axes[:n]:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(lab, h)
+    axes[0].legend(list(seen.values()), list(seen), fontsize=7, loc="lower right")
     return fig

@@ -6,7 +6,7 @@ import pandas as pd
 import xarray as xr
 from matplotlib.figure import Figure
 
-from ._style import BLACK, new_figure
+from ._style import BLACK, eq, new_figure
 from .tables import fig07_table as table
 
 __all__ = ["make_figure", "draw", "table"]
@@ -39,15 +39,24 @@ def draw(df: pd.DataFrame) -> Figure:
     hopf = float(df.loc[df["series"] == "Hopf point", col].iloc[0])
     eps = list(pd.unique(curve["eps [-]"]))
     n = len(eps)
-    fig = new_figure(7.0, 5.2)
+    fig = new_figure(7.0, 5.4)
+    fig.suptitle(f"wing {eq('eq:airfoilpar')}: the physical parameter at each $\\rho$", fontsize=9)
     axes = fig.subplots(2, (n + 1) // 2, squeeze=False).ravel()
     for k, ax in enumerate(axes):
         if k >= n:
             ax.set_visible(False)
             continue
         one = curve[curve["eps [-]"] == eps[k]]
-        ax.plot(one["rho [-]"].to_numpy(float), one[col].to_numpy(float), color=BLACK, lw=1.6)
-        ax.axhline(hopf, color="0.6", ls=":", lw=1)
+        ax.plot(
+            one["rho [-]"].to_numpy(float),
+            one[col].to_numpy(float),
+            color=BLACK,
+            lw=1.6,
+            label=f"${sym}(\\rho)$ ({eq('eq:rhodef')})",
+        )
+        ax.axhline(hopf, color="0.6", ls=":", lw=1, label=f"${sym}_{{Hopf}}={hopf:.5g}$ ($\\rho=0$)")
+        if k == 0:
+            ax.legend(fontsize=7, loc="upper left")
         ax.set_title(f"({'abcdefgh'[k]}) $\\epsilon={eps[k]:g}$", fontsize=10)
         ax.set_xlabel(r"$\rho$")
         ax.set_ylabel(f"${sym}$")

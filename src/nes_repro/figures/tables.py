@@ -44,6 +44,16 @@ def _concat(parts: Sequence[pd.DataFrame]) -> pd.DataFrame:
     return pd.concat(list(parts), ignore_index=True)
 
 
+def _parameters(**values: float) -> pd.DataFrame:
+    """The one row of series ``parameters``: the values the figure states on itself."""
+    return _series("parameters", **{f"{k} [-]": float(v) for k, v in values.items()})
+
+
+def _slow_flow_coefficients(ds: xr.Dataset) -> dict[str, float]:
+    """``a``, ``b`` (eq:slowcomplex2) and ``alpha``: what the predicted limits depend on."""
+    return {k: ds.attrs[k] for k in ("a_re", "a_im", "b_re", "b_im", "alpha")}
+
+
 def fig01_table(cm: xr.Dataset) -> pd.DataFrame:
     """Fig. 1: ``r = H(s)`` (eq:RealCMa) split into attracting / repelling parts, folds, ``s^D``, ``s^U``.
 
@@ -115,6 +125,13 @@ def fig04_table(runs: xr.Dataset) -> pd.DataFrame:
                     },
                 )
             )
+    at = runs.attrs
+    xi = np.atleast_1d(at["xi_primary"])
+    parts.append(
+        _parameters(
+            eps=at["eps"], zeta_h=at["zeta_h"], xi_h=at["xi_h"], m_h=at["m_h"], xi_x=xi[0], xi_phi=xi[1]
+        )
+    )
     return _concat(parts)
 
 
@@ -143,7 +160,12 @@ def fig05_table(traj: xr.Dataset, law: xr.Dataset, cm: xr.Dataset) -> pd.DataFra
         p.insert(0, "panel", "a")
     for p in b:
         p.insert(0, "panel", "b")
-    return _concat(a + b)
+    at = traj.attrs
+    par = _parameters(
+        eps=at["eps"], zeta_h=at["eta_h"], Theta=at["sigma"], rho=at["rho"], mu=at["mu"], alpha=at["alpha"]
+    )
+    par.insert(0, "panel", "")
+    return _concat(a + b + [par])
 
 
 def fig06_table(limits: xr.Dataset, sweeps: Sequence[xr.Dataset] = ()) -> pd.DataFrame:
@@ -177,6 +199,7 @@ def fig06_table(limits: xr.Dataset, sweeps: Sequence[xr.Dataset] = ()) -> pd.Dat
                 },
             )
         )
+    parts.append(_parameters(**_slow_flow_coefficients(limits)))
     return _concat(parts)
 
 
@@ -203,13 +226,19 @@ def fig08_table(od: xr.Dataset) -> pd.DataFrame:
         [
             _series("mu^opt_0 (eq:muopt0)", **{"eps [-]": eps, "mu_opt [-]": float(od.mu0_opt)}),
             _series(
-                "mu^opt_eps: max of solved rho^U_eps", **{"eps [-]": eps, "mu_opt [-]": od.mu_eps_opt.values}
+                "mu^opt_eps: max of solved rho^U_eps",
+                **{
+                    "eps [-]": eps,
+                    "mu_opt [-]": od.mu_eps_opt.values,
+                    "maximum_branch [-]": od.maximum_branch.values.astype(float),
+                },
             ),
             _series(
                 "mu^opt_eps asymptotic (eq:muoptEpsAs)",
                 **{"eps [-]": eps, "mu_opt [-]": od.mu_eps_opt_asym.values},
             ),
             _series("1/sqrt(3)", **{"eps [-]": eps, "mu_opt [-]": od.attrs["mu_max"]}),
+            _parameters(**_slow_flow_coefficients(od)),
         ]
     )
 

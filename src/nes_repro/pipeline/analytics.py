@@ -22,8 +22,8 @@ from nes_repro.theory.scaling_law import (
     airy_law_qa,
     airy_law_s,
     fold_scaling,
-    mu_eps_opt,
     mu_eps_opt_asymptotic,
+    mu_eps_opt_branch,
     rho_eps_U,
     rho_eps_U_asymptotic,
 )
@@ -158,8 +158,13 @@ def analytic_limits_dataset(
             "mu": _var(mus, ("mu",), "1", "NES damping mu", "eq:parammualp"),
         },
     )
-    ds.attrs.update({"alpha": alpha, "mu_margin": mu_margin})
+    ds.attrs.update({"alpha": alpha, "mu_margin": mu_margin, **_ab_attrs(a, b)})
     return ds
+
+
+def _ab_attrs(a: complex, b: complex) -> dict[str, float]:
+    """The slow-flow coefficients as attrs: every limit of the dataset depends on them (eq:slowcomplex2)."""
+    return {"a_re": a.real, "a_im": a.imag, "b_re": b.real, "b_im": b.imag}
 
 
 def theta_rho_dataset(
@@ -199,12 +204,37 @@ def theta_rho_dataset(
     )
 
 
+#: Largest step of the numeric mu^opt_eps between neighbouring eps of Fig. 8: where the
+#: optimum moves faster (the wing near eps = 0.042), eps midpoints are added.
+MU_OPT_STEP_MAX = 0.01
+#: Rounds of midpoint insertion (each at most doubles the points of a steep stretch).
+_REFINE_ROUNDS = 4
+
+
 def optimal_damping_dataset(
     a: complex, b: complex, alpha: float, eps_values, mu_margin: float = 1e-3, n_grid: int = 60
 ) -> xr.Dataset:
-    """Optimal NES damping against eps (Fig. 8): mu^opt_0, numeric mu^opt_eps, eq:muoptEpsAs."""
-    eps_values = np.asarray(eps_values, dtype=float)
-    num = np.array([mu_eps_opt(a, b, alpha, e, mu_margin=mu_margin, n_grid=n_grid) for e in eps_values])
+    """Optimal NES damping against eps (Fig. 8): mu^opt_0, numeric mu^opt_eps, eq:muoptEpsAs.
+
+    ``eps_values`` are refined by midpoints where mu^opt_eps moves by more than
+    :data:`MU_OPT_STEP_MAX` between neighbours, so that the drawn line follows the optimum.
+    """
+    opt = {
+        float(e): mu_eps_opt_branch(a, b, alpha, float(e), mu_margin=mu_margin, n_grid=n_grid)
+        for e in np.asarray(eps_values, dtype=float)
+    }
+    for _ in range(_REFINE_ROUNDS):
+        es = sorted(opt)
+        steep = [
+            0.5 * (e0 + e1) for e0, e1 in zip(es, es[1:]) if abs(opt[e1][0] - opt[e0][0]) > MU_OPT_STEP_MAX
+        ]
+        if not steep:
+            break
+        for e in steep:
+            opt[e] = mu_eps_opt_branch(a, b, alpha, e, mu_margin=mu_margin, n_grid=n_grid)
+    eps_values = np.array(sorted(opt))
+    opt = [opt[e] for e in eps_values]
+    num = np.array([o[0] for o in opt])
     asym = np.array([mu_eps_opt_asymptotic(a, b, alpha, e) for e in eps_values])
     return xr.Dataset(
         {
@@ -215,6 +245,19 @@ def optimal_damping_dataset(
             "mu_eps_opt_asym": _var(
                 asym, ("eps",), "1", "asymptotic mu^opt_eps", "eq:muoptEpsAs (sign corrected)"
             ),
+            "maximum_branch": xr.Variable(
+                ("eps",),
+                np.array([o[1] for o in opt], dtype="i2"),
+                attrs={
+                    "units": "1",
+                    "long_name": "rank, from low mu, of the local maximum of rho^U_eps(mu) at the optimum",
+                },
+            ),
+            "n_maxima": xr.Variable(
+                ("eps",),
+                np.array([o[2] for o in opt], dtype="i2"),
+                attrs={"units": "1", "long_name": "local maxima of rho^U_eps(mu) on the search grid"},
+            ),
             "at_boundary": xr.Variable(
                 ("eps",),
                 (num >= (1 - 1.5 * mu_margin) * MU_MAX).astype("i1"),
@@ -222,7 +265,7 @@ def optimal_damping_dataset(
             ),
         },
         coords={"eps": _var(eps_values, ("eps",), "1", "small parameter eps")},
-        attrs={"alpha": alpha, "mu_margin": mu_margin, "mu_max": MU_MAX},
+        attrs={"alpha": alpha, "mu_margin": mu_margin, "mu_max": MU_MAX, **_ab_attrs(a, b)},
     )
 
 

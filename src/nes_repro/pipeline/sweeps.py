@@ -151,6 +151,9 @@ def regimes_dataset(
             "eps": nes.eps,
             "zeta_h": nes.damping,
             "xi_h": nes.stiffness,
+            "m_h": nes.mass,
+            # the primary's cubic stiffnesses (the wing's xi_x, xi_phi), none for a linear one
+            "xi_primary": np.asarray(primary.cubic if primary.cubic is not None else [], dtype=float),
             "dt": dt,
             "t_end": t_end,
             "x0": x0,
@@ -206,6 +209,10 @@ def slow_flow_trajectory_dataset(
             "mu": red.mu,
             "alpha": red.alpha,
             "eps": red.eps,
+            # the physical operating point: the parameter at rho (eq:rhodef) and the NES damping
+            "parameter_name": red.primary.parameter_name,
+            "sigma": red.sigma(rho),
+            "eta_h": red.nes.damping,
             "variant": variant,
             "dt": dt,
             "s0": s0,

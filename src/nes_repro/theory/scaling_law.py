@@ -44,6 +44,7 @@ __all__ = [
     "rho_eps_U",
     "rho_eps_U_asymptotic",
     "mu_eps_opt",
+    "mu_eps_opt_branch",
     "mu_eps_opt_asymptotic",
     "drho_dmu",
 ]
@@ -237,12 +238,42 @@ def mu_eps_opt(
     0.5763, inside the last cell; the default keeps the grid end so that Fig. 8 and its
     claims are those of the paper's replication as published in this repository).
     """
+    return mu_eps_opt_branch(a, b, alpha, eps, mu_margin, n_grid, refine_ends)[0]
+
+
+def mu_eps_opt_branch(
+    a: complex,
+    b: complex,
+    alpha: float,
+    eps: float,
+    mu_margin: float = 1e-3,
+    n_grid: int = 60,
+    refine_ends: bool = False,
+) -> tuple[float, int, int]:
+    """:func:`mu_eps_opt` with the local maximum it is: ``(mu, branch, n_maxima)``.
+
+    ``n_maxima`` counts the local maxima of ``rho^U_eps(mu)`` on the search grid (an end
+    counts when it is above its neighbour) and ``branch`` is the rank, from low mu, of the
+    one that holds the global maximum: where ``branch`` changes between two eps the
+    optimum jumps from one maximum to another (Fig. 8); ``-1`` where there is none.
+    """
     hi_mu = MU_MAX * (1 - mu_margin)
     grid = np.linspace(mu_margin, hi_mu, n_grid)
     vals = np.array([rho_eps_U(a, b, m, alpha, eps) for m in grid])
     if not np.any(np.isfinite(vals)):
-        return math.nan
+        return math.nan, -1, 0
     k = int(np.nanargmax(vals))
+    v = np.where(np.isfinite(vals), vals, -np.inf)
+    left = np.concatenate([[-np.inf], v[:-1]])
+    right = np.concatenate([v[1:], [-np.inf]])
+    peaks = np.flatnonzero((v >= left) & (v >= right) & np.isfinite(vals))
+    branch, n_max = int(np.searchsorted(peaks, k)), int(peaks.size)
+    return _refined_maximiser(a, b, alpha, eps, grid, vals, k, refine_ends), branch, n_max
+
+
+def _refined_maximiser(a, b, alpha, eps, grid, vals, k: int, refine_ends: bool) -> float:
+    """The grid maximiser ``grid[k]`` refined (:func:`mu_eps_opt`)."""
+    n_grid = len(grid)
     if k in (0, n_grid - 1) and not refine_ends:
         return float(grid[k])
     if k in (0, n_grid - 1):
