@@ -443,3 +443,28 @@ def test_previews_are_900_px_deterministic_and_record_their_source(tmp_path):
     assert tuple(fig.get_size_inches()) == (10.0, 4.0)
     with Image.open(tmp_path / "wide.png") as im:
         assert im.size == (900, 360)
+
+
+def test_fig08_is_sampled_where_the_optimum_moves_fast(red):
+    from nes_repro.pipeline.analytics import _REFINE_ROUNDS, MU_OPT_STEP_MAX
+
+    lo, hi = 0.001, 0.05
+    od = analytics.optimal_damping_dataset(red.a, red.b, red.alpha, [lo, hi], n_grid=20)
+    e, mu = od.eps.values, od.mu_eps_opt.values
+    assert e[0] == lo and e[-1] == hi and e.size > 2 and np.all(np.diff(e) > 0)
+    # every step is small, or its eps interval could not be halved further
+    small = np.abs(np.diff(mu)) <= MU_OPT_STEP_MAX
+    finest = np.diff(e) <= (hi - lo) / 2**_REFINE_ROUNDS * (1 + 1e-9)
+    assert np.all(small | finest)
+    assert np.all(od.n_maxima.values >= 1) and np.all(od.maximum_branch.values < od.n_maxima.values)
+
+
+def test_local_maxima_and_the_branch_of_the_optimum():
+    from nes_repro.theory.scaling_law import local_maxima
+
+    two = np.array([0.0, 1.0, 0.5, 0.2, 0.9, 1.2, 0.3])
+    assert local_maxima(two).tolist() == [1, 5]
+    assert local_maxima(np.array([np.nan, 1.0, 2.0, 3.0])).tolist() == [3]  # an end counts
+    assert local_maxima(np.array([np.nan, np.nan])).tolist() == []
+    # the global maximum is the second local maximum: rank 1 from low mu
+    assert int(np.searchsorted(local_maxima(two), int(np.nanargmax(two)))) == 1

@@ -45,6 +45,7 @@ __all__ = [
     "rho_eps_U_asymptotic",
     "mu_eps_opt",
     "mu_eps_opt_branch",
+    "local_maxima",
     "mu_eps_opt_asymptotic",
     "drho_dmu",
 ]
@@ -263,12 +264,17 @@ def mu_eps_opt_branch(
     if not np.any(np.isfinite(vals)):
         return math.nan, -1, 0
     k = int(np.nanargmax(vals))
+    peaks = local_maxima(vals)
+    branch, n_max = int(np.searchsorted(peaks, k)), int(peaks.size)
+    return _refined_maximiser(a, b, alpha, eps, grid, vals, k, refine_ends), branch, n_max
+
+
+def local_maxima(vals: np.ndarray) -> np.ndarray:
+    """Indices of the local maxima of ``vals`` (NaN excluded; an end counts above its neighbour)."""
     v = np.where(np.isfinite(vals), vals, -np.inf)
     left = np.concatenate([[-np.inf], v[:-1]])
     right = np.concatenate([v[1:], [-np.inf]])
-    peaks = np.flatnonzero((v >= left) & (v >= right) & np.isfinite(vals))
-    branch, n_max = int(np.searchsorted(peaks, k)), int(peaks.size)
-    return _refined_maximiser(a, b, alpha, eps, grid, vals, k, refine_ends), branch, n_max
+    return np.flatnonzero((v >= left) & (v >= right) & np.isfinite(vals))
 
 
 def _refined_maximiser(a, b, alpha, eps, grid, vals, k: int, refine_ends: bool) -> float:
