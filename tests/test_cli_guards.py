@@ -343,3 +343,44 @@ def test_design_stopped_by_sigterm_leaves_no_output_and_no_traceback(tmp_path):
     assert proc.returncode == 130, err
     assert "interrupted" in err and "Traceback" not in err
     assert not out.exists() or list(out.iterdir()) == []
+
+
+class _FullDisk:
+    """A file object on a full disk: every write fails as the kernel says (ENOSPC)."""
+
+    def __init__(self, *a, **k):
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return False
+
+    def write(self, data):
+        import errno
+
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+
+def test_a_full_disk_is_one_line_naming_the_output_and_leaves_nothing(capsys, tmp_path, monkeypatch):
+    import nes_repro.pipeline.io as io
+
+    monkeypatch.setattr(io, "open", _FullDisk, raising=False)  # the netCDF bytes' write
+    out = tmp_path / "run.nc"
+    code, _, err = _run(capsys, [*SLOW, "--t-end", "1", "--out", str(out)])
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert f"cannot write output: {out}: No space left on device" in err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_atomic_files_name_the_target_of_a_failed_write(tmp_path):
+    import errno
+
+    from nes_repro._atomic import atomic_files
+
+    target = tmp_path / "a.json"
+    with pytest.raises(OSError) as info, atomic_files([target]) as staged:
+        raise OSError(errno.ENOSPC, "No space left on device", staged[str(target)])
+    assert info.value.filename == str(target) and info.value.errno == errno.ENOSPC
+    assert list(tmp_path.iterdir()) == []

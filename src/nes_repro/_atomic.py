@@ -51,11 +51,14 @@ def atomic_write(
         write(tmp)
         _plain_mode(tmp)
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as err:
         try:
             os.unlink(tmp)
         except OSError:
             pass
+        if isinstance(err, OSError) and err.filename is None and err.errno is not None:
+            # a write that fails (a full disk) names the target, not nothing
+            raise OSError(err.errno, err.strerror, str(path)) from err
         raise
     return path
 
@@ -86,7 +89,14 @@ def atomic_files(paths: Iterable[str | os.PathLike]) -> Iterator[dict[str, str]]
             fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=p.suffix or ".tmp", dir=p.parent)
             os.close(fd)
             staged[str(p)] = tmp
-        yield dict(staged)
+        try:
+            yield dict(staged)
+        except OSError as err:
+            # a temporary file's name means nothing to the user: name its target
+            target = next((t for t, tmp in staged.items() if err.filename == tmp), None)
+            if target is None or err.errno is None:
+                raise
+            raise OSError(err.errno, err.strerror, target) from err
         for tmp in staged.values():
             _plain_mode(tmp)
         for target, tmp in staged.items():

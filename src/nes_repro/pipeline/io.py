@@ -185,7 +185,15 @@ def write_dataset(
         var = out[name]
         var.attrs = {k: _attr_value(v) for k, v in var.attrs.items()}
         var.attrs["units"] = units.get(name, var.attrs.get("units", "1"))
-    atomic_write(path, lambda tmp: out.to_netcdf(tmp, engine="h5netcdf"))
+    # encoded in memory first: HDF5 meeting a full disk mid-write fails in its destructors
+    # (tracebacks, a crash at exit); a plain write fails with one OSError and no file
+    data = bytes(out.to_netcdf(engine="h5netcdf"))
+
+    def _write(tmp: str) -> None:
+        with open(tmp, "wb") as fh:
+            fh.write(data)
+
+    atomic_write(path, _write)
     return path
 
 
