@@ -89,3 +89,25 @@ def test_the_design_grid_flags_are_the_mechanism_check_at_each_mu():
         drifts.append(chk.conditions["frozen_coefficients"])
     assert flags == tuple(expected)
     assert True in drifts and False in drifts  # the drift crosses 5 % inside this mu range
+
+
+@pytest.mark.parametrize(
+    "name, joint, eps", [("wing", None, 0.01), ("ziegler", 2, 0.005), ("chain4", 3, 0.005)]
+)
+def test_interpolated_coefficients_give_the_computed_drift(name, joint, eps):
+    from nes_repro.theory.coefficient_drift import coefficient_curves, coefficient_drift
+
+    spec = load_structure(SYSTEMS / f"{name}.yaml")
+    if joint is not None:
+        spec = with_constants(spec, {"joint": joint})
+    red = reduce_system(spec.primary, spec.nes(eps, 0.1))
+    top = max(rho_eps_U(red.a, red.b, m, red.alpha, eps) for m in (0.2, 0.4))
+    curves = coefficient_curves(red, red.sigma_hopf + 3.0 * (red.sigma(top) - red.sigma_hopf))
+    assert curves is not None
+    for mu in (0.2, 0.3, 0.4):
+        r = with_mu(red, mu)
+        direct, interp = coefficient_drift(r)[0], coefficient_drift(r, 1e-10, curves)[0]
+        assert interp == pytest.approx(direct, abs=1e-6)
+        a, b, om, gr = curves.at(0.5 * (curves.lo + curves.hi))
+        loc = reduce_system(spec.primary, r.nes, 0.5 * (curves.lo + curves.hi))
+        assert abs(a - loc.a) <= 1e-6 * abs(loc.a) and om == pytest.approx(loc.omega, rel=1e-7)

@@ -19,7 +19,12 @@ from nes_repro.design.validate import _f, _sigma
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure, check_light_nes
 from nes_repro.model.structure_spec import is_lagrangian
-from nes_repro.theory.coefficient_drift import with_frozen_coefficients, with_mu
+from nes_repro.theory.coefficient_drift import (
+    CoefficientCurves,
+    coefficient_curves,
+    with_frozen_coefficients,
+    with_mu,
+)
 from nes_repro.theory.mechanism import MODE_SEPARATION_MIN, check_mechanism, other_modes_separation
 from nes_repro.theory.predict import predict
 from nes_repro.theory.reduction import ModalReduction, growth_rate, hopf_point, reduce_system
@@ -116,20 +121,35 @@ def _mechanism_on_grid(red: ModalReduction, grid: np.ndarray, rho: np.ndarray) -
     The single-mode premise is checked once, up to the largest limit on the grid (the
     widest parameter range any mu uses): the eigenvalues do not depend on mu.  The
     coefficient drift is solved for each mu where every other condition holds, to a
-    relative tolerance of 1e-6 in sigma (the flag compares it with a 5 % threshold).
+    relative tolerance of 1e-6 in sigma (the flag compares it with a 5 % threshold), on
+    coefficients interpolated along sigma (:func:`~nes_repro.theory.coefficient_drift.coefficient_curves`,
+    computed where the interpolants do not converge).
     """
     fin = rho[np.isfinite(rho)]
     top = float(np.max(fin)) if fin.size else None
     premise = other_modes_separation(red, top)[0] >= MODE_SEPARATION_MIN
+    curves = _drift_curves(red, top) if premise else None
     flags = []
     for mu, r in zip(grid, rho):
         rp = float(r) if math.isfinite(r) else None
         chk = check_mechanism(red.a, red.b, float(mu), red.alpha, red.eps, rho_pred=rp)
         ok = premise and chk.applies
         if ok:
-            ok = with_frozen_coefficients(chk, with_mu(red, float(mu)), xtol_rel=1e-6).applies
+            ok = with_frozen_coefficients(chk, with_mu(red, float(mu)), 1e-6, curves).applies
         flags.append(bool(ok))
     return tuple(flags)
+
+
+def _drift_curves(red: ModalReduction, top: float | None) -> CoefficientCurves | None:
+    """The coefficients along sigma up to three times the largest limit's distance (one set for
+    every mu: a few dozen eigen-solves instead of some twenty per mu)."""
+    if top is None or not top > 0:
+        return None
+    try:
+        s_top = red.sigma(top)
+    except ParameterError:
+        return None
+    return coefficient_curves(red, red.sigma_hopf + 3.0 * (s_top - red.sigma_hopf))
 
 
 def theory_curves(
