@@ -11,8 +11,8 @@ limit at the same ``mu`` with the old fixed step ``dt = 0.05`` in the file's tim
 tolerance plus the tool's stated uncertainty.
 
 Cases: the SI structures of ``config/systems/`` (``section_si``: omega = 27.4 rad/s,
-``tower_si``: omega = 6.40 rad/s, ``helicopter_si``: omega = 16.0 rad/s, ``jeffcott_si``: omega = 200 rad/s), the paper's wing
-(omega = 0.83) and copies of the wing with time rescaled
+``tower_si``: omega = 6.40 rad/s, ``helicopter_si``: omega = 16.0 rad/s, ``jeffcott_si``:
+omega = 200 rad/s), the paper's wing (omega = 0.83) and copies of the wing with time rescaled
 (:func:`nes_repro.design.units.scaled_copy`) to omega = 24.9 and omega = 0.040, and the
 section written in milliseconds and millimetres (same ``U`` expected).
 
@@ -130,7 +130,11 @@ def _row(case: Case, eps: float) -> str:
     unc = _uncertainty(r)
     tol = st.rtol * rho + unc
     ok = lo - tol <= rho <= hi + tol
-    sig = [red.sigma(x) for x in (rho, fixed.rho_limit, lo, hi)]
+    # the former fixed step may be unstable on a fast structure: no limit, no sigma
+    sig = [
+        red.sigma(x) if x is not None and math.isfinite(x) else math.nan
+        for x in (rho, fixed.rho_limit, lo, hi)
+    ]
     return (
         f"{head} {st.dt:9.4g} {sig[0]:9.5g} {rho:7.4f} {unc:7.1e} {str(conv.get('converged')):5s} "
         f"{sig[1]:9.5g} {fixed.rho_limit:7.4f}  [{sig[2]:.5g}, {sig[3]:.5g}] [{lo:.4f}, {hi:.4f}] "
