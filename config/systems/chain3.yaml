@@ -9,9 +9,10 @@
 # The NES is attached horizontally at joint j: X_j = l (theta_1 + ... + theta_j), so
 # A_i = 1 for i <= j and 0 otherwise, and, from the Lagrangian, B~ = A^T.  The file's
 # joint is 2, A = (1, 1, 0); `joint` is a discrete placement parameter, and the entries of
-# A are written as the polynomials in j that take these 0/1 values at j = 1, 2, 3.  (At the tip, A = (1, 1, 1), the
-# NES mass alone lowers the flutter load (a_R < 0) and `nes-repro design` refuses: no
-# useful mitigation for any NES damping; see docs/design.md.)
+# A are written as the polynomials in j that take these 0/1 values at j = 1, 2, 3.  (At the
+# tip, A = (1, 1, 1), the theory's limit is tiny (rho^U_0 = 0.045 at eps = 0.005) and the
+# paper's mechanism fails there: `nes-repro design` simulates the optimum, rho = 0.094 at
+# mu = 0.20, a margin of about 0.02 % in P; docs/design.md, section 8.)
 name: chain3
 description: >
   3-link chain (triple pendulum) under a tangential follower force P at the tip, external
