@@ -9,6 +9,7 @@ simulation (runs that would take hours are refused by the work estimate of
 import json
 import math
 
+import numpy as np
 import pytest
 
 from nes_repro.cli.main import main
@@ -384,3 +385,40 @@ def test_atomic_files_name_the_target_of_a_failed_write(tmp_path):
         raise OSError(errno.ENOSPC, "No space left on device", staged[str(target)])
     assert info.value.filename == str(target) and info.value.errno == errno.ENOSPC
     assert list(tmp_path.iterdir()) == []
+
+
+def _many_dof(n):
+    """A stable-to-unstable primary of ``n`` uncoupled DOF (mode 0 loses stability at sigma = 0.02)."""
+    from nes_repro.model.structure import PrimaryStructure
+
+    c0 = np.diag(np.r_[0.02, np.full(n - 1, 0.5)])
+    c1 = np.diag(np.r_[-1.0, np.zeros(n - 1)])
+    return PrimaryStructure(
+        mass=np.eye(n),
+        damping=(c0, c1),
+        stiffness=(np.diag(np.linspace(1.0, 3.0, n)), np.zeros((n, n))),
+        sigma_range=(0.0, 0.2),
+    )
+
+
+def test_a_structure_with_many_dof_is_refused_before_its_eigen_solves(monkeypatch):
+    import nes_repro.design.theory_path as theory_path
+    from nes_repro.design.optimise import design
+    from nes_repro.model.errors import WorkLimitError
+    from nes_repro.simulate.cost import DESIGN_EIGEN_SOLVES, EigenEstimate, eigen_cost_s
+
+    def never(*a, **k):
+        raise AssertionError("an eigen-solve ran before the guard")
+
+    monkeypatch.setattr(theory_path, "hopf_point", never)
+    n = 400
+    unit = np.zeros(n)
+    unit[0] = 1.0
+    with pytest.raises(WorkLimitError) as err:
+        design(_many_dof(n), unit, unit, 0.01)
+    msg = str(err.value)
+    assert "800x800 state matrix (400 DOF)" in msg and "--force" in msg and "\n" not in msg
+    assert EigenEstimate(DESIGN_EIGEN_SOLVES, n).seconds > 600
+    assert eigen_cost_s(2) < eigen_cost_s(40) < eigen_cost_s(400)
+    # a small structure is not refused: the guard counts, it does not forbid
+    assert EigenEstimate(DESIGN_EIGEN_SOLVES, 2).seconds < 1

@@ -68,6 +68,8 @@ from nes_repro.design.validate import _f
 from nes_repro.model.errors import ParameterError, check_positive
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.model.structure_spec import StructureSpec, check_mu_range
+from nes_repro.simulate.cost import DESIGN_EIGEN_SOLVES, EigenEstimate, check_work
+from nes_repro.simulate.progress import ProgressBar
 from nes_repro.theory.zeroth_order import MU_MAX
 
 __all__ = [
@@ -165,6 +167,51 @@ def _needs_simulation(out: dict[str, Any], optimise: str) -> tuple[bool, str]:
     return False, ""
 
 
+#: A theory design estimated longer than this (s) shows its progress (on a terminal).
+PROGRESS_S = 5.0
+
+
+def _theory_progress(primary: PrimaryStructure, n_mu: int, options: dict[str, Any]) -> ProgressBar:
+    """Guard the theory's eigen-solves (a structure with many DOF is dear before any simulation)
+    and give the progress bar of its three stages when it takes more than a few seconds."""
+    est = EigenEstimate(int(DESIGN_EIGEN_SOLVES * max(1.0, n_mu / 61)), primary.n_dof)
+    check_work(est, force=bool(options.get("force", False)))
+    show = options.get("progress") if est.seconds > PROGRESS_S else False
+    return ProgressBar(show, f"design: theory ({est.describe()})", "stage", total=3)
+
+
+def _theory_part(
+    primary: PrimaryStructure,
+    A: Any,
+    B_tilde: Any,
+    nes: tuple[float, float, float],
+    mu_range: tuple[float, float],
+    n_mu: int,
+    default_range: bool,
+    optimise: str,
+    validation_options: dict[str, Any] | None,
+) -> tuple[Any, float, Any, dict[str, Any]]:
+    """The reduction, the theory's curves and its result, with the eigen-solve guard and progress."""
+    eps, m_h, xi_h = nes
+    warnings: list[str] = []
+    bar = _theory_progress(primary, n_mu, validation_options or {})
+    try:
+        red, slope = reduce_for_design(primary, A, B_tilde, eps, m_h, xi_h)
+        bar.update(1)
+        try:
+            tc = theory_curves(red, *mu_range, n_mu, default_range, warnings)
+        except DesignError as err:
+            if optimise == "theory" or ": no mitigation:" not in str(err):
+                raise
+            raise checked_refusal(primary, red, err, dict(validation_options or {}), mu_range) from None
+        bar.update(1)
+        out = theory_result(primary, A, B_tilde, red, slope, tc, mu_range, warnings)
+        bar.update(1)
+    finally:
+        bar.close()
+    return red, slope, tc, out
+
+
 def _nes_values(out: dict[str, Any], omega: float) -> None:
     """Physical NES values at the design point (mu_design)."""
     mu, eps, m_h = out["mu_design"], out["eps"], out["m_h"]
@@ -259,15 +306,10 @@ def design(
     eps, m_h, xi_h = _check_inputs(eps, m_h, xi_h, n_mu, optimise)
     default_range = mu_range is None
     lo, hi = DEFAULT_MU_RANGE if default_range else check_mu_range(mu_range, "mu_range")
-    warnings: list[str] = []
-    red, slope = reduce_for_design(primary, A, B_tilde, eps, m_h, xi_h)
-    try:
-        tc = theory_curves(red, lo, hi, n_mu, default_range, warnings)
-    except DesignError as err:
-        if optimise == "theory" or ": no mitigation:" not in str(err):
-            raise
-        raise checked_refusal(primary, red, err, dict(validation_options or {}), (lo, hi)) from None
-    out = theory_result(primary, A, B_tilde, red, slope, tc, (lo, hi), warnings)
+    red, slope, tc, out = _theory_part(
+        primary, A, B_tilde, (eps, m_h, xi_h), (lo, hi), n_mu, default_range, optimise, validation_options
+    )
+    warnings = out["warnings"]
     out.update(design_source="theory", simulated_optimum=None, theory_validation=None, step=None)
     out["convergence"] = None
     simulate, why = _needs_simulation(out, optimise)

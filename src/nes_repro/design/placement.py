@@ -34,6 +34,7 @@ from nes_repro.design.validate import _check_validation_work, validation_setting
 from nes_repro.model.errors import NumericalError, ParameterError, WorkLimitError
 from nes_repro.model.structure_file import with_constants
 from nes_repro.model.structure_spec import StructureSpec
+from nes_repro.simulate.cost import DESIGN_EIGEN_SOLVES, EigenEstimate, check_work
 from nes_repro.simulate.progress import ProgressBar
 
 __all__ = [
@@ -198,7 +199,10 @@ def _guard(
     spec: StructureSpec, eps: float, n_cells: int, options: dict[str, Any], driver: tuple[str, float]
 ) -> None:
     """Cost guard of a map: every cell assumed to need its full simulated search; a refusal
-    names ``driver``, the option of the command that sets the work."""
+    names ``driver``, the option of the command that sets the work.  The theory's eigen-solves
+    are guarded first: for a structure with many DOF they cost more than the simulations."""
+    n_eig = n_cells * DESIGN_EIGEN_SOLVES
+    check_work(EigenEstimate(n_eig, spec.primary.n_dof, *driver), force=bool(options.get("force", False)))
     red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
     settings, _, force, _ = validation_settings(structure_step(red, options, _mu_range(spec))[0])
     n = n_cells * int(options["n_limits_max"])

@@ -54,7 +54,11 @@ __all__ = [
     "MAX_SAMPLES",
     "MAX_SECONDS",
     "SLOW_STEP_S",
+    "DESIGN_EIGEN_SOLVES",
+    "EIG_S",
+    "EigenEstimate",
     "WorkEstimate",
+    "eigen_cost_s",
     "bisection_rounds",
     "check_samples",
     "check_work",
@@ -174,6 +178,44 @@ class WorkEstimate:
         return (
             f"~{format_duration(self.seconds)} here: {self.n_runs} simulation(s) x "
             f"{self.steps_per_run:.3g} RK4 steps ({self.formula}) x {self.step_s * 1e9:.0f} ns/step"
+        )
+
+
+#: Cost (s) of one dense eigen-solve of the ``2N x 2N`` state matrix with its eigenvectors:
+#: an overhead plus LAPACK's cubic term, ``EIG_S[0] + EIG_S[1] (2N)^3`` (measured on this
+#: machine, CPU time: N = 2: 22 us, N = 40: 2.7 ms, N = 100: 48 ms, N = 200: 0.46 s).
+EIG_S = (2e-5, 7e-9)
+#: Eigen-solves of one design by the theory (the Hopf scan, the inversions of eq:rhodef along
+#: the two limit curves over 61 mu, the premises): 2350 to 4230 measured on the shipped
+#: structures, counted here as the most.
+DESIGN_EIGEN_SOLVES = 4500
+
+
+def eigen_cost_s(n_dof: int) -> float:
+    """Estimated cost (s) of one eigen-solve of the state matrix of an ``n_dof`` structure."""
+    return EIG_S[0] + EIG_S[1] * (2 * int(n_dof)) ** 3
+
+
+@dataclass(frozen=True)
+class EigenEstimate:
+    """Estimated eigen-solves of a command (:func:`check_work` takes it like a
+    :class:`WorkEstimate`): a structure with many DOF is dear before any simulation."""
+
+    n_solves: int
+    n_dof: int
+    driver: str = "the structure's size"
+    driver_value: float | None = None
+
+    @property
+    def seconds(self) -> float:
+        return self.n_solves * eigen_cost_s(self.n_dof)
+
+    def describe(self) -> str:
+        """``~T: n eigen-solves of the 2N x 2N state matrix x cost``."""
+        m = 2 * self.n_dof
+        return (
+            f"~{format_duration(self.seconds)} here: {self.n_solves} eigen-solves of the {m}x{m} "
+            f"state matrix ({self.n_dof} DOF) x {eigen_cost_s(self.n_dof) * 1e3:.3g} ms"
         )
 
 
@@ -320,9 +362,10 @@ def check_work(estimate: WorkEstimate, force: bool = False, max_seconds: float |
         return
     opt = estimate.driver
     named = opt if estimate.driver_value is None else f"{opt} {estimate.driver_value:g}"
+    change = "reduce the model" if isinstance(estimate, EigenEstimate) else f"change {opt}"
     raise WorkLimitError(
         f"{named} makes this run too long: {estimate.describe()}, over the "
-        f"{max_seconds / 60:.0f}-minute limit; change {opt} or pass --force"
+        f"{max_seconds / 60:.0f}-minute limit; {change} or pass --force"
     )
 
 
