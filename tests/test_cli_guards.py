@@ -266,6 +266,9 @@ def test_out_path_errors_are_one_line(capsys, tmp_path):
     assert code == 2 and "--out" in err and str(tmp_path) in err and len(err.strip().splitlines()) == 1
     code, _, err = _run(capsys, [*SLOW, "--t-end", "1", "--out", str(tmp_path / "no" / "x.nc")])
     assert code == 2 and "does not exist" in err and len(err.strip().splitlines()) == 1
+    (tmp_path / "plain").write_text("")
+    code, _, err = _run(capsys, [*SLOW, "--t-end", "1", "--out", str(tmp_path / "plain" / "x.nc")])
+    assert code == 2 and "is a file, not a directory" in err and len(err.strip().splitlines()) == 1
     blocker = tmp_path / "file"
     blocker.write_text("")
     code, _, err = _run(capsys, _design(blocker / "sub") + ["--eps", "0.005"])

@@ -335,7 +335,8 @@ def _check_run_options(args: argparse.Namespace) -> None:
 
         parent = Path(args.out).parent
         if not parent.is_dir():
-            raise ParameterError(f"--out {args.out}: directory {str(parent)!r} does not exist")
+            what = "is a file, not a directory" if parent.exists() else "does not exist"
+            raise ParameterError(f"--out {args.out}: directory {str(parent)!r} {what}")
         if Path(args.out).is_dir():
             raise ParameterError(f"--out {args.out} is a directory; give a file name (FILE.nc)")
         if not os.access(parent, os.W_OK):
