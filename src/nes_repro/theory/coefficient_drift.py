@@ -248,7 +248,7 @@ def with_frozen_coefficients(
     """
     drift, order = coefficient_drift(red, xtol_rel, curves)
     ok = math.isfinite(drift) and abs(drift) <= DRIFT_MAX
-    reasons = list(chk.reasons)
+    reason = None
     if not ok:
         law = "eq:laidNES" if order == "zeroth" else "eq:defNewrhoml"
         found = (
@@ -256,15 +256,9 @@ def with_frozen_coefficients(
             if math.isfinite(drift)
             else "has no root within three times the distance to the Hopf point"
         )
-        reasons.append(
+        reason = (
             "paper mechanism does not apply: the coefficients a, b, omega drift along the "
             f"parameter: {law} with them taken at the limit's own {red.primary.parameter_name} "
             f"{found} (more than {DRIFT_MAX:.0%})"
         )
-    return replace(
-        chk,
-        applies=chk.applies and ok,
-        conditions={**chk.conditions, "frozen_coefficients": ok},
-        reasons=reasons,
-        extra={**chk.extra, "coefficient_drift": drift},
-    )
+    return chk.with_condition("frozen_coefficients", ok, reason, coefficient_drift=drift)

@@ -45,7 +45,7 @@ most ``DRIFT_MAX`` (:mod:`nes_repro.theory.coefficient_drift`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from nes_repro.theory.centre_manifold import _fold_state, centre_manifold_coefficients
 from nes_repro.theory.coefficient_drift import DRIFT_MAX, with_frozen_coefficients
@@ -261,6 +261,17 @@ class MechanismCheck:
     rho0_limit: float
     rho0_branch: str
     extra: dict[str, float] = field(default_factory=dict)
+
+    def with_condition(self, name: str, ok: bool, reason: str | None, **extra: float) -> MechanismCheck:
+        """This check with one more condition ``name`` (its ``reason`` kept where it fails) and
+        diagnostics ``extra`` (the premises of :func:`check_reduction`)."""
+        return replace(
+            self,
+            applies=self.applies and ok,
+            conditions={**self.conditions, name: ok},
+            reasons=[*self.reasons, *([] if ok or reason is None else [reason])],
+            extra={**self.extra, **extra},
+        )
 
     def to_dict(self) -> dict:
         """JSON-ready dict (non-finite floats as ``None``)."""

@@ -16,7 +16,6 @@ mode far from the critical frequency does not break the reduction.
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 from typing import Any
 
 __all__ = [
@@ -129,19 +128,15 @@ def with_single_mode(chk: Any, red) -> Any:
     ratio, dist, where = other_modes_separation(red, chk.rho_ref)
     decay_ratio = other_modes_decay(red, chk.rho_ref)[0]
     ok = ratio >= MODE_SEPARATION_MIN
-    reasons = list(chk.reasons)
+    reason = None
     if not ok:
-        reasons.append(
+        reason = (
             "paper mechanism does not apply: the single-mode reduction's premise fails: another "
             f"eigenvalue lies only {ratio:.3g} eps omega from the critical one "
             f"({red.primary.parameter_name}={where:.5g}, |lambda_k - lambda_1|={dist:.4g}), less than "
             f"{MODE_SEPARATION_MIN:g} eps omega up to rho={chk.rho_ref:.6g}; its response to the NES "
             f"may be up to about {1 / ratio:.0%} of the critical mode's"
         )
-    return replace(
-        chk,
-        applies=chk.applies and ok,
-        conditions={**chk.conditions, "single_mode": ok},
-        reasons=reasons,
-        extra={**chk.extra, "mode_separation_ratio": ratio, "mode_decay_ratio": decay_ratio},
+    return chk.with_condition(
+        "single_mode", ok, reason, mode_separation_ratio=ratio, mode_decay_ratio=decay_ratio
     )
