@@ -222,17 +222,20 @@ tables:                        # figures/data/<name>.csv: row key, then a tolera
     quantities:
       - {columns: ["x [-]"], tolerance: integration}
       - {columns: ["t [-]"], tolerance: analytic}
+      - {series: [parameters], columns: ["eps [-]", "zeta_h [-]", "xi_h [-]", "m_h [-]", "xi_x [-]", "xi_phi [-]"], tolerance: analytic}
   fig05_slow_flow_scaling_law:
     key: [panel, series]
     quantities:
       - {series: ["slow flow (eq:slowRealSlow2)", "s(tau)", "r(tau)"], columns: ["s [-]", "r [-]"], tolerance: integration}
       - {columns: ["s [-]", "r [-]", "tau [-]"], tolerance: analytic}
+      - {series: [parameters], columns: ["eps [-]", "zeta_h [-]", "Theta [-]", "rho [-]", "mu [-]", "alpha [-]"], tolerance: analytic}
   fig06_mitigation_limits:
     key: [series, "eps [-]", "mu [-]"]
     quantities:
       - {series: ["rho^U_eps asymptotic (eq:mitlimEps)"], columns: ["rho [-]"], tolerance: series_derivative}
       - {series: [full order, slow flow], band: {value: "rho [-]", lo: "rho_lo [-]", hi: "rho_hi [-]", flags: ["non_monotone [bool]"], roundoff_flags: ["roundoff_sensitive [bool]"]}, tolerance: limit_band}
       - {columns: ["rho [-]"], tolerance: analytic}
+      - {series: [parameters], columns: ["a_re [-]", "a_im [-]", "b_re [-]", "b_im [-]", "alpha [-]"], tolerance: analytic}
   fig07_theta_vs_rho:
     key: [series, "eps [-]"]
     quantities:
@@ -242,6 +245,8 @@ tables:                        # figures/data/<name>.csv: row key, then a tolera
     quantities:
       - {series: ["mu^opt_eps asymptotic (eq:muoptEpsAs)"], columns: ["mu_opt [-]"], tolerance: series_derivative}
       - {columns: ["eps [-]", "mu_opt [-]"], tolerance: analytic}
+      - {columns: ["maximum_branch [-]"], tolerance: analytic}
+      - {series: [parameters], columns: ["a_re [-]", "a_im [-]", "b_re [-]", "b_im [-]", "alpha [-]"], tolerance: analytic}
   atlas_error_maps:
     key: [law, reference, "eps [-]", "mu [-]"]
     series_column: law

@@ -1,5 +1,6 @@
 """netCDF I/O (atomic write, provenance attributes) and ``nes-repro simulate``."""
 
+import builtins
 import json
 import os
 
@@ -49,12 +50,32 @@ def test_write_is_atomic(tmp_path, monkeypatch):
     write_dataset(small_ds(), path, parameters={"version": 1})
 
     def boom(self, *a, **k):
-        open(a[0], "wb").write(b"partial")
-        raise RuntimeError("disk full")
+        raise RuntimeError("cannot encode")
 
     monkeypatch.setattr(xr.Dataset, "to_netcdf", boom)
-    with pytest.raises(RuntimeError, match="disk full"):
+    with pytest.raises(RuntimeError, match="cannot encode"):
         write_dataset(small_ds(), path, parameters={"version": 2})
+    monkeypatch.undo()
+
+    class Partial:  # a write that stops half-way (a full disk, a kill)
+        def __init__(self, name, mode):
+            self.fh = builtins.open(name, mode)
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            self.fh.close()
+
+        def write(self, data):
+            self.fh.write(data[: len(data) // 2])
+            raise OSError(28, "No space left on device")
+
+    import nes_repro.pipeline.io as io
+
+    monkeypatch.setattr(io, "open", Partial, raising=False)
+    with pytest.raises(OSError, match="No space"):
+        write_dataset(small_ds(), path, parameters={"version": 3})
     monkeypatch.undo()
     assert read_dataset(path).attrs["parameters"] == {"version": 1}
     assert os.listdir(tmp_path) == ["run.nc"]  # no temporary file left behind

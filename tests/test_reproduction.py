@@ -176,7 +176,8 @@ def test_an_edited_preview_fails_naming_its_pixels(tmp_path, fig06_table):
 
 def test_missing_rows_files_and_tolerances_are_differences(tmp_path, fig06_table):
     a = _tree(tmp_path / "a", fig06_table)
-    b = _tree(tmp_path / "b", fig06_table.iloc[:-1])
+    last_full = fig06_table.index[fig06_table["series"] == "full order"][-1]
+    b = _tree(tmp_path / "b", fig06_table.drop(index=last_full))
     diffs, _ = reproduction.check_trees(a, b, CONFIG)
     assert any(
         "series 'full order', point eps [-]=0.005, mu [-]=0.4 #0: row only in the committed table" in d

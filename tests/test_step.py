@@ -57,7 +57,7 @@ def test_ladder_step_is_the_largest_rung_below():
             ladder_step(bad)
 
 
-@pytest.mark.parametrize("eps", [0.001, 0.01, 0.1])
+@pytest.mark.parametrize("eps", [0.001, 0.01, 0.05])
 @pytest.mark.parametrize("delta", [-1.5, 0.0, 1.5])
 def test_wing_keeps_its_published_step(wing_spec, eps, delta):
     spec = with_constants(wing_spec, {"delta": delta})
@@ -65,6 +65,16 @@ def test_wing_keeps_its_published_step(wing_spec, eps, delta):
     opts, rec = structure_step(red, {}, DEFAULT_MU_RANGE)
     assert opts["dt"] == DEFAULT_DT["full"] == 0.05  # bit for bit: the published step
     assert rec["rung"] == 0 and rec["source"] == "structure"
+
+
+def test_an_nes_heavier_than_the_wing_at_its_point_is_refused(wing_spec):
+    # at delta = 1.5 the wing's mass seen by the NES, 1/(A M~^-1 A^T), is 0.0677: an NES of
+    # eps m_h = 0.1 outweighs it, and the coupling is no longer a small perturbation
+    from nes_repro.model.errors import ParameterError
+
+    spec = with_constants(wing_spec, {"delta": 1.5})
+    with pytest.raises(ParameterError, match=r"eps m_h = 0.1 x 1 = 0.1: .*0.06774"):
+        reduce_for_design(spec.primary, spec.A, spec.B_tilde, 0.1, spec.m_h, spec.xi_h)
 
 
 def test_a_given_step_is_kept(wing_spec):

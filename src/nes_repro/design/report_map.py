@@ -210,7 +210,6 @@ def _map_panel(ax: Any, fig: Any, df: pd.DataFrame) -> None:
     ax.set_xlabel(r"NES damping $\mu = \eta_h/\omega$")
     ax.set_ylabel(f"placement {name}")
     ax.set_title("colour: theory (eq:defNewrhoml), faded and\nhatched where its mechanism fails", fontsize=8)
-    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, frameon=False)
 
 
 def _optimum_panel(ax: Any, df: pd.DataFrame) -> None:
@@ -249,8 +248,6 @@ def _optimum_panel(ax: Any, df: pd.DataFrame) -> None:
     ax.set_ylabel(r"mitigation limit $\rho$ at the optimal $\mu$")
     ax.set_title("each placement's optimum", fontsize=8)
     ax.grid(alpha=0.3)
-    if ax.get_legend_handles_labels()[0]:  # a map without labelled cells has no legend
-        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
 
 
 def draw_map(df: pd.DataFrame) -> Any:
@@ -263,6 +260,15 @@ def draw_map(df: pd.DataFrame) -> Any:
     ax_m, ax_b = fig.subplots(1, 2, width_ratios=[1.45, 1.0])
     _map_panel(ax_m, fig, df)
     _optimum_panel(ax_b, df)
+    # one legend under both panels, readable at the preview's width
+    handles, labels = [], []
+    for ax in (ax_m, ax_b):
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
+    if handles:  # a map without labelled cells has no legend
+        fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=8, frameon=False)
     n_th = int((opt["source"] == "theory").sum())
     n_sim = int((opt["source"] == "simulation").sum())
     fig.suptitle(

@@ -18,7 +18,6 @@ from typing import Any
 
 import numpy as np
 from numpy.polynomial import Chebyshev
-from scipy.optimize import brentq
 
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.rootfind import refine_root
@@ -96,7 +95,7 @@ class CoefficientCurves:
         g = self.fits[5]
         if not (g(self.lo) - target) * (g(self.hi) - target) <= 0:
             return self.red.sigma(rho)
-        return float(brentq(lambda x: g(x) - target, self.lo, self.hi, xtol=1e-14, rtol=1e-13))
+        return float(refine_root(lambda x: float(g(x)) - target, self.lo, self.hi, xtol=1e-14))
 
 
 def coefficient_curves(

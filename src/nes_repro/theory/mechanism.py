@@ -47,10 +47,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
-from nes_repro.theory.centre_manifold import _fold_state, centre_manifold_coefficients
 from nes_repro.theory.coefficient_drift import DRIFT_MAX, with_frozen_coefficients
-from nes_repro.theory.fold_singular import rho_fold_singular_numeric
-from nes_repro.theory.roots import largest_fixed_point, rho_f_zero, solve_rho0_limit
+from nes_repro.theory.fold_singular import (
+    f_at_left_fold,
+    fold_passage_kappa,
+    fold_slope,
+    rho_fold_singular,
+    rho_fold_singular_numeric,
+)
+from nes_repro.theory.roots import largest_fixed_point, solve_rho0_limit
 from nes_repro.theory.single_mode import (
     MODE_SEPARATION_MIN,
     other_modes_decay,
@@ -108,64 +113,9 @@ def time_scale_ratio(rho: float, a: complex, mu: float, eps: float) -> float:
     return eps * abs(rho - a.real) / mu
 
 
-def _f_LF(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
-    r, s, d = _fold_state(mu, alpha)
-    return (rho - a.real) * r - (b.real * math.cos(d) - b.imag * math.sin(d)) * s
-
-
 def _s_e2(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
     # the larger root of eq:eqPFSF, also where only one root has s^2 > 0
     return float(largest_fixed_point(rho, a, b, mu, alpha))
-
-
-def rho_fold_singular(a: complex, b: complex, mu: float, alpha: float) -> float:
-    """``rho^F``: the slow flow stops at the left fold, ``f(r^LF, s^LF, Delta^LF) = 0``.
-
-    ``f^LF = (rho - a_R) r^LF - (b_R cos Delta^LF - b_I sin Delta^LF) s^LF`` (eq:slowReal)
-    is affine in rho, so
-
-        rho^F = a_R + (b_R cos Delta^LF - b_I sin Delta^LF) s^LF / r^LF,
-
-    :func:`nes_repro.theory.roots.rho_f_zero` (``rho_f`` there and in docs/derivation.md
-    section 8; one implementation).  At ``rho^F`` a fixed point of eq:eqPFSF sits on the
-    fold: a folded singularity (section 3.3).  ``alpha`` cancels.
-    """
-    check_mu(mu)
-    return rho_f_zero(a, b, mu, alpha)
-
-
-def fold_slope(a: complex, b: complex, mu: float, alpha: float) -> float:
-    """``f_q``: derivative of ``f`` along the fold direction ``r_a`` at the left fold.
-
-    ``f_q = d_s f r_a[0] + d_Delta f r_a[1]`` at ``(r^LF, s^LF, Delta^LF)``, with
-    ``d_s f = -(b_R cos Delta - b_I sin Delta)`` and
-    ``d_Delta f = (b_R sin Delta + b_I cos Delta) s``; independent of rho.  It depends on the
-    normalisation of ``r_a`` like ``a1`` does; :func:`fold_passage_kappa` does not.
-    """
-    check_mu(mu)
-    _, s, d = _fold_state(mu, alpha)
-    _, _, r_a = centre_manifold_coefficients(mu, alpha)
-    fs = -(b.real * math.cos(d) - b.imag * math.sin(d))
-    fd = (b.real * math.sin(d) + b.imag * math.cos(d)) * s
-    return float(fs * r_a[0] + fd * r_a[1])
-
-
-def fold_passage_kappa(rho: float, a: complex, b: complex, mu: float, alpha: float, eps: float) -> float:
-    """Fold-passage parameter ``kappa = |f_q| |eps a2 / a1^2|^(1/3) / (f^LF)^(2/3)``.
-
-    Derivation (docs/mechanism.md): with ``eps q' = a1 q^2 + a2 (r - r^LF)`` and
-    ``r' = f^LF + f_q q``, the scaling of eq:vepsh gives ``eps_hat Q' = Q^2 + V``,
-    ``V' = 1 + (f_q / f^LF) Q``; in the Airy inner region ``Q ~ eps_hat^(1/3)`` the second
-    term is ``kappa``.  Invariant under ``r_a -> c r_a`` (``a1 -> c a1``, ``a2 -> a2 / c``,
-    ``f_q -> c f_q``).  ``inf`` where ``f^LF <= 0``.
-    """
-    check_mu(mu)
-    fLF = _f_LF(rho, a, b, mu, alpha)
-    if not fLF > 0:
-        return math.inf
-    a1, a2, _ = centre_manifold_coefficients(mu, alpha)
-    fq = fold_slope(a, b, mu, alpha)
-    return abs(fq) * abs(eps * a2 / a1**2) ** (1.0 / 3.0) / fLF ** (2.0 / 3.0)
 
 
 def reduced_flow(s, rho: float, a: complex, b: complex, mu: float, alpha: float):
@@ -330,7 +280,7 @@ def check_mechanism(
         cond["s_e2_threshold"] = ok
         if not ok:
             reasons.append(pre + why + " (rho^U_0)")
-    fLF = _f_LF(r_star, a, b, mu, alpha)
+    fLF = f_at_left_fold(r_star, a, b, mu, alpha)
     cond["fold_reached"] = fLF > 0
     if not cond["fold_reached"]:
         reasons.append(
