@@ -425,3 +425,18 @@ def test_a_structure_with_many_dof_is_refused_before_its_eigen_solves(monkeypatc
     assert eigen_cost_s(2) < eigen_cost_s(40) < eigen_cost_s(400)
     # a small structure is not refused: the guard counts, it does not forbid
     assert EigenEstimate(DESIGN_EIGEN_SOLVES, 2).seconds < 1
+
+
+def test_the_limit_command_counts_the_hopf_scan_before_it_runs(capsys, monkeypatch):
+    import nes_repro.simulate.cost as cost
+    import nes_repro.theory.reduction as reduction
+
+    def never(*a, **k):
+        raise AssertionError("the Hopf scan ran before the guard")
+
+    monkeypatch.setattr(cost, "EIG_S", (10.0, 0.0))  # every eigen-solve as dear as a large model's
+    monkeypatch.setattr(reduction, "hopf_point", never)
+    argv = ["limit", "full", "--system", WING, "--eps", "0.01", "--mu", "0.3"]
+    code, _, err = _run(capsys, argv)
+    assert code == 2 and "eigen-solves of the 4x4 state matrix" in err and "--force" in err
+    assert len(err.strip().splitlines()) == 1

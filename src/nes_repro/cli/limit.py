@@ -175,6 +175,7 @@ class _Given(argparse._StoreAction):
 def _primary_nes(args: argparse.Namespace):
     """``(primary, nes, reduction)`` of the wing, or of ``--system FILE``."""
     from nes_repro.model.structure_file import load_structure
+    from nes_repro.simulate.cost import HOPF_EIGEN_SOLVES, EigenEstimate, check_work
     from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 
     if args.structure_file is None:
@@ -191,6 +192,8 @@ def _primary_nes(args: argparse.Namespace):
     _require("--zeta-h", args.zeta_h, nonnegative=True, magnitude=True)
     spec = load_structure(args.structure_file)
     primary = spec.primary
+    # the Hopf scan comes before the simulation's guard: a model with many DOF is dear already
+    check_work(EigenEstimate(HOPF_EIGEN_SOLVES, primary.n_dof), force=args.force)
     sh = hopf_point(primary)
     zeta = args.zeta_h if args.mu is None else args.mu * critical_eigenpair(primary, sh)[0].imag
     nes = spec.nes(

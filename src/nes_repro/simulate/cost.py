@@ -56,6 +56,7 @@ __all__ = [
     "SLOW_STEP_S",
     "DESIGN_EIGEN_SOLVES",
     "EIG_S",
+    "HOPF_EIGEN_SOLVES",
     "EigenEstimate",
     "WorkEstimate",
     "eigen_cost_s",
@@ -189,6 +190,8 @@ EIG_S = (2e-5, 7e-9)
 #: the two limit curves over 61 mu, the premises): 2350 to 4230 measured on the shipped
 #: structures, counted here as the most.
 DESIGN_EIGEN_SOLVES = 4500
+#: Eigen-solves of the Hopf point alone (its 401-point scan and the refinement): 411 to 413.
+HOPF_EIGEN_SOLVES = 450
 
 
 def eigen_cost_s(n_dof: int) -> float:
