@@ -70,7 +70,11 @@ def test_design_map_estimate_is_the_cost_guard_s():
     fewer = map_work_seconds(
         spec, CONFIG["design_map"]["eps"], 1, {"n_limits_max": MAP_OPTIONS["n_limits_max"] // 2}
     )
-    assert fewer == pytest.approx(one / 2, rel=0.01)
+    # the simulations halve with the searches; the theory's eigen-solves stay
+    from nes_repro.simulate.cost import DESIGN_EIGEN_SOLVES, EigenEstimate
+
+    eig = EigenEstimate(DESIGN_EIGEN_SOLVES, spec.primary.n_dof).seconds
+    assert eig > 0 and fewer - eig == pytest.approx((one - eig) / 2, rel=0.01)
 
 
 def test_over_budget_design_map_names_its_keys():

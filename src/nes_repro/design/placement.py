@@ -216,7 +216,8 @@ def map_work_seconds(
 
     Every cell is counted with its largest simulated search (``n_limits_max`` full-order
     limit searches, :func:`nes_repro.simulate.cost.estimate_limit`, every run over its whole
-    horizon): an upper bound, as in the guard.
+    horizon) and the theory's eigen-solves
+    (:data:`~nes_repro.simulate.cost.DESIGN_EIGEN_SOLVES`): an upper bound, as in the guard.
     """
     from nes_repro.simulate.cost import estimate_limit
 
@@ -226,7 +227,8 @@ def map_work_seconds(
     lo = settings.rho_min if settings.rho_min is not None else 0.05
     hi = settings.rho_max if settings.rho_max is not None else 1.5
     n = n_cells * int(opts["n_limits_max"])
-    return estimate_limit("full", settings, lo, hi, red.eps * red.omega, spec.primary.n_dof, n).seconds
+    sims = estimate_limit("full", settings, lo, hi, red.eps * red.omega, spec.primary.n_dof, n).seconds
+    return sims + EigenEstimate(n_cells * DESIGN_EIGEN_SOLVES, spec.primary.n_dof).seconds
 
 
 def _summary(cells: list[dict[str, Any]], t0: float) -> dict[str, Any]:

@@ -149,7 +149,7 @@ def pipeline_work(
         WorkItem(
             "Fig. 5 run",
             "fig05.tau_end, fig05.eps, fig05.dt",
-            f5["tau_end"] / (f5["eps"] * f5["dt"]) * 120e-9,
+            f5["tau_end"] / (f5["eps"] * f5["dt"]) * step_cost_s("slow"),
         )
     )
     steps = max(0.0, f2["v_end"] - f2["v0"]) / (f2["eps_hat"] * f2["dt"])
