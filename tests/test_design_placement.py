@@ -204,3 +204,12 @@ def test_the_recommended_cell_is_rerun_at_half_the_step(wing_spec):
     assert rec["converged"] is False and rec["delta"] < -0.04 * off["rho"]
     # nothing simulated, nothing to check
     assert recommendation_convergence(s, 0.01, {"source": "theory", "mu_design": 0.4}, opts, {}) is None
+
+
+def test_a_theory_only_map_without_answers_says_why(capsys, tmp_path):
+    # delta = -1 and +1 at eps = 0.01: the mechanism fails at the theory's optimum of both
+    argv = ["design", "--system", "config/systems/wing.yaml", "--eps", "0.01", "--vary", "delta=-1:1"]
+    code = main([*argv, "--n-vary", "2", "--theory-only", "--out", str(tmp_path)])
+    out = capsys.readouterr().out
+    assert code == 0 and "best: none (the paper's mechanism fails in every cell" in out
+    assert "drop it for the simulated limits" in out

@@ -186,7 +186,14 @@ def _print_sweep(m: dict[str, Any], p: str) -> None:
         f"{m['n_simulations']} runs, {m['wall_s']:.1f} s"
     )
     if b is None:
-        print("best: none (no cell has a limit)")
+        theory_only = m["cells"] and all(c["source"] == "theory" for c in m["cells"])
+        why = (
+            "the paper's mechanism fails in every cell, and --theory-only keeps the map from "
+            "simulating: drop it for the simulated limits"
+            if theory_only
+            else "no cell has a limit"
+        )
+        print(f"best: none ({why})")
         return
     print(
         f"best: {name} = {b['value']:.6g}, mu = {b['mu_design']:.6g} ({b['limit_source']}): rho = "
