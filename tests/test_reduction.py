@@ -133,3 +133,25 @@ def test_a_lightly_damped_structure_keeps_its_hopf_point(tmp_path):
     f.write_text(yaml.safe_dump(d))
     p = hopf_point(load_structure(f).primary)
     assert 1.3 < p < 41 / 28 + 1e-3
+
+
+def test_sigma_of_rho_reaches_as_far_as_the_limit_searches_cap():
+    # the inverse searches up to 4 range-widths from the Hopf point, as reachable_rho_max
+    # samples: a rho whose parameter lies 3.5 widths away is found (the geometric bracket
+    # used to stop at 3.1 widths, and the limit search then failed on a reachable rho)
+    import numpy as np
+
+    from nes_repro.model.structure import PrimaryStructure
+    from nes_repro.theory.reduction import hopf_point, sigma_of_rho
+
+    p = PrimaryStructure(
+        mass=np.eye(1),
+        damping=(np.array([[0.02]]), np.array([[-1.0]])),
+        stiffness=(np.array([[100.0]]), np.zeros((1, 1))),
+        sigma_range=(0.0, 0.2),
+    )
+    sh = hopf_point(p)
+    eps, omega = 0.01, 10.0
+    target = sh + 3.5  # the range is 0.2 wide, its span counted as 1
+    rho = (target - 0.02) / 2 / (eps * omega)  # Re lambda = (sigma - 0.02) / 2
+    assert sigma_of_rho(p, rho, eps, omega, sh) == pytest.approx(target, rel=1e-3)

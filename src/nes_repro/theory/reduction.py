@@ -331,11 +331,13 @@ def sigma_of_rho(
     a_ = sigma_hopf
     ga = g(a_)
     limit = 4 * span
-    while step <= limit:
-        b_ = sigma_hopf + direction * step
+    while True:
+        b_ = sigma_hopf + direction * min(step, limit)
         gb = g(b_)
         if ga * gb <= 0:
             return refine_root(g, min(a_, b_), max(a_, b_), xtol=xtol)
+        if step >= limit:  # the last bracket ends at the limit itself, as the cap of the
+            break  # limit searches does (simulate.limits.reachable_rho_max)
         a_, ga = b_, gb  # each point of the growing bracket is evaluated once
         step *= 1.6
     raise ParameterError(
