@@ -440,3 +440,15 @@ def test_the_limit_command_counts_the_hopf_scan_before_it_runs(capsys, monkeypat
     code, _, err = _run(capsys, argv)
     assert code == 2 and "eigen-solves of the 4x4 state matrix" in err and "--force" in err
     assert len(err.strip().splitlines()) == 1
+
+
+def test_a_long_theory_design_shows_its_progress_per_mu(capsys, monkeypatch):
+    import nes_repro.simulate.cost as cost
+    from nes_repro.design.optimise import design_structure
+    from nes_repro.model.structure_file import load_structure
+
+    monkeypatch.setattr(cost, "EIG_S", (0.01, 0.0))  # ~45 s estimated: over 5 s, under the limit
+    opts = {"progress": True}
+    design_structure(load_structure(WING), 0.01, optimise="theory", n_mu=21, validation_options=opts)
+    err = capsys.readouterr().err
+    assert "design: theory" in err and "23/23" in err  # the Hopf point, the curves, 21 mu

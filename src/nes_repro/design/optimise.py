@@ -173,11 +173,13 @@ PROGRESS_S = 5.0
 
 def _theory_progress(primary: PrimaryStructure, n_mu: int, options: dict[str, Any]) -> ProgressBar:
     """Guard the theory's eigen-solves (a structure with many DOF is dear before any simulation)
-    and give the progress bar of its three stages when it takes more than a few seconds."""
+    and give its progress bar (the Hopf point, the curves, each mu) when it takes more than a
+    few seconds."""
     est = EigenEstimate(int(DESIGN_EIGEN_SOLVES * max(1.0, n_mu / 61)), primary.n_dof)
     check_work(est, force=bool(options.get("force", False)))
     show = options.get("progress") if est.seconds > PROGRESS_S else False
-    return ProgressBar(show, f"design: theory ({est.describe()})", "stage", total=3)
+    # the Hopf point, the limit curves, then one step per mu of their inversions
+    return ProgressBar(show, f"design: theory ({est.describe()})", "step", total=2 + n_mu)
 
 
 def _theory_part(
@@ -205,8 +207,7 @@ def _theory_part(
                 raise
             raise checked_refusal(primary, red, err, dict(validation_options or {}), mu_range) from None
         bar.update(1)
-        out = theory_result(primary, A, B_tilde, red, slope, tc, mu_range, warnings)
-        bar.update(1)
+        out = theory_result(primary, A, B_tilde, red, slope, tc, mu_range, warnings, lambda: bar.update(1))
     finally:
         bar.close()
     return red, slope, tc, out

@@ -7,7 +7,7 @@ docstring): no simulation, a few hundred evaluations of eq:laidNES and eq:defNew
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -234,14 +234,24 @@ def _at_optimum(
     return {k: pred.get(k) for k in AT_OPTIMUM_KEYS}
 
 
-def _curve_dict(red: ModalReduction, tc: TheoryCurves, warnings: list[str]) -> dict[str, Any]:
+def _curve_dict(
+    red: ModalReduction, tc: TheoryCurves, warnings: list[str], tick: Callable[[], None] | None = None
+) -> dict[str, Any]:
+    """The theory's curves over mu; ``tick()`` after each mu (the inversions of eq:rhodef are
+    the dear part for a structure with many DOF)."""
     a, b = red.a, red.b
+    sigma0, sigma_eps = [], []
+    for r0, re in zip(tc.rho0, tc.rho_eps):
+        sigma0.append(_f(_sigma(red, r0, warnings)) if math.isfinite(r0) else None)
+        sigma_eps.append(_f(_sigma(red, re, warnings)) if math.isfinite(re) else None)
+        if tick is not None:
+            tick()
     return {
         "mu": [float(x) for x in tc.grid],
         "rho0": [_f(x) for x in tc.rho0],
         "rho_eps": [_f(x) for x in tc.rho_eps],
-        "sigma0": [_f(_sigma(red, r, warnings)) if math.isfinite(r) else None for r in tc.rho0],
-        "sigma_eps": [_f(_sigma(red, r, warnings)) if math.isfinite(r) else None for r in tc.rho_eps],
+        "sigma0": sigma0,
+        "sigma_eps": sigma_eps,
         "rho_S": [_f(rho_S(a, b, m)) for m in tc.grid],
         "paper_mechanism": list(tc.mechanism),
     }
@@ -256,8 +266,10 @@ def theory_result(
     tc: TheoryCurves,
     mu_range: tuple[float, float],
     warnings: list[str],
+    tick: Callable[[], None] | None = None,
 ) -> dict[str, Any]:
-    """The JSON-ready theory part of a design result (keys of ``DESIGN_KEYS``)."""
+    """The JSON-ready theory part of a design result (keys of ``DESIGN_KEYS``); ``tick()``
+    after each mu of its curves."""
     eps, m_h, xi_h = red.eps, red.nes.mass, red.nes.stiffness
     omega, a, b, sigma_h = red.omega, red.a, red.b, red.sigma_hopf
     mu_d = tc.mu_opt
@@ -311,7 +323,7 @@ def theory_result(
             _f(100.0 * margin / abs(sigma_h)) if margin is not None and sigma_h != 0 else None
         ),
         "at_optimum": at_opt,
-        "curve": _curve_dict(red, tc, warnings),
+        "curve": _curve_dict(red, tc, warnings, tick),
         "validated": False,
         "warnings": warnings,
     }
