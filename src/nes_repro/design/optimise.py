@@ -167,6 +167,10 @@ def _needs_simulation(out: dict[str, Any], optimise: str) -> tuple[bool, str]:
     return False, ""
 
 
+#: Points of the theory's limit curves over mu (``design(n_mu=...)``); DESIGN_EIGEN_SOLVES
+#: was counted with it.
+N_MU = 61
+
 #: A theory design estimated longer than this (s) shows its progress (on a terminal).
 PROGRESS_S = 5.0
 
@@ -175,7 +179,7 @@ def _theory_progress(primary: PrimaryStructure, n_mu: int, options: dict[str, An
     """Guard the theory's eigen-solves (a structure with many DOF is dear before any simulation)
     and give its progress bar (the Hopf point, the curves, each mu) when it takes more than a
     few seconds."""
-    est = EigenEstimate(int(DESIGN_EIGEN_SOLVES * max(1.0, n_mu / 61)), primary.n_dof)
+    est = EigenEstimate(int(DESIGN_EIGEN_SOLVES * max(1.0, n_mu / N_MU)), primary.n_dof)
     check_work(est, force=bool(options.get("force", False)))
     show = options.get("progress") if est.seconds > PROGRESS_S else False
     # the Hopf point, the limit curves, then one step per mu of their inversions
@@ -246,7 +250,7 @@ def design(
     xi_h: float = 1.0,
     mu_range: tuple[float, float] | None = None,
     validate: bool = False,
-    n_mu: int = 61,
+    n_mu: int = N_MU,
     validate_mu: Sequence[float] | None = None,
     validation_options: dict[str, Any] | None = None,
     optimise: str = "auto",

@@ -201,8 +201,7 @@ def _guard(
     """Cost guard of a map: every cell assumed to need its full simulated search; a refusal
     names ``driver``, the option of the command that sets the work.  The theory's eigen-solves
     are guarded first: for a structure with many DOF they cost more than the simulations."""
-    n_eig = n_cells * DESIGN_EIGEN_SOLVES
-    check_work(EigenEstimate(n_eig, spec.primary.n_dof, *driver), force=bool(options.get("force", False)))
+    check_work(_map_eigen_solves(spec, n_cells, driver), force=bool(options.get("force", False)))
     red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
     settings, _, force, _ = validation_settings(structure_step(red, options, _mu_range(spec))[0])
     n = n_cells * int(options["n_limits_max"])
@@ -228,7 +227,14 @@ def map_work_seconds(
     hi = settings.rho_max if settings.rho_max is not None else 1.5
     n = n_cells * int(opts["n_limits_max"])
     sims = estimate_limit("full", settings, lo, hi, red.eps * red.omega, spec.primary.n_dof, n).seconds
-    return sims + EigenEstimate(n_cells * DESIGN_EIGEN_SOLVES, spec.primary.n_dof).seconds
+    return sims + _map_eigen_solves(spec, n_cells).seconds
+
+
+def _map_eigen_solves(
+    spec: StructureSpec, n_cells: int, driver: tuple[str, float | None] = ("the structure's size", None)
+) -> EigenEstimate:
+    """The theory's eigen-solves of a map: one design's worth per cell."""
+    return EigenEstimate(n_cells * DESIGN_EIGEN_SOLVES, spec.primary.n_dof, *driver)
 
 
 def _summary(cells: list[dict[str, Any]], t0: float) -> dict[str, Any]:

@@ -174,6 +174,11 @@ class WorkEstimate:
         """Estimated wall time (one thread, every run over its whole horizon)."""
         return self.n_runs * self.steps_per_run * self.step_s
 
+    @property
+    def remedy(self) -> str:
+        """What a refusal advises: the option that drives the work."""
+        return f"change {self.driver}"
+
     def describe(self) -> str:
         """``~T: n runs x steps RK4 steps (formula) x cost/step``."""
         return (
@@ -212,6 +217,11 @@ class EigenEstimate:
     @property
     def seconds(self) -> float:
         return self.n_solves * eigen_cost_s(self.n_dof)
+
+    @property
+    def remedy(self) -> str:
+        """What a refusal advises: the cubic cost is the model's size."""
+        return "reduce the model"
 
     def describe(self) -> str:
         """``~T: n eigen-solves of the 2N x 2N state matrix x cost``."""
@@ -365,10 +375,9 @@ def check_work(estimate: WorkEstimate, force: bool = False, max_seconds: float |
         return
     opt = estimate.driver
     named = opt if estimate.driver_value is None else f"{opt} {estimate.driver_value:g}"
-    change = "reduce the model" if isinstance(estimate, EigenEstimate) else f"change {opt}"
     raise WorkLimitError(
         f"{named} makes this run too long: {estimate.describe()}, over the "
-        f"{max_seconds / 60:.0f}-minute limit; {change} or pass --force"
+        f"{max_seconds / 60:.0f}-minute limit; {estimate.remedy} or pass --force"
     )
 
 
