@@ -16,8 +16,15 @@
 # gives; the CI guard `nes-repro check-claims` fails when a verdict differs), and where the quick
 # profile (4 simulated mu, coarser analytic grids) decides differently, expected_verdict_quick
 # with the reason in `note`. A sentence that makes several assertions (or names several eps)
-# is judged by several claims: the further ones carry part_of (the first claim's id); the
-# coverage table of REPORT.md counts statements as the claims without part_of.
+# is judged by several claims: the further ones carry part_of (the first claim's id), and the
+# sentence has one verdict, the rule over the points of all of them (nes_repro.claims.sentences;
+# the coverage table of REPORT.md counts statements as the claims without part_of). Where a
+# sentence allows two readings, the second reading is a claim with reading_of (the claim it
+# reads otherwise) and the sentence's verdict is given under each. phrase: words of the cited
+# line, verbatim (tests/test_claims_registry.py checks that the line holds them). kind:
+# extension for the project's own questions beside a sentence (tallied apart from the paper's
+# sentences; paper otherwise). errata: the entries of docs/errata.md whose corrected formula
+# the verdict rests on.
 #
 # Expected verdicts of claims that existed before the pointwise judgement changed only
 # where the pointwise criterion changes them; the note says so. Claims added by the
@@ -31,8 +38,10 @@ verdict_rule: &rule >-
   against only where the band lies entirely on one side of the threshold, otherwise it is
   undecided. reproduced = holds at every decided point; partly = holds at a strict majority of
   the decided points, the exceptions listed; not_reproduced = fails at half or more of the
-  decided points; undecided = no decided point. Where a sentence names several eps, each eps is
-  a claim of its own.
+  decided points; undecided = no decided point. A sentence that names several eps or makes several
+  assertions is judged by several claims (the further ones part_of the first), and its verdict
+  is this rule applied to the points of all of them; where a sentence allows two readings, each
+  is a claim (reading_of) and the sentence's verdict is given under each reading.
 
 claims:
   # ---------------------------------------------------------------- Section 3: zeroth order
@@ -40,6 +49,7 @@ claims:
     section: "3.2"
     labels: "eq:fastsubsys, eq:RealCM, fig:CM0"
     tex_line: 479
+    phrase: 'is stable if $d_sH(s)> 0$ and unstable if $d_sH(s) < 0$'
     statement: "a fixed point of (eq:fastsubsys) is stable if d_sH(s) > 0 and unstable if d_sH(s) < 0 [...] the fold points connect attracting parts to repelling part of the critical manifold"
     measure: "attracting_where_H_increasing: eigenvalues of the fast-subsystem Jacobian (centred differences of g1, g2 in s and Delta, step 1e-7) at 300 points of M_0 for each of 11 mu in [0.05, 0.55], alpha of the wing, against the sign of d_sH"
     evidence: [model, limits]
@@ -53,6 +63,7 @@ claims:
     section: "3.2"
     labels: "eq:rNrm, eq:rocond"
     tex_line: 481
+    phrase: 'the local extrema of $H$ (i.e $d_sH(s)=0$) occur at'
     statement: "the local extrema of H (i.e. d_sH(s) = 0) occur at s^LF = 2/(3 sqrt alpha) sqrt(2 - sqrt(1 - 3 mu^2)) and s^RF = 2/(3 sqrt alpha) sqrt(2 + sqrt(1 - 3 mu^2)) [...] s^LF and s^RF are the abscissa of a maximum and the minimum of H"
     measure: "folds_eq_rNrm: zeros of d_sH by scan (4001 points) and Brent (xtol 1e-15), type from the sign change of d_sH, for alpha in {5, alpha of the wing} and 11 mu in [0.05, 0.55]"
     evidence: [model, limits]
@@ -66,6 +77,7 @@ claims:
     section: "3.2"
     labels: "eq:rocond"
     tex_line: 495
+    phrase: 'is not satisfied the function'
     statement: "When the condition (eq:rocond) [mu < 1/sqrt(3)] is not satisfied the function H no longer has local extrema"
     measure: "no_extrema_beyond_bound: minimum of d_sH over 4001 s in (0, 2/sqrt alpha] for mu in {1.001/sqrt 3, 0.6, 0.7, 0.8, 1.0, 1.5}"
     evidence: [model, limits]
@@ -79,6 +91,7 @@ claims:
     section: "3.2"
     labels: "eq:N2, fig:CM0"
     tex_line: 497
+    phrase: 'which are the horizontal projection of the fold points on the critical manifold, are defined by'
     statement: "The two scalars s^D and s^U, which are the horizontal projection of the fold points on the critical manifold, are defined by H(s^RF) = H(s^D) and H(s^LF) = H(s^U) [...] (eq:N2)"
     measure: "projections_eq_N2: the printed eq:N2 (tex lines 500-503, typed in the measure) against the roots of its defining equations H(s) = r^RF on (0, s^LF) and H(s) = r^LF beyond s^RF (Brent, xtol 1e-15), and the order s^D < s^LF < s^RF < s^U, 11 mu in [0.05, 0.55]"
     evidence: [model, limits]
@@ -92,6 +105,7 @@ claims:
     section: "3.3"
     labels: "eqPFSF, eqPFSFb, eq:SysAsAno12"
     tex_line: 526
+    phrase: 'gives two fixed points (in addition to the trivial solution)'
     statement: "Solving f_s(s) = 0 gives two fixed points (in addition to the trivial solution) whose analytical expressions are [eqPFSF] with s^e_1 < s^e_2"
     measure: "fixed_points_closed_form: nonzero roots of f(H(s), s, Delta(s)) by scan (6001 points) and Brent against eqPFSF, 11 mu x 3 rho below rho^S"
     evidence: [model, limits]
@@ -105,6 +119,7 @@ claims:
     section: "3.3"
     labels: "eq:exPF"
     tex_line: 538
+    phrase: 'no longer exist when they become complex for'
     statement: "Both fixed points s^e_1 and s^e_2 no longer exist when they become complex for rho^S = (2 mu a_R + sqrt(b_I^2 + b_R^2) - b_R)/(2 mu)"
     measure: "rho_S_existence: number of nonzero roots of f on M_0 (scan + Brent) at rho^S (1 -+ 1e-3 (1 + |rho^S|)) for 11 mu"
     evidence: [model, limits]
@@ -118,12 +133,13 @@ claims:
     section: "3.4"
     labels: "sec:respregimes, eq:slowReal"
     tex_line: 551
+    phrase: 'In general, because a light mass and a small damping are considered for the NES, this stabilization effect'
     statement: "In general, because a light mass and a small damping are considered for the NES, this stabilization effect [complete suppression] is negligible, in term of bifurcation parameter range, compared to the mitigation effects"
     measure: "complete_suppression_negligible: rho_T, the largest rho at which the trivial solution of eq:slowcomplex2 is linearly stable (bisection to 1e-10), against the full-order mitigation limit, at every simulated (eps, mu) of Fig. 6"
     evidence: [model, sweeps]
     criterion: "rho_T / rho_limit < 0.1 (the suppressed range is under a tenth of the mitigated range; rho is linear in Theta near Theta_Hopf, so the ratio is the same in Theta)"
     band: "rho_limit in its sweep band [rho_lo, rho_hi]; rho_T to 1e-10"
-    why: "'negligible compared to' = an order of magnitude smaller"
+    why: "'negligible compared to' = an order of magnitude smaller; the remark is hedged ('In general'), which the rule's partly admits for a minority of exceptions. The measured ratio (0.08-0.64 over the Fig. 6 points, note) and Fig. 4's own 16-21 % are both above it"
     note: "rho_T tends to a_R - Re(b/(mu + j)) = O(1) as eps -> 0, comparable with the limit for the wing's mu (0.05-0.58 is not a small NES damping). Cross-check with Fig. 4 (eps = 0.01, zeta_h = 0.3): rho_T = 0.408 is Theta = 0.9406, between the complete suppression seen at 0.94 and the periodic regime at 0.945, i.e. 16-21 % of the mitigated Theta range (the limit lies between 0.97 and 0.98). Over the Fig. 6 points rho_T/limit is 0.08-0.64; it is below 0.1 only at the smallest mu. The general statement does not hold for this wing."
     verdict_rule: *rule
     expected_verdict: not_reproduced
@@ -132,6 +148,7 @@ claims:
     section: "3.5"
     labels: "eq:rho10, eq:N2, eqPFSFb"
     tex_line: 567
+    phrase: 'the solution of $s^e_2=s^\text{U}$ is derived as'
     statement: "From eq:N2, eqPFSFb the solution of s^e_2 = s^U is derived as [eq:rho10]"
     measure: "rho10_closed_form: eq:rho10 against rho0_U_numeric (Brent to 1e-13 on s^e_2(rho) = s^U), 10 mu in [0.05, 0.95 mu*]"
     evidence: [model, limits]
@@ -145,6 +162,7 @@ claims:
     section: "3.5"
     labels: "eq:laidNES"
     tex_line: 580
+    phrase: 'which is in general smaller than'
     statement: "mu* the special value of mu solution of rho^U_0 = rho^S which is in general smaller than 1/sqrt(3)"
     measure: "mu_star_below_bound: mu_star of the analytic dataset (double root, docs/errata.md E11) and the residual there"
     evidence: [model, limits]
@@ -158,6 +176,7 @@ claims:
     section: "3.5"
     labels: "eq:laidNES"
     tex_line: 582
+    phrase: 'within the zeroth-order approximation, the mitigation limit does not depend on the nonlinear parameter'
     statement: "within the zeroth-order approximation, the mitigation limit does not depend on the nonlinear parameter alpha of the NES"
     measure: "zeroth_order_alpha_independent: rho^U_0 by root finding on s^e_2 = s^U for alpha in {1, 7.27, 40} at 5 mu in [0.05, 0.45]"
     evidence: [model]
@@ -171,6 +190,7 @@ claims:
     section: "3.5"
     labels: "eq:muopt0, eq:rho10"
     tex_line: 582
+    phrase: 'Solving the latter equation yields'
     statement: "assuming that mu_0^opt < mu*, mu_0^opt is the solution of d_mu rho^U_0 = 0. Solving the latter equation yields [eq:muopt0]"
     measure: "muopt0_closed_form: eq:muopt0 (nes_repro.theory.zeroth_order.mu0_opt) against the numeric maximiser of rho^U_0, and mu* - mu0_opt"
     evidence: [model, limits]
@@ -185,6 +205,7 @@ claims:
     section: "4"
     labels: "sec:scallaw, eq:srAi1, eq:rinfty"
     tex_line: 604
+    phrase: 'the trajectory still passes through the region near these fold points but with a nontrivial scaling behavior involving the fractional exponents'
     statement: "the trajectory still passes through the region near these fold points but with a nontrivial scaling behavior involving the fractional exponents 1/3 and 2/3 [2/3: the jump ordinate; 1/3 is eps13_exponent]"
     measure: "eps23_exponent: log-log slope of (r_jump - r^LF) over eps in [1e-4, 1e-2] (7 slow-flow runs at rho = 1.8) from the jump-scaling dataset, with its standard error"
     evidence: [jump_scaling]
@@ -198,6 +219,7 @@ claims:
     section: "4.1"
     labels: "eq:Jacf"
     tex_line: 634
+    phrase: 'which has two real eigenvalues $\lambda_a=0$ and $\lambda_b=-\mu$'
     statement: "[the Jacobian at the left fold] has two real eigenvalues lambda_a = 0 and lambda_b = -mu"
     measure: "fold_jacobian_eigenvalues: eigenvalues of nes_repro.theory.centre_manifold.fold_jacobian (own derivatives) on 25 mu in (0, 1/sqrt 3), alpha of the wing"
     evidence: [model, limits]
@@ -211,6 +233,7 @@ claims:
     section: "4.1"
     labels: "eq:aa, eq:slowRealSlow3"
     tex_line: 687
+    phrase: 'only terms of order 2 in $q_a$ and of order 1 in $u$ are kept in $G_1$'
     statement: "G_1 ~ a1 q_a^2 + a2 u with a1 = [...] and a2 = [...] (eq:aa)"
     measure: "aa_closed_form: eq:aa against the independent numeric tangent-space reduction (centre_manifold_coefficients_numeric, r_a = (., 1), docs/errata.md E8), Richardson-extrapolated over the difference steps h = 1e-4 and 5e-5, 11 mu"
     evidence: [model, limits]
@@ -224,6 +247,7 @@ claims:
     section: "4.2"
     labels: "eq:q1vAi1, eq:slowRealSlow3, fig:NormSNBifEx"
     tex_line: 740
+    phrase: 'no asymptotic approach has been used'
     statement: "Note that from (eq:slowRealSlow3) to (eq:q1vAi1) no asymptotic approach has been used [Fig. 2: the direct numerical integration of eq:slowRealSlow3 compared to the analytical solution q_a*]"
     measure: "fig2_numerical_matches_airy: the RK4 run of the normal form (dt = 0.01 in v/eps_hat) at 25 samples of v from v0 + 0.1 to halfway between the first zero and the singularity, against eq:q1vAi1 evaluated there"
     evidence: [normal_form]
@@ -237,6 +261,7 @@ claims:
     section: "4.2"
     labels: "eq:0Aip, eq:0Ai"
     tex_line: 742
+    phrase: 'the first singularity by the first zero of $\mathrm{Ai}$'
     statement: "q_a*(v) = 0 for v = 1.01879 eps_hat^(2/3) and q_a* -> infinity for v = 2.33810 eps_hat^(2/3)"
     measure: "airy_zeros: first zeros of Ai' and Ai from scipy.special.ai_zeros"
     evidence: []
@@ -250,6 +275,7 @@ claims:
     section: "4.2"
     labels: "eq:0Aip, fig:NormSNBifEx"
     tex_line: 744
+    phrase: 'v=1.01879 \times \hat{\epsilon}^{2/3}'
     statement: "q_a*(v) = 0 for v = 1.01879 x eps_hat^(2/3) [Fig. 2: the first zero of q_a*(v), against the numerical integration]"
     measure: "fig2_first_zero: first upward zero crossing of the integrated q (linear interpolation between output samples) against 1.01879 eps_hat^(2/3)"
     evidence: [normal_form]
@@ -263,6 +289,7 @@ claims:
     section: "4.2"
     labels: "eq:0Ai, fig:NormSNBifEx"
     tex_line: 749
+    phrase: 'v=2.33810 \times \hat{\epsilon}^{2/3}'
     statement: "q_a*(v) -> infinity for v = 2.33810 x eps_hat^(2/3) [Fig. 2: the first singularity, against the numerical integration]"
     measure: "fig2_singularity: v at which the integration stops on |q| > 50 (status attribute), against 2.33810 eps_hat^(2/3)"
     evidence: [normal_form]
@@ -276,6 +303,7 @@ claims:
     section: "4.2"
     labels: "eq:srAi1, eq:0Aip"
     tex_line: 771
+    phrase: 'the value at which $s^\star(r)=s^\text{LF}$, denoted $r^0$'
     statement: "Two particular values of r can be deduced from (eq:srAi1): the value at which s*(r) = s^LF, denoted r^0 [...] r^0 = r^LF + K^0 eps^(2/3)"
     measure: "r0_crossing: r where the slow-flow trajectory crosses s = s^LF on its first approach (r_jump of the jump-scaling runs) against r^0 (r0_pred), 7 eps in [1e-4, 1e-2]"
     evidence: [jump_scaling]
@@ -289,13 +317,14 @@ claims:
     section: "4.3"
     labels: "defNewrhoml, eq:rinfty"
     tex_line: 797
+    phrase: 'one can assume that when the trajectory reaches the right attracting par of'
     statement: "one can assume that when the trajectory reaches the right attracting par of M_0, the limit value r^inf has already been reached"
     measure: "landing_after_rinf: r on reaching the right branch (r_land) against r^inf, for the 5 jumps of the Fig. 5 run and the 7 jump-scaling runs"
     evidence: [fig05, law05, jump_scaling]
     criterion: "(r_land - r^inf)/(r^inf - r^LF) > 0 at every jump"
     band: "none recorded (landing interpolated between output samples)"
     why: "the assumption is an inequality"
-    note: "The trajectory lands below r^inf at every eps (r_land - r^LF is 68-91 % of r^inf - r^LF, the fraction falling as eps grows): the assumption behind eq:defNewrhoml does not hold literally; r^inf is still the better of the two ordinates (fig5_rinf_better_than_rLF)."
+    note: "The trajectory lands below r^inf at every eps (r_land - r^LF is 68-91 % of r^inf - r^LF, the fraction falling as eps grows): the assumption behind eq:defNewrhoml does not hold literally; r^inf is still the better of the two ordinates (fig5_rinf_better_than_rLF). The same seven jump-scaling landings once also made a claim of their own, K^inf measured as (r_land - r^LF)/eps^(2/3): 0.574 (95 % interval 0.517-0.631) against 0.722, one failure of this sentence counted twice, so they are points of this claim only. Whether the landing offset follows a power law of another exponent is the project's question landing_exponent."
     verdict_rule: *rule
     expected_verdict: not_reproduced
 
@@ -303,6 +332,7 @@ claims:
     section: "4.3"
     labels: "defNewrhoml, eq:exPF, eq:rocond"
     tex_line: 807
+    phrase: 'Therefore, we consider here that the mitigation limit is directly'
     statement: "Except for very small values of eps for which rho^U_eps ~ rho^U_0 [...], the special value of mu solution of rho^U_eps = rho^S is in general larger than 1/sqrt(3) [...] Therefore, we consider here that the mitigation limit is directly rho^U_eps"
     measure: "fig6_limit_is_rho_eps_U: min over the analytic mu grid of (rho^S - rho^U_eps)/rho^S, at each eps of Fig. 6"
     evidence: [limits]
@@ -316,6 +346,7 @@ claims:
     section: "4.3"
     labels: "eq:mitlimEps, eq:powerser, eq:MethNaive1"
     tex_line: 843
+    phrase: 'Finally, to a first approximation, one has the following asymptotic expression for'
     statement: "Finally, to a first approximation, one has the following asymptotic expression for rho^U_eps [eq:mitlimEps]"
     measure: "mitlimEps_first_order: at eps = 1e-6, |eq:mitlimEps - solved eq:defNewrhoml| relative to the correction |solved - rho^U_0|, 8 mu in [0.05, mu* - 0.05]"
     evidence: [model, limits]
@@ -329,6 +360,7 @@ claims:
     section: "4.3"
     labels: "eq:mitlimEps, eq:powerser"
     tex_line: 849
+    phrase: 'and for sufficiently small values of'
     statement: "except at mu = mu* and for sufficiently small values of eps, the expression (eq:mitlimEps) shows again a nontrivial eps-dependence stating that rho^U_eps is a O(eps^(2/3))-perturbation of rho^U_0"
     measure: "rho_eps_eps23: log-log slope of |rho^U_eps - rho^U_0| (solved eq:defNewrhoml) over eps in {1e-7, 1e-6, 1e-5}, 8 mu in [0.05, mu* - 0.05]"
     evidence: [model, limits]
@@ -342,6 +374,7 @@ claims:
     section: "4.3"
     labels: "eq:muoptEpsAs, eq:muopt0"
     tex_line: 856
+    phrase: 'is a $O(\epsilon^{2/3})$-perturbation of $\mu^\text{opt}_0$'
     statement: "if eps is sufficiently small, mu^opt_eps is a O(eps^(2/3))-perturbation of mu^opt_0"
     measure: "fig8_eps23: log-log slope of mu^opt_eps - mu^opt_0 over the Fig. 8 eps <= 1e-3 (optimal-damping dataset), with its standard error"
     evidence: [optimal_damping]
@@ -356,6 +389,7 @@ claims:
     section: "5.1"
     labels: "eq:airfoilpar, eq:airfiolnodim2a"
     tex_line: 962
+    phrase: 'the aircraft wing model undergoes an Hopf bifurcation at'
     statement: "With the parameters (eq:airfoilpar), the aircraft wing model undergoes an Hopf bifurcation at Theta^wo_Hopf = 0.933"
     measure: "hopf_point: sigma_hopf of the model dataset (root of Re lambda_1, xtol 1e-13)"
     evidence: [model]
@@ -369,6 +403,7 @@ claims:
     section: "5.1"
     labels: "eq:airfiolnodim2a, eq:rhodef"
     tex_line: 962
+    phrase: 'the real part of the first eigenvalue of'
     part_of: hopf_point
     statement: "[at Theta_Hopf] the real part of the first eigenvalue of (eq:airfiolnodim2a) vanishes, i.e. Re(lambda_1) = 0, and then becomes positive"
     measure: "hopf_transversal: lambda1_re of the model dataset at every grid Theta within 0.1 of Theta_Hopf"
@@ -383,6 +418,7 @@ claims:
     section: "5.1"
     labels: "fig:pFlutterExSimu, eq:airfiolnodim"
     tex_line: 981
+    phrase: 'corresponding respectively to complete suppression, mitigation through a periodic regime, mitigation through a SMR and finally no mitigation'
     statement: "Theta = 0.94, 0.945, 0.97 and 0.98 corresponding respectively to complete suppression, mitigation through a periodic regime, mitigation through a SMR and finally no mitigation"
     measure: "fig4_regimes: regime of each full-order run of the Fig. 4 dataset (nes_repro.simulate.regimes, criteria in docs/regimes.md)"
     evidence: [fig04]
@@ -396,6 +432,7 @@ claims:
     section: "5.2"
     labels: "fig:pExAirfoil, eq:slowRealSlow2"
     tex_line: 991
+    phrase: 'shows a relaxation oscillations scenario in'
     statement: "The numerical integration of the slow flow shows a relaxation oscillations scenario in (s, r)-plane"
     measure: "fig5_relaxation_oscillations: jumps of the Fig. 5 run (nes_repro.simulate.jumps.detect_jumps)"
     evidence: [fig05]
@@ -409,6 +446,7 @@ claims:
     section: "5.2"
     labels: "fig:pExAirfoil, eq:slowRealSlow2"
     tex_line: 991
+    phrase: 'the trajectory of undergoes a succession of almost horizontal fast parts'
     statement: "the trajectory of undergoes a succession of almost horizontal fast parts [...] The first horizontal fast part is from the initial condition (s(0) = 0.15, r(0) = 0.04) to the left attracting part of M_0 and the other are fast jumps between the left and right attracting parts"
     measure: "fig5_first_fast_part: every fast part of the Fig. 5 run: the first (initial condition to its first landing on the left branch, where s stops decreasing), each left -> right jump (r_jump to r_land of the dataset) and each right -> left jump after the first cycle (samples with ds/dtau < -5); the relative change of r across each, and where the first lands against s^LF"
     evidence: [fig05]
@@ -422,6 +460,7 @@ claims:
     section: "5.2"
     labels: "fig:pExAirfoil, eq:srAi1"
     tex_line: 993
+    phrase: 'The figure reveals a good agreement between the numerical simulation of the slow flow and its analytical scaling law in the neighborhood of the left fold point'
     statement: "The figure reveals a good agreement between the numerical simulation of the slow flow and its analytical scaling law in the neighborhood of the left fold point"
     measure: "fig5_airy_agreement: on the first approach to the left fold, s of the trajectory interpolated at 30 r in [r^LF - 0.03, r^0] against s*(r) of the Fig. 5 scaling-law dataset"
     evidence: [fig05, law05]
@@ -436,6 +475,7 @@ claims:
     section: "5.2"
     labels: "fig:pExAirfoil, eq:rinfty"
     tex_line: 993
+    phrase: 'as the ordinate of the point of intersection between the trajectory of the slow flow and the right attracting branch of'
     statement: "choosing r^inf as the ordinate of the point of intersection between the trajectory of the slow flow and the right attracting branch of M_0 is a more accurate approximation than choosing r^LF"
     measure: "fig5_rinf_better_than_rLF: landing r of each left -> right jump of the Fig. 5 run against r^inf and r^LF"
     evidence: [fig05, law05]
@@ -449,6 +489,8 @@ claims:
     section: "5.2"
     labels: "fig:prho, eq:rhodef"
     tex_line: 1003
+    phrase: 'To relate these results to the physical bifurcation parameter $\Theta$'
+    kind: extension
     statement: "[Fig. 7 relates the limits in rho to Theta: the map rho -> Theta is one to one over the plotted range]"
     measure: "fig7_monotone: smallest increment of Theta along each Fig. 7 curve (rho in [0, rho_max])"
     evidence: [theta_rho]
@@ -462,6 +504,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, eq:laidNES"
     tex_line: 1005
+    phrase: 'one can see that the zeroth-order approximation gives an inaccurate prediction, even for the smallest value of'
     statement: "First, in Fig. 6, one can see that the zeroth-order approximation gives an inaccurate prediction, even for the smallest value of eps = 0.001"
     measure: "fig6_zeroth_order_inaccurate: rho^*_0 (eq:laidNES) at each simulated mu against the slow-flow and the full-order limit at eps = 0.001"
     evidence: [model, sweeps]
@@ -476,6 +519,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml"
     tex_line: 1005
+    phrase: 'provides a very good prediction of the mitigation limits measured on numerical simulations'
     statement: "Moreover, one observes that, on the contrary, solving (eq:defNewrhoml) provides a very good prediction of the mitigation limits measured on numerical simulations [eps = 0.001]"
     measure: "fig6_solved_very_good_eps0001: rho^U_eps evaluated at each simulated mu against the slow-flow and the full-order limit at eps = 0.001"
     evidence: [model, limits, sweeps]
@@ -490,6 +534,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml, eq:airfiolnodim, eq:slowRealSlow2"
     tex_line: 1005
+    phrase: 'these theoretical prediction is closer to the mitigation limits obtained from numerical simulations of the full order system'
     statement: "For the two following values of eps (0.005 and 0.02), these theoretical prediction is closer to the mitigation limits obtained from numerical simulations of the full order system than to those measured on numerical integrations of the approximated slow flow [eps = 0.005]"
     measure: "fig6_closer_to_full_eps0005: d_full - d_slow at each simulated mu, d = |rho^U_eps - rho_sim|, eps = 0.005"
     evidence: [model, limits, sweeps]
@@ -504,6 +549,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml, eq:airfiolnodim, eq:slowRealSlow2"
     tex_line: 1005
+    phrase: 'these theoretical prediction is closer to the mitigation limits obtained from numerical simulations of the full order system'
     part_of: fig6_closer_to_full_eps0005
     statement: "For the two following values of eps (0.005 and 0.02), these theoretical prediction is closer to the mitigation limits obtained from numerical simulations of the full order system than to those measured on numerical integrations of the approximated slow flow [eps = 0.02]"
     measure: "fig6_closer_to_full_eps002: as fig6_closer_to_full_eps0005 at eps = 0.02"
@@ -520,6 +566,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, eq:airfiolnodim, eq:slowRealSlow2"
     tex_line: 1005
+    phrase: 'in general, in these kind of unstable systems coupled to NES, the mitigation limits measured on the full order system are slightly smaller than those measured on the slow flow'
     statement: "in general, in these kind of unstable systems coupled to NES, the mitigation limits measured on the full order system are slightly smaller than those measured on the slow flow [smaller]"
     measure: "fig6_full_below_slow: full-order minus slow-flow limit at each simulated (eps, mu)"
     evidence: [sweeps]
@@ -534,6 +581,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, eq:airfiolnodim, eq:slowRealSlow2"
     tex_line: 1005
+    phrase: 'in general, in these kind of unstable systems coupled to NES, the mitigation limits measured on the full order system are slightly smaller than those measured on the slow flow'
     part_of: fig6_full_below_slow
     statement: "in general, in these kind of unstable systems coupled to NES, the mitigation limits measured on the full order system are slightly smaller than those measured on the slow flow [slightly]"
     measure: "fig6_full_slightly_below_slow: (slow - full)/slow at each simulated (eps, mu)"
@@ -549,6 +597,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml, eq:slowRealSlow2"
     tex_line: 1005
+    phrase: 'increases the prediction depreciates becoming smaller than mitigation limits obtained from numerical simulations of'
     part_of: fig6_depreciates_with_eps
     statement: "Here, when eps increases the prediction depreciates becoming smaller than mitigation limits obtained from numerical simulations of (eq:slowRealSlow2) [...]"
     measure: "fig6_below_slow_as_eps_grows: rho^U_eps minus the slow-flow limit at each simulated mu, eps = 0.005 and 0.02 (the eps after 0.001; eps = 0.1 is the next sentence)"
@@ -564,6 +613,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml, eq:slowRealSlow2"
     tex_line: 1005
+    phrase: 'increases the prediction depreciates'
     statement: "Here, when eps increases the prediction depreciates [...]"
     measure: "fig6_depreciates_with_eps: growth of |rho^U_eps - sim|/sim from eps = 0.001 to 0.005 and from 0.005 to 0.02, at each simulated mu, against each simulated system (the sentence names no reference)"
     evidence: [model, limits, sweeps]
@@ -578,6 +628,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml, eq:airfiolnodim"
     tex_line: 1005
+    phrase: 'getting closer to those measured on full order system'
     part_of: fig6_depreciates_with_eps
     statement: "Here, when eps increases the prediction [...] getting closer to those measured on full order system (eq:airfiolnodim)"
     measure: "fig6_closer_to_full_as_eps_grows: position t = (slow - pred)/(slow - full) of rho^U_eps between the two simulated limits (0 on the slow flow, 1 on the full order), its growth from eps = 0.001 to 0.005 and from 0.005 to 0.02, at each mu"
@@ -589,10 +640,28 @@ claims:
     verdict_rule: *rule
     expected_verdict: partly
 
+  - id: fig6_closer_to_full_absolute
+    section: "5.2"
+    labels: "fig:MitigLim, defNewrhoml, eq:airfiolnodim"
+    tex_line: 1005
+    phrase: 'getting closer to those measured on full order system'
+    part_of: fig6_depreciates_with_eps
+    reading_of: fig6_closer_to_full_as_eps_grows
+    statement: "Here, when eps increases the prediction [...] getting closer to those measured on full order system (eq:airfiolnodim) [in distance: |rho^U_eps - full| / full shrinks]"
+    measure: "fig6_closer_to_full_absolute: change of |rho^U_eps - full|/full from eps = 0.001 to 0.005 and from 0.005 to 0.02, at each simulated mu"
+    evidence: [model, limits, sweeps]
+    criterion: "error(eps_2) - error(eps_1) < 0 at every (step, mu), the error to the full-order limit"
+    band: "both errors over the full-order limits' bands"
+    why: "'getting closer' read as a distance: the prediction's relative distance to the full-order limit shrinks as eps grows (the other reading, fig6_closer_to_full_as_eps_grows, is the position between the two simulated limits)"
+    note: "Added with the criterion above fixed before measuring. First measurement: holds at 4 of 18 decided points. The distance shrinks from eps = 0.001 to 0.005 only at mu = 0.24-0.31 and 0.58, and grows from 0.005 to 0.02 at every decided mu (for mu >= 0.24 from 1.2-2.7 % to 2.2-10.3 %): in absolute terms the prediction moves away from the full-order limits, while its position between the two simulated limits moves toward them (the other reading, partly). The sentence's verdict depends on the reading."
+    verdict_rule: *rule
+    expected_verdict: not_reproduced
+
   - id: fig6_eps01_depreciates_again
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml"
     tex_line: 1005
+    phrase: 'For the largest value'
     statement: "For the largest value eps = 0.1, the theoretical mitigation limit obtained solving (eq:defNewrhoml) (in green on the figure) depreciates again"
     measure: "fig6_eps01_depreciates_again: growth of |rho^U_eps - sim|/sim from eps = 0.02 to 0.1 at each (system, mu)"
     evidence: [model, limits, sweeps]
@@ -607,6 +676,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml"
     tex_line: 1005
+    phrase: 'depreciates again but it is still satisfactory in a qualitative point of view'
     part_of: fig6_eps01_depreciates_again
     statement: "[at eps = 0.1 the prediction] depreciates again but it is still satisfactory in a qualitative point of view"
     measure: "fig6_eps01_qualitative: between consecutive simulated mu, the sign of the slope of rho^U_eps against the change of the simulated limit, eps = 0.1, both systems"
@@ -623,6 +693,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml, eq:rocond"
     tex_line: 1005
+    phrase: 'no longer has a local maximum and the optimal value of'
     statement: "Moreover one can see that the theoretical prediction (in green) no longer has a local maximum and the optimal value of mu is equal to 1/sqrt(3)"
     measure: "fig6_no_interior_max_eps01: increments of rho^U_eps along the analytic mu grid at eps = 0.1"
     evidence: [limits]
@@ -637,6 +708,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, defNewrhoml"
     tex_line: 1005
+    phrase: 'no longer has a local maximum'
     part_of: fig6_no_interior_max_eps01
     statement: "[eps = 0.1:] the theoretical prediction (in green) no longer has a local maximum [i.e. at the smaller eps of Fig. 6 it has one]"
     measure: "fig6_interior_max_smaller_eps: maximum of rho^U_eps over the analytic grid minus the larger of its end values, eps = 0.001, 0.005, 0.02"
@@ -651,6 +723,7 @@ claims:
     section: "5.2"
     labels: "fig:MitigLim, eq:mitlimEps, eq:powerser"
     tex_line: 1007
+    phrase: 'deteriorates enormously for large values of'
     statement: "Finally, the prediction provided by (eq:mitlimEps) deteriorates enormously for large values of eps"
     measure: "fig6_asymptotic_deteriorates: |eq:mitlimEps - solved eq:defNewrhoml| / solved at each analytic grid mu <= 0.45, eps = 0.001 (reference) and 0.1"
     evidence: [limits]
@@ -665,6 +738,8 @@ claims:
     section: "5.2"
     labels: "fig:pmuOpt, eq:muoptEpsAs, eq:drho1"
     tex_line: 1023
+    phrase: 'We can also see that the asymptotic expression is here able to describe qualitatively the evolution of'
+    errata: "E10"
     statement: "We can also see that the asymptotic expression is here able to describe qualitatively the evolution of mu^opt with respect to the perturbation parameter eps for eps <~ 0.04"
     measure: "fig8_asymptotic_qualitative: mu_eps_opt and mu_eps_opt_asym of the optimal-damping dataset at every eps <= 0.04: their distance, and the growth of each between consecutive eps"
     evidence: [optimal_damping]
@@ -679,6 +754,8 @@ claims:
     section: "5.2"
     labels: "fig:pmuOpt, eq:drho1, defNewrhomlc, eq:muoptEpsAs"
     tex_line: 1023
+    phrase: 'continues to grow'
+    errata: "E10"
     statement: "For eps >~ 0.04, the prediction obtained from (eq:drho1, defNewrhomlc) tends to 1/sqrt(3) whereas the prediction given by (eq:muoptEpsAs) continues to grow"
     measure: "fig8_numeric_to_bound: the same dataset at every eps >= 0.06"
     evidence: [optimal_damping]
@@ -693,6 +770,8 @@ claims:
     section: "3.1"
     labels: "eq:slowcomplex2, eq:slowcomplex, eq:SlowFastPart"
     tex_line: 377
+    phrase: 'ignoring the terms of the order of magnitude of'
+    errata: "E3, E4"
     statement: "ignoring the terms of the order of magnitude of eps in (eq:slowcomplexb), (eq:slowcomplex) reduces to (eq:slowcomplex2) with the complex coefficients a and b [the averaged slow flow describes the envelope of the full-order motion]"
     measure: "averaged_ab_demodulated: the wing with the NES of Fig. 5 (eps = 0.005, zeta_h = 0.25) at rho = 0.5, full order eq:airfiolnodim2a demodulated into (phi1, phi2) (FullOrderSystem.slow_flow_phases) against eq:slowcomplex2 with the model's a, b from the same initial phases, 60 slow-time units; mean r and s over the last third (claims_data.paired, results/claims/paired_runs.nc)"
     evidence: [paired_runs]
@@ -706,6 +785,7 @@ claims:
     section: "3.1"
     labels: "eq:slowReal, eq:slowcomplex2"
     tex_line: 393
+    phrase: 'new equations of motion for the real amplitudes $r$ and $s$'
     statement: "substituting phi1 and phi2 by their polar coordinates [...] new equations of motion for r, s and Delta can be obtained as (eq:slowReal) with f, g~1 and g~2 [as printed]"
     measure: "polar_form_f_g: at 200 random states (r, s in [0.05, 0.6], phases, mu in [0.05, 0.55], rho in [-1, 3], seeded), eq:slowcomplex2 (eps = 0.01) converted to r', s', Delta' against the printed f, g~1, g~2 of tex lines 396-400, the O(eps) bracket of g~2 separately"
     evidence: [model, limits]
@@ -720,6 +800,7 @@ claims:
     section: "3.2"
     labels: "eq:RealCM, eq:RealCMa, eq:slowsubsys"
     tex_line: 470
+    phrase: 'leads to the following modulus and argument equations'
     statement: "Combining (eq:slowsubsysa, eq:slowsubsysb) leads to the following modulus and argument equations r = s sqrt(mu^2 + (1 - 3 alpha s^2/4)^2) = H(s), tan Delta = (3 alpha s^2 - 4)/(4 mu)"
     measure: "critical_manifold_eq_RealCM: at 60 s in (0, 2/sqrt alpha] for 5 mu, the printed g~1, g~2 (eps = 0) evaluated at r = H(s) and at the Delta of the printed tan Delta (of its two branches, the better)"
     evidence: [model, limits]
@@ -733,6 +814,7 @@ claims:
     section: "3.4"
     labels: "sec:respregimes, eq:fastsubsys, eq:slowsubsys"
     tex_line: 553
+    phrase: 'one recalls here briefly what relaxation oscillations of the slow flow are'
     statement: "we are particularly interested in the transition from SMR to no mitigation [...] one recalls here briefly what relaxation oscillations of the slow flow are [the SMR of the full system is a relaxation oscillation of its slow flow]"
     measure: "smr_is_relaxation: the paired runs at rho = 1.845 (Fig. 5's Theta = 0.95, eps = 0.005): jumps of the demodulated full order and of the slow flow (detect_jumps), their number, mean period and mean jump and landing ordinates after the first"
     evidence: [paired_runs]
@@ -746,6 +828,7 @@ claims:
     section: "4.1"
     labels: "eq:Jacf, eq:slowRealSlow2"
     tex_line: 624
+    phrase: 'evaluated at the fold point $(r^\text{LF},s^\text{LF},\Delta^\text{LF})$ is computed as'
     statement: "the Jacobian matrix J_g of (eq:slowRealSlow2a, eq:slowRealSlow2b) evaluated at the fold point is computed as (eq:Jacf) [the printed entries]"
     measure: "fold_jacobian_entries: the printed entries of eq:Jacf (nes_repro.theory.centre_manifold.fold_jacobian_printed) against centred differences (h = 1e-6) of the printed g~1, g~2 at the left fold, 5 mu"
     evidence: [model, limits]
@@ -759,6 +842,7 @@ claims:
     section: "4.1"
     labels: "eq:slowRealSlow3, eq:vepsh"
     tex_line: 712
+    phrase: 'the following time switching $\tau \rightarrow \frac{a_2 f^\text{LF}}{a_1} \tau$'
     statement: "v = (a_2/a_1) u, eps_hat = eps f^LF a_2/a_1^2 and the time switching tau -> (a_2 f^LF/a_1) tau [turn eps q_a' = a_1 q_a^2 + a_2 u, u' = f^LF into the normal form eq:slowRealSlow3]"
     measure: "normal_form_rescaling: eps q_a' = a_1 q_a^2 + a_2 u, u' = f^LF integrated in the original variables (LSODA, rtol 1e-10) from the attracting branch; the first zero of q_a, mapped by v = (a_2/a_1) u, against the normal form's 1.01879 eps_hat^(2/3) with the printed eps_hat; a_1, a_2, f^LF of the wing at rho = 1.8, 4 mu x 3 eps"
     evidence: [model, limits]
@@ -772,6 +856,7 @@ claims:
     section: "4.1"
     labels: "eq:slowRealSlow3"
     tex_line: 716
+    phrase: 'consists of an attracting branch'
     statement: "The critical manifold M_0 of (eq:slowRealSlow3) consists of an attracting branch M_0,a = {x = -sqrt(-y), x < 0, y < 0} and a repelling branch M_0,r = {x = sqrt(-y), x > 0, y < 0}"
     measure: "normal_form_branches: points of the wing's M_0 next to the left fold (s = s^LF -+ 1e-3, r = H(s)), mapped to the normal form's (x, y) = ((s - s^LF)/r_a1, (a_2/a_1)(r - r^LF)) (tangent space, eq:binormtrans2); the attracting side (left branch, d_sH > 0) and the repelling side, 5 mu"
     evidence: [model, limits]
@@ -785,6 +870,7 @@ claims:
     section: "4.1"
     labels: "eq:slowRealSlow3, eq:RealCMa, eq:aa"
     tex_line: 716
+    phrase: 'it may be noted that the center manifold reduction amounts to stating that locally the critical manifold is approximated by a parabolic function'
     part_of: normal_form_branches
     statement: "it may be noted that the center manifold reduction amounts to stating that locally the critical manifold is approximated by a parabolic function"
     measure: "normal_form_parabola: the curvature (H(s) - r^LF)/(s - s^LF)^2 of the wing's M_0 at the left fold (symmetric in ds = +-5e-4) against the normal form's parabola u = -(a_1/a_2) q_a^2, i.e. -a_1/(a_2 r_a1^2), 5 mu"
@@ -799,6 +885,7 @@ claims:
     section: "4.2"
     labels: "eq:srAi1, eq:0Aip"
     tex_line: 775
+    phrase: 'where $K^0=1.01879 \times \frac{a_1}{a_2}'
     statement: "r^0 = r^LF + K^0 eps^(2/3) where K^0 = 1.01879 x (a_1/a_2)(f^LF a_2/a_1^2)^(2/3)"
     measure: "K0_relation: the zero of Ai' at the argument of eq:srAi1, located in r by Brent (xtol 1e-15 of its scale), against the printed K^0, 3 mu x 3 eps at rho = 1.8"
     evidence: [model, limits]
@@ -812,6 +899,7 @@ claims:
     section: "4.2"
     labels: "eq:rinfty, eq:0Ai, eq:srAi1"
     tex_line: 781
+    phrase: 'where $K^\infty=2.33810 \times \frac{a_1}{a_2}'
     statement: "r^inf = r^LF + K^inf eps^(2/3) where K^inf = 2.33810 x (a_1/a_2)(f^LF a_2/a_1^2)^(2/3)"
     measure: "Kinf_relation: the zero of Ai (the pole of s*) at the argument of eq:srAi1, by Brent, against the printed K^inf, 3 mu x 3 eps at rho = 1.8"
     evidence: [model, limits]
@@ -825,6 +913,7 @@ claims:
     section: "4.3"
     labels: "eq:drho1, defNewrhoml"
     tex_line: 809
+    phrase: 'denoting $H\left(s^e_2(\rho)\right)=f_1(\rho,\mu)$'
     statement: "denoting H(s^e_2(rho)) = f_1(rho, mu), H(s^LF) = f_2(mu) and K^inf(rho) eps^(2/3) = f_3(rho, mu) one has d rho_mu = (d_mu f_2 + d_mu f_3 - d_mu f_1)/(d_mu f_1 - d_mu f_3)"
     measure: "drho1_printed: eq:drho1 as printed (partial derivatives by centred differences, h = 1e-6, at the solved rho^U_eps) against a centred difference (h = 1e-5) of the solved rho^U_eps(mu), 3 eps x 3 mu"
     evidence: [model, limits]
@@ -839,6 +928,7 @@ claims:
     section: "4.3"
     labels: "eq:drho1, defNewrhomlc"
     tex_line: 815
+    phrase: 'optimal value of the NES damping coefficient'
     statement: "Therefore solving d_mu rho = 0 together with (defNewrhomlc) gives the coordinates of the maxima of rho^U_eps(mu) and then the optimal value of the NES damping coefficient mu^opt_eps"
     measure: "drho1_zero_gives_optimum: the zero of eq:drho1's numerator in mu (scan of 36 mu in [0.2, 0.55], Brent to 1e-9) against the maximiser of the solved rho^U_eps (bounded Brent, xatol 1e-8), eps = 0.001, 0.005, 0.02"
     evidence: [model, limits]
@@ -852,6 +942,7 @@ claims:
     section: "4.3"
     labels: "eqPFSFb, eq:exPF, eq:powerser"
     tex_line: 849
+    phrase: 'has an infinite derivative at'
     statement: "Unfortunately s_2^e(rho) has an infinite derivative at rho = rho^S (see eq:exPF)"
     measure: "se2_infinite_derivative: d s^e_2 / d rho by centred differences (step a tenth of the offset) at rho^S - delta, delta = 1e-2 ... 1e-6 of |rho^S|, and the log-log slope of |d s^e_2/d rho| against delta, 5 mu"
     evidence: [model, limits]
@@ -866,6 +957,7 @@ claims:
     section: "4"
     labels: "sec:scallaw, eq:srAi1"
     tex_line: 604
+    phrase: 'the trajectory still passes through the region near these fold points but with a nontrivial scaling behavior involving the fractional exponents'
     part_of: eps23_exponent
     statement: "the trajectory still passes through the region near these fold points but with a nontrivial scaling behavior involving the fractional exponents 1/3 and 2/3 [1/3: the distance in s from the fold]"
     measure: "eps13_exponent: s^LF - s where the slow-flow trajectory first crosses r = r^LF (results/claims/fold_passage.nc: claims_data.fold_passage, 7 eps in [1e-4, 1e-2], rho = 1.8), log-log fit against eps with its 95 % Student-t interval and log residuals"
@@ -880,6 +972,7 @@ claims:
     section: "4.2"
     labels: "eq:srAi1, eq:0Aip"
     tex_line: 773
+    phrase: 'r=r^0=r^\text{LF}+K^0\epsilon^{2/3}'
     part_of: r0_crossing
     statement: "s*(r) = s^LF for r = r^0 = r^LF + K^0 eps^(2/3) [K^0 measured]"
     measure: "K0_measured: (r_cross - r^LF)/eps^(2/3) over the 7 jump-scaling runs (r_cross: s crosses s^LF), its mean and 95 % Student-t interval, against K^0 of eq:rinfty at the runs' rho, mu, alpha"
@@ -894,8 +987,9 @@ claims:
     section: "4.3"
     labels: "defNewrhoml, eq:rinfty"
     tex_line: 797
-    part_of: landing_after_rinf
-    statement: "one can assume that when the trajectory reaches the right attracting part of M_0, the limit value r^inf has already been reached [the landing offset r_land - r^LF scales as eps^(2/3), like r^inf - r^LF]"
+    phrase: 'one can assume that when the trajectory reaches the right attracting par'
+    kind: extension
+    statement: "[the paper assumes (l. 797) that the trajectory lands on the right attracting part of M_0 at r^inf = r^LF + K^inf eps^(2/3); the project asks whether the landing offset r_land - r^LF scales as eps^(2/3) at all]"
     measure: "landing_exponent: log-log fit of r_land - r^LF against eps over the jump-scaling runs (7 eps, 2 decades, at least 6 eps over 1.5 decades required), 95 % Student-t interval of the exponent, log residuals"
     evidence: [jump_scaling]
     criterion: "|exponent - 2/3| <= 0.05, the whole 95 % interval inside"
@@ -905,26 +999,13 @@ claims:
     verdict_rule: *rule
     expected_verdict: not_reproduced
 
-  - id: Kinf_measured
-    section: "4.3"
-    labels: "defNewrhoml, eq:rinfty"
-    tex_line: 797
-    part_of: landing_after_rinf
-    statement: "one can assume that when the trajectory reaches the right attracting part of M_0, the limit value r^inf has already been reached [K^inf measured on the landing]"
-    measure: "Kinf_measured: (r_land - r^LF)/eps^(2/3) over the 7 jump-scaling runs, its mean and 95 % Student-t interval, against K^inf of eq:rinfty"
-    evidence: [jump_scaling]
-    criterion: "|K^inf measured / K^inf - 1| < 0.05, the whole interval inside"
-    band: "the 95 % interval of the mean over eps"
-    why: "as K0_measured"
-    note: "First measurement: 0.574 (95 % interval 0.517-0.631) against 0.722, from 0.657 at eps = 1e-4 to 0.494 at 1e-2 (the exponent is not 2/3, landing_exponent)."
-    verdict_rule: *rule
-    expected_verdict: not_reproduced
-
   # ---------------------------------------------------------------- Fig. 4 from the theory, and at eq:NESpar's xi_h
   - id: fig4_sequence_predicted
     section: "5.1"
     labels: "fig:pFlutterExSimu, sec:respregimes, eq:exPF, defNewrhoml"
     tex_line: 981
+    phrase: 'corresponding respectively to complete suppression, mitigation through a periodic regime, mitigation through a SMR and finally no mitigation'
+    kind: extension
     statement: "The several response regimes described in (sec:respregimes) are illustrated [...] Theta = 0.94, 0.945, 0.97 and 0.98 corresponding respectively to complete suppression, mitigation through a periodic regime, mitigation through a SMR and finally no mitigation [as the theory of sec:respregimes predicts them]"
     measure: "fig4_sequence_predicted: at Fig. 4's parameters (eps = 0.01, zeta_h = 0.3, xi_h = 4), rho of each Theta (eq:rhodef) against the thresholds of section 3: rho_T (the trivial solution of eq:slowcomplex2 loses stability), rho_P (the stable fixed point s^e_1 reaches s^LF: the end of the periodic range), rho_U = rho^U_eps (defNewrhoml); results/claims/fig04_theory.nc"
     evidence: [fig04_theory]
@@ -939,6 +1020,8 @@ claims:
     section: "5.1"
     labels: "fig:pFlutterExSimu, eq:NESpar"
     tex_line: 977
+    phrase: '$\xi_h=4$'
+    kind: extension
     statement: "[Fig. 4 caption] with, in addition to (eq:airfoilpar) and (eq:NESpar), eps = 0.01, zeta_h = 0.3, xi_h = 4 [...] [eq:NESpar sets xi_h = 5: the sequence of regimes with xi_h = 5]"
     measure: "fig4_sequence_nespar: the four full-order runs of Fig. 4 repeated with eq:NESpar's xi_h = 5 (results/claims/fig04_nespar.nc, regimes by nes_repro.simulate.regimes) and the theory's prediction at xi_h = 5 (as fig4_sequence_predicted)"
     evidence: [fig04_nespar, fig04_theory]
@@ -953,6 +1036,7 @@ claims:
     section: "5.1"
     labels: "fig:pFlutterExSimu, eq:airfiolnodim"
     tex_line: 977
+    phrase: 'no mitigation of the harmful limit cycle oscillations of the primary structure. For comparison purposes, for each situation, a direct numerical integration of the wing system without NES is also shown'
     statement: "[Fig. 4 caption] no mitigation of the harmful limit cycle oscillations of the primary structure. For comparison purposes, for each situation, a direct numerical integration of the wing system without NES is also shown [the wing without NES is on a limit cycle at the four Theta]"
     measure: "fig4_no_nes_lco: the no-NES runs of the Fig. 4 dataset (x_bare): peak |x| over the third and the fourth quarter of the run, and against the initial heave x0 = 0.01"
     evidence: [fig04]
@@ -967,6 +1051,7 @@ claims:
     section: "5.2"
     labels: "eq:rocond, fig:MitigLim"
     tex_line: 1005
+    phrase: 'its limit value for the existence of the SMR regimes'
     statement: "the optimal value of mu is equal to 1/sqrt(3), its limit value for the existence of the SMR regimes (see eq:rocond)"
     measure: "smr_limit_value: slow flow eq:slowRealSlow2 (eps = 0.01, 30 slow-time units) over 6 mu around 1/sqrt(3) x 15 rho in [0.5, 4]; a run relaxes when it stays bounded, its mean r is steady (third against fourth quarter, within 20 %) and r varies by more than 20 % of its mean in each (results/claims/smr_bound.nc)"
     evidence: [smr_bound]
@@ -981,6 +1066,7 @@ claims:
     section: "5.2"
     labels: "eq:powerser, eq:mitlimEps, fig:MitigLim"
     tex_line: 1007
+    phrase: 'This may be due to the non-convergent nature of the series'
     statement: "This may be due to the non-convergent nature of the series (eq:powerser), as already mentioned above"
     measure: "series_next_term: rho_2 of eq:powerser from the solved eq:defNewrhoml at eps = 1e-5, (rho^U_eps - rho^U_0 - nu rho_1)/nu^2 (its value at 1e-4 gives the band), rho_1 from eq:mitlimEps; at eps = 0.1 the ratio |nu rho_2| / |rho_1| of the second term to the first, at the analytic mu <= 0.45 where eq:mitlimEps misses by more than 50 %"
     evidence: [model, limits]
@@ -995,6 +1081,7 @@ claims:
     section: "5.2"
     labels: "fig:pmuOpt, fig:MitigLim, defNewrhoml"
     tex_line: 1023
+    phrase: 'Assuming a good agreement between the theoretical prediction of the mitigation limit obtained solving'
     statement: "Assuming a good agreement between the theoretical prediction of the mitigation limit obtained solving (defNewrhoml) and the actual value (as shown by Fig. 6), only theoretical values are presented in Fig. 8 [the theoretical optimum mu^opt_eps is the simulated one]"
     measure: "fig8_premise_optimum: at each eps of Fig. 6 the argmax over the simulated mu of the full-order limit against mu^opt_eps (maximiser of the solved eq:defNewrhoml, nes_repro.theory.scaling_law.mu_eps_opt)"
     evidence: [model, sweeps]
@@ -1010,6 +1097,7 @@ claims:
     section: "6"
     labels: "sec:ccl, eq:laidNES"
     tex_line: 1040
+    phrase: 'depreciate for the largest values of the perturbation parameter'
     statement: "The results obtained within the zeroth-order approximation (both phase trajectory and mitigation limit) depreciate for the largest values of the perturbation parameter [mitigation limit]"
     measure: "ccl_zeroth_limit_depreciates: relative error of rho*_0 (eq:laidNES) against the full-order limit, its growth from each eps of Fig. 6 to the next, at each simulated mu"
     evidence: [model, sweeps]
@@ -1023,6 +1111,7 @@ claims:
     section: "6"
     labels: "sec:ccl, eq:rinfty"
     tex_line: 1040
+    phrase: 'depreciate for the largest values of the perturbation parameter'
     part_of: ccl_zeroth_limit_depreciates
     statement: "The results obtained within the zeroth-order approximation (both phase trajectory and mitigation limit) depreciate for the largest values of the perturbation parameter [phase trajectory]"
     measure: "ccl_zeroth_trajectory_depreciates: the zeroth-order trajectory jumps and lands at r^LF; the measured jump and landing ordinates' offset (r - r^LF)/r^LF, its growth from each jump-scaling eps to the next"
@@ -1036,73 +1125,91 @@ claims:
 unchecked:
   - section: "3"
     tex_line: 326
+    phrase: 'therefore the latter are evaluated at $\sigma_\text{Hopf}$'
     statement: "the coefficients are evaluated at sigma_Hopf, except lambda_R; lambda_R/omega is O(eps)"
     reason: "a modelling assumption, not a result; its consequences are in the slow-flow against full-order comparisons of Fig. 6"
   - section: "3.1"
     tex_line: 339
+    phrase: 'resonance between two nonlinear modes'
     statement: "TET appears in the vicinity of the 1:1 resonance between two nonlinear modes [...] called 1:1 resonance capture"
     reason: "a result of the cited literature; the pipeline does not compute nonlinear modes"
   - section: "3.1"
     tex_line: 377
+    phrase: 'do not affect qualitatively the dynamic behavior of the slow flow'
     statement: "[footnote] These terms [O(eps) in eq:slowcomplexb] do not affect qualitatively the dynamic behavior of the slow flow"
     reason: "the pipeline integrates only the simplified slow flow eq:slowRealSlow2; a slow flow keeping the O(eps) terms of eq:slowcomplexb is not implemented, so the two cannot be compared (the full-order runs keep them: their gap to the slow flow is fig6_full_below_slow)"
   - section: "3.1"
     tex_line: 413
+    phrase: 'appears as a $(2, 1)$-fast-slow system where $s$ and $\Delta$ are the fast variables'
     statement: "eq:slowReal appears as a (2, 1)-fast-slow system where s and Delta are the fast variables and r the slow variable"
     reason: "a structural description of the equations (the eps in front of r'), not a measurable statement"
   - section: "3.3"
     tex_line: 515
+    phrase: 'within this approximation, the fixed points are necessarily located on the critical manifold'
     statement: "the fixed points of the slow flow [...] can be approximated by those of the slow subsystem [...] within this approximation, the fixed points are necessarily located on the critical manifold"
     reason: "needs the fixed points of the eps > 0 slow flow, which the pipeline does not compute (it simulates trajectories)"
   - section: "3.3"
     tex_line: 545
+    phrase: 'Folded singularities are hints of particular solutions of such fast-slow systems, called canard cycles'
     statement: "Folded singularities are hints of particular solutions of such fast-slow systems, called canard cycles [...] not investigated in this paper"
     reason: "not investigated in the paper"
   - section: "3.4"
     tex_line: 551
+    phrase: 'a limit cycle with an amplitude close to that of the system without NES'
     statement: "four scenarios are possible [...] harmful situation [...] a limit cycle with an amplitude close to that of the system without NES"
     reason: "classification from the literature; the occurrence of the four regimes on the wing is fig4_regimes, the amplitude criterion of 'no mitigation' is docs/regimes.md"
   - section: "3.4"
     tex_line: 553
+    phrase: 'evolves rapidly and horizontally to the left attracting branch'
     statement: "[eps = 0] the trajectory evolves rapidly and horizontally to the left attracting branch [...] jump to (s^U, r^LF) [...] second horizontal jump from (s^RF, r^RF) to (s^D, r^RF)"
     reason: "a statement about the limit eps = 0, which no simulation reaches; its eps > 0 counterparts are fig5_relaxation_oscillations, r0_crossing and eps23_exponent (the jump point tends to r^LF as eps^(2/3))"
   - section: "3.5"
     tex_line: 565
+    phrase: 'it prevents the phase trajectory to grow to infinity on the right branch of the critical manifold'
     statement: "when the largest unstable fixed exists (with, in addition, s^e_2 > s^U), it prevents the phase trajectory to grow to infinity on the right branch of the critical manifold"
     reason: "a mechanism; the pipeline measures its consequence (the limits of Fig. 6) but records neither the stability of s^e_2 along the sweeps nor trajectories stopped by it"
   - section: "4"
     tex_line: 600
+    phrase: 'guarantees the persistence of the relaxation oscillations scenario'
     statement: "The Fenichel theory guarantees the persistence of the relaxation oscillations scenario [...] invariant manifold M_eps in the O(eps)-vicinity of M_0"
     reason: "a theorem quoted from the literature; the persistence on the wing at eps = 0.005 is fig5_relaxation_oscillations"
   - section: "4.1"
     tex_line: 683
+    phrase: 'For sake of simplicity one chooses the'
     statement: "For sake of simplicity one chooses the tangent space approximation, i.e. q_b = l(q_a) = 0"
     reason: "a choice of method, not a result; its accuracy shows in fig5_airy_agreement and r0_crossing"
   - section: "4.2"
     tex_line: 735
+    phrase: 'only the contribution of'
     statement: "Assuming that x(-inf) = -sqrt(-y), only the contribution of Ai(s) is kept (this is not proved here)"
     reason: "not proved in the paper; the numerical solution from q0 = -1 converging onto the Ai-only solution (fig2_numerical_matches_airy) supports it but is one initial condition"
   - section: "4.3"
     tex_line: 849
+    phrase: 'is equal to zero but the following terms grow to infinity making the series divergent'
     statement: "at mu = mu* where rho^U_0 = rho^S the term rho^U_{eps,1} in the series (eq:powerser) is equal to zero but the following terms grow to infinity making the series divergent"
     reason: "needs the higher-order terms of eq:powerser, which are not derived; d_rho s^e_2 is infinite at rho^S so a finite-difference rho_1 at mu* is not meaningful"
   - section: "5.2"
     tex_line: 991
+    phrase: 'here, at the scale of the figure and apart from the fold points, the trajectory and'
     statement: "slow parts evolving in the O(eps)-vicinity of the critical manifold M_0 (here, at the scale of the figure and apart from the fold points, the trajectory and M_0 seem superimposed)"
     reason: "O(eps) is a scaling statement that needs trajectories at several eps (the Fig. 5 dataset has one eps; the jump-scaling dataset stores jump points only), and 'seem superimposed at the scale of the figure' has no threshold; not turned into a claim after the distances had been looked at, to keep criteria ahead of measurement"
   - section: "5.2"
     tex_line: 1003
+    phrase: 'is plotted with respect to the generalized bifurcation parameter'
     statement: "[Fig. 7] the latter [Theta] is plotted with respect to the generalized bifurcation parameter rho: each curve starts at Theta_Hopf (rho = 0)"
     reason: "true by definition: by eq:rhodef rho = 0 is Re lambda_1 = 0, i.e. Theta_Hopf (what can fail, that Theta(rho) is one to one, is fig7_monotone)"
   - section: "5.2"
     tex_line: 1003
+    phrase: 'for the same values of $\epsilon$ as in \cref{fig:MitigLim}'
     statement: "[Fig. 7] for the same values of eps as in Fig. 6: at larger eps the same rho is a larger Theta"
     reason: "follows from eq:rhodef and fig7_monotone: Theta depends on eps rho only (rho = lambda_R/(eps omega) with omega fixed at the Hopf point), so the order of the curves in eps is the monotonicity of Theta(rho) again"
   - section: "5.2"
     tex_line: 1003
+    phrase: 'In general one observes at this value the transition from a SMR to a'
     statement: "In general one observes at this value the transition from a SMR to a 'no mitigation regime'"
     reason: "the sweeps record harmless/harmful at each rho, not the regime just below the limit; one instance is Fig. 4 (SMR at Theta = 0.97, no mitigation at 0.98: fig4_regimes)"
   - section: "5.2"
     tex_line: 1023
+    phrase: 'The figure highlights the relevance of the proposed results especially for large values of the parameter'
     statement: "The figure highlights the relevance of the proposed results especially for large values of the parameter eps"
     reason: "a value judgement with no threshold; its measurable content is fig8_numeric_to_bound (mu^opt_eps departs from mu^opt_0 and reaches 1/sqrt(3))"

@@ -29,7 +29,9 @@ reports:                       # compared where committed, line by line
     in full (JSON); they are held to the same 3 digits.
   counts:
     patterns:
-      - '^\*\*\d+ claims evaluated: .*$'
+      - '^\*\*The paper: \d+ sentences judged .*$'
+      - '^\*\*The project.s extensions\*\* .*$'
+      - '\(\d+ / \d+ / \d+\)'
       - 'Regression check: \d+ of the \d+'
       - '\| \d+ / \d+ / \d+ \|'
       - '(?:holds|fails) at \d+ of \d+ decided points'
@@ -40,7 +42,8 @@ reports:                       # compared where committed, line by line
       - 'tex line \d+'
       - '^\*\*\d+ of \d+ verdicts match'
     reason: >
-      Tallies of claims (evaluated, per verdict, matching the registry), of a claim's points
+      Tallies of sentences and claims (evaluated, per verdict, matching the registry, the
+      project's extensions), of a claim's points
       (holds / fails / undecided, decided, in a range of exceptions, listed) and the coverage
       table are compared exactly, as are sections and tex line numbers (identifiers). A
       point's status is a pass/fail mark, compared exactly, and these counts are its tallies.

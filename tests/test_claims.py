@@ -133,10 +133,10 @@ def _registry(tmp_path, expected="reproduced", quick=None):
     p = tmp_path / "claims.yaml"
     p.write_text(
         "verdict_rule: &rule the rule\nclaims:\n"
-        "  - id: airy_zeros\n    section: '4.2'\n    labels: eq:0Aip\n    tex_line: 742\n"
+        "  - id: airy_zeros\n    section: '4.2'\n    labels: eq:0Aip\n    tex_line: 742\n    phrase: p\n"
         "    statement: s\n    measure: m\n    evidence: []\n    criterion: c\n    band: b\n"
         f"    why: w\n    verdict_rule: *rule\n    expected_verdict: {expected}\n{extra}"
-        "unchecked:\n  - {section: '3.1', tex_line: 413, statement: x, reason: why not}\n"
+        "unchecked:\n  - {section: '3.1', tex_line: 413, phrase: p, statement: x, reason: why not}\n"
     )
     return report.load_registry(p)
 
@@ -156,8 +156,11 @@ def test_report_json_and_the_ci_guard(tmp_path, capsys):
     md = (tmp_path / "R.md").read_text()
     # the tally heads the report, the regression statement follows
     first = md.splitlines()[2]
-    assert first.startswith("**1 claims evaluated: 1 reproduced, 0 partly, 0 not reproduced, 0 undecided")
-    assert md.index("1 claims evaluated") < md.index("Regression check: 1 of the 1 evaluated")
+    assert first.startswith(
+        "**The paper: 1 sentences judged (by 1 claims): 1 reproduced, 0 partly, 0 not reproduced, "
+        "0 depend on the reading, 0 undecided"
+    )
+    assert md.index("1 sentences judged") < md.index("Regression check: 1 of the 1 evaluated")
     assert "| point | value | band |" in md and "why not" in md
     gate = ["check-claims", "--config-dir", str(tmp_path)]
     assert main([*gate, str(tmp_path / "c.json")]) == 0
@@ -211,7 +214,7 @@ def test_absent_data_is_not_evaluated_with_its_reason(tmp_path, model_files):
     assert "not given" in by["fig4_regimes"]["reason"] and "Error" not in by["fig4_regimes"]["reason"]
     report.write_report(res, tmp_path / "c.json", tmp_path / "R.md")
     md = (tmp_path / "R.md").read_text()
-    assert "1 claims evaluated: 1 reproduced" in md and "2 not evaluated here" in md
+    assert "1 sentences judged (by 1 claims): 1 reproduced" in md and "2 not evaluated here" in md
     assert "**not evaluated here**: eps = 0.1 is not in" in md
     # which configurations may leave which claims unevaluated: tests/test_claims_check.py
 

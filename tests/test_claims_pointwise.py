@@ -1,9 +1,11 @@
 import math
+from dataclasses import asdict
 
 import numpy as np
 import pytest
 
 from nes_repro.claims.pointwise import Point, distance_band, judge, summary_line, verdict_of, worst
+from nes_repro.claims.sentences import sentences
 
 
 def test_point_status_follows_the_band():
@@ -118,7 +120,14 @@ def test_the_report_lists_the_smallest_printed_margins_in_the_claims_order():
     }
     config = {"profile": "full", "files": [], "hash": "h", "changed": {}}
     md = report_markdown(
-        {"profile": "full", "config": config, "verdict_rule": "r", "claims": [rec], "unchecked": []}
+        {
+            "profile": "full",
+            "config": config,
+            "verdict_rule": "r",
+            "claims": [rec],
+            "sentences": [asdict(x) for x in sentences([rec])],
+            "unchecked": [],
+        }
     )
     rows = [line for line in md.splitlines() if line.startswith("| mu = ")]
     assert [r.split(" | ")[0] for r in rows] == [f"| mu = {0.01 * i:.3g}" for i in range(49, 41, -1)]

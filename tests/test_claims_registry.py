@@ -95,6 +95,42 @@ def test_every_cited_line_is_prose(reg):
         assert not _STRUCTURE.match(line) and _has_text(line), (e.get("id", e["statement"]), line)
 
 
+def _normal(text: str) -> str:
+    return re.sub(r"\s+", " ", text).strip()
+
+
+@pytest.mark.skipif(TEX is None, reason=TEX_MISSING)
+def test_every_cited_line_holds_the_phrase(reg):
+    # the line cited is the one that holds the sentence: its key phrase is on it, verbatim
+    lines = TEX.read_text().splitlines()
+    for e in [*reg["claims"], *reg["unchecked"]]:
+        assert _normal(e["phrase"]) in _normal(lines[e["tex_line"] - 1]), (
+            e.get("id", e["statement"]),
+            e["phrase"],
+        )
+
+
+def test_sentences_hold_one_kind_and_readings_pair_up(reg, tmp_path):
+    by_id = {c["id"]: c for c in reg["claims"]}
+    for c in reg["claims"]:
+        if c.get("part_of"):
+            assert by_id[c["part_of"]].get("kind", "paper") == c.get("kind", "paper"), c["id"]
+        if c.get("reading_of"):
+            other = by_id[c["reading_of"]]
+            assert other.get("part_of", other["id"]) == c.get("part_of", c["id"]), c["id"]
+    # the errata a verdict rests on are entries of docs/errata.md
+    errata = (Path(__file__).resolve().parents[1] / "docs" / "errata.md").read_text()
+    for c in reg["claims"]:
+        for e in filter(None, str(c.get("errata", "")).split(", ")):
+            assert f"## {e}." in errata, (c["id"], e)
+    # a part may not be of another kind than its sentence
+    two = _GOOD + _GOOD.replace("hopf_point", "hopf_transversal").replace(
+        "    why: x", "    part_of: hopf_point\n    kind: extension\n    why: x"
+    )
+    with pytest.raises(ParameterError, match="another kind"):
+        report.load_registry(_write(tmp_path, two))
+
+
 def _write(tmp_path, body: str) -> Path:
     p = tmp_path / "c.yaml"
     p.write_text("verdict_rule: &rule the rule\nclaims:\n" + body)
@@ -102,7 +138,7 @@ def _write(tmp_path, body: str) -> Path:
 
 
 _GOOD = (
-    "  - id: hopf_point\n    section: '5.1'\n    labels: eq:airfoilpar\n    tex_line: 962\n"
+    "  - id: hopf_point\n    section: '5.1'\n    labels: eq:airfoilpar\n    tex_line: 962\n    phrase: Hopf\n"
     "    statement: x\n    measure: x\n    evidence: [model]\n    criterion: x\n    band: x\n"
     "    why: x\n    verdict_rule: *rule\n    expected_verdict: reproduced\n"
 )
@@ -118,6 +154,10 @@ def test_registry_rejects_bad_entries(tmp_path):
         "part_of": _GOOD.replace("    why: x", "    part_of: hopf_point\n    why: x"),
         "unknown evidence": _GOOD.replace("[model]", "[nothing]"),
         "not in": _GOOD.replace("expected_verdict: reproduced", "expected_verdict: maybe"),
+        "'phrase'": _GOOD.replace("    phrase: Hopf\n", ""),
+        "kind": _GOOD.replace("    why: x", "    kind: aside\n    why: x"),
+        "errata": _GOOD.replace("    why: x", "    errata: E-three\n    why: x"),
+        "reading_of": _GOOD.replace("    why: x", "    reading_of: hopf_point\n    why: x"),
     }
     for msg, body in cases.items():
         with pytest.raises(ParameterError, match=msg):
@@ -136,7 +176,12 @@ def test_coverage_adds_up_and_names_the_statements_checked_nowhere_before(reg):
     assert [r["section"] for r in rows] == ["3", "4", "5", "6"]
     for r in rows:
         assert r["checkable"] == r["with_claim"] + r["not_checkable"]
-    assert sum(r["claims"] for r in rows) == len(reg["claims"]) >= 72
+    paper = [c for c in reg["claims"] if c.get("kind", "paper") == "paper"]
+    assert sum(r["claims"] for r in rows) == len(paper) >= 68
+    assert {c["id"] for c in reg["claims"]} - {c["id"] for c in paper} >= {
+        "landing_exponent",
+        "fig7_monotone",
+    }
     lines = {c["tex_line"] for c in reg["claims"]}
     # the normal form's rescaling and branches, s^e_2's derivative, Fig. 4 against the theory
     # and at xi_h = 5, the SMR bound, the series, Fig. 8's premise, the conclusion

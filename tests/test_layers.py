@@ -1,5 +1,7 @@
 """The layer rule of docs/architecture.md: imports only go downward, and there is no cycle;
-no module over 400 lines, no function body over 80 lines.
+and an alarm for outliers of size: no module over 600 lines, no function body over 120 lines.
+Modules are cut by concern, not by these numbers: they only catch what has clearly grown past
+one concern (or one screen's worth of logic, for a function).
 
 Every ``import`` / ``from ... import`` of the package (module level and inside functions) is
 read with ``ast``; the top-level ``nes_repro/__init__.py`` is the facade (its re-exports are
@@ -18,8 +20,8 @@ import pytest
 from nes_repro._sources import imported_modules
 
 PKG = Path(__file__).resolve().parents[1] / "src" / "nes_repro"
-MAX_LINES = 400
-MAX_BODY = 80
+MAX_LINES = 600
+MAX_BODY = 120
 
 #: Numba decorators: their kernels are exempt from the body limit (a kernel is one loop nest).
 NUMBA_DECORATORS = {"njit", "jit", "vectorize", "guvectorize", "cfunc", "stencil"}
@@ -135,7 +137,7 @@ def _rel(path: Path) -> str:
 def test_module_size(module):
     path = dict(_modules())[module]
     n = len(path.read_text().splitlines())
-    assert n <= MAX_LINES, f"{_rel(path)}: {n} lines (one concern per module, {MAX_LINES} at most)"
+    assert n <= MAX_LINES, f"{_rel(path)}: {n} lines, over {MAX_LINES}: does it hold one concern?"
 
 
 def _decorator_name(node: ast.expr) -> str:

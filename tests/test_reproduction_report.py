@@ -2,10 +2,12 @@
 statuses, marks and counts exactly, other numbers within the printed digits and their band."""
 
 import subprocess
+from dataclasses import asdict
 from pathlib import Path
 
 import pytest
 
+from nes_repro.claims.sentences import sentences
 from nes_repro.pipeline import reproduction
 from nes_repro.pipeline.reproduction_reports import NUMBER
 
@@ -83,7 +85,7 @@ def test_counts_of_claims_are_exact_tallies_of_points_follow_their_statuses():
     assert _compare(committed, fresh) == []
     fresh, _ = _edit(committed, "holds at 4 of 4 decided points", "holds at 3 of 3 decided points")
     assert _compare(committed, fresh) == []
-    fresh, n = _edit(committed, "**1 claims evaluated: 1 reproduced", "**1 claims evaluated: 2 reproduced")
+    fresh, n = _edit(committed, "(by 1 claims): 1 reproduced", "(by 1 claims): 2 reproduced")
     assert _compare(committed, fresh)[0].startswith(
         f"REPORT.md: line {n}: numbers committed -> fresh: count 1 -> 2"
     )
@@ -161,7 +163,9 @@ def _synthetic(limits: list[float], cell: float = 1e-3) -> str:
         "points": [p.to_dict() for p in pts],
     }
     config = {"profile": "full", "files": ["config/config.yaml"], "hash": "0", "changed": {}}
+    sents = [asdict(x) for x in sentences([claim])]
     results = {"profile": "full", "config": config, "verdict_rule": "r", "claims": [claim], "unchecked": []}
+    results["sentences"] = sents
     return report_markdown(results)
 
 

@@ -89,10 +89,6 @@ def K0_measured(d: ClaimInputs):
     return _K_measured(d, "r_jump", "K0")
 
 
-def Kinf_measured(d: ClaimInputs):
-    return _K_measured(d, "r_land", "Kinf")
-
-
 def _predicted(rho: float, th: dict[str, float]) -> str:
     if rho < th["rho_T"]:
         return "complete_suppression"
@@ -307,7 +303,6 @@ MEASURES_DATA = {
         eps13_exponent,
         landing_exponent,
         K0_measured,
-        Kinf_measured,
         fig4_sequence_predicted,
         fig4_sequence_nespar,
         fig4_no_nes_lco,

@@ -154,7 +154,10 @@ def fig6_below_slow_as_eps_grows(d: ClaimInputs):
     return pts, {}
 
 
-def _error_growth(d: ClaimInputs, steps, systems=("slow",)):
+def _error_growth(d: ClaimInputs, steps, systems=("slow",), grows: bool = True):
+    """Change of ``|rho^U_eps - sim| / sim`` over each eps step, judged ``> 0`` (the error
+    grows) or, with ``grows=False``, ``< 0`` (it shrinks)."""
+    side = {"above": 0.0} if grows else {"below": 0.0}
     pts = []
     for system, (e1, e2) in itertools.product(systems, steps):
         mu, l1, lo1, hi1 = d.band(system, e1)
@@ -168,7 +171,7 @@ def _error_growth(d: ClaimInputs, steps, systems=("slow",)):
             det = {f"rel_err_eps{e1:g}": a[0], f"rel_err_eps{e2:g}": b[0]}
             w = _w(system=system, eps=f"{e1:g}->{e2:g}", mu=m)
             pts.append(
-                judge(w, b[0] - a[0], b[1] - a[2], b[2] - a[1], above=0.0, name="error growth", detail=det)
+                judge(w, b[0] - a[0], b[1] - a[2], b[2] - a[1], name="error growth", detail=det, **side)
             )
     return pts
 
@@ -180,6 +183,11 @@ def fig6_depreciates_with_eps(d: ClaimInputs):
 
 def fig6_eps01_depreciates_again(d: ClaimInputs):
     return _error_growth(d, ((0.02, 0.1),), systems=SYSTEMS), {}
+
+
+def fig6_closer_to_full_absolute(d: ClaimInputs):
+    """The other reading of "getting closer": the distance to the full-order limits shrinks."""
+    return _error_growth(d, ((0.001, 0.005), (0.005, 0.02)), ("full",), grows=False), {}
 
 
 def fig6_closer_to_full_as_eps_grows(d: ClaimInputs):
@@ -297,6 +305,7 @@ MEASURES_FIG6 = {
         fig6_below_slow_as_eps_grows,
         fig6_depreciates_with_eps,
         fig6_closer_to_full_as_eps_grows,
+        fig6_closer_to_full_absolute,
         fig6_eps01_depreciates_again,
         fig6_eps01_qualitative,
         fig6_no_interior_max_eps01,

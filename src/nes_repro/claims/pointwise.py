@@ -30,6 +30,7 @@ __all__ = [
     "categorical",
     "distance_band",
     "verdict_of",
+    "verdict_of_counts",
     "summary_line",
     "extremum_index",
     "VERDICTS",
@@ -149,13 +150,18 @@ def distance_band(x: float, lo: float, hi: float) -> tuple[float, float, float]:
 
 def verdict_of(points: list[Point]) -> str:
     """The uniform verdict rule (module docstring)."""
-    decided = [p for p in points if p.status != "undecided"]
-    if not decided:
+    return verdict_of_counts(
+        sum(p.status == "holds" for p in points), sum(p.status == "fails" for p in points)
+    )
+
+
+def verdict_of_counts(n_holds: int, n_fails: int) -> str:
+    """The verdict rule from the numbers of points that hold and that fail."""
+    if n_holds + n_fails == 0:
         return "undecided"
-    n_hold = sum(p.status == "holds" for p in decided)
-    if n_hold == len(decided):
+    if n_fails == 0:
         return "reproduced"
-    return "partly" if 2 * n_hold > len(decided) else "not_reproduced"
+    return "partly" if n_holds > n_fails else "not_reproduced"
 
 
 def _val(v: Any) -> str:

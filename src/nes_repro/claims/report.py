@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import re
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
@@ -20,6 +21,7 @@ from nes_repro.claims.measures_series import MEASURES_SERIES
 from nes_repro.claims.pointwise import summary_line, verdict_of, worst
 from nes_repro.claims.registry import INPUT_FILES, ClaimInputs, MeasureError, NotEvaluated, read_claim_records
 from nes_repro.claims.report_md import report_markdown
+from nes_repro.claims.sentences import sentences
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.io import to_jsonable
 
@@ -40,6 +42,7 @@ _REQUIRED = (
     "section",
     "labels",
     "tex_line",
+    "phrase",
     "statement",
     "measure",
     "evidence",
@@ -49,7 +52,9 @@ _REQUIRED = (
     "verdict_rule",
     "expected_verdict",
 )
-_UNCHECKED = ("section", "tex_line", "statement", "reason")
+_UNCHECKED = ("section", "tex_line", "phrase", "statement", "reason")
+KINDS = ("paper", "extension")
+_ERRATA = re.compile(r"^E\d+(, E\d+)*$")
 _SECTION = re.compile(r"^[3456](\.[1-5])?$")
 FIGURE_OF = {
     "fig2": "figures/fig02_normal_form.pdf",
@@ -67,7 +72,8 @@ def load_registry(path: str | Path) -> dict[str, Any]:
     rule = doc.get("verdict_rule")
     if not isinstance(rule, str):
         raise ParameterError(f"{path}: the top-level 'verdict_rule' text is missing")
-    ids = {c["id"] for c in doc["claims"]}
+    by_id = {c["id"]: c for c in doc["claims"]}
+    ids = set(by_id)
     for c in doc["claims"]:
         if c["verdict_rule"] != rule:
             raise ParameterError(f"claim {c['id']}: verdict_rule differs from the registry's rule")
@@ -78,6 +84,7 @@ def load_registry(path: str | Path) -> dict[str, Any]:
             raise ParameterError(f"claim {c['id']}: unknown evidence {bad}")
         if "part_of" in c and (c["part_of"] not in ids or c["part_of"] == c["id"]):
             raise ParameterError(f"claim {c['id']}: part_of {c['part_of']!r} is not another claim")
+        _check_kinds(c, by_id)
     for u in doc.get("unchecked", []):
         missing = [k for k in _UNCHECKED if k not in u]
         if missing:
@@ -85,6 +92,32 @@ def load_registry(path: str | Path) -> dict[str, Any]:
                 f"{path}: unchecked statement {u.get('statement', '')[:40]!r} lacks {missing}"
             )
     return {"verdict_rule": rule, "claims": doc["claims"], "unchecked": doc.get("unchecked", [])}
+
+
+def _check_kinds(c: dict, by_id: dict[str, dict]) -> None:
+    """``kind``, ``reading_of`` and ``errata`` of one claim (module registry rules)."""
+    kind = c.get("kind", "paper")
+    if kind not in KINDS:
+        raise ParameterError(f"claim {c['id']}: kind {kind!r} is not one of {', '.join(KINDS)}")
+    parent = by_id.get(c.get("part_of", ""))
+    if parent is not None and parent.get("kind", "paper") != kind:
+        raise ParameterError(f"claim {c['id']}: part_of {parent['id']!r}, a claim of another kind")
+    if not str(c["phrase"]).strip():
+        raise ParameterError(f"claim {c['id']}: empty phrase (words of the cited line)")
+    if "errata" in c and not _ERRATA.match(str(c["errata"])):
+        raise ParameterError(f"claim {c['id']}: errata {c['errata']!r} is not a list like 'E3, E4'")
+    other = by_id.get(c.get("reading_of", ""))
+    if "reading_of" in c:
+        root = c.get("part_of", c["id"])
+        if (
+            other is None
+            or other is c
+            or other.get("reading_of")
+            or other.get("part_of", other["id"]) != root
+        ):
+            raise ParameterError(
+                f"claim {c['id']}: reading_of {c['reading_of']!r} is not another claim of its sentence"
+            )
 
 
 def _source(c: dict) -> str:
@@ -121,6 +154,9 @@ def _record(c: dict, profile: str) -> dict[str, Any]:
         "labels": c["labels"],
         "tex_line": c["tex_line"],
         "part_of": c.get("part_of"),
+        "kind": c.get("kind", "paper"),
+        "reading_of": c.get("reading_of"),
+        "errata": c.get("errata"),
         "statement": c["statement"],
         "measure": c["measure"],
         "evidence": [INPUT_FILES[e].replace("{system}_eps{eps}", "*") for e in c["evidence"]],
@@ -180,6 +216,7 @@ def evaluate_claims(
         "config": config or {"profile": profile, "files": [], "hash": "", "changed": {}},
         "verdict_rule": registry["verdict_rule"],
         "claims": out,
+        "sentences": [asdict(x) for x in sentences(out)],
         "unchecked": registry["unchecked"],
     }
 

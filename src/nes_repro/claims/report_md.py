@@ -24,6 +24,14 @@ LABELS = {
     "not_reproduced": "not reproduced",
     "undecided": "undecided",
 }
+DEPENDS = "depends_on_reading"  # nes_repro.claims.sentences.DEPENDS
+SENTENCE_LABELS = {
+    "reproduced": "reproduced",
+    "partly": "partly",
+    "not_reproduced": "not reproduced",
+    DEPENDS: "depend on the reading",
+    "undecided": "undecided",
+}
 
 
 def fmt(x: Any) -> str:
@@ -165,13 +173,24 @@ def _claim_md(r: dict) -> list[str]:
         f"- uncertainty band: {r['band']}",
         f"- evidence: {', '.join(f'`{e}`' for e in r['evidence'])}",
     ]
+    if r.get("kind", "paper") != "paper":
+        lines.append("- the project's own question, beside the paper's sentence (an extension)")
+    if r.get("part_of"):
+        lines.append(f"- part of the sentence judged by [`{r['part_of']}`](#{r['part_of']})")
+    if r.get("reading_of"):
+        lines.append(f"- the other reading of what [`{r['reading_of']}`](#{r['reading_of']}) judges")
     if r["verdict"] == "not_evaluated":
         lines.append(
             f"- **not evaluated here**: {r['reason']} "
             f"(expected in the shipped configuration: {r['expected_verdict']})"
         )
     else:
-        lines.append(f"- verdict: **{r['verdict']}** (expected: {r['expected_verdict']}); {r['summary']}")
+        fixed = (
+            f", with the formulas as corrected in docs/errata.md ({r['errata']})" if r.get("errata") else ""
+        )
+        lines.append(
+            f"- verdict: **{r['verdict']}**{fixed} (expected: {r['expected_verdict']}); {r['summary']}"
+        )
     c = r.get("closest")
     if c and c["value"] is not None and _small(c["value"], c.get("scale")) is not None:
         # which of several negligible values is largest is noise: name none of them
@@ -191,11 +210,14 @@ def _claim_md(r: dict) -> list[str]:
 def coverage_rows(results: dict[str, Any]) -> list[dict[str, Any]]:
     """Per top-level section: checkable statements = statements with a claim + not checkable.
 
-    A statement is judged by one claim, or by several where the sentence names several eps or
-    makes several assertions (the further claims carry ``part_of``).
+    A statement is judged by one claim, or by several where the sentence names several eps,
+    makes several assertions or allows two readings (the further claims carry ``part_of``).
+    The project's extensions (``kind: extension``) are not statements of the paper and are
+    left out.
     """
     rows = []
-    claims, unchecked = results["claims"], results["unchecked"]
+    claims = [c for c in results["claims"] if c.get("kind", "paper") == "paper"]
+    unchecked = results["unchecked"]
     for sec in sorted({str(c["section"])[0] for c in claims} | {str(u["section"])[0] for u in unchecked}):
         mine = [c for c in claims if str(c["section"])[0] == sec]
         n_stat = sum(1 for c in mine if not c.get("part_of"))
@@ -247,27 +269,100 @@ def _config_md(cfg: dict[str, Any]) -> list[str]:
     return lines
 
 
-def _tally_md(claims: list[dict], profile: str) -> list[str]:
-    ev = [r for r in claims if r["verdict"] != "not_evaluated"]
-    n = {v: sum(r["verdict"] == v for r in ev) for v in LABELS}
-    n_not = len(claims) - len(ev)
-    tally = ", ".join(f"{n[v]} {LABELS[v]}" for v in LABELS)
-    lines = [f"**{len(ev)} claims evaluated: {tally}.**" + (f" {n_not} not evaluated here." if n_not else "")]
+def _ids(ids: Sequence[str]) -> str:
+    return ", ".join(f"[`{i}`](#{i})" for i in ids)
+
+
+def _sentence_tally(sents: list[dict], n_claims: int) -> list[str]:
+    done = [x for x in sents if x["verdict"] != "not_evaluated"]
+    n = {v: sum(x["verdict"] == v for x in done) for v in SENTENCE_LABELS}
+    tally = ", ".join(f"{n[v]} {SENTENCE_LABELS[v]}" for v in SENTENCE_LABELS)
+    n_not = len(sents) - len(done)
+    lines = [
+        f"**The paper: {len(done)} sentences judged (by {n_claims} claims): {tally}.**"
+        + (f" {n_not} not evaluated here." if n_not else "")
+    ]
     for v in ("partly", "not_reproduced", "undecided"):
-        ids = [r["id"] for r in ev if r["verdict"] == v]
+        ids = [x["id"] for x in done if x["verdict"] == v]
         if ids:
-            lines += ["", f"- {LABELS[v]}: " + ", ".join(f"[`{i}`](#{i})" for i in ids)]
-    if n_not:
+            lines += ["", f"- {SENTENCE_LABELS[v]}: " + _ids(ids)]
+    dep = [x for x in done if x["verdict"] == DEPENDS]
+    if dep:
+        lines += ["", f"- {SENTENCE_LABELS[DEPENDS]}: " + "; ".join(_readings(x) for x in dep)]
+    return lines
+
+
+def _readings(x: Mapping[str, Any]) -> str:
+    """``id: partly as `a` reads it, not reproduced as `b` does``."""
+    one, other = next((a, b) for a, b in zip(x["parts"], x["alternative"]) if a != b)
+    first, second = (LABELS[v] for v in x["readings"])
+    link = "[`{0}`](#{0})".format
+    return f"{link(x['id'])}: {first} as {link(one)} reads it, {second} as {link(other)} does"
+
+
+def _extension_tally(ext: list[dict]) -> list[str]:
+    if not ext:
+        return []
+    done = [r for r in ext if r["verdict"] != "not_evaluated"]
+    n = {v: sum(r["verdict"] == v for r in done) for v in LABELS}
+    tally = ", ".join(f"{n[v]} {LABELS[v]}" for v in LABELS if n[v])
+    off = [r["id"] for r in done if r["verdict"] != "reproduced"]
+    return [
+        "",
+        f"**The project's extensions** (its own questions beside the paper's sentences, not counted "
+        f"above): {len(done)} claims, {tally or 'none evaluated'}" + (f" ({_ids(off)})." if off else "."),
+    ]
+
+
+def _tally_md(results: dict[str, Any]) -> list[str]:
+    claims, profile = results["claims"], results["profile"]
+    paper = [r for r in claims if r.get("kind", "paper") == "paper" and r["verdict"] != "not_evaluated"]
+    lines = _sentence_tally(results["sentences"], len(paper))
+    lines += _extension_tally([r for r in claims if r.get("kind", "paper") != "paper"])
+    fixed = [r for r in claims if r.get("errata")]
+    if fixed:
         lines += [
             "",
-            "- not evaluated here: " + ", ".join(f"[`{r['id']}`](#{r['id']})" for r in claims if r not in ev),
+            "Verdicts that rest on a formula as corrected in [docs/errata.md](docs/errata.md): "
+            + ", ".join(f"[`{r['id']}`](#{r['id']}) ({r['errata']})" for r in fixed)
+            + ". Every claim on the wing uses the NES coupling of eq:matex (E1).",
         ]
+    ev = [r for r in claims if r["verdict"] != "not_evaluated"]
+    if len(ev) < len(claims):
+        lines += ["", "- claims not evaluated here: " + _ids([r["id"] for r in claims if r not in ev])]
     n_ok = sum(r["verdict"] == r["expected_verdict"] for r in ev)
     lines += [
         "",
-        f"Regression check: {n_ok} of the {len(ev)} evaluated verdicts equal the registry's expectation "
-        f"for the shipped `{profile}` configuration (`nes-repro check-claims results/claims.json`).",
+        f"Regression check: {n_ok} of the {len(ev)} evaluated claim verdicts equal the registry's "
+        f"expectation for the shipped `{profile}` configuration "
+        "(`nes-repro check-claims results/claims.json`).",
     ]
+    return lines
+
+
+def _sentence_table_md(sents: list[dict], by_id: Mapping[str, dict]) -> list[str]:
+    def part(i: str) -> str:
+        r = by_id[i]
+        if r["verdict"] == "not_evaluated":
+            return f"`{i}` not evaluated"
+        k = r["counts"]
+        return f"`{i}` {LABELS[r['verdict']]} ({k['holds']} / {k['fails']} / {k['undecided']})"
+
+    lines = [
+        "| sentence | source | verdict | its claims (holds / fails / undecided) |",
+        "|---|---|---|---|",
+    ]
+    for x in sents:
+        cells = "; ".join(part(i) for i in x["parts"])
+        if x["alternative"]:
+            other = [i for i in x["alternative"] if i not in x["parts"]]
+            cells += "; other reading: " + "; ".join(part(i) for i in other)
+        verdict = f"**{SENTENCE_LABELS.get(x['verdict'], x['verdict'])}**"
+        if len(x["readings"]) > 1 and x["verdict"] != DEPENDS:
+            verdict += " (either reading)"
+        lines.append(
+            f"| [`{x['id']}`](#{x['id']}) | {x['section']}, l. {x['tex_line']} | {verdict} | {cells} |"
+        )
     return lines
 
 
@@ -299,12 +394,15 @@ def report_markdown(results: dict[str, Any]) -> str:
     """The text of ``REPORT.md``."""
     claims = results["claims"]
     lines = ["# Reproduction report: Bergeot (2021), JSV 503:116109", ""]
-    lines += _tally_md(claims, results["profile"]) + [""] + _config_md(results["config"]) + [""]
+    lines += _tally_md(results) + [""] + _config_md(results["config"]) + [""]
     lines += [
         "Every checkable statement of Sections 3-6 of the paper and of its figure captions is a claim of",
         "`config/claims.yaml`, measured by `src/nes_repro/claims/` point by point (each simulated mu,",
         "each eps, each jump ...) with each measured number's uncertainty band, or is listed at the end",
         "as not checkable with the reason. Criteria and the verdict rule were fixed before measuring.",
+        "A sentence judged by several claims (several eps, several assertions, two readings) has one",
+        "verdict, the rule over all their points; the project's own questions beside the paper's",
+        "sentences (extensions) are tallied apart.",
         "Errata found on the way: [docs/errata.md](docs/errata.md). Numbers are printed to 3 significant",
         "digits, round-off as ~0 and a value under 1 % of its threshold as a bound (`< 1e-09`): what is",
         "stable across machines (full precision in `results/claims.json`).",
@@ -314,7 +412,14 @@ def report_markdown(results: dict[str, Any]) -> str:
     ]
     lines += _coverage_md(results) + [""]
     lines += [f"**Verdict rule** (the same for every claim): {results['verdict_rule']}", ""]
-    lines += _table_md(claims) + [""]
+    lines += ["**The paper's sentences**, each with the claims that judge it:", ""]
+    lines += _sentence_table_md(results["sentences"], {r["id"]: r for r in claims}) + [""]
+    lines += ["**Every claim**, the paper's first:", ""]
+    lines += _table_md([r for r in claims if r.get("kind", "paper") == "paper"]) + [""]
+    ext = [r for r in claims if r.get("kind", "paper") != "paper"]
+    if ext:
+        lines += ["**The project's extensions** (not sentences of the paper):", ""]
+        lines += _table_md(ext) + [""]
     for r in claims:
         lines += _claim_md(r)
     lines += ["## Statements that cannot be checked", "", "| source | statement | why not |", "|---|---|---|"]
