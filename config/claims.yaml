@@ -139,7 +139,7 @@ claims:
     evidence: [model, sweeps]
     criterion: "rho_T / rho_limit < 0.1 (the suppressed range is under a tenth of the mitigated range; rho is linear in Theta near Theta_Hopf, so the ratio is the same in Theta)"
     band: "rho_limit in its sweep band [rho_lo, rho_hi]; rho_T to 1e-10"
-    why: "'negligible compared to' = an order of magnitude smaller; the remark is hedged ('In general'), which the rule's partly admits for a minority of exceptions. The measured ratio (0.08-0.64 over the Fig. 6 points, note) and Fig. 4's own 16-21 % are both above it"
+    why: "'negligible compared to' = an order of magnitude smaller; the remark is hedged ('In general'), which the rule's partly admits for a minority of exceptions"
     note: "rho_T tends to a_R - Re(b/(mu + j)) = O(1) as eps -> 0, comparable with the limit for the wing's mu (0.05-0.58 is not a small NES damping). Cross-check with Fig. 4 (eps = 0.01, zeta_h = 0.3): rho_T = 0.408 is Theta = 0.9406, between the complete suppression seen at 0.94 and the periodic regime at 0.945, i.e. 16-21 % of the mitigated Theta range (the limit lies between 0.97 and 0.98). Over the Fig. 6 points rho_T/limit is 0.08-0.64; it is below 0.1 only at the smallest mu. The general statement does not hold for this wing."
     verdict_rule: *rule
     expected_verdict: not_reproduced
