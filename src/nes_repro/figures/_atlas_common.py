@@ -1,10 +1,12 @@
-"""Shared pieces of the two atlas figures: a table column on the (eps, mu) grid, cell edges, hatching."""
+"""Shared pieces of the two atlas figures: a table column on the (eps, mu) grid, cell edges,
+hatching, contour labels."""
 
 from __future__ import annotations
 
 import numpy as np
 import pandas as pd
 from matplotlib.axes import Axes
+from matplotlib.contour import ContourSet
 from matplotlib.patches import Rectangle
 
 
@@ -55,3 +57,10 @@ def hatch_cells(
             )
         )
         first = False
+
+
+def label_contours(ax: Axes, cs: ContourSet, fmt, fontsize: float, alpha: float, pad: float) -> None:
+    """Contour labels in black on a white box, readable over any colour of the map."""
+    for label in ax.clabel(cs, fmt=fmt, fontsize=fontsize, inline_spacing=2):
+        label.set_color("k")
+        label.set_bbox(dict(facecolor="white", edgecolor="none", alpha=alpha, pad=pad))

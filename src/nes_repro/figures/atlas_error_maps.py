@@ -19,7 +19,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from ._atlas_common import cell_edges, grid_of, hatch_cells
+from ._atlas_common import cell_edges, grid_of, hatch_cells, label_contours
 from ._style import eq, new_figure
 
 _TITLES = {
@@ -87,8 +87,7 @@ def draw(df: pd.DataFrame) -> Figure:
             )
             if eps.size > 1 and mu.size > 1 and np.isfinite(err).sum() > 3:
                 cs = ax.contour(eps, mu, err.T, levels=LEVELS, colors=_CONTOUR_COLORS, linewidths=1.2)
-                for label in ax.clabel(cs, fmt=lambda v: f"{100 * v:.0f} %", fontsize=8, inline_spacing=2):
-                    label.set_bbox(dict(facecolor="white", edgecolor="none", alpha=0.85, pad=0.6))
+                label_contours(ax, cs, lambda v: f"{100 * v:.0f} %", fontsize=8, alpha=0.85, pad=0.6)
             hatch_cells(ax, eps, mu, nm)
             ax.set_xscale("log")
             ax.set_xlim(ee[0], ee[-1])

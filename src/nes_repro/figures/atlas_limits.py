@@ -14,7 +14,7 @@ import pandas as pd
 import xarray as xr
 from matplotlib.figure import Figure
 
-from ._atlas_common import cell_edges, grid_of, hatch_cells
+from ._atlas_common import cell_edges, grid_of, hatch_cells, label_contours
 from ._style import BLACK, BLUE, GRAY, GREEN, ORANGE, eq, new_figure
 
 SYSTEM = "full"
@@ -90,9 +90,7 @@ def draw(df: pd.DataFrame) -> Figure:
         mesh = ax.pcolormesh(ee, em, z.T, cmap=cmap, shading="flat", rasterized=True)
         if eps.size > 1 and mu.size > 1 and np.isfinite(z).sum() > 3:
             cs = ax.contour(eps, mu, z.T, levels=8, colors="w", linewidths=0.6, alpha=0.8)
-            for label in ax.clabel(cs, fmt="%.3g", fontsize=7, inline_spacing=2):
-                label.set_color("k")
-                label.set_bbox(dict(facecolor="white", edgecolor="none", alpha=0.8, pad=0.4))
+            label_contours(ax, cs, "%.3g", fontsize=7, alpha=0.8, pad=0.4)
         nm = grid_of(cells, "non_monotone [bool]", eps, mu) > 0
         hatch_cells(ax, eps, mu, nm, label="non-monotone band")
         for key, (clab, kw) in _CURVES.items():

@@ -38,7 +38,8 @@ ENVELOPE_WINDOW = 40.0
 
 
 def envelope(t: np.ndarray, x: np.ndarray, window: float = ENVELOPE_WINDOW) -> tuple[np.ndarray, ...]:
-    """``(t, lower, upper)``: the running min and max of ``x`` over windows of ``window``."""
+    """``(t, lower, upper)``: the min and max of ``x`` over consecutive blocks of ``window``
+    (the time of a block is its mean; a trailing partial block is dropped)."""
     # at least one window, even for a run shorter than the window
     n = min(max(1, int(round(window / float(np.median(np.diff(t)))))), len(x))
     m = (len(x) // n) * n
