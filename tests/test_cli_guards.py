@@ -224,13 +224,14 @@ def test_default_runs_are_not_refused(capsys):
 
 def test_design_validate_progress_bar(capsys, monkeypatch):
     """``progress=True`` draws one tqdm bar over the validation points on stderr."""
+    from nes_repro.design import simulated as sim
     from nes_repro.design import validate as val
     from nes_repro.design.optimise import design_structure
     from nes_repro.model.structure_file import load_structure
 
     seen = []
 
-    def fake(primary, red, mu, nes0, settings, progress=False):
+    def fake(primary, red, mu, nes0, settings, progress=False, seed=None):
         seen.append((mu, progress))
         return {
             "mu": mu,
@@ -247,14 +248,17 @@ def test_design_validate_progress_bar(capsys, monkeypatch):
             "settings": {},
         }
 
+    # every simulated limit of the design is faked (the validation's, and its convergence
+    # reruns through design.simulated): the bar, not the limits, is under test
     monkeypatch.setattr(val, "_simulated_limit", fake)
+    monkeypatch.setattr(sim, "_simulated_limit", fake)
     spec = load_structure(WING)
     design_structure(
         spec, 0.005, validate=True, validate_mu=(0.2, 0.4), n_mu=21, validation_options={"progress": True}
     )
     err = capsys.readouterr().err
     assert "design --validate" in err and "3/3" in err
-    assert [p for _, p in seen] == [True, True, True]
+    assert [p for _, p in seen[:3]] == [True, True, True]
     design_structure(
         spec, 0.005, validate=True, validate_mu=(0.2,), n_mu=21, validation_options={"progress": False}
     )
