@@ -8,6 +8,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+from nes_repro.figures import ATLAS_FIGURES, FIGURES, REGISTRY
+
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = shutil.which("snakemake")
 needs_snakemake = pytest.mark.skipif(SNAKEMAKE is None, reason="snakemake not installed")
@@ -47,29 +49,24 @@ def test_atlas_dag_one_job_per_system_and_eps():
     a = yaml.safe_load((ROOT / "config/config.yaml").read_text())["atlas"]
     out = _jobs("atlas")
     assert _count(out, "atlas_chunk") == len(a["systems"]) * a["n_eps"]
-    for rule in ("atlas_merge", "atlas_error_maps", "atlas_limits", "atlas_claims"):
+    for rule in ("atlas_merge", "atlas_claims"):
         assert _count(out, rule) == 1, rule
+    assert _count(out, "figure") == len(ATLAS_FIGURES)
     assert _count(out, "limit_sweep") == 0 and _count(out, "claims") == 0
 
 
 @needs_snakemake
 def test_all_does_not_build_the_atlas_and_quick_is_small():
     out = _jobs()
-    assert _count(out, "atlas_chunk") == 0 and _count(out, "fig06_mitigation_limits") == 1
+    assert _count(out, "atlas_chunk") == 0 and _count(out, "figure") == len(FIGURES)
     q = yaml.safe_load((ROOT / "config/quick.yaml").read_text())["atlas"]
     out = _jobs("--profile", "profiles/quick", "atlas")
     assert _count(out, "atlas_chunk") == 2 * q["n_eps"] < 24
 
 
-def test_every_figure_rule_writes_its_csv_and_preview():
-    from nes_repro.figures import FIGURES
-
-    rules = (ROOT / "workflow/rules/figures.smk").read_text() + (
-        ROOT / "workflow/rules/atlas.smk"
-    ).read_text()
-    for fig in [*FIGURES, "atlas_error_maps", "atlas_limits"]:
-        body = rules.split(f"rule {fig}:")[1].split("\nrule ")[0]
-        assert f'csv="figures/data/{fig}.csv"' in body, fig
-        assert f'png="docs/figures/{fig}.png"' in body, fig
-        script = (ROOT / "workflow/scripts" / f"{fig}.py").read_text()
-        assert "write_outputs(df, figure.draw(df), snakemake.output)" in script, fig
+def test_every_figure_of_the_registry_is_a_target_of_all_or_of_atlas():
+    snakefile = (ROOT / "Snakefile").read_text()
+    atlas = (ROOT / "workflow/rules/atlas.smk").read_text()
+    assert 'expand("figures/{fig}.pdf", fig=FIGURES)' in snakefile
+    assert 'f"docs/figures/{f}.png" for f in ATLAS_FIGURES' in atlas
+    assert set(FIGURES) | set(ATLAS_FIGURES) == {f.name for f in REGISTRY}

@@ -1,16 +1,20 @@
 """Each figure module turns small datasets into a Figure with labelled axes; PDFs are deterministic."""
 
+import importlib
 import re
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 import xarray as xr
 
-from nes_repro.figures import FIGURES, _style, tables
+from nes_repro.figures import FIGURES, REGISTRY, _style, tables
 from nes_repro.model.wing import wing_nes, wing_primary
 from nes_repro.pipeline import analytics
 from nes_repro.theory.reduction import reduce_system
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
@@ -20,10 +24,6 @@ def red():
 
 def _labels(fig):
     return [(ax.get_xlabel(), ax.get_ylabel()) for ax in fig.axes if ax.get_visible()]
-
-
-def test_figure_list_matches_issue():
-    assert len(FIGURES) == 8 and FIGURES[0] == "fig01_critical_manifold"
 
 
 def test_fig01_deterministic_pdf(tmp_path):
@@ -468,3 +468,44 @@ def test_local_maxima_and_the_branch_of_the_optimum():
     assert local_maxima(np.array([np.nan, np.nan])).tolist() == []
     # the global maximum is the second local maximum: rank 1 from low mu
     assert int(np.searchsorted(local_maxima(two), int(np.nanargmax(two)))) == 1
+
+
+def _signature(fig) -> tuple[np.ndarray, list[str]]:
+    """What a reader sees of a figure: every drawn number and every text."""
+    from matplotlib.text import Text
+
+    return _drawn(fig), sorted(t.get_text() for t in fig.findobj(Text))
+
+
+def _same(a, b) -> bool:
+    return a[1] == b[1] and a[0].shape == b[0].shape and np.array_equal(a[0], b[0], equal_nan=True)
+
+
+@pytest.mark.parametrize("spec", REGISTRY, ids=lambda s: s.name)
+def test_every_series_of_a_committed_table_moves_its_figure(spec):
+    # derived from the registry: a figure added there is checked here. Each series of the
+    # committed table drawn 5 % high (one numeric column at a time) must change what the
+    # figure shows; a series the figure ignores, or draws from elsewhere, fails by name
+    path = ROOT / "figures" / "data" / f"{spec.name}.csv"
+    if not path.is_file():
+        pytest.skip(f"no committed table {path.name} in this checkout")
+    module = importlib.import_module(f"nes_repro.figures.{spec.name}")
+    df = pd.read_csv(path)
+    key = "series" if "series" in df else "law"
+    base = _signature(module.draw(df))
+    for series in df[key].unique():
+        rows = df.index[df[key] == series]
+        moved_by = None
+        for col in df.select_dtypes("number").columns:
+            if not np.isfinite(df.loc[rows, col].to_numpy(float)).any():
+                continue
+            moved = df.copy()
+            moved.loc[rows, col] = df.loc[rows, col] * 1.05 + 1.234567e-3
+            try:
+                sig = _signature(module.draw(moved))
+            except Exception:  # noqa: BLE001 - a value the figure keys on (a panel's eps): not drawn
+                continue
+            if not _same(sig, base):
+                moved_by = col
+                break
+        assert moved_by is not None, f"{spec.name}: series {series!r} drawn 5 % high changes nothing"

@@ -65,14 +65,24 @@ def test_every_rule_has_log_and_benchmark_and_no_run_block():
         assert "    script:" in body, name
 
 
-def test_one_script_per_figure_named_like_the_figure():
-    from nes_repro.figures import FIGURES
+def test_one_rule_draws_every_registered_figure_from_its_module():
+    from nes_repro.figures import ATLAS_FIGURES, FIGURES, REGISTRY
 
-    rules = _rules()
-    for fig in FIGURES:
-        assert (ROOT / "workflow/scripts" / f"{fig}.py").is_file()
-        assert (ROOT / "src/nes_repro/figures" / f"{fig}.py").is_file()
-        assert f'"figures/{fig}.pdf"' in rules[fig]
+    body = _rules()["figure"]
+    for out in (
+        '"figures/{figure}.pdf"',
+        'csv="figures/data/{figure}.csv"',
+        'png="docs/figures/{figure}.png"',
+    ):
+        assert out in body, out
+    assert "scripts/figure.py" in body
+    script = (ROOT / "workflow/scripts/figure.py").read_text()
+    assert "write_outputs(df, figure.draw(df), snakemake.output)" in script
+    for spec in REGISTRY:
+        assert (ROOT / "src/nes_repro/figures" / f"{spec.name}.py").is_file(), spec.name
+        assert spec.group in ("paper", "atlas"), spec.name
+    # the paper's eight figures, in its order, and the atlas's two
+    assert len(FIGURES) == 8 and FIGURES[0] == "fig01_critical_manifold" and len(ATLAS_FIGURES) == 2
 
 
 needs_snakemake = pytest.mark.skipif(SNAKEMAKE is None, reason="snakemake not installed")
@@ -90,8 +100,9 @@ def _dry(*args):
 def test_dry_run_builds_whole_dag():
     res = _dry()
     assert res.returncode == 0, res.stderr[-2000:]
-    for rule in ("limit_sweep", "claims", "fig06_mitigation_limits", "fig04_runs"):
+    for rule in ("limit_sweep", "claims", "figure", "fig04_runs"):
         assert rule in res.stdout
+    assert "figures/fig06_mitigation_limits.pdf" in res.stdout
 
 
 @needs_snakemake
@@ -153,13 +164,8 @@ def test_one_figure_needs_only_its_chain():
     res = _dry("figures/fig05_slow_flow_scaling_law.pdf")
     assert res.returncode == 0, res.stderr[-2000:]
     jobs = set(re.findall(r"^(?:local)?rule (\w+):", res.stdout, flags=re.M))
-    assert jobs == {
-        "engine_kernel",
-        "fig05_slow_flow",
-        "scaling_law",
-        "critical_manifold",
-        "fig05_slow_flow_scaling_law",
-    }, jobs
+    assert jobs == {"engine_kernel", "fig05_slow_flow", "scaling_law", "critical_manifold", "figure"}, jobs
+    assert len(re.findall(r"^(?:local)?rule figure:", res.stdout, flags=re.M)) == 1
 
 
 @needs_snakemake

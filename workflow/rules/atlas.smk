@@ -10,7 +10,6 @@ ATLAS_CHUNKS = [
     for system in config["atlas"]["systems"]
     for e in ATLAS_EPS
 ]
-ATLAS_FIGURES = ["atlas_error_maps", "atlas_limits"]
 ATLAS_OUTPUTS = (
     [f"figures/{f}.pdf" for f in ATLAS_FIGURES]
     + [f"figures/data/{f}.csv" for f in ATLAS_FIGURES]
@@ -73,38 +72,6 @@ rule atlas_merge:
         "benchmarks/results/atlas_merge.tsv"
     script:
         "../scripts/atlas_merge.py"
-
-
-rule atlas_error_maps:
-    input:
-        code("atlas_error_maps"),
-        atlas="results/atlas/atlas.nc",
-    output:
-        pdf=report("figures/atlas_error_maps.pdf", category="Atlas"),
-        csv="figures/data/atlas_error_maps.csv",
-        png="docs/figures/atlas_error_maps.png",
-    log:
-        "logs/atlas_error_maps.log",
-    benchmark:
-        "benchmarks/results/atlas_error_maps.tsv"
-    script:
-        "../scripts/atlas_error_maps.py"
-
-
-rule atlas_limits:
-    input:
-        code("atlas_limits"),
-        atlas="results/atlas/atlas.nc",
-    output:
-        pdf=report("figures/atlas_limits.pdf", category="Atlas"),
-        csv="figures/data/atlas_limits.csv",
-        png="docs/figures/atlas_limits.png",
-    log:
-        "logs/atlas_limits.log",
-    benchmark:
-        "benchmarks/results/atlas_limits.tsv"
-    script:
-        "../scripts/atlas_limits.py"
 
 
 rule atlas_claims:

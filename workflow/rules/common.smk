@@ -1,5 +1,5 @@
-# Shared definitions: config validation and work budget, console output, figure list,
-# library sources per stage.
+# Shared definitions: config validation and work budget, console output, the figures
+# (nes_repro.figures.REGISTRY), library sources per stage.
 import logging
 import os
 import sys
@@ -8,6 +8,7 @@ from pathlib import Path
 import yaml
 from snakemake.exceptions import WorkflowError
 
+from nes_repro.figures import ATLAS_FIGURES, FIGURES, REGISTRY, SWEEPS, figure_spec
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.budget import check_budget, pipeline_work
 from nes_repro.pipeline.config import pick
@@ -51,16 +52,6 @@ try:
 except ParameterError as exc:
     refuse(exc)
 
-FIGURES = [
-    "fig01_critical_manifold",
-    "fig02_normal_form",
-    "fig03_wing_sketch",
-    "fig04_full_system_regimes",
-    "fig05_slow_flow_scaling_law",
-    "fig06_mitigation_limits",
-    "fig07_theta_vs_rho",
-    "fig08_optimal_damping",
-]
 
 PKG = "src/nes_repro"
 
