@@ -9,6 +9,7 @@ supporting numbers.
 from __future__ import annotations
 
 import itertools
+import math
 
 import numpy as np
 
@@ -271,12 +272,16 @@ def fig6_limit_is_rho_eps_U(d: ClaimInputs):
     pts = []
     for k, eps in enumerate(lim.eps.values):
         gap = (lim.rho_S.values - lim.rho_eps_U.values[k]) / np.abs(lim.rho_S.values)
-        j = extremum_index(gap)
-        det = {"closest_mu": lim.mu.values[j]}
+        # a mu without rho^U_eps (no root of eq:defNewrhoml) is a mu where the statement is
+        # not shown: the minimum is nan there and the point fails, it is not skipped
+        missing = lim.mu.values[np.isnan(gap)]
+        det = {"closest_mu": lim.mu.values[extremum_index(gap)] if missing.size < gap.size else math.nan}
+        if missing.size:
+            det["mu_without_rho_eps_U"] = [float(m) for m in missing]
         pts.append(
             judge(
                 _w(eps=float(eps)),
-                float(np.nanmin(gap)),
+                float(np.min(gap)),
                 above=1e-8,
                 name="min (rho^S - rho^U_eps)/rho^S",
                 detail=det,
