@@ -13,9 +13,10 @@
 #      config/claims.yaml) and scripts/check_reproduction.py, which compares each published
 #      result committed in HEAD (read from git, not from the working tree) with its fresh
 #      rebuild as config/reproduction.yaml states;
-#   4. the plan tests (tests/test_workflow_plan.py) in that built tree: the jobs an edit
-#      plans, and the full build's claims (NES_REPRO_BUILT_TREE), so that the command pays
-#      for one build.
+#   4. the plan tests in that built tree (NES_REPRO_BUILT_TREE), so that the command pays for
+#      one build: the jobs an edit plans and the full build's claims
+#      (tests/test_workflow_plan.py), and that every claim's verdict moves when what it
+#      measures is perturbed (tests/test_claims_mutation.py).
 # The build runs in a scratch copy so that it never overwrites the results/ and figures/ of
 # the main tree; its report, claims, PDFs and console log are copied to ci-artifacts/, the
 # reproduction check's differences to ci-artifacts/reproduction.txt. Each stage prints its
@@ -80,7 +81,7 @@ if [ "$build_rc" -eq 0 ]; then
   stage_done "reproduction check (exit $repro_rc)"
   # after the reproduction check: the plan tests edit (and restore) files of the built tree
   plan_rc=0
-  NES_REPRO_BUILT_TREE="$full" python3 -m pytest -q -p no:xdist -m plan tests/test_workflow_plan.py || plan_rc=$?
+  NES_REPRO_BUILT_TREE="$full" python3 -m pytest -q -p no:xdist -m plan tests/test_workflow_plan.py tests/test_claims_mutation.py || plan_rc=$?
   stage_done "plan tests in the built tree (exit $plan_rc)"
 fi
 echo "== outcome: tests $test_rc, build $build_rc, claims check $claims_rc, reproduction check $repro_rc, plan tests $plan_rc"
