@@ -5,10 +5,11 @@ whatever ``x`` and ``y`` are) gives the same verdict whatever the data and the f
 and the reproduction check would never notice a wrong result.  This test proves, for every
 claim of the registry (``config/claims.yaml``), that its verdict depends on the quantity it
 measures: :data:`MUTATIONS` perturbs each claim at its source, either an input (a variable of
-an evidence dataset, the model's ``a``, ``b``, the limits' ``rho^S``) or the formula the
-measure computes one side from (a module-level name the measure looks up, monkeypatched),
-and the claim, evaluated alone on a fresh :class:`~nes_repro.claims.registry.ClaimInputs`,
-must get a verdict other than its unperturbed one.  Each perturbation is sized to be
+an evidence dataset: the model's Theta_Hopf, a sweep's limits or labels, a run's ordinates) or
+the formula the measure computes one side from (a module-level name the measure looks up,
+monkeypatched), and the claim, evaluated alone on a fresh
+:class:`~nes_repro.claims.registry.ClaimInputs`, must get a verdict other than its
+unperturbed one.  Each perturbation is sized to be
 physically meaningful against the claim's criterion (a limit a few per cent off, a printed
 coefficient with a flipped sign, a regime label changed), not arbitrarily large.  The judged
 number itself is never perturbed: that could not catch a measure that ignores its inputs.
@@ -569,7 +570,7 @@ MUTATIONS: dict[str, Mutation] = {
     "fig6_eps01_qualitative": patch(
         f"{REG}.rho_eps_U",
         lambda orig: lambda a, b, mu, alpha, eps: mitigation_limit_zeroth_order(a, b, mu),
-        "rho^U_eps replaced by rho^*_0, which peaks at mu* and falls beyond as the limits do",
+        "rho^U_eps replaced by rho^*_0, which peaks at mu^opt_0 = 0.38 and falls beyond, as the limits do",
     ),
     "fig6_no_interior_max_eps01": data(
         "limits",
