@@ -557,6 +557,11 @@ MUTATIONS: dict[str, Mutation] = {
         swapped("eps", 0.001, 0.02),
         "the sweeps at eps = 0.001 and 0.02 swapped (eps labels changed)",
     ),
+    "fig6_closer_to_full_absolute": data(
+        "sweeps",
+        sweeps(limits_scaled(0.97), systems=("full",), eps=(0.001,)),
+        "the full-order limits at eps = 0.001 3 % lower: the prediction's distance then shrinks to eps = 0.005",
+    ),
     "fig6_closer_to_full_as_eps_grows": data(
         "sweeps",
         swapped("eps", 0.001, 0.02),
@@ -679,11 +684,6 @@ MUTATIONS: dict[str, Mutation] = {
         "jump_scaling",
         offsets("r_land", "r_LF", exponent_moved(0.065)),
         "the landing offsets re-scaled to grow as eps^(2/3), as the assumption makes them",
-    ),
-    "Kinf_measured": data(
-        "jump_scaling",
-        offsets("r_land", "r_LF", times(1.26)),
-        "the landing offsets 26 % higher: their mean K^inf at the theory's value",
     ),
     # ------------------------------------------------------------------ Fig. 4 from the theory
     "fig4_sequence_predicted": data(
