@@ -560,7 +560,7 @@ MUTATIONS: dict[str, Mutation] = {
     "fig6_closer_to_full_absolute": data(
         "sweeps",
         sweeps(limits_scaled(0.97), systems=("full",), eps=(0.001,)),
-        "the full-order limits at eps = 0.001 3 % lower: the prediction's distance then shrinks to eps = 0.005",
+        "the full-order limits at eps = 0.001 3 % lower: the distance to them then shrinks to eps = 0.005",
     ),
     "fig6_closer_to_full_as_eps_grows": data(
         "sweeps",
