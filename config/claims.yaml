@@ -507,7 +507,7 @@ claims:
     phrase: 'one can see that the zeroth-order approximation gives an inaccurate prediction, even for the smallest value of'
     statement: "First, in Fig. 6, one can see that the zeroth-order approximation gives an inaccurate prediction, even for the smallest value of eps = 0.001"
     measure: "fig6_zeroth_order_inaccurate: rho^*_0 (eq:laidNES) at each simulated mu against the slow-flow and the full-order limit at eps = 0.001"
-    evidence: [model, sweeps]
+    evidence: [model, limits, sweeps]
     criterion: "relative error > 3 % at every (system, mu)"
     band: "each simulated limit lies in [rho_lo, rho_hi] of its sweep (search bracket widened to the non-monotone band); the relative error's band is its range over that interval; rho^*_0 is a closed form"
     why: "3 % is the accuracy called 'very good' in the next sentence (three times the 1e-3 search tolerance plus the slow-flow/full-order gap)"
@@ -976,7 +976,7 @@ claims:
     part_of: r0_crossing
     statement: "s*(r) = s^LF for r = r^0 = r^LF + K^0 eps^(2/3) [K^0 measured]"
     measure: "K0_measured: (r_cross - r^LF)/eps^(2/3) over the 7 jump-scaling runs (r_cross: s crosses s^LF), its mean and 95 % Student-t interval, against K^0 of eq:rinfty at the runs' rho, mu, alpha"
-    evidence: [jump_scaling]
+    evidence: [model, jump_scaling]
     criterion: "|K^0 measured / K^0 - 1| < 0.05, the whole interval inside"
     band: "the 95 % interval of the mean over eps"
     why: "as r0_crossing: 5 % of the offset is a sharp test of the constant"
@@ -1084,7 +1084,7 @@ claims:
     phrase: 'Assuming a good agreement between the theoretical prediction of the mitigation limit obtained solving'
     statement: "Assuming a good agreement between the theoretical prediction of the mitigation limit obtained solving (defNewrhoml) and the actual value (as shown by Fig. 6), only theoretical values are presented in Fig. 8 [the theoretical optimum mu^opt_eps is the simulated one]"
     measure: "fig8_premise_optimum: at each eps of Fig. 6 the argmax over the simulated mu of the full-order limit against mu^opt_eps (maximiser of the solved eq:defNewrhoml, nes_repro.theory.scaling_law.mu_eps_opt)"
-    evidence: [model, sweeps]
+    evidence: [model, limits, sweeps]
     criterion: "|mu^opt_eps - argmax| < 0.05 at every eps"
     band: "the argmax is known to the grid: every simulated mu whose band reaches the top limit's band, widened by half a grid step"
     why: "0.05 as fig8_asymptotic_qualitative (13 % of mu^opt_0)"
@@ -1100,7 +1100,7 @@ claims:
     phrase: 'depreciate for the largest values of the perturbation parameter'
     statement: "The results obtained within the zeroth-order approximation (both phase trajectory and mitigation limit) depreciate for the largest values of the perturbation parameter [mitigation limit]"
     measure: "ccl_zeroth_limit_depreciates: relative error of rho*_0 (eq:laidNES) against the full-order limit, its growth from each eps of Fig. 6 to the next, at each simulated mu"
-    evidence: [model, sweeps]
+    evidence: [model, limits, sweeps]
     criterion: "error(eps_2) - error(eps_1) > 0 at every (step, mu)"
     band: "both errors over their limits' bands"
     why: "'depreciate' = the error grows with eps"
