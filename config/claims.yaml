@@ -1033,6 +1033,78 @@ claims:
     verdict_rule: *rule
     expected_verdict: reproduced
 
+  # ---------------- statements first listed as not checkable
+  - id: eps_terms_same_regime
+    section: "3.1"
+    labels: "eq:slowcomplexb, eq:slowcomplex2"
+    tex_line: 377
+    phrase: "These terms do not affect qualitatively the dynamic behavior of the slow flow"
+    statement: "[footnote] These terms [O(eps) in eq:slowcomplexb] do not affect qualitatively the dynamic behavior of the slow flow"
+    measure: "eps_terms_same_regime: the slow flow eq:slowcomplex keeping the O(eps) terms of eq:slowcomplexb (derived in nes_repro.theory.first_order_terms, integrated as eq:slowcomplex2 with the equivalent coefficients) against eq:slowcomplex2 (complex form, errata E4), both from the limit search's initial state, horizon, step and amplitude bound, regime by nes_repro.simulate.regimes; at eps = 0.005 (Fig. 5) and 0.02 (Fig. 6c), the simulated mu of the slow-flow sweep nearest to 0.15, 0.3, 0.45, and rho = 0.85 x the lower and 1.15 x the upper end of that sweep's limit band (results/claims/eps_terms.nc)"
+    evidence: [eps_terms]
+    criterion: "the same regime label (complete_suppression, periodic, smr, no_mitigation) for both flows at every (eps, mu, rho)"
+    band: "categorical; both flows are run again at half the step: a point whose label changes with the step is undecided"
+    why: "'qualitatively' = the regime of section 3.4, the dynamic behaviour the paper studies (harmless or not, and which attractor); the O(eps) terms change the coefficients by eps |kappa_e/kappa| ~ 2.5 eps and mu by ~5.4 eps (11 % at eps = 0.02), so they may move the limit by that much: 15 % away from the band the regime is decided by their qualitative effect, not by that shift"
+    verdict_rule: *rule
+    expected_verdict: TBD
+
+  - id: fixed_points_near_M0
+    section: "3.3"
+    labels: "eq:slowReal, eq:slowsubsys, eqPFSF"
+    tex_line: 515
+    phrase: "can be approximated by those of the slow subsystem"
+    statement: "the fixed points of the slow flow (eq:slowReal) [...] can be approximated by those of the slow subsystem (eq:slowsubsys) [...] within this approximation, the fixed points are necessarily located on the critical manifold"
+    measure: "fixed_points_near_M0: the two nonzero fixed points (r, s, Delta) of eq:slowReal with its eps-bracket (errata E5), Newton from the zeroth-order points (s^e_i of eqPFSF, r = H(s^e_i), Delta on M_0; scipy fsolve, xtol 1e-13), at eps = 0.0025, 0.005, 0.01, 0.02, for mu = 0.15, 0.3, 0.45 and rho = 0.3 and 0.7 x rho^S; distance d = |(s, r) - (s^e_i, H(s^e_i))|, power-law exponent of d over the 4 eps"
+    evidence: [model, limits]
+    criterion: "|p - 1| < 0.2 for the fitted exponent p of d(eps), at every (mu, rho, fixed point)"
+    band: "the exponent between the range of its three local values (consecutive eps pairs); the roots are solved to 1e-13, far below d >= 1e-5"
+    why: "'approximated by' with an error O(eps): d proportional to eps as eps -> 0; 0.2 leaves room for the O(eps^2) curvature over a factor 8 in eps, and rejects sqrt(eps) (0.5) or no convergence (0)"
+    verdict_rule: *rule
+    expected_verdict: TBD
+
+  - id: se2_stops_growth
+    section: "3.5"
+    labels: "eq:N2, eq:exPF, eqPFSFb"
+    tex_line: 565
+    phrase: "it prevents the phase trajectory to grow to infinity"
+    statement: "when the largest unstable fixed exists (with, in addition, s^e_2 > s^U), it prevents the phase trajectory to grow to infinity on the right branch of the critical manifold"
+    measure: "se2_stops_growth: slow flow eq:slowRealSlow2 (as the Fig. 6 slow-flow searches: radial form, their initial state, step, horizon 100 and amplitude bound 5 r^LF) at eps = 0.001 (Fig. 6a), mu = 0.15, 0.3, 0.45, rho = 0.5 and 0.8 x min(rho*_0, rho^U_eps) and 1.2 and 1.6 x rho*_0 (eq:laidNES); at each rho the zeroth-order condition (s^e_2 exists and s^e_2 > s^U, eqPFSFb, eq:N2) predicts bounded or growing (results/claims/se2_bound.nc)"
+    evidence: [se2_bound]
+    criterion: "where the condition holds: the run stays below the bound and its largest s in the second half of the run is below s^e_2; where it fails: the run reaches the bound"
+    band: "categorical; the runs are repeated at half the step: a point whose outcome changes is undecided"
+    why: "the mechanism as stated: s^e_2 beyond the landing point s^U stops r from growing on the right branch, so the trajectory never passes s^e_2; below min(rho*_0, rho^U_eps) so that the fold delay of section 4 (which moves the limit by K eps^(2/3)) does not decide instead of s^e_2; factors 0.5-1.6 keep every point far from the limit"
+    verdict_rule: *rule
+    expected_verdict: TBD
+
+  - id: slow_parts_near_M0
+    section: "5.2"
+    labels: "fig:pExAirfoila, eq:CM00, eq:slowRealSlow2"
+    tex_line: 991
+    phrase: "slow parts evolving in the"
+    statement: "the trajectory undergoes a succession of almost horizontal fast parts and slow parts evolving in the O(eps)-vicinity of the critical manifold M_0 (here, at the scale of the figure and apart from the fold points, the trajectory and M_0 seem superimposed)"
+    measure: "slow_parts_near_M0: eq:slowRealSlow2 from Fig. 5's initial state at Fig. 5's rho (Theta = 0.95 at eps = 0.005, held fixed) and eps = 0.00125, 0.0025, 0.005, 0.01 (a factor 8), Fig. 5's step and horizon; slow parts = samples in the middle half of the left attracting branch between s^D and s^LF moving right (ds/dtau > 0), and in the middle half of the right branch between s^RF and s^U moving left (ds/dtau < 0): the slow directions, which the jumps cross the other way; distance = max |r - H(s)| over them, per branch; its power-law exponent over the 4 eps (results/claims/slow_parts.nc)"
+    evidence: [slow_parts]
+    criterion: "|p - 1| < 0.2 for the exponent p of the distance, on each attracting branch"
+    band: "the exponent between the range of its three local values (consecutive eps pairs); the distance itself moves by < 1 % when the step is halved (checked once, not rebuilt)"
+    why: "O(eps)-vicinity = a distance proportional to eps (Fenichel's M_eps); the middle halves keep away from the folds (eps^(2/3), the other claim) and from the landing points where the fast relaxation is not over; 0.2 as fixed_points_near_M0, excluding 2/3"
+    note: "Criterion, windows and eps fixed before any distance was computed (the earlier entry had been left unchecked because the distances had been looked at first)."
+    verdict_rule: *rule
+    expected_verdict: TBD
+
+  - id: limit_is_smr_to_no_mitigation
+    section: "5.2"
+    labels: "fig:MitigLim, fig:pFlutterExSimu, eq:airfiolnodim"
+    tex_line: 1003
+    phrase: "In general one observes at this value the transition from a SMR"
+    statement: "In general one observes at this value [the mitigation limit] the transition from a SMR to a 'no mitigation regime'"
+    measure: "limit_is_smr_to_no_mitigation: full-order wing with Fig. 4's run settings (cubic primary xi_x = 4, xi_phi = 8, heave x0 = 0.01, RK4 step 0.05, t_end = 12000, no-NES reference run for the LCO test) and eq:NESpar's xi_h, regime by nes_repro.simulate.regimes, at rho = 0.95 x the lower and 1.05 x the upper end of the full-order limit band of Fig. 6 (results/sweeps/limits_full_eps*.nc), eps = 0.005 and 0.02, the simulated mu nearest to 0.15, 0.3, 0.45 (results/claims/limit_regimes.nc)"
+    evidence: [limit_regimes]
+    criterion: "at each (eps, mu): smr just below the band and no_mitigation just above"
+    band: "categorical; 5 % is the limit search's verification width (verify_width), where harmless and harmful were confirmed"
+    why: "the statement names the two regimes on either side of the limit; 'in general' admits exceptions: under the uniform rule an exception makes the verdict partly (listed), all exceptions or a majority of them not_reproduced"
+    verdict_rule: *rule
+    expected_verdict: TBD
+
 unchecked:
   - section: "3"
     tex_line: 326
@@ -1043,17 +1115,9 @@ unchecked:
     statement: "TET appears in the vicinity of the 1:1 resonance between two nonlinear modes [...] called 1:1 resonance capture"
     reason: "a result of the cited literature; the pipeline does not compute nonlinear modes"
   - section: "3.1"
-    tex_line: 377
-    statement: "[footnote] These terms [O(eps) in eq:slowcomplexb] do not affect qualitatively the dynamic behavior of the slow flow"
-    reason: "the pipeline integrates only the simplified slow flow eq:slowRealSlow2; a slow flow keeping the O(eps) terms of eq:slowcomplexb is not implemented, so the two cannot be compared (the full-order runs keep them: their gap to the slow flow is fig6_full_below_slow)"
-  - section: "3.1"
     tex_line: 413
     statement: "eq:slowReal appears as a (2, 1)-fast-slow system where s and Delta are the fast variables and r the slow variable"
     reason: "a structural description of the equations (the eps in front of r'), not a measurable statement"
-  - section: "3.3"
-    tex_line: 515
-    statement: "the fixed points of the slow flow [...] can be approximated by those of the slow subsystem [...] within this approximation, the fixed points are necessarily located on the critical manifold"
-    reason: "needs the fixed points of the eps > 0 slow flow, which the pipeline does not compute (it simulates trajectories)"
   - section: "3.3"
     tex_line: 545
     statement: "Folded singularities are hints of particular solutions of such fast-slow systems, called canard cycles [...] not investigated in this paper"
@@ -1066,10 +1130,6 @@ unchecked:
     tex_line: 553
     statement: "[eps = 0] the trajectory evolves rapidly and horizontally to the left attracting branch [...] jump to (s^U, r^LF) [...] second horizontal jump from (s^RF, r^RF) to (s^D, r^RF)"
     reason: "a statement about the limit eps = 0, which no simulation reaches; its eps > 0 counterparts are fig5_relaxation_oscillations, r0_crossing and eps23_exponent (the jump point tends to r^LF as eps^(2/3))"
-  - section: "3.5"
-    tex_line: 565
-    statement: "when the largest unstable fixed exists (with, in addition, s^e_2 > s^U), it prevents the phase trajectory to grow to infinity on the right branch of the critical manifold"
-    reason: "a mechanism; the pipeline measures its consequence (the limits of Fig. 6) but records neither the stability of s^e_2 along the sweeps nor trajectories stopped by it"
   - section: "4"
     tex_line: 600
     statement: "The Fenichel theory guarantees the persistence of the relaxation oscillations scenario [...] invariant manifold M_eps in the O(eps)-vicinity of M_0"
@@ -1087,10 +1147,6 @@ unchecked:
     statement: "at mu = mu* where rho^U_0 = rho^S the term rho^U_{eps,1} in the series (eq:powerser) is equal to zero but the following terms grow to infinity making the series divergent"
     reason: "needs the higher-order terms of eq:powerser, which are not derived; d_rho s^e_2 is infinite at rho^S so a finite-difference rho_1 at mu* is not meaningful"
   - section: "5.2"
-    tex_line: 991
-    statement: "slow parts evolving in the O(eps)-vicinity of the critical manifold M_0 (here, at the scale of the figure and apart from the fold points, the trajectory and M_0 seem superimposed)"
-    reason: "O(eps) is a scaling statement that needs trajectories at several eps (the Fig. 5 dataset has one eps; the jump-scaling dataset stores jump points only), and 'seem superimposed at the scale of the figure' has no threshold; not turned into a claim after the distances had been looked at, to keep criteria ahead of measurement"
-  - section: "5.2"
     tex_line: 1003
     statement: "[Fig. 7] the latter [Theta] is plotted with respect to the generalized bifurcation parameter rho: each curve starts at Theta_Hopf (rho = 0)"
     reason: "true by definition: by eq:rhodef rho = 0 is Re lambda_1 = 0, i.e. Theta_Hopf (what can fail, that Theta(rho) is one to one, is fig7_monotone)"
@@ -1098,10 +1154,6 @@ unchecked:
     tex_line: 1003
     statement: "[Fig. 7] for the same values of eps as in Fig. 6: at larger eps the same rho is a larger Theta"
     reason: "follows from eq:rhodef and fig7_monotone: Theta depends on eps rho only (rho = lambda_R/(eps omega) with omega fixed at the Hopf point), so the order of the curves in eps is the monotonicity of Theta(rho) again"
-  - section: "5.2"
-    tex_line: 1003
-    statement: "In general one observes at this value the transition from a SMR to a 'no mitigation regime'"
-    reason: "the sweeps record harmless/harmful at each rho, not the regime just below the limit; one instance is Fig. 4 (SMR at Theta = 0.97, no mitigation at 0.98: fig4_regimes)"
   - section: "5.2"
     tex_line: 1023
     statement: "The figure highlights the relevance of the proposed results especially for large values of the parameter eps"
