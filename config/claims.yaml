@@ -1046,7 +1046,7 @@ claims:
     band: "categorical; both flows are run again at half the step: a point whose label changes with the step is undecided"
     why: "'qualitatively' = the regime of section 3.4, the dynamic behaviour the paper studies (harmless or not, and which attractor); the O(eps) terms change the coefficients by eps |kappa_e/kappa| ~ 2.5 eps and mu by ~5.4 eps (11 % at eps = 0.02), so they may move the limit by that much: 15 % away from the band the regime is decided by their qualitative effect, not by that shift"
     verdict_rule: *rule
-    expected_verdict: TBD
+    expected_verdict: reproduced
 
   - id: fixed_points_near_M0
     section: "3.3"
@@ -1054,13 +1054,13 @@ claims:
     tex_line: 515
     phrase: "can be approximated by those of the slow subsystem"
     statement: "the fixed points of the slow flow (eq:slowReal) [...] can be approximated by those of the slow subsystem (eq:slowsubsys) [...] within this approximation, the fixed points are necessarily located on the critical manifold"
-    measure: "fixed_points_near_M0: the two nonzero fixed points (r, s, Delta) of eq:slowReal with its eps-bracket (errata E5), Newton from the zeroth-order points (s^e_i of eqPFSF, r = H(s^e_i), Delta on M_0; scipy fsolve, xtol 1e-13), at eps = 0.0025, 0.005, 0.01, 0.02, for mu = 0.15, 0.3, 0.45 and rho = 0.3 and 0.7 x rho^S; distance d = |(s, r) - (s^e_i, H(s^e_i))|, power-law exponent of d over the 4 eps"
+    measure: "fixed_points_near_M0: the two nonzero fixed points (r, s, Delta) of eq:slowReal with its eps-bracket (errata E5), Newton from the zeroth-order points (s^e_i of eqPFSF, r = H(s^e_i), Delta on M_0; scipy fsolve, xtol 1e-13, a root accepted at residual < 1e-12), at eps = 0.0025, 0.005, 0.01, 0.02, for mu = 0.15, 0.3, 0.45 and rho = 0.3 and 0.7 x rho^S; distance d = |(s, r) - (s^e_i, H(s^e_i))|, power-law exponent of d over the 4 eps"
     evidence: [model, limits]
     criterion: "|p - 1| < 0.2 for the fitted exponent p of d(eps), at every (mu, rho, fixed point)"
-    band: "the exponent between the range of its three local values (consecutive eps pairs); the roots are solved to 1e-13, far below d >= 1e-5"
+    band: "the exponent between the range of its three local values (consecutive eps pairs); the roots are solved to a residual below 1e-12, far below d >= 1e-4"
     why: "'approximated by' with an error O(eps): d proportional to eps as eps -> 0; 0.2 leaves room for the O(eps^2) curvature over a factor 8 in eps, and rejects sqrt(eps) (0.5) or no convergence (0)"
     verdict_rule: *rule
-    expected_verdict: TBD
+    expected_verdict: reproduced
 
   - id: se2_stops_growth
     section: "3.5"
@@ -1073,8 +1073,9 @@ claims:
     criterion: "where the condition holds: the run stays below the bound and its largest s in the second half of the run is below s^e_2; where it fails: the run reaches the bound"
     band: "categorical; the runs are repeated at half the step: a point whose outcome changes is undecided"
     why: "the mechanism as stated: s^e_2 beyond the landing point s^U stops r from growing on the right branch, so the trajectory never passes s^e_2; below min(rho*_0, rho^U_eps) so that the fold delay of section 4 (which moves the limit by K eps^(2/3)) does not decide instead of s^e_2; factors 0.5-1.6 keep every point far from the limit"
+    note: "First full-configuration measurement (criterion kept as fixed before it): the growth half holds at all 12 points at both steps (bounded at the 6 points where s^e_2 > s^U, the bound reached at the 6 others). The largest late s stays below s^e_2 at mu = 0.45 but exceeds it at mu = 0.15 and 0.3 (0.620 against 0.524 at mu = 0.15, rho = 0.845): that maximum is the overshoot of the horizontal jump onto the right branch, at r = 0.168 where H(s) = 0.695, i.e. a fast part off M_0, not the slow motion on the right branch, whose largest s within 0.005 of M_0 is 0.492 < s^e_2 there (checked once, not rebuilt). The criterion counts the fast overshoot; it was not redefined after the measurement, so the verdict is partly, the exceptions being those 4 points."
     verdict_rule: *rule
-    expected_verdict: TBD
+    expected_verdict: partly
 
   - id: slow_parts_near_M0
     section: "5.2"
@@ -1087,9 +1088,9 @@ claims:
     criterion: "|p - 1| < 0.2 for the exponent p of the distance, on each attracting branch"
     band: "the exponent between the range of its three local values (consecutive eps pairs); the distance itself moves by < 1 % when the step is halved (checked once, not rebuilt)"
     why: "O(eps)-vicinity = a distance proportional to eps (Fenichel's M_eps); the middle halves keep away from the folds (eps^(2/3), the other claim) and from the landing points where the fast relaxation is not over; 0.2 as fixed_points_near_M0, excluding 2/3"
-    note: "Criterion, windows and eps fixed before any distance was computed (the earlier entry had been left unchecked because the distances had been looked at first)."
+    note: "Criterion, windows and eps fixed before any distance was computed (the earlier entry had been left unchecked because the distances had been looked at first). First full-configuration measurement: left branch p = 0.87 (local 0.83-0.90), holds; right branch distance 0.031, 0.034, 0.037, 0.042 for eps = 0.00125 ... 0.01, p = 0.14, fails. The right-branch maximum lies at s = 0.46, r = 0.187-0.190: the damped swing of the fast landing after the jump onto the right branch, which comes back into the middle half of the branch moving left while still off M_0; its size does not shrink with eps, while the median distance over the same samples does (0.0007 at eps = 0.00125, 0.0021 at 0.005; checked once, not rebuilt). The windows do not exclude the landing's fast relaxation as the why intended; they were not changed after the measurement: not_reproduced reflects that selection of the slow parts, and no measured slow part fails to approach M_0 as eps."
     verdict_rule: *rule
-    expected_verdict: TBD
+    expected_verdict: not_reproduced
 
   - id: limit_is_smr_to_no_mitigation
     section: "5.2"
@@ -1103,7 +1104,7 @@ claims:
     band: "categorical; 5 % is the limit search's verification width (verify_width), where harmless and harmful were confirmed"
     why: "the statement names the two regimes on either side of the limit; 'in general' admits exceptions: under the uniform rule an exception makes the verdict partly (listed), all exceptions or a majority of them not_reproduced"
     verdict_rule: *rule
-    expected_verdict: TBD
+    expected_verdict: reproduced
 
 unchecked:
   - section: "3"

@@ -100,6 +100,21 @@ claims_data:              # data for the claims only (nes_repro.claims.data, rul
     mu: [0.45, 0.5, 0.55, 0.6, 0.65, 0.7]
     rho: [0.5, 0.75, 1, 1.25, 1.5, 1.75, 2, 2.25, 2.5, 2.75, 3, 3.25, 3.5, 3.75, 4]
     tau_end: 30.0
+  eps_terms:              # O(eps) terms of eq:slowcomplexb kept vs dropped (footnote, LaTeX line 377)
+    eps: [0.005, 0.02]      # Fig. 5's and Fig. 6c's; needs the slow-flow sweeps at these eps (fig06.eps)
+    mu: [0.15, 0.3, 0.45]   # the simulated mu of the sweep nearest to these
+    rho_factor: [0.85, 1.15]  # x the lower / upper end of the sweep's limit band
+  se2_bound:                # s^e_2 > s^U stops the growth (LaTeX line 565): Fig. 6's slow-flow protocol
+    eps: 0.001
+    mu: [0.15, 0.3, 0.45]
+    below: [0.5, 0.8]       # x min(rho*_0, rho^U_eps): s^e_2 > s^U and no fold delay deciding
+    above: [1.2, 1.6]       # x rho*_0: s^e_2 < s^U or absent
+  slow_parts:               # slow parts of Fig. 5 within O(eps) of M_0 (LaTeX line 991), Fig. 5's run
+    eps: [0.00125, 0.0025, 0.005, 0.01]  # a factor 8, at Fig. 5's rho held fixed
+  limit_regimes:            # SMR below, no mitigation above the full-order limit (LaTeX line 1003)
+    eps: [0.005, 0.02]      # needs the full-order sweeps at these eps (fig06.eps); Fig. 4's run settings
+    mu: [0.15, 0.3, 0.45]
+    rho_factor: [0.95, 1.05]  # the limit search's verify_width
 
 fig07:                    # eq:rhodef, Fig. 7, for the eps of Fig. 6 (fig06.eps)
   rho_max: 3.0             # rho(Theta) peaks at 3.28 near Theta = 2 for eps = 0.1

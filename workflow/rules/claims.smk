@@ -9,7 +9,18 @@ CLAIMS_DATA = {
     "fig04_nespar": "results/claims/fig04_nespar.nc",
     "paired_runs": "results/claims/paired_runs.nc",
     "smr_bound": "results/claims/smr_bound.nc",
+    "eps_terms": "results/claims/eps_terms.nc",
+    "se2_bound": "results/claims/se2_bound.nc",
+    "slow_parts": "results/claims/slow_parts.nc",
+    "limit_regimes": "results/claims/limit_regimes.nc",
 }
+
+# the Fig. 6 sweeps the claims data reads: the slow-flow and full-order limit bands
+CLAIMS_DATA_SWEEPS = [
+    f"results/sweeps/limits_{system}_eps{eps_tag(e)}.nc"
+    for system, key in (("slow", "eps_terms"), ("full", "limit_regimes"))
+    for e in config["claims_data"][key]["eps"]
+]
 
 
 rule claims_data:
@@ -17,10 +28,11 @@ rule claims_data:
     input:
         code("claims_data"),
         kernel="results/engine_kernel.txt",  # it simulates: the kernel compiled once, first
+        sweeps=CLAIMS_DATA_SWEEPS,
     output:
         **CLAIMS_DATA,
     params:
-        cfg=cfg_of("wing", "nes", "fig04", "claims_data"),
+        cfg=cfg_of("wing", "nes", "fig04", "fig05", "search", "claims_data"),
     log:
         "logs/claims_data.log",
     benchmark:

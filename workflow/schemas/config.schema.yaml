@@ -12,6 +12,18 @@ definitions:
     minItems: 1
     items: {$ref: "#/definitions/eps"}
   mu: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5773502691896258}
+  bracket_points:  # rho = rho_factor x the ends of a simulated limit band, at the simulated mu nearest to mu
+    type: object
+    additionalProperties: false
+    required: [eps, mu, rho_factor]
+    properties:
+      eps: {$ref: "#/definitions/epslist"}
+      mu: {type: array, uniqueItems: true, minItems: 1, items: {$ref: "#/definitions/mu"}}
+      rho_factor:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {$ref: "#/definitions/pos"}
 properties:
   output_root: {type: string, minLength: 1}
   model:
@@ -128,7 +140,7 @@ properties:
   claims_data:
     type: object
     additionalProperties: false
-    required: [fold_passage, fig04_xi_h, paired, smr_bound]
+    required: [fold_passage, fig04_xi_h, paired, smr_bound, eps_terms, se2_bound, slow_parts, limit_regimes]
     properties:
       fold_passage:
         type: object
@@ -166,6 +178,27 @@ properties:
           mu: {type: array, uniqueItems: true, minItems: 2, items: {$ref: "#/definitions/pos"}}
           rho: {type: array, uniqueItems: true, minItems: 2, items: {type: number}}
           tau_end: {$ref: "#/definitions/pos"}
+      eps_terms: {$ref: "#/definitions/bracket_points"}
+      limit_regimes: {$ref: "#/definitions/bracket_points"}
+      se2_bound:
+        type: object
+        additionalProperties: false
+        required: [eps, mu, below, above]
+        properties:
+          eps: {$ref: "#/definitions/eps"}
+          mu: {type: array, uniqueItems: true, minItems: 1, items: {$ref: "#/definitions/mu"}}
+          below: {type: array, uniqueItems: true, minItems: 1, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}}
+          above: {type: array, uniqueItems: true, minItems: 1, items: {type: number, exclusiveMinimum: 1}}
+      slow_parts:
+        type: object
+        additionalProperties: false
+        required: [eps]
+        properties:
+          eps:
+            type: array
+            uniqueItems: true
+            minItems: 3
+            items: {$ref: "#/definitions/eps"}
   fig07:
     type: object
     additionalProperties: false

@@ -1,4 +1,6 @@
-"""Data made for the claims only (nes_repro.claims.data): fold passage, Fig. 4 theory, paired runs."""
+"""Data made for the claims only (nes_repro.claims.data, nes_repro.claims.data_slow)."""
+
+import time
 
 from nes_repro.claims.data import (
     fig04_theory_dataset,
@@ -6,7 +8,9 @@ from nes_repro.claims.data import (
     paired_runs_dataset,
     smr_bound_dataset,
 )
+from nes_repro.claims.data_limit import EQUATIONS, datasets_from_config
 from nes_repro.pipeline.config import nes_from_config, reduction_from_config, wing_from_config
+from nes_repro.pipeline.io import read_dataset
 from nes_repro.pipeline.job import logged, write_with_provenance
 from nes_repro.pipeline.sweeps import regimes_dataset
 
@@ -49,3 +53,8 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
     ds = smr_bound_dataset(red, sb["eps"], sb["mu"], sb["rho"], sb["tau_end"])
     log.info("relaxing (mu x rho): %s", ds.relaxing.values.tolist())
     write_with_provenance(ds, out.smr_bound, cfg, "claims_data", "eq:rocond")
+    cpu = time.process_time()
+    sweeps = [read_dataset(f) for f in snakemake.input.sweeps]  # noqa: F821
+    for name, ds in datasets_from_config(cfg, sweeps).items():
+        write_with_provenance(ds, out[name], cfg, "claims_data", EQUATIONS[name])
+    log.info("claims first listed as not checkable: %.2f CPU s", time.process_time() - cpu)

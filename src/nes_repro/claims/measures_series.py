@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import minimize_scalar
 
+from nes_repro.claims.measures_slow import MEASURES_SLOW
 from nes_repro.claims.pointwise import judge
 from nes_repro.claims.registry import ClaimInputs
 from nes_repro.model.rootfind import refine_root
@@ -139,3 +140,5 @@ def series_next_term(d: ClaimInputs):
 
 
 MEASURES_SERIES = {f.__name__: f for f in (drho1_printed, drho1_zero_gives_optimum, series_next_term)}
+# the claims first listed as not checkable (measures_slow) travel with this table into report.MEASURES
+MEASURES_SERIES |= MEASURES_SLOW

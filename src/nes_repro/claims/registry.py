@@ -67,6 +67,10 @@ INPUT_FILES = {
     "fig04_nespar": "results/claims/fig04_nespar.nc",
     "paired_runs": "results/claims/paired_runs.nc",
     "smr_bound": "results/claims/smr_bound.nc",
+    "eps_terms": "results/claims/eps_terms.nc",
+    "se2_bound": "results/claims/se2_bound.nc",
+    "slow_parts": "results/claims/slow_parts.nc",
+    "limit_regimes": "results/claims/limit_regimes.nc",
 }
 
 

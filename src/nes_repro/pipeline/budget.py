@@ -98,7 +98,28 @@ def _claims_data_seconds(config: dict[str, Any], omega: float) -> float:
     total += 2 * (full + _slow_runs_seconds([pr["eps"]], pr["tau_end"], dt))
     n_smr = len(smr["mu"]) * len(smr["rho"])
     total += n_smr * _slow_runs_seconds([smr["eps"]], smr["tau_end"], CLAIMS_DATA_DEFAULTS["smr_bound_dt"])
-    return total
+    return total + _first_unchecked_seconds(config, omega)
+
+
+def _first_unchecked_seconds(config: dict[str, Any], omega: float) -> float:
+    """The claims first listed as not checkable (nes_repro.claims.data_slow): slow flows at the
+    slow-flow search's protocol, at two steps (dt, dt/2); Fig. 5 runs over eps; Fig. 4-type
+    full-order runs (with and without NES) on either side of the full-order limit."""
+    from nes_repro.pipeline.settings import search_settings
+
+    c, slow = config["claims_data"], search_settings(config.get("search", {}), "slow")
+    f4, f5 = config["fig04"], config["fig05"]
+    et, se, lr = c["eps_terms"], c["se2_bound"], c["limit_regimes"]
+    step = slow.dt / 1.5  # dt and dt/2: 3 steps of dt/2 per step of dt
+    total = 2 * 2 * len(et["mu"]) * _slow_runs_seconds(et["eps"], slow.t_end, step)
+    total += (
+        len(se["mu"])
+        * (len(se["below"]) + len(se["above"]))
+        * _slow_runs_seconds([se["eps"]], slow.t_end, step)
+    )
+    total += _slow_runs_seconds(c["slow_parts"]["eps"], f5["tau_end"], f5["dt"])
+    n_full = 2 * 2 * len(lr["mu"]) * len(lr["eps"])
+    return total + n_full * f4["t_end"] / f4["dt"] * step_cost_s("full", 2)
 
 
 def _design_map_seconds(config: dict[str, Any], root: str | Path) -> float:
