@@ -68,7 +68,7 @@ def _fails(capsys, tmp_path, doc, *expected, code=1):
 @pytest.mark.parametrize("profile", ["full", "quick"])
 def test_a_file_with_the_registered_verdicts_passes(tmp_path, capsys, profile):
     assert _run(_write(tmp_path, _as_registered(profile))) == 0
-    assert capsys.readouterr().out.strip() == "claims: 73 passed, 0 failed"
+    assert capsys.readouterr().out.strip() == "claims: 78 passed, 0 failed"
 
 
 def test_the_expected_verdicts_are_the_profiles(tmp_path, capsys):
@@ -84,7 +84,7 @@ def test_the_expected_verdicts_are_the_profiles(tmp_path, capsys):
         "fig6_closer_to_full_eps002: verdict 'reproduced', the registry",
         "fig6_eps01_qualitative: verdict 'partly', the registry",
     )
-    assert out.strip() == "claims: 70 passed, 3 failed"
+    assert out.strip() == "claims: 75 passed, 3 failed"
 
 
 def test_empty_and_partial_files_fail_naming_the_missing_claims(tmp_path, capsys):
@@ -92,9 +92,9 @@ def test_empty_and_partial_files_fail_naming_the_missing_claims(tmp_path, capsys
     out, _ = _fails(
         capsys, tmp_path, doc | {"claims": []}, "hopf_point: missing from the file", "fig4_regimes: missing"
     )
-    assert out.strip() == "claims: 0 passed, 73 failed"
+    assert out.strip() == "claims: 0 passed, 78 failed"
     out, err = _fails(capsys, tmp_path, doc | {"claims": doc["claims"][:5]}, "hopf_point: missing")
-    assert out.strip() == "claims: 5 passed, 68 failed" and err.count("missing") == 68
+    assert out.strip() == "claims: 5 passed, 73 failed" and err.count("missing") == 73
 
 
 def test_duplicated_and_unknown_ids_fail(tmp_path, capsys):
@@ -121,7 +121,7 @@ def test_a_shipped_configuration_evaluates_every_claim(tmp_path, capsys):
     for c in doc["claims"]:
         c |= {"verdict": "not_evaluated", "reason": "no data"}
     out, err = _fails(capsys, tmp_path, doc, "hopf_point: not evaluated (no data), but the shipped `quick`")
-    assert out.strip() == "claims: 0 passed, 73 failed"
+    assert out.strip() == "claims: 0 passed, 78 failed"
     for c in doc["claims"]:
         c.pop("reason")
     _fails(capsys, tmp_path, doc, "hopf_point: not evaluated, without a reason")
@@ -256,7 +256,7 @@ def test_the_reference_replaces_the_registry_expectation(tmp_path, capsys):
     # claims the reference did not evaluate are counted, not compared; the run still complete
     thin = doc | {"claims": [c for c in doc["claims"] if c["id"] != "hopf_point"]}
     assert _run(ref, "--reference", _write(tmp_path, thin, "thin.json")) == 0
-    assert capsys.readouterr().out.strip() == "claims: 72 passed, 0 failed, 1 not evaluated in the reference"
+    assert capsys.readouterr().out.strip() == "claims: 77 passed, 0 failed, 1 not evaluated in the reference"
     assert _run(_write(tmp_path, thin, "thin.json"), "--reference", ref) == 1
     assert "hopf_point: missing" in capsys.readouterr().err
     atlas = _write(tmp_path, [], "atlas.json")
@@ -282,7 +282,7 @@ def test_an_atlas_claims_file_is_checked_against_the_atlas_registry(tmp_path, ca
 def test_read_claims_file_kinds(tmp_path):
     assert check.read_claims_file(_write(tmp_path, [])).kind == "atlas"
     f = check.read_claims_file(_write(tmp_path, _as_registered("quick")))
-    assert f.kind == "paper" and f.config.profile == "quick" and len(f.entries) == 73
+    assert f.kind == "paper" and f.config.profile == "quick" and len(f.entries) == 78
     with pytest.raises(ParameterError, match="not a claims file"):
         check.read_claims_file(_write(tmp_path, '"x"'))
     with pytest.raises(ParameterError, match="registry .* does not exist"):

@@ -134,11 +134,13 @@ def test_a_formula_edit_plans_the_jobs_that_import_it(built):
 
 
 def test_fig05_edit_reruns_fig05_and_the_claims_only(built):
+    # the claims data reruns too: its slow-parts runs are Fig. 5's run over eps
     assert planned(built, {"fig05": {"eps": 0.01}}) == {
         "results/analytics/critical_manifold_fig05.nc",
         "results/analytics/scaling_law_fig05.nc",
         "results/sims/fig05_slow_flow.nc",
         "figures/fig05_slow_flow_scaling_law.pdf",
+        "results/claims/fold_passage.nc",
         "results/claims.json",
     }
 
@@ -160,7 +162,12 @@ def test_one_fig06_eps_replaced_reruns_that_eps_only(built):
 def test_search_tolerance_reruns_the_sweeps_and_nothing_analytic(built):
     plan = planned(built, {"search": {"rtol": 0.002}})
     sweeps = {p for p in plan if p.startswith("results/sweeps/")}
-    assert plan - sweeps == {"figures/fig06_mitigation_limits.pdf", "results/claims.json"}
+    # the claims data runs the slow-flow search's protocol and reads the sweeps' bands
+    assert plan - sweeps == {
+        "figures/fig06_mitigation_limits.pdf",
+        "results/claims/fold_passage.nc",
+        "results/claims.json",
+    }
     for system in _quick("fig06", "systems"):
         for e in _quick("fig06", "eps"):
             name = f"limits_{system}_eps{float(e):g}"

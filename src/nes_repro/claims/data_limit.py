@@ -87,7 +87,11 @@ def limit_regimes_dataset(
                 {"long_name": "side of the limit band"},
             ),
         },
-        attrs={"rho_factor": list(pts.rho_factor), **{k: float(v) for k, v in asdict(run).items()}},
+        attrs={
+            "rho_factor": list(pts.rho_factor),
+            "primary_cubic": [float(x) for x in primary.cubic] if primary.cubic is not None else [],
+            **{k: float(v) for k, v in asdict(run).items()},
+        },
     )
 
 
