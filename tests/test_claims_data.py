@@ -124,3 +124,24 @@ def test_se2_points_sit_on_both_sides_of_the_condition(wing_red):
     pts = data_slow.se2_points(wing_red, st.eps, st)
     assert [p[1] for p in pts] == [True, True, False, False]
     assert all(p[2] > s_up(wing_red.mu, wing_red.alpha) for p in pts[:2])
+
+
+def test_printed_phi1_term_of_slowcomplexb_has_a_stray_half():
+    # docs/errata.md E16: with the printed 1/2 on the A C B term the residual is O(eps)
+    from dataclasses import replace
+
+    primary = wing_primary()
+    th = hopf_point(primary)
+    phi1t = 0.3 + 0.1j  # phi2 = 0: only the phi~1 term of the bracket acts
+    ours, printed = [], []
+    for eps in (0.002, 0.001):
+        red = reduce_system(primary, wing_nes(eps, 0.25), th)
+        ref = _averaged_full_order_phi2_rate(primary, red, phi1t, 0j)
+        terms = first_order_terms(red)
+        n, A = primary.n_dof, red.nes.A
+        half = (0.5 * terms.ACB * (A @ red.r1[n:]) + terms.AKB * (A @ red.r1[:n])) / red.omega**2
+        phi1 = -2 * red.kappa * phi1t
+        for out, t in ((ours, terms), (printed, replace(terms, kappa_e=complex(half)))):
+            out.append(abs(ref - phi2_rate(t, red.mu, red.alpha, eps, phi1, 0j)))
+    assert ours[0] / ours[1] == pytest.approx(4.0, rel=0.05)
+    assert printed[0] / printed[1] < 3.0

@@ -1,7 +1,7 @@
 """The O(eps) terms of eq:slowcomplexb that eq:slowcomplex2 drops (footnote of section 3.1).
 
-Derivation (redone; the printed bracket of eq:slowcomplexb has stray ``T`` factors and a
-``1/2`` on one term only).  With ``w = h - A x`` and ``v = x + eps B h``,
+Derivation (redone; the printed bracket's ``phi~1`` term has a stray ``1/2``, docs/errata.md
+E16).  With ``w = h - A x`` and ``v = x + eps B h``,
 ``x = v - eps (B A v + B w) + O(eps^2)``; the NES equation ``h'' = -eta w' - k w^3`` and
 ``A x'' = -A C x' - A K x - eps A B h''`` give, in the fast time ``T = omega t`` and with
 ``v = r^U q1 + cc``, ``dv/dt = r^D q1 + cc``::
