@@ -1101,7 +1101,7 @@ claims:
     measure: "limit_is_smr_to_no_mitigation: full-order wing with Fig. 4's run settings (cubic primary xi_x = 4, xi_phi = 8, heave x0 = 0.01, RK4 step 0.05, t_end = 12000, no-NES reference run for the LCO test) and eq:NESpar's xi_h, regime by nes_repro.simulate.regimes, at rho = 0.95 x the lower and 1.05 x the upper end of the full-order limit band of Fig. 6 (results/sweeps/limits_full_eps*.nc), eps = 0.005 and 0.02, the simulated mu nearest to 0.15, 0.3, 0.45 (results/claims/limit_regimes.nc)"
     evidence: [limit_regimes]
     criterion: "at each (eps, mu): smr just below the band and no_mitigation just above"
-    band: "categorical; 5 % is the limit search's verification width (verify_width), where harmless and harmful were confirmed"
+    band: "categorical; 5 % is the limit search's verification width (verify_width), where harmless and harmful were confirmed; the 12 labels are the same at half the step and over a 1.5 x longer horizon (checked once, not rebuilt)"
     why: "the statement names the two regimes on either side of the limit; 'in general' admits exceptions: under the uniform rule an exception makes the verdict partly (listed), all exceptions or a majority of them not_reproduced"
     verdict_rule: *rule
     expected_verdict: reproduced
