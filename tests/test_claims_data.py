@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from nes_repro.claims import data, data_slow
+from nes_repro.claims import data, data_figures, data_slow
 from nes_repro.model.wing import wing_nes, wing_primary
 from nes_repro.simulate.full_order import FullOrderSystem
 from nes_repro.simulate.slow_flow import SlowFlowSystem
@@ -114,7 +114,7 @@ def test_slow_part_distances_keep_the_slow_direction_only():
         ]
     )
     tau = np.concatenate([np.linspace(0, 1, 400), 1 + np.linspace(1e-5, 1e-3, 50), np.linspace(1.01, 2, 400)])
-    out = data_slow.slow_part_distances(s, r, tau, mu, alpha)
+    out = data_figures.slow_part_distances(s, r, tau, mu, alpha)
     assert out["left"][0] == pytest.approx(1e-3, rel=1e-6) and out["left"][1] > 150
     assert out["right"][0] == pytest.approx(2e-3, rel=1e-6) and out["right"][1] > 150
 

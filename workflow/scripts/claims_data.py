@@ -8,7 +8,7 @@ from nes_repro.claims.data import (
     paired_runs_dataset,
     smr_bound_dataset,
 )
-from nes_repro.claims.data_limit import EQUATIONS, datasets_from_config
+from nes_repro.claims.data_figures import EQUATIONS, datasets_from_config
 from nes_repro.pipeline.config import nes_from_config, reduction_from_config, wing_from_config
 from nes_repro.pipeline.io import read_dataset
 from nes_repro.pipeline.job import logged, write_with_provenance

@@ -3,8 +3,8 @@
 * the slow flow with and without the O(eps) terms of eq:slowcomplexb (footnote of section 3.1):
   regimes on either side of the slow-flow limit;
 * the slow flow where s^e_2 > s^U holds or fails (section 3.5): bounded or growing;
-* the distance of the slow parts of Fig. 5's trajectory from M_0 over eps (section 5.2);
-(the full-order regimes on either side of the limit: :mod:`nes_repro.claims.data_limit`).
+(the slow parts of Fig. 5 and the full-order regimes on either side of the limit of Fig. 6:
+:mod:`nes_repro.claims.data_figures`).
 
 Each function returns a self-describing dataset (coordinates named for what they sweep, units,
 long names, the equation and parameters in ``attrs``); the rule writes it with provenance.
@@ -27,24 +27,21 @@ from nes_repro.theory.first_order_terms import first_order_terms
 from nes_repro.theory.reduction import ModalReduction
 from nes_repro.theory.scaling_law import rho_eps_U
 from nes_repro.theory.zeroth_order import (
-    critical_manifold,
     fixed_points,
     fold_points,
     mitigation_limit_zeroth_order,
-    s_down,
     s_up,
 )
 
 __all__ = [
     "BracketPoints",
     "Se2Settings",
-    "SlowPartsSettings",
     "nearest_simulated_mu",
+    "bracket_rho",
+    "side_coord",
     "coord",
     "eps_terms_dataset",
     "se2_bound_dataset",
-    "slow_parts_dataset",
-    "slow_part_distances",
 ]
 
 #: Step factors of the repeated runs: a label that changes with the step is undecided.
@@ -70,18 +67,6 @@ class Se2Settings:
     mu: tuple[float, ...]
     below: tuple[float, ...]
     above: tuple[float, ...]
-
-
-@dataclass(frozen=True)
-class SlowPartsSettings:
-    """``claims_data.slow_parts`` with Fig. 5's run (``s0, r0, delta0, tau_end, dt``)."""
-
-    eps: tuple[float, ...]
-    s0: float
-    r0: float
-    delta0: float
-    tau_end: float
-    dt: float
 
 
 def nearest_simulated_mu(simulated: Sequence[float], targets: Sequence[float]) -> list[int]:
@@ -131,6 +116,35 @@ def _pair(red: ModalReduction, eps: float, rho: float, st: LimitSettings) -> lis
     return [(plain, y0, bound, 1.0), (kept, y0k, bound * abs(eff.phi1_factor), eff.time_factor)]
 
 
+def bracket_rho(
+    sweeps: dict[float, xr.Dataset], pts: BracketPoints
+) -> tuple[list[int], np.ndarray, np.ndarray]:
+    """``(indices, mu, rho)`` of :class:`BracketPoints` on the sweeps ``{eps: dataset}``.
+
+    The simulated mu nearest to ``pts.mu`` (:func:`nearest_simulated_mu`; the sweeps at the
+    eps of ``pts`` share their mu grid) and ``rho[eps, mu, side]`` = ``rho_factor`` x the
+    band's ends (``rho_lo``, ``rho_hi``).
+    """
+    ref = sweeps[pts.eps[0]]
+    idx = nearest_simulated_mu(ref.mu.values, pts.mu)
+    mus = ref.mu.values[idx].astype(float)
+    rho = np.empty((len(pts.eps), len(idx), 2))
+    for i, e in enumerate(pts.eps):
+        sw = sweeps[e]
+        if not np.allclose(sw.mu.values[idx], mus, rtol=1e-12):
+            raise ValueError(
+                f"the {sw.attrs.get('system')} sweeps at eps = {pts.eps} do not share their mu grid"
+            )
+        rho[i, :, 0] = pts.rho_factor[0] * sw.rho_lo.values[idx]
+        rho[i, :, 1] = pts.rho_factor[1] * sw.rho_hi.values[idx]
+    return idx, mus, rho
+
+
+def side_coord() -> tuple:
+    """The ``side`` coordinate: below or above a limit band."""
+    return ("side", np.array(["below", "above"], dtype=object), {"long_name": "side of the limit band"})
+
+
 def eps_terms_dataset(
     reduction_of_mu: Callable[[float], ModalReduction],
     sweeps: dict[float, xr.Dataset],
@@ -139,25 +153,33 @@ def eps_terms_dataset(
 ) -> xr.Dataset:
     """Regimes of eq:slowcomplex2 and of eq:slowcomplex with its O(eps) terms (footnote, l. 377).
 
-    At each eps of ``pts``, the simulated mu of the slow-flow sweep ``sweeps[eps]`` nearest to
-    ``pts.mu`` and rho = ``rho_factor`` x the ends of its band (``rho_lo``, ``rho_hi``); both
-    flows in the complex form, the limit search's initial state, horizon, step and bound.
+    Parameters
+    ----------
+    reduction_of_mu : callable
+        ``mu -> ModalReduction`` of the wing with that NES damping.
+    sweeps : dict
+        The slow-flow limit sweeps of Fig. 6 by eps.
+    pts : BracketPoints
+        eps, target mu and rho factors (:func:`bracket_rho`).
+    st : LimitSettings
+        The slow-flow search's protocol (initial state, horizon, step, bound), used by both flows
+        in the complex form.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``rho[eps, mu, side]`` and ``regime[step, eps, mu, side, flow]`` (:data:`STEP_FACTORS`;
+        flow ``dropped``: eq:slowcomplex2, ``kept``: with the O(eps) terms).
     """
-    ref = sweeps[pts.eps[0]]
-    idx = nearest_simulated_mu(ref.mu.values, pts.mu)
-    mus = ref.mu.values[idx].astype(float)
-    rho = np.empty((len(pts.eps), len(idx), 2))
+    _, mus, rho = bracket_rho(sweeps, pts)
     runs = []
     for i, e in enumerate(pts.eps):
-        sw = sweeps[e]
-        if not np.allclose(sw.mu.values[idx], mus, rtol=1e-12):
-            raise ValueError(f"the slow-flow sweeps at eps = {pts.eps} do not share their mu grid")
-        for j, k in enumerate(idx):
-            red = reduction_of_mu(float(mus[j]))
-            rho[i, j] = pts.rho_factor[0] * float(sw.rho_lo[k]), pts.rho_factor[1] * float(sw.rho_hi[k])
+        for j, m in enumerate(mus):
+            red = reduction_of_mu(float(m))
             for r in rho[i, j]:
                 runs += _pair(red, float(e), float(r), st)
-    reg = _regimes(runs, st).reshape(len(STEP_FACTORS), len(pts.eps), len(idx), 2, 2)
+    reg = _regimes(runs, st).reshape(len(STEP_FACTORS), len(pts.eps), len(mus), 2, 2)
+    flows = "O(eps) terms of eq:slowcomplexb dropped (eq:slowcomplex2) or kept"
     return xr.Dataset(
         {
             "rho": (
@@ -174,16 +196,8 @@ def eps_terms_dataset(
         coords={
             "eps": ("eps", *coord(pts.eps, "small parameter eps")),
             "mu": ("mu", *coord(mus, "NES damping mu (simulated mu of the slow-flow sweep)")),
-            "side": (
-                "side",
-                np.array(["below", "above"], dtype=object),
-                {"long_name": "side of the limit band"},
-            ),
-            "flow": (
-                "flow",
-                np.array(["dropped", "kept"], dtype=object),
-                {"long_name": "O(eps) terms of eq:slowcomplexb dropped (eq:slowcomplex2) or kept"},
-            ),
+            "side": side_coord(),
+            "flow": ("flow", np.array(["dropped", "kept"], dtype=object), {"long_name": flows}),
             "step": ("step", *coord(STEP_FACTORS, "RK4 step / limit-search step")),
         },
         attrs={"rho_factor": list(pts.rho_factor), "search": json_settings(st), "variant": "complex"},
@@ -220,22 +234,8 @@ def _late_max(tau: np.ndarray, x: np.ndarray, tau_from: float) -> float:
     return float(np.max(sel)) if sel.size else math.nan
 
 
-def se2_bound_dataset(
-    reduction_of_mu: Callable[[float], ModalReduction], st: Se2Settings, search: LimitSettings
-) -> xr.Dataset:
-    """eq:slowRealSlow2 where s^e_2 > s^U holds or fails (section 3.5, LaTeX line 565).
-
-    The Fig. 6 slow-flow protocol (``search``: radial form, initial state, horizon, step,
-    bound ``bound_factor r^LF``), at each step of :data:`STEP_FACTORS`: whether the run reached
-    the bound, and its largest ``s`` over the second half of the horizon.
-    """
-    rows, systems, bounds = [], [], []
-    for m in st.mu:
-        red = reduction_of_mu(float(m))
-        for rho, cond, s2 in se2_points(red, st.eps, st):
-            rows.append((rho, cond, s2, s_up(red.mu, red.alpha)))
-            systems.append(SlowFlowSystem(red.a, red.b, red.mu, red.alpha, st.eps, rho, "radial"))
-            bounds.append(search.bound_factor * max(fold_points(red.mu, red.alpha)["r_LF"], search.r0))
+def _se2_runs(systems: list[SlowFlowSystem], bounds: list[float], search: LimitSettings) -> tuple[list, list]:
+    """Per step of :data:`STEP_FACTORS`: reached the bound (0/1), largest s after half the horizon."""
     y0 = systems[0].initial_state(search.r0, search.s0)
     blew, s_late = [], []
     for k in STEP_FACTORS:
@@ -249,38 +249,74 @@ def se2_bound_dataset(
             raise_on_nonfinite=False,
         )
         blew.append([int(classify_run(res, b).regime == "no_mitigation") for b in range(len(systems))])
-        late = [res.run(b) for b in range(len(systems))]
-        s_late.append([_late_max(r["tau"], r["s"], search.t_end / 2) for r in late])
-    n_mu, n_rho = len(st.mu), len(st.below) + len(st.above)
-    sh = (n_mu, n_rho)
+        s_late.append(
+            [_late_max(res.run(b)["tau"], res.run(b)["s"], search.t_end / 2) for b in range(len(systems))]
+        )
+    return blew, s_late
+
+
+def se2_bound_dataset(
+    reduction_of_mu: Callable[[float], ModalReduction], st: Se2Settings, search: LimitSettings
+) -> xr.Dataset:
+    """eq:slowRealSlow2 where s^e_2 > s^U holds or fails (section 3.5, LaTeX line 565).
+
+    Parameters
+    ----------
+    reduction_of_mu : callable
+        ``mu -> ModalReduction`` of the wing with that NES damping (a, b, alpha).
+    st : Se2Settings
+        eps, mu and the rho factors (:func:`se2_points`).
+    search : LimitSettings
+        The Fig. 6 slow-flow protocol: radial form, initial state, horizon, step, and the bound
+        ``bound_factor r^LF``.
+
+    Returns
+    -------
+    xarray.Dataset
+        Over ``(mu, point)``: rho, the zeroth-order condition, s^e_2, s^U; over
+        ``(step, mu, point)`` (:data:`STEP_FACTORS`): whether the run reached the bound and its
+        largest ``s`` over the second half of the horizon.
+    """
+    rows, systems, bounds = [], [], []
+    for m in st.mu:
+        red = reduction_of_mu(float(m))
+        for rho, cond, s2 in se2_points(red, st.eps, st):
+            rows.append((rho, cond, s2, s_up(red.mu, red.alpha)))
+            systems.append(SlowFlowSystem(red.a, red.b, red.mu, red.alpha, st.eps, rho, "radial"))
+            bounds.append(search.bound_factor * max(fold_points(red.mu, red.alpha)["r_LF"], search.r0))
+    blew, s_late = _se2_runs(systems, bounds, search)
+    sh = (len(st.mu), len(st.below) + len(st.above))
     rows = np.array(rows)
+    grid, runs = ("mu", "point"), ("step", "mu", "point")
+    late = "largest s over the second half of the horizon (nan: stopped before)"
     return xr.Dataset(
         {
-            "rho": (("mu", "point"), rows[:, 0].reshape(sh), {"long_name": "rho", "units": "1"}),
+            "rho": (grid, rows[:, 0].reshape(sh), {"long_name": "rho", "units": "1"}),
             "condition": (
-                ("mu", "point"),
+                grid,
                 rows[:, 1].reshape(sh).astype(np.int8),
                 {"long_name": "s^e_2 exists and s^e_2 > s^U (eqPFSFb, eq:N2)", "units": "1"},
             ),
-            "s_e2": (("mu", "point"), rows[:, 2].reshape(sh), {"long_name": "s^e_2 (eqPFSFb)", "units": "1"}),
-            "s_U": (("mu", "point"), rows[:, 3].reshape(sh), {"long_name": "s^U (eq:N2)", "units": "1"}),
+            "s_e2": (grid, rows[:, 2].reshape(sh), {"long_name": "s^e_2 (eqPFSFb)", "units": "1"}),
+            "s_U": (grid, rows[:, 3].reshape(sh), {"long_name": "s^U (eq:N2)", "units": "1"}),
             "reached_bound": (
-                ("step", "mu", "point"),
+                runs,
                 np.array(blew, dtype=np.int8).reshape((len(STEP_FACTORS), *sh)),
                 {"long_name": "the run reached the amplitude bound (unbounded growth)", "units": "1"},
             ),
             "s_max_late": (
-                ("step", "mu", "point"),
+                runs,
                 np.array(s_late).reshape((len(STEP_FACTORS), *sh)),
-                {
-                    "long_name": "largest s over the second half of the horizon (nan: stopped before)",
-                    "units": "1",
-                },
+                {"long_name": late, "units": "1"},
             ),
         },
         coords={
             "mu": ("mu", *coord(st.mu, "NES damping mu")),
-            "point": ("point", np.arange(n_rho), {"long_name": "rho point (below..., above...)"}),
+            "point": (
+                "point",
+                np.arange(sh[1]),
+                {"long_name": "rho point (below..., above...)", "units": "1"},
+            ),
             "step": ("step", *coord(STEP_FACTORS, "RK4 step / limit-search step")),
         },
         attrs={
@@ -289,74 +325,5 @@ def se2_bound_dataset(
             "rho_factor_above": list(st.above),
             "search": json_settings(search),
             "variant": "radial",
-        },
-    )
-
-
-def slow_part_distances(
-    s: np.ndarray, r: np.ndarray, tau: np.ndarray, mu: float, alpha: float
-) -> dict[str, tuple[float, int]]:
-    """Largest ``|r - H(s)|`` over the slow parts of a trajectory, per attracting branch.
-
-    Slow parts: samples in the middle half of the left branch between s^D and s^LF moving
-    right, and of the right branch between s^RF and s^U moving left (the slow directions;
-    the jumps cross these windows the other way).  Returns ``{branch: (distance, n_samples)}``.
-    """
-    fp = fold_points(mu, alpha)
-    r = np.abs(r)  # the radial form's r is signed (docs/numerics.md)
-    ds = np.gradient(s, tau)
-    windows = {
-        "left": (s_down(mu, alpha), fp["s_LF"], ds > 0),
-        "right": (fp["s_RF"], s_up(mu, alpha), ds < 0),
-    }
-    out = {}
-    for name, (lo, hi, moving) in windows.items():
-        sel = moving & (s > lo + 0.25 * (hi - lo)) & (s < lo + 0.75 * (hi - lo))
-        d = np.abs(r[sel] - critical_manifold(s[sel], mu, alpha))
-        out[name] = (float(np.max(d)) if d.size else math.nan, int(d.size))
-    return out
-
-
-def slow_parts_dataset(red: ModalReduction, rho: float, st: SlowPartsSettings) -> xr.Dataset:
-    """Distance of the slow parts of Fig. 5's trajectory from M_0 over eps (LaTeX line 991).
-
-    eq:slowRealSlow2 (radial form) at fixed ``rho`` from Fig. 5's initial state, RK4 step
-    ``st.dt`` (fast time) over ``st.tau_end`` (slow time), sampled every 1e-4 in slow time;
-    :func:`slow_part_distances` per eps.
-    """
-    eps = np.asarray(st.eps, dtype=float)
-    systems = [SlowFlowSystem(red.a, red.b, red.mu, red.alpha, float(e), rho, "radial") for e in eps]
-    y0 = systems[0].initial_state(st.r0, st.s0, st.delta0)
-    res = simulate(systems, y0, t_end=st.tau_end, dt=st.dt, sample_dt=[max(st.dt * e, 1e-4) for e in eps])
-    d = np.full((eps.size, 2), np.nan)
-    n = np.zeros((eps.size, 2), dtype=np.int64)
-    for k in range(eps.size):
-        run = res.run(k)
-        for j, (dist, cnt) in enumerate(
-            slow_part_distances(run["s"], run["r"], run["tau"], red.mu, red.alpha).values()
-        ):
-            d[k, j], n[k, j] = dist, cnt
-    return xr.Dataset(
-        {
-            "distance": (
-                ("eps", "branch"),
-                d,
-                {"long_name": "largest |r - H(s)| over the slow parts (eq:CM00)", "units": "1"},
-            ),
-            "n_samples": (("eps", "branch"), n, {"long_name": "samples in the slow parts", "units": "1"}),
-        },
-        coords={
-            "eps": ("eps", *coord(eps, "small parameter eps")),
-            "branch": (
-                "branch",
-                np.array(["left", "right"], dtype=object),
-                {"long_name": "attracting branch of M_0 (middle half between landing and fold)"},
-            ),
-        },
-        attrs={
-            "rho": float(rho),
-            "mu": red.mu,
-            "alpha": red.alpha,
-            **{k: float(v) for k, v in asdict(st).items() if k != "eps"},
         },
     )
