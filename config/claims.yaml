@@ -1102,7 +1102,7 @@ claims:
     evidence: [limit_regimes]
     criterion: "at each (eps, mu): smr just below the band and no_mitigation just above"
     band: "categorical; 5 % is the limit search's verification width (verify_width), where harmless and harmful were confirmed; the 12 labels are the same at half the step and over a 1.5 x longer horizon (checked once, not rebuilt)"
-    why: "the statement names the two regimes on either side of the limit; 'in general' admits exceptions: under the uniform rule an exception makes the verdict partly (listed), all exceptions or a majority of them not_reproduced"
+    why: "the statement names the two regimes on either side of the limit; 'in general' admits exceptions: under the uniform rule exceptions at fewer than half of the points make the verdict partly (listed), at half or more not_reproduced"
     verdict_rule: *rule
     expected_verdict: reproduced
 
