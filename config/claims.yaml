@@ -1122,6 +1122,79 @@ claims:
     verdict_rule: *rule
     expected_verdict: reproduced
 
+  # ---------------- statements first listed as not checkable
+  - id: eps_terms_same_regime
+    section: "3.1"
+    labels: "eq:slowcomplexb, eq:slowcomplex2"
+    tex_line: 377
+    phrase: "These terms do not affect qualitatively the dynamic behavior of the slow flow"
+    statement: "[footnote] These terms [O(eps) in eq:slowcomplexb] do not affect qualitatively the dynamic behavior of the slow flow"
+    measure: "eps_terms_same_regime: the slow flow eq:slowcomplex keeping the O(eps) terms of eq:slowcomplexb (derived in nes_repro.theory.first_order_terms, integrated as eq:slowcomplex2 with the equivalent coefficients) against eq:slowcomplex2 (complex form, errata E4), both from the limit search's initial state, horizon, step and amplitude bound, regime by nes_repro.simulate.regimes; at eps = 0.005 (Fig. 5) and 0.02 (Fig. 6c), the simulated mu of the slow-flow sweep nearest to 0.15, 0.3, 0.45, and rho = 0.85 x the lower and 1.15 x the upper end of that sweep's limit band (results/claims/eps_terms.nc)"
+    evidence: [eps_terms]
+    criterion: "the same regime label (complete_suppression, periodic, smr, no_mitigation) for both flows at every (eps, mu, rho)"
+    band: "categorical; both flows are run again at half the step: a point whose label changes with the step is undecided"
+    why: "'qualitatively' = the regime of section 3.4, the dynamic behaviour the paper studies (harmless or not, and which attractor); the O(eps) terms change the coefficients by eps |kappa_e/kappa| ~ 2.5 eps and mu by ~5.4 eps (11 % at eps = 0.02), so they may move the limit by that much: 15 % away from the band the regime is decided by their qualitative effect, not by that shift"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: fixed_points_near_M0
+    section: "3.3"
+    labels: "eq:slowReal, eq:slowsubsys, eqPFSF"
+    tex_line: 515
+    phrase: "can be approximated by those of the slow subsystem"
+    statement: "the fixed points of the slow flow (eq:slowReal) [...] can be approximated by those of the slow subsystem (eq:slowsubsys) [...] within this approximation, the fixed points are necessarily located on the critical manifold"
+    measure: "fixed_points_near_M0: the two nonzero fixed points (r, s, Delta) of eq:slowReal with its eps-bracket (errata E5), Newton from the zeroth-order points (s^e_i of eqPFSF, r = H(s^e_i), Delta on M_0; scipy fsolve, xtol 1e-13, a root accepted at residual < 1e-12), at eps = 0.0025, 0.005, 0.01, 0.02, for mu = 0.15, 0.3, 0.45 and rho = 0.3 and 0.7 x rho^S; distance d = |(s, r) - (s^e_i, H(s^e_i))|, power-law exponent of d over the 4 eps"
+    evidence: [model, limits]
+    criterion: "|p - 1| < 0.2 for the fitted exponent p of d(eps), at every (mu, rho, fixed point)"
+    band: "the exponent between the range of its three local values (consecutive eps pairs); the roots are solved to a residual below 1e-12, far below d >= 1e-4"
+    why: "'approximated by' with an error O(eps): d proportional to eps as eps -> 0; 0.2 leaves room for the O(eps^2) curvature over a factor 8 in eps, and rejects sqrt(eps) (0.5) or no convergence (0)"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
+  - id: se2_stops_growth
+    section: "3.5"
+    labels: "eq:N2, eq:exPF, eqPFSFb"
+    tex_line: 565
+    phrase: "it prevents the phase trajectory to grow to infinity"
+    statement: "when the largest unstable fixed exists (with, in addition, s^e_2 > s^U), it prevents the phase trajectory to grow to infinity on the right branch of the critical manifold"
+    measure: "se2_stops_growth: slow flow eq:slowRealSlow2 (as the Fig. 6 slow-flow searches: radial form, their initial state, step, horizon 100 and amplitude bound 5 r^LF) at eps = 0.001 (Fig. 6a), mu = 0.15, 0.3, 0.45, rho = 0.5 and 0.8 x min(rho*_0, rho^U_eps) and 1.2 and 1.6 x rho*_0 (eq:laidNES); at each rho the zeroth-order condition (s^e_2 exists and s^e_2 > s^U, eqPFSFb, eq:N2) predicts bounded or growing (results/claims/se2_bound.nc)"
+    evidence: [se2_bound]
+    criterion: "where the condition holds: the run stays below the bound and its largest s in the second half of the run is below s^e_2; where it fails: the run reaches the bound"
+    band: "categorical; the runs are repeated at half the step: a point whose outcome changes is undecided"
+    why: "the mechanism as stated: s^e_2 beyond the landing point s^U stops r from growing on the right branch, so the trajectory never passes s^e_2; below min(rho*_0, rho^U_eps) so that the fold delay of section 4 (which moves the limit by K eps^(2/3)) does not decide instead of s^e_2; factors 0.5-1.6 keep every point far from the limit"
+    note: "First full-configuration measurement (criterion kept as fixed before it): the growth half holds at all 12 points at both steps (bounded at the 6 points where s^e_2 > s^U, the bound reached at the 6 others). The largest late s stays below s^e_2 at mu = 0.45 but exceeds it at mu = 0.15 and 0.3 (0.620 against 0.524 at mu = 0.15, rho = 0.845): that maximum is the overshoot of the horizontal jump onto the right branch, at r = 0.168 where H(s) = 0.695, i.e. a fast part off M_0, not the slow motion on the right branch, whose largest s within 0.005 of M_0 is 0.492 < s^e_2 there (checked once, not rebuilt). The criterion counts the fast overshoot; it was not redefined after the measurement, so the verdict is partly, the exceptions being those 4 points."
+    verdict_rule: *rule
+    expected_verdict: partly
+
+  - id: slow_parts_near_M0
+    section: "5.2"
+    labels: "fig:pExAirfoila, eq:CM00, eq:slowRealSlow2"
+    tex_line: 991
+    phrase: "slow parts evolving in the"
+    statement: "the trajectory undergoes a succession of almost horizontal fast parts and slow parts evolving in the O(eps)-vicinity of the critical manifold M_0 (here, at the scale of the figure and apart from the fold points, the trajectory and M_0 seem superimposed)"
+    measure: "slow_parts_near_M0: eq:slowRealSlow2 from Fig. 5's initial state at Fig. 5's rho (Theta = 0.95 at eps = 0.005, held fixed) and eps = 0.00125, 0.0025, 0.005, 0.01 (a factor 8), Fig. 5's step and horizon; slow parts = samples in the middle half of the left attracting branch between s^D and s^LF moving right (ds/dtau > 0), and in the middle half of the right branch between s^RF and s^U moving left (ds/dtau < 0): the slow directions, which the jumps cross the other way; distance = max |r - H(s)| over them, per branch; its power-law exponent over the 4 eps (results/claims/slow_parts.nc)"
+    evidence: [slow_parts]
+    criterion: "|p - 1| < 0.2 for the exponent p of the distance, on each attracting branch"
+    band: "the exponent between the range of its three local values (consecutive eps pairs); the distance itself moves by < 1 % when the step is halved (checked once, not rebuilt)"
+    why: "O(eps)-vicinity = a distance proportional to eps (Fenichel's M_eps); the middle halves keep away from the folds (eps^(2/3), the other claim) and from the landing points where the fast relaxation is not over; 0.2 as fixed_points_near_M0, excluding 2/3"
+    note: "Criterion, windows and eps fixed before any distance was computed (the earlier entry had been left unchecked because the distances had been looked at first). First full-configuration measurement: left branch p = 0.87 (local 0.83-0.90), holds; right branch distance 0.031, 0.034, 0.037, 0.042 for eps = 0.00125 ... 0.01, p = 0.14, fails. The right-branch maximum lies at s = 0.46, r = 0.187-0.190: the damped swing of the fast landing after the jump onto the right branch, which comes back into the middle half of the branch moving left while still off M_0; its size does not shrink with eps, while the median distance over the same samples does (0.0007 at eps = 0.00125, 0.0021 at 0.005; checked once, not rebuilt). The windows do not exclude the landing's fast relaxation as the why intended; they were not changed after the measurement: not_reproduced reflects that selection of the slow parts, and no measured slow part fails to approach M_0 as eps."
+    verdict_rule: *rule
+    expected_verdict: not_reproduced
+
+  - id: limit_is_smr_to_no_mitigation
+    section: "5.2"
+    labels: "fig:MitigLim, fig:pFlutterExSimu, eq:airfiolnodim"
+    tex_line: 1003
+    phrase: "In general one observes at this value the transition from a SMR"
+    statement: "In general one observes at this value [the mitigation limit] the transition from a SMR to a 'no mitigation regime'"
+    measure: "limit_is_smr_to_no_mitigation: full-order wing with Fig. 4's run settings (cubic primary xi_x = 4, xi_phi = 8, heave x0 = 0.01, RK4 step 0.05, t_end = 12000, no-NES reference run for the LCO test) and eq:NESpar's xi_h, regime by nes_repro.simulate.regimes, at rho = 0.95 x the lower and 1.05 x the upper end of the full-order limit band of Fig. 6 (results/sweeps/limits_full_eps*.nc), eps = 0.005 and 0.02, the simulated mu nearest to 0.15, 0.3, 0.45 (results/claims/limit_regimes.nc)"
+    evidence: [limit_regimes]
+    criterion: "at each (eps, mu): smr just below the band and no_mitigation just above"
+    band: "categorical; 5 % is the limit search's verification width (verify_width), where harmless and harmful were confirmed; the 12 labels are the same at half the step and over a 1.5 x longer horizon (checked once, not rebuilt)"
+    why: "the statement names the two regimes on either side of the limit; 'in general' admits exceptions: under the uniform rule exceptions at fewer than half of the points make the verdict partly (listed), at half or more not_reproduced"
+    verdict_rule: *rule
+    expected_verdict: reproduced
+
 unchecked:
   - section: "3"
     tex_line: 326
@@ -1134,20 +1207,10 @@ unchecked:
     statement: "TET appears in the vicinity of the 1:1 resonance between two nonlinear modes [...] called 1:1 resonance capture"
     reason: "a result of the cited literature; the pipeline does not compute nonlinear modes"
   - section: "3.1"
-    tex_line: 377
-    phrase: 'do not affect qualitatively the dynamic behavior of the slow flow'
-    statement: "[footnote] These terms [O(eps) in eq:slowcomplexb] do not affect qualitatively the dynamic behavior of the slow flow"
-    reason: "the pipeline integrates only the simplified slow flow eq:slowRealSlow2; a slow flow keeping the O(eps) terms of eq:slowcomplexb is not implemented, so the two cannot be compared (the full-order runs keep them: their gap to the slow flow is fig6_full_below_slow)"
-  - section: "3.1"
     tex_line: 413
     phrase: 'appears as a $(2, 1)$-fast-slow system where $s$ and $\Delta$ are the fast variables'
     statement: "eq:slowReal appears as a (2, 1)-fast-slow system where s and Delta are the fast variables and r the slow variable"
     reason: "a structural description of the equations (the eps in front of r'), not a measurable statement"
-  - section: "3.3"
-    tex_line: 515
-    phrase: 'within this approximation, the fixed points are necessarily located on the critical manifold'
-    statement: "the fixed points of the slow flow [...] can be approximated by those of the slow subsystem [...] within this approximation, the fixed points are necessarily located on the critical manifold"
-    reason: "needs the fixed points of the eps > 0 slow flow, which the pipeline does not compute (it simulates trajectories)"
   - section: "3.3"
     tex_line: 545
     phrase: 'Folded singularities are hints of particular solutions of such fast-slow systems, called canard cycles'
@@ -1163,11 +1226,6 @@ unchecked:
     phrase: 'evolves rapidly and horizontally to the left attracting branch'
     statement: "[eps = 0] the trajectory evolves rapidly and horizontally to the left attracting branch [...] jump to (s^U, r^LF) [...] second horizontal jump from (s^RF, r^RF) to (s^D, r^RF)"
     reason: "a statement about the limit eps = 0, which no simulation reaches; its eps > 0 counterparts are fig5_relaxation_oscillations, r0_crossing and eps23_exponent (the jump point tends to r^LF as eps^(2/3))"
-  - section: "3.5"
-    tex_line: 565
-    phrase: 'it prevents the phase trajectory to grow to infinity on the right branch of the critical manifold'
-    statement: "when the largest unstable fixed exists (with, in addition, s^e_2 > s^U), it prevents the phase trajectory to grow to infinity on the right branch of the critical manifold"
-    reason: "a mechanism; the pipeline measures its consequence (the limits of Fig. 6) but records neither the stability of s^e_2 along the sweeps nor trajectories stopped by it"
   - section: "4"
     tex_line: 600
     phrase: 'guarantees the persistence of the relaxation oscillations scenario'
@@ -1189,11 +1247,6 @@ unchecked:
     statement: "at mu = mu* where rho^U_0 = rho^S the term rho^U_{eps,1} in the series (eq:powerser) is equal to zero but the following terms grow to infinity making the series divergent"
     reason: "needs the higher-order terms of eq:powerser, which are not derived; d_rho s^e_2 is infinite at rho^S so a finite-difference rho_1 at mu* is not meaningful"
   - section: "5.2"
-    tex_line: 991
-    phrase: 'here, at the scale of the figure and apart from the fold points, the trajectory and'
-    statement: "slow parts evolving in the O(eps)-vicinity of the critical manifold M_0 (here, at the scale of the figure and apart from the fold points, the trajectory and M_0 seem superimposed)"
-    reason: "O(eps) is a scaling statement that needs trajectories at several eps (the Fig. 5 dataset has one eps; the jump-scaling dataset stores jump points only), and 'seem superimposed at the scale of the figure' has no threshold; not turned into a claim after the distances had been looked at, to keep criteria ahead of measurement"
-  - section: "5.2"
     tex_line: 1003
     phrase: 'is plotted with respect to the generalized bifurcation parameter'
     statement: "[Fig. 7] the latter [Theta] is plotted with respect to the generalized bifurcation parameter rho: each curve starts at Theta_Hopf (rho = 0)"
@@ -1203,11 +1256,6 @@ unchecked:
     phrase: 'for the same values of $\epsilon$ as in \cref{fig:MitigLim}'
     statement: "[Fig. 7] for the same values of eps as in Fig. 6: at larger eps the same rho is a larger Theta"
     reason: "follows from eq:rhodef and fig7_monotone: Theta depends on eps rho only (rho = lambda_R/(eps omega) with omega fixed at the Hopf point), so the order of the curves in eps is the monotonicity of Theta(rho) again"
-  - section: "5.2"
-    tex_line: 1003
-    phrase: 'In general one observes at this value the transition from a SMR to a'
-    statement: "In general one observes at this value the transition from a SMR to a 'no mitigation regime'"
-    reason: "the sweeps record harmless/harmful at each rho, not the regime just below the limit; one instance is Fig. 4 (SMR at Theta = 0.97, no mitigation at 0.98: fig4_regimes)"
   - section: "5.2"
     tex_line: 1023
     phrase: 'The figure highlights the relevance of the proposed results especially for large values of the parameter'

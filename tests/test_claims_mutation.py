@@ -157,6 +157,17 @@ def label(name: str, index: int, new: str) -> Edit:
     return var(name, f)
 
 
+def at(name: str, sel: dict, value: Callable[[xr.Dataset], Any]) -> Edit:
+    """``ds[name].loc[sel] = value(ds)``: one block of a labelled dataset edited."""
+
+    def edit(ds: xr.Dataset) -> xr.Dataset:
+        out = ds.copy(deep=True)
+        out[name].loc[sel] = value(out)
+        return out
+
+    return edit
+
+
 def eps_row(name: str, src: float, dst: float) -> Edit:
     """Row ``eps = dst`` of an (eps, mu) variable of the analytic limits replaced by row ``src``."""
 
@@ -726,6 +737,32 @@ MUTATIONS: dict[str, Mutation] = {
         "jump_scaling",
         chain(var("r_jump", lambda v, ds: v[::-1]), var("r_land", lambda v, ds: v[::-1])),
         "the jump and landing ordinates attached to the eps in reverse order",
+    ),
+    # the statements first listed as not checkable
+    "eps_terms_same_regime": data(
+        "eps_terms",
+        at("regime", {"flow": "kept", "side": "below"}, lambda ds: "no_mitigation"),
+        "the flow keeping the O(eps) terms labelled no mitigation below the limit",
+    ),
+    "fixed_points_near_M0": patch(
+        "nes_repro.claims.measures_slow.fixed_points",
+        lambda orig: lambda *a: tuple(1.01 * s for s in orig(*a)),
+        "the zeroth-order fixed points 1 % off s^e_1, s^e_2: the eps > 0 roots no longer approach them",
+    ),
+    "se2_stops_growth": data(
+        "se2_bound",
+        var("reached_bound", lambda v, ds: np.zeros_like(v)),
+        "no run reaches the amplitude bound, also where s^e_2 does not stop it",
+    ),
+    "slow_parts_near_M0": data(
+        "slow_parts",
+        at("distance", {"branch": "right"}, lambda ds: 3.0 * ds["distance"].sel(branch="left").values),
+        "the right branch's distance three times the left one's: it scales as eps too",
+    ),
+    "limit_is_smr_to_no_mitigation": data(
+        "limit_regimes",
+        at("regime", {"side": "below"}, lambda ds: "periodic"),
+        "the runs below the limit labelled periodic, not SMR",
     ),
 }
 

@@ -18,6 +18,7 @@ from nes_repro.claims.measures_fig6 import MEASURES_FIG6
 from nes_repro.claims.measures_figs import MEASURES_FIGS
 from nes_repro.claims.measures_paper import MEASURES_PAPER
 from nes_repro.claims.measures_series import MEASURES_SERIES
+from nes_repro.claims.measures_slow import MEASURES_SLOW
 from nes_repro.claims.pointwise import summary_line, verdict_of, worst
 from nes_repro.claims.registry import INPUT_FILES, ClaimInputs, MeasureError, NotEvaluated, read_claim_records
 from nes_repro.claims.report_md import report_markdown
@@ -34,7 +35,15 @@ __all__ = [
     "expected_for",
 ]
 
-MEASURES = MEASURES_THEORY | MEASURES_FIG6 | MEASURES_FIGS | MEASURES_PAPER | MEASURES_SERIES | MEASURES_DATA
+MEASURES = (
+    MEASURES_THEORY
+    | MEASURES_FIG6
+    | MEASURES_FIGS
+    | MEASURES_PAPER
+    | MEASURES_SERIES
+    | MEASURES_DATA
+    | MEASURES_SLOW
+)
 PROFILES = ("full", "quick")
 NOT_EVALUATED = "not_evaluated"
 _REQUIRED = (
