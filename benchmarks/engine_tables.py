@@ -9,8 +9,9 @@ state mapped through the projections, against the full-order wing + NES (zeta_h 
 ``tau > 40``; relaxation at rho = 1.845: mean period between jumps and mean landing ``r``).
 
 ``invariance``: the mitigation limits of the slow flow and of the full-order system
-(``LimitSettings()`` defaults, zeta_h = 0.25) and their change under a doubled horizon, a
-doubled initial amplitude, a doubled amplitude bound and a halved step.  About 5 minutes.
+(``LimitSettings.for_system`` defaults, each system with its step, zeta_h = 0.25) and their
+change under a doubled horizon, a doubled initial amplitude, a doubled amplitude bound and a
+halved step.  About 5 minutes.
 """
 
 from __future__ import annotations
@@ -78,16 +79,18 @@ def _limit(system: str, eps: float, settings: LimitSettings) -> float:
 
 
 def section_invariance() -> None:
-    base = LimitSettings()
+    # each system with its own default step (DEFAULT_DT): the settings every search uses
+    base = {s: LimitSettings.for_system(s) for s in ("slow", "full")}
     names = list(VARIATIONS)
-    print(f"LimitSettings() = {base}\n")
-    print("| eps | slow flow rho_lim | full order rho_lim | " + " | ".join(names) + " |")
+    for s, st in base.items():
+        print(f"LimitSettings.for_system({s!r}) = {st}")
+    print("\n| eps | slow flow rho_lim | full order rho_lim | " + " | ".join(names) + " |")
     print("|---" * (3 + len(names)) + "|")
     for eps in (0.001, 0.005, 0.02, 0.1):
-        lims = {s: _limit(s, eps, base) for s in ("slow", "full")}
+        lims = {s: _limit(s, eps, base[s]) for s in ("slow", "full")}
         cells = []
         for n in names:
-            ch = [_limit(s, eps, VARIATIONS[n](base)) / lims[s] - 1 for s in ("slow", "full")]
+            ch = [_limit(s, eps, VARIATIONS[n](base[s])) / lims[s] - 1 for s in ("slow", "full")]
             cells.append(f"slow {ch[0]:+.1e}, full {ch[1]:+.1e}")
         print(f"| {eps:g} | {lims['slow']:.4f} | {lims['full']:.4f} | " + " | ".join(cells) + " |")
         sys.stdout.flush()

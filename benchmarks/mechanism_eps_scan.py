@@ -140,10 +140,11 @@ def section_limits() -> None:
 
 
 def section_full005() -> None:
-    print("full-order limits at eps = 0.005, mitigation_limit('full', LimitSettings())\n")
+    print("full-order limits at eps = 0.005, mitigation_limit('full', LimitSettings(dt=0.05))\n")
     for name in ("fold_A", "fold_B"):
         primary, nes, red = nes_and_reduction(name, 0.005)
-        res = mitigation_limit("full", primary, nes, LimitSettings(), red, progress=False)
+        # the step of the section's measurement (docs/mechanism.md), half the default step
+        res = mitigation_limit("full", primary, nes, LimitSettings(dt=0.05), red, progress=False)
         rF = rho_fold_singular(red.a, red.b, red.mu, red.alpha)
         print(
             f"{name}: full-order limit {res.rho_limit:.3f}, rho^F / limit - 1 = {rF / res.rho_limit - 1:+.1%}"
@@ -210,13 +211,14 @@ def section_cusp() -> None:
 
 def section_offset_full() -> None:
     print(
-        "offset placement: full-order limits, mitigation_limit('full', LimitSettings())"
-        " (dt = 0.05, t_end = 100)\n"
+        "offset placement: full-order limits, mitigation_limit('full', LimitSettings(dt=0.05))"
+        " (t_end = 100)\n"
     )
     for e in (1e-2, 5e-3, 2e-3):
         primary, nes, red = nes_and_reduction("offset", e)
         t0 = time.perf_counter()
-        res = mitigation_limit("full", primary, nes, LimitSettings(), red, progress=False)
+        # the step of the section's measurement (docs/mechanism.md), half the default step
+        res = mitigation_limit("full", primary, nes, LimitSettings(dt=0.05), red, progress=False)
         print(f"eps = {e:g}: full-order limit {res.rho_limit:.3f} ({time.perf_counter() - t0:.1f} s)")
 
 

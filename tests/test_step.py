@@ -9,6 +9,7 @@ from scipy_baseline import ScipyFullOrderOracle
 from nes_repro.design.convergence import structure_step
 from nes_repro.design.optimise import DEFAULT_MU_RANGE
 from nes_repro.design.step import (
+    DT_REF,
     R0_FRACTION,
     STEP_FRACTION,
     full_order_step,
@@ -59,11 +60,12 @@ def test_ladder_step_is_the_largest_rung_below():
 
 @pytest.mark.parametrize("eps", [0.001, 0.01, 0.05])
 @pytest.mark.parametrize("delta", [-1.5, 0.0, 1.5])
-def test_wing_keeps_its_published_step(wing_spec, eps, delta):
+def test_wing_keeps_its_design_step(wing_spec, eps, delta):
     spec = with_constants(wing_spec, {"delta": delta})
     red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
     opts, rec = structure_step(red, {}, DEFAULT_MU_RANGE)
-    assert opts["dt"] == DEFAULT_DT["full"] == 0.05  # bit for bit: the published step
+    # bit for bit: the design map's step, half the pipeline's search step
+    assert opts["dt"] == DT_REF == DEFAULT_DT["full"] / 2 == 0.05
     assert rec["rung"] == 0 and rec["source"] == "structure"
 
 

@@ -4,7 +4,7 @@ The full-order system (eq:systprotec4) runs in the time of the structure file, w
 unit.  A fixed step is accurate only as a fraction of the shortest period the run meets
 (docs/engine.md), so :func:`full_order_step` takes the largest step of the ladder
 
-``dt = DT_REF * 2**k``  (``k`` an integer, ``DT_REF = DEFAULT_DT["full"] = 0.05``)
+``dt = DT_REF * 2**k``  (``k`` an integer, ``DT_REF = DEFAULT_DT["full"] / 2 = 0.05``)
 
 that does not exceed ``STEP_FRACTION * 2 pi / omega_fastest``, ``omega_fastest`` the larger of
 
@@ -23,7 +23,7 @@ The step is therefore between ``STEP_FRACTION / 2`` and ``STEP_FRACTION`` of the
 period, in any time unit: a structure written in seconds with ``omega = 25`` gets a step
 32 times smaller than the wing, one with ``omega = 0.04`` a step 16 times larger, and a
 copy of a structure with its time scaled by a power of two gets exactly the scaled step.
-The ladder keeps the paper's wing on the step of its published results: its fastest time
+The ladder keeps the paper's wing on 0.05, half the step of the pipeline's searches: its fastest time
 scale is the NES at ``mu -> 1/sqrt 3`` (``omega_fastest = 2.67`` in wing time), for which
 ``STEP_FRACTION * 2 pi / omega_fastest = 0.059``, in ``[0.05, 0.1)``: ``k = 0``, the step is
 0.05 exactly at every mu, eps and NES placement (so are the shipped ``chain3``, ``chain4``
@@ -69,13 +69,16 @@ __all__ = [
     "nes_frequency",
 ]
 
-#: Largest step as a fraction of the fastest period: the wing's published step 0.05 is
+#: Largest step as a fraction of the fastest period: the wing's design step 0.05 is
 #: 1/47 of its fastest period; 1/40 keeps every wing design on it (module docstring) while
 #: giving any other structure at least 1/80 of its own fastest period.
 STEP_FRACTION = 1.0 / 40.0
 
-#: Reference rung of the step ladder ``DT_REF * 2**k``: the published step of the wing.
-DT_REF = DEFAULT_DT["full"]
+#: Reference rung of the step ladder ``DT_REF * 2**k``: the wing's step under
+#: :data:`STEP_FRACTION` (half the pipeline's Fig. 6 step ``DEFAULT_DT["full"]``, which is
+#: shown converged on the wing alone; a structure the tool has not seen gets 1/40-1/80 of
+#: its fastest period, and its answer is rerun at half the step).
+DT_REF = DEFAULT_DT["full"] / 2
 
 #: Largest ``|Re lambda| dt`` of any mode: RK4 multiplies a decaying mode by its
 #: exponential within 4e-4 per step there, far inside its stability limit 2.78.

@@ -15,7 +15,7 @@ Protocol (all of it in :class:`LimitSettings`, documented defaults)
 * horizon ``t_end = 100`` slow-time units ``tau`` (harmful runs escape within a few
   relaxation cycles: tau < 6 at eps = 0.005, tau < 40 at eps = 0.1, measured);
 * amplitude bound ``5 r^LF`` (relaxation cycles stay below ``r^inf ~ 1.2 r^LF``);
-* RK4 step in fast time: :data:`DEFAULT_DT`, 0.05 for the full order (wing time t) and
+* RK4 step in fast time: :data:`DEFAULT_DT`, 0.1 for the full order (wing time t) and
   0.5 for the slow flow (fast time T; its step is bounded by its NES variable, not by
   eps, :func:`nes_repro.simulate.slow_flow.rk4_step_limit`);
   :meth:`LimitSettings.for_system` picks the one of a system.
@@ -80,9 +80,12 @@ __all__ = [
 
 
 #: Default RK4 step of each system, in its native fast time (the one place it is written):
-#: the full order in wing time ``t``; the slow flow in fast time ``T``, stable below ~1.6 at
-#: every mu and with limits unchanged under halving (docs/engine.md).
-DEFAULT_DT = {"slow": 0.5, "full": 0.05}
+#: the full order in wing time ``t``, 1/23 of the fastest period a search meets (the NES at
+#: the amplitude bound), whose limits move by at most one grid cell under halving outside
+#: interleaved bands, as those of the step 0.05 do (benchmarks/step_convergence.py,
+#: docs/engine.md); the slow flow in fast time ``T``, stable below ~1.6 at every mu and with
+#: limits unchanged under halving.
+DEFAULT_DT = {"slow": 0.5, "full": 0.1}
 
 
 #: Largest relative tolerance of a limit search: a bracket over 10 % of the limit is no limit.
