@@ -13,6 +13,7 @@ __all__ = [
     "IntegrationError",
     "NumericalError",
     "ParameterError",
+    "check_finite",
 ]
 
 
@@ -57,7 +58,25 @@ class IntegrationError(NumericalError):
     """An integration failed numerically (a non-finite state below the amplitude bound)."""
 
 
-def _finite(name: str, value: float) -> float:
+def check_finite(name: str, value: float) -> float:
+    """Return ``value`` as float, raising :class:`ParameterError` unless it is a finite number.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the message.
+    value : float
+        The value to check (anything ``float()`` accepts).
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ParameterError
+        Naming ``name`` and ``value``: not a number, or ``nan`` / ``inf``.
+    """
     try:
         v = float(value)
     except (TypeError, ValueError):
@@ -69,7 +88,7 @@ def _finite(name: str, value: float) -> float:
 
 def check_positive(name: str, value: float) -> float:
     """Return ``value`` as float, raising :class:`ParameterError` unless it is > 0."""
-    v = _finite(name, value)
+    v = check_finite(name, value)
     if v <= 0.0:
         raise ParameterError(f"{name} must be > 0, got {value!r}")
     return v
@@ -77,7 +96,7 @@ def check_positive(name: str, value: float) -> float:
 
 def check_nonnegative(name: str, value: float) -> float:
     """Return ``value`` as float, raising :class:`ParameterError` unless it is >= 0."""
-    v = _finite(name, value)
+    v = check_finite(name, value)
     if v < 0.0:
         raise ParameterError(f"{name} must be >= 0, got {value!r}")
     return v

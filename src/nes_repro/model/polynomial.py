@@ -17,6 +17,7 @@ from nes_repro.model.errors import ParameterError
 
 __all__ = [
     "parse_polynomial",
+    "trim_coefficients",
     "MAX_DEGREE",
 ]
 
@@ -31,7 +32,20 @@ MAX_EXPRESSION_CHARS = 20_000
 # --------------------------------------------------------------------------------------
 
 
-def _trim(c: np.ndarray) -> np.ndarray:
+def trim_coefficients(c: np.ndarray) -> np.ndarray:
+    """The polynomial's coefficients (increasing powers) without trailing zeros.
+
+    Parameters
+    ----------
+    c : array_like
+        Coefficients in increasing powers of sigma.
+
+    Returns
+    -------
+    ndarray
+        ``c`` up to its last non-zero coefficient; ``[0.0]`` for the zero polynomial (its
+        degree is then 0, never an empty array).
+    """
     c = np.asarray(c, dtype=float)
     nz = np.flatnonzero(c != 0.0)
     return c[: nz[-1] + 1] if nz.size else np.zeros(1)
@@ -74,7 +88,7 @@ def _call_name(node: ast.Call, fail) -> str:
 
 def _apply_call(name: str, arg: np.ndarray, parameter: str, fail) -> np.ndarray:
     """A function of :data:`FUNCTIONS` applied to a constant sub-expression."""
-    arg = _trim(arg)
+    arg = trim_coefficients(arg)
     if arg.size > 1:
         raise fail(f"{name}() of an expression in {parameter} is not a polynomial")
     try:
@@ -197,13 +211,13 @@ def parse_polynomial(
         if isinstance(node.op, ast.Mult):
             return _pmul(lhs, rhs)
         if isinstance(node.op, ast.Div):
-            r = _trim(rhs)
+            r = trim_coefficients(rhs)
             if r.size > 1:
                 raise fail(f"division by a polynomial in {parameter}")
             if r[0] == 0.0:
                 raise fail("division by zero")
             return lhs / r[0]
-        e = _trim(rhs)  # ast.Pow
+        e = trim_coefficients(rhs)  # ast.Pow
         if e.size > 1:
             raise fail(f"exponent depends on {parameter}")
         k = e[0]
@@ -217,7 +231,7 @@ def parse_polynomial(
     def walk(tree: ast.Expression) -> np.ndarray:
         return _evaluate(tree.body, leaf, combine, fail)
 
-    coeffs = _trim(walk(tree))
+    coeffs = trim_coefficients(walk(tree))
     if not np.all(np.isfinite(coeffs)):
         raise fail("non-finite coefficient")
     if coeffs.size - 1 > MAX_DEGREE:

@@ -12,9 +12,9 @@ from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import PrimaryStructure
 from nes_repro.model.structure_spec import (
     StructureSpec,
-    _check_mass,
-    _make_spec,
+    check_mass_matrix,
     check_mu_range,
+    make_spec,
 )
 
 __all__ = [
@@ -152,7 +152,7 @@ def structure_from_arrays(
         raise ParameterError(f"mass: must be a square matrix, got shape {m.shape}")
     if not np.all(np.isfinite(m)):
         raise ParameterError("mass: has non-finite entries")
-    _check_mass(m)
+    check_mass_matrix(m)
     n = m.shape[0]
     lo, hi = (float(v) for v in sigma_range)
     if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
@@ -175,7 +175,7 @@ def structure_from_arrays(
         dof_names=tuple(dof_names),
         name=name,
     )
-    return _make_spec(
+    return make_spec(
         primary,
         A,
         B_tilde,

@@ -39,16 +39,16 @@ import numpy as np
 import yaml
 
 from nes_repro.model.errors import ParameterError
-from nes_repro.model.polynomial import MAX_DEGREE, _trim, parse_polynomial
+from nes_repro.model.polynomial import MAX_DEGREE, parse_polynomial, trim_coefficients
 from nes_repro.model.structure import PrimaryStructure
 from nes_repro.model.structure_spec import (
     StructureSpec,
-    _check_mass,
-    _make_spec,
-    _trim_matrix,
+    check_mass_matrix,
     check_mu_range,
+    make_spec,
+    trim_matrix_coefficients,
 )
-from nes_repro.model.structure_yaml import MAX_FILE_BYTES, _Loader
+from nes_repro.model.structure_yaml import MAX_FILE_BYTES, StructureLoader
 from nes_repro.model.user_files import read_user_text
 
 __all__ = [
@@ -87,7 +87,7 @@ def _entry_coeffs(value: Any, parameter: str, consts: Mapping[str, float], where
 
 
 def _constant(value: Any, parameter: str, consts: Mapping[str, float], where: str) -> float:
-    c = _trim(_entry_coeffs(value, parameter, consts, where))
+    c = trim_coefficients(_entry_coeffs(value, parameter, consts, where))
     if c.size > 1:
         raise ParameterError(f"{where}: must not depend on {parameter}, got {value!r}")
     return float(c[0])
@@ -199,7 +199,7 @@ def load_structure(path: str | os.PathLike[str]) -> StructureSpec:
     path = os.fspath(path)
     text = read_user_text(path, "structure file", MAX_FILE_BYTES)
     try:
-        data = yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
+        data = yaml.load(text, Loader=StructureLoader)  # noqa: S506 - StructureLoader is a SafeLoader
     except ParameterError as err:
         raise ParameterError(f"{path}: {err}") from None
     except yaml.YAMLError as err:
@@ -244,10 +244,10 @@ def parse_structure(data: Any, source: str = "<dict>", default_name: str = "stru
 
     mass_c = _matrix_coeffs(data["mass"], None, pname, consts, "mass")
     n = mass_c[0].shape[0]
-    if len(_trim_matrix(mass_c)) > 1:
+    if len(trim_matrix_coefficients(mass_c)) > 1:
         raise ParameterError(f"mass: must not depend on {pname} (M~ is constant)")
     mass = mass_c[0]
-    _check_mass(mass)
+    check_mass_matrix(mass)
     damping = _matrix_coeffs(data["damping"], n, pname, consts, "damping")
     stiffness = _matrix_coeffs(data["stiffness"], n, pname, consts, "stiffness")
 
@@ -283,7 +283,7 @@ def parse_structure(data: Any, source: str = "<dict>", default_name: str = "stru
         name=str(data.get("name", default_name)),
     )
     primary = PrimaryStructure(**spec)
-    return _make_spec(
+    return make_spec(
         primary,
         vecs["A"],
         vecs["B_tilde"],

@@ -11,14 +11,17 @@ from typing import Any
 import numpy as np
 
 from nes_repro.model.errors import ParameterError
-from nes_repro.model.polynomial import _trim
+from nes_repro.model.polynomial import trim_coefficients
 from nes_repro.model.structure import MU_MAX, NES, PrimaryStructure
 
 __all__ = [
     "StructureSpec",
-    "is_lagrangian",
-    "structure_to_dict",
+    "check_mass_matrix",
     "check_mu_range",
+    "is_lagrangian",
+    "make_spec",
+    "structure_to_dict",
+    "trim_matrix_coefficients",
 ]
 
 
@@ -106,12 +109,37 @@ class StructureSpec:
         )
 
 
-def _trim_matrix(coeffs: Sequence[np.ndarray]) -> tuple[np.ndarray, ...]:
+def trim_matrix_coefficients(coeffs: Sequence[np.ndarray]) -> tuple[np.ndarray, ...]:
+    """The matrix polynomial's coefficients (increasing powers of sigma) without trailing zero matrices.
+
+    Parameters
+    ----------
+    coeffs : sequence of ndarray
+        Coefficient matrices ``[M_0, M_1, ...]`` of ``M(sigma) = sum_k M_k sigma^k``.
+
+    Returns
+    -------
+    tuple of ndarray
+        Up to the last non-zero matrix; the first matrix alone when every one is zero.
+    """
     nz = [k for k, c in enumerate(coeffs) if np.any(c != 0.0)]
     return tuple(coeffs[: (nz[-1] + 1 if nz else 1)])
 
 
-def _check_mass(mass: np.ndarray) -> None:
+def check_mass_matrix(mass: np.ndarray) -> None:
+    """Raise :class:`ParameterError` unless the mass matrix ``M~`` is symmetric positive definite.
+
+    Parameters
+    ----------
+    mass : (n, n) ndarray
+        The (constant) mass matrix of a structure.
+
+    Raises
+    ------
+    ParameterError
+        Naming the first asymmetric pair of entries, or the smallest eigenvalue when it is
+        not positive (relative to the largest).
+    """
     if not np.allclose(mass, mass.T, rtol=1e-12, atol=0.0):
         i, j = np.unravel_index(np.argmax(np.abs(mass - mass.T)), mass.shape)
         raise ParameterError(
@@ -145,7 +173,7 @@ def check_mu_range(value: Any, name: str = "mu_range") -> tuple[float, float]:
     return lo, hi
 
 
-def _make_spec(
+def make_spec(
     primary: PrimaryStructure,
     A: Any,
     B_tilde: Any,
@@ -160,6 +188,35 @@ def _make_spec(
     placement: Mapping[str, Mapping[str, Any]] | None = None,
     data: Mapping[str, Any] | None = None,
 ) -> StructureSpec:
+    """A :class:`StructureSpec` from a primary structure and an NES attachment, checked.
+
+    The one constructor behind structure files and arrays: the attachment ``A``, ``B~``
+    must have one finite, not all-zero entry per DOF, ``m_h`` and ``xi_h`` must be > 0, the
+    cubic stiffnesses finite, and a ``B~ != A^T`` must be declared (``coupling``).
+
+    Parameters
+    ----------
+    primary : PrimaryStructure
+    A, B_tilde : array_like, shape (n_dof,)
+        The NES attachment (eq:systprotec4).
+    m_h, xi_h : float
+        Default NES mass and cubic stiffness.
+    mu_range : (float, float) or None
+        Default search interval of mu, already checked (:func:`check_mu_range`).
+    description, source : str
+        Free text and where the structure came from (a file name, ``"<python>"``).
+    constants, coupling, placement, data : optional
+        As the fields of :class:`StructureSpec`.
+
+    Returns
+    -------
+    StructureSpec
+
+    Raises
+    ------
+    ParameterError
+        Naming the offending key (``nes.A``, ``nes.m_h``, ``cubic``, ...).
+    """
     n = primary.n_dof
     vecs = []
     for key, v in (("A", A), ("B_tilde", B_tilde)):
@@ -228,7 +285,7 @@ def structure_to_dict(spec: StructureSpec) -> dict[str, Any]:
         for i in range(n):
             row = []
             for j in range(n):
-                c = _trim(np.array([ck[i, j] for ck in coeffs]))
+                c = trim_coefficients(np.array([ck[i, j] for ck in coeffs]))
                 row.append(float(c[0]) if c.size == 1 else [float(x) for x in c])
             out.append(row)
         return out

@@ -9,7 +9,7 @@ import yaml
 
 from nes_repro.model.errors import ParameterError
 
-__all__ = ["MAX_FILE_BYTES"]
+__all__ = ["MAX_FILE_BYTES", "StructureLoader"]
 
 
 #: Largest structure file read: a structure of a few dozen DOF takes a few kB; anything
@@ -17,8 +17,12 @@ __all__ = ["MAX_FILE_BYTES"]
 MAX_FILE_BYTES = 1_000_000
 
 
-class _Loader(yaml.SafeLoader):
-    """Safe loader with YAML 1.2 floats (``1e-3``), duplicate-key detection, no anchors."""
+class StructureLoader(yaml.SafeLoader):
+    """The YAML loader of structure files: a safe loader with YAML 1.2 floats (``1e-3``),
+    duplicate keys and anchors / aliases refused with a :class:`ParameterError` naming the line.
+
+    Use as ``yaml.load(text, Loader=StructureLoader)``.
+    """
 
     def compose_node(self, parent, index):  # type: ignore[no-untyped-def]
         # aliases let a few hundred bytes expand into gigabytes (a "billion laughs" file);
@@ -33,7 +37,7 @@ class _Loader(yaml.SafeLoader):
         return super().compose_node(parent, index)
 
 
-_Loader.add_implicit_resolver(  # class-local copy: does not touch yaml.SafeLoader
+StructureLoader.add_implicit_resolver(  # class-local copy: does not touch yaml.SafeLoader
     "tag:yaml.org,2002:float",
     re.compile(
         r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
@@ -47,7 +51,7 @@ _Loader.add_implicit_resolver(  # class-local copy: does not touch yaml.SafeLoad
 )
 
 
-def _construct_mapping(loader: _Loader, node: yaml.MappingNode, deep: bool = False):
+def _construct_mapping(loader: StructureLoader, node: yaml.MappingNode, deep: bool = False):
     seen: dict[Any, int] = {}
     for key_node, _ in node.value:
         key = loader.construct_object(key_node, deep=True)
@@ -59,4 +63,4 @@ def _construct_mapping(loader: _Loader, node: yaml.MappingNode, deep: bool = Fal
     return loader.construct_mapping(node, deep=deep)
 
 
-_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+StructureLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)

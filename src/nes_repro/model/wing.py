@@ -13,7 +13,7 @@ import numpy as np
 
 from nes_repro.model.errors import (
     ParameterError,
-    _finite,
+    check_finite,
     check_nonnegative,
     check_positive,
 )
@@ -59,8 +59,8 @@ class WingParameters:
             check_nonnegative(name, getattr(self, name))
         for name in ("r_phi", "Omega", "gamma"):
             check_positive(name, getattr(self, name))
-        _finite("s_phi", self.s_phi)
-        _finite("eta", self.eta)
+        check_finite("s_phi", self.s_phi)
+        check_finite("eta", self.eta)
         if self.s_phi**2 >= self.r_phi**2:
             raise ParameterError(f"mass matrix not positive definite: s_phi^2={self.s_phi**2} >= r_phi^2")
 
@@ -163,10 +163,10 @@ def wing_nes(
     if (zeta_h is None) == (mu is None):
         raise ParameterError("give exactly one of zeta_h and mu (mu = zeta_h / omega, eq:parammualp)")
     if mu is not None:
-        zeta_h = float(_finite("mu", mu)) * wing_hopf_frequency(params)
+        zeta_h = float(check_finite("mu", mu)) * wing_hopf_frequency(params)
     if coupling not in COUPLING_CONVENTIONS:
         raise ParameterError(f"coupling must be one of {COUPLING_CONVENTIONS}, got {coupling!r}")
-    d = _finite("delta", delta)
+    d = check_finite("delta", delta)
     A = np.array([1.0, -d])
     B = np.array([1.0, -d]) if coupling == "lagrangian" else np.array([1.0, d])
     return NES(eps=eps, mass=m_h, damping=zeta_h, stiffness=xi_h, A=A, B_tilde=B)

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nes_repro.model.errors import ParameterError, _finite
+from nes_repro.model.errors import ParameterError, check_finite
 from nes_repro.model.structure import (
     NES,
     PrimaryStructure,
@@ -104,7 +104,7 @@ class FullOrderSystem:
                 raise ParameterError(f"r1 has shape {r1.shape}, expected {(2 * n,)}")
             object.__setattr__(self, "r1", r1)
         for name in ("eta", "k", "eps", "omega"):
-            object.__setattr__(self, name, _finite(name, getattr(self, name)))
+            object.__setattr__(self, name, check_finite(name, getattr(self, name)))
         if self.eps <= 0 or self.omega <= 0:
             raise ParameterError("eps and omega must be > 0")
 
@@ -157,7 +157,7 @@ class FullOrderSystem:
             Include the primary's cubic stiffnesses ``eps^2 M~^-1 (xi o x^3)``.
             Default: whenever ``primary.cubic`` is set.
         """
-        sigma = _finite(primary.parameter_name, sigma)
+        sigma = check_finite(primary.parameter_name, sigma)
         red = reduction if reduction is not None else reduce_system(primary, nes)
         C, K = mass_normalised_matrices(primary, sigma)
         B = coupling_vector(primary, nes)

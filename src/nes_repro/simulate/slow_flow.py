@@ -11,7 +11,7 @@ from typing import Literal
 
 import numpy as np
 
-from nes_repro.model.errors import ParameterError, _finite
+from nes_repro.model.errors import ParameterError, check_finite
 from nes_repro.simulate.rhs import (
     NORMAL_FORM,
     SLOW_COMPLEX,
@@ -77,7 +77,7 @@ class SlowFlowSystem:
 
     def __post_init__(self) -> None:
         for name in ("mu", "alpha", "eps", "rho", "phase1"):
-            object.__setattr__(self, name, _finite(name, getattr(self, name)))
+            object.__setattr__(self, name, check_finite(name, getattr(self, name)))
         for name in ("a", "b"):
             v = complex(getattr(self, name))
             if not (math.isfinite(v.real) and math.isfinite(v.imag)):
@@ -206,7 +206,7 @@ class NormalFormSystem:
     n_state = 2
 
     def __post_init__(self) -> None:
-        v = _finite("eps_hat", self.eps_hat)
+        v = check_finite("eps_hat", self.eps_hat)
         if v <= 0:
             raise ParameterError(f"eps_hat must be > 0, got {self.eps_hat!r}")
         object.__setattr__(self, "eps_hat", v)
