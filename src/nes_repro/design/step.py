@@ -145,7 +145,7 @@ def nes_frequency(red: ModalReduction, mu: float, bound_factor: float, r0: float
     """Tangent frequency ``sqrt(3 k_h) s_max`` of the NES at the amplitude bound.
 
     ``s_max``: the right branch of ``r = H(s)`` (eq:RealCMa) at the search's bound
-    ``bound_factor * max(r^LF, r0)`` (:class:`~nes_repro.simulate.oracles._OracleBase`);
+    ``bound_factor * max(r^LF, r0)`` (:class:`~nes_repro.simulate.oracles.Oracle`);
     beyond it a run has stopped.
     """
     alpha = red.alpha

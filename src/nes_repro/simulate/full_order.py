@@ -17,7 +17,7 @@ from nes_repro.model.structure import (
     coupling_vector,
     mass_normalised_matrices,
 )
-from nes_repro.simulate.rhs import FULL_ORDER, _params, _py_rhs, _time_scale
+from nes_repro.simulate.rhs import FULL_ORDER, evaluate_rhs, packed_params, time_scale
 from nes_repro.simulate.slow_flow import NormalFormSystem, SlowFlowSystem
 from nes_repro.theory.reduction import ModalReduction, reduce_system
 
@@ -192,7 +192,7 @@ class FullOrderSystem:
 
         ``time="fast"`` is the native time ``t``; ``time="slow"`` is ``tau = eps omega t``.
         """
-        sc = 1.0 if time == "fast" else _time_scale(time, self.slow_time_factor)
+        sc = 1.0 if time == "fast" else time_scale(time, self.slow_time_factor)
         head = [
             float(self.n_dof),
             self.eps,
@@ -231,7 +231,7 @@ class FullOrderSystem:
         return P
 
     def rhs(self, t: float, y: np.ndarray, time: str = "fast") -> np.ndarray:
-        return _py_rhs(FULL_ORDER, _params(self, time), y)
+        return evaluate_rhs(FULL_ORDER, packed_params(self, time), y)
 
     def amplitudes(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Slow-flow amplitudes ``(r, s)`` of states ``y[..., n_state]``."""

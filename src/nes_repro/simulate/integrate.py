@@ -1,6 +1,6 @@
 """Python side of the integrator: batch set-up, validation, :class:`BatchResult` and :func:`simulate`.
 
-The compiled kernel is :func:`nes_repro.simulate.rk4._rk4_batch`; this module checks the
+The compiled kernel is :func:`nes_repro.simulate.rk4.rk4_batch`; this module checks the
 inputs, sizes the output arrays and wraps the results.
 """
 
@@ -18,7 +18,7 @@ import numpy as np
 
 from nes_repro.model.errors import IntegrationError, ParameterError
 from nes_repro.simulate.full_order import System
-from nes_repro.simulate.rk4 import BLOWUP, NONFINITE, _rk4_batch
+from nes_repro.simulate.rk4 import BLOWUP, NONFINITE, rk4_batch
 
 __all__ = [
     "BatchResult",
@@ -205,12 +205,12 @@ def integrate_batch(
     n_threads = min(nb, max(1, int(numba.config.NUMBA_NUM_THREADS)))
     if n_threads == 1:
         with _quiet_compile():
-            _rk4_batch(int(kind), *arrays, *outs)
+            rk4_batch(int(kind), *arrays, *outs)
     else:
         # runs are independent: slices of the batch on threads (the kernel releases the
         # GIL); small slices balance runs that stop early against full-horizon ones
         def one(sl: slice) -> None:
-            _rk4_batch(int(kind), *(a[sl] for a in arrays), *(o[sl] for o in outs))
+            rk4_batch(int(kind), *(a[sl] for a in arrays), *(o[sl] for o in outs))
 
         step = max(1, nb // (8 * n_threads))
         with _quiet_compile():

@@ -64,7 +64,7 @@ import numpy as np
 
 from nes_repro.model.errors import ParameterError
 from nes_repro.simulate.local_check import local_check
-from nes_repro.simulate.oracles import FullOrderOracle, SlowFlowOracle, _OracleBase  # noqa: F401
+from nes_repro.simulate.oracles import FullOrderOracle, SlowFlowOracle
 from nes_repro.simulate.progress import ProgressBar
 from nes_repro.simulate.seeded_search import seeded_bracket
 

@@ -20,9 +20,9 @@ from nes_repro.simulate.limit_search import (
     LimitResult,
     LimitSettings,
     SlowFlowOracle,
-    _OracleBase,
     search_limit,
 )
+from nes_repro.simulate.oracles import Oracle
 from nes_repro.theory.reduction import ModalReduction, growth_rate, reduce_system
 from nes_repro.theory.scaling_law import rho_eps_U
 from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order
@@ -111,7 +111,7 @@ def mitigation_limit(
     settings: LimitSettings = LimitSettings(),
     reduction: ModalReduction | None = None,
     progress: bool | None = None,
-    oracle: _OracleBase | None = None,
+    oracle: Oracle | None = None,
     seed: float | None = None,
 ) -> LimitResult:
     """Numerical mitigation limit of the slow flow or the full-order system.

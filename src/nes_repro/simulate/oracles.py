@@ -21,11 +21,15 @@ from nes_repro.simulate.slow_flow import SlowFlowSystem, rk4_step_limit
 from nes_repro.theory.reduction import ModalReduction
 from nes_repro.theory.zeroth_order import check_mu, fold_points
 
-__all__ = ["SlowFlowOracle", "FullOrderOracle"]
+__all__ = ["FullOrderOracle", "Oracle", "SlowFlowOracle"]
 
 
-class _OracleBase:
-    """Common state of the harmful/harmless oracles.
+class Oracle:
+    """Common state of the harmful/harmless oracles: the base class of every oracle.
+
+    A mitigation-limit search takes any ``Oracle`` (the engine's :class:`SlowFlowOracle`,
+    :class:`FullOrderOracle`, or the benchmark's scipy oracle): ``oracle(rhos)`` gives one
+    harmful flag per rho, judged by crossing the amplitude bound ``bound_factor * max(r^LF, r0)``.
 
     ``settings`` is a :class:`nes_repro.simulate.limit_search.LimitSettings` (not imported
     here: limit_search imports this module).
@@ -68,7 +72,7 @@ class _OracleBase:
         return res.status == BLOWUP
 
 
-class SlowFlowOracle(_OracleBase):
+class SlowFlowOracle(Oracle):
     """Harmful flags of the slow flow (batch engine).
 
     The slow flow uses the coefficients ``a, b`` of the reduction and the settings'
@@ -93,7 +97,7 @@ class SlowFlowOracle(_OracleBase):
         return self._harmful(systems, systems[0].initial_state(st.r0, st.s0), rhos, "slow flow")
 
 
-class FullOrderOracle(_OracleBase):
+class FullOrderOracle(Oracle):
     """Harmful flags of the full-order linear-primary system (batch engine).
 
     Each rho is mapped to the physical parameter by ``red.sigma``; the primary's cubic

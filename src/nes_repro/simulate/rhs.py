@@ -80,7 +80,10 @@ __all__ = [
     "SLOW_RADIAL",
     "NORMAL_FORM",
     "FULL_ORDER",
+    "evaluate_rhs",
+    "packed_params",
     "rhs_kernel",
+    "time_scale",
 ]
 
 #: Kind codes understood by the compiled kernel.
@@ -90,7 +93,25 @@ NORMAL_FORM = 2
 FULL_ORDER = 3
 
 
-def _time_scale(time: str, eps: float) -> float:
+def time_scale(time: str, eps: float) -> float:
+    """The factor from the fast-time derivative to the derivative in the unit ``time``.
+
+    Parameters
+    ----------
+    time : {"fast", "slow"}
+        Fast time ``T`` (factor 1) or slow time ``tau = eps T`` (factor ``1/eps``).
+    eps : float
+        The small parameter of the system.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ParameterError
+        For any other ``time``.
+    """
     if time == "fast":
         return 1.0
     if time == "slow":
@@ -193,15 +214,44 @@ def rhs_kernel(
             out[n + i] = sc * acc
 
 
-def _py_rhs(kind: int, p: np.ndarray, y: np.ndarray) -> np.ndarray:
+def evaluate_rhs(kind: int, p: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """The vector field of system ``kind`` at ``y``, from Python (the compiled :func:`rhs_kernel`).
+
+    Parameters
+    ----------
+    kind : int
+        :data:`SLOW_COMPLEX`, :data:`SLOW_RADIAL`, :data:`NORMAL_FORM` or :data:`FULL_ORDER`.
+    p : float array
+        The system's packed parameter vector (:func:`packed_params`).
+    y : (n_state,) array_like
+        The state.
+
+    Returns
+    -------
+    (n_state,) ndarray
+        ``dy/dt`` in the time unit the parameters were packed for.
+    """
     y = np.ascontiguousarray(y, dtype=float)
     out = np.empty_like(y)
     rhs_kernel(kind, y, p, out)
     return out
 
 
-def _params(system, time: str) -> np.ndarray:
-    """``system.param_vector(time)``, packed once per instance and time unit."""
+def packed_params(system, time: str) -> np.ndarray:
+    """``system.param_vector(time)``, packed once per instance and time unit.
+
+    Parameters
+    ----------
+    system : SlowFlowSystem, NormalFormSystem or FullOrderSystem
+        A frozen parameter bundle; the packed vectors are cached on it.
+    time : {"fast", "slow"}
+        The time unit of the vector field.
+
+    Returns
+    -------
+    float ndarray
+        The kernel's parameter vector (the same array on every call: do not modify it).
+    """
     cache = system.__dict__.setdefault("_param_cache", {})
     if time not in cache:
         cache[time] = system.param_vector(time)

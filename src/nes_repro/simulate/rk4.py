@@ -1,7 +1,7 @@
 """Compiled fixed-step RK4 batch integrator with early stop, decimation and envelopes.
 
 One code path: :func:`nes_repro.simulate.integrate.integrate_batch` calls the numba
-kernel :func:`_rk4_batch` (``cache=True``, ``nogil=True``); there is no Python fallback.
+kernel :func:`rk4_batch` (``cache=True``, ``nogil=True``); there is no Python fallback.
 All systems of :mod:`nes_repro.simulate.full_order` go through the same kernel, selected
 by their kind code: one compiled specialisation for every system.  The kernel itself is
 serial; ``integrate_batch`` runs slices of the batch on threads (the GIL is released), so
@@ -44,6 +44,7 @@ __all__ = [
     "COMPLETED",
     "BLOWUP",
     "NONFINITE",
+    "rk4_batch",
 ]
 
 # numba's parallel pipeline with every parfor conversion switched off: no threads, no
@@ -84,7 +85,7 @@ def _amp2(P: np.ndarray, row: int, y: np.ndarray) -> float:  # pragma: no cover 
 
 
 @njit(cache=True, nogil=True, fastmath={"contract"}, parallel=_SERIAL_PARALLEL_PASSES)
-def _rk4_batch(
+def rk4_batch(
     kind,
     params,
     proj,

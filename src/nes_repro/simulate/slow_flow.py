@@ -16,9 +16,9 @@ from nes_repro.simulate.rhs import (
     NORMAL_FORM,
     SLOW_COMPLEX,
     SLOW_RADIAL,
-    _params,
-    _py_rhs,
-    _time_scale,
+    evaluate_rhs,
+    packed_params,
+    time_scale,
 )
 from nes_repro.theory.reduction import ModalReduction
 
@@ -116,7 +116,7 @@ class SlowFlowSystem:
 
     def param_vector(self, time: str = "fast") -> np.ndarray:
         """Packed parameters ``[eps, rho, aR, aI, bR, bI, mu, alpha, scale, cos th1, sin th1]``."""
-        sc = _time_scale(time, self.eps)
+        sc = time_scale(time, self.eps)
         return np.array(
             [
                 self.eps,
@@ -139,7 +139,7 @@ class SlowFlowSystem:
 
     def rhs(self, t: float, y: np.ndarray, time: str = "fast") -> np.ndarray:
         """``dy/dT`` (or ``dy/dtau`` with ``time="slow"``) for scipy; ``t`` is unused."""
-        return _py_rhs(self.kind, _params(self, time), y)
+        return evaluate_rhs(self.kind, packed_params(self, time), y)
 
     def initial_state(self, r0: float, s0: float = 0.0, delta0: float = 0.0) -> np.ndarray:
         """State with ``phi1 = r0 e^{j phase1}``, ``phi2 = s0 e^{j (phase1 + delta0)}``."""
@@ -177,7 +177,7 @@ def slow_flow_polar_rhs(t: float, y: np.ndarray, sys: SlowFlowSystem, time: str 
     g2 = 0.375 * sys.alpha * s * s - 0.5 + r * sd / (2.0 * s)
     if sys.variant == "complex":
         g2 += sys.eps * (a.imag + (b.imag * cd + b.real * sd) * s / r)
-    sc = _time_scale(time, sys.eps)
+    sc = time_scale(time, sys.eps)
     return sc * np.array([sys.eps * f, g1, g2])
 
 
@@ -226,7 +226,7 @@ class NormalFormSystem:
 
     def param_vector(self, time: str = "fast") -> np.ndarray:
         """``[eps_hat, scale]``."""
-        return np.array([self.eps_hat, _time_scale(time, self.eps_hat)])
+        return np.array([self.eps_hat, time_scale(time, self.eps_hat)])
 
     def projections(self) -> np.ndarray:
         """Rows giving ``r = |q|`` and ``s = |v|``."""
@@ -236,7 +236,7 @@ class NormalFormSystem:
         return P
 
     def rhs(self, t: float, y: np.ndarray, time: str = "fast") -> np.ndarray:
-        return _py_rhs(NORMAL_FORM, _params(self, time), y)
+        return evaluate_rhs(NORMAL_FORM, packed_params(self, time), y)
 
     def initial_state(self, q0: float = -1.0, v0: float = -0.5) -> np.ndarray:
         """``(q0, v0)``; the defaults are those of Fig. 2 (section 4.2)."""

@@ -19,6 +19,7 @@ from nes_repro.theory.zeroth_order import check_mu, critical_manifold, fold_poin
 
 __all__ = [
     "airy_zeros",
+    "left_fold_state",
     "fast_rhs",
     "fold_jacobian",
     "fold_jacobian_printed",
@@ -48,7 +49,22 @@ def fast_rhs(r, s, Delta, mu: float, alpha: float):
     return g1, g2
 
 
-def _fold_state(mu: float, alpha: float) -> tuple[float, float, float]:
+def left_fold_state(mu: float, alpha: float) -> tuple[float, float, float]:
+    """The state ``(r^LF, s^LF, Delta^LF)`` of the critical manifold at its left fold.
+
+    ``s^LF`` of eq:rNrm, ``r^LF = H(s^LF)`` (eq:RealCMa) and the phase ``Delta^LF`` of
+    eq:RealCM: the point where the Jacobian eq:Jacf and the centre manifold (eq:aa) are taken.
+
+    Parameters
+    ----------
+    mu, alpha : float
+        NES damping and stiffness of the slow flow (eq:parammualp), ``0 < mu < 1/sqrt(3)``.
+
+    Returns
+    -------
+    (float, float, float)
+        ``r_LF, s_LF, Delta_LF`` of :func:`~nes_repro.theory.zeroth_order.fold_points`.
+    """
     fp = fold_points(mu, alpha)
     return fp["r_LF"], fp["s_LF"], fp["Delta_LF"]
 
@@ -79,7 +95,7 @@ def fold_jacobian(mu: float, alpha: float) -> np.ndarray:
     ``0`` and ``-mu``.
     """
     check_mu(mu)
-    r, s, D = _fold_state(mu, alpha)
+    r, s, D = left_fold_state(mu, alpha)
     return _derivatives(r, s, D, mu, alpha)[0]
 
 
@@ -114,7 +130,7 @@ def centre_manifold_coefficients(mu: float, alpha: float) -> tuple[float, float,
         Right null vector, normalised with second (Delta) component 1.
     """
     check_mu(mu)
-    r, s, D = _fold_state(mu, alpha)
+    r, s, D = left_fold_state(mu, alpha)
     J, H1, H2, gr = _derivatives(r, s, D, mu, alpha)
     r_a, l_a = _null_vectors(J, mu)
     quad = np.array([r_a @ H1 @ r_a, r_a @ H2 @ r_a]) / 2.0

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 
 from nes_repro.model.rootfind import refine_root
-from nes_repro.theory.centre_manifold import _fold_state, centre_manifold_coefficients
+from nes_repro.theory.centre_manifold import centre_manifold_coefficients, left_fold_state
 from nes_repro.theory.roots import rho_f_zero
 from nes_repro.theory.zeroth_order import check_mu, fixed_points, fold_points, rho_S
 
@@ -26,7 +26,7 @@ __all__ = [
 
 def f_at_left_fold(rho: float, a: complex, b: complex, mu: float, alpha: float) -> float:
     """``f^LF``: the slow flow's ``f`` (eq:slowReal) at the left fold, affine in rho."""
-    r, s, d = _fold_state(mu, alpha)
+    r, s, d = left_fold_state(mu, alpha)
     return (rho - a.real) * r - (b.real * math.cos(d) - b.imag * math.sin(d)) * s
 
 
@@ -55,7 +55,7 @@ def fold_slope(a: complex, b: complex, mu: float, alpha: float) -> float:
     normalisation of ``r_a`` like ``a1`` does; :func:`fold_passage_kappa` does not.
     """
     check_mu(mu)
-    _, s, d = _fold_state(mu, alpha)
+    _, s, d = left_fold_state(mu, alpha)
     _, _, r_a = centre_manifold_coefficients(mu, alpha)
     fs = -(b.real * math.cos(d) - b.imag * math.sin(d))
     fd = (b.real * math.sin(d) + b.imag * math.cos(d)) * s

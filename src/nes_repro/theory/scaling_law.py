@@ -21,9 +21,9 @@ from scipy.special import airy
 from nes_repro.model.errors import NumericalError, ParameterError
 from nes_repro.model.rootfind import refine_root
 from nes_repro.theory.centre_manifold import (
-    _fold_state,
     airy_zeros,
     centre_manifold_coefficients,
+    left_fold_state,
 )
 from nes_repro.theory.roots import solve_mu0_opt, solve_rho_eps_U
 from nes_repro.theory.zeroth_order import (
@@ -113,7 +113,7 @@ def fold_scaling(rho: float, a: complex, b: complex, mu: float, alpha: float, ep
     check_mu(mu)
     if not (eps > 0 and math.isfinite(eps)):
         raise ParameterError(f"eps must be > 0, got {eps!r}")
-    r_LF, s_LF, D_LF = _fold_state(mu, alpha)
+    r_LF, s_LF, D_LF = left_fold_state(mu, alpha)
     a1, a2, r_a = centre_manifold_coefficients(mu, alpha)
     f_LF = float(_f(r_LF, s_LF, D_LF, rho, a, b))
     z_aip, z_ai = airy_zeros()
