@@ -47,10 +47,29 @@ __all__ = [
     "theta_rho_dataset",
     "optimal_damping_dataset",
     "mu_grid",
+    "data_variable",
 ]
 
 
-def _var(data, dims, units: str = "1", long_name: str = "", equation: str = "") -> xr.Variable:
+def data_variable(data, dims, units: str = "1", long_name: str = "", equation: str = "") -> xr.Variable:
+    """A float variable of a dataset with the attributes every variable of the pipeline carries.
+
+    Parameters
+    ----------
+    data : array_like
+        The values (stored as float).
+    dims : tuple of str
+        Its dimensions.
+    units, long_name : str
+        The netCDF ``units`` and ``long_name`` attributes.
+    equation : str, optional
+        The paper's equation label (``"eq:laidNES"``); stored with its number in the paper
+        (:func:`~nes_repro.theory.equations.number_refs`), omitted when empty.
+
+    Returns
+    -------
+    xarray.Variable
+    """
     attrs = {"units": units, "long_name": long_name}
     if equation:
         attrs["equation"] = number_refs(equation)
@@ -70,15 +89,17 @@ def reduction_dataset(red: ModalReduction) -> xr.Dataset:
     """The reduced model: Hopf point, omega, a, b, mu, alpha (eq:rhodef, eq:slowcomplex2)."""
     ds = xr.Dataset(
         {
-            "sigma_hopf": _var(red.sigma_hopf, (), "1", f"Hopf point ({red.primary.parameter_name})"),
-            "omega": _var(red.omega, (), "1", "Im lambda_1 at the Hopf point"),
-            "a_re": _var(red.a.real, (), "1", "Re a", "eq:slowcomplex2"),
-            "a_im": _var(red.a.imag, (), "1", "Im a", "eq:slowcomplex2"),
-            "b_re": _var(red.b.real, (), "1", "Re b", "eq:slowcomplex2"),
-            "b_im": _var(red.b.imag, (), "1", "Im b", "eq:slowcomplex2"),
-            "mu": _var(red.mu, (), "1", "mu = eta_h/omega", "eq:parammualp"),
-            "alpha": _var(red.alpha, (), "1", "alpha = k_h/omega^2", "eq:parammualp"),
-            "eps": _var(red.eps, (), "1", "small parameter"),
+            "sigma_hopf": data_variable(
+                red.sigma_hopf, (), "1", f"Hopf point ({red.primary.parameter_name})"
+            ),
+            "omega": data_variable(red.omega, (), "1", "Im lambda_1 at the Hopf point"),
+            "a_re": data_variable(red.a.real, (), "1", "Re a", "eq:slowcomplex2"),
+            "a_im": data_variable(red.a.imag, (), "1", "Im a", "eq:slowcomplex2"),
+            "b_re": data_variable(red.b.real, (), "1", "Re b", "eq:slowcomplex2"),
+            "b_im": data_variable(red.b.imag, (), "1", "Im b", "eq:slowcomplex2"),
+            "mu": data_variable(red.mu, (), "1", "mu = eta_h/omega", "eq:parammualp"),
+            "alpha": data_variable(red.alpha, (), "1", "alpha = k_h/omega^2", "eq:parammualp"),
+            "eps": data_variable(red.eps, (), "1", "small parameter"),
         }
     )
     ds.attrs["parameter_name"] = red.primary.parameter_name
@@ -96,17 +117,17 @@ def critical_manifold_dataset(
     s = np.linspace(0.0, s_max_factor * fp["s_U"], n_s)
     ds = xr.Dataset(
         {
-            "r": _var(critical_manifold(s, mu, alpha), ("s",), "1", "r = H(s)", "eq:RealCMa"),
+            "r": data_variable(critical_manifold(s, mu, alpha), ("s",), "1", "r = H(s)", "eq:RealCMa"),
             "attracting": xr.Variable(
                 ("s",),
                 is_attracting(s, mu, alpha).astype("i1"),
                 attrs={"units": "1", "long_name": "1 where d_s H > 0 (attracting)"},
             ),
         },
-        coords={"s": _var(s, ("s",), "1", "NES amplitude s")},
+        coords={"s": data_variable(s, ("s",), "1", "NES amplitude s")},
     )
     for k, v in fp.items():
-        ds[k] = _var(v, (), "1" if k != "Delta_LF" else "rad", k, "eq:rNrm / eq:N2")
+        ds[k] = data_variable(v, (), "1" if k != "Delta_LF" else "rad", k, "eq:rNrm / eq:N2")
     ds.attrs.update({"mu": mu, "alpha": alpha})
     return ds
 
@@ -118,11 +139,11 @@ def airy_law_dataset(red: ModalReduction, rho: float, n_r: int = 800, r_span: fl
         raise ParameterError(f"f^LF <= 0 at rho={rho}: the slow flow does not reach the fold")
     r = np.linspace(max(fs.r_LF - r_span, 1e-6), fs.r_inf, n_r)[:-1]
     ds = xr.Dataset(
-        {"s_star": _var(airy_law_s(r, fs), ("r",), "1", "s*(r), Airy scaling law", "eq:srAi1")},
-        coords={"r": _var(r, ("r",), "1", "modal amplitude r")},
+        {"s_star": data_variable(airy_law_s(r, fs), ("r",), "1", "s*(r), Airy scaling law", "eq:srAi1")},
+        coords={"r": data_variable(r, ("r",), "1", "modal amplitude r")},
     )
     for k in ("s_LF", "r_LF", "a1", "a2", "f_LF", "eps_hat", "K0", "Kinf", "r0", "r_inf"):
-        ds[k] = _var(getattr(fs, k), (), "1", k, "eq:aa, eq:vepsh, eq:rinfty")
+        ds[k] = data_variable(getattr(fs, k), (), "1", k, "eq:aa, eq:vepsh, eq:rinfty")
     ds.attrs.update({"rho": rho, "mu": red.mu, "alpha": red.alpha, "eps": red.eps})
     return ds
 
@@ -146,16 +167,16 @@ def analytic_limits_dataset(
     zero = np.array([mitigation_limit_zeroth_order(a, b, m) for m in mus])
     ds = xr.Dataset(
         {
-            "rho0_star": _var(zero, ("mu",), "1", "zeroth-order mitigation limit", "eq:laidNES"),
-            "rho0_U": _var([rho0_U(a, b, m) for m in mus], ("mu",), "1", "rho^U_0", "eq:rho10"),
-            "rho_S": _var([rho_S(a, b, m) for m in mus], ("mu",), "1", "rho^S", "eq:exPF"),
-            "rho_eps_U": _var(sol, ("eps", "mu"), "1", "rho^U_eps solved", "eq:defNewrhoml"),
-            "rho_eps_U_asym": _var(asym, ("eps", "mu"), "1", "rho^U_eps asymptotic", "eq:mitlimEps"),
-            "mu_star": _var(mu_star(a, b), (), "1", "mu*: rho^U_0 = rho^S"),
+            "rho0_star": data_variable(zero, ("mu",), "1", "zeroth-order mitigation limit", "eq:laidNES"),
+            "rho0_U": data_variable([rho0_U(a, b, m) for m in mus], ("mu",), "1", "rho^U_0", "eq:rho10"),
+            "rho_S": data_variable([rho_S(a, b, m) for m in mus], ("mu",), "1", "rho^S", "eq:exPF"),
+            "rho_eps_U": data_variable(sol, ("eps", "mu"), "1", "rho^U_eps solved", "eq:defNewrhoml"),
+            "rho_eps_U_asym": data_variable(asym, ("eps", "mu"), "1", "rho^U_eps asymptotic", "eq:mitlimEps"),
+            "mu_star": data_variable(mu_star(a, b), (), "1", "mu*: rho^U_0 = rho^S"),
         },
         coords={
-            "eps": _var(eps_values, ("eps",), "1", "small parameter eps"),
-            "mu": _var(mus, ("mu",), "1", "NES damping mu", "eq:parammualp"),
+            "eps": data_variable(eps_values, ("eps",), "1", "small parameter eps"),
+            "mu": data_variable(mus, ("mu",), "1", "NES damping mu", "eq:parammualp"),
         },
     )
     ds.attrs.update({"alpha": alpha, "mu_margin": mu_margin, **_ab_attrs(a, b)})
@@ -195,10 +216,10 @@ def theta_rho_dataset(
     if not math.isclose(back, rhos[-1], rel_tol=1e-8, abs_tol=1e-10):
         raise RuntimeError("sigma_of_rho inversion failed")
     return xr.Dataset(
-        {"sigma": _var(sig, ("eps", "rho"), "1", primary.parameter_name, "eq:rhodef")},
+        {"sigma": data_variable(sig, ("eps", "rho"), "1", primary.parameter_name, "eq:rhodef")},
         coords={
-            "eps": _var(eps_values, ("eps",), "1", "small parameter eps"),
-            "rho": _var(rhos, ("rho",), "1", "generalised bifurcation parameter rho"),
+            "eps": data_variable(eps_values, ("eps",), "1", "small parameter eps"),
+            "rho": data_variable(rhos, ("rho",), "1", "generalised bifurcation parameter rho"),
         },
         attrs={"parameter_name": primary.parameter_name, "sigma_hopf": sigma_hopf},
     )
@@ -238,11 +259,11 @@ def optimal_damping_dataset(
     asym = np.array([mu_eps_opt_asymptotic(a, b, alpha, e) for e in eps_values])
     return xr.Dataset(
         {
-            "mu0_opt": _var(mu0_opt(a, b), (), "1", "mu^opt_0", "eq:muopt0"),
-            "mu_eps_opt": _var(
+            "mu0_opt": data_variable(mu0_opt(a, b), (), "1", "mu^opt_0", "eq:muopt0"),
+            "mu_eps_opt": data_variable(
                 num, ("eps",), "1", "numeric maximiser of rho^U_eps", "eq:defNewrhoml, eq:drho1"
             ),
-            "mu_eps_opt_asym": _var(
+            "mu_eps_opt_asym": data_variable(
                 asym, ("eps",), "1", "asymptotic mu^opt_eps", "eq:muoptEpsAs (sign corrected)"
             ),
             "maximum_branch": xr.Variable(
@@ -264,7 +285,7 @@ def optimal_damping_dataset(
                 attrs={"units": "1", "long_name": "1 where rho^U_eps has no interior maximum"},
             ),
         },
-        coords={"eps": _var(eps_values, ("eps",), "1", "small parameter eps")},
+        coords={"eps": data_variable(eps_values, ("eps",), "1", "small parameter eps")},
         attrs={"alpha": alpha, "mu_margin": mu_margin, "mu_max": MU_MAX, **_ab_attrs(a, b)},
     )
 

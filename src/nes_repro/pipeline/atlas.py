@@ -26,7 +26,7 @@ import xarray as xr
 
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import MU_MAX
-from nes_repro.pipeline.analytics import _var as _v
+from nes_repro.pipeline.analytics import data_variable as _v
 from nes_repro.pipeline.settings import search_settings
 from nes_repro.pipeline.sweeps import N_SIMULATIONS_ATTRS, NON_MONOTONE_ATTRS, ROUNDOFF_ATTRS
 from nes_repro.theory.scaling_law import mu_eps_opt, mu_eps_opt_asymptotic, rho_eps_U, rho_eps_U_asymptotic

@@ -14,7 +14,7 @@ import xarray as xr
 
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure
-from nes_repro.pipeline.analytics import _var as _v
+from nes_repro.pipeline.analytics import data_variable as _v
 from nes_repro.pipeline.analytics import normal_form_reference
 from nes_repro.simulate.full_order import FullOrderSystem
 from nes_repro.simulate.integrate import simulate
@@ -35,7 +35,7 @@ __all__ = [
     "jump_scaling_dataset",
 ]
 
-#: Attributes of the integer variables of a limit sweep (the float ones go through ``_var``).
+#: Attributes of the integer variables of a limit sweep (the float ones go through ``data_variable``).
 NON_MONOTONE_ATTRS = {
     "units": "1",
     "long_name": "1 where the search found the harmless/harmful boundary non-monotone in rho, else 0",
