@@ -39,8 +39,8 @@ import numpy as np
 from scipy.stats import qmc
 
 from nes_repro.design.optimise import DEFAULT_MU_RANGE, _needs_simulation, design_structure
+from nes_repro.design.simulated import simulated_limit
 from nes_repro.design.theory_path import DesignError
-from nes_repro.design.validate import _simulated_limit
 from nes_repro.model.structure_file import load_structure, with_constants
 from nes_repro.simulate.limit_search import LimitSettings
 from nes_repro.theory.reduction import reduce_system
@@ -115,7 +115,7 @@ def _case(p: dict, n_grid: int) -> tuple[str, float, str]:
     for m in grid:
         # seeded by the neighbour's limit (where the theory is off it is the better guess);
         # the seed only places the first bracket, the search tolerance is the same
-        pts.append(_simulated_limit(spec.primary, red, float(m), red.nes, LimitSettings(), seed=seed))
+        pts.append(simulated_limit(spec.primary, red, float(m), red.nes, LimitSettings(), seed=seed))
         seed = pts[-1]["rho"] if pts[-1]["rho"] is not None else seed
     t_grid = time.perf_counter() - t0
     rho = np.array([np.nan if q["rho"] is None else q["rho"] for q in pts])

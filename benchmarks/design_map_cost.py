@@ -21,7 +21,8 @@ import numpy as np
 
 from nes_repro.design.optimise import DEFAULT_MU_RANGE
 from nes_repro.design.placement import MAP_OPTIONS, placement_map, placement_values
-from nes_repro.design.validate import _simulated_limit, validation_settings
+from nes_repro.design.simulated import simulated_limit
+from nes_repro.design.validate import validation_settings
 from nes_repro.model.structure_file import load_structure, with_constants
 from nes_repro.theory.reduction import reduce_system
 
@@ -32,7 +33,7 @@ def _plain(spec, eps: float, n_grid: int) -> tuple[float, float, int, float]:
     red = reduce_system(spec.primary, spec.nes(eps, 0.0))
     t0 = time.perf_counter()
     pts = [
-        _simulated_limit(spec.primary, red, float(m), red.nes, settings)
+        simulated_limit(spec.primary, red, float(m), red.nes, settings)
         for m in np.linspace(DEFAULT_MU_RANGE[0] + 0.04, DEFAULT_MU_RANGE[1], n_grid)
     ]
     ok = [p for p in pts if p["rho"] is not None]

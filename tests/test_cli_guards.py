@@ -225,7 +225,6 @@ def test_default_runs_are_not_refused(capsys):
 def test_design_validate_progress_bar(capsys, monkeypatch):
     """``progress=True`` draws one tqdm bar over the validation points on stderr."""
     from nes_repro.design import simulated as sim
-    from nes_repro.design import validate as val
     from nes_repro.design.optimise import design_structure
     from nes_repro.model.structure_file import load_structure
 
@@ -248,10 +247,10 @@ def test_design_validate_progress_bar(capsys, monkeypatch):
             "settings": {},
         }
 
-    # every simulated limit of the design is faked (the validation's, and its convergence
-    # reruns through design.simulated): the bar, not the limits, is under test
-    monkeypatch.setattr(val, "_simulated_limit", fake)
-    monkeypatch.setattr(sim, "_simulated_limit", fake)
+    # every simulated limit of the design is faked (the validation's and its convergence
+    # reruns: all run through design.simulated, whose name is patched here): the bar, not the
+    # limits, is under test
+    monkeypatch.setattr(sim, "simulated_limit", fake)
     spec = load_structure(WING)
     design_structure(
         spec, 0.005, validate=True, validate_mu=(0.2, 0.4), n_mu=21, validation_options={"progress": True}

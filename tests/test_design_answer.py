@@ -130,10 +130,9 @@ def _fake_limit(scale):
 @pytest.mark.parametrize("scale, refuted", [(0.999, False), (0.9, True)])
 def test_a_refuting_validation_sends_the_design_to_the_simulated_optimum(monkeypatch, scale, refuted):
     import nes_repro.design.simulated as simulated
-    import nes_repro.design.validate as validate
 
-    monkeypatch.setattr(validate, "_simulated_limit", _fake_limit(scale))
-    monkeypatch.setattr(simulated, "_simulated_limit", _fake_limit(scale))
+    # every simulated limit of a design runs through design.simulated's name
+    monkeypatch.setattr(simulated, "simulated_limit", _fake_limit(scale))
     nes = wing_nes(0.005, 0.3)
     out = design(wing_primary(), nes.A, nes.B_tilde, eps=0.005, validate=True, validate_mu=())
     assert out["paper_mechanism"] is True  # the a priori conditions hold on the wing

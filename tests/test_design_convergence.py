@@ -155,7 +155,7 @@ def _refusing(monkeypatch, rho):
         return {"mu": mu, "rho": rho, "sigma": None if rho is None else 1.3}
 
     monkeypatch.setattr(optimise, "theory_curves", refuse)
-    monkeypatch.setattr(simulated, "_simulated_limit", sim)
+    monkeypatch.setattr(simulated, "simulated_limit", sim)
     return calls
 
 

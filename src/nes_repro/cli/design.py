@@ -13,7 +13,7 @@ from nes_repro._atomic import atomic_files, check_writable_dir
 from nes_repro.cli.common import _num, add_force_option, require
 from nes_repro.design.optimise import design_structure
 from nes_repro.design.placement import N_PLACEMENTS, mass_curve, parse_vary, placement_map, placement_values
-from nes_repro.design.report import _complex_str, write_design_json, write_design_pdf
+from nes_repro.design.report import complex_str, write_design_json, write_design_pdf
 from nes_repro.design.report_map import write_map_pdf
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure_file import load_structure
@@ -35,8 +35,8 @@ def _summary_rows(r: dict[str, Any]) -> list[tuple[str, Any]]:
     rows: list[tuple[str, Any]] = [
         (f"{p}_Hopf", r["sigma_hopf"]),
         ("omega", r["omega"]),
-        ("a", _complex_str(r["a_re"], r["a_im"])),
-        ("b", _complex_str(r["b_re"], r["b_im"])),
+        ("a", complex_str(r["a_re"], r["a_im"])),
+        ("b", complex_str(r["b_re"], r["b_im"])),
         ("coupling", r["coupling"]),
         ("-- theory", "eq:laidNES, eq:defNewrhoml"),
         ("mu_star", r["mu_star"]),

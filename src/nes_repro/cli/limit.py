@@ -204,10 +204,10 @@ def _primary_nes(args: argparse.Namespace):
 
 def _parameter_limit(red, rho: float | None) -> tuple[float | None, str]:
     """The parameter at ``rho`` inside the structure's range, or why there is none."""
-    from nes_repro.design.validate import _sigma
+    from nes_repro.design.validate import limit_sigma
 
     notes: list[str] = []
-    s = _sigma(red, rho, notes) if rho is not None else None
+    s = limit_sigma(red, rho, notes) if rho is not None else None
     return s, "; ".join(notes)
 
 

@@ -28,9 +28,10 @@ Given a linear primary structure that loses stability through a Hopf bifurcation
    self-check is what catches a structure on which they all hold and the theory is still
    off (docs/design.md, section 8).
 
-The modules: :mod:`~nes_repro.design.theory_path` (steps 1-3),
+The modules: :mod:`~nes_repro.design.theory_path` (steps 1-3 and the maximiser over mu),
 :mod:`~nes_repro.design.sim_search` (the simulated optimum),
-:mod:`~nes_repro.design.validate` (one simulated limit, the verdict),
+:mod:`~nes_repro.design.simulated` (one simulated limit, the simulated answers at a
+converged step), :mod:`~nes_repro.design.validate` (the verdict and record),
 :mod:`~nes_repro.design.placement` (placement x mu map, mass curve),
 :mod:`~nes_repro.design.report` / :mod:`~nes_repro.design.report_map` (writers).
 
@@ -61,15 +62,16 @@ import numpy as np
 
 from nes_repro.design.answer import ANSWER_KEYS, limit_answer
 from nes_repro.design.convergence import structure_step
-from nes_repro.design.reasons import _null_reasons
+from nes_repro.design.report import complex_str
 from nes_repro.design.simulated import checked_refusal, refutation, simulated_design, validated
 from nes_repro.design.theory_path import DesignError, reduce_for_design, theory_curves, theory_result
-from nes_repro.design.validate import _f
+from nes_repro.design.validate import json_float
 from nes_repro.model.errors import ParameterError, check_positive
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.model.structure_spec import StructureSpec, check_mu_range
 from nes_repro.simulate.cost import DESIGN_EIGEN_SOLVES, EigenEstimate, check_work
 from nes_repro.simulate.progress import ProgressBar
+from nes_repro.theory.roots import solve_mu0_opt, solve_mu_star
 from nes_repro.theory.zeroth_order import MU_MAX
 
 __all__ = [
@@ -241,6 +243,31 @@ def _check_inputs(
     return eps, m_h, xi_h
 
 
+def _null_reasons(out: dict[str, Any], warnings: list[str], a: complex, b: complex) -> dict[str, str]:
+    """The reason of every null top-level value of a design result."""
+    fixed = {
+        "mu_star": solve_mu_star(a, b).reason,
+        "mu0_opt_closed_form": f"eq:muopt0 is not real for b={complex_str(b.real, b.imag)} "
+        "(it needs b_I > 0, docs/errata.md E14)",
+        "mu0_opt": solve_mu0_opt(a, b).reason or "no interior optimum in the mu range",
+        "mu_eps_opt": "no interior optimum of rho^U_eps in the mu range",
+        "mu_eps_opt_asym": "eq:muoptEpsAs needs an interior mu^opt_0 and f^LF > 0 at rho^U_0",
+    }
+    reasons = {}
+    for k, v in out.items():
+        if v is not None or k in ("reasons", "warnings"):
+            continue
+        hit = next((w for w in warnings if k in _keys_named(w)), None)
+        reasons[k] = hit or fixed.get(k) or "the limit it derives from is null (see warnings)"
+    return reasons
+
+
+def _keys_named(warning: str) -> set[str]:
+    # warnings about nulls start with the keys they null: "k1, k2: reason"
+    head, sep, _ = warning.partition(": ")
+    return {x.strip() for x in head.split(",")} if sep else set()
+
+
 def design(
     primary: PrimaryStructure,
     A: Sequence[float] | np.ndarray,
@@ -329,7 +356,7 @@ def design(
         ref = out
         if not tc.eps_law:
             # compare the simulation with the zeroth-order prediction, and say so
-            ref = dict(out, rho_eps_U_max=_f(tc.rho0_max), sigma_limit=out["sigma0_limit"])
+            ref = dict(out, rho_eps_U_max=json_float(tc.rho0_max), sigma_limit=out["sigma0_limit"])
             warnings.append("validation: compared with the zeroth-order limit rho^U_0 (no eps-corrected one)")
         nes_opt = NES(eps=eps, mass=m_h, damping=tc.mu_opt * red.omega, stiffness=xi_h, A=A, B_tilde=B_tilde)
         extra = None if validate_mu is None else list(validate_mu)

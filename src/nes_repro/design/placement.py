@@ -28,9 +28,9 @@ import numpy as np
 
 from nes_repro.design.convergence import finer, points_agree, structure_step
 from nes_repro.design.optimise import DEFAULT_MU_RANGE, design_structure
-from nes_repro.design.simulated import limit_checker
+from nes_repro.design.simulated import check_validation_work, limit_checker
 from nes_repro.design.theory_path import DesignError, reduce_for_design
-from nes_repro.design.validate import _check_validation_work, validation_settings
+from nes_repro.design.validate import validation_settings
 from nes_repro.model.errors import NumericalError, ParameterError, WorkLimitError
 from nes_repro.model.structure_file import with_constants
 from nes_repro.model.structure_spec import StructureSpec
@@ -205,7 +205,7 @@ def _guard(
     red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
     settings, _, force, _ = validation_settings(structure_step(red, options, _mu_range(spec))[0])
     n = n_cells * int(options["n_limits_max"])
-    _check_validation_work(spec.primary, red, settings, n, force, driver=driver)
+    check_validation_work(spec.primary, red, settings, n, force, driver=driver)
 
 
 def map_work_seconds(

@@ -11,6 +11,7 @@ from nes_repro._atomic import atomic_write
 from nes_repro.theory.zeroth_order import MU_MAX
 
 __all__ = [
+    "complex_str",
     "save_pdf",
     "write_design_pdf",
     "write_design_json",
@@ -40,8 +41,21 @@ def _fmt(x: Any, spec: str = ".6g") -> str:
     return "n/a" if x is None else format(x, spec)
 
 
-def _complex_str(re_: float, im: float) -> str:
-    """``a_re +a_im j`` with round-off zeros shown as 0 (no ``-0.000000``)."""
+def complex_str(re_: float, im: float) -> str:
+    """``"a_re +a_im j"`` with six decimals, round-off zeros shown as 0 (no ``-0.000000``).
+
+    How a design shows the slow-flow coefficients ``a``, ``b`` (eq:slowReal) in its report,
+    its messages and the command line's table.
+
+    Parameters
+    ----------
+    re_, im : float
+        Real and imaginary parts; a part below ``1e-12`` times the larger one is shown as 0.
+
+    Returns
+    -------
+    str
+    """
     scale = max(abs(re_), abs(im), 1e-300)
     re_ = 0.0 if abs(re_) < 1e-12 * scale else re_
     im = 0.0 if abs(im) < 1e-12 * scale else im
@@ -170,8 +184,8 @@ def _text_columns(r: dict[str, Any]) -> list[list[str]]:
         f"  {p}_Hopf   = {r['sigma_hopf']:.6f}",
         f"  omega      = {r['omega']:.6f}",
         f"  dRe(l)/d{p} = {r['growth_slope']:.4g}",
-        f"  a = {_complex_str(r['a_re'], r['a_im'])}",
-        f"  b = {_complex_str(r['b_re'], r['b_im'])}",
+        f"  a = {complex_str(r['a_re'], r['a_im'])}",
+        f"  b = {complex_str(r['b_re'], r['b_im'])}",
         f"  coupling: {r.get('coupling', 'lagrangian')}",
     ]
     col2 = [

@@ -1,7 +1,7 @@
 """The simulated optimum over mu: where the paper's mechanism fails, maximise the simulation.
 
 Each evaluation is a full-order mitigation-limit search
-(:func:`nes_repro.design.validate._simulated_limit`, about 1-2 s on the wing).  The
+(:func:`nes_repro.design.simulated.simulated_limit`, about 1-2 s on the wing).  The
 maximum over ``mu`` is found by a bracketing search:
 
 1. three points around the theory's optimum (``seed``, ``seed -+ h``, ``h`` a quarter of
@@ -12,13 +12,13 @@ maximum over ``mu`` is found by a bracketing search:
 
 It stops when the bracket is narrower than ``mu_tolerance`` or when both end values lie
 within the middle's, each within the uncertainty of its own and the middle's simulated
-limit (the search tolerance, or the interleaving band of a non-monotone transition,
-:func:`~nes_repro.design.validate._uncertainty`): the simulation cannot rank them, and for
-a concave limit the peak inside such a flat bracket exceeds the middle by at most a few
-uncertainties.  One end level with the middle is not enough: the peak may lie between
-them, well above both.  Each limit search
-is seeded with the nearest simulated limit (a few simulations fewer than the theory's seed
-where the theory is off).  The best simulated point is the optimum; its uncertainty is the
+limit (the search tolerance, or the interleaving band of a non-monotone transition: the
+``uncertainty`` of a point of :func:`~nes_repro.design.simulated.simulated_limit`): the
+simulation cannot rank them, and for a concave limit the peak inside such a flat bracket
+exceeds the middle by at most a few uncertainties.  One end level with the middle is not
+enough: the peak may lie between them, well above both.  Each limit search is seeded with
+the nearest simulated limit (a few simulations fewer than the theory's seed where the
+theory is off).  The best simulated point is the optimum; its uncertainty is the
 bracket in mu and the uncertainty of its limit in rho.
 """
 
@@ -130,7 +130,7 @@ def simulated_optimum(
     Parameters
     ----------
     sim : callable
-        ``sim(mu, seed_rho)`` -> a point of :func:`nes_repro.design.validate._simulated_limit`.
+        ``sim(mu, seed_rho)`` -> a point of :func:`nes_repro.design.simulated.simulated_limit`.
     lo, hi : float
         Search interval of mu.
     seed : float

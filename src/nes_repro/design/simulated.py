@@ -1,5 +1,9 @@
 """The simulated answers of a design, each at a step where it has converged.
 
+Every full-order run of a design goes through :func:`simulated_limit` (one mitigation-limit
+search at one mu, a JSON-ready point), after the work guard :func:`check_validation_work`;
+the verdict and the record of a validation are :mod:`nes_repro.design.validate`'s.
+
 Two answers of :func:`nes_repro.design.optimise.design` come from full-order simulation:
 the validation at the theory's optimum (:func:`validated`) and the simulated optimum over
 mu (:func:`simulated_design`).  Each is recomputed until halving the step (and doubling the
@@ -13,25 +17,223 @@ single-mode premise fails.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
+from dataclasses import replace
 from typing import Any
 
 from nes_repro.design.convergence import converge
 from nes_repro.design.sim_search import MU_TOLERANCE, N_LIMITS_MAX, simulated_optimum
 from nes_repro.design.validate import (
-    _check_validation_work,
-    _simulated_limit,
-    _validate,
+    auto_validation_mu,
+    json_float,
+    limit_sigma,
     sim_keys,
     validation_record,
     validation_settings,
 )
+from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure
+from nes_repro.model.structure_spec import check_mu_range
 from nes_repro.simulate.progress import ProgressBar
+from nes_repro.theory.reduction import ModalReduction, reduce_system
+from nes_repro.theory.scaling_law import rho_eps_U
 
-__all__ = ["checked_refusal", "limit_checker", "refutation", "simulated_design", "validated"]
+__all__ = [
+    "check_validation_work",
+    "checked_refusal",
+    "limit_checker",
+    "refutation",
+    "simulated_design",
+    "simulated_limit",
+    "validated",
+]
 
 Point = dict[str, Any]
+
+
+def simulated_limit(
+    primary: PrimaryStructure,
+    red: ModalReduction,
+    mu: float,
+    nes0: NES,
+    settings: Any,
+    progress: bool | None = False,
+    seed: float | None = None,
+) -> dict[str, Any]:
+    """One full-order mitigation-limit search at ``mu`` (JSON-ready point of a design).
+
+    ``seed`` is a guess of the limit for the seeded search (default: the theory's
+    ``rho^U_eps`` at ``mu``).  ``band`` is ``[low, high]`` whatever order the engine keeps.
+    Every simulated limit of a design is one call of this function (the validation, its
+    convergence reruns, the simulated optimum, the check of a refusal).
+
+    Parameters
+    ----------
+    primary : PrimaryStructure
+    red : ModalReduction
+        The design's reduction (its Hopf point and omega; its NES is replaced).
+    mu : float
+        NES damping ``eta_h / omega`` (eq:parammualp) of the search.
+    nes0 : NES
+        The NES whose damping is set to ``mu omega``.
+    settings : LimitSettings
+        The search's settings (:func:`~nes_repro.design.validate.validation_settings`).
+    progress : bool or None
+        Progress bar of the search (``None``: only on a terminal).
+    seed : float, optional
+        Guess of the limit for the seeded search.
+
+    Returns
+    -------
+    dict
+        ``mu``, ``rho`` (last harmless), ``rho_bracket``, ``sigma``, ``sigma_bracket``,
+        ``rho_predicted`` (eq:defNewrhoml at ``mu``), ``non_monotone``,
+        ``roundoff_sensitive``, ``band``, ``uncertainty``, ``n_simulations``, ``wall_s``,
+        ``message``, ``settings``; a value that does not exist is ``None``.
+    """
+    from nes_repro.simulate.limits import mitigation_limit
+
+    nes = NES(
+        eps=nes0.eps,
+        mass=nes0.mass,
+        damping=mu * red.omega,
+        stiffness=nes0.stiffness,
+        A=nes0.A,
+        B_tilde=nes0.B_tilde,
+    )
+    red_mu = reduce_system(primary, nes, red.sigma_hopf)
+    res = mitigation_limit("full", primary, nes, settings, red_mu, progress=progress, seed=seed)
+    warnings: list[str] = []
+    rho_l, rho_h = res.rho_limit, res.rho_harmful
+    s_l = limit_sigma(red_mu, rho_l, warnings) if math.isfinite(rho_l) else None
+    s_h = limit_sigma(red_mu, rho_h, warnings) if math.isfinite(rho_h) else None
+    try:
+        rho_pred = rho_eps_U(red_mu.a, red_mu.b, mu, red_mu.alpha, red_mu.eps)
+    except ParameterError:
+        rho_pred = math.nan
+    band = sorted(float(x) for x in res.band) if all(math.isfinite(x) for x in res.band) else [None, None]
+    return {
+        "mu": mu,
+        "rho": json_float(rho_l),
+        "rho_bracket": [json_float(rho_l), json_float(rho_h)],
+        "sigma": json_float(s_l),
+        "sigma_bracket": [json_float(s_l), json_float(s_h)],
+        "rho_predicted": json_float(rho_pred),
+        "non_monotone": bool(res.non_monotone),
+        "roundoff_sensitive": bool(res.roundoff_sensitive),
+        "band": band,
+        "uncertainty": _uncertainty(json_float(rho_l), json_float(rho_h), band),
+        "n_simulations": int(res.n_simulations),
+        "wall_s": float(res.wall_s),
+        "message": "; ".join([m for m in [res.message, *warnings] if m]),
+        "settings": res.to_dict()["settings"],
+    }
+
+
+def _uncertainty(rho: float | None, rho_h: float | None, band: list) -> float | None:
+    """Uncertainty of a simulated limit: the width of its band (the bracket widened to every
+    interleaving and ambiguous end the dense local check found), at least the bracket's."""
+    if rho is None:
+        return None
+    u = (rho_h - rho) if rho_h is not None else 0.0
+    if band[0] is not None:
+        u = max(u, band[1] - band[0])
+    return float(abs(u))
+
+
+def check_validation_work(
+    primary: PrimaryStructure,
+    red: ModalReduction,
+    settings: Any,
+    n_searches: int,
+    force: bool,
+    driver: tuple[str, float] | None = None,
+) -> None:
+    """Refuse (one line) a validation estimated above 10 minutes unless ``force``.
+
+    ``driver`` (option, value) names what the user set that makes the work, where it is not
+    one of the estimate's own (a map's ``--n-vary``, a mass curve's ``--eps-range``).
+
+    :mod:`nes_repro.simulate.cost`: ``n_searches`` full-order searches of
+    :func:`~nes_repro.simulate.cost.limit_simulations` runs each, over ``t_end`` with
+    ``dt``; the bisection count depends only on the relative range, so the default
+    range ``[0.05, 1.5] x rho*_0`` is taken as ``[0.05, 1.5]``.
+
+    Parameters
+    ----------
+    primary : PrimaryStructure
+    red : ModalReduction
+    settings : LimitSettings
+        The settings of every search.
+    n_searches : int
+        How many :func:`simulated_limit` calls the work will make.
+    force : bool
+        Run whatever the estimate.
+    driver : (str, float), optional
+        The option and value named in the refusal.
+
+    Raises
+    ------
+    WorkLimitError
+        The estimate exceeds the limit and ``force`` is false.
+    """
+    from nes_repro.simulate.cost import check_work, estimate_limit
+
+    lo = settings.rho_min if settings.rho_min is not None else 0.05
+    hi = settings.rho_max if settings.rho_max is not None else 1.5
+    est = estimate_limit(
+        "full",
+        settings,
+        lo,
+        hi,
+        red.eps * red.omega,
+        n_dof=primary.n_dof,
+        n_searches=n_searches,
+        values={"--eps": red.eps},
+    )
+    if driver is not None:
+        est = replace(est, driver=driver[0], driver_value=driver[1])
+    elif est.driver != "--eps":  # the other drivers are validation_options of design()
+        key = est.driver.lstrip("-").replace("-", "_")
+        est = replace(est, driver=f"validation_options[{key!r}] =")
+    check_work(est, force=force)
+
+
+def _validate(
+    primary: PrimaryStructure,
+    red: ModalReduction,
+    out: dict[str, Any],
+    nes_opt: NES,
+    extra_mu: Sequence[float] | None,
+    options: dict[str, Any],
+) -> dict[str, Any]:
+    """Full-order mitigation limits at ``mu_design`` (and ``extra_mu``), side by side.
+
+    ``options`` holds :class:`~nes_repro.simulate.limit_search.LimitSettings` fields and
+    ``tolerance`` (of the verdict), ``force`` (run even when the work estimate of
+    :mod:`nes_repro.simulate.cost` exceeds 10 minutes) and ``progress`` (tqdm bar on
+    stderr over the points and each search; default: only on a terminal).
+    """
+    settings, tol, force, progress = validation_settings(options)
+    mu_d = out["mu_design"]
+    lo, hi = out["mu_range"]
+    if extra_mu is None:
+        extra_mu = auto_validation_mu(lo, hi, mu_d)
+    for m in extra_mu:
+        check_mu_range((m / 2, m), "validate_mu")  # 0 < m < 1/sqrt(3)
+    check_validation_work(primary, red, settings, 1 + len(extra_mu), force)
+    bar = ProgressBar(progress, "design --validate", "limit", total=1 + len(extra_mu))
+    points = []
+    try:
+        for m in [mu_d, *extra_mu]:
+            bar.set_postfix_str(f"mu={float(m):.4g}")
+            points.append(simulated_limit(primary, red, float(m), nes_opt, settings, progress=bar.enabled))
+            bar.update(1)
+    finally:
+        bar.close()
+    main = points[0]
+    return sim_keys(main, validation_record(out, main, points, tol))
 
 
 def refutation(out: dict[str, Any]) -> str:
@@ -68,13 +270,13 @@ def _simulated_design(
     done = {float(p["mu"]): p for p in known}
     n_max = int(options.get("n_limits_max", N_LIMITS_MAX))
     mu_tol = float(options.get("mu_tolerance", MU_TOLERANCE))
-    _check_validation_work(primary, red, settings, n_max, force)
+    check_validation_work(primary, red, settings, n_max, force)
     lo, hi = out["mu_range"]
     bar = ProgressBar(progress, "design: simulated optimum", "limit", total=n_max)
     try:
         res = simulated_optimum(
             lambda m, seed: (
-                done.get(m) or _simulated_limit(primary, red, m, red.nes, settings, progress=False, seed=seed)
+                done.get(m) or simulated_limit(primary, red, m, red.nes, settings, progress=False, seed=seed)
             ),
             lo,
             hi,
@@ -112,8 +314,8 @@ def limit_checker(primary: PrimaryStructure, red: Any):
 
     def check(opts: dict[str, Any], main: Point) -> Point:
         settings, _, force, _ = validation_settings(opts)
-        _check_validation_work(primary, red, settings, 1, force)
-        return _simulated_limit(primary, red, main["mu"], red.nes, settings, progress=False, seed=main["rho"])
+        check_validation_work(primary, red, settings, 1, force)
+        return simulated_limit(primary, red, main["mu"], red.nes, settings, progress=False, seed=main["rho"])
 
     return check
 
@@ -143,7 +345,7 @@ def validated(
     options: dict[str, Any],
     check_convergence: bool = True,
 ) -> dict[str, Any]:
-    """:func:`~nes_repro.design.validate._validate` with the main point's convergence.
+    """:func:`_validate` with the main point's convergence.
 
     A refinement reruns only the point at ``mu_design``; the other points stay at the
     first step (they are drawn, not reported).
@@ -210,7 +412,6 @@ def checked_refusal(
     """
     from nes_repro.design.convergence import structure_step
     from nes_repro.design.theory_path import DesignError
-    from nes_repro.model.errors import ParameterError
     from nes_repro.theory.single_mode import MODE_SEPARATION_MIN, other_modes_separation
 
     ratio = other_modes_separation(red, 0.0)[0]
@@ -224,10 +425,10 @@ def checked_refusal(
     opts, _ = structure_step(red, options, mu_range)
     settings, _, force, _ = validation_settings(opts)
     try:
-        _check_validation_work(primary, red, settings, 1, force)
+        check_validation_work(primary, red, settings, 1, force)
     except ParameterError as guard:
         return DesignError(f"{err}; {premise}, and the check by simulation was not run: {guard}")
-    p = _simulated_limit(primary, red, mu, red.nes, settings, progress=False)
+    p = simulated_limit(primary, red, mu, red.nes, settings, progress=False)
     if p["rho"] is None or p["rho"] <= 0:
         return DesignError(
             f"{err}; {premise}: checked by a full-order simulation at mu={mu:.4g}, which finds no "

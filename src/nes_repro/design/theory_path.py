@@ -1,6 +1,8 @@
 """The theory's design: Hopf point, reduction, limit curves against mu and their optima.
 
-This is the fast path of :func:`nes_repro.design.optimise.design` (steps 1-3 of its
+The optima are found by a one-dimensional maximiser over mu (grid search, then bounded
+Brent), whose maximum at an end of the mu range is reported with its reason.  This is the
+fast path of :func:`nes_repro.design.optimise.design` (steps 1-3 of its
 docstring): no simulation, a few hundred evaluations of eq:laidNES and eq:defNewrhoml.
 """
 
@@ -12,10 +14,10 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from scipy.optimize import minimize_scalar
 
-from nes_repro.design.maximise import _boundary_message, _maximise
-from nes_repro.design.report import _complex_str
-from nes_repro.design.validate import _f, _sigma
+from nes_repro.design.report import complex_str
+from nes_repro.design.validate import json_float, limit_sigma
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure, check_light_nes
 from nes_repro.model.structure_spec import is_lagrangian
@@ -30,7 +32,14 @@ from nes_repro.theory.predict import predict
 from nes_repro.theory.reduction import ModalReduction, growth_rate, hopf_point, reduce_system
 from nes_repro.theory.roots import solve_rho_eps_U
 from nes_repro.theory.scaling_law import mu_eps_opt_asymptotic, rho_eps_U
-from nes_repro.theory.zeroth_order import mitigation_limit_zeroth_order, mu0_opt, mu_star, rho0_U, rho_S
+from nes_repro.theory.zeroth_order import (
+    MU_MAX,
+    mitigation_limit_zeroth_order,
+    mu0_opt,
+    mu_star,
+    rho0_U,
+    rho_S,
+)
 
 __all__ = ["DesignError", "TheoryCurves", "reduce_for_design", "theory_curves", "theory_result"]
 
@@ -152,6 +161,75 @@ def _drift_curves(red: ModalReduction, top: float | None) -> CoefficientCurves |
     return coefficient_curves(red, red.sigma_hopf + 3.0 * (s_top - red.sigma_hopf))
 
 
+def _maximise(
+    f: Callable[[float], float], lo: float, hi: float, n_grid: int
+) -> tuple[float, float, str, np.ndarray, np.ndarray]:
+    """Maximise ``f`` on ``[lo, hi]``: grid search, then bounded Brent refinement.
+
+    ``f`` may be ``nan`` where it is undefined; the maximum is searched on the finite
+    values.
+
+    Returns
+    -------
+    x, f(x), where, grid, values
+        ``where`` is ``"interior"``, ``"upper"`` / ``"lower"`` (maximum at an end of the
+        interval, ``f`` still increasing towards it), ``"upper_domain"`` /
+        ``"lower_domain"`` (maximum next to values of mu where ``f`` is undefined) or
+        ``"none"`` (``f`` undefined on the whole grid).
+    """
+    grid = np.linspace(lo, hi, n_grid)
+    vals = np.array([f(x) for x in grid], dtype=float)
+    fin = np.isfinite(vals)
+    if not np.any(fin):
+        return math.nan, math.nan, "none", grid, vals
+    k = int(np.nanargmax(vals))
+    h = 1e-7 * (hi - lo)
+    if k == n_grid - 1 and not f(hi - h) > vals[k]:
+        return hi, float(vals[k]), "upper", grid, vals
+    if k == 0 and not f(lo + h) > vals[k]:
+        return lo, float(vals[k]), "lower", grid, vals
+    if k < n_grid - 1 and not fin[k + 1]:
+        return float(grid[k]), float(vals[k]), "upper_domain", grid, vals
+    if k > 0 and not fin[k - 1]:
+        return float(grid[k]), float(vals[k]), "lower_domain", grid, vals
+    a_, b_ = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
+    res = minimize_scalar(lambda x: -f(x), bounds=(a_, b_), method="bounded", options={"xatol": 1e-10})
+    x = float(res.x)
+    fx = f(x)
+    if not fx >= vals[k]:
+        x, fx = float(grid[k]), float(vals[k])
+    return x, float(fx), "interior", grid, vals
+
+
+def _boundary_message(
+    where: str, x: float, lo: float, hi: float, order: str, default: bool, a_re: float
+) -> str:
+    rng = f"[{lo:.6g}, {hi:.6g}]"
+    if where == "upper":
+        if default:
+            return (
+                f"{order}: no interior optimum: the mitigation limit still increases at "
+                f"mu={hi:.6g}, next to 1/sqrt(3)={MU_MAX:.6f} (mu^opt would need "
+                "mu >= 1/sqrt(3), where the critical manifold has no folds, eq:rocond); "
+                "the boundary-adjacent mu is used"
+            )
+        return f"{order}: maximum at the upper end mu={hi:.6g} of the mu range {rng}; widen the range"
+    if where == "lower":
+        if default:
+            return (
+                f"{order}: no interior optimum: the mitigation limit decreases with mu from "
+                f"mu={lo:.6g} on; the NES acts through its added mass (a_R={a_re:.4g}) and "
+                "its damping only reduces the limit; the boundary-adjacent mu is used"
+            )
+        return f"{order}: maximum at the lower end mu={lo:.6g} of the mu range {rng}; widen the range"
+    side = "above" if where == "upper_domain" else "below"
+    return (
+        f"{order}: maximum at mu={x:.6g}, next to values of mu ({side}) where "
+        "eq:defNewrhoml has no root (f^LF <= 0: the slow flow does not reach the fold); "
+        "no interior optimum of the eps-corrected limit"
+    )
+
+
 def theory_curves(
     red: ModalReduction, lo: float, hi: float, n_mu: int, default_range: bool, warnings: list[str]
 ) -> TheoryCurves:
@@ -176,7 +254,7 @@ def theory_curves(
     elif not math.isfinite(mu0_cf):
         warnings.append(
             "mu0_opt is the numeric maximiser of rho^U_0 (the paper's closed form eq:muopt0 needs "
-            f"b_I > 0, here b = {_complex_str(b.real, b.imag)}); nothing to change in the design"
+            f"b_I > 0, here b = {complex_str(b.real, b.imag)}); nothing to change in the design"
         )
     elif abs(mu0_cf - mu0) > 1e-6:
         warnings.append(
@@ -242,17 +320,17 @@ def _curve_dict(
     a, b = red.a, red.b
     sigma0, sigma_eps = [], []
     for r0, re in zip(tc.rho0, tc.rho_eps):
-        sigma0.append(_f(_sigma(red, r0, warnings)) if math.isfinite(r0) else None)
-        sigma_eps.append(_f(_sigma(red, re, warnings)) if math.isfinite(re) else None)
+        sigma0.append(json_float(limit_sigma(red, r0, warnings)) if math.isfinite(r0) else None)
+        sigma_eps.append(json_float(limit_sigma(red, re, warnings)) if math.isfinite(re) else None)
         if tick is not None:
             tick()
     return {
         "mu": [float(x) for x in tc.grid],
-        "rho0": [_f(x) for x in tc.rho0],
-        "rho_eps": [_f(x) for x in tc.rho_eps],
+        "rho0": [json_float(x) for x in tc.rho0],
+        "rho_eps": [json_float(x) for x in tc.rho_eps],
         "sigma0": sigma0,
         "sigma_eps": sigma_eps,
-        "rho_S": [_f(rho_S(a, b, m)) for m in tc.grid],
+        "rho_S": [json_float(rho_S(a, b, m)) for m in tc.grid],
         "paper_mechanism": list(tc.mechanism),
     }
 
@@ -274,8 +352,8 @@ def theory_result(
     omega, a, b, sigma_h = red.omega, red.a, red.b, red.sigma_hopf
     mu_d = tc.mu_opt
     nes_opt = NES(eps=eps, mass=m_h, damping=mu_d * omega, stiffness=xi_h, A=A, B_tilde=B_tilde)
-    sig_lim = _sigma(red, tc.rho_max, warnings) if tc.eps_law else None
-    sig0_lim = _sigma(red, tc.rho0_max, warnings) if math.isfinite(tc.rho0_max) else None
+    sig_lim = limit_sigma(red, tc.rho_max, warnings) if tc.eps_law else None
+    sig0_lim = limit_sigma(red, tc.rho0_max, warnings) if math.isfinite(tc.rho0_max) else None
     at_opt = _at_optimum(primary, red, nes_opt, tc, warnings)
     try:
         mu_asym = mu_eps_opt_asymptotic(a, b, red.alpha, eps) if tc.where0 == "interior" else None
@@ -306,21 +384,21 @@ def theory_result(
         "b_re": b.real,
         "b_im": b.imag,
         "mu_range": list(mu_range),
-        "mu_star": _f(mu_star(a, b)),
-        "mu0_opt": _f(tc.mu0) if tc.where0 == "interior" else None,
-        "mu0_opt_closed_form": _f(tc.mu0_cf),
-        "rho0_U_max": _f(tc.rho0_max),
-        "sigma0_limit": _f(sig0_lim),
+        "mu_star": json_float(mu_star(a, b)),
+        "mu0_opt": json_float(tc.mu0) if tc.where0 == "interior" else None,
+        "mu0_opt_closed_form": json_float(tc.mu0_cf),
+        "rho0_U_max": json_float(tc.rho0_max),
+        "sigma0_limit": json_float(sig0_lim),
         "mu_eps_opt": mu_d if tc.where == "interior" else None,
-        "mu_eps_opt_asym": _f(mu_asym),
+        "mu_eps_opt_asym": json_float(mu_asym),
         "optimum": "interior" if tc.where == "interior" else ("boundary" if tc.eps_law else "zeroth_order"),
         "mu_theory": mu_d,
         "mu_design": mu_d,
-        "rho_eps_U_max": _f(tc.rho_max),
-        "sigma_limit": _f(sig_lim),
-        "sigma_margin": _f(margin),
+        "rho_eps_U_max": json_float(tc.rho_max),
+        "sigma_limit": json_float(sig_lim),
+        "sigma_margin": json_float(margin),
         "sigma_margin_percent": (
-            _f(100.0 * margin / abs(sigma_h)) if margin is not None and sigma_h != 0 else None
+            json_float(100.0 * margin / abs(sigma_h)) if margin is not None and sigma_h != 0 else None
         ),
         "at_optimum": at_opt,
         "curve": _curve_dict(red, tc, warnings, tick),

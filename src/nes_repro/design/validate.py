@@ -1,24 +1,31 @@
-"""Full-order validation of a design: the simulated mitigation limit next to the predicted one."""
+"""Full-order validation of a design: the simulated mitigation limit next to the predicted one.
+
+The verdict (:func:`verdict`), the ``validation`` record (:func:`validation_record`) and the
+top-level keys (:func:`sim_keys`) of a validated design, its settings
+(:func:`validation_settings`) and mu points (:func:`auto_validation_mu`), and two
+conversions of a design result's values: :func:`json_float` (JSON-safe) and
+:func:`limit_sigma` (a limit in rho units to the structure's parameter).  The searches
+themselves are :mod:`nes_repro.design.simulated`'s.
+"""
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
-from dataclasses import replace
 from typing import Any
 
 import numpy as np
 
 from nes_repro.model.errors import ParameterError
-from nes_repro.model.structure import NES, PrimaryStructure
-from nes_repro.model.structure_spec import check_mu_range
-from nes_repro.simulate.progress import ProgressBar
-from nes_repro.theory.reduction import ModalReduction, reduce_system
-from nes_repro.theory.scaling_law import rho_eps_U
+from nes_repro.model.structure import PrimaryStructure
+from nes_repro.theory.reduction import ModalReduction
 
 __all__ = [
     "auto_validation_mu",
     "beyond_range_note",
+    "json_float",
+    "limit_sigma",
+    "sim_keys",
+    "validation_record",
     "validation_settings",
     "verdict",
     "VALIDATION_KEYS",
@@ -45,20 +52,43 @@ VALIDATION_KEYS = (
 VALIDATION_TOLERANCE = 0.05
 
 
-def _f(x: Any) -> float | None:
-    """JSON-safe float (``None`` for nan/inf/None)."""
+def json_float(x: Any) -> float | None:
+    """A value of a design result as JSON holds it: a float, ``None`` for nan, inf or ``None``.
+
+    Parameters
+    ----------
+    x : float-like or None
+
+    Returns
+    -------
+    float or None
+    """
     if x is None:
         return None
     x = float(x)
     return x if math.isfinite(x) else None
 
 
-def _sigma(red: ModalReduction, rho: float | None, warnings: list[str]) -> float | None:
+def limit_sigma(red: ModalReduction, rho: float | None, warnings: list[str]) -> float | None:
     """The parameter at ``rho`` (eq:rhodef inverted along the eigenvalue curve), else ``None``.
 
     A limit beyond the file's range keeps its value (the file's matrices extrapolated along
     the eigenvalue curve) and adds, once, a plain warning saying so
     (:func:`beyond_range_note`); ``None`` only where the curve does not reach ``rho``.
+
+    Parameters
+    ----------
+    red : ModalReduction
+        The reduction whose eigenvalue curve is inverted (``red.sigma``).
+    rho : float or None
+        A mitigation limit in rho units; ``None`` or non-finite gives ``None``.
+    warnings : list of str
+        The result's warnings, appended to (each message once).
+
+    Returns
+    -------
+    float or None
+        The value of the structure's parameter (``red.primary.parameter_name``) at ``rho``.
     """
     if rho is None or not math.isfinite(rho):
         return None
@@ -105,110 +135,6 @@ def auto_validation_mu(lo: float, hi: float, mu_design: float, n: int = 4) -> li
     """
     pts = np.linspace(lo, hi, n + 2)[1:-1]
     return [float(m) for m in pts if abs(m - mu_design) > (hi - lo) / 20.0]
-
-
-def _simulated_limit(
-    primary: PrimaryStructure,
-    red: ModalReduction,
-    mu: float,
-    nes0: NES,
-    settings: Any,
-    progress: bool | None = False,
-    seed: float | None = None,
-) -> dict[str, Any]:
-    """One full-order mitigation-limit search at ``mu`` (JSON-ready point of a design).
-
-    ``seed`` is a guess of the limit for the seeded search (default: the theory's
-    ``rho^U_eps`` at ``mu``).  ``band`` is ``[low, high]`` whatever order the engine keeps.
-    """
-    from nes_repro.simulate.limits import mitigation_limit
-
-    nes = NES(
-        eps=nes0.eps,
-        mass=nes0.mass,
-        damping=mu * red.omega,
-        stiffness=nes0.stiffness,
-        A=nes0.A,
-        B_tilde=nes0.B_tilde,
-    )
-    red_mu = reduce_system(primary, nes, red.sigma_hopf)
-    res = mitigation_limit("full", primary, nes, settings, red_mu, progress=progress, seed=seed)
-    warnings: list[str] = []
-    rho_l, rho_h = res.rho_limit, res.rho_harmful
-    s_l = _sigma(red_mu, rho_l, warnings) if math.isfinite(rho_l) else None
-    s_h = _sigma(red_mu, rho_h, warnings) if math.isfinite(rho_h) else None
-    try:
-        rho_pred = rho_eps_U(red_mu.a, red_mu.b, mu, red_mu.alpha, red_mu.eps)
-    except ParameterError:
-        rho_pred = math.nan
-    band = sorted(float(x) for x in res.band) if all(math.isfinite(x) for x in res.band) else [None, None]
-    return {
-        "mu": mu,
-        "rho": _f(rho_l),
-        "rho_bracket": [_f(rho_l), _f(rho_h)],
-        "sigma": _f(s_l),
-        "sigma_bracket": [_f(s_l), _f(s_h)],
-        "rho_predicted": _f(rho_pred),
-        "non_monotone": bool(res.non_monotone),
-        "roundoff_sensitive": bool(res.roundoff_sensitive),
-        "band": band,
-        "uncertainty": _uncertainty(_f(rho_l), _f(rho_h), band),
-        "n_simulations": int(res.n_simulations),
-        "wall_s": float(res.wall_s),
-        "message": "; ".join([m for m in [res.message, *warnings] if m]),
-        "settings": res.to_dict()["settings"],
-    }
-
-
-def _uncertainty(rho: float | None, rho_h: float | None, band: list) -> float | None:
-    """Uncertainty of a simulated limit: the width of its band (the bracket widened to every
-    interleaving and ambiguous end the dense local check found), at least the bracket's."""
-    if rho is None:
-        return None
-    u = (rho_h - rho) if rho_h is not None else 0.0
-    if band[0] is not None:
-        u = max(u, band[1] - band[0])
-    return float(abs(u))
-
-
-def _check_validation_work(
-    primary: PrimaryStructure,
-    red: ModalReduction,
-    settings: Any,
-    n_searches: int,
-    force: bool,
-    driver: tuple[str, float] | None = None,
-) -> None:
-    """Refuse (one line) a validation estimated above 10 minutes unless ``force``.
-
-    ``driver`` (option, value) names what the user set that makes the work, where it is not
-    one of the estimate's own (a map's ``--n-vary``, a mass curve's ``--eps-range``).
-
-    :mod:`nes_repro.simulate.cost`: ``n_searches`` full-order searches of
-    :func:`~nes_repro.simulate.cost.limit_simulations` runs each, over ``t_end`` with
-    ``dt``; the bisection count depends only on the relative range, so the default
-    range ``[0.05, 1.5] x rho*_0`` is taken as ``[0.05, 1.5]``.
-    """
-    from nes_repro.simulate.cost import check_work, estimate_limit
-
-    lo = settings.rho_min if settings.rho_min is not None else 0.05
-    hi = settings.rho_max if settings.rho_max is not None else 1.5
-    est = estimate_limit(
-        "full",
-        settings,
-        lo,
-        hi,
-        red.eps * red.omega,
-        n_dof=primary.n_dof,
-        n_searches=n_searches,
-        values={"--eps": red.eps},
-    )
-    if driver is not None:
-        est = replace(est, driver=driver[0], driver_value=driver[1])
-    elif est.driver != "--eps":  # the other drivers are validation_options of design()
-        key = est.driver.lstrip("-").replace("-", "_")
-        est = replace(est, driver=f"validation_options[{key!r}] =")
-    check_work(est, force=force)
 
 
 def validation_settings(options: dict[str, Any]) -> tuple[Any, float, bool, bool | None]:
@@ -282,12 +208,12 @@ def validation_record(
         "mu": out["mu_design"],
         "rho_predicted": rho_p,
         "rho_simulated": rho_s,
-        "relative_deviation": _f(dev),
+        "relative_deviation": json_float(dev),
         "sigma_predicted": sig_p,
         "sigma_simulated": main["sigma"],
         "sigma_margin_predicted": out["sigma_margin"] if sig_p is not None else None,
         "sigma_margin_simulated": (None if main["sigma"] is None else main["sigma"] - out["sigma_hopf"]),
-        "margin_relative_deviation": _f(mdev),
+        "margin_relative_deviation": json_float(mdev),
         "tolerance": tol,
         "verdict": text,
         "conservative": None if dev is None else bool(dev >= 0),
@@ -310,39 +236,3 @@ def sim_keys(main: dict[str, Any], val: dict[str, Any]) -> dict[str, Any]:
         "sigma_limit_sim_bracket": main["sigma_bracket"],
         "validation": val,
     }
-
-
-def _validate(
-    primary: PrimaryStructure,
-    red: ModalReduction,
-    out: dict[str, Any],
-    nes_opt: NES,
-    extra_mu: Sequence[float] | None,
-    options: dict[str, Any],
-) -> dict[str, Any]:
-    """Full-order mitigation limits at ``mu_design`` (and ``extra_mu``), side by side.
-
-    ``options`` holds :class:`~nes_repro.simulate.limit_search.LimitSettings` fields and
-    ``tolerance`` (of the verdict), ``force`` (run even when the work estimate of
-    :mod:`nes_repro.simulate.cost` exceeds 10 minutes) and ``progress`` (tqdm bar on
-    stderr over the points and each search; default: only on a terminal).
-    """
-    settings, tol, force, progress = validation_settings(options)
-    mu_d = out["mu_design"]
-    lo, hi = out["mu_range"]
-    if extra_mu is None:
-        extra_mu = auto_validation_mu(lo, hi, mu_d)
-    for m in extra_mu:
-        check_mu_range((m / 2, m), "validate_mu")  # 0 < m < 1/sqrt(3)
-    _check_validation_work(primary, red, settings, 1 + len(extra_mu), force)
-    bar = ProgressBar(progress, "design --validate", "limit", total=1 + len(extra_mu))
-    points = []
-    try:
-        for m in [mu_d, *extra_mu]:
-            bar.set_postfix_str(f"mu={float(m):.4g}")
-            points.append(_simulated_limit(primary, red, float(m), nes_opt, settings, progress=bar.enabled))
-            bar.update(1)
-    finally:
-        bar.close()
-    main = points[0]
-    return sim_keys(main, validation_record(out, main, points, tol))
