@@ -10,15 +10,53 @@ from typing import Any
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.wing import WingParameters, wing_nes, wing_primary
 
+__all__ = [
+    "MAGNITUDE_MAX",
+    "MAGNITUDE_MIN",
+    "OneLineParser",
+    "add_force_option",
+    "add_simulation_options",
+    "add_wing_options",
+    "check_theta",
+    "cubic_wing_from_args",
+    "emit_summary",
+    "operating_point_from_args",
+    "parse_integer",
+    "parse_number",
+    "print_table",
+    "require",
+    "wing_from_args",
+]
 
-class _Parser(argparse.ArgumentParser):
-    """ArgumentParser whose errors are one line (status 2)."""
+
+class OneLineParser(argparse.ArgumentParser):
+    """The parser of ``nes-repro`` and of each subcommand: an error is one line, status 2.
+
+    argparse's own error prints the usage first; the command line's errors are one line
+    naming the option (:mod:`nes_repro.cli.main`).
+    """
 
     def error(self, message: str) -> None:  # noqa: D401 - argparse API
         self.exit(2, f"nes-repro: error: {message}\n")
 
 
-def _num(value: str) -> float:
+def parse_number(value: str) -> float:
+    """The ``type=`` of a numeric option: ``float(value)``, or argparse's one-line error.
+
+    Parameters
+    ----------
+    value : str
+        The option's text.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    argparse.ArgumentTypeError
+        ``invalid number: 'value'``.
+    """
     try:
         return float(value)
     except ValueError:
@@ -88,13 +126,13 @@ def check_theta(primary, theta: float, option: str = "--theta") -> None:
 
 def add_wing_options(p: argparse.ArgumentParser, *, operating_point: bool = True) -> None:
     """Options shared by the wing-based subcommands (eq:airfoilpar, eq:NESpar)."""
-    p.add_argument("--eps", type=_num, default=0.005, help="small parameter (default 0.005)")
+    p.add_argument("--eps", type=parse_number, default=0.005, help="small parameter (default 0.005)")
     g = p.add_mutually_exclusive_group()
-    g.add_argument("--zeta-h", type=_num, default=None, help="NES damping zeta_h (default 0.25)")
-    g.add_argument("--mu", type=_num, default=None, help="mu = zeta_h/omega (eq:parammualp)")
-    p.add_argument("--xi-h", type=_num, default=5.0, help="NES cubic stiffness (default 5)")
-    p.add_argument("--delta", type=_num, default=-0.8, help="NES offset (default -0.8)")
-    p.add_argument("--mh", type=_num, default=1.0, help="rescaled NES mass (default 1)")
+    g.add_argument("--zeta-h", type=parse_number, default=None, help="NES damping zeta_h (default 0.25)")
+    g.add_argument("--mu", type=parse_number, default=None, help="mu = zeta_h/omega (eq:parammualp)")
+    p.add_argument("--xi-h", type=parse_number, default=5.0, help="NES cubic stiffness (default 5)")
+    p.add_argument("--delta", type=parse_number, default=-0.8, help="NES offset (default -0.8)")
+    p.add_argument("--mh", type=parse_number, default=1.0, help="rescaled NES mass (default 1)")
     p.add_argument(
         "--coupling",
         choices=("lagrangian", "paper_eq"),
@@ -103,8 +141,8 @@ def add_wing_options(p: argparse.ArgumentParser, *, operating_point: bool = True
     )
     if operating_point:
         h = p.add_mutually_exclusive_group()
-        h.add_argument("--theta", type=_num, default=None, help="reduced flow speed Theta")
-        h.add_argument("--rho", type=_num, default=None, help="rho (eq:rhodef)")
+        h.add_argument("--theta", type=parse_number, default=None, help="reduced flow speed Theta")
+        h.add_argument("--rho", type=parse_number, default=None, help="rho (eq:rhodef)")
     p.add_argument("--json", action="store_true", help="print JSON")
 
 
@@ -135,7 +173,14 @@ def wing_from_args(args: argparse.Namespace, params: WingParameters | None = Non
     return primary, nes, reduce_system(primary, nes, th)
 
 
-def _print_table(d: dict[str, Any]) -> None:
+def print_table(d: dict[str, Any]) -> None:
+    """Print ``key = value`` lines (floats to 10 significant digits), then each warning.
+
+    Parameters
+    ----------
+    d : dict
+        A result; its ``"warnings"`` list, if any, is printed last as ``warning: ...``.
+    """
     for k, v in d.items():
         if k == "warnings":
             continue
@@ -146,18 +191,44 @@ def _print_table(d: dict[str, Any]) -> None:
         print(f"warning: {w}")
 
 
-def _int(value: str) -> int:
+def parse_integer(value: str) -> int:
+    """The ``type=`` of an integer option: ``int(value)``, or argparse's one-line error.
+
+    Parameters
+    ----------
+    value : str
+        The option's text.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    argparse.ArgumentTypeError
+        ``invalid integer: 'value'``.
+    """
     try:
         return int(value)
     except ValueError:
         raise argparse.ArgumentTypeError(f"invalid integer: {value!r}") from None
 
 
-def _wing_options(p: argparse.ArgumentParser, operating_point: bool = True) -> None:
-    add_wing_options(p, operating_point=operating_point)
+def cubic_wing_from_args(args: argparse.Namespace):
+    """:func:`wing_from_args` with the primary's cubic stiffnesses ``--xi-x``, ``--xi-phi``.
 
+    The primary's cubic terms of eq:airfiolnodim, 0 (a linear primary) when the subcommand
+    has no such option (only ``simulate full`` has).
 
-def _wing(args: argparse.Namespace):
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed options of :func:`add_wing_options` (and ``--xi-x``, ``--xi-phi``).
+
+    Returns
+    -------
+    (PrimaryStructure, NES, ModalReduction)
+    """
     xi_x = getattr(args, "xi_x", 0.0)
     xi_phi = getattr(args, "xi_phi", 0.0)
     require("--xi-x", xi_x, nonnegative=True, magnitude=True)
@@ -166,8 +237,25 @@ def _wing(args: argparse.Namespace):
     return wing_from_args(args, params)
 
 
-def _operating_point(args: argparse.Namespace, red) -> tuple[float, float]:
-    """``(theta, rho)`` from ``--theta`` or ``--rho``."""
+def operating_point_from_args(args: argparse.Namespace, red) -> tuple[float, float]:
+    """``(theta, rho)`` from ``--theta`` or ``--rho`` (eq:rhodef, either way).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed options with ``theta`` and ``rho`` (one of them set).
+    red : ModalReduction
+        The reduction that converts between them.
+
+    Returns
+    -------
+    (float, float)
+
+    Raises
+    ------
+    ParameterError
+        Neither is given, ``--theta`` < 0, or ``--rho`` is not reached on the eigenvalue curve.
+    """
     if args.theta is None and args.rho is None:
         raise ParameterError("one of --theta or --rho is required")
     if args.theta is not None:
@@ -182,7 +270,17 @@ def _operating_point(args: argparse.Namespace, red) -> tuple[float, float]:
     return theta, float(args.rho)
 
 
-def _emit(summary: dict[str, Any], as_json: bool) -> None:
+def emit_summary(summary: dict[str, Any], as_json: bool) -> None:
+    """Print a run's summary: sorted indented JSON, or ``key = value`` lines of its scalars.
+
+    Parameters
+    ----------
+    summary : dict
+        The summary (numpy values are made JSON-safe); nested dicts are left out of the
+        text form.
+    as_json : bool
+        ``--json``.
+    """
     from nes_repro.pipeline.io import to_jsonable
 
     if as_json:
@@ -201,12 +299,25 @@ def _emit(summary: dict[str, Any], as_json: bool) -> None:
 # --------------------------------------------------------------------------------------
 
 
-def _common_sim_options(p: argparse.ArgumentParser, t_end: float) -> None:
-    p.add_argument("--t-end", type=_num, default=t_end, help=f"horizon in slow time tau (default {t_end:g})")
-    p.add_argument("--dt", type=_num, default=0.05, help="RK4 step in the native fast time (default 0.05)")
+def add_simulation_options(p: argparse.ArgumentParser, t_end: float) -> None:
+    """The options of ``nes-repro simulate``'s runs: ``--t-end``, ``--dt``, ``--sample-dt``,
+    ``--out`` and ``--force``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+    t_end : float
+        The default horizon (slow time) of the subcommand.
+    """
+    p.add_argument(
+        "--t-end", type=parse_number, default=t_end, help=f"horizon in slow time tau (default {t_end:g})"
+    )
+    p.add_argument(
+        "--dt", type=parse_number, default=0.05, help="RK4 step in the native fast time (default 0.05)"
+    )
     p.add_argument(
         "--sample-dt",
-        type=_num,
+        type=parse_number,
         default=None,
         help="output sampling interval in slow time (default: ~4000 samples)",
     )

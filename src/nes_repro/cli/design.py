@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from nes_repro._atomic import atomic_files, check_writable_dir
-from nes_repro.cli.common import _num, add_force_option, require
+from nes_repro.cli.common import add_force_option, parse_number, require
 from nes_repro.design.optimise import design_structure
 from nes_repro.design.placement import N_PLACEMENTS, mass_curve, parse_vary, placement_map, placement_values
 from nes_repro.design.report import complex_str, write_design_json, write_design_pdf
@@ -300,7 +300,9 @@ def add_design_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument(
         "--system", required=True, metavar="FILE", help="structure YAML (see docs/design.md, config/systems/)"
     )
-    p.add_argument("--eps", type=_num, metavar="E", default=None, help="NES mass ratio (small parameter)")
+    p.add_argument(
+        "--eps", type=parse_number, metavar="E", default=None, help="NES mass ratio (small parameter)"
+    )
     p.add_argument(
         "--vary",
         metavar="NAME=LO:HI",
@@ -310,7 +312,7 @@ def add_design_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument(
         "--eps-range",
         nargs=2,
-        type=_num,
+        type=parse_number,
         metavar=("LO", "HI"),
         default=None,
         help="the limit at the optimal mu against the mass ratio eps (geometric grid)",
@@ -329,16 +331,19 @@ def add_design_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument(
         "--mu-range",
         nargs=2,
-        type=_num,
+        type=parse_number,
         metavar=("LO", "HI"),
         default=None,
         help="search interval of mu inside (0, 1/sqrt(3))",
     )
     p.add_argument(
-        "--xi-h", type=_num, default=None, help="NES cubic stiffness k_h (default: the file's nes.xi_h)"
+        "--xi-h",
+        type=parse_number,
+        default=None,
+        help="NES cubic stiffness k_h (default: the file's nes.xi_h)",
     )
     p.add_argument(
-        "--mh", type=_num, default=None, help="rescaled NES mass m_h (default: the file's nes.m_h)"
+        "--mh", type=parse_number, default=None, help="rescaled NES mass m_h (default: the file's nes.m_h)"
     )
     p.add_argument(
         "--validate",
@@ -347,7 +352,7 @@ def add_design_parser(subparsers: Any) -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--dt",
-        type=_num,
+        type=parse_number,
         default=None,
         help="RK4 step of the full-order runs, in the file's time unit (default: 0.05 x 2^k, between "
         "1/80 and 1/40 of the fastest period the runs meet; 0.05 for the wing)",

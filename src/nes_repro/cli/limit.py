@@ -9,7 +9,14 @@ from __future__ import annotations
 import argparse
 import math
 
-from nes_repro.cli.common import _emit, _int, _num, _wing, _wing_options, add_force_option
+from nes_repro.cli.common import (
+    add_force_option,
+    add_wing_options,
+    cubic_wing_from_args,
+    emit_summary,
+    parse_integer,
+    parse_number,
+)
 from nes_repro.cli.common import require as _require
 from nes_repro.cli.simulate import DT_MAX
 from nes_repro.model.errors import ParameterError
@@ -50,7 +57,7 @@ def add_limit_parser(subparsers) -> argparse.ArgumentParser:
     ):
         d = LimitSettings.for_system(name)  # the library's defaults, the step per system
         p = sub.add_parser(name, help=helptext)
-        _wing_options(p, operating_point=False)
+        add_wing_options(p, operating_point=False)
         p.add_argument(
             "--system",
             dest="structure_file",
@@ -63,42 +70,48 @@ def add_limit_parser(subparsers) -> argparse.ArgumentParser:
             if action.dest in _FILE_NES_OPTIONS:
                 action.__class__ = _Given
         p.add_argument(
-            "--rtol", type=_num, default=d.rtol, help=f"relative tolerance on rho (default {d.rtol:g})"
+            "--rtol",
+            type=parse_number,
+            default=d.rtol,
+            help=f"relative tolerance on rho (default {d.rtol:g})",
         )
         p.add_argument(
-            "--t-end", type=_num, default=d.t_end, help=f"horizon in slow time tau (default {d.t_end:g})"
+            "--t-end",
+            type=parse_number,
+            default=d.t_end,
+            help=f"horizon in slow time tau (default {d.t_end:g})",
         )
-        p.add_argument("--r0", type=_num, default=None, help=_r0_help(name, d.r0))
+        p.add_argument("--r0", type=parse_number, default=None, help=_r0_help(name, d.r0))
         p.add_argument(
             "--bound-factor",
-            type=_num,
+            type=parse_number,
             default=d.bound_factor,
             help=f"harmful when |r| > factor * r^LF (default {d.bound_factor:g})",
         )
-        p.add_argument("--dt", type=_num, default=None, help=_dt_help(name, d.dt))
+        p.add_argument("--dt", type=parse_number, default=None, help=_dt_help(name, d.dt))
         p.add_argument(
-            "--n-scan", type=_int, default=d.n_scan, help=f"coarse-scan points (default {d.n_scan})"
+            "--n-scan", type=parse_integer, default=d.n_scan, help=f"coarse-scan points (default {d.n_scan})"
         )
         p.add_argument(
             "--n-verify",
-            type=_int,
+            type=parse_integer,
             default=d.n_verify,
             help=f"verification-scan points (default {d.n_verify})",
         )
         p.add_argument(
             "--n-dense",
-            type=_int,
+            type=parse_integer,
             default=d.n_dense,
             help=f"grid cells of the dense local check on each side of the limit (default {d.n_dense})",
         )
         p.add_argument(
             "--points-per-round",
-            type=_int,
+            type=parse_integer,
             default=d.points_per_round,
             help="parallel simulations per refinement round (default 1)",
         )
-        p.add_argument("--rho-min", type=_num, default=None, help="scan start")
-        p.add_argument("--rho-max", type=_num, default=None, help="scan end")
+        p.add_argument("--rho-min", type=parse_number, default=None, help="scan start")
+        p.add_argument("--rho-max", type=parse_number, default=None, help="scan end")
         if name == "slow":
             p.add_argument(
                 "--variant",
@@ -179,7 +192,7 @@ def _primary_nes(args: argparse.Namespace):
     from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 
     if args.structure_file is None:
-        return _wing(args)
+        return cubic_wing_from_args(args)
     given = getattr(args, "given_options", ())
     if "delta" in given or args.coupling != "lagrangian":
         raise ParameterError("--delta and --coupling set the wing's NES; with --system the file's nes does")
@@ -327,5 +340,5 @@ def run_limit(args: argparse.Namespace) -> int:
         "settings": out["settings"],
         "step": {**step, "r0": r0},
     }
-    _emit(summary, args.json)
+    emit_summary(summary, args.json)
     return 0

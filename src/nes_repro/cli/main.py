@@ -13,8 +13,8 @@ import sys
 from collections.abc import Sequence
 
 from nes_repro.cli.check_claims import add_check_claims_parser
-from nes_repro.cli.common import _Parser, add_wing_options
-from nes_repro.cli.predict import _cmd_predict
+from nes_repro.cli.common import OneLineParser
+from nes_repro.cli.predict import add_predict_parser
 from nes_repro.model.errors import NumericalError, ParameterError
 
 __all__ = [
@@ -25,14 +25,12 @@ __all__ = [
 
 def build_parser() -> argparse.ArgumentParser:
     """The ``nes-repro`` argument parser with every subcommand registered."""
-    parser = _Parser(prog="nes-repro", description=__doc__.splitlines()[0])
+    parser = OneLineParser(prog="nes-repro", description=__doc__.splitlines()[0])
     from nes_repro import __version__
 
     parser.add_argument("--version", action="version", version=f"nes-repro {__version__}")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    p = sub.add_parser("predict", help="every analytic prediction at one point (wing)")
-    add_wing_options(p)
-    p.set_defaults(func=_cmd_predict)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
+    add_predict_parser(sub)
     add_check_claims_parser(sub)
     try:
         from nes_repro.cli.limit import add_limit_parser

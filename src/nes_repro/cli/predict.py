@@ -5,7 +5,16 @@ from __future__ import annotations
 import argparse
 import json
 
-from nes_repro.cli.common import _print_table, wing_from_args
+from nes_repro.cli.common import add_wing_options, print_table, wing_from_args
+
+__all__ = ["add_predict_parser"]
+
+
+def add_predict_parser(sub: argparse._SubParsersAction) -> None:
+    """Register ``nes-repro predict`` (the wing's options, eq:airfoilpar and eq:NESpar)."""
+    p = sub.add_parser("predict", help="every analytic prediction at one point (wing)")
+    add_wing_options(p)
+    p.set_defaults(func=_cmd_predict)
 
 
 def _cmd_predict(args: argparse.Namespace) -> int:
@@ -23,5 +32,5 @@ def _cmd_predict(args: argparse.Namespace) -> int:
         print(json.dumps(out, indent=2))
     else:
         # the reasons are repeated in the warnings printed after the table
-        _print_table({k: v for k, v in out.items() if k != "reasons"})
+        print_table({k: v for k, v in out.items() if k != "reasons"})
     return 0

@@ -19,12 +19,12 @@ from typing import Any
 import numpy as np
 
 from nes_repro.cli.common import (
-    _common_sim_options,
-    _emit,
-    _num,
-    _operating_point,
-    _wing,
-    _wing_options,
+    add_simulation_options,
+    add_wing_options,
+    cubic_wing_from_args,
+    emit_summary,
+    operating_point_from_args,
+    parse_number,
 )
 from nes_repro.cli.common import require as _require
 from nes_repro.cli.simulate_output import run_parameters, run_summary, write_run
@@ -88,51 +88,55 @@ def add_simulate_parser(subparsers) -> argparse.ArgumentParser:
     sub = sim.add_subparsers(dest="system", required=True, parser_class=type(sim))
     # slow flow
     p = sub.add_parser("slow", help="complex slow flow eq:slowcomplex2 / eq:slowRealSlow2")
-    _wing_options(p)
-    _common_sim_options(p, 200.0)
+    add_wing_options(p)
+    add_simulation_options(p, 200.0)
     p.add_argument(
         "--variant",
         choices=("complex", "radial"),
         default="complex",
         help="complex slow flow or eq:slowRealSlow2 (default complex)",
     )
-    p.add_argument("--r0", type=_num, default=1e-3, help="initial |phi1| (default 1e-3)")
-    p.add_argument("--s0", type=_num, default=0.0, help="initial |phi2| (default 0)")
+    p.add_argument("--r0", type=parse_number, default=1e-3, help="initial |phi1| (default 1e-3)")
+    p.add_argument("--s0", type=parse_number, default=0.0, help="initial |phi2| (default 0)")
     p.add_argument(
-        "--bound-factor", type=_num, default=5.0, help="harmful when |r| > factor * r^LF (default 5)"
+        "--bound-factor", type=parse_number, default=5.0, help="harmful when |r| > factor * r^LF (default 5)"
     )
     p.set_defaults(func=run_simulate)
     # normal form
     p = sub.add_parser("normal-form", help="normal form eq:slowRealSlow3")
-    _wing_options(p)
-    _common_sim_options(p, 1.0)
+    add_wing_options(p)
+    add_simulation_options(p, 1.0)
     p.add_argument(
         "--eps-hat",
-        type=_num,
+        type=parse_number,
         default=None,
         help="eps_hat of eq:vepsh (default: from the wing at --theta/--rho)",
     )
-    p.add_argument("--q0", type=_num, default=-1.0, help="initial q (default -1)")
-    p.add_argument("--v0", type=_num, default=-0.5, help="initial v (default -0.5)")
-    p.add_argument("--q-bound", type=_num, default=1e3, help="stop when |q| exceeds this bound (default 1e3)")
+    p.add_argument("--q0", type=parse_number, default=-1.0, help="initial q (default -1)")
+    p.add_argument("--v0", type=parse_number, default=-0.5, help="initial v (default -0.5)")
+    p.add_argument(
+        "--q-bound", type=parse_number, default=1e3, help="stop when |q| exceeds this bound (default 1e3)"
+    )
     p.set_defaults(func=run_simulate)
     # full order
     p = sub.add_parser("full", help="full-order rescaled wing + NES (eq:airfiolnodim2a)")
-    _wing_options(p)
-    _common_sim_options(p, 200.0)
+    add_wing_options(p)
+    add_simulation_options(p, 200.0)
     p.add_argument(
         "--xi-x",
-        type=_num,
+        type=parse_number,
         default=0.0,
         help="rescaled cubic heave stiffness xi_x (default 0: linear primary)",
     )
     p.add_argument(
-        "--xi-phi", type=_num, default=0.0, help="rescaled cubic pitch stiffness xi_phi (default 0)"
+        "--xi-phi", type=parse_number, default=0.0, help="rescaled cubic pitch stiffness xi_phi (default 0)"
     )
-    p.add_argument("--r0", type=_num, default=1e-3, help="initial modal amplitude |phi1| (default 1e-3)")
+    p.add_argument(
+        "--r0", type=parse_number, default=1e-3, help="initial modal amplitude |phi1| (default 1e-3)"
+    )
     p.add_argument(
         "--bound-factor",
-        type=_num,
+        type=parse_number,
         default=5.0,
         help="linear primary: harmful when |r| > factor * r^LF (default 5)",
     )
@@ -147,7 +151,7 @@ def _sim_slow(args, primary, nes, red):
     from nes_repro.simulate.slow_flow import SlowFlowSystem
     from nes_repro.theory.zeroth_order import MU_MAX, fold_points
 
-    theta, rho = _operating_point(args, red)
+    theta, rho = operating_point_from_args(args, red)
     _require("--r0", args.r0, positive=True, magnitude=True)
     _require("--s0", args.s0, nonnegative=True, magnitude=True)
     _require("--bound-factor", args.bound_factor, positive=True)
@@ -197,7 +201,7 @@ def _sim_normal_form(args, primary, nes, red):
         _require("--eps-hat", args.eps_hat, positive=True, below=1.0)
         eps_hat = float(args.eps_hat)
     else:
-        theta, rho = _operating_point(args, red)
+        theta, rho = operating_point_from_args(args, red)
         fs = fold_scaling(rho, red.a, red.b, red.mu, red.alpha, red.eps)
         if not (math.isfinite(fs.eps_hat) and fs.eps_hat > 0):
             raise ParameterError(
@@ -241,7 +245,7 @@ def _sim_full(args, primary, nes, red):
     from nes_repro.simulate.regimes import classify_run
     from nes_repro.theory.zeroth_order import MU_MAX, fold_points
 
-    theta, rho = _operating_point(args, red)
+    theta, rho = operating_point_from_args(args, red)
     _require("--r0", args.r0, positive=True, magnitude=True)
     _require("--bound-factor", args.bound_factor, positive=True)
     nonlinear = primary.cubic is not None
@@ -304,7 +308,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     from nes_repro.simulate.integrate import IntegrationError
 
     _check_run_options(args)
-    primary, nes, red = _wing(args)
+    primary, nes, red = cubic_wing_from_args(args)
     handler = {"slow": _sim_slow, "normal-form": _sim_normal_form, "full": _sim_full}[args.system]
     try:
         res, run, reg, data, equation, extra = handler(args, primary, nes, red)
@@ -316,7 +320,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     if args.out:
         write_run(args, run, reg, data, summary, params, equation)
         summary["out"] = str(args.out)
-    _emit(summary, args.json)
+    emit_summary(summary, args.json)
     return 0
 
 
