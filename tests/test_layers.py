@@ -1,5 +1,6 @@
 """The layer rule of docs/architecture.md: imports only go downward, and there is no cycle;
-and an alarm for outliers of size: no module over 600 lines, no function body over 120 lines.
+no module imports another module's private (underscored) name; and an alarm for outliers of
+size: no module over 600 lines, no function body over 120 lines.
 Modules are cut by concern, not by these numbers: they only catch what has clearly grown past
 one concern (or one screen's worth of logic, for a function).
 
@@ -207,3 +208,113 @@ def test_library_never_imports_snakemake():
             if isinstance(node, (ast.Import, ast.ImportFrom)):
                 mods = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module or ""]
                 assert not any(m.split(".")[0] == "snakemake" for m in mods), name
+
+
+# --------------------------------------------------------------------------------------
+# No private name crosses a module boundary
+# --------------------------------------------------------------------------------------
+
+#: TEMPORARY exclusion, to be removed by whoever finishes the current work on claims/: that
+#: subpackage is being changed elsewhere, so its modules are not checked by the rule below
+#: yet.  Its offending imports ``(module, line, name)`` when the rule was set: none, so
+#: removing the exclusion costs nothing unless that work adds some.
+CLAIMS_PACKAGE = "nes_repro.claims"
+CLAIMS_PENDING: frozenset[tuple[str, int, str]] = frozenset()
+
+
+def _is_private(name: str) -> bool:
+    # a dunder (``__version__``) is Python's special name, not a private one
+    return name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
+
+
+def _is_module(dotted: str) -> bool:
+    base = PKG.parent.joinpath(*dotted.split("."))
+    return base.with_suffix(".py").is_file() or (base / "__init__.py").is_file()
+
+
+def _private_imports(source: str, module: str, is_package: bool = False) -> list[tuple[int, str]]:
+    """``(line, "from_module.name")`` of every private name of another module that ``source``
+    (the text of ``module``) imports, or reaches as ``alias._name`` through an imported module."""
+    package = module if is_package else module.rpartition(".")[0]
+    found: list[tuple[int, str]] = []
+    aliases: dict[str, str] = {}  # local name -> the package's module it is bound to
+    tree = ast.parse(source)
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for a in node.names:
+                if a.name.split(".")[0] == "nes_repro":
+                    local = a.asname or a.name.split(".")[0]
+                    aliases[local] = a.name if a.asname else local
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:  # relative: resolved against the importing module's package
+                base = package.rsplit(".", node.level - 1)[0] if node.level > 1 else package
+                source_module = f"{base}.{node.module}" if node.module else base
+            else:
+                source_module = node.module or ""
+            if source_module.split(".")[0] != "nes_repro":
+                continue
+            for a in node.names:
+                dotted = f"{source_module}.{a.name}"
+                if _is_module(dotted):  # a module imported by name: its names are read below
+                    aliases[a.asname or a.name] = dotted
+                elif _is_private(a.name) and source_module != module:
+                    found.append((node.lineno, dotted))
+    for node in ast.walk(tree):
+        if (
+            isinstance(node, ast.Attribute)
+            and isinstance(node.value, ast.Name)
+            and node.value.id in aliases
+            and _is_private(node.attr)
+            and aliases[node.value.id] != module
+        ):
+            found.append((node.lineno, f"{aliases[node.value.id]}.{node.attr}"))
+    return sorted(found)
+
+
+@pytest.mark.parametrize("module", sorted(dict(_modules())))
+def test_no_private_name_is_imported_from_another_module(module):
+    """A name another module needs is public (docs/architecture.md, "Import rule"), or the
+    two modules are one; this test checks the underscore: no module imports a private name of
+    another module, nor reaches one as ``module._name``.
+
+    Allowed: a private *module* (``nes_repro._atomic``, ``nes_repro._sources``,
+    ``nes_repro.figures._style``, ``nes_repro.theory._collector``) whose imported names are
+    public: its underscore says that the module is not the user's API (the package facade
+    does not re-export it), not that its names are the module's own; a public name bound to
+    a private alias (``from ._sketch_parts import arc as _arc``), which stays private to the
+    importer; a dunder (``__version__``); a module's import of its own names.  tests/ is not
+    checked: a test may use the private names of the module it tests.
+    """
+    if module.startswith(CLAIMS_PACKAGE):
+        pytest.skip("claims/ is excluded for now (CLAIMS_PENDING)")
+    path = dict(_modules())[module]
+    found = _private_imports(path.read_text(), module, path.name == "__init__.py")
+    assert not found, f"{_rel(path)} imports private names of other modules: " + ", ".join(
+        f"line {line}: {name}" for line, name in found
+    )
+
+
+def test_private_import_finder_finds_every_form():
+    src = (
+        "from nes_repro.model.errors import (\n"
+        "    ParameterError,\n"
+        "    _hidden,\n"
+        ")\n"
+        "from nes_repro import __version__\n"
+        "from nes_repro._atomic import atomic_write\n"
+        "from nes_repro.design import validate\n"
+        "import nes_repro.simulate.rhs as rhs\n"
+        "from ._style import eq as _eq\n"
+        "from ._style import _private\n"
+        "from nes_repro.figures.fig01_critical_manifold import _mine\n"
+        "def f():\n"
+        "    from nes_repro.theory.roots import _inner\n"
+        "    return validate._f(rhs._kernel, validate.verdict, rhs.__doc__)\n"
+    )
+    assert _private_imports(src, "nes_repro.figures.fig01_critical_manifold") == [
+        (1, "nes_repro.model.errors._hidden"),
+        (10, "nes_repro.figures._style._private"),
+        (13, "nes_repro.theory.roots._inner"),
+        (14, "nes_repro.design.validate._f"),
+        (14, "nes_repro.simulate.rhs._kernel"),
+    ]
