@@ -294,6 +294,57 @@ def test_no_private_name_is_imported_from_another_module(module):
     )
 
 
+#: Modules whose imported names are not all in their ``__all__`` yet, and those names: the
+#: drawing helpers of figures/, whose source enters the hash every README preview carries
+#: (:func:`nes_repro._sources.drawing_code`), so that their ``__all__`` waits for the next
+#: rebuild of the previews.
+ALL_PENDING = {
+    "nes_repro.figures._style": "SOURCE_KEY, save_csv, save_png, source_hash",
+    "nes_repro.figures._atlas_common": "cell_edges, grid_of, hatch_cells, label_contours",
+    "nes_repro.figures._sketch_parts": "LW, TEXT_KW, arc, arrow, cg_symbol, dashpot, dimension, "
+    "extension, ground, joint, spring, straight",
+}
+
+
+def _declared_all(path: Path) -> set[str] | None:
+    """The literal names of a module's ``__all__`` (``None`` if it has none)."""
+    for node in ast.parse(path.read_text()).body:
+        if isinstance(node, ast.Assign) and any(getattr(t, "id", None) == "__all__" for t in node.targets):
+            return {e.value for e in node.value.elts if isinstance(e, ast.Constant)}
+    return None
+
+
+@pytest.mark.parametrize("module", sorted(dict(_modules())))
+def test_every_name_imported_from_another_module_is_in_its_all(module):
+    """The other half of "public": a name another module imports is in that module's
+    ``__all__`` (the package root's facade, whose ``__all__`` is built, and the modules of
+    :data:`ALL_PENDING` aside)."""
+    if module.startswith(CLAIMS_PACKAGE):
+        pytest.skip("claims/ is excluded for now (CLAIMS_PENDING)")
+    modules = dict(_modules())
+    path = modules[module]
+    package = module if path.name == "__init__.py" else module.rpartition(".")[0]
+    missing = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if not isinstance(node, ast.ImportFrom):
+            continue
+        if node.level:
+            base = package.rsplit(".", node.level - 1)[0] if node.level > 1 else package
+            source = f"{base}.{node.module}" if node.module else base
+        else:
+            source = node.module or ""
+        if source not in modules or source in (module, "nes_repro") or source in ALL_PENDING:
+            continue
+        declared = _declared_all(modules[source]) or set()
+        for a in node.names:
+            if _is_private(a.name) or _is_module(f"{source}.{a.name}") or a.name in declared:
+                continue
+            missing.append(f"line {node.lineno}: {source}.{a.name}")
+    assert not missing, f"{_rel(path)} imports names missing from their module's __all__: " + ", ".join(
+        missing
+    )
+
+
 def test_private_import_finder_finds_every_form():
     src = (
         "from nes_repro.model.errors import (\n"

@@ -14,6 +14,8 @@ import tempfile
 from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 
+__all__ = ["atomic_files", "atomic_write", "atomic_write_text", "check_writable_dir"]
+
 
 def _plain_mode(tmp: str) -> None:
     # mkstemp makes the file private (0600); give it the mode a plain open() would

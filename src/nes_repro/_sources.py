@@ -16,7 +16,7 @@ import hashlib
 from collections.abc import Iterable
 from pathlib import Path
 
-__all__ = ["drawing_code", "imported_modules", "source_closure"]
+__all__ = ["content_hash", "drawing_code", "imported_modules", "source_closure"]
 
 PACKAGE = "nes_repro"
 

@@ -31,6 +31,7 @@ from nes_repro.cli.simulate_output import run_parameters, run_summary, write_run
 from nes_repro.model.errors import ParameterError
 
 __all__ = [
+    "DT_MAX",
     "add_simulate_parser",
     "run_simulate",
 ]

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 from typing import Any
 
+__all__ = ["ANSWER_KEYS", "limit_answer"]
+
 #: keys :func:`limit_answer` adds
 ANSWER_KEYS = (
     "paper_mechanism",

@@ -13,7 +13,11 @@ __all__ = [
     "IntegrationError",
     "NumericalError",
     "ParameterError",
+    "WorkLimitError",
     "check_finite",
+    "check_nonnegative",
+    "check_positive",
+    "plain_numbers",
 ]
 
 

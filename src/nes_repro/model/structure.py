@@ -28,6 +28,7 @@ from nes_repro.model.errors import ParameterError, check_nonnegative, check_posi
 MU_MAX = 1.0 / math.sqrt(3.0)
 
 __all__ = [
+    "MU_MAX",
     "PrimaryStructure",
     "NES",
     "state_matrix",

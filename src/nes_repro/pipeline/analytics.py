@@ -48,6 +48,7 @@ __all__ = [
     "optimal_damping_dataset",
     "mu_grid",
     "data_variable",
+    "normal_form_reference",
 ]
 
 

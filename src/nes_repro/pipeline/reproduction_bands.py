@@ -28,6 +28,7 @@ __all__ = [
     "band_of",
     "follows_lines",
     "path_failure",
+    "same_values",
 ]
 
 #: The tables carry 10 significant digits: ends that touch may differ by this, relatively.

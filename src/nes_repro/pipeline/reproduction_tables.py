@@ -32,7 +32,9 @@ from nes_repro.pipeline.reproduction_bands import (
 )
 
 __all__ = [
+    "MAX_LINES_PER_FILE",
     "Tolerance",
+    "capped",
     "compare_table",
     "compare_search_points",
     "read_table",

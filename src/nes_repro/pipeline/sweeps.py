@@ -27,6 +27,7 @@ from nes_repro.theory.reduction import ModalReduction, reduce_system
 
 __all__ = [
     "NON_MONOTONE_ATTRS",
+    "ROUNDOFF_ATTRS",
     "N_SIMULATIONS_ATTRS",
     "normal_form_dataset",
     "regimes_dataset",

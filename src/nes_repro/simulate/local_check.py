@@ -45,6 +45,8 @@ __all__ = [
     "probe_points",
     "zone_points",
     "decide_band",
+    "local_check",
+    "reproducible_band",
 ]
 
 #: Relative size of the round-off probes: far above the 1e-16 by which two machines'

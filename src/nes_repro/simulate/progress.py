@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import sys
 
+__all__ = ["ProgressBar"]
+
 
 class ProgressBar:
     """Progress of a long run on stderr; ``enabled=None`` means "only on a terminal".

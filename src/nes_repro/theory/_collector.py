@@ -14,6 +14,8 @@ import numpy as np
 from nes_repro.model.errors import NumericalError, ParameterError
 from nes_repro.theory.roots import Root
 
+__all__ = ["NUMERIC_ERRORS", "Collector", "warnings_of"]
+
 #: A quantity that fails with one of these is nulled with the reason; anything else (a bug)
 #: propagates. ``NumericalError`` is the deliberate type of the root finders; a bare
 #: ``ValueError`` is not caught.

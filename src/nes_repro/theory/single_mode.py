@@ -55,7 +55,7 @@ def other_modes_decay(red, rho_ref: float, n_sigma: int = 5) -> tuple[float, flo
     """
     import numpy as np
 
-    from nes_repro.theory.reduction import state_matrix
+    from nes_repro.model.structure import state_matrix
 
     primary = red.primary
     if primary.n_dof < 2:
@@ -89,7 +89,7 @@ def other_modes_separation(red, rho_ref: float, n_sigma: int = 5) -> tuple[float
     """
     import numpy as np
 
-    from nes_repro.theory.reduction import state_matrix
+    from nes_repro.model.structure import state_matrix
 
     primary = red.primary
     if primary.n_dof < 2:
