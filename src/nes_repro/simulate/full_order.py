@@ -10,14 +10,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nes_repro.model.errors import ParameterError, _finite
+from nes_repro.model.errors import ParameterError, check_finite
 from nes_repro.model.structure import (
     NES,
     PrimaryStructure,
     coupling_vector,
     mass_normalised_matrices,
 )
-from nes_repro.simulate.rhs import FULL_ORDER, _params, _py_rhs, _time_scale
+from nes_repro.simulate.rhs import FULL_ORDER, evaluate_rhs, packed_params, time_scale
 from nes_repro.simulate.slow_flow import NormalFormSystem, SlowFlowSystem
 from nes_repro.theory.reduction import ModalReduction, reduce_system
 
@@ -104,7 +104,7 @@ class FullOrderSystem:
                 raise ParameterError(f"r1 has shape {r1.shape}, expected {(2 * n,)}")
             object.__setattr__(self, "r1", r1)
         for name in ("eta", "k", "eps", "omega"):
-            object.__setattr__(self, name, _finite(name, getattr(self, name)))
+            object.__setattr__(self, name, check_finite(name, getattr(self, name)))
         if self.eps <= 0 or self.omega <= 0:
             raise ParameterError("eps and omega must be > 0")
 
@@ -157,7 +157,7 @@ class FullOrderSystem:
             Include the primary's cubic stiffnesses ``eps^2 M~^-1 (xi o x^3)``.
             Default: whenever ``primary.cubic`` is set.
         """
-        sigma = _finite(primary.parameter_name, sigma)
+        sigma = check_finite(primary.parameter_name, sigma)
         red = reduction if reduction is not None else reduce_system(primary, nes)
         C, K = mass_normalised_matrices(primary, sigma)
         B = coupling_vector(primary, nes)
@@ -192,7 +192,7 @@ class FullOrderSystem:
 
         ``time="fast"`` is the native time ``t``; ``time="slow"`` is ``tau = eps omega t``.
         """
-        sc = 1.0 if time == "fast" else _time_scale(time, self.slow_time_factor)
+        sc = 1.0 if time == "fast" else time_scale(time, self.slow_time_factor)
         head = [
             float(self.n_dof),
             self.eps,
@@ -231,7 +231,7 @@ class FullOrderSystem:
         return P
 
     def rhs(self, t: float, y: np.ndarray, time: str = "fast") -> np.ndarray:
-        return _py_rhs(FULL_ORDER, _params(self, time), y)
+        return evaluate_rhs(FULL_ORDER, packed_params(self, time), y)
 
     def amplitudes(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Slow-flow amplitudes ``(r, s)`` of states ``y[..., n_state]``."""
