@@ -214,13 +214,6 @@ def test_library_never_imports_snakemake():
 # No private name crosses a module boundary
 # --------------------------------------------------------------------------------------
 
-#: TEMPORARY exclusion, to be removed by whoever finishes the current work on claims/: that
-#: subpackage is being changed elsewhere, so its modules are not checked by the rule below
-#: yet.  Its offending imports ``(module, line, name)`` when the rule was set: none, so
-#: removing the exclusion costs nothing unless that work adds some.
-CLAIMS_PACKAGE = "nes_repro.claims"
-CLAIMS_PENDING: frozenset[tuple[str, int, str]] = frozenset()
-
 
 def _is_private(name: str) -> bool:
     # a dunder (``__version__``) is Python's special name, not a private one
@@ -285,25 +278,11 @@ def test_no_private_name_is_imported_from_another_module(module):
     importer; a dunder (``__version__``); a module's import of its own names.  tests/ is not
     checked: a test may use the private names of the module it tests.
     """
-    if module.startswith(CLAIMS_PACKAGE):
-        pytest.skip("claims/ is excluded for now (CLAIMS_PENDING)")
     path = dict(_modules())[module]
     found = _private_imports(path.read_text(), module, path.name == "__init__.py")
     assert not found, f"{_rel(path)} imports private names of other modules: " + ", ".join(
         f"line {line}: {name}" for line, name in found
     )
-
-
-#: Modules whose imported names are not all in their ``__all__`` yet, and those names: the
-#: drawing helpers of figures/, whose source enters the hash every README preview carries
-#: (:func:`nes_repro._sources.drawing_code`), so that their ``__all__`` waits for the next
-#: rebuild of the previews.
-ALL_PENDING = {
-    "nes_repro.figures._style": "SOURCE_KEY, save_csv, save_png, source_hash",
-    "nes_repro.figures._atlas_common": "cell_edges, grid_of, hatch_cells, label_contours",
-    "nes_repro.figures._sketch_parts": "LW, TEXT_KW, arc, arrow, cg_symbol, dashpot, dimension, "
-    "extension, ground, joint, spring, straight",
-}
 
 
 def _declared_all(path: Path) -> set[str] | None:
@@ -317,10 +296,7 @@ def _declared_all(path: Path) -> set[str] | None:
 @pytest.mark.parametrize("module", sorted(dict(_modules())))
 def test_every_name_imported_from_another_module_is_in_its_all(module):
     """The other half of "public": a name another module imports is in that module's
-    ``__all__`` (the package root's facade, whose ``__all__`` is built, and the modules of
-    :data:`ALL_PENDING` aside)."""
-    if module.startswith(CLAIMS_PACKAGE):
-        pytest.skip("claims/ is excluded for now (CLAIMS_PENDING)")
+    ``__all__`` (the package root's facade, whose ``__all__`` is built, aside)."""
     modules = dict(_modules())
     path = modules[module]
     package = module if path.name == "__init__.py" else module.rpartition(".")[0]
@@ -333,7 +309,7 @@ def test_every_name_imported_from_another_module_is_in_its_all(module):
             source = f"{base}.{node.module}" if node.module else base
         else:
             source = node.module or ""
-        if source not in modules or source in (module, "nes_repro") or source in ALL_PENDING:
+        if source not in modules or source in (module, "nes_repro"):
             continue
         declared = _declared_all(modules[source]) or set()
         for a in node.names:

@@ -31,6 +31,7 @@ __all__ = [
     "distance_band",
     "verdict_of",
     "verdict_of_counts",
+    "worst",
     "summary_line",
     "extremum_index",
     "VERDICTS",

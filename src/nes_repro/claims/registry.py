@@ -33,6 +33,9 @@ __all__ = [
     "INPUT_FILES",
     "MeasureError",
     "NotEvaluated",
+    "limit_flag",
+    "read_claim_records",
+    "search_rtol",
 ]
 
 

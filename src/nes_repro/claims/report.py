@@ -29,6 +29,7 @@ from nes_repro.pipeline.io import to_jsonable
 __all__ = [
     "MEASURES",
     "NOT_EVALUATED",
+    "PROFILES",
     "load_registry",
     "evaluate_claims",
     "write_report",

@@ -9,6 +9,13 @@ from matplotlib.axes import Axes
 from matplotlib.contour import ContourSet
 from matplotlib.patches import Rectangle
 
+__all__ = [
+    "cell_edges",
+    "grid_of",
+    "hatch_cells",
+    "label_contours",
+]
+
 
 def grid_of(df: pd.DataFrame, column: str, eps: np.ndarray, mu: np.ndarray) -> np.ndarray:
     """One column of an atlas table on the (eps, mu) grid (NaN where the table has no row)."""

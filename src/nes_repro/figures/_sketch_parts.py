@@ -13,6 +13,21 @@ from matplotlib.axes import Axes
 from matplotlib.patches import Circle, FancyArrowPatch, Wedge
 from matplotlib.path import Path
 
+__all__ = [
+    "LW",
+    "TEXT_KW",
+    "arc",
+    "arrow",
+    "cg_symbol",
+    "dashpot",
+    "dimension",
+    "extension",
+    "ground",
+    "joint",
+    "spring",
+    "straight",
+]
+
 LW = 1.1  # line width of the mechanical elements
 FS = 12  # font size of the labels
 # Times-like text matching the journal; set per artist (no rcParams changes).

@@ -11,6 +11,31 @@ from matplotlib.figure import Figure
 from nes_repro._atomic import atomic_write
 from nes_repro._sources import content_hash, drawing_code
 
+__all__ = [
+    "BLACK",
+    "BLUE",
+    "DARK_GREEN",
+    "GRAY",
+    "GREEN",
+    "MAGENTA",
+    "NAVY",
+    "ORANGE",
+    "RED",
+    "SOURCE_KEY",
+    "coefficient_text",
+    "code_files",
+    "eq",
+    "new_figure",
+    "parameter_text",
+    "parameters",
+    "rows",
+    "save_csv",
+    "save_pdf",
+    "save_png",
+    "source_hash",
+    "write_outputs",
+]
+
 #: Colours named in the captions.
 BLUE = "tab:blue"
 GREEN = "#00cc00"  # myGreen of the paper's preamble (0, 0.8, 0)
