@@ -4,11 +4,11 @@
 
 The Fig. 6 full-order sweeps (config/config.yaml: fig06 mu grid, the shipped search settings)
 are run at the step ``dt`` of ``--dt`` (default: DEFAULT_DT["full"]) and at ``dt / 2`` and
-``dt / 4``; per eps it prints how many limits are identical, the largest move in grid cells
-(ratio ``1 + rtol``) of the limits whose band is not interleaved (``non_monotone`` at either
-step), and the interleaved ones with their largest move (their band, not their value, is the
-answer: docs/engine.md), then the CPU seconds of each step. A step is converged when no
-unflagged limit moves by more than one cell (the search's own tolerance) under halving.
+``dt / 4``; per eps it prints how many limits are identical and the largest move, in grid
+cells (ratio ``1 + rtol``), of each class of limit (:func:`compare`), then the CPU seconds of
+each step. A step is converged when, under halving, no clean limit moves by more than one
+cell (the search's own tolerance) and no round-off sensitive one by more than two: what the
+limits are known to across machines (``nes_repro.simulate.local_check.reproducible_band``).
 About 4 CPU-minutes.
 """
 
@@ -55,14 +55,22 @@ def sweep(cfg: dict, eps: float, dt: float):
 
 
 def compare(a, b, rtol: float) -> str:
-    """``identical at k/n; unflagged: max m cells; interleaved: j (max M cells)``."""
+    """``identical at k/n; clean: max m cells; round-off sensitive: ...; interleaved: ...``.
+
+    A limit is in the class of its flags at either step: *interleaved* (``non_monotone``: its
+    band, not its value, is the answer), else *round-off sensitive* (an end whose verdict flips
+    under round-off: known to two cells, ``nes_repro.simulate.local_check``), else *clean*
+    (known to one cell, the search's tolerance).
+    """
     cells = np.rint(np.log(b.rho_limit.values / a.rho_limit.values) / np.log1p(rtol)).astype(int)
-    flagged = (a.non_monotone.values != 0) | (b.non_monotone.values != 0)
-    same = int((cells == 0).sum())
-    clean = np.abs(cells[~flagged]).max(initial=0)
-    text = f"identical at {same}/{cells.size}; unflagged: max {clean} cell(s)"
-    if flagged.any():
-        text += f"; interleaved: {int(flagged.sum())} (max {np.abs(cells[flagged]).max()} cells)"
+    interleaved = (a.non_monotone.values != 0) | (b.non_monotone.values != 0)
+    roundoff = ~interleaved & ((a.roundoff_sensitive.values != 0) | (b.roundoff_sensitive.values != 0))
+    clean = ~interleaved & ~roundoff
+    worst = np.abs(cells[clean]).max(initial=0)
+    text = f"identical at {int((cells == 0).sum())}/{cells.size}; clean: max {worst}"
+    for name, sel in (("round-off sensitive", roundoff), ("interleaved", interleaved)):
+        if sel.any():
+            text += f"; {name}: {int(sel.sum())} (max {np.abs(cells[sel]).max()})"
     return text
 
 

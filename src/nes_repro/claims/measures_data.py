@@ -168,11 +168,16 @@ def fig4_no_nes_lco(d: ClaimInputs):
     return pts, {}
 
 
+def _by_system(pr, var: str) -> tuple[float, float]:
+    """``(full, slow)`` of a paired-runs variable, read by its ``system`` label."""
+    return float(pr[var].sel(system="full")), float(pr[var].sel(system="slow"))
+
+
 def averaged_ab_demodulated(d: ClaimInputs):
     pr = d["paired_runs"]
     pts = []
     for var in ("periodic_r", "periodic_s"):
-        full, slow = (float(v) for v in pr[var].values)
+        full, slow = _by_system(pr, var)
         pts.append(
             judge(
                 {"envelope": var.split("_")[1]},
@@ -187,10 +192,10 @@ def averaged_ab_demodulated(d: ClaimInputs):
 
 def smr_is_relaxation(d: ClaimInputs):
     pr = d["paired_runs"]
-    nf, ns = (float(v) for v in pr.relax_n_jumps.values)
+    nf, ns = _by_system(pr, "relax_n_jumps")
     pts = [judge({"quantity": "jumps of the full order"}, nf, above=2.5, name="n jumps")]
     for var in ("relax_period", "relax_r_jump", "relax_r_land"):
-        full, slow = (float(v) for v in pr[var].values)
+        full, slow = _by_system(pr, var)
         pts.append(
             judge(
                 {"quantity": var.removeprefix("relax_")},
