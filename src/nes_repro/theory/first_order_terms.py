@@ -16,7 +16,7 @@ phi2 e^{jT}``, ``q1 = phi~1 e^{jT}`` and ``phi1 = -2 kappa phi~1`` (docs/errata.
     dphi2/dT = -(g/2) phi1 - (mu_e + j nu) phi2/2 + j (3/8) alpha (1 + eps AB) |phi2|^2 phi2
     g = 1 - eps kappa_e/kappa,  nu = 1 - eps AKB/omega^2,  mu_e = mu (1 + eps AB) + eps ACB/omega
 
-(eq:slowcomplexa is unchanged).  The time ``T' = nu T`` and the variable
+(the first equation of eq:slowcomplex, for phi~1, is unchanged).  The time ``T' = nu T`` and the variable
 ``phi1' = (g/nu) phi1`` turn this exactly into eq:slowcomplex2 with the coefficients of
 :meth:`FirstOrderTerms.effective`, so the slow flow that keeps the O(eps) terms is integrated
 by the same kernel as eq:slowcomplex2.
