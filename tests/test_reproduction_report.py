@@ -1,6 +1,7 @@
 """The reproduction check compares REPORT.md word for word and number by number: verdicts,
 statuses, marks and counts exactly, other numbers within the printed digits and their band."""
 
+import re
 import subprocess
 from dataclasses import asdict
 from pathlib import Path
@@ -51,6 +52,26 @@ def test_a_changed_verdict_word_of_the_committed_report_fails_naming_the_claim(r
         and "**reproduced**" in line
         and line.endswith("(text differs: compared exactly)")
     )
+
+
+def test_a_sentence_row_follows_its_claims_counts_but_not_their_verdicts(report):
+    # a point moving between decided and undecided changes a claim's counts in its sentence's
+    # row (allowed, as in the claims table); a claim's or the sentence's verdict may not move
+    row = next(
+        ln
+        for ln in report.splitlines()
+        if ln.startswith("| [`") and re.search(r"partly \(\d+ / \d+ / \d+\)", ln)
+    )
+    h, f, u = map(int, re.search(r"partly \((\d+) / (\d+) / (\d+)\)", row).groups())
+    moved, _ = _edit(
+        report, row, row.replace(f"partly ({h} / {f} / {u})", f"partly ({h} / {f} / {u + 1})", 1)
+    )
+    assert _compare(report, moved) == []
+    verdict, _ = _edit(
+        report, row, row.replace(f"partly ({h} / {f} / {u})", f"reproduced ({h} / {f} / {u})", 1)
+    )
+    (line,) = _compare(report, verdict)
+    assert "text differs: compared exactly" in line
 
 
 LIMITS = [0.72 * (1 + 2 * mu) for mu in (0.05, 0.1, 0.2, 0.3)]

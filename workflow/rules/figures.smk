@@ -5,11 +5,13 @@
 
 
 def figure_code(name):
-    """The library files the figure job runs: the script's imports and the figure's module."""
+    """The library files the figure job runs: the figure's module (imported by name, so no
+    import names it) and every file it and the script import."""
     from nes_repro._sources import source_closure
 
-    seeds = [REPO / "workflow/scripts/figure.py", REPO / "src/nes_repro/figures" / f"{name}.py"]
-    return source_closure(seeds, REPO / "src")
+    drawn_by = REPO / "src/nes_repro/figures" / f"{name}.py"
+    imported = source_closure([REPO / "workflow/scripts/figure.py", drawn_by], REPO / "src")
+    return sorted({str(drawn_by), *imported})
 
 
 def figure_inputs(wildcards):

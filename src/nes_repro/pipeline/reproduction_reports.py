@@ -49,6 +49,8 @@ _DECIDED = ("holds", "fails")
 _CLOSEST = "- closest decided point: "
 _PIPE = re.compile(r"(?<!\\)\|")
 _CLAIM_ROW = re.compile(r"^\| \[`([^`]+)`\]")
+#: The counts of a claim in a sentence's row: ``(holds / fails / undecided)``.
+_PART_COUNTS = re.compile(r"\(\d+ / \d+ / \d+\)")
 #: The line before a table of the points with the smallest margins (a claim with many).
 _SELECTION = re.compile(r"^\d+ points; the \d+ with the smallest margin:$")
 
@@ -116,8 +118,9 @@ def _status_detail(ln: _Line) -> tuple[tuple[str, ...], str | None] | None:
     """``(stable part, status)`` of a line whose rest follows the decided/undecided status
     of points (None for any other line): a point row (its point and test; its status), a
     verdict line (up to the verdict), a claim's row of the summary table (up to the expected
-    verdict), a closest-decided-point line and the measured numbers of a threshold claim
-    (an atlas claim listing its undecided points: nothing)."""
+    verdict), a sentence's row (its verdict and its claims' verdicts), a closest-decided-point
+    line and the measured numbers of a threshold claim (an atlas claim listing its undecided
+    points: nothing)."""
     if ln.selected:  # which points have the smallest margins is itself a comparison
         return (), None
     if ln.header in _POINT_CELLS:
@@ -127,6 +130,10 @@ def _status_detail(ln: _Line) -> tuple[tuple[str, ...], str | None] | None:
         return (ln.text.split("; ")[0],), None
     if ln.text.startswith(_CLOSEST):
         return (), None
+    if _CLAIM_ROW.match(ln.text) and len(_cells(ln.text)) == 4:
+        # a sentence's row: its verdict and its claims' verdicts, their counts aside
+        cells = _cell_texts(ln.text, range(4))
+        return (*cells[:3], _PART_COUNTS.sub("(#)", cells[3])), None
     if _CLAIM_ROW.match(ln.text):
         return _cell_texts(ln.text, range(4)), None
     if ln.text.startswith("- our numbers: ") and '"undecided_points"' in ln.text:
