@@ -79,9 +79,10 @@ if [ "$build_rc" -eq 0 ]; then
   repro_rc=0
   python3 scripts/check_reproduction.py . "$full" | tee ci-artifacts/reproduction.txt || repro_rc=$?
   stage_done "reproduction check (exit $repro_rc)"
-  # after the reproduction check: the plan tests edit (and restore) files of the built tree
+  # after the reproduction check: the plan tests edit (and restore) files of the built tree;
+  # the mutation test only reads its results, so the two files run side by side, one worker each
   plan_rc=0
-  NES_REPRO_BUILT_TREE="$full" python3 -m pytest -q -p no:xdist -m plan tests/test_workflow_plan.py tests/test_claims_mutation.py || plan_rc=$?
+  NES_REPRO_BUILT_TREE="$full" python3 -m pytest -q -n 2 --dist loadfile -m plan tests/test_workflow_plan.py tests/test_claims_mutation.py || plan_rc=$?
   stage_done "plan tests in the built tree (exit $plan_rc)"
 fi
 echo "== outcome: tests $test_rc, build $build_rc, claims check $claims_rc, reproduction check $repro_rc, plan tests $plan_rc"
