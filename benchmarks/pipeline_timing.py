@@ -82,16 +82,27 @@ def _stage_of_benchmark(root: Path) -> list[tuple[str, str]]:
     return sorted(out, key=lambda x: -len(x[0]))  # longest prefix first
 
 
+def _figure_names(root: Path) -> set[str]:
+    """The figures of the clone's registry (``nes_repro.figures.REGISTRY``; none in a commit
+    from before it, whose figure rules name their benchmark files one by one)."""
+    init = root / "src" / "nes_repro" / "figures" / "__init__.py"
+    return set(re.findall(r'FigureSpec\(\s*"(\w+)"', init.read_text())) if init.is_file() else set()
+
+
 def stage_cpu(root: Path) -> dict[str, float]:
     """CPU-seconds per stage: the ``cpu_time`` column of the rules' benchmark files."""
     prefixes = _stage_of_benchmark(root)
+    figures = _figure_names(root)
+    # a rule whose benchmark file is named by a variable alone takes the rest: the figure
+    # rule (its {figure}, the names of the registry) and the design map
+    rest = [s for p, s in prefixes if not p and not (figures and s == "figures")]
+    fallback = rest[0] if len(rest) == 1 else "other"
     totals: dict[str, float] = {}
     for f in sorted((root / "benchmarks" / "results").glob("*.tsv")):
         rows = list(csv.DictReader(f.open(), delimiter="\t"))
-        # a rule whose benchmark file is named by a variable alone (the design map) takes the rest
-        rest = [s for p, s in prefixes if not p]
-        fallback = rest[0] if len(rest) == 1 else "other"
-        stage = next((s for p, s in prefixes if p and f.name.startswith(p)), fallback)
+        stage = next((s for p, s in prefixes if p and f.name.startswith(p)), None)
+        if stage is None:
+            stage = "figures" if f.stem in figures else fallback
         totals[stage] = totals.get(stage, 0.0) + sum(float(r["cpu_time"] or 0) for r in rows)
     return totals
 
