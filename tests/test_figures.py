@@ -509,3 +509,10 @@ def test_every_series_of_a_committed_table_moves_its_figure(spec):
                 moved_by = col
                 break
         assert moved_by is not None, f"{spec.name}: series {series!r} drawn 5 % high changes nothing"
+
+
+def test_a_preview_hash_covers_its_drawing_code_not_the_registry():
+    # adding a figure to the registry must leave every other figure's preview as it is
+    files = _style.code_files("fig07_theta_vs_rho")
+    assert "fig07_theta_vs_rho.py" in files and "_style.py" in files
+    assert "__init__.py" not in files

@@ -81,8 +81,9 @@ def test_one_rule_draws_every_registered_figure_from_its_module():
     for spec in REGISTRY:
         assert (ROOT / "src/nes_repro/figures" / f"{spec.name}.py").is_file(), spec.name
         assert spec.group in ("paper", "atlas"), spec.name
-    # the paper's eight figures, in its order, and the atlas's two
-    assert len(FIGURES) == 8 and FIGURES[0] == "fig01_critical_manifold" and len(ATLAS_FIGURES) == 2
+    # the paper's eight figures, in its order; the rest beyond the paper
+    assert len(FIGURES) == 8 and FIGURES[0] == "fig01_critical_manifold"
+    assert {"atlas_error_maps", "atlas_limits"} <= set(ATLAS_FIGURES)
 
 
 needs_snakemake = pytest.mark.skipif(SNAKEMAKE is None, reason="snakemake not installed")

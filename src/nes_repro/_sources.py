@@ -137,7 +137,9 @@ def source_closure(paths: Iterable[str | Path], src: str | Path) -> list[str]:
 def drawing_code(module_file: str | Path) -> list[str]:
     """The code that draws a figure or map module's output: the module and, of the files it
     imports, those of the plotting package ``nes_repro.figures`` (the computations a table
-    holds are not drawing code).
+    holds are not drawing code, nor is the package's ``__init__``: the registry of figures,
+    which says what each is drawn from, not how, so that adding a figure leaves the others'
+    previews as they are).
 
     Parameters
     ----------
@@ -154,7 +156,8 @@ def drawing_code(module_file: str | Path) -> list[str]:
     pkg = module_file.parent.parent  # <src>/nes_repro
     files = {module_file, *map(Path, source_closure([module_file], pkg.parent))}
     rel = {f.relative_to(pkg).as_posix() for f in files}
-    return sorted(r for r in rel if r == module_file.relative_to(pkg).as_posix() or r.startswith("figures/"))
+    own = module_file.relative_to(pkg).as_posix()
+    return sorted(r for r in rel if r == own or (r.startswith("figures/") and r != "figures/__init__.py"))
 
 
 def content_hash(table: str | Path, root: str | Path, files: Iterable[str]) -> str:
