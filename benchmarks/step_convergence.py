@@ -26,11 +26,10 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from nes_repro.pipeline.config import nes_from_config, wing_from_config  # noqa: E402
+from nes_repro.pipeline.config import nes_family_from_config  # noqa: E402
 from nes_repro.pipeline.settings import search_settings  # noqa: E402
 from nes_repro.pipeline.sweeps import limit_sweep_dataset  # noqa: E402
 from nes_repro.simulate.limit_search import DEFAULT_DT  # noqa: E402
-from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system  # noqa: E402
 from nes_repro.theory.zeroth_order import MU_MAX  # noqa: E402
 
 CONFIG = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
@@ -40,13 +39,7 @@ def sweep(cfg: dict, eps: float, dt: float):
     """The Fig. 6 full-order sweep at one eps with the step ``dt``: (dataset, CPU seconds)."""
     p = cfg["fig06"]
     settings = replace(search_settings(cfg["search"], "full"), dt=dt)
-    primary = wing_from_config(cfg)
-    th = hopf_point(primary)
-    omega = critical_eigenpair(primary, th)[0].imag
-
-    def nes_for_mu(mu):
-        nes = nes_from_config(cfg, eps, mu * omega)
-        return nes, reduce_system(primary, nes, th)
+    primary, nes_for_mu = nes_family_from_config(cfg, eps)
 
     mus = np.linspace(p["mu_min_sim"], (1 - p["mu_margin"]) * MU_MAX, p["n_mu_sim"])
     t0 = time.process_time()

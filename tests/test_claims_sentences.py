@@ -1,22 +1,13 @@
 """One verdict per sentence: the points of its claims pooled, readings apart, extensions out."""
 
+from nes_repro.claims.pointwise import verdict_of_counts
 from nes_repro.claims.sentences import DEPENDS, sentences
 
 
-def _rec(cid, holds, fails, undecided=0, **kw):
-    from nes_repro.claims.pointwise import verdict_of_counts
-
+def _rec(cid, holds, fails, undecided=0, line=1005, **kw):
     counts = {"holds": holds, "fails": fails, "undecided": undecided}
-    return (
-        {
-            "id": cid,
-            "section": "5.2",
-            "tex_line": kw.pop("line", 1005),
-            "verdict": verdict_of_counts(holds, fails),
-        }
-        | {"counts": counts}
-        | kw
-    )
+    verdict = verdict_of_counts(holds, fails)
+    return {"id": cid, "section": "5.2", "tex_line": line, "verdict": verdict, "counts": counts} | kw
 
 
 def test_the_points_of_a_sentence_are_pooled_and_it_counts_once():
@@ -63,3 +54,10 @@ def test_a_sentence_with_no_evaluated_claim_is_not_evaluated():
     assert s.verdict == "reproduced" and s.counts["holds"] == 2
     (s,) = sentences([rec])
     assert s.verdict == "not_evaluated"
+
+
+def test_the_report_names_the_sentences_verdict_by_the_same_word():
+    from nes_repro.claims import report_md
+
+    # restated there (an import would close a cycle): the two must not drift apart
+    assert report_md.DEPENDS == DEPENDS and DEPENDS in report_md.SENTENCE_LABELS

@@ -1,23 +1,16 @@
 """Atlas job: simulated mitigation limits of one (system, eps) on the atlas mu grid."""
 
 from nes_repro.pipeline.atlas import atlas_chunk_dataset, atlas_mu_grid
-from nes_repro.pipeline.config import nes_from_config, wing_from_config
+from nes_repro.pipeline.config import nes_family_from_config
 from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 from nes_repro.pipeline.settings import search_settings
-from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821
 system = snakemake.wildcards.system  # noqa: F821
 eps = float(snakemake.wildcards.eps)  # noqa: F821
 with logged(snakemake.log[0]) as log:  # noqa: F821
     p = cfg["atlas"]
-    primary = wing_from_config(cfg)
-    th = hopf_point(primary)
-    omega = critical_eigenpair(primary, th)[0].imag
-
-    def nes_for_mu(mu):
-        nes = nes_from_config(cfg, eps, mu * omega)
-        return nes, reduce_system(primary, nes, th)
+    primary, nes_for_mu = nes_family_from_config(cfg, eps)
 
     mus = atlas_mu_grid(p["mu_min"], p["n_mu"], p["mu_margin"])
     ds = atlas_chunk_dataset(

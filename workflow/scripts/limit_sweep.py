@@ -2,10 +2,9 @@
 
 import numpy as np
 
-from nes_repro.pipeline.config import nes_from_config, wing_from_config
+from nes_repro.pipeline.config import nes_family_from_config
 from nes_repro.pipeline.job import logged, rule_config, write_with_provenance
 from nes_repro.pipeline.settings import search_settings
-from nes_repro.theory.reduction import critical_eigenpair, hopf_point, reduce_system
 from nes_repro.theory.zeroth_order import MU_MAX
 
 cfg = rule_config(snakemake.params.cfg)  # noqa: F821
@@ -17,13 +16,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
 
     p = cfg["fig06"]
     settings = search_settings(cfg["search"], system)
-    primary = wing_from_config(cfg)
-    th = hopf_point(primary)
-    omega = critical_eigenpair(primary, th)[0].imag
-
-    def nes_for_mu(mu):
-        nes = nes_from_config(cfg, eps, mu * omega)
-        return nes, reduce_system(primary, nes, th)
+    primary, nes_for_mu = nes_family_from_config(cfg, eps)
 
     mus = np.linspace(p["mu_min_sim"], (1 - p["mu_margin"]) * MU_MAX, p["n_mu_sim"])
     part, n = int(w.get("part", 0)), int(w.get("n", 1))

@@ -63,30 +63,26 @@ def landing_exponent(d: ClaimInputs):
     return _law_fit(js.eps.values, js.r_land.values - float(js.r_LF), 2 / 3, 0.05, "r_land - r^LF")
 
 
-def _K_measured(d: ClaimInputs, var: str, which: str):
+def K0_measured(d: ClaimInputs):
+    """K^0 of eq:r0 measured on the jump-scaling runs, ``(r_jump - r^LF) / eps^(2/3)``."""
     js = d["jump_scaling"]
     eps = js.eps.values
-    k = (js[var].values - float(js.r_LF)) / eps ** (2 / 3)
+    k = (js.r_jump.values - float(js.r_LF)) / eps ** (2 / 3)
     half = float(student_t.ppf(0.975, k.size - 1)) * float(np.std(k, ddof=1)) / math.sqrt(k.size)
-    fs = fold_scaling(float(js.rho), *d.ab(), float(js.mu), float(js.alpha), float(eps[0]))
-    k_th = fs.K0 if which == "K0" else fs.Kinf
+    k_th = fold_scaling(float(js.rho), *d.ab(), float(js.mu), float(js.alpha), float(eps[0])).K0
     km = float(np.mean(k))
     det = {"measured": km, "ci95": [km - half, km + half], "theory": k_th, "per_eps": [float(x) for x in k]}
     pt = judge(
-        {"constant": which},
+        {"constant": "K0"},
         km / k_th - 1,
         (km - half) / k_th - 1,
         (km + half) / k_th - 1,
         above=-0.05,
         below=0.05,
-        name=f"{which} measured / theory - 1",
+        name="K0 measured / theory - 1",
         detail=det,
     )
     return [pt], {"eps": [float(x) for x in eps]}
-
-
-def K0_measured(d: ClaimInputs):
-    return _K_measured(d, "r_jump", "K0")
 
 
 def _predicted(rho: float, th: dict[str, float]) -> str:

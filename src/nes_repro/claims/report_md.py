@@ -24,13 +24,12 @@ LABELS = {
     "not_reproduced": "not reproduced",
     "undecided": "undecided",
 }
-DEPENDS = "depends_on_reading"  # nes_repro.claims.sentences.DEPENDS
-SENTENCE_LABELS = {
-    "reproduced": "reproduced",
-    "partly": "partly",
-    "not_reproduced": "not reproduced",
+#: nes_repro.claims.sentences.DEPENDS (not imported: sentences -> pointwise -> this module)
+DEPENDS = "depends_on_reading"
+#: A sentence's verdicts: a claim's, and "depends on the reading" before "undecided".
+SENTENCE_LABELS = {k: v for k, v in LABELS.items() if k != "undecided"} | {
     DEPENDS: "depend on the reading",
-    "undecided": "undecided",
+    "undecided": LABELS["undecided"],
 }
 
 

@@ -7,19 +7,21 @@ and call these helpers.  Everything here is a plain function of the config dict.
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from typing import Any
 
 import xarray as xr
 
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.model.wing import WingParameters, wing_nes, wing_primary
-from nes_repro.theory.reduction import ModalReduction, hopf_point, reduce_system
+from nes_repro.theory.reduction import ModalReduction, critical_eigenpair, hopf_point, reduce_system
 
 __all__ = [
     "pick",
     "wing_from_config",
     "nes_from_config",
     "reduction_from_config",
+    "nes_family_from_config",
     "model_coefficients",
 ]
 
@@ -83,6 +85,30 @@ def reduction_from_config(
     """Wing + NES of the config reduced at its Hopf point."""
     primary = wing_from_config(cfg, xi_x, xi_phi)
     return reduce_system(primary, nes_from_config(cfg, eps, zeta_h, xi_h), hopf_point(primary))
+
+
+def nes_family_from_config(
+    cfg: dict[str, Any], eps: float
+) -> tuple[PrimaryStructure, Callable[[float], tuple[NES, ModalReduction]]]:
+    """The wing of the config and its NES of mass ratio ``eps`` as a family in mu.
+
+    Returns
+    -------
+    primary : PrimaryStructure
+    nes_for_mu : callable
+        ``mu -> (NES, ModalReduction)``: the NES of damping ``zeta_h = mu omega``
+        (eq:parammualp, ``omega`` the flutter frequency at the Hopf point) and the wing with it
+        reduced at the Hopf point, what a sweep over mu (Fig. 6, the atlas) searches.
+    """
+    primary = wing_from_config(cfg)
+    th = hopf_point(primary)
+    omega = critical_eigenpair(primary, th)[0].imag
+
+    def nes_for_mu(mu: float) -> tuple[NES, ModalReduction]:
+        nes = nes_from_config(cfg, eps, mu * omega)
+        return nes, reduce_system(primary, nes, th)
+
+    return primary, nes_for_mu
 
 
 def model_coefficients(model: xr.Dataset, cfg: dict[str, Any]) -> tuple[complex, complex, float, float]:
