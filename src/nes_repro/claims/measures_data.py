@@ -64,7 +64,8 @@ def landing_exponent(d: ClaimInputs):
 
 
 def K0_measured(d: ClaimInputs):
-    """K^0 of eq:r0 measured on the jump-scaling runs, ``(r_jump - r^LF) / eps^(2/3)``."""
+    """K^0 of ``r^0 = r^LF + K^0 eps^(2/3)`` (the unlabelled equation before eq:rinfty) measured on
+    the jump-scaling runs, ``(r_jump - r^LF) / eps^(2/3)``."""
     js = d["jump_scaling"]
     eps = js.eps.values
     k = (js.r_jump.values - float(js.r_LF)) / eps ** (2 / 3)
