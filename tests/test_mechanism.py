@@ -247,8 +247,8 @@ def test_predict_hook():
     ok, why = paper_mechanism(_red("paper")[2], 2.2)
     assert ok is True and "holds" in why
     d = predict(primary, nes, sigma=0.955, reduction=red, mechanism=paper_mechanism)
-    assert d["paper_mechanism"] is False
-    assert "kappa" in d["paper_mechanism_reason"]
+    assert d.paper_mechanism is False
+    assert "kappa" in d.paper_mechanism_reason
 
 
 @pytest.mark.slow

@@ -116,30 +116,38 @@ def test_mechanism_check_is_wired(wing, wing_red):
         return False, "s^e_2 unstable at rho^U_0 (test)"
 
     d = predict(wing, wing_nes(0.005, 0.25), sigma=0.95, reduction=wing_red, mechanism=check)
-    assert seen == [d["rho_eps_U"]]  # judged where the eps-corrected limit is
-    assert d["paper_mechanism"] is False and d["paper_mechanism_reason"].startswith("s^e_2 unstable")
+    assert seen == [d.rho_eps_U]  # judged where the eps-corrected limit is
+    assert d.paper_mechanism is False and d.paper_mechanism_reason.startswith("s^e_2 unstable")
     d = predict(
         wing, wing_nes(0.005, 0.25), sigma=0.95, reduction=wing_red, mechanism=lambda r, x: (None, "unknown")
     )
-    assert d["paper_mechanism"] is None and d["reasons"]["paper_mechanism"] == "unknown"
-    assert any("unknown" in w for w in d["warnings"])
+    assert d.paper_mechanism is None and d.reasons["paper_mechanism"] == "unknown"
+    assert any("unknown" in w for w in d.warnings)
+    d = predict(wing, wing_nes(0.005, 0.25), sigma=0.95, reduction=wing_red, mechanism=None)
+    assert d.paper_mechanism is None and d.paper_mechanism_reason.startswith("not assessed")
 
 
-def test_theta_is_the_name_of_sigma(wing, wing_red):
+def test_the_prediction_is_typed_and_its_json_keeps_the_wing_names(wing, wing_red):
+    import dataclasses
+
     from nes_repro.model.errors import ParameterError
     from nes_repro.model.wing import wing_nes
-    from nes_repro.theory.predict import predict
+    from nes_repro.theory.predict import WING_ALIASES, predict
 
     nes = wing_nes(0.005, 0.25)
-    by_theta = predict(wing, nes, theta=0.95, reduction=wing_red, with_optimum=False, mechanism=None)
-    by_sigma = predict(wing, nes, sigma=0.95, reduction=wing_red, with_optimum=False, mechanism=None)
-    assert by_theta == by_sigma and by_theta["theta"] == 0.95
-    with pytest.raises(ParameterError, match="sigma or theta"):
-        predict(wing, nes, theta=0.95, sigma=0.95, reduction=wing_red)
+    pred = predict(wing, nes, sigma=0.95, reduction=wing_red, with_optimum=False, mechanism=None)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        pred.rho = 1.0
+    assert not any(hasattr(pred, alias) for alias in WING_ALIASES)  # one name in the library
+    js = pred.to_json()
+    for alias, name in WING_ALIASES.items():
+        assert js[alias] == js[name] == getattr(pred, name)
+    assert js["theta"] == 0.95 and json.loads(json.dumps(js)) == js
+    assert set(pred.to_json({})) == {f.name for f in dataclasses.fields(pred)}
     with pytest.raises(ParameterError, match="or rho"):
-        predict(wing, nes, theta=0.95, rho=1.0, reduction=wing_red)
+        predict(wing, nes, sigma=0.95, rho=1.0, reduction=wing_red)
     with pytest.raises(ParameterError, match="got inf"):
-        predict(wing, nes, theta=math.inf, reduction=wing_red)
+        predict(wing, nes, sigma=math.inf, reduction=wing_red)
 
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[1] / "config" / "systems").glob("*.yaml"))
@@ -161,7 +169,7 @@ def test_every_example_structure_reduces_and_predicts(path):
     assert lo < sigma_hopf < hi
     nes = spec.nes(0.005, 0.1)
     red = reduce_system(spec.primary, nes, sigma_hopf)
-    d = predict(spec.primary, nes, rho=1.0, reduction=red, with_optimum=False)
+    d = predict(spec.primary, nes, rho=1.0, reduction=red, with_optimum=False).to_json()
     assert set(PREDICTION_KEYS) <= set(d)
     assert d["parameter_name"] == spec.primary.parameter_name
     _reasons_complete(d)

@@ -142,7 +142,8 @@ def test_reduction_is_independent_of_the_eigenvector_scaling(p, q, c):
     assert red.sigma(red.rho(s)) == pytest.approx(s, rel=1e-9)
 
 
-def _check_nulls(out):
+def _check_nulls(pred):
+    out = pred.to_json({})
     for k, v in out.items():
         if v is None:
             assert out["reasons"].get(k), f"{k} is null without a reason"
@@ -158,13 +159,13 @@ def test_predict_never_raises_and_every_null_has_a_reason(p, q, t):
     sigma = sh + t * (p.sigma_range[1] - sh)
     out = predict(p, nes, sigma=sigma, reduction=red)
     _check_nulls(out)
-    assert (out["s_LF"] is None) == (not 0 < red.mu < MU_MAX)
-    if out["rho_eps_U"] is not None:
-        assert out["rho_eps_U"] <= out["rho0_limit"] + 1e-9 * (1 + abs(out["rho0_limit"]))
+    assert (out.s_LF is None) == (not 0 < red.mu < MU_MAX)
+    if out.rho_eps_U is not None:
+        assert out.rho_eps_U <= out.rho0_limit + 1e-9 * (1 + abs(out.rho0_limit))
     # no operating point: the rho-dependent values are null, with that reason
     out = predict(p, nes, reduction=red, with_optimum=False)
     _check_nulls(out)
-    assert out["rho"] is None and "no operating point" in out["reasons"]["f_LF"]
+    assert out.rho is None and "no operating point" in out.reasons["f_LF"]
 
 
 @given(structures, nes_params)

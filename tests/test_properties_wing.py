@@ -327,7 +327,8 @@ def test_mu_eps_opt_is_the_maximiser_of_rho_eps_U(pl):
 # --------------------------------------------------------------------------------------
 
 
-def _check_nulls(out):
+def _check_nulls(pred):
+    out = pred.to_json({})
     reasons = out["reasons"]
     for k, v in out.items():
         if v is None:
@@ -342,9 +343,9 @@ def test_predict_gives_every_quantity_that_exists(pl, dtheta):
     _check_nulls(out)
     # the quantities that exist for every placement with folds are never null
     for k in ("s_LF", "s_U", "rho_S", "rho0_U", "rho0_star", "rho_f0", "a1", "a2", "f_LF", "mu_eps_opt"):
-        assert out[k] is not None, (k, out["reasons"].get(k))
+        assert getattr(out, k) is not None, (k, out.reasons.get(k))
     if solve_rho_eps_U(red.a, red.b, red.mu, red.alpha, red.eps).ok:
-        assert out["rho_eps_U"] is not None
+        assert out.rho_eps_U is not None
 
 
 @given(placements)

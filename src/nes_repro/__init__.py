@@ -8,8 +8,8 @@ The user-facing API is re-exported here and imported on first use, so that
 ``import nes_repro`` stays cheap (the engine's numba kernels load only when needed)::
 
     import nes_repro as nr
-    red = nr.reduce_system(nr.wing_primary(), nr.wing_nes(0.005, 0.25), nr.hopf_point(nr.wing_primary()))
-    nr.predict(red.a, red.b, red.mu, red.alpha, eps=0.005)
+    wing, nes = nr.wing_primary(), nr.wing_nes(eps=0.005, zeta_h=0.25)
+    nr.predict(wing, nes, sigma=0.95).rho_eps_U  # a Prediction: every quantity, or None and why
 """
 
 import hashlib

@@ -24,7 +24,7 @@ def _cmd_predict(args: argparse.Namespace) -> int:
 
     primary, nes, red = wing_from_args(args)
     check_light_nes(primary, nes.A, nes.eps, nes.mass)
-    out = predict(primary, nes, theta=args.theta, rho=args.rho, reduction=red)
+    out = predict(primary, nes, sigma=args.theta, rho=args.rho, reduction=red).to_json()
     # the messages name equations by label and by their number in the paper
     out["warnings"] = [number_refs(w) for w in out["warnings"]]
     out["reasons"] = {k: number_refs(v) for k, v in out["reasons"].items()}

@@ -304,12 +304,12 @@ def _at_optimum(
     red_opt = reduce_system(primary, nes_opt, red.sigma_hopf)
     rho = tc.rho_max if tc.eps_law else None
     pred = predict(primary, nes_opt, rho=rho, reduction=red_opt, with_optimum=False)
-    for w in pred.get("warnings", []):
+    for w in pred.warnings:
         if "eq:muopt0 has no real value" in w:  # said once above, in the design's words
             continue
         if tc.eps_law or "no operating point" not in w:
             warnings.append(f"at the optimum: {w}")
-    return {k: pred.get(k) for k in AT_OPTIMUM_KEYS}
+    return {k: getattr(pred, k) for k in AT_OPTIMUM_KEYS}
 
 
 def _curve_dict(

@@ -1,17 +1,19 @@
-"""Every analytic prediction of the paper for one parameter point, as a flat dict.
+"""Every analytic prediction of the paper for one parameter point, as a :class:`Prediction`.
 
 This is the single place that chains reduction -> zeroth order -> scaling law; the
-command line (``nes-repro predict``), the pipeline and the design tool all call it.
+command line (``nes-repro predict``) and the design tool call it.
 
 Each quantity is computed on its own: one that does not exist for this structure (no
 folds, ``b_I <= 0`` for eq:muopt0, ``f^LF <= 0``, ...) is ``None`` with its reason in
-``reasons[key]`` (and in ``warnings``), and never stops the others.
+``reasons[name]`` (and in ``warnings``), and never stops the others.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, fields
+from types import MappingProxyType
 from typing import Any
 
 from nes_repro.model.errors import ParameterError
@@ -45,20 +47,158 @@ from nes_repro.theory.zeroth_order import (
 
 __all__ = [
     "predict",
+    "Prediction",
     "PREDICTION_KEYS",
+    "WING_ALIASES",
 ]
 
 #: Stable JSON contract of ``nes-repro predict --json`` (more keys may be added).
 PREDICTION_KEYS = (
     # the reduction
-    *("theta_hopf", "omega", "a_re", "a_im", "b_re", "b_im", "mu", "alpha"),
+    *("theta_hopf", "sigma_hopf", "parameter_name", "omega", "a_re", "a_im", "b_re", "b_im", "mu"),
+    "alpha",
     # the operating point and the folds
-    *("rho", "s_LF", "r_LF", "s_RF", "r_RF", "s_D", "s_U"),
+    *("rho", "theta", "sigma", "s_LF", "r_LF", "s_RF", "r_RF", "s_D", "s_U"),
     # the fixed points and the zeroth-order limits
     *("s_e1", "s_e2", "rho_S", "rho0_U", "rho0_star", "mu_star", "mu0_opt"),
     # the scaling law
-    *("a1", "a2", "f_LF", "K0", "Kinf", "r_inf", "rho_eps_U", "rho_eps_U_asym", "mu_eps_opt", "warnings"),
+    *("a1", "a2", "f_LF", "K0", "Kinf", "r_inf", "rho_eps_U", "rho_eps_U_asym", "mu_eps_opt"),
+    *(
+        "rho_eps_U_theta",
+        "rho_eps_U_sigma",
+        "paper_mechanism",
+        "paper_mechanism_reason",
+        "reasons",
+        "warnings",
+    ),
 )
+
+#: The JSON names the wing's command line keeps for its parameter Theta, beside the general
+#: ones (alias -> name of the :class:`Prediction` field).
+WING_ALIASES = {"theta_hopf": "sigma_hopf", "theta": "sigma", "rho_eps_U_theta": "rho_eps_U_sigma"}
+
+Number = float | None
+
+
+@dataclass(frozen=True)
+class Prediction:
+    """Every analytic prediction at one point (:func:`predict`); ``None`` where a quantity
+    does not exist, with its reason in ``reasons``.
+
+    Attributes
+    ----------
+    sigma_hopf : float
+        Hopf point ``sigma_Hopf`` of the bifurcation parameter sigma.
+    parameter_name : str
+        Name of sigma for the structure (``"Theta"`` for the wing).
+    omega : float
+        Frequency ``omega`` of the critical mode at the Hopf point.
+    a_re, a_im, b_re, b_im : float
+        Slow-flow coefficients ``a``, ``b`` (eq:slowcomplex2).
+    eps, mu, alpha : float
+        ``eps``, ``mu = eta_h / omega`` and ``alpha = xi_h / omega^2`` of the NES.
+    rho, sigma : float or None
+        The operating point: rho (eq:rhodef) and the bifurcation parameter.
+    s_LF, r_LF, s_RF, r_RF, s_D, s_U : float or None
+        Fold points of the critical manifold and their landing points (eq:rocond).
+    rho_S : float or None
+        ``rho^S`` (eq:exPF), beyond which there is no nontrivial fixed point.
+    s_e1, s_e2 : float or None
+        Fixed points of the zeroth-order slow flow (eq:eqPFSF); ``s_e1_stability``,
+        ``s_e2_stability`` their stability (``"stable"`` / ``"unstable"``).
+    mu_star, mu0_opt : float or None
+        ``mu*`` and the zeroth-order optimal damping ``mu^opt_0`` (eq:muopt0).
+    rho0_U, rho0_U_branch, rho_f0, rho0_star, rho0_limit : float, str or None
+        Zeroth-order limit ``rho^U_0``, the fixed point it is reached on, the ``f^LF = 0``
+        point, ``rho^*_0`` (eq:laidNES) and the limit with the f^LF and a_R conditions.
+    rho_eps_U, rho_eps_U_asym, rho_eps_U_sigma : float or None
+        The scaling-law limit ``rho^U_eps`` (eq:defNewrhoml), its expansion
+        (eq:mitlimEps) and the bifurcation parameter at ``rho^U_eps``.
+    paper_mechanism : bool or None
+        Whether the paper's limit mechanism holds (docs/mechanism.md); why (or why it was
+        not assessed) in ``paper_mechanism_reason``.
+    mu_eps_opt, mu_eps_opt_asym : float or None
+        Optimal damping with the eps-correction and its expansion (eq:muoptEpsAs).
+    a1, a2, f_LF, eps_hat, K0, Kinf, r0, r_inf : float or None
+        The scaling law at rho: its coefficients, ``f^LF``, ``eps_hat``, ``K^0``, ``K^inf``
+        (eq:rinfty) and the radii they give.
+    reasons : Mapping[str, str]
+        For every null field, the condition that makes it not exist.
+    warnings : tuple of str
+        The reasons that are facts about this structure, one per reason, and the notes.
+    """
+
+    sigma_hopf: float
+    parameter_name: str
+    omega: float
+    a_re: float
+    a_im: float
+    b_re: float
+    b_im: float
+    eps: float
+    mu: float
+    alpha: float
+    rho: Number
+    sigma: Number
+    s_LF: Number
+    r_LF: Number
+    s_RF: Number
+    r_RF: Number
+    s_D: Number
+    s_U: Number
+    rho_S: Number
+    s_e1: Number
+    s_e2: Number
+    s_e1_stability: str | None
+    s_e2_stability: str | None
+    mu_star: Number
+    mu0_opt: Number
+    rho0_U: Number
+    rho0_U_branch: str | None
+    rho_f0: Number
+    rho0_star: Number
+    rho0_limit: Number
+    rho_eps_U: Number
+    rho_eps_U_asym: Number
+    rho_eps_U_sigma: Number
+    paper_mechanism_reason: str
+    paper_mechanism: bool | None
+    mu_eps_opt: Number
+    mu_eps_opt_asym: Number
+    a1: Number
+    a2: Number
+    f_LF: Number
+    eps_hat: Number
+    K0: Number
+    Kinf: Number
+    r0: Number
+    r_inf: Number
+    reasons: Mapping[str, str]
+    warnings: tuple[str, ...]
+
+    def to_json(self, aliases: Mapping[str, str] = WING_ALIASES) -> dict[str, Any]:
+        """JSON-ready dict: every field, and each ``aliases`` key beside the field it names.
+
+        Parameters
+        ----------
+        aliases : mapping, optional
+            Extra JSON names (alias -> field); default :data:`WING_ALIASES`, the names of
+            ``nes-repro predict --json``.  ``{}`` for the fields only.
+        """
+        before = {v: k for k, v in aliases.items()}
+        out: dict[str, Any] = {}
+        for f in fields(self):
+            if f.name in before:
+                out[before[f.name]] = getattr(self, f.name)
+            out[f.name] = getattr(self, f.name)
+        reasons = dict(self.reasons)
+        for alias, name in aliases.items():
+            if name in reasons:
+                reasons[alias] = reasons[name]
+        out["reasons"] = reasons
+        out["warnings"] = list(self.warnings)
+        return out
+
 
 #: Signature of the check of the paper's limit mechanism (docs/mechanism.md): given the
 #: reduction and ``rho^U_0`` it returns ``(applies, reason)``; ``applies`` is ``None`` when
@@ -74,9 +214,7 @@ def predict(
     reduction: ModalReduction | None = None,
     with_optimum: bool = True,
     mechanism: MechanismCheck | None = paper_mechanism,
-    *,
-    theta: float | None = None,
-) -> dict[str, Any]:
+) -> Prediction:
     """All zeroth-order and scaling-law predictions at one point.
 
     Parameters
@@ -90,9 +228,6 @@ def predict(
         Precomputed reduction.
     with_optimum : bool
         Also compute ``mu_eps_opt`` (a maximisation over mu, ~0.1 s).
-    theta : float, optional
-        The bifurcation parameter under the name of the wing and of the CLI (``--theta``);
-        the same as ``sigma`` (give one of them).
     mechanism : callable or None
         :data:`MechanismCheck` deciding whether the paper's limit mechanism holds
         (``paper_mechanism``), judged at ``rho^U_eps`` where it exists, else at ``rho^U_0``;
@@ -101,27 +236,22 @@ def predict(
 
     Returns
     -------
-    dict
-        Keys :data:`PREDICTION_KEYS` plus ``theta`` / ``sigma``, ``eps``, ``s_e1_stability``,
-        ``s_e2_stability``, ``K0``, ``r0``, ``eps_hat``, ``mu_eps_opt_asym``,
-        ``rho_eps_U_theta``, ``rho_f0`` (the ``f^LF = 0`` point), ``rho0_limit``,
-        ``rho0_U_branch``, ``paper_mechanism`` (+ ``paper_mechanism_reason`` when a check is
-        given), ``reasons``.  A quantity that does not
-        exist is ``None``; ``reasons[key]`` names the condition, and ``warnings`` repeats the
-        reasons about this structure.
+    Prediction
+        A quantity that does not exist is ``None``; ``reasons[name]`` names the condition,
+        and ``warnings`` repeats the reasons about this structure.
+        ``Prediction.to_json()`` is the JSON of ``nes-repro predict`` (keys
+        :data:`PREDICTION_KEYS` and more).
 
     Raises
     ------
     ParameterError
-        Bad input only (both ``sigma`` (or ``theta``) and ``rho``, both ``sigma`` and
-        ``theta``, a non-finite operating point).
+        Bad input only (both ``sigma`` and ``rho``, a non-finite operating point).
     """
-    sigma = _check_operating_point(sigma, theta, rho)
+    _check_operating_point(sigma, rho)
     red = reduction or reduce_system(primary, nes)
     a, b, mu, alpha, eps = red.a, red.b, red.mu, red.alpha, red.eps
     c = Collector()
     for k, v in (
-        ("theta_hopf", red.sigma_hopf),
         ("sigma_hopf", red.sigma_hopf),
         ("parameter_name", primary.parameter_name),
         ("omega", red.omega),
@@ -150,7 +280,7 @@ def predict(
     else:
         c.null(
             ("rho0_U", "rho0_U_branch", "rho_f0", "rho0_star", "rho0_limit", "rho_eps_U")
-            + ("rho_eps_U_asym", "rho_eps_U_theta"),
+            + ("rho_eps_U_asym", "rho_eps_U_sigma"),
             no_folds,
         )
     if _paper_mechanism(c, red, mechanism):
@@ -163,40 +293,34 @@ def predict(
         silent |= {"mu_eps_opt", "mu_eps_opt_asym"}
 
     _scaling(c, rho, a, b, mu, alpha, eps, folds, no_folds, _NO_OP)
-    out = c.out
-    out["reasons"] = dict(c.reasons)
-    out["warnings"] = warnings_of(c.reasons, silent) + c.notes
-    return out
+    c.out.setdefault("paper_mechanism_reason", c.reasons.get("paper_mechanism", ""))
+    warnings = tuple(warnings_of(c.reasons, silent) + c.notes)
+    return Prediction(**c.out, reasons=MappingProxyType(dict(c.reasons)), warnings=warnings)
 
 
 _NO_OP = "no operating point (theta or rho) given: rho-dependent values are null"
 
 
-def _check_operating_point(sigma: float | None, theta: float | None, rho: float | None) -> float | None:
-    """The bifurcation parameter given (``sigma`` or its alias ``theta``), bad input refused."""
-    if sigma is not None and theta is not None:
-        raise ParameterError("give either sigma or theta (the same parameter), not both")
-    sigma = theta if sigma is None else sigma
+def _check_operating_point(sigma: float | None, rho: float | None) -> None:
+    """Refuse both operating points at once, or a non-finite one."""
     if sigma is not None and rho is not None:
-        raise ParameterError("give either sigma (theta) or rho, not both")
+        raise ParameterError("give either sigma or rho, not both")
     for name, v in (("sigma", sigma), ("rho", rho)):
         if v is not None and not math.isfinite(float(v)):
             raise ParameterError(f"{name} must be finite, got {float(v)}")
-    return sigma
 
 
 def _operating_point(c: Collector, red: ModalReduction, sigma, rho):
-    """Put ``rho``, ``theta`` and ``sigma``; returns rho (``None`` without an operating point)."""
+    """Put ``rho`` and ``sigma``; returns rho (``None`` without an operating point)."""
     try:
         if sigma is not None:
             rho = red.rho(sigma)
         elif rho is not None:
             sigma = red.sigma(rho)
     except ParameterError as err:
-        c.null(("theta", "sigma"), str(err))
+        c.null(("sigma",), str(err))
     c.put("rho", rho, _NO_OP)
     if "sigma" not in c.out:
-        c.put("theta", sigma, _NO_OP)
         c.put("sigma", sigma, _NO_OP)
     return rho
 
@@ -247,11 +371,11 @@ def _limits(c: Collector, red: ModalReduction, ms: Root) -> None:
     c.guarded(("rho_eps_U_asym",), lambda: _asym(a, b, mu, alpha, eps, c))
     if re.ok:
         try:
-            c.put("rho_eps_U_theta", red.sigma(re.value))
+            c.put("rho_eps_U_sigma", red.sigma(re.value))
         except ParameterError as err:
-            c.put("rho_eps_U_theta", None, str(err))
+            c.put("rho_eps_U_sigma", None, str(err))
     else:
-        c.put("rho_eps_U_theta", None, "rho_eps_U is null")
+        c.put("rho_eps_U_sigma", None, "rho_eps_U is null")
 
 
 def _paper_mechanism(c: Collector, red: ModalReduction, mechanism: MechanismCheck | None) -> bool:
