@@ -212,7 +212,7 @@ from nes_repro.simulate.integrate import simulate
 from nes_repro.simulate.slow_flow import SlowFlowSystem
 t1 = time.perf_counter()
 sf = SlowFlowSystem(1 + 0j, 1 + 0j, 0.3, 1.0, 0.01, 0.0)
-simulate(sf, sf.initial_state(1e-3), t_end=0.01, time="fast")
+simulate(sf, sf.initial_state(1e-3), t_end=0.01, dt=0.005, time="fast")
 print(t1 - t0, time.perf_counter() - t1)
 """
 

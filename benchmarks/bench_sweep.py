@@ -45,7 +45,7 @@ def _warm_up(primary, nes, red) -> None:
     from nes_repro.simulate.full_order import full_order_system
 
     s = full_order_system(primary, nes, red.sigma(1.0), red)
-    simulate(s, s.initial_state(1e-3), t_end=0.1)
+    simulate(s, s.initial_state(1e-3), t_end=0.1, dt=0.05)
 
 
 def main(argv=None) -> int:

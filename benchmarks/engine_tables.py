@@ -38,11 +38,12 @@ def _paired_runs(eps: float, rho: float, t_end: float = 60.0):
     red = reduce_system(primary, nes)
     full = full_order_system(primary, nes, red.sigma(rho), red)
     sample = 2 * math.pi * eps
-    rf = simulate(full, full.initial_state(0.05), t_end=t_end, sample_dt=sample, bound=10.0).run(0)
+    dt = 0.05  # the step of the claims' paired runs (config claims_data.paired.dt)
+    rf = simulate(full, full.initial_state(0.05), t_end=t_end, dt=dt, sample_dt=sample, bound=10.0).run(0)
     phi1, phi2 = full.slow_flow_phases(rf["y"][:1], rf["t"][:1])
     slow = SlowFlowSystem.from_reduction(red, rho)
     y0 = np.array([phi1[0].real, phi1[0].imag, phi2[0].real, phi2[0].imag])
-    rs = simulate(slow, y0, t_end=t_end, sample_dt=sample, bound=10.0).run(0)
+    rs = simulate(slow, y0, t_end=t_end, dt=dt, sample_dt=sample, bound=10.0).run(0)
     return red, rf, rs
 
 

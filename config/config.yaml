@@ -82,12 +82,16 @@ jump_scaling:             # the eps^(2/3) law of section 4 (LaTeX line 604), mea
   zeta_h: 0.25
   rho: 1.8                # fixed rho (Fig. 5's Theta = 0.95 gives rho = 1.85 at eps = 0.005)
   eps: [0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01]
+  tau_end: 4.0            # slow time from (s, r) = (0.15, 0.04), past the first jump
+  dt: 0.05                # RK4 step in fast time T (eq:slowRealSlow2)
 
 claims_data:              # data for the claims only (nes_repro.claims.data, rule claims_data)
   fold_passage:           # s where the slow flow crosses r = r^LF: the eps^(1/3) law (LaTeX line 604)
     zeta_h: 0.25
     rho: 1.8
     eps: [0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01]
+    tau_end: 4.0          # slow time
+    dt: 0.05              # RK4 step in fast time T
   fig04_xi_h: [4.0, 5.0]  # Fig. 4's caption (xi_h = 4) and eq:NESpar (xi_h = 5)
   paired:                 # slow flow against the demodulated full order (eq:slowcomplex2)
     eps: 0.005
@@ -95,11 +99,13 @@ claims_data:              # data for the claims only (nes_repro.claims.data, rul
     rho_periodic: 0.5     # a periodic regime
     rho_relax: 1.845      # relaxation oscillations (SMR), Fig. 5's Theta = 0.95
     tau_end: 60.0         # slow time
+    dt: 0.05              # RK4 step of both runs, in their fast time (t for the full order, T for the slow flow)
   smr_bound:              # relaxation oscillations on either side of mu = 1/sqrt(3) (eq:rocond)
     eps: 0.01
     mu: [0.45, 0.5, 0.55, 0.6, 0.65, 0.7]
     rho: [0.5, 0.75, 1, 1.25, 1.5, 1.75, 2, 2.25, 2.5, 2.75, 3, 3.25, 3.5, 3.75, 4]
     tau_end: 30.0
+    dt: 0.5               # RK4 step in fast time T
   eps_terms:              # O(eps) terms of eq:slowcomplexb kept vs dropped (footnote, LaTeX line 377)
     eps: [0.005, 0.02]      # Fig. 5's and Fig. 6c's; needs the slow-flow sweeps at these eps (fig06.eps)
     mu: [0.15, 0.3, 0.45]   # the simulated mu of the sweep nearest to these

@@ -86,14 +86,27 @@ def test_over_budget_design_map_names_its_keys():
         check_budget(pipeline_work(cfg, OMEGA), cfg["budget"], 2)
 
 
-def test_claims_data_defaults_are_those_of_the_functions():
-    import inspect
+@pytest.mark.parametrize(
+    "path, label",
+    [
+        (("jump_scaling", "dt"), "jump scaling runs"),
+        (("claims_data", "fold_passage", "dt"), "claims data runs"),
+        (("claims_data", "paired", "dt"), "claims data runs"),
+        (("claims_data", "smr_bound", "dt"), "claims data runs"),
+    ],
+)
+def test_budget_counts_the_steps_the_rules_run_with(path, label):
+    """The horizons and steps of these runs are config keys (their rules pass them): halving
+    one makes its part dearer, as the runs are."""
+    import copy
 
-    from nes_repro.claims.data import fold_passage_dataset, smr_bound_dataset
-    from nes_repro.pipeline.budget import CLAIMS_DATA_DEFAULTS
+    def seconds(cfg):
+        return next(i.seconds for i in pipeline_work(cfg, OMEGA) if i.label == label)
 
-    fp = inspect.signature(fold_passage_dataset).parameters
-    assert CLAIMS_DATA_DEFAULTS["fold_passage"] == (fp["tau_end"].default, fp["dt"].default)
-    assert (
-        CLAIMS_DATA_DEFAULTS["smr_bound_dt"] == inspect.signature(smr_bound_dataset).parameters["dt"].default
-    )
+    cfg = copy.deepcopy(CONFIG)
+    node = cfg
+    for k in path[:-1]:
+        node = node[k]
+    before = seconds(cfg)
+    node[path[-1]] /= 2
+    assert seconds(cfg) > before * 1.001

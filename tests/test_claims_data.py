@@ -27,7 +27,7 @@ def test_regime_thresholds_order_the_fig4_regimes():
 @pytest.mark.slow
 def test_relaxation_needs_the_folds():
     red = reduce_system(wing_primary(), wing_nes(0.01, 0.25))
-    ds = data.smr_bound_dataset(red, 0.01, [0.5, 0.65], [1.75, 3.0], 30.0)
+    ds = data.smr_bound_dataset(red, 0.01, [0.5, 0.65], [1.75, 3.0], 30.0, 0.5)
     assert ds.relaxing.values.tolist() == [[1, 0], [0, 0]]
 
 

@@ -102,9 +102,9 @@ def test_window_envelope_is_max_over_the_window():
 def test_batch_is_deterministic_and_independent_of_composition():
     sys, y0, T = CASES["slow_complex"]
     other = SlowFlowSystem.from_reduction(reduce_system(wing_primary(), wing_nes(0.005, 0.25)), 0.5)
-    single = simulate(sys, y0, t_end=T, sample_dt=1.0, time="fast")
-    batch = simulate([other, sys, other], y0, t_end=[T / 2, T, T], sample_dt=1.0, time="fast")
-    again = simulate([other, sys, other], y0, t_end=[T / 2, T, T], sample_dt=1.0, time="fast")
+    single = simulate(sys, y0, t_end=T, dt=0.05, sample_dt=1.0, time="fast")
+    batch = simulate([other, sys, other], y0, t_end=[T / 2, T, T], dt=0.05, sample_dt=1.0, time="fast")
+    again = simulate([other, sys, other], y0, t_end=[T / 2, T, T], dt=0.05, sample_dt=1.0, time="fast")
     n = single.n_valid[0]
     np.testing.assert_array_equal(single.y[0, :n], batch.y[1, :n])
     np.testing.assert_array_equal(batch.y, again.y)
@@ -120,7 +120,7 @@ def test_threads_over_the_batch_give_identical_results(monkeypatch, n_threads):
     sys, y0, T = CASES["slow_complex"]
     red = reduce_system(wing_primary(), wing_nes(0.005, 0.25))
     systems = [SlowFlowSystem.from_reduction(red, r) for r in np.linspace(0.5, 3.0, 7)]
-    kw = dict(t_end=T, sample_dt=1.0, time="fast", bound=0.5, raise_on_nonfinite=False)
+    kw = dict(t_end=T, dt=0.05, sample_dt=1.0, time="fast", bound=0.5, raise_on_nonfinite=False)
     monkeypatch.setattr(numba.config, "NUMBA_NUM_THREADS", 1)
     one = simulate(systems, y0, **kw)
     monkeypatch.setattr(numba.config, "NUMBA_NUM_THREADS", n_threads)
@@ -175,14 +175,14 @@ def test_bad_input_raises():
     with pytest.raises(ParameterError, match="dt"):
         simulate(sys, y0, t_end=T, dt=0.0)
     with pytest.raises(ParameterError, match="t_end"):
-        simulate(sys, y0, t_end=-1.0)
+        simulate(sys, y0, t_end=-1.0, dt=0.05)
     with pytest.raises(ParameterError, match="y0"):
-        simulate(sys, np.zeros(3), t_end=T)
+        simulate(sys, np.zeros(3), t_end=T, dt=0.05)
     with pytest.raises(ParameterError, match="single system kind"):
-        simulate([sys, CASES["normal_form"][0]], y0, t_end=T)
+        simulate([sys, CASES["normal_form"][0]], y0, t_end=T, dt=0.05)
     with pytest.raises(ParameterError, match="non-finite"):
-        simulate(sys, np.array([np.nan, 0, 0, 0]), t_end=T)
+        simulate(sys, np.array([np.nan, 0, 0, 0]), t_end=T, dt=0.05)
     with pytest.raises(ParameterError, match="bound"):
-        simulate(sys, y0, t_end=T, bound=-1.0)
+        simulate(sys, y0, t_end=T, bound=-1.0, dt=0.05)
     with pytest.raises(ParameterError, match="decim"):
         integrate_batch(sys.kind, sys.param_vector()[None], sys.projections(), y0[None], 0.05, 10, 0)

@@ -23,7 +23,7 @@ def scaling_radial(wing_red):
 def test_detected_jumps_are_left_to_right_and_ordered(wing_red):
     red = wing_red
     sys = SlowFlowSystem.from_reduction(red, RHO, "radial")
-    run = simulate(sys, sys.initial_state(0.04, 0.15), t_end=20.0, sample_dt=2e-3).run(0)
+    run = simulate(sys, sys.initial_state(0.04, 0.15), t_end=20.0, dt=0.05, sample_dt=2e-3).run(0)
     ev = detect_jumps(run["tau"], run["r"], run["s"], red.mu, red.alpha)
     fp = fold_points(red.mu, red.alpha)
     assert len(ev) >= 15  # about one relaxation cycle per slow-time unit

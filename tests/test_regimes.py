@@ -126,7 +126,7 @@ def test_slow_flow_regimes_along_rho(wing_red):
     """eps = 0.005, zeta_h = 0.25: trivial stable / stable s^e_1 / relaxation / harmful."""
     expected = {0.3: "complete_suppression", 0.5: "periodic", 1.845: "smr", 2.6: "no_mitigation"}
     systems = [SlowFlowSystem.from_reduction(wing_red, rho) for rho in expected]
-    res = simulate(systems, systems[0].initial_state(1e-3), t_end=200.0, bound=5 * 0.182)
+    res = simulate(systems, systems[0].initial_state(1e-3), t_end=200.0, dt=0.05, bound=5 * 0.182)
     for b, want in enumerate(expected.values()):
         assert classify_run(res, b).regime == want
 

@@ -232,13 +232,13 @@ def _paired_runs(rho, t_end):
     nes = wing_nes(EPS_V, 0.25)
     red = reduce_system(primary, nes)
     full = full_order_system(primary, nes, red.sigma(rho), red)
-    rf = simulate(full, full.initial_state(0.05), t_end=t_end, sample_dt=2 * math.pi * EPS_V, bound=10.0).run(
-        0
-    )
+    rf = simulate(
+        full, full.initial_state(0.05), t_end=t_end, dt=0.05, sample_dt=2 * math.pi * EPS_V, bound=10.0
+    ).run(0)
     phi1, phi2 = full.slow_flow_phases(rf["y"][:1], rf["t"][:1])
     slow = SlowFlowSystem.from_reduction(red, rho)
     y0 = np.array([phi1[0].real, phi1[0].imag, phi2[0].real, phi2[0].imag])
-    rs = simulate(slow, y0, t_end=t_end, sample_dt=2 * math.pi * EPS_V, bound=10.0).run(0)
+    rs = simulate(slow, y0, t_end=t_end, dt=0.05, sample_dt=2 * math.pi * EPS_V, bound=10.0).run(0)
     return red, rf, rs
 
 

@@ -128,7 +128,7 @@ properties:
   jump_scaling:
     type: object
     additionalProperties: false
-    required: [zeta_h, rho, eps]
+    required: [zeta_h, rho, eps, tau_end, dt]
     properties:
       zeta_h: {$ref: "#/definitions/pos"}
       rho: {type: number}
@@ -137,6 +137,8 @@ properties:
         uniqueItems: true
         minItems: 3
         items: {$ref: "#/definitions/eps"}
+      tau_end: {$ref: "#/definitions/pos"}
+      dt: {$ref: "#/definitions/pos"}
   claims_data:
     type: object
     additionalProperties: false
@@ -145,7 +147,7 @@ properties:
       fold_passage:
         type: object
         additionalProperties: false
-        required: [zeta_h, rho, eps]
+        required: [zeta_h, rho, eps, tau_end, dt]
         properties:
           zeta_h: {$ref: "#/definitions/pos"}
           rho: {type: number}
@@ -154,6 +156,8 @@ properties:
             uniqueItems: true
             minItems: 6
             items: {$ref: "#/definitions/eps"}
+          tau_end: {$ref: "#/definitions/pos"}
+          dt: {$ref: "#/definitions/pos"}
       fig04_xi_h:
         type: array
         uniqueItems: true
@@ -162,22 +166,24 @@ properties:
       paired:
         type: object
         additionalProperties: false
-        required: [eps, zeta_h, rho_periodic, rho_relax, tau_end]
+        required: [eps, zeta_h, rho_periodic, rho_relax, tau_end, dt]
         properties:
           eps: {$ref: "#/definitions/eps"}
           zeta_h: {$ref: "#/definitions/pos"}
           rho_periodic: {type: number}
           rho_relax: {type: number}
           tau_end: {$ref: "#/definitions/pos"}
+          dt: {$ref: "#/definitions/pos"}
       smr_bound:
         type: object
         additionalProperties: false
-        required: [eps, mu, rho, tau_end]
+        required: [eps, mu, rho, tau_end, dt]
         properties:
           eps: {$ref: "#/definitions/eps"}
           mu: {type: array, uniqueItems: true, minItems: 2, items: {$ref: "#/definitions/pos"}}
           rho: {type: array, uniqueItems: true, minItems: 2, items: {type: number}}
           tau_end: {$ref: "#/definitions/pos"}
+          dt: {$ref: "#/definitions/pos"}
       eps_terms: {$ref: "#/definitions/bracket_points"}
       limit_regimes: {$ref: "#/definitions/bracket_points"}
       se2_bound:

@@ -21,7 +21,11 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
     fp = p["fold_passage"]
     red = reduction_from_config(cfg, fp["eps"][0], fp["zeta_h"])
     write_with_provenance(
-        fold_passage_dataset(red, fp["rho"], fp["eps"]), out.fold_passage, cfg, "claims_data", "eq:srAi1"
+        fold_passage_dataset(red, fp["rho"], fp["eps"], fp["tau_end"], fp["dt"]),
+        out.fold_passage,
+        cfg,
+        "claims_data",
+        "eq:srAi1",
     )
     f4 = cfg["fig04"]
     primary = wing_from_config(cfg, xi_x=f4["xi_x"], xi_phi=f4["xi_phi"])
@@ -47,10 +51,11 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
         pr["rho_periodic"],
         pr["rho_relax"],
         pr["tau_end"],
+        pr["dt"],
     )
     write_with_provenance(ds, out.paired_runs, cfg, "claims_data", "eq:slowcomplex2, eq:airfiolnodim2a")
     sb = p["smr_bound"]
-    ds = smr_bound_dataset(red, sb["eps"], sb["mu"], sb["rho"], sb["tau_end"])
+    ds = smr_bound_dataset(red, sb["eps"], sb["mu"], sb["rho"], sb["tau_end"], sb["dt"])
     log.info("relaxing (mu x rho): %s", ds.relaxing.values.tolist())
     write_with_provenance(ds, out.smr_bound, cfg, "claims_data", "eq:rocond")
     cpu = time.process_time()

@@ -12,7 +12,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821
 
     t1 = time.perf_counter()
     sf = SlowFlowSystem(1 + 0j, 1 + 0j, 0.3, 1.0, 0.01, 0.0)
-    simulate(sf, sf.initial_state(1e-3), t_end=0.01, time="fast")
+    simulate(sf, sf.initial_state(1e-3), t_end=0.01, dt=0.005, time="fast")  # compiles; any step
     t2 = time.perf_counter()
     msg = f"engine kernel ready: import {t1 - t0:.2f} s, compile or cache load {t2 - t1:.2f} s"
     log.info(msg)

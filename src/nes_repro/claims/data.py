@@ -36,7 +36,7 @@ __all__ = [
 
 
 def fold_passage_dataset(
-    red: ModalReduction, rho: float, eps_values: Sequence[float], tau_end: float = 4.0, dt: float = 0.05
+    red: ModalReduction, rho: float, eps_values: Sequence[float], tau_end: float, dt: float
 ) -> xr.Dataset:
     """``s`` at the first upward crossing of ``r = r^LF`` (linear interpolation), per eps.
 
@@ -133,36 +133,36 @@ def fig04_theory_dataset(
     )
 
 
-def _paired(primary: PrimaryStructure, nes: NES, rho: float, t_end: float):
+def _paired(primary: PrimaryStructure, nes: NES, rho: float, t_end: float, dt: float):
     from nes_repro.simulate.full_order import full_order_system
 
     red = reduce_system(primary, nes)
     full = full_order_system(primary, nes, red.sigma(rho), red)
     sdt = 2 * math.pi * nes.eps
-    rf = simulate(full, full.initial_state(0.05), t_end=t_end, sample_dt=sdt, bound=10.0).run(0)
+    rf = simulate(full, full.initial_state(0.05), t_end=t_end, dt=dt, sample_dt=sdt, bound=10.0).run(0)
     phi1, phi2 = full.slow_flow_phases(rf["y"][:1], rf["t"][:1])
     slow = SlowFlowSystem.from_reduction(red, rho)
     y0 = np.array([phi1[0].real, phi1[0].imag, phi2[0].real, phi2[0].imag])
-    rs = simulate(slow, y0, t_end=t_end, sample_dt=sdt, bound=10.0).run(0)
+    rs = simulate(slow, y0, t_end=t_end, dt=dt, sample_dt=sdt, bound=10.0).run(0)
     return red, rf, rs
 
 
 def paired_runs_dataset(
-    primary: PrimaryStructure, nes: NES, rho_periodic: float, rho_relax: float, t_end: float
-):
+    primary: PrimaryStructure, nes: NES, rho_periodic: float, rho_relax: float, t_end: float, dt: float
+) -> xr.Dataset:
     """Slow flow (eq:slowcomplex2 with the averaged a, b) against the demodulated full order.
 
     Periodic case: mean ``r`` and ``s`` over ``tau > 2 t_end / 3``. Relaxation case: the
     jumps of both (:func:`nes_repro.simulate.jumps.detect_jumps`): count, mean period,
     mean ``r_jump`` and ``r_land`` after the first. Sampled once per slow period ``2 pi eps``.
     """
-    _, rf, rs = _paired(primary, nes, rho_periodic, t_end)
+    _, rf, rs = _paired(primary, nes, rho_periodic, t_end, dt)
     late_f, late_s = rf["tau"] > 2 * t_end / 3, rs["tau"] > 2 * t_end / 3
     out = {
         "periodic_r": [float(np.mean(rf["r"][late_f])), float(np.mean(rs["r"][late_s]))],
         "periodic_s": [float(np.mean(rf["s_env"][late_f])), float(np.mean(rs["s"][late_s]))],
     }
-    red, rf, rs = _paired(primary, nes, rho_relax, t_end)
+    red, rf, rs = _paired(primary, nes, rho_relax, t_end, dt)
     ef = detect_jumps(rf["tau"], rf["r"], rf["s_env"], red.mu, red.alpha)
     es = detect_jumps(rs["tau"], rs["r"], rs["s"], red.mu, red.alpha)
     for key, f in (
@@ -179,6 +179,7 @@ def paired_runs_dataset(
             "rho_periodic": float(rho_periodic),
             "rho_relax": float(rho_relax),
             "t_end": float(t_end),
+            "dt": float(dt),
             "eps": nes.eps,
         },
     )
@@ -190,7 +191,7 @@ def smr_bound_dataset(
     mus: Sequence[float],
     rhos: Sequence[float],
     tau_end: float,
-    dt: float = 0.5,
+    dt: float,
 ) -> xr.Dataset:
     """Slow flow eq:slowRealSlow2 over (mu, rho): does it relax (sustained large oscillation of r)?
 

@@ -5,8 +5,8 @@ simulations x RK4 steps per simulation x the documented cost of one step, every 
 its whole horizon (an upper bound: harmful runs stop early) and every limit search counted
 with the unseeded protocol (:func:`~nes_repro.simulate.cost.limit_simulations`; the seeded
 search usually needs fewer). Counted: the Fig. 6 sweeps, the Fig. 2, 4 and 5 runs, the
-jump-scaling and claims-data runs (at the defaults of the functions their rules call), the
-design map (its cost guard's estimate, every cell with its largest simulated search) and,
+jump-scaling and claims-data runs (at the horizons and steps of the config, which their rules
+run with), the design map (its cost guard's estimate, every cell with its largest simulated search) and,
 when asked for, the atlas. The jobs share the machine's cores, so the wall time is the
 total divided by the cores. A configuration estimated above its ``budget.max_minutes``
 is refused with one line naming the config keys that drive the largest part, unless
@@ -15,13 +15,12 @@ is refused with one line naming the config keys that drive the largest part, unl
 
 from __future__ import annotations
 
-import inspect
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from nes_repro.model.errors import ParameterError
-from nes_repro.simulate.cost import format_duration, limit_simulations, step_cost_s
+from nes_repro.simulate.cost import estimate_runs, format_duration, limit_simulations
 
 __all__ = ["WorkItem", "pipeline_work", "check_budget"]
 
@@ -58,46 +57,34 @@ def _search_seconds(config: dict[str, Any], systems, eps_values, n_mu: int, omeg
         runs = n_mu * limit_simulations(s, *_SCAN)
         for eps in eps_values:
             factor = float(eps) * (omega if system == "full" else 1.0)
-            total += runs * s.t_end / (factor * s.dt) * step_cost_s(system, 2)
+            total += _runs_seconds(system, s.t_end, s.dt, factor, runs)
     return total
 
 
-def _default(func: Any, name: str) -> float:
-    """The default of argument ``name`` of ``func`` (the value its rule runs with)."""
-    return float(inspect.signature(func).parameters[name].default)
+def _runs_seconds(system: str, t_end: float, dt: float, slow_time_factor: float, n_runs: int = 1) -> float:
+    """``n_runs`` runs of the wing (2 DOF) under the cost model of the command line."""
+    return estimate_runs(system, t_end=t_end, dt=dt, slow_time_factor=slow_time_factor, n_runs=n_runs).seconds
 
 
 def _slow_runs_seconds(eps_values, t_end: float, dt: float) -> float:
     """Slow-flow runs, one per eps, over ``t_end`` slow time with step ``dt`` in fast time."""
-    return sum(t_end / (float(e) * dt) for e in eps_values) * step_cost_s("slow")
+    return sum(_runs_seconds("slow", t_end, dt, float(e)) for e in eps_values)
 
 
 def _jump_scaling_seconds(config: dict[str, Any]) -> float:
-    from nes_repro.simulate.jumps import measure_jump_scaling
-
     js = config["jump_scaling"]
-    t_end, dt = _default(measure_jump_scaling, "t_end"), _default(measure_jump_scaling, "dt")
-    return _slow_runs_seconds(js["eps"], t_end, dt)
-
-
-#: Defaults of the claims-data functions the rule calls (nes_repro.claims.data, which
-#: imports this package, so they are restated here; tests/test_budget.py checks them):
-#: fold passage (tau_end, dt) and the SMR-bound step dt.
-CLAIMS_DATA_DEFAULTS = {"fold_passage": (4.0, 0.05), "smr_bound_dt": 0.5}
+    return _slow_runs_seconds(js["eps"], js["tau_end"], js["dt"])
 
 
 def _claims_data_seconds(config: dict[str, Any], omega: float) -> float:
     """fold passage (slow flows), paired runs (full order + slow flow, two rho), SMR bound."""
-    from nes_repro.simulate.integrate import simulate
-
     c = config["claims_data"]
     fp, pr, smr = c["fold_passage"], c["paired"], c["smr_bound"]
-    total = _slow_runs_seconds(fp["eps"], *CLAIMS_DATA_DEFAULTS["fold_passage"])
-    dt = _default(simulate, "dt")
-    full = pr["tau_end"] / (pr["eps"] * omega * dt) * step_cost_s("full", 2)
-    total += 2 * (full + _slow_runs_seconds([pr["eps"]], pr["tau_end"], dt))
+    total = _slow_runs_seconds(fp["eps"], fp["tau_end"], fp["dt"])
+    full = _runs_seconds("full", pr["tau_end"], pr["dt"], pr["eps"] * omega)
+    total += 2 * (full + _slow_runs_seconds([pr["eps"]], pr["tau_end"], pr["dt"]))
     n_smr = len(smr["mu"]) * len(smr["rho"])
-    total += n_smr * _slow_runs_seconds([smr["eps"]], smr["tau_end"], CLAIMS_DATA_DEFAULTS["smr_bound_dt"])
+    total += n_smr * _slow_runs_seconds([smr["eps"]], smr["tau_end"], smr["dt"])
     return total + _first_unchecked_seconds(config, omega)
 
 
@@ -119,7 +106,7 @@ def _first_unchecked_seconds(config: dict[str, Any], omega: float) -> float:
     )
     total += _slow_runs_seconds(c["slow_parts"]["eps"], f5["tau_end"], f5["dt"])
     n_full = 2 * 2 * len(lr["mu"]) * len(lr["eps"])
-    return total + n_full * f4["t_end"] / f4["dt"] * step_cost_s("full", 2)
+    return total + _runs_seconds("full", f4["t_end"], f4["dt"], 1.0, n_full)  # t_end in fast time
 
 
 def _design_map_seconds(config: dict[str, Any], root: str | Path) -> float:
@@ -163,18 +150,19 @@ def pipeline_work(
         WorkItem(
             "Fig. 4 runs",
             "fig04.t_end, fig04.dt, fig04.thetas",
-            2 * len(f4["thetas"]) * f4["t_end"] / f4["dt"] * step_cost_s("full", 2),
+            _runs_seconds("full", f4["t_end"], f4["dt"], 1.0, 2 * len(f4["thetas"])),  # t_end in fast time
         )
     )
     items.append(
         WorkItem(
             "Fig. 5 run",
             "fig05.tau_end, fig05.eps, fig05.dt",
-            f5["tau_end"] / (f5["eps"] * f5["dt"]) * step_cost_s("slow"),
+            _runs_seconds("slow", f5["tau_end"], f5["dt"], f5["eps"]),
         )
     )
-    steps = max(0.0, f2["v_end"] - f2["v0"]) / (f2["eps_hat"] * f2["dt"])
-    items.append(WorkItem("Fig. 2 run", "fig02.eps_hat, fig02.dt", steps * step_cost_s("normal-form")))
+    span = f2["v_end"] - f2["v0"]  # the slow time of the normal form's run
+    fig2 = _runs_seconds("normal-form", span, f2["dt"], f2["eps_hat"]) if span > 0 else 0.0
+    items.append(WorkItem("Fig. 2 run", "fig02.eps_hat, fig02.dt", fig2))
     if "jump_scaling" in config:
         items.append(WorkItem("jump scaling runs", "jump_scaling.eps", _jump_scaling_seconds(config)))
     if "claims_data" in config:

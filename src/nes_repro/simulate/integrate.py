@@ -240,7 +240,7 @@ def simulate(
     systems: System | Sequence[System],
     y0: np.ndarray,
     t_end: float | Sequence[float],
-    dt: float | Sequence[float] = 0.05,
+    dt: float | Sequence[float],
     sample_dt: float | Sequence[float] | None = None,
     bound: float | Sequence[float] = np.inf,
     time: str = "slow",
@@ -259,7 +259,9 @@ def simulate(
         fast time of the systems if ``time == "fast"``.
     dt : float or sequence
         RK4 step in the native fast time (``T`` for the slow flow, ``t`` for the
-        full-order system, ``sigma = tau/eps_hat`` for the normal form).
+        full-order system, ``sigma = tau/eps_hat`` for the normal form).  No default: the
+        step is the caller's, with its convergence evidence (the limit searches take theirs
+        from :data:`nes_repro.simulate.limit_search.DEFAULT_DT`, the pipeline from its config).
     sample_dt : float or sequence, optional
         Sampling interval of the output in the same unit as ``t_end`` (rounded to a
         multiple of ``dt``); default: ~2000 samples over the horizon.
