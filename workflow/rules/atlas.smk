@@ -24,16 +24,10 @@ ATLAS_MERGE_CFG = cfg_of(
 
 
 def atlas_chunk_priority(wildcards):
-    """Milliseconds (at least 1) of one full-horizon run of this chunk, from the cost model of
-    nes_repro.simulate.cost: the scheduler starts the longest chunks first (the other jobs
-    have priority 0). A run lasts t_end / (eps omega dt) steps for the full order, so the
-    full order at eps = 5e-4 costs ~5000x the slow flow at eps = 0.2; started last, it
-    would keep one core busy alone for minutes at the end of the atlas."""
-    from nes_repro.simulate.cost import step_cost_s, steps_per_run
-
-    s = search_settings(config["search"], wildcards.system)
-    factor = float(wildcards.eps) * (HOPF_OMEGA if wildcards.system == "full" else 1.0)
-    return max(1, round(1e3 * steps_per_run(s.t_end, s.dt, factor) * step_cost_s(wildcards.system, 2)))
+    """The scheduler starts the longest chunks first (run_priority): the full order at
+    eps = 5e-4 costs ~5000x the slow flow at eps = 0.2; started last, it would keep one core
+    busy alone for minutes at the end of the atlas."""
+    return run_priority(wildcards.system, wildcards.eps)
 
 
 rule atlas_chunk:

@@ -80,9 +80,18 @@ SWEEP_CHUNK_STEPS = 7e5
 
 
 def sweep_chunks(system, eps):
+    from nes_repro.simulate.cost import steps_per_run
+
     s = search_settings(config["search"], system)
-    steps = s.t_end / (float(eps) * s.dt)
+    steps = steps_per_run(s.t_end, s.dt, float(eps))
     return max(1, min(config["fig06"]["n_mu_sim"], round(steps / SWEEP_CHUNK_STEPS)))
+
+
+def sweep_priority(wildcards):
+    """The longest sweeps start first (run_priority), the eps = 0.001 full order above all:
+    it is the longest chain of the build."""
+    system, eps = wildcards.sweep.split("_eps")
+    return run_priority(system, eps)
 
 
 def _sweep_names(chunked):
@@ -112,6 +121,7 @@ rule limit_sweep:
     benchmark:
         "benchmarks/results/limit_sweep_{sweep}.tsv"
     threads: 1
+    priority: sweep_priority
     script:
         "../scripts/limit_sweep.py"
 
@@ -134,6 +144,7 @@ rule limit_sweep_chunk:
     benchmark:
         "benchmarks/results/limit_sweep_{sweep}_part{part}of{n}.tsv"
     threads: 1
+    priority: sweep_priority
     script:
         "../scripts/limit_sweep.py"
 
