@@ -200,7 +200,7 @@ def run_case(label: str, primary: PrimaryStructure, nes: NES) -> dict:
         if not lo < hi:
             raise ParameterError(f"reachable rho={rho_reach:.4g} is below the scan start {lo:.4g}")
         out = search_limit(FullOrderOracle(primary, nes, red, st), lo, hi, st, progress=False)
-        sim, msg, nonmono = out["rho_limit"], out["message"], out["non_monotone"]
+        sim, msg, nonmono = out.rho_limit, out.message, out.non_monotone
     except ParameterError as err:
         sim, msg, nonmono = math.nan, str(err), False
     wall = time.perf_counter() - t0

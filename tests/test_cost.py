@@ -102,7 +102,7 @@ def test_limit_simulations_counts_what_the_unseeded_search_runs(k):
         else LimitSettings(points_per_round=k)
     )
     out = search_limit(_StepOracle(0.7751), 0.05, 1.5, st, progress=False)
-    n_run = len(out["scan_rho"])
+    n_run = len(out.scan_rho)
     assert abs(limit_simulations(st, 0.05, 1.5) - n_run) <= k, (limit_simulations(st, 0.05, 1.5), n_run)
 
 

@@ -38,35 +38,35 @@ class Threshold:
 def test_search_finds_a_threshold_to_tolerance(k):
     st = LimitSettings(points_per_round=k, n_verify=6)
     out = search_limit(Threshold(1.2345), 0.1, 3.0, st)
-    assert out["rho_limit"] <= 1.2345 < out["rho_harmful"]
-    assert out["rho_harmful"] - out["rho_limit"] <= st.rtol * out["rho_limit"]
-    assert not out["non_monotone"]
+    assert out.rho_limit <= 1.2345 < out.rho_harmful
+    assert out.rho_harmful - out.rho_limit <= st.rtol * out.rho_limit
+    assert not out.non_monotone
     # a monotone transition: the band, ordered (low, high), is the bracket
-    assert out["band"] == (out["rho_limit"], out["rho_harmful"])
+    assert out.band == (out.rho_limit, out.rho_harmful)
 
 
 def test_search_flags_interleaving_and_reports_the_band():
     oracle = Threshold(1.0, holes=[(1.03, 1.05)])
     out = search_limit(oracle, 0.1, 3.0, LimitSettings(n_scan=30, n_verify=40))
-    assert out["non_monotone"]
-    lo, hi = out["band"]
+    assert out.non_monotone
+    lo, hi = out.band
     assert lo < hi and lo == pytest.approx(1.0, rel=2e-2)
     # high: the highest harmless rho seen (inside the hole) or the bracket's harmful end
-    harmless = [r for r, h in zip(out["scan_rho"], out["scan_harmful"]) if not h]
+    harmless = [r for r, h in zip(out.scan_rho, out.scan_harmful) if not h]
     assert 1.03 < max(harmless) < 1.05
-    assert hi == max(max(harmless), out["rho_harmful"])
+    assert hi == max(max(harmless), out.rho_harmful)
     # the bisection answer is path dependent but always inside the band
-    assert lo - 2e-3 <= out["rho_limit"] <= hi
+    assert lo - 2e-3 <= out.rho_limit <= hi
 
 
 def test_search_extends_the_range_and_gives_up_cleanly():
     out = search_limit(Threshold(7.0), 0.1, 2.0, LimitSettings())
-    assert out["rho_limit"] <= 7.0 < out["rho_harmful"]
-    assert "no harmful" in out["message"]
+    assert out.rho_limit <= 7.0 < out.rho_harmful
+    assert "no harmful" in out.message
     out = search_limit(Threshold(0.05), 1.0, 2.0, LimitSettings())
-    assert out["rho_limit"] <= 0.05 < out["rho_harmful"]
+    assert out.rho_limit <= 0.05 < out.rho_harmful
     out = search_limit(Threshold(1e9), 0.1, 1.0, LimitSettings(max_extend=1))
-    assert math.isnan(out["rho_limit"]) and "no harmless" in out["message"]
+    assert math.isnan(out.rho_limit) and "no harmless" in out.message
 
 
 def test_settings_validation():
@@ -89,10 +89,10 @@ def test_seeded_search_is_seed_independent_on_its_grid(seed, k):
     out = search_limit(oracle, 0.1, 3.0, st, seed=seed)
     q = grid_step(st.rtol)
     i = math.floor(math.log(1.2345) / q)
-    assert out["rho_limit"] == pytest.approx(math.exp(i * q), rel=1e-12)
-    assert out["rho_limit"] <= 1.2345 < out["rho_harmful"]
-    assert out["rho_harmful"] - out["rho_limit"] <= st.rtol * out["rho_limit"]
-    assert not out["non_monotone"] and "coarse scan" not in out["message"]
+    assert out.rho_limit == pytest.approx(math.exp(i * q), rel=1e-12)
+    assert out.rho_limit <= 1.2345 < out.rho_harmful
+    assert out.rho_harmful - out.rho_limit <= st.rtol * out.rho_limit
+    assert not out.non_monotone and "coarse scan" not in out.message
     if abs(seed / 1.2345 - 1) < st.seed_width:
         unseeded = Threshold(1.2345)
         search_limit(unseeded, 0.1, 3.0, st)
@@ -102,18 +102,18 @@ def test_seeded_search_is_seed_independent_on_its_grid(seed, k):
 def test_seeded_search_keeps_the_verification_and_falls_back():
     # the interleaving is still flagged by the verification scan around the seeded bracket
     out = search_limit(Threshold(1.0, holes=[(1.02, 1.04)]), 0.1, 3.0, LimitSettings(n_verify=40), seed=1.0)
-    harmless = [r for r, h in zip(out["scan_rho"], out["scan_harmful"]) if not h]
-    assert out["non_monotone"] and 1.02 < max(harmless) < 1.04
-    harmful = [r for r, h in zip(out["scan_rho"], out["scan_harmful"]) if h]
+    harmless = [r for r, h in zip(out.scan_rho, out.scan_harmful) if not h]
+    assert out.non_monotone and 1.02 < max(harmless) < 1.04
+    harmful = [r for r, h in zip(out.scan_rho, out.scan_harmful) if h]
     # the band: the cells that enclose the interleaving (last harmless below the lowest
     # harmful, first harmful above the highest harmless)
     low = max(r for r in harmless if r < min(harmful))
     high = min(r for r in harmful if r > max(harmless))
-    assert out["band"] == pytest.approx((low, high), rel=2e-9)  # a probe counts at its end
-    assert low < 1.0 < min(harmful) and out["band"][0] == pytest.approx(1.0, rel=2e-2)
+    assert out.band == pytest.approx((low, high), rel=2e-9)  # a probe counts at its end
+    assert low < 1.0 < min(harmful) and out.band[0] == pytest.approx(1.0, rel=2e-2)
     # a seed in a range without any transition: the coarse scan takes over
     out = search_limit(Threshold(1e9), 0.1, 1.0, LimitSettings(max_extend=0), seed=0.5)
-    assert math.isnan(out["rho_limit"]) and "coarse scan" in out["message"]
+    assert math.isnan(out.rho_limit) and "coarse scan" in out.message
     # seeded=False ignores the seed (the unseeded protocol, benchmarks/bench_atlas.py)
     a = search_limit(Threshold(1.2345), 0.1, 3.0, LimitSettings(seeded=False), seed=1.2)
     b = search_limit(Threshold(1.2345), 0.1, 3.0, LimitSettings())
@@ -227,7 +227,7 @@ def test_limits_are_consistent_with_the_theory(wing5, base_limits):
     for res in (slow, full):
         assert res.rho_harmful - res.rho_limit <= res.tolerance
         assert res.tolerance == pytest.approx(1e-3 * res.rho_limit)
-        assert res.theta_limit == pytest.approx(red.sigma(res.rho_limit))
+        assert res.sigma_limit == pytest.approx(red.sigma(res.rho_limit))
         assert not res.non_monotone
     # full order slightly below the slow flow (section 6.2), both below rho^U_0 and
     # within a few percent of rho^U_eps (eq:defNewrhoml)

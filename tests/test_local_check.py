@@ -76,17 +76,17 @@ def test_the_search_sees_an_island_the_coarse_verification_misses():
     st = LimitSettings(n_verify=8)
     out = search_limit(_Islands(holes=[(1.0018, 1.0048)]), 0.1, 3.0, st, seed=1.0)
     # whichever edge of the island the bisection ends on, the band holds both transitions
-    assert out["non_monotone"] and out["band"][0] < 1.0003 and out["band"][1] > 1.0048
+    assert out.non_monotone and out.band[0] < 1.0003 and out.band[1] > 1.0048
     plain = search_limit(_Islands(), 0.1, 3.0, st, seed=1.0)
-    assert not plain["non_monotone"] and plain["band"] == (plain["rho_limit"], plain["rho_harmful"])
+    assert not plain.non_monotone and plain.band == (plain.rho_limit, plain.rho_harmful)
 
 
 def test_the_search_flags_a_limit_whose_end_flips_under_round_off():
     st = LimitSettings()
     plain = search_limit(_Islands(), 0.1, 3.0, st, seed=1.0)
-    fuzzy = search_limit(_Islands(fuzzy=plain["rho_harmful"]), 0.1, 3.0, st, seed=1.0)
-    assert fuzzy["roundoff_sensitive"] and not plain["roundoff_sensitive"]
-    assert fuzzy["band"][1] == pytest.approx(plain["rho_harmful"] * math.exp(grid_step(st.rtol)), rel=1e-12)
+    fuzzy = search_limit(_Islands(fuzzy=plain.rho_harmful), 0.1, 3.0, st, seed=1.0)
+    assert fuzzy.roundoff_sensitive and not plain.roundoff_sensitive
+    assert fuzzy.band[1] == pytest.approx(plain.rho_harmful * math.exp(grid_step(st.rtol)), rel=1e-12)
 
 
 def test_a_clean_transition_needs_no_zone_cells():
@@ -112,14 +112,14 @@ def test_the_search_closes_an_interleaving_zone_farther_than_the_dense_cells():
     holes = [(1.0018, 1.0048), (1.0060, 1.0075), (1.0090, 1.0105)]
     st = LimitSettings(n_verify=8)
     out = search_limit(_Islands(holes=holes), 0.1, 3.0, st, seed=1.0)
-    seen = sorted(zip(out["scan_rho"], out["scan_harmful"]))
+    seen = sorted(zip(out.scan_rho, out.scan_harmful))
     first_harmful = min(r for r, h in seen if h)
     last_harmless = max(r for r, h in seen if not h)
-    assert out["non_monotone"] and out["band"][0] < first_harmful and out["band"][1] > last_harmless
-    assert last_harmless > 1.0090 and out["band"][1] > 1.0105
+    assert out.non_monotone and out.band[0] < first_harmful and out.band[1] > last_harmless
+    assert last_harmless > 1.0090 and out.band[1] > 1.0105
     # closed by three clean cells on each side
-    assert all(h for r, h in seen if last_harmless < r <= out["band"][1])
-    below = [h for r, h in seen if out["band"][0] * 0.996 < r < first_harmful]
+    assert all(h for r, h in seen if last_harmless < r <= out.band[1])
+    below = [h for r, h in seen if out.band[0] * 0.996 < r < first_harmful]
     assert below[-3:] == [False, False, False]
 
 

@@ -125,7 +125,7 @@ def test_limit_does_not_depend_on_the_units(wing_spec, wing_limit, c, L):
     res = mitigation_limit("full", spec.primary, nes, st, red, progress=False)
     tol = st.rtol * wing_limit.rho_limit + (wing_limit.rho_harmful - wing_limit.rho_limit)
     assert res.rho_limit == pytest.approx(wing_limit.rho_limit, abs=tol)
-    assert res.theta_limit == pytest.approx(wing_limit.theta_limit, abs=1e-3 * wing_limit.theta_limit)
+    assert res.sigma_limit == pytest.approx(wing_limit.sigma_limit, abs=1e-3 * wing_limit.sigma_limit)
 
 
 @pytest.mark.parametrize("c", [30.0, 0.048])  # omega = 24.9 and omega = 0.040

@@ -8,16 +8,16 @@ from __future__ import annotations
 
 import argparse
 import math
+from dataclasses import replace
 
 from nes_repro.cli.common import (
     add_force_option,
     add_wing_options,
     cubic_wing_from_args,
     emit_summary,
-    parse_integer,
-    parse_number,
 )
 from nes_repro.cli.common import require as _require
+from nes_repro.cli.options import add_field_options, flag_of, settings_from_options
 from nes_repro.cli.simulate import DT_MAX
 from nes_repro.model.errors import ParameterError
 
@@ -26,8 +26,22 @@ __all__ = [
     "run_limit",
 ]
 
-#: Smallest ``--rtol``: the search grid in rho must stay resolvable in double precision.
-RTOL_MIN = 1e-10
+#: The :class:`~nes_repro.simulate.limit_search.LimitSettings` fields set by options of
+#: ``limit {slow,full}``, in the order of the help (``variant``: ``slow`` only).
+LIMIT_OPTIONS = (
+    "rtol",
+    "t_end",
+    "r0",
+    "bound_factor",
+    "dt",
+    "n_scan",
+    "n_verify",
+    "n_dense",
+    "points_per_round",
+    "rho_min",
+    "rho_max",
+    "variant",
+)
 
 
 # --------------------------------------------------------------------------------------
@@ -69,56 +83,13 @@ def add_limit_parser(subparsers) -> argparse.ArgumentParser:
         for action in p._actions:  # record which NES options were given (--system keeps the file's)
             if action.dest in _FILE_NES_OPTIONS:
                 action.__class__ = _Given
-        p.add_argument(
-            "--rtol",
-            type=parse_number,
-            default=d.rtol,
-            help=f"relative tolerance on rho (default {d.rtol:g})",
+        add_field_options(
+            p,
+            d,
+            LIMIT_OPTIONS if name == "slow" else tuple(n for n in LIMIT_OPTIONS if n != "variant"),
+            help_texts=_structure_help(d) if name == "full" else None,
+            deferred=("dt", "r0"),  # resolved per structure after parsing (_step, _initial_amplitude)
         )
-        p.add_argument(
-            "--t-end",
-            type=parse_number,
-            default=d.t_end,
-            help=f"horizon in slow time tau (default {d.t_end:g})",
-        )
-        p.add_argument("--r0", type=parse_number, default=None, help=_r0_help(name, d.r0))
-        p.add_argument(
-            "--bound-factor",
-            type=parse_number,
-            default=d.bound_factor,
-            help=f"harmful when |r| > factor * r^LF (default {d.bound_factor:g})",
-        )
-        p.add_argument("--dt", type=parse_number, default=None, help=_dt_help(name, d.dt))
-        p.add_argument(
-            "--n-scan", type=parse_integer, default=d.n_scan, help=f"coarse-scan points (default {d.n_scan})"
-        )
-        p.add_argument(
-            "--n-verify",
-            type=parse_integer,
-            default=d.n_verify,
-            help=f"verification-scan points (default {d.n_verify})",
-        )
-        p.add_argument(
-            "--n-dense",
-            type=parse_integer,
-            default=d.n_dense,
-            help=f"grid cells of the dense local check on each side of the limit (default {d.n_dense})",
-        )
-        p.add_argument(
-            "--points-per-round",
-            type=parse_integer,
-            default=d.points_per_round,
-            help="parallel simulations per refinement round (default 1)",
-        )
-        p.add_argument("--rho-min", type=parse_number, default=None, help="scan start")
-        p.add_argument("--rho-max", type=parse_number, default=None, help="scan end")
-        if name == "slow":
-            p.add_argument(
-                "--variant",
-                choices=("radial", "complex"),
-                default=d.variant,
-                help="slow-flow variant (default radial = eq:slowRealSlow2)",
-            )
         p.add_argument(
             "--progress",
             action=argparse.BooleanOptionalAction,
@@ -130,22 +101,15 @@ def add_limit_parser(subparsers) -> argparse.ArgumentParser:
     return lim
 
 
-def _dt_help(system: str, dt: float) -> str:
-    if system == "slow":
-        return f"RK4 step in fast time (default {dt:g})"
-    return (
-        f"RK4 step in the structure's time (default {dt:g} for the wing; with --system, "
-        f"{dt:g} x 2^k, between 1/80 and 1/40 of the fastest period the run meets)"
-    )
-
-
-def _r0_help(system: str, r0: float) -> str:
-    if system == "slow":
-        return f"initial |phi1| (default {r0:g})"
-    return (
-        f"initial |phi1| (default {r0:g} for the wing; with --system, {r0:g} x 2^k, at most 3.5e-3 "
-        "of the structure's amplitude scale 1/sqrt(alpha))"
-    )
+def _structure_help(d) -> dict[str, str]:
+    """Help of ``full``'s ``--dt`` and ``--r0``: the wing's default, else the structure's own
+    (:mod:`nes_repro.design.step`); the slow flow keeps the fields' help texts."""
+    return {
+        "dt": f"RK4 step in the structure's time (default {d.dt:g} for the wing; with --system, "
+        f"{d.dt:g} x 2^k, between 1/80 and 1/40 of the fastest period the run meets)",
+        "r0": f"initial |phi1| (default {d.r0:g} for the wing; with --system, {d.r0:g} x 2^k, at most "
+        "3.5e-3 of the structure's amplitude scale 1/sqrt(alpha))",
+    }
 
 
 def _check_scan_range(args: argparse.Namespace, red) -> None:
@@ -253,41 +217,32 @@ def _initial_amplitude(args: argparse.Namespace, red) -> float:
     return LimitSettings().r0
 
 
-def _check_search_options(args: argparse.Namespace) -> None:
-    """One-line refusals of bad search options (named as on the command line)."""
-    for opt, val in (("--rtol", args.rtol), ("--t-end", args.t_end), ("--r0", args.r0), ("--dt", args.dt)):
-        _require(opt, val, positive=True)  # a None (--dt not given) passes
-    _require("--r0", args.r0, positive=True, magnitude=True)  # a None (not given) passes
-    _require("--bound-factor", args.bound_factor, positive=True, magnitude=True)
-    if args.bound_factor <= 1:
-        raise ParameterError(f"--bound-factor must be > 1, got {args.bound_factor}")
-    if args.rtol >= 0.5:
-        raise ParameterError(f"--rtol must be < 0.5, got {args.rtol}")
-    if args.rtol < RTOL_MIN:
-        raise ParameterError(f"--rtol {args.rtol} is below the resolvable {RTOL_MIN:g} (double precision)")
-    if args.dt is not None and args.dt > DT_MAX:
-        raise ParameterError(f"--dt {args.dt} is too large: the RK4 step must be <= {DT_MAX:g}")
-    if args.n_scan < 3:
-        raise ParameterError(f"--n-scan must be >= 3, got {args.n_scan}")
-    if args.n_verify < 0:
-        raise ParameterError(f"--n-verify must be >= 0, got {args.n_verify}")
-    if args.n_dense < 1:
-        raise ParameterError(f"--n-dense must be >= 1, got {args.n_dense}")
-    if args.points_per_round < 1:
-        raise ParameterError(f"--points-per-round must be >= 1, got {args.points_per_round}")
+def _search_settings(args: argparse.Namespace):
+    """The :class:`~nes_repro.simulate.limit_search.LimitSettings` of the options.
+
+    ``LimitSettings`` checks every field (its error names the flag); ``--dt`` and ``--r0``
+    not given stand at the system's defaults until :func:`run_limit` resolves them.  The
+    command line adds its own bounds: magnitudes the model overflows beyond, and the RK4
+    step of ``nes-repro simulate``.
+    """
+    from nes_repro.simulate.limit_search import LimitSettings
+
+    settings = settings_from_options(LimitSettings.for_system(args.system), args, LIMIT_OPTIONS)
+    for opt in ("r0", "bound_factor"):
+        _require(flag_of(opt), getattr(args, opt), positive=True, magnitude=True)
     _require("--rho-min", args.rho_min, magnitude=True)
     _require("--rho-max", args.rho_max, magnitude=True)
-    if args.rho_min is not None and args.rho_max is not None and args.rho_min >= args.rho_max:
-        raise ParameterError(f"--rho-min {args.rho_min} must be < --rho-max {args.rho_max}")
+    if args.dt is not None and args.dt > DT_MAX:
+        raise ParameterError(f"--dt {args.dt} is too large: the RK4 step must be <= {DT_MAX:g}")
+    return settings
 
 
 def run_limit(args: argparse.Namespace) -> int:
     """``func`` of ``limit {slow,full}``."""
-    from nes_repro.simulate.limit_search import LimitSettings
     from nes_repro.simulate.limits import mitigation_limit
     from nes_repro.theory.zeroth_order import MU_MAX
 
-    _check_search_options(args)
+    checked = _search_settings(args)
     primary, nes, red = _primary_nes(args)
     _check_scan_range(args, red)
     if not 0 < red.mu < MU_MAX:
@@ -299,44 +254,33 @@ def run_limit(args: argparse.Namespace) -> int:
         )
     r0 = _initial_amplitude(args, red)
     step = _step(args, red, r0)
-    settings = LimitSettings(
-        t_end=args.t_end,
-        r0=r0,
-        bound_factor=args.bound_factor,
-        dt=step["dt"],
-        rtol=args.rtol,
-        n_scan=args.n_scan,
-        n_verify=args.n_verify,
-        n_dense=args.n_dense,
-        points_per_round=args.points_per_round,
-        rho_min=args.rho_min,
-        rho_max=args.rho_max,
-        variant=getattr(args, "variant", "radial"),
-    )
+    settings = replace(checked, r0=r0, dt=step["dt"])
     _guard(args, settings, red, primary.n_dof)
     res = mitigation_limit(args.system, primary, nes, settings, red, progress=args.progress)
-    out = res.to_dict()
-    pname = primary.parameter_name
-    p_lim, why = _parameter_limit(red, out["rho_limit"] if math.isfinite(out["rho_limit"]) else None)
+    if args.structure_file is None:  # the wing: Theta on the eigenvalue curve, under its name
+        sigma, key, why = res.sigma_limit, "theta_limit", ""
+    else:  # a structure: its parameter inside the file's range, or why there is none
+        sigma, why = _parameter_limit(red, res.rho_limit if math.isfinite(res.rho_limit) else None)
+        key = f"{primary.parameter_name}_limit"
+    out = res.to_json()
     summary = {
         "structure": primary.name if args.structure_file else "wing",
-        "parameter_name": pname,
-        "rho_limit": out["rho_limit"],
-        ("theta_limit" if args.structure_file is None else f"{pname}_limit"): (
-            out["theta_limit"] if args.structure_file is None else p_lim
-        ),
-        "n_simulations": out["n_simulations"],
-        "wall_s": out["wall_s"],
-        "tolerance": out["tolerance"],
-        "rho_harmful": out["rho_harmful"],
-        "non_monotone": out["non_monotone"],
-        "roundoff_sensitive": out["roundoff_sensitive"],
-        "band": sorted(out["band"]),  # [low, high]
+        "parameter_name": primary.parameter_name,
+        "sigma_limit": sigma,  # the same value under one name whatever the structure
+        "rho_limit": res.rho_limit,
+        key: sigma,
+        "n_simulations": res.n_simulations,
+        "wall_s": res.wall_s,
+        "tolerance": res.tolerance,
+        "rho_harmful": res.rho_harmful,
+        "non_monotone": res.non_monotone,
+        "roundoff_sensitive": res.roundoff_sensitive,
+        "band": sorted(res.band),  # [low, high]
         "system": args.system,
         "eps": red.eps,
         "mu": red.mu,
         "zeta_h": nes.damping,
-        "message": "; ".join(m for m in (out["message"], why) if m),
+        "message": "; ".join(m for m in (res.message, why) if m),
         "settings": out["settings"],
         "step": {**step, "r0": r0},
     }

@@ -127,7 +127,7 @@ def simulated_limit(
         "n_simulations": int(res.n_simulations),
         "wall_s": float(res.wall_s),
         "message": "; ".join([m for m in [res.message, *warnings] if m]),
-        "settings": res.to_dict()["settings"],
+        "settings": res.to_json()["settings"],
     }
 
 

@@ -276,7 +276,8 @@ def limit_sweep_dataset(
             "rho_harmful": _v(f("rho_harmful"), ("mu",), "1", "first harmful rho"),
             "rho_lo": _v(lo, ("mu",), "1", "lower end of the harmless/harmful band"),
             "rho_hi": _v(hi, ("mu",), "1", "upper end of the harmless/harmful band"),
-            "theta_limit": _v(f("theta_limit"), ("mu",), "1", "Theta at the limit"),
+            # the published name of the variable (the wing's Theta), read by the atlas and figures
+            "theta_limit": _v(f("sigma_limit"), ("mu",), "1", "Theta at the limit"),
             "non_monotone": xr.Variable(
                 ("mu",), np.array([r.non_monotone for r in rows], dtype="i1"), attrs=NON_MONOTONE_ATTRS
             ),

@@ -58,7 +58,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -71,8 +72,11 @@ from nes_repro.simulate.seeded_search import seeded_bracket
 __all__ = [
     "DEFAULT_DT",
     "RTOL_MAX",
+    "RTOL_MIN",
+    "VARIANTS",
     "LimitSettings",
     "LimitResult",
+    "SearchOutcome",
     "SlowFlowOracle",
     "FullOrderOracle",
     "search_limit",
@@ -90,6 +94,23 @@ DEFAULT_DT = {"slow": 0.5, "full": 0.1}
 
 #: Largest relative tolerance of a limit search: a bracket over 10 % of the limit is no limit.
 RTOL_MAX = 0.1
+
+#: Smallest relative tolerance: the search grid of ratio ``1 + rtol`` and the bisection of a
+#: bracket must stay resolvable in double precision (below, a search never ends).
+RTOL_MIN = 1e-10
+
+#: Slow-flow variants of a search (:class:`LimitSettings` ``variant``).
+VARIANTS = ("radial", "complex")
+
+
+def _option(default: Any, help: str, **extra: Any) -> Any:
+    """A field that a command-line option sets: its help text in ``metadata``.
+
+    ``help`` may hold ``{default}`` (formatted with the field's value in the settings the
+    command line starts from); ``extra`` goes to the metadata too (``choices``).  The
+    options are registered by :func:`nes_repro.cli.options.add_field_options`.
+    """
+    return field(default=default, metadata={"help": help, **extra})
 
 
 @dataclass(frozen=True)
@@ -135,20 +156,24 @@ class LimitSettings:
         Relative half-width of the first seeded bracket.
     """
 
-    t_end: float = 100.0
-    r0: float = 1e-3
+    t_end: float = _option(100.0, "horizon in slow time tau (default {default:g})")
+    r0: float = _option(1e-3, "initial |phi1| (default {default:g})")
     s0: float = 0.0
-    bound_factor: float = 5.0
-    dt: float = DEFAULT_DT["full"]
-    rtol: float = 1e-3
-    n_scan: int = 16
-    rho_min: float | None = None
-    rho_max: float | None = None
-    n_verify: int = 8
+    bound_factor: float = _option(5.0, "harmful when |r| > factor * r^LF (default {default:g})")
+    dt: float = _option(DEFAULT_DT["full"], "RK4 step in fast time (default {default:g})")
+    rtol: float = _option(1e-3, "relative tolerance on rho (default {default:g})")
+    n_scan: int = _option(16, "coarse-scan points (default {default})")
+    rho_min: float | None = _option(None, "scan start")
+    rho_max: float | None = _option(None, "scan end")
+    n_verify: int = _option(8, "verification-scan points (default {default})")
     verify_width: float = 0.05
-    n_dense: int = 3
-    points_per_round: int = 1
-    variant: str = "radial"
+    n_dense: int = _option(
+        3, "grid cells of the dense local check on each side of the limit (default {default})"
+    )
+    points_per_round: int = _option(1, "parallel simulations per refinement round (default {default})")
+    variant: str = _option(
+        "radial", "slow-flow variant (default {default} = eq:slowRealSlow2)", choices=VARIANTS
+    )
     max_extend: int = 4
     seeded: bool = True
     seed_width: float = 0.02
@@ -183,14 +208,20 @@ class LimitSettings:
             raise ParameterError(f"s0 must be >= 0, got {self.s0!r}")
         if self.bound_factor <= 1:
             raise ParameterError(f"bound_factor must be > 1, got {self.bound_factor!r}")
-        if self.n_scan < 3:
-            raise ParameterError(f"n_scan must be >= 3, got {self.n_scan!r}")
-        if self.n_verify < 0 or self.points_per_round < 1 or self.max_extend < 0 or self.n_dense < 1:
+        if self.rtol < RTOL_MIN:
             raise ParameterError(
-                "n_verify >= 0, points_per_round >= 1, max_extend >= 0, n_dense >= 1 required, got "
-                f"{self.n_verify}, {self.points_per_round}, {self.max_extend}, {self.n_dense}"
+                f"rtol {self.rtol!r} is below the resolvable {RTOL_MIN:g} (double precision)"
             )
-        if self.variant not in ("radial", "complex"):
+        for name, low in (
+            ("n_scan", 3),
+            ("n_verify", 0),
+            ("n_dense", 1),
+            ("points_per_round", 1),
+            ("max_extend", 0),
+        ):
+            if (v := getattr(self, name)) < low:
+                raise ParameterError(f"{name} must be >= {low}, got {v!r}")
+        if self.variant not in VARIANTS:
             raise ParameterError(f"variant must be 'radial' or 'complex', got {self.variant!r}")
         for name in ("rho_min", "rho_max"):
             v = getattr(self, name)
@@ -201,8 +232,47 @@ class LimitSettings:
 
 
 @dataclass(frozen=True)
+class SearchOutcome:
+    """Outcome of :func:`search_limit`: the refined transition of one oracle.
+
+    Attributes
+    ----------
+    rho_limit : float
+        Last harmless rho of the refined first transition (nan if none found).
+    rho_harmful : float
+        First harmful rho of that bracket (nan if none found).
+    non_monotone : bool
+        A harmless value was found above a harmful one.
+    roundoff_sensitive : bool
+        A round-off probe of a bracket end gave the other verdict.
+    band : (float, float)
+        ``(low, high)``, the bracket widened by the dense local check
+        (:func:`nes_repro.simulate.local_check.decide_band`); ``(nan, nan)`` when no
+        transition was found.
+    scan_rho, scan_harmful : tuples
+        All simulated points, in order of simulation.
+    message : str
+        Diagnostics (range extensions, no transition found, ...).
+    """
+
+    rho_limit: float
+    rho_harmful: float
+    non_monotone: bool
+    roundoff_sensitive: bool
+    band: tuple[float, float]
+    scan_rho: tuple[float, ...]
+    scan_harmful: tuple[bool, ...]
+    message: str = ""
+
+    @property
+    def n_simulations(self) -> int:
+        """Number of simulations the search ran."""
+        return len(self.scan_rho)
+
+
+@dataclass(frozen=True)
 class LimitResult:
-    """Outcome of :func:`mitigation_limit` / :func:`search_limit`.
+    """Outcome of :func:`~nes_repro.simulate.limits.mitigation_limit`.
 
     Attributes
     ----------
@@ -210,8 +280,12 @@ class LimitResult:
         Last harmless rho of the refined first transition (nan if none found).
     rho_harmful : float
         First harmful rho of that bracket.
-    theta_limit : float
-        Physical parameter at ``rho_limit`` (nan when no reduction is attached).
+    sigma_limit : float
+        The bifurcation parameter ``sigma`` of the structure at ``rho_limit`` (eq:rhodef
+        inverted on the eigenvalue curve; Theta for the wing), nan when the curve does not
+        reach it.
+    parameter_name : str
+        Name of ``sigma`` in the structure (``"Theta"`` for the wing).
     tolerance : float
         Absolute tolerance ``rtol * rho_limit`` reached by the bracket.
     non_monotone : bool
@@ -239,7 +313,8 @@ class LimitResult:
 
     rho_limit: float
     rho_harmful: float
-    theta_limit: float
+    sigma_limit: float
+    parameter_name: str
     tolerance: float
     non_monotone: bool
     band: tuple[float, float]
@@ -254,14 +329,30 @@ class LimitResult:
     message: str = ""
     roundoff_sensitive: bool = False
 
-    def to_dict(self) -> dict:
-        """JSON-serialisable dict (the CLI keys plus the diagnostics)."""
-        d = asdict(self)
-        d["settings"] = asdict(self.settings)
-        d["band"] = list(self.band)
-        d["scan_rho"] = list(self.scan_rho)
-        d["scan_harmful"] = [bool(h) for h in self.scan_harmful]
-        return d
+    def to_json(self) -> dict[str, Any]:
+        """JSON-ready dict of every field (``settings`` nested, non-finite floats as ``None``).
+
+        Returns
+        -------
+        dict
+            Plain ``float``, ``int``, ``bool``, ``str``, ``None``, lists and dicts only.
+        """
+        return _json_ready(asdict(self))
+
+
+def _json_ready(obj: Any) -> Any:
+    """``obj`` with tuples as lists, numpy scalars as Python ones and nan/inf as ``None``."""
+    if isinstance(obj, dict):
+        return {str(k): _json_ready(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_json_ready(v) for v in obj]
+    if isinstance(obj, (bool, np.bool_)):
+        return bool(obj)
+    if isinstance(obj, (int, np.integer)):
+        return int(obj)
+    if isinstance(obj, (float, np.floating)):
+        return float(obj) if math.isfinite(obj) else None
+    return obj
 
 
 # --------------------------------------------------------------------------------------
@@ -276,7 +367,7 @@ def search_limit(
     settings: LimitSettings,
     progress: bool | None = None,
     seed: float | None = None,
-) -> dict:
+) -> SearchOutcome:
     """Bracket the harmless -> harmful transition of ``oracle``, then verify it.
 
     Parameters
@@ -296,9 +387,7 @@ def search_limit(
 
     Returns
     -------
-    dict
-        ``rho_limit, rho_harmful, non_monotone, roundoff_sensitive, band, scan_rho,
-        scan_harmful, message``.
+    SearchOutcome
     """
     if not (math.isfinite(rho_min) and math.isfinite(rho_max) and rho_min < rho_max):
         raise ParameterError(f"invalid scan range [{rho_min}, {rho_max}]")
@@ -327,7 +416,7 @@ def search_limit(
         if found is None:
             found = _scan_bracket(run, rho_min, rho_max, settings, messages)
         if found is None:
-            return dict(
+            return SearchOutcome(
                 rho_limit=math.nan,
                 rho_harmful=math.nan,
                 non_monotone=False,
@@ -348,7 +437,7 @@ def search_limit(
             n_dense=settings.n_dense,
             verify=(settings.n_verify, settings.verify_width),
         )
-        return dict(
+        return SearchOutcome(
             rho_limit=b_lo,
             rho_harmful=b_hi,
             non_monotone=check.non_monotone,

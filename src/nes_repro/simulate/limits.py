@@ -169,28 +169,29 @@ def mitigation_limit(
         seed=seed,
     )
     if note:
-        out["message"] = "; ".join(m for m in (note, out["message"]) if m)
+        out = replace(out, message="; ".join(m for m in (note, out.message) if m))
     wall = time.perf_counter() - t0
-    rho_lim = out["rho_limit"]
+    rho_lim = out.rho_limit
     try:
-        theta = red.sigma(rho_lim) if math.isfinite(rho_lim) else math.nan
+        sigma = red.sigma(rho_lim) if math.isfinite(rho_lim) else math.nan
     except ParameterError:  # the limit lies where the eigenvalue curve does not reach
-        theta = math.nan
+        sigma = math.nan
     return LimitResult(
         rho_limit=rho_lim,
-        rho_harmful=out["rho_harmful"],
-        theta_limit=theta,
+        rho_harmful=out.rho_harmful,
+        sigma_limit=sigma,
+        parameter_name=red.primary.parameter_name,
         tolerance=settings.rtol * abs(rho_lim) if math.isfinite(rho_lim) else math.nan,
-        non_monotone=out["non_monotone"],
-        band=out["band"],
-        n_simulations=len(out["scan_rho"]),
+        non_monotone=out.non_monotone,
+        band=out.band,
+        n_simulations=out.n_simulations,
         wall_s=wall,
-        scan_rho=out["scan_rho"],
-        scan_harmful=out["scan_harmful"],
+        scan_rho=out.scan_rho,
+        scan_harmful=out.scan_harmful,
         system=getattr(oracle, "system", system),
         eps=red.eps,
         mu=red.mu,
         settings=settings,
-        message=out["message"],
-        roundoff_sensitive=out["roundoff_sensitive"],
+        message=out.message,
+        roundoff_sensitive=out.roundoff_sensitive,
     )
