@@ -1,5 +1,6 @@
 """Mitigation-limit search: synthetic oracles, protocol invariances, slow vs full, CLI."""
 
+import dataclasses
 import json
 import math
 
@@ -11,7 +12,14 @@ from nes_repro.cli.main import main
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.wing import wing_nes, wing_primary
 from nes_repro.pipeline.sweeps import limit_sweep_dataset
-from nes_repro.simulate.limit_search import FullOrderOracle, LimitSettings, SlowFlowOracle, search_limit
+from nes_repro.simulate.limit_search import (
+    RTOL_MIN,
+    FullOrderOracle,
+    LimitSettings,
+    SearchOutcome,
+    SlowFlowOracle,
+    search_limit,
+)
 from nes_repro.simulate.limits import mitigation_limit, reachable_rho_max, theory_seed
 from nes_repro.simulate.seeded_search import grid_step
 from nes_repro.simulate.slow_flow import SlowFlowSystem, fast_jacobian_radius, rk4_step_limit
@@ -38,6 +46,9 @@ class Threshold:
 def test_search_finds_a_threshold_to_tolerance(k):
     st = LimitSettings(points_per_round=k, n_verify=6)
     out = search_limit(Threshold(1.2345), 0.1, 3.0, st)
+    assert isinstance(out, SearchOutcome) and out.n_simulations == len(out.scan_rho)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        out.rho_limit = 0.0  # a typed, immutable outcome
     assert out.rho_limit <= 1.2345 < out.rho_harmful
     assert out.rho_harmful - out.rho_limit <= st.rtol * out.rho_limit
     assert not out.non_monotone
@@ -78,6 +89,12 @@ def test_settings_validation():
         LimitSettings(rho_min=2.0, rho_max=1.0)
     with pytest.raises(ParameterError, match="variant"):
         LimitSettings(variant="polar")
+    # each count is named with its own value; a tolerance below double precision is refused
+    for name, bad in (("n_verify", -1), ("n_dense", 0), ("points_per_round", 0), ("max_extend", -1)):
+        with pytest.raises(ParameterError, match=f"^{name} must be >= .*, got {bad}$"):
+            LimitSettings(**{name: bad})
+    with pytest.raises(ParameterError, match="below the resolvable"):
+        LimitSettings(rtol=RTOL_MIN / 2)
 
 
 @pytest.mark.parametrize("seed", [0.5, 1.2, 1.2345, 1.3, 4.0, 20.0])
@@ -257,6 +274,10 @@ def test_full_order_range_is_capped_at_the_reachable_rho():
     assert 3.3 < rmax < 3.6 and 1.7 < th < 2.1
     res = mitigation_limit("full", primary, nes, LimitSettings(n_verify=0), red)
     assert "capped" in res.message
+    d = res.to_json()  # JSON-ready: plain types, no NaN
+    assert json.loads(json.dumps(d, allow_nan=False)) == d
+    assert d["sigma_limit"] == res.sigma_limit == pytest.approx(red.sigma(res.rho_limit))
+    assert d["parameter_name"] == res.parameter_name == "Theta" and d["settings"]["n_verify"] == 0
     assert 0.9 < res.rho_limit < 1.3
 
 
@@ -279,7 +300,7 @@ def test_limit_cli_json_contract(capsys):
     code = main(["limit", "slow", "--eps", "0.005", "--zeta-h", "0.25", "--json"])
     assert code == 0
     d = json.loads(capsys.readouterr().out)
-    for key in ("rho_limit", "theta_limit", "n_simulations", "wall_s", "tolerance"):
+    for key in ("rho_limit", "theta_limit", "sigma_limit", "n_simulations", "wall_s", "tolerance"):
         assert key in d
     assert d["rho_limit"] == pytest.approx(2.2859, rel=2e-3)
     assert d["n_simulations"] > 10 and d["tolerance"] > 0
