@@ -22,6 +22,7 @@ from nes_repro.cli.simulate import DT_MAX
 from nes_repro.model.errors import ParameterError
 
 __all__ = [
+    "LIMIT_OPTIONS",
     "add_limit_parser",
     "run_limit",
 ]
