@@ -1,5 +1,6 @@
 """Mitigation-limit search: synthetic oracles, protocol invariances, slow vs full, CLI."""
 
+import dataclasses
 import json
 import math
 
@@ -11,7 +12,14 @@ from nes_repro.cli.main import main
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.wing import wing_nes, wing_primary
 from nes_repro.pipeline.sweeps import limit_sweep_dataset
-from nes_repro.simulate.limit_search import FullOrderOracle, LimitSettings, SlowFlowOracle, search_limit
+from nes_repro.simulate.limit_search import (
+    RTOL_MIN,
+    FullOrderOracle,
+    LimitSettings,
+    SearchOutcome,
+    SlowFlowOracle,
+    search_limit,
+)
 from nes_repro.simulate.limits import mitigation_limit, reachable_rho_max, theory_seed
 from nes_repro.simulate.seeded_search import grid_step
 from nes_repro.simulate.slow_flow import SlowFlowSystem, fast_jacobian_radius, rk4_step_limit
@@ -38,35 +46,38 @@ class Threshold:
 def test_search_finds_a_threshold_to_tolerance(k):
     st = LimitSettings(points_per_round=k, n_verify=6)
     out = search_limit(Threshold(1.2345), 0.1, 3.0, st)
-    assert out["rho_limit"] <= 1.2345 < out["rho_harmful"]
-    assert out["rho_harmful"] - out["rho_limit"] <= st.rtol * out["rho_limit"]
-    assert not out["non_monotone"]
+    assert isinstance(out, SearchOutcome) and out.n_simulations == len(out.scan_rho)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        out.rho_limit = 0.0  # a typed, immutable outcome
+    assert out.rho_limit <= 1.2345 < out.rho_harmful
+    assert out.rho_harmful - out.rho_limit <= st.rtol * out.rho_limit
+    assert not out.non_monotone
     # a monotone transition: the band, ordered (low, high), is the bracket
-    assert out["band"] == (out["rho_limit"], out["rho_harmful"])
+    assert out.band == (out.rho_limit, out.rho_harmful)
 
 
 def test_search_flags_interleaving_and_reports_the_band():
     oracle = Threshold(1.0, holes=[(1.03, 1.05)])
     out = search_limit(oracle, 0.1, 3.0, LimitSettings(n_scan=30, n_verify=40))
-    assert out["non_monotone"]
-    lo, hi = out["band"]
+    assert out.non_monotone
+    lo, hi = out.band
     assert lo < hi and lo == pytest.approx(1.0, rel=2e-2)
     # high: the highest harmless rho seen (inside the hole) or the bracket's harmful end
-    harmless = [r for r, h in zip(out["scan_rho"], out["scan_harmful"]) if not h]
+    harmless = [r for r, h in zip(out.scan_rho, out.scan_harmful) if not h]
     assert 1.03 < max(harmless) < 1.05
-    assert hi == max(max(harmless), out["rho_harmful"])
+    assert hi == max(max(harmless), out.rho_harmful)
     # the bisection answer is path dependent but always inside the band
-    assert lo - 2e-3 <= out["rho_limit"] <= hi
+    assert lo - 2e-3 <= out.rho_limit <= hi
 
 
 def test_search_extends_the_range_and_gives_up_cleanly():
     out = search_limit(Threshold(7.0), 0.1, 2.0, LimitSettings())
-    assert out["rho_limit"] <= 7.0 < out["rho_harmful"]
-    assert "no harmful" in out["message"]
+    assert out.rho_limit <= 7.0 < out.rho_harmful
+    assert "no harmful" in out.message
     out = search_limit(Threshold(0.05), 1.0, 2.0, LimitSettings())
-    assert out["rho_limit"] <= 0.05 < out["rho_harmful"]
+    assert out.rho_limit <= 0.05 < out.rho_harmful
     out = search_limit(Threshold(1e9), 0.1, 1.0, LimitSettings(max_extend=1))
-    assert math.isnan(out["rho_limit"]) and "no harmless" in out["message"]
+    assert math.isnan(out.rho_limit) and "no harmless" in out.message
 
 
 def test_settings_validation():
@@ -78,6 +89,12 @@ def test_settings_validation():
         LimitSettings(rho_min=2.0, rho_max=1.0)
     with pytest.raises(ParameterError, match="variant"):
         LimitSettings(variant="polar")
+    # each count is named with its own value; a tolerance below double precision is refused
+    for name, bad in (("n_verify", -1), ("n_dense", 0), ("points_per_round", 0), ("max_extend", -1)):
+        with pytest.raises(ParameterError, match=f"^{name} must be >= .*, got {bad}$"):
+            LimitSettings(**{name: bad})
+    with pytest.raises(ParameterError, match="below the resolvable"):
+        LimitSettings(rtol=RTOL_MIN / 2)
 
 
 @pytest.mark.parametrize("seed", [0.5, 1.2, 1.2345, 1.3, 4.0, 20.0])
@@ -89,10 +106,10 @@ def test_seeded_search_is_seed_independent_on_its_grid(seed, k):
     out = search_limit(oracle, 0.1, 3.0, st, seed=seed)
     q = grid_step(st.rtol)
     i = math.floor(math.log(1.2345) / q)
-    assert out["rho_limit"] == pytest.approx(math.exp(i * q), rel=1e-12)
-    assert out["rho_limit"] <= 1.2345 < out["rho_harmful"]
-    assert out["rho_harmful"] - out["rho_limit"] <= st.rtol * out["rho_limit"]
-    assert not out["non_monotone"] and "coarse scan" not in out["message"]
+    assert out.rho_limit == pytest.approx(math.exp(i * q), rel=1e-12)
+    assert out.rho_limit <= 1.2345 < out.rho_harmful
+    assert out.rho_harmful - out.rho_limit <= st.rtol * out.rho_limit
+    assert not out.non_monotone and "coarse scan" not in out.message
     if abs(seed / 1.2345 - 1) < st.seed_width:
         unseeded = Threshold(1.2345)
         search_limit(unseeded, 0.1, 3.0, st)
@@ -102,18 +119,18 @@ def test_seeded_search_is_seed_independent_on_its_grid(seed, k):
 def test_seeded_search_keeps_the_verification_and_falls_back():
     # the interleaving is still flagged by the verification scan around the seeded bracket
     out = search_limit(Threshold(1.0, holes=[(1.02, 1.04)]), 0.1, 3.0, LimitSettings(n_verify=40), seed=1.0)
-    harmless = [r for r, h in zip(out["scan_rho"], out["scan_harmful"]) if not h]
-    assert out["non_monotone"] and 1.02 < max(harmless) < 1.04
-    harmful = [r for r, h in zip(out["scan_rho"], out["scan_harmful"]) if h]
+    harmless = [r for r, h in zip(out.scan_rho, out.scan_harmful) if not h]
+    assert out.non_monotone and 1.02 < max(harmless) < 1.04
+    harmful = [r for r, h in zip(out.scan_rho, out.scan_harmful) if h]
     # the band: the cells that enclose the interleaving (last harmless below the lowest
     # harmful, first harmful above the highest harmless)
     low = max(r for r in harmless if r < min(harmful))
     high = min(r for r in harmful if r > max(harmless))
-    assert out["band"] == pytest.approx((low, high), rel=2e-9)  # a probe counts at its end
-    assert low < 1.0 < min(harmful) and out["band"][0] == pytest.approx(1.0, rel=2e-2)
+    assert out.band == pytest.approx((low, high), rel=2e-9)  # a probe counts at its end
+    assert low < 1.0 < min(harmful) and out.band[0] == pytest.approx(1.0, rel=2e-2)
     # a seed in a range without any transition: the coarse scan takes over
     out = search_limit(Threshold(1e9), 0.1, 1.0, LimitSettings(max_extend=0), seed=0.5)
-    assert math.isnan(out["rho_limit"]) and "coarse scan" in out["message"]
+    assert math.isnan(out.rho_limit) and "coarse scan" in out.message
     # seeded=False ignores the seed (the unseeded protocol, benchmarks/bench_atlas.py)
     a = search_limit(Threshold(1.2345), 0.1, 3.0, LimitSettings(seeded=False), seed=1.2)
     b = search_limit(Threshold(1.2345), 0.1, 3.0, LimitSettings())
@@ -227,7 +244,7 @@ def test_limits_are_consistent_with_the_theory(wing5, base_limits):
     for res in (slow, full):
         assert res.rho_harmful - res.rho_limit <= res.tolerance
         assert res.tolerance == pytest.approx(1e-3 * res.rho_limit)
-        assert res.theta_limit == pytest.approx(red.sigma(res.rho_limit))
+        assert res.sigma_limit == pytest.approx(red.sigma(res.rho_limit))
         assert not res.non_monotone
     # full order slightly below the slow flow (section 6.2), both below rho^U_0 and
     # within a few percent of rho^U_eps (eq:defNewrhoml)
@@ -257,6 +274,10 @@ def test_full_order_range_is_capped_at_the_reachable_rho():
     assert 3.3 < rmax < 3.6 and 1.7 < th < 2.1
     res = mitigation_limit("full", primary, nes, LimitSettings(n_verify=0), red)
     assert "capped" in res.message
+    d = res.to_json()  # JSON-ready: plain types, no NaN
+    assert json.loads(json.dumps(d, allow_nan=False)) == d
+    assert d["sigma_limit"] == res.sigma_limit == pytest.approx(red.sigma(res.rho_limit))
+    assert d["parameter_name"] == res.parameter_name == "Theta" and d["settings"]["n_verify"] == 0
     assert 0.9 < res.rho_limit < 1.3
 
 
@@ -279,7 +300,7 @@ def test_limit_cli_json_contract(capsys):
     code = main(["limit", "slow", "--eps", "0.005", "--zeta-h", "0.25", "--json"])
     assert code == 0
     d = json.loads(capsys.readouterr().out)
-    for key in ("rho_limit", "theta_limit", "n_simulations", "wall_s", "tolerance"):
+    for key in ("rho_limit", "theta_limit", "sigma_limit", "n_simulations", "wall_s", "tolerance"):
         assert key in d
     assert d["rho_limit"] == pytest.approx(2.2859, rel=2e-3)
     assert d["n_simulations"] > 10 and d["tolerance"] > 0
