@@ -12,7 +12,7 @@ of ``n`` equal slices of every parameter's range holds exactly one draw):
   grid stays within a minute or two.
 
 A draw is kept only where the design optimises by simulation (the paper's mechanism fails
-where it matters, :func:`nes_repro.design.optimise._needs_simulation`).  For each kept
+where it matters, :func:`nes_repro.design.optimise.needs_simulation`).  For each kept
 placement ``design`` recommends mu; the full-order limit is then simulated on a grid of
 ``--n-grid`` mu over the same range with the same (default) limit settings, and the
 recommendation's limit is compared with the grid's best: ``dev`` = how much better the
@@ -38,7 +38,8 @@ import time
 import numpy as np
 from scipy.stats import qmc
 
-from nes_repro.design.optimise import DEFAULT_MU_RANGE, _needs_simulation, design_structure
+from nes_repro.design.optimise import DEFAULT_MU_RANGE, design_structure, needs_simulation
+from nes_repro.design.options import DesignOptions
 from nes_repro.design.simulated import simulated_limit
 from nes_repro.design.theory_path import DesignError
 from nes_repro.model.structure_file import load_structure, with_constants
@@ -85,7 +86,7 @@ def _kept(name: str, draws: list[dict]) -> tuple[list[dict], int]:
         except DesignError:
             refused += 1
             continue
-        if _needs_simulation(out, "auto")[0]:
+        if needs_simulation(out.theory, "auto")[0]:
             kept.append({"structure": name, **p, "spec": spec, "kw": kw})
     return kept, refused
 
@@ -105,9 +106,9 @@ def _grid_loss(grid: np.ndarray, rho: np.ndarray) -> float | None:
 def _case(p: dict, n_grid: int) -> tuple[str, float, str]:
     spec, kw = p["spec"], p["kw"]
     t0 = time.perf_counter()
-    r = design_structure(spec, p["eps"], validation_options={"progress": False}, **kw)
+    r = design_structure(spec, p["eps"], options=DesignOptions(progress=False), **kw)
     t_design = time.perf_counter() - t0
-    so = r["simulated_optimum"]
+    so = r.simulated_optimum
     red = reduce_system(spec.primary, spec.nes(p["eps"], 0.0, **kw))
     grid = np.linspace(GRID_LO, DEFAULT_MU_RANGE[1], n_grid)
     t0 = time.perf_counter()
@@ -120,7 +121,7 @@ def _case(p: dict, n_grid: int) -> tuple[str, float, str]:
     t_grid = time.perf_counter() - t0
     rho = np.array([np.nan if q["rho"] is None else q["rho"] for q in pts])
     k = int(np.nanargmax(rho))
-    rec = r["rho_limit_answer"]
+    rec = r.rho_limit_answer
     dev = (rho[k] - rec) / rho[k]
     loss = _grid_loss(grid, rho)
     if "delta" in p:
@@ -129,7 +130,7 @@ def _case(p: dict, n_grid: int) -> tuple[str, float, str]:
         where = f"joint={p['joint']}                "
     name = f"{p['structure']} {where.split('  ')[0]} eps={p['eps']:.4g}"
     line = (
-        f"{p['structure']:7s} {where} eps={p['eps']:.5f} {r['mu_theory']:7.4f} {r['mu_design']:7.4f} "
+        f"{p['structure']:7s} {where} eps={p['eps']:.5f} {r.mu_theory:7.4f} {r.mu_design:7.4f} "
         f"{rec:8.4f} {grid[k]:7.4f} {rho[k]:8.4f} {dev:+7.2%} "
         f"{'   --' if loss is None else f'{loss:5.2%}'} {so['n_limits']:3d} {so['n_simulations']:5d} "
         f"{t_design:6.1f} {sum(q['n_simulations'] for q in pts):5d} {t_grid:6.1f}"

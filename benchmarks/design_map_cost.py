@@ -20,16 +20,16 @@ import time
 import numpy as np
 
 from nes_repro.design.optimise import DEFAULT_MU_RANGE
+from nes_repro.design.options import DesignOptions
 from nes_repro.design.placement import MAP_OPTIONS, placement_map, placement_values
 from nes_repro.design.simulated import simulated_limit
-from nes_repro.design.validate import validation_settings
 from nes_repro.model.structure_file import load_structure, with_constants
 from nes_repro.theory.reduction import reduce_system
 
 
 def _plain(spec, eps: float, n_grid: int) -> tuple[float, float, int, float]:
     """Best (mu, rho) of a plain mu grid, its simulations and seconds."""
-    settings = validation_settings(dict(MAP_OPTIONS))[0]
+    settings = DesignOptions.from_mapping(MAP_OPTIONS).settings()
     red = reduce_system(spec.primary, spec.nes(eps, 0.0))
     t0 = time.perf_counter()
     pts = [

@@ -32,6 +32,7 @@ import argparse
 import time
 
 from nes_repro.design.optimise import DesignError, design_structure
+from nes_repro.design.options import DesignOptions
 from nes_repro.model.structure_file import load_structure, with_constants
 from nes_repro.simulate.limit_search import LimitSettings
 from nes_repro.simulate.limits import mitigation_limit
@@ -49,18 +50,18 @@ def _row(name: str, joint: int | None, eps: float) -> str:
         spec = with_constants(spec, {"joint": joint})
     label = f"{name:8s} {'-' if joint is None else joint:>5}"
     try:
-        r = design_structure(spec, eps, validate=True, validate_mu=(), validation_options={"progress": False})
+        r = design_structure(spec, eps, validate=True, validate_mu=(), options=DesignOptions(progress=False))
     except DesignError as err:
         return f"{label}  refused: {str(err).split(': ', 1)[1][:90]}"
-    nes = spec.nes(eps, r["mu_theory"] * r["omega"])
+    nes = spec.nes(eps, r.mu_theory * r.omega)
     red = reduce_system(spec.primary, nes)
-    ratio = check_reduction(red, r["rho_eps_U_max"]).extra["mode_decay_ratio"]
+    ratio = check_reduction(red, r.rho_eps_U_max).extra["mode_decay_ratio"]
     slow = mitigation_limit("slow", spec.primary, nes, LimitSettings.for_system("slow"), red, progress=False)
-    v = r.get("theory_validation") or r.get("validation") or {}
+    v = r.theory_validation or r.validation or {}
     pts = {round(p["mu"], 12): p for p in v.get("points", [])}
-    at_theory = pts.get(round(r["mu_theory"], 12), {}).get("rho")
-    pred = r["rho_eps_U_max"] if r["rho_eps_U_max"] is not None else r["rho0_U_max"]
-    drifted = drifted_limit(red, r["rho_eps_U_max"])
+    at_theory = pts.get(round(r.mu_theory, 12), {}).get("rho")
+    pred = r.rho_eps_U_max if r.rho_eps_U_max is not None else r.rho0_U_max
+    drifted = drifted_limit(red, r.rho_eps_U_max)
 
     def dev(ref: float | None) -> str:
         return "--" if at_theory is None or not ref else f"{(at_theory - ref) / ref:+.1%}"
@@ -69,10 +70,10 @@ def _row(name: str, joint: int | None, eps: float) -> str:
         return "--" if x is None else format(x, f)
 
     return (
-        f"{label} {r['sigma_hopf']:8.4f} {str(r['paper_mechanism']):>6} {str(r['theory_holds']):>6} "
-        f"{ratio:7.1f} {r['mu_theory']:7.4f} {g(pred):>8} {g(slow.rho_limit):>8} {g(drifted):>8} "
-        f"{g(at_theory):>8} {dev(pred):>7} {dev(drifted):>7} {r['mu_design']:7.4f} "
-        f"{g(r['rho_limit_answer']):>8}  {r['limit_source']}"
+        f"{label} {r.sigma_hopf:8.4f} {str(r.paper_mechanism):>6} {str(r.theory_holds):>6} "
+        f"{ratio:7.1f} {r.mu_theory:7.4f} {g(pred):>8} {g(slow.rho_limit):>8} {g(drifted):>8} "
+        f"{g(at_theory):>8} {dev(pred):>7} {dev(drifted):>7} {r.mu_design:7.4f} "
+        f"{g(r.rho_limit_answer):>8}  {r.limit_source}"
     )
 
 

@@ -38,9 +38,9 @@ from dataclasses import dataclass, replace
 
 from scipy_baseline import ScipyFullOrderOracle
 
-from nes_repro.design import design_structure
+from nes_repro.design import Design, design_structure
+from nes_repro.design.options import DesignOptions
 from nes_repro.design.units import scaled_copy
-from nes_repro.design.validate import validation_settings
 from nes_repro.model.structure_file import load_structure
 from nes_repro.model.structure_spec import StructureSpec
 from nes_repro.simulate.limit_search import LimitSettings
@@ -77,20 +77,20 @@ CASES = (
 LSODA = {"method": "LSODA", "rtol": 1e-9, "atol": 1e-12}
 
 
-def _answer_settings(r: dict) -> LimitSettings:
+def _answer_settings(r: Design) -> LimitSettings:
     """The settings of the design's answer (its step, horizon and initial amplitude)."""
-    conv = r.get("convergence") or {}
-    opts = {"dt": conv.get("dt") or r["step"]["dt"], "r0": r["step"]["r0"]}
+    conv = r.convergence or {}
+    opts = {"dt": conv.get("dt") or r.step["dt"], "r0": r.step["r0"]}
     level = next((lv for lv in conv.get("levels", []) if lv["dt"] == opts["dt"]), None)
     if level is not None:
         opts["t_end"] = level["t_end"]
-    return validation_settings(opts)[0]
+    return DesignOptions(limit=opts).settings()
 
 
-def _uncertainty(r: dict) -> float:
+def _uncertainty(r: Design) -> float:
     """The simulated limit's stated uncertainty: its band, at least its move at half the step."""
-    point = next(p for p in r["validation"]["points"] if p["mu"] == r["mu_design"])
-    delta = (r.get("convergence") or {}).get("delta")
+    point = next(p for p in r.validation["points"] if p["mu"] == r.mu_design)
+    delta = (r.convergence or {}).get("delta")
     return max(point.get("uncertainty") or 0.0, abs(delta or 0.0))
 
 
@@ -116,13 +116,13 @@ def lsoda_bracket(
 def _row(case: Case, eps: float) -> str:
     spec = case.spec()
     t0 = time.perf_counter()
-    r = design_structure(spec, eps, validate=True, validate_mu=(), validation_options={"progress": False})
-    mu, rho = r["mu_design"], r["rho_limit_sim"]
-    conv = r.get("convergence") or {}
-    nes = spec.nes(eps, mu * r["omega"])
-    red = reduce_system(spec.primary, nes, r["sigma_hopf"])
+    r = design_structure(spec, eps, validate=True, validate_mu=(), options=DesignOptions(progress=False))
+    mu, rho = r.mu_design, r.rho_limit_sim
+    conv = r.convergence or {}
+    nes = spec.nes(eps, mu * r.omega)
+    red = reduce_system(spec.primary, nes, r.sigma_hopf)
     st = _answer_settings(r)
-    head = f"{case.label:14s} {r['omega']:8.4g} {eps:6.3g} {mu:7.4f}"
+    head = f"{case.label:14s} {r.omega:8.4g} {eps:6.3g} {mu:7.4f}"
     if rho is None:
         return f"{head}  no converged simulated limit: {conv.get('reason')}"
     fixed = mitigation_limit("full", spec.primary, nes, replace(st, dt=0.05), red, progress=False)
@@ -152,14 +152,14 @@ def _premise_row(case: Case, eps: float) -> str:
 
     spec = case.spec()
     r = design_structure(
-        spec, eps, validate=True, validate_mu=(), optimise="theory", validation_options={"progress": False}
+        spec, eps, validate=True, validate_mu=(), optimise="theory", options=DesignOptions(progress=False)
     )
-    nes = spec.nes(eps, r["mu_theory"] * r["omega"])
-    red = reduce_system(spec.primary, nes, r["sigma_hopf"])
-    pred = r["rho_eps_U_max"] if r["rho_eps_U_max"] is not None else r["rho0_U_max"]
+    nes = spec.nes(eps, r.mu_theory * r.omega)
+    red = reduce_system(spec.primary, nes, r.sigma_hopf)
+    pred = r.rho_eps_U_max if r.rho_eps_U_max is not None else r.rho0_U_max
     chk = check_reduction(red, pred)
-    drifted = drifted_limit(red, r["rho_eps_U_max"])
-    val = r["validation"]
+    drifted = drifted_limit(red, r.rho_eps_U_max)
+    val = r.validation
     sim, dev = val["rho_simulated"], val["relative_deviation"]
     flags = [k for k, ok in chk.conditions.items() if not ok]
 
@@ -170,9 +170,9 @@ def _premise_row(case: Case, eps: float) -> str:
     return (
         f"{case.label:14s} {eps:6.3g} {chk.extra['mode_decay_ratio']:6.3g} "
         f"{chk.extra['mode_separation_ratio']:6.3g} {g(_finite(chk.extra['coefficient_drift']), '+7.1%'):>7} "
-        f"{r['mu_theory']:7.4f} {pred:8.4f} {g(drifted, '8.4f'):>8} {g(sim, '8.4f'):>8} "
+        f"{r.mu_theory:7.4f} {pred:8.4f} {g(drifted, '8.4f'):>8} {g(sim, '8.4f'):>8} "
         f"{g(dev, '+7.1%'):>7} {g(dev_dr, '+7.1%'):>7} "
-        f"{str((r.get('convergence') or {}).get('converged')):5s} {','.join(flags) or '-'}"
+        f"{str((r.convergence or {}).get('converged')):5s} {','.join(flags) or '-'}"
     )
 
 

@@ -225,7 +225,7 @@ def test_default_runs_are_not_refused(capsys):
 def test_design_validate_progress_bar(capsys, monkeypatch):
     """``progress=True`` draws one tqdm bar over the validation points on stderr."""
     from nes_repro.design import simulated as sim
-    from nes_repro.design.optimise import design_structure
+    from nes_repro.design.optimise import DesignOptions, design_structure
     from nes_repro.model.structure_file import load_structure
 
     seen = []
@@ -253,13 +253,13 @@ def test_design_validate_progress_bar(capsys, monkeypatch):
     monkeypatch.setattr(sim, "simulated_limit", fake)
     spec = load_structure(WING)
     design_structure(
-        spec, 0.005, validate=True, validate_mu=(0.2, 0.4), n_mu=21, validation_options={"progress": True}
+        spec, 0.005, validate=True, validate_mu=(0.2, 0.4), n_mu=21, options=DesignOptions(progress=True)
     )
     err = capsys.readouterr().err
     assert "design --validate" in err and "3/3" in err
     assert [p for _, p in seen[:3]] == [True, True, True]
     design_structure(
-        spec, 0.005, validate=True, validate_mu=(0.2,), n_mu=21, validation_options={"progress": False}
+        spec, 0.005, validate=True, validate_mu=(0.2,), n_mu=21, options=DesignOptions(progress=False)
     )
     assert "design --validate" not in capsys.readouterr().err
 
@@ -447,11 +447,11 @@ def test_the_limit_command_counts_the_hopf_scan_before_it_runs(capsys, monkeypat
 
 def test_a_long_theory_design_shows_its_progress_per_mu(capsys, monkeypatch):
     import nes_repro.simulate.cost as cost
-    from nes_repro.design.optimise import design_structure
+    from nes_repro.design.optimise import DesignOptions, design_structure
     from nes_repro.model.structure_file import load_structure
 
     monkeypatch.setattr(cost, "EIG_S", (0.01, 0.0))  # ~45 s estimated: over 5 s, under the limit
-    opts = {"progress": True}
-    design_structure(load_structure(WING), 0.01, optimise="theory", n_mu=21, validation_options=opts)
+    opts = DesignOptions(progress=True)
+    design_structure(load_structure(WING), 0.01, optimise="theory", n_mu=21, options=opts)
     err = capsys.readouterr().err
     assert "design: theory" in err and "23/23" in err  # the Hopf point, the curves, 21 mu

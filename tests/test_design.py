@@ -14,6 +14,7 @@ from nes_repro.design.optimise import (
     DEFAULT_MU_RANGE,
     DESIGN_KEYS,
     DesignError,
+    DesignOptions,
     design,
     design_structure,
 )
@@ -46,68 +47,66 @@ def wing_design(wing_spec):
 
 def test_wing_design_reproduces_the_core(wing_design, wing_red):
     d = wing_design
-    assert set(DESIGN_KEYS) <= set(d)
-    assert "theta_hopf" not in d  # names follow the parameter: sigma_hopf + parameter_name
-    assert abs(d["sigma_hopf"] - wing_red.sigma_hopf) < 1e-12
-    assert abs(d["omega"] - wing_red.omega) < 1e-12
-    assert abs(complex(d["a_re"], d["a_im"]) - wing_red.a) < 1e-12
-    assert abs(complex(d["b_re"], d["b_im"]) - wing_red.b) < 1e-12
-    assert d["sigma_hopf"] == pytest.approx(0.933046, abs=5e-7)
-    assert d["omega"] == pytest.approx(0.829361, abs=5e-7)
-    assert (d["a_re"], d["a_im"]) == pytest.approx((0.052984, 1.251766), abs=5e-7)
-    assert d["alpha"] == pytest.approx(5.0 / wing_red.omega**2)
-    assert d["warnings"] == []
+    assert set(DESIGN_KEYS) <= set(d.to_json())
+    assert "theta_hopf" not in d.to_json()  # names follow the parameter: sigma_hopf + parameter_name
+    assert abs(d.sigma_hopf - wing_red.sigma_hopf) < 1e-12
+    assert abs(d.omega - wing_red.omega) < 1e-12
+    assert abs(complex(d.a_re, d.a_im) - wing_red.a) < 1e-12
+    assert abs(complex(d.b_re, d.b_im) - wing_red.b) < 1e-12
+    assert d.sigma_hopf == pytest.approx(0.933046, abs=5e-7)
+    assert d.omega == pytest.approx(0.829361, abs=5e-7)
+    assert (d.a_re, d.a_im) == pytest.approx((0.052984, 1.251766), abs=5e-7)
+    assert d.alpha == pytest.approx(5.0 / wing_red.omega**2)
+    assert d.warnings == ()
 
 
 def test_wing_optimum_matches_the_core_optimisers(wing_design, wing_red):
     d = wing_design
-    a, b, alpha = wing_red.a, wing_red.b, d["alpha"]
-    assert d["optimum"] == "interior"
-    assert d["mu0_opt"] == pytest.approx(mu0_opt(a, b), abs=1e-6)  # closed form eq:muopt0
-    assert d["mu_eps_opt"] == pytest.approx(mu_eps_opt(a, b, alpha, EPS), abs=1e-6)
-    assert d["mu_design"] == d["mu_eps_opt"]
-    assert d["rho_eps_U_max"] == pytest.approx(rho_eps_U(a, b, d["mu_eps_opt"], alpha, EPS), rel=1e-12)
+    a, b, alpha = wing_red.a, wing_red.b, d.alpha
+    assert d.optimum == "interior"
+    assert d.mu0_opt == pytest.approx(mu0_opt(a, b), abs=1e-6)  # closed form eq:muopt0
+    assert d.mu_eps_opt == pytest.approx(mu_eps_opt(a, b, alpha, EPS), abs=1e-6)
+    assert d.mu_design == d.mu_eps_opt
+    assert d.rho_eps_U_max == pytest.approx(rho_eps_U(a, b, d.mu_eps_opt, alpha, EPS), rel=1e-12)
     # the maximum is a maximum of the curve
-    assert d["rho_eps_U_max"] >= max(x for x in d["curve"]["rho_eps"] if x is not None) - 1e-12
+    assert d.rho_eps_U_max >= max(x for x in d.curve["rho_eps"] if x is not None) - 1e-12
     # eps-correction lowers the limit; mu_eps_opt > mu0_opt (Fig. 8)
-    assert d["rho_eps_U_max"] < d["rho0_U_max"]
-    assert d["mu_eps_opt"] > d["mu0_opt"]
+    assert d.rho_eps_U_max < d.rho0_U_max
+    assert d.mu_eps_opt > d.mu0_opt
     # and the predict() output at the optimum agrees
-    assert d["at_optimum"]["rho_eps_U"] == pytest.approx(d["rho_eps_U_max"], rel=1e-12)
+    assert d.at_optimum["rho_eps_U"] == pytest.approx(d.rho_eps_U_max, rel=1e-12)
 
 
 def test_wing_physical_values(wing_design, wing):
     d = wing_design
-    assert rho_of_sigma(wing, d["sigma_limit"], EPS, d["omega"]) == pytest.approx(
-        d["rho_eps_U_max"], rel=1e-9
-    )
-    assert d["sigma_margin"] == pytest.approx(d["sigma_limit"] - d["sigma_hopf"], rel=1e-14)
-    assert 0 < d["sigma_margin"] < d["sigma0_limit"] - d["sigma_hopf"]
-    assert d["sigma_margin_percent"] == pytest.approx(100 * d["sigma_margin"] / d["sigma_hopf"])
-    assert d["zeta_h"] == pytest.approx(d["mu_eps_opt"] * d["omega"], rel=1e-14)
-    assert d["c_h_tilde"] == pytest.approx(EPS * d["zeta_h"])
-    assert d["m_h_tilde"] == EPS and d["k_h_tilde"] == 5.0
+    assert rho_of_sigma(wing, d.sigma_limit, EPS, d.omega) == pytest.approx(d.rho_eps_U_max, rel=1e-9)
+    assert d.sigma_margin == pytest.approx(d.sigma_limit - d.sigma_hopf, rel=1e-14)
+    assert 0 < d.sigma_margin < d.sigma0_limit - d.sigma_hopf
+    assert d.sigma_margin_percent == pytest.approx(100 * d.sigma_margin / d.sigma_hopf)
+    assert d.zeta_h == pytest.approx(d.mu_eps_opt * d.omega, rel=1e-14)
+    assert d.c_h_tilde == pytest.approx(EPS * d.zeta_h)
+    assert d.m_h_tilde == EPS and d.k_h_tilde == 5.0
 
 
 def test_result_is_strict_json(wing_design):
-    text = json.dumps(wing_design, allow_nan=False)
-    assert json.loads(text)["mu_eps_opt"] == wing_design["mu_eps_opt"]
+    text = json.dumps(wing_design.to_json(), allow_nan=False)
+    assert json.loads(text)["mu_eps_opt"] == wing_design.mu_eps_opt
 
 
 def test_limit_in_rho_does_not_depend_on_the_nes_stiffness(wing_spec, wing_design):
     d = design_structure(wing_spec, EPS, xi_h=1.0, n_mu=21)
-    assert d["rho_eps_U_max"] == pytest.approx(wing_design["rho_eps_U_max"], rel=1e-8)
-    assert d["mu_eps_opt"] == pytest.approx(wing_design["mu_eps_opt"], abs=1e-6)
-    assert d["at_optimum"]["s_LF"] == pytest.approx(
-        wing_design["at_optimum"]["s_LF"] * math.sqrt(wing_design["alpha"] / d["alpha"])
+    assert d.rho_eps_U_max == pytest.approx(wing_design.rho_eps_U_max, rel=1e-8)
+    assert d.mu_eps_opt == pytest.approx(wing_design.mu_eps_opt, abs=1e-6)
+    assert d.at_optimum["s_LF"] == pytest.approx(
+        wing_design.at_optimum["s_LF"] * math.sqrt(wing_design.alpha / d.alpha)
     )
 
 
 def test_python_api_accepts_plain_arrays(wing_design):
     w = wing_primary()
     d = design(w, [1.0, 0.8], [1.0, 0.8], EPS, m_h=1.0, xi_h=5.0)
-    assert d["mu_eps_opt"] == pytest.approx(wing_design["mu_eps_opt"], abs=1e-12)
-    assert d["sigma_limit"] == pytest.approx(wing_design["sigma_limit"], abs=1e-12)
+    assert d.mu_eps_opt == pytest.approx(wing_design.mu_eps_opt, abs=1e-12)
+    assert d.sigma_limit == pytest.approx(wing_design.sigma_limit, abs=1e-12)
 
 
 # --------------------------------------------------------------------------------------
@@ -165,15 +164,15 @@ def test_van_der_pol_design():
     d = design_structure(spec, EPS)
     m, c0, omega = 2.0, 0.1, 2.0
     # rho is linear in sigma: the sigma limit follows by hand from rho_eps_U_max
-    assert d["sigma_limit"] == pytest.approx(c0 + 2 * m * EPS * omega * d["rho_eps_U_max"], abs=1e-10)
+    assert d.sigma_limit == pytest.approx(c0 + 2 * m * EPS * omega * d.rho_eps_U_max, abs=1e-10)
     # b real: rho^S = |b|/mu touches rho^U_0 at mu* = 1/2 exactly (docs/design.md)
-    assert d["mu_star"] == pytest.approx(0.5, abs=1e-6)
+    assert d.mu_star == pytest.approx(0.5, abs=1e-6)
     # the closed form eq:muopt0 is undefined for b_I = 0; the numeric optimum is used
-    assert d["mu0_opt_closed_form"] is None
-    assert 0.3 < d["mu0_opt"] < 0.45 and d["optimum"] == "interior"
-    assert any("eq:muopt0" in w for w in d["warnings"])
+    assert d.mu0_opt_closed_form is None
+    assert 0.3 < d.mu0_opt < 0.45 and d.optimum == "interior"
+    assert any("eq:muopt0" in w for w in d.warnings)
     # a_R = 0: the NES mass alone does not delay the instability
-    assert d["curve"]["rho0"][0] == pytest.approx(0.0, abs=0.01)
+    assert d.curve["rho0"][0] == pytest.approx(0.0, abs=0.01)
 
 
 # --------------------------------------------------------------------------------------
@@ -225,49 +224,49 @@ def test_nes_at_the_chain_tip_has_no_eps_corrected_limit():
     # point is the zeroth-order optimum
     spec = load_structure(SYSTEMS / "chain3.yaml")
     d = design(spec.primary, [1, 1, 1], [1, 1, 1], EPS, optimise="theory")
-    assert d["optimum"] == "zeroth_order" and d["rho_eps_U_max"] is None and d["sigma_limit"] is None
-    assert d["mu_design"] == pytest.approx(DEFAULT_MU_RANGE[1])
-    assert "f^LF changing sign" in d["reasons"]["rho_eps_U_max"]
-    assert any("eq:defNewrhoml has no root for any mu" in w for w in d["warnings"])
-    assert d["rho0_U_max"] == pytest.approx(0.04505, abs=1e-4)
+    assert d.optimum == "zeroth_order" and d.rho_eps_U_max is None and d.sigma_limit is None
+    assert d.mu_design == pytest.approx(DEFAULT_MU_RANGE[1])
+    assert "f^LF changing sign" in d.reasons["rho_eps_U_max"]
+    assert any("eq:defNewrhoml has no root for any mu" in w for w in d.warnings)
+    assert d.rho0_U_max == pytest.approx(0.04505, abs=1e-4)
 
 
 def test_printed_coupling_sign_has_its_optimum_at_mu_to_zero(wing):
     n = wing_nes(EPS, 0.25, coupling="paper_eq")
     d = design(wing, n.A, n.B_tilde, EPS, xi_h=5.0, n_mu=21, optimise="theory")
-    assert d["optimum"] == "boundary" and d["mu_eps_opt"] is None and d["mu0_opt"] is None
-    assert d["mu_design"] == DEFAULT_MU_RANGE[0]
-    assert any("no interior optimum" in w and "added mass" in w for w in d["warnings"])
+    assert d.optimum == "boundary" and d.mu_eps_opt is None and d.mu0_opt is None
+    assert d.mu_design == DEFAULT_MU_RANGE[0]
+    assert any("no interior optimum" in w and "added mass" in w for w in d.warnings)
 
 
 def test_no_interior_optimum_below_one_over_sqrt3(wing):
     # NES at delta = +1 (behind the elastic axis): rho^U_eps(mu) increases up to 1/sqrt(3)
     d = design(wing, [1.0, -1.0], [1.0, -1.0], EPS, xi_h=5.0, n_mu=31, optimise="theory")
-    assert d["optimum"] == "boundary" and d["mu_eps_opt"] is None
-    assert d["mu_design"] == DEFAULT_MU_RANGE[1] < MU_MAX
-    assert any("mu >= 1/sqrt(3)" in w for w in d["warnings"])
-    assert d["rho_eps_U_max"] > 0 and d["sigma_limit"] > d["sigma_hopf"]
+    assert d.optimum == "boundary" and d.mu_eps_opt is None
+    assert d.mu_design == DEFAULT_MU_RANGE[1] < MU_MAX
+    assert any("mu >= 1/sqrt(3)" in w for w in d.warnings)
+    assert d.rho_eps_U_max > 0 and d.sigma_limit > d.sigma_hopf
 
 
 @pytest.mark.slow
 def test_boundary_optimum_of_the_theory_is_replaced_by_the_simulated_one(wing):
     # NES at delta = +1: the theory's optimum sits at 1/sqrt(3), where the fold passage is
     # not of Airy type; the simulated optimum is interior and beats the boundary's limit
-    d = design(wing, [1.0, -1.0], [1.0, -1.0], EPS, xi_h=5.0, n_mu=31, validation_options={"progress": False})
-    so = d["simulated_optimum"]
-    assert d["design_source"] == "simulation" and d["limit_source"] == "simulated full order, maximum over mu"
+    d = design(wing, [1.0, -1.0], [1.0, -1.0], EPS, xi_h=5.0, n_mu=31, options=DesignOptions(progress=False))
+    so = d.simulated_optimum
+    assert d.design_source == "simulation" and d.limit_source == "simulated full order, maximum over mu"
     lo, hi = DEFAULT_MU_RANGE
-    assert lo < so["mu_bracket"][0] <= d["mu_design"] <= so["mu_bracket"][1] < hi
-    at_end = [p for p in d["validation"]["points"] if p["mu"] == hi]
-    assert at_end and d["rho_limit_answer"] > at_end[0]["rho"]
-    assert d["sigma_margin_answer"] == pytest.approx(d["sigma_limit_sim"] - d["sigma_hopf"], rel=1e-12)
+    assert lo < so["mu_bracket"][0] <= d.mu_design <= so["mu_bracket"][1] < hi
+    at_end = [p for p in d.validation["points"] if p["mu"] == hi]
+    assert at_end and d.rho_limit_answer > at_end[0]["rho"]
+    assert d.sigma_margin_answer == pytest.approx(d.sigma_limit_sim - d.sigma_hopf, rel=1e-12)
     assert so["n_limits"] <= 14
 
 
 def test_restricted_mu_range_reports_the_end(wing_spec):
     d = design_structure(wing_spec, EPS, mu_range=(0.05, 0.3), n_mu=11)
-    assert d["optimum"] == "boundary" and d["mu_design"] == 0.3
-    assert any("upper end mu=0.3" in w and "widen" in w for w in d["warnings"])
+    assert d.optimum == "boundary" and d.mu_design == 0.3
+    assert any("upper end mu=0.3" in w and "widen" in w for w in d.warnings)
 
 
 @pytest.mark.parametrize(
@@ -294,14 +293,14 @@ def test_bad_arguments(wing, kwargs, needle):
 
 
 def _check_validation(d, tol=0.05):
-    v = d["validation"]
-    assert d["validated"] is True
+    v = d.validation
+    assert d.validated is True
     assert v["verdict"].startswith("confirmed"), v
-    assert abs(d["rho_limit_sim"] - d["rho_eps_U_max"]) <= tol * d["rho_eps_U_max"]
-    lo, hi = d["rho_limit_sim_bracket"]
-    assert lo == d["rho_limit_sim"] < hi
-    assert d["sigma_hopf"] < d["sigma_limit_sim"] < d["sigma_limit_sim_bracket"][1]
-    assert [p["mu"] for p in v["points"]] == [d["mu_design"]]
+    assert abs(d.rho_limit_sim - d.rho_eps_U_max) <= tol * d.rho_eps_U_max
+    lo, hi = d.rho_limit_sim_bracket
+    assert lo == d.rho_limit_sim < hi
+    assert d.sigma_hopf < d.sigma_limit_sim < d.sigma_limit_sim_bracket[1]
+    assert [p["mu"] for p in v["points"]] == [d.mu_design]
     assert not v["non_monotone"]
 
 
@@ -319,7 +318,7 @@ def test_van_der_pol_validation_confirms_the_prediction():
 def test_chain3_full_order_validation():
     spec = load_structure(SYSTEMS / "chain3.yaml")
     d = design_structure(spec, EPS, validate=True, validate_mu=(), n_mu=21)
-    assert d["n_dof"] == 3 and d["optimum"] == "interior"
+    assert d.n_dof == 3 and d.optimum == "interior"
     _check_validation(d)
 
 
@@ -335,10 +334,10 @@ def test_boundary_optimum_is_validated_at_the_boundary_adjacent_mu(wing):
         validate_mu=(),
         optimise="theory",
     )
-    v = d["validation"]
+    v = d.validation
     assert v["mu"] == DEFAULT_MU_RANGE[1]
     assert any("boundary-adjacent" in n for n in v["notes"])
-    assert d["rho_limit_sim"] is not None
+    assert d.rho_limit_sim is not None
 
 
 # --------------------------------------------------------------------------------------
@@ -380,7 +379,7 @@ def test_cli_design_json_and_files(capsys, tmp_path, wing_design):
         "zeta_h",
         "sigma_margin",
     ):
-        assert d[k] == pytest.approx(wing_design[k], rel=1e-9), k
+        assert d[k] == pytest.approx(getattr(wing_design, k), rel=1e-9), k
     assert d["validated"] is False and "rho_limit_sim" not in d
     saved = json.loads((tmp_path / "design_wing.json").read_text())
     assert saved == d

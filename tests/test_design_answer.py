@@ -3,7 +3,7 @@
 import pytest
 
 from nes_repro.design.answer import ANSWER_KEYS, limit_answer
-from nes_repro.design.optimise import DESIGN_KEYS, design
+from nes_repro.design.optimise import DESIGN_KEYS, DesignOptions, design
 from nes_repro.model.wing import wing_nes, wing_primary
 
 
@@ -22,26 +22,24 @@ def _out(applies, validated=False, sim=None, eps_law=True):
 
 def test_answer_is_the_theory_where_the_mechanism_holds():
     a = limit_answer(_out(True, validated=True, sim=1.2))
-    assert (a["limit_source"], a["rho_limit_answer"], a["sigma_limit_answer"]) == (
+    assert (a.limit_source, a.rho_limit_answer, a.sigma_limit_answer) == (
         "eq:defNewrhoml",
         1.5,
         0.96,
     )
     a = limit_answer(_out(None, eps_law=False))  # not assessed: the theory, zeroth order
-    assert (a["limit_source"], a["rho_limit_answer"]) == ("eq:laidNES", 1.8)
+    assert (a.limit_source, a.rho_limit_answer) == ("eq:laidNES", 1.8)
 
 
 def test_answer_is_the_simulation_where_it_does_not():
     a = limit_answer(_out(False, validated=True, sim=1.2))
-    assert (a["limit_source"], a["rho_limit_answer"], a["sigma_limit_answer"]) == (
+    assert (a.limit_source, a.rho_limit_answer, a.sigma_limit_answer) == (
         "simulated full order",
         1.2,
         0.955,
     )
     a = limit_answer(_out(False))
-    assert (
-        a["limit_source"] is None and a["rho_limit_answer"] is None and a["paper_mechanism_reason"] == "why"
-    )
+    assert a.limit_source is None and a.rho_limit_answer is None and a.paper_mechanism_reason == "why"
 
 
 def test_answer_keys_are_design_keys():
@@ -56,10 +54,10 @@ def _offset_structure():
 def test_offset_placement_says_the_paper_limit_does_not_apply():
     primary, nes = _offset_structure()
     out = design(primary, nes.A, nes.B_tilde, eps=0.01, m_h=2.0, xi_h=3.0, optimise="theory")
-    assert out["paper_mechanism"] is False and "does not apply" in out["paper_mechanism_reason"]
-    assert out["limit_source"] is None and out["rho_limit_answer"] is None
-    assert any("--validate" in w for w in out["warnings"])
-    assert "rho_limit_answer" in out["reasons"]
+    assert out.paper_mechanism is False and "does not apply" in out.paper_mechanism_reason
+    assert out.limit_source is None and out.rho_limit_answer is None
+    assert any("--validate" in w for w in out.warnings)
+    assert "rho_limit_answer" in out.reasons
 
 
 @pytest.mark.slow
@@ -73,33 +71,31 @@ def test_offset_placement_validated_answer_is_the_simulated_limit():
         m_h=2.0,
         xi_h=3.0,
         validate=True,
-        validation_options={"progress": False},
+        options=DesignOptions(progress=False),
         optimise="theory",
     )
-    assert out["limit_source"] == "simulated full order"
-    assert out["rho_limit_answer"] == out["rho_limit_sim"] is not None
+    assert out.limit_source == "simulated full order"
+    assert out.rho_limit_answer == out.rho_limit_sim is not None
 
 
 @pytest.mark.slow
 def test_offset_placement_answer_is_the_simulated_optimum():
     primary, nes = _offset_structure()
     out = design(
-        primary, nes.A, nes.B_tilde, eps=0.01, m_h=2.0, xi_h=3.0, validation_options={"progress": False}
+        primary, nes.A, nes.B_tilde, eps=0.01, m_h=2.0, xi_h=3.0, options=DesignOptions(progress=False)
     )
-    assert out["limit_source"] == "simulated full order, maximum over mu"
-    assert out["rho_limit_answer"] == out["rho_limit_sim"] is not None
-    assert out["rho_limit_answer"] >= max(
-        p["rho"] for p in out["validation"]["points"] if p["rho"] is not None
-    )
-    assert out["rho_limit_answer_uncertainty"] is not None
+    assert out.limit_source == "simulated full order, maximum over mu"
+    assert out.rho_limit_answer == out.rho_limit_sim is not None
+    assert out.rho_limit_answer >= max(p["rho"] for p in out.validation["points"] if p["rho"] is not None)
+    assert out.rho_limit_answer_uncertainty is not None
 
 
 def test_theory_holds_is_the_flag_unless_a_simulation_refutes_it():
-    assert limit_answer(_out(True))["theory_holds"] is True
-    assert limit_answer(_out(False))["theory_holds"] is False
-    assert limit_answer(_out(None))["theory_holds"] is None
+    assert limit_answer(_out(True)).theory_holds is True
+    assert limit_answer(_out(False)).theory_holds is False
+    assert limit_answer(_out(None)).theory_holds is None
     refuted = dict(_out(True, validated=True, sim=1.2), theory_validation={"verdict": "refuted"})
-    assert limit_answer(refuted)["theory_holds"] is False
+    assert limit_answer(refuted).theory_holds is False
 
 
 def _fake_limit(scale):
@@ -135,14 +131,14 @@ def test_a_refuting_validation_sends_the_design_to_the_simulated_optimum(monkeyp
     monkeypatch.setattr(simulated, "simulated_limit", _fake_limit(scale))
     nes = wing_nes(0.005, 0.3)
     out = design(wing_primary(), nes.A, nes.B_tilde, eps=0.005, validate=True, validate_mu=())
-    assert out["paper_mechanism"] is True  # the a priori conditions hold on the wing
-    assert out["theory_holds"] is (not refuted)
-    assert (out["design_source"] == "simulation") is refuted
+    assert out.paper_mechanism is True  # the a priori conditions hold on the wing
+    assert out.theory_holds is (not refuted)
+    assert (out.design_source == "simulation") is refuted
     if refuted:
-        assert out["theory_validation"]["mu"] == out["mu_theory"]
-        dev = scale * (1.0 - (out["mu_theory"] - 0.3) ** 2) - 1.0
-        assert f"refutes the theory (deviation {dev:+.1%}, beyond 5%)" in " ".join(out["warnings"])
-        assert out["limit_source"] == "simulated full order, maximum over mu"
-        assert out["rho_limit_answer"] == max(p["rho"] for p in out["validation"]["points"])
+        assert out.theory_validation["mu"] == out.mu_theory
+        dev = scale * (1.0 - (out.mu_theory - 0.3) ** 2) - 1.0
+        assert f"refutes the theory (deviation {dev:+.1%}, beyond 5%)" in " ".join(out.warnings)
+        assert out.limit_source == "simulated full order, maximum over mu"
+        assert out.rho_limit_answer == max(p["rho"] for p in out.validation["points"])
     else:
-        assert out["limit_source"] == "eq:defNewrhoml" and out["theory_validation"] is None
+        assert out.limit_source == "eq:defNewrhoml" and out.theory_validation is None

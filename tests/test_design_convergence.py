@@ -4,6 +4,8 @@ import pytest
 
 from nes_repro.design.answer import limit_answer
 from nes_repro.design.convergence import MAX_HALVINGS, MU_LIGHT, converge, finer, points_agree
+from nes_repro.design.options import DesignOptions
+from nes_repro.design.result import SimulatedPart
 from nes_repro.design.simulated import _with_convergence, refutation
 from nes_repro.model.errors import ParameterError
 
@@ -19,20 +21,20 @@ def _fake(rho_of_dt, mu=0.3):
     calls = []
 
     def solve(opts, known):
-        calls.append(("solve", opts["dt"], opts.get("t_end")))
-        main = known[0] if known else _point(mu, rho_of_dt(opts["dt"]))
-        return {"rho": main["rho"], "dt": opts["dt"]}, main
+        calls.append(("solve", opts.limit["dt"], opts.limit.get("t_end")))
+        main = known[0] if known else _point(mu, rho_of_dt(opts.limit["dt"]))
+        return {"rho": main["rho"], "dt": opts.limit["dt"]}, main
 
     def check(opts, main):
-        calls.append(("check", opts["dt"], opts.get("t_end")))
-        return _point(main["mu"], rho_of_dt(opts["dt"]))
+        calls.append(("check", opts.limit["dt"], opts.limit.get("t_end")))
+        return _point(main["mu"], rho_of_dt(opts.limit["dt"]))
 
     return solve, check, calls
 
 
 def test_a_converged_limit_is_reported_at_its_step():
     solve, check, calls = _fake(lambda dt: 1.0 + 1e-3 * dt**4)
-    result, opts, rec = converge(solve, check, {"dt": 0.05})
+    result, opts, rec = converge(solve, check, DesignOptions(limit={"dt": 0.05}))
     assert rec["converged"] is True and rec["dt"] == 0.05 and result["dt"] == 0.05
     assert [c[0] for c in calls] == ["solve", "check"] and calls[1][1] == 0.025
     assert abs(rec["delta"]) <= rec["tolerance"] == pytest.approx(RTOL)
@@ -41,23 +43,26 @@ def test_a_converged_limit_is_reported_at_its_step():
 def test_a_step_dependent_limit_is_refined_until_it_settles():
     # moves by 0.8 % between 0.05 and 0.025, by 0.05 % between 0.025 and 0.0125
     solve, check, _ = _fake(lambda dt: 1.0 + 1365 * dt**4)
-    result, opts, rec = converge(solve, check, {"dt": 0.05})
-    assert rec["converged"] is True and rec["dt"] == 0.025 == opts["dt"]
+    result, opts, rec = converge(solve, check, DesignOptions(limit={"dt": 0.05}))
+    assert rec["converged"] is True and rec["dt"] == 0.025 == opts.limit["dt"]
     assert result["rho"] == pytest.approx(1.0 + 1365 * 0.025**4)
     assert [lv["dt"] for lv in rec["levels"]] == [0.05, 0.025, 0.0125]
 
 
 def test_a_limit_that_never_settles_is_unconverged():
     solve, check, _ = _fake(lambda dt: 1.0 + 0.01 * dt**-1)
-    _, _, rec = converge(solve, check, {"dt": 0.05})
+    _, _, rec = converge(solve, check, DesignOptions(limit={"dt": 0.05}))
     assert rec["converged"] is False and f"{MAX_HALVINGS} halvings" in rec["reason"]
 
 
 def test_the_horizon_of_a_light_nes_doubles_with_every_halving():
     solve, check, calls = _fake(lambda dt: 1.0 + 1e6 * dt**4, mu=0.5 * MU_LIGHT)
-    converge(solve, check, {"dt": 0.05, "t_end": 100.0})
+    converge(solve, check, DesignOptions(limit={"dt": 0.05, "t_end": 100.0}))
     assert [c[1:] for c in calls if c[0] == "check"] == [(0.025, 200.0), (0.0125, 400.0), (0.00625, 800.0)]
-    assert finer({"dt": 0.05, "t_end": 100.0}, 0.3) == {"dt": 0.025, "t_end": 100.0}
+    assert finer(DesignOptions(limit={"dt": 0.05, "t_end": 100.0}), 0.3).limit == {
+        "dt": 0.025,
+        "t_end": 100.0,
+    }
 
 
 def test_a_refused_rerun_makes_the_limit_unconverged():
@@ -66,7 +71,7 @@ def test_a_refused_rerun_makes_the_limit_unconverged():
     def check(opts, main):
         raise ParameterError("estimated 3 hours")
 
-    _, _, rec = converge(solve, check, {"dt": 0.05})
+    _, _, rec = converge(solve, check, DesignOptions(limit={"dt": 0.05}))
     assert rec["converged"] is False and "3 hours" in rec["reason"]
 
 
@@ -92,12 +97,15 @@ def test_only_a_converged_simulation_refutes_the_theory():
 
 
 def test_an_unconverged_limit_is_no_answer():
-    keys = {"rho_limit_sim": 4.4, "sigma_limit_sim": 17.5, "validation": {"verdict": "refuted"}}
+    part = SimulatedPart(
+        mu_design=0.2, rho_limit_sim=4.4, sigma_limit_sim=17.5, validation={"verdict": "refuted"}
+    )
     rec = {"converged": False, "dt": 0.05, "reason": "it moves", "delta": 0.3, "levels": []}
     warnings = []
-    out = _with_convergence(keys, rec, warnings)
-    assert out["rho_limit_sim"] is None and out["sigma_limit_sim"] is None
-    assert out["validation"]["verdict"].startswith("inconclusive") and out["convergence"] is rec
+    out = _with_convergence(part, rec, warnings)
+    assert out.rho_limit_sim is None and out.sigma_limit_sim is None
+    assert out.validation["verdict"].startswith("inconclusive") and out.convergence is rec
+    assert part.validation == {"verdict": "refuted"}  # the earlier part is not changed
     assert len(warnings) == 1 and "--dt" in warnings[0]
 
 
@@ -111,9 +119,9 @@ def test_the_answer_uncertainty_includes_the_step_error():
         "sigma_hopf": 1.5,
         "convergence": {"converged": True, "delta": -0.004},
     }
-    assert limit_answer(out)["rho_limit_answer_uncertainty"] == pytest.approx(0.004)
+    assert limit_answer(out).rho_limit_answer_uncertainty == pytest.approx(0.004)
     out["convergence"] = None
-    assert limit_answer(out)["rho_limit_answer_uncertainty"] == pytest.approx(0.001)
+    assert limit_answer(out).rho_limit_answer_uncertainty == pytest.approx(0.001)
 
 
 def test_the_console_shows_the_step_the_verdicts_and_the_convergence():

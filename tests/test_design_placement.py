@@ -7,6 +7,7 @@ import json
 import pytest
 
 from nes_repro.cli.main import main
+from nes_repro.design.options import DesignOptions
 from nes_repro.design.placement import (
     MAP_OPTIONS,
     map_options,
@@ -66,8 +67,10 @@ def test_parse_vary_and_map_options():
     with pytest.raises(ParameterError, match="expected NAME=LO:HI"):
         parse_vary("delta=-1.5")
     assert map_options({"rtol": 1e-3}) == {**MAP_OPTIONS, "rtol": 1e-3}
-    with pytest.raises(ParameterError, match="validation_options"):
+    with pytest.raises(ParameterError, match="no_such_option"):
         map_options({"no_such_option": 1})
+    with pytest.raises(ParameterError, match="n_limits_max must be an integer >= 1, got 0"):
+        map_options({"n_limits_max": 0})
 
 
 def test_mass_curve_ranks_by_the_physical_margin(wing_spec):
@@ -189,7 +192,7 @@ def test_the_recommended_cell_is_rerun_at_half_the_step(wing_spec):
     from nes_repro.design.simulated import limit_checker
     from nes_repro.design.theory_path import reduce_for_design
 
-    opts = {**MAP_OPTIONS, "progress": False, "force": True}
+    opts = DesignOptions.from_mapping({**MAP_OPTIONS, "progress": False, "force": True})
     s = wing_spec
     red, _ = reduce_for_design(s.primary, s.A, s.B_tilde, 0.01, s.m_h, s.xi_h)
     cell_opts = structure_step(red, opts, (0.001, 0.577))[0]

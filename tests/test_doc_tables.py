@@ -33,15 +33,15 @@ def test_hoffmann_numbers_in_the_docs_are_the_design_tool_s():
     from nes_repro.model.structure_file import load_structure
 
     r = design_structure(load_structure(ROOT / "config" / "systems" / "hoffmann.yaml"), 0.005)
-    so = r["simulated_optimum"]
+    so = r.simulated_optimum
     text = (
-        f"mu = {r['mu_design']:.4f}, rho = {r['rho_limit_answer']:.3f} +- "
-        f"{r['rho_limit_answer_uncertainty']:.3f} (`mu_f` = {r['sigma_limit_answer']:.4f}, a margin of\n"
-        f"{r['sigma_margin_answer']:.4f} = {r['sigma_margin_percent_answer']:.2f} %), from "
+        f"mu = {r.mu_design:.4f}, rho = {r.rho_limit_answer:.3f} +- "
+        f"{r.rho_limit_answer_uncertainty:.3f} (`mu_f` = {r.sigma_limit_answer:.4f}, a margin of\n"
+        f"{r.sigma_margin_answer:.4f} = {r.sigma_margin_percent_answer:.2f} %), from "
         f"{so['n_limits']} limit searches ({so['n_simulations']} runs"
     )
     assert text in DESIGN_MD
-    reason = r["paper_mechanism_reason"]
+    reason = r.paper_mechanism_reason
     ratio = re.search(r"another eigenvalue lies only ([0-9.]+) eps omega", reason)
     assert f"another eigenvalue lies only {ratio.group(1)} eps omega" in DESIGN_MD
     drift = re.search(r"moves the limit by ([-+0-9.]+%)", reason)

@@ -20,6 +20,7 @@ from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from nes_repro.design.optimise import DesignError, design
+from nes_repro.design.options import DesignOptions
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure, state_matrix
 from nes_repro.theory.predict import predict
@@ -184,7 +185,7 @@ def test_design_never_raises_but_for_an_undesignable_structure(p, q):
             m_h=q["m_h"],
             xi_h=q["xi_h"],
             n_mu=9,
-            validation_options={"dt": 0.05},
+            options=DesignOptions(limit={"dt": 0.05}),
             check_convergence=False,
         )
     except DesignError as err:
@@ -192,10 +193,10 @@ def test_design_never_raises_but_for_an_undesignable_structure(p, q):
         assert msg and "\n" not in msg
         assert "no mitigation" in msg or "does not see the unstable mode" in msg
         return
-    for k, v in d.items():
+    for k, v in d.to_json().items():
         if v is None:
-            assert d["reasons"].get(k), f"{k} is null without a reason"
-    assert math.isfinite(d["rho0_U_max"]) and d["rho0_U_max"] > 0
+            assert d.reasons.get(k), f"{k} is null without a reason"
+    assert math.isfinite(d.rho0_U_max) and d.rho0_U_max > 0
 
 
 @given(structures, nes_params)
@@ -208,7 +209,7 @@ def test_structure_step_on_random_structures(p, q):
     sh = hopf_point(p)
     nes = _nes(p, q, critical_eigenpair(p, sh)[0].imag)
     red = reduce_system(p, nes, sh)
-    opts, rec = structure_step(red, {}, DEFAULT_MU_RANGE)
-    assert STEP_FRACTION / 2 < rec["fraction"] <= STEP_FRACTION and opts["dt"] == rec["dt"] > 0
+    opts, rec = structure_step(red, DesignOptions(), DEFAULT_MU_RANGE)
+    assert STEP_FRACTION / 2 < rec["fraction"] <= STEP_FRACTION and opts.limit["dt"] == rec["dt"] > 0
     assert rec["omega_fastest"] >= max(rec["omega_modes"], rec["omega_nes"]) >= red.omega
-    assert R0_FRACTION / 2 < opts["r0"] * math.sqrt(red.alpha) <= R0_FRACTION
+    assert R0_FRACTION / 2 < opts.limit["r0"] * math.sqrt(red.alpha) <= R0_FRACTION

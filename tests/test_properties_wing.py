@@ -358,8 +358,8 @@ def test_design_never_raises_but_for_an_undesignable_structure(pl):
         msg = str(err)
         assert "\n" not in msg and "no mitigation" in msg
         return
-    reasons = d["reasons"]
-    for k, v in d.items():
+    reasons = d.reasons
+    for k, v in d.to_json().items():
         if v is None:
             assert reasons.get(k), f"{k} is null without a reason"
-    assert d["mu_design"] is not None and d["rho0_U_max"] is not None
+    assert d.mu_design is not None and d.rho0_U_max is not None

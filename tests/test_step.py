@@ -8,6 +8,7 @@ from scipy_baseline import ScipyFullOrderOracle
 
 from nes_repro.design.convergence import structure_step
 from nes_repro.design.optimise import DEFAULT_MU_RANGE
+from nes_repro.design.options import DesignOptions
 from nes_repro.design.step import (
     DT_REF,
     R0_FRACTION,
@@ -63,9 +64,9 @@ def test_ladder_step_is_the_largest_rung_below():
 def test_wing_keeps_its_design_step(wing_spec, eps, delta):
     spec = with_constants(wing_spec, {"delta": delta})
     red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
-    opts, rec = structure_step(red, {}, DEFAULT_MU_RANGE)
+    opts, rec = structure_step(red, DesignOptions(), DEFAULT_MU_RANGE)
     # bit for bit: the design map's step, half the pipeline's search step
-    assert opts["dt"] == DT_REF == DEFAULT_DT["full"] / 2 == 0.05
+    assert opts.limit["dt"] == DT_REF == DEFAULT_DT["full"] / 2 == 0.05
     assert rec["rung"] == 0 and rec["source"] == "structure"
 
 
@@ -82,9 +83,9 @@ def test_an_nes_heavier_than_the_wing_at_its_point_is_refused(wing_spec):
 def test_a_given_step_is_kept(wing_spec):
     s = wing_spec
     red, _ = reduce_for_design(s.primary, s.A, s.B_tilde, 0.01, s.m_h, s.xi_h)
-    opts, rec = structure_step(red, {"dt": 0.013}, DEFAULT_MU_RANGE)
-    assert opts["dt"] == 0.013 and rec["dt"] == 0.013 and rec["source"] == "given"
-    assert opts["r0"] == rec["r0"] == 1e-3  # the wing's
+    opts, rec = structure_step(red, DesignOptions(limit={"dt": 0.013}), DEFAULT_MU_RANGE)
+    assert opts.limit["dt"] == 0.013 and rec["dt"] == 0.013 and rec["source"] == "given"
+    assert opts.limit["r0"] == rec["r0"] == 1e-3  # the wing's
 
 
 @pytest.mark.parametrize("c", [32.0, 30.0, 7.3, 0.048, 1 / 16])
@@ -151,18 +152,19 @@ def test_a_limit_beyond_the_range_keeps_its_value_with_one_note():
     spec = load_structure("config/systems/tower_si.yaml")
     out = design_structure(spec, 0.02, optimise="theory")
     lo, hi = spec.primary.sigma_range
-    assert out["sigma_limit"] is not None and out["sigma_limit"] > hi
-    assert sum("beyond the parameter range" in w for w in out["warnings"]) == 1
-    c = out["curve"]  # every limit of the curve has its parameter value, beyond the range too
+    assert out.sigma_limit is not None and out.sigma_limit > hi
+    assert sum("beyond the parameter range" in w for w in out.warnings) == 1
+    c = out.curve  # every limit of the curve has its parameter value, beyond the range too
     assert sum(v is not None for v in c["sigma_eps"]) == sum(v is not None for v in c["rho_eps"]) > 10
     # the answer (here the theory's, as if its mechanism held) carries the note
-    answer = limit_answer({**out, "at_optimum": {"paper_mechanism": True}})
-    assert answer["sigma_limit_answer"] == out["sigma_limit"]
-    assert answer["sigma_limit_answer_note"].startswith(f"beyond parameter.range [{lo:g}, {hi:g}]")
+    answer = limit_answer({**out.to_json(), "at_optimum": {"paper_mechanism": True}})
+    assert answer.sigma_limit_answer == out.sigma_limit
+    assert answer.sigma_limit_answer_note.startswith(f"beyond parameter.range [{lo:g}, {hi:g}]")
     inside = design_structure(spec, 0.005, optimise="theory")
-    assert lo <= inside["sigma_limit"] <= hi
+    assert lo <= inside.sigma_limit <= hi
     assert (
-        limit_answer({**inside, "at_optimum": {"paper_mechanism": True}})["sigma_limit_answer_note"] is None
+        limit_answer({**inside.to_json(), "at_optimum": {"paper_mechanism": True}}).sigma_limit_answer_note
+        is None
     )
 
 

@@ -379,8 +379,8 @@ def test_hoffmann_mode_coupling_fails_the_single_mode_premise():
     from nes_repro.design import design_structure
 
     out = design_structure(load_structure(SYSTEMS / "hoffmann.yaml"), 0.005, optimise="theory")
-    assert out["paper_mechanism"] is False
-    assert "single-mode reduction's premise fails" in out["paper_mechanism_reason"]
+    assert out.paper_mechanism is False
+    assert "single-mode reduction's premise fails" in out.paper_mechanism_reason
 
 
 @pytest.mark.parametrize(

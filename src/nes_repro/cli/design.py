@@ -12,6 +12,7 @@ import numpy as np
 from nes_repro._atomic import atomic_files, check_writable_dir
 from nes_repro.cli.common import add_force_option, parse_number, require
 from nes_repro.design.optimise import design_structure
+from nes_repro.design.options import DesignOptions
 from nes_repro.design.placement import N_PLACEMENTS, mass_curve, parse_vary, placement_map, placement_values
 from nes_repro.design.report import complex_str, write_design_json, write_design_pdf
 from nes_repro.design.report_map import write_map_pdf
@@ -276,9 +277,10 @@ def _cmd_design(args: argparse.Namespace) -> int:
     optimise = "theory" if args.theory_only else "auto"
     if args.vary is not None or args.eps_range is not None:
         return _cmd_sweep(args, spec, {**kw, "optimise": optimise}, opts)
+    options = DesignOptions.from_mapping(opts)
     result = design_structure(
-        spec, args.eps, validate=args.validate, validation_options=opts, optimise=optimise, **kw
-    )
+        spec, args.eps, validate=args.validate, options=options, optimise=optimise, **kw
+    ).to_json()
     json_path, pdf_path = _write(result, args.out, f"design_{spec.name}", write_design_pdf)
     if args.json:
         print(json.dumps(result, indent=2))

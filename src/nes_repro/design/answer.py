@@ -10,33 +10,22 @@ the reason and the command that gives it).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
+
+from nes_repro.design.result import ANSWER_KEYS, Answer
 
 __all__ = ["ANSWER_KEYS", "limit_answer"]
 
-#: keys :func:`limit_answer` adds
-ANSWER_KEYS = (
-    "paper_mechanism",
-    "paper_mechanism_reason",
-    "theory_holds",
-    "limit_source",
-    "rho_limit_answer",
-    "rho_limit_answer_uncertainty",
-    "sigma_limit_answer",
-    "sigma_margin_answer",
-    "sigma_margin_percent_answer",
-    "sigma_limit_answer_note",
-)
 
-
-def _theory(out: dict[str, Any]) -> tuple[str, Any, Any, Any]:
+def _theory(out: Mapping[str, Any]) -> tuple[str, Any, Any, Any]:
     eps_law = out.get("rho_eps_U_max") is not None
     if eps_law:
         return "eq:defNewrhoml", out.get("rho_eps_U_max"), out.get("sigma_limit"), None
     return "eq:laidNES", out.get("rho0_U_max"), out.get("sigma0_limit"), None
 
 
-def _range_note(out: dict[str, Any], sigma: float | None) -> str | None:
+def _range_note(out: Mapping[str, Any], sigma: float | None) -> str | None:
     """The note of a parameter limit beyond the file's ``parameter_range``, else ``None``."""
     rng = out.get("parameter_range")
     if sigma is None or not rng or rng[0] <= sigma <= rng[1]:
@@ -54,21 +43,22 @@ def _with_step_error(unc: float | None, conv: dict[str, Any] | None) -> float | 
     return max(abs(float(conv["delta"])), unc or 0.0)
 
 
-def limit_answer(out: dict[str, Any]) -> dict[str, Any]:
-    """The limit to report for a design result ``out`` (after any simulation).
+def limit_answer(out: Mapping[str, Any]) -> Answer:
+    """The limit to report for a design (after any simulation).
 
     Parameters
     ----------
-    out : dict
-        A :func:`nes_repro.design.optimise.design` result: ``at_optimum`` (the
+    out : mapping
+        The JSON view of a design's theory and simulated parts
+        (:func:`~nes_repro.design.result.design_view`): ``at_optimum`` (the
         :func:`~nes_repro.theory.predict.predict` output at the theory's optimum), the
         predicted ``rho_eps_U_max`` / ``rho0_U_max`` and ``sigma_limit``, ``design_source``
         and, when simulated, ``rho_limit_sim`` / ``sigma_limit_sim`` and ``validation``.
 
     Returns
     -------
-    dict
-        :data:`ANSWER_KEYS`.  ``limit_source`` names where ``rho_limit_answer`` (at
+    Answer
+        Its fields are :data:`ANSWER_KEYS`.  ``limit_source`` names where ``rho_limit_answer`` (at
         ``mu_design``) and every value derived from it come from:
         ``"simulated full order, maximum over mu"`` (the optimum was simulated),
         ``"eq:defNewrhoml"`` / ``"eq:laidNES"`` (the mechanism holds or
@@ -104,15 +94,15 @@ def limit_answer(out: dict[str, Any]) -> dict[str, Any]:
     h = out.get("sigma_hopf")
     margin = None if sigma is None or h is None else sigma - h
     holds = None if applies is None else bool(applies) and out.get("theory_validation") is None
-    return {
-        "paper_mechanism": applies,
-        "paper_mechanism_reason": reason,
-        "theory_holds": holds,
-        "limit_source": src,
-        "rho_limit_answer": rho,
-        "rho_limit_answer_uncertainty": unc,
-        "sigma_limit_answer": sigma,
-        "sigma_margin_answer": margin,
-        "sigma_margin_percent_answer": None if margin is None or not h else 100.0 * margin / abs(h),
-        "sigma_limit_answer_note": _range_note(out, sigma),
-    }
+    return Answer(
+        paper_mechanism=applies,
+        paper_mechanism_reason=reason,
+        theory_holds=holds,
+        limit_source=src,
+        rho_limit_answer=rho,
+        rho_limit_answer_uncertainty=unc,
+        sigma_limit_answer=sigma,
+        sigma_margin_answer=margin,
+        sigma_margin_percent_answer=None if margin is None or not h else 100.0 * margin / abs(h),
+        sigma_limit_answer_note=_range_note(out, sigma),
+    )

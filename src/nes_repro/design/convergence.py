@@ -16,8 +16,8 @@ import math
 from collections.abc import Callable
 from typing import Any
 
+from nes_repro.design.options import DesignOptions, validation_settings
 from nes_repro.design.step import full_order_step, initial_amplitude
-from nes_repro.design.validate import validation_settings
 from nes_repro.model.errors import ParameterError
 from nes_repro.theory.reduction import ModalReduction
 
@@ -34,38 +34,35 @@ Point = dict[str, Any]
 
 
 def structure_step(
-    red: ModalReduction, options: dict[str, Any], mu_range: tuple[float, float]
-) -> tuple[dict[str, Any], dict[str, Any]]:
+    red: ModalReduction, options: DesignOptions, mu_range: tuple[float, float]
+) -> tuple[DesignOptions, dict[str, Any]]:
     """``options`` with the structure's RK4 step and initial amplitude (unless given), and their record.
 
     The NES frequency is taken at the ends and the middle of ``mu_range``, so that every
     mu a design simulates uses one step and their limits compare on the same footing.
     The initial amplitude is :func:`~nes_repro.design.step.initial_amplitude`.
     """
-    opts = dict(options)
-    if "r0" not in opts:
-        opts["r0"] = initial_amplitude(red)[0]
-    rec = {"r0": float(opts["r0"]), "amplitude_scale": 1.0 / math.sqrt(red.alpha)}
-    if "dt" in opts:
-        return opts, {"dt": float(opts["dt"]), "source": "given", **rec}
-    settings = validation_settings(opts)[0]
+    lim = options.limit
+    opts = options if "r0" in lim else options.with_limit(r0=initial_amplitude(red)[0])
+    rec = {"r0": float(opts.limit["r0"]), "amplitude_scale": 1.0 / math.sqrt(red.alpha)}
+    if "dt" in lim:
+        return opts, {"dt": float(lim["dt"]), "source": "given", **rec}
+    settings = opts.settings()
     lo, hi = mu_range
     st = full_order_step(red, (lo, 0.5 * (lo + hi), hi), settings.bound_factor, settings.r0)
-    opts["dt"] = st.dt
-    return opts, {**st.to_dict(), "source": "structure", **rec}
+    return opts.with_limit(dt=st.dt), {**st.to_dict(), "source": "structure", **rec}
 
 
-def finer(options: dict[str, Any], mu: float) -> dict[str, Any]:
+def finer(options: DesignOptions, mu: float) -> DesignOptions:
     """``options`` with the step halved and, for ``mu < MU_LIGHT``, the horizon doubled.
 
     Each refinement is a rerun of the previous level: a light NES's horizon doubles at every
     level with its step halved (the work guard refuses a rerun that would cost too much).
     """
-    settings = validation_settings(options)[0]
-    out = {**options, "dt": 0.5 * settings.dt}
+    settings = options.settings()
     if mu < MU_LIGHT:
-        out["t_end"] = 2.0 * settings.t_end
-    return out
+        return options.with_limit(dt=0.5 * settings.dt, t_end=2.0 * settings.t_end)
+    return options.with_limit(dt=0.5 * settings.dt)
 
 
 def points_agree(p: Point, q: Point, rtol: float) -> tuple[bool, float | None, float | None]:
@@ -81,16 +78,16 @@ def points_agree(p: Point, q: Point, rtol: float) -> tuple[bool, float | None, f
     return abs(delta) <= tol, delta, float(tol)
 
 
-def _level(options: dict[str, Any], p: Point) -> dict[str, Any]:
+def _level(options: DesignOptions, p: Point) -> dict[str, Any]:
     s = validation_settings(options)[0]
     return {"dt": s.dt, "t_end": s.t_end, "rho": p.get("rho"), "sigma": p.get("sigma")}
 
 
 def converge(
-    solve: Callable[[dict[str, Any], list[Point]], tuple[Any, Point | None]],
-    check: Callable[[dict[str, Any], Point], Point],
-    options: dict[str, Any],
-) -> tuple[Any, dict[str, Any], dict[str, Any]]:
+    solve: Callable[[DesignOptions, list[Point]], tuple[Any, Point | None]],
+    check: Callable[[DesignOptions, Point], Point],
+    options: DesignOptions,
+) -> tuple[Any, DesignOptions, dict[str, Any]]:
     """Solve at the finest step needed for the answer not to move when the step is halved.
 
     Parameters
@@ -100,8 +97,8 @@ def converge(
         ``options`` (``known``: points already simulated at that step, to reuse).
     check : callable
         ``check(options, main) -> point``: the main point's limit search at ``options``.
-    options : dict
-        ``validation_options`` with ``dt`` set.
+    options : DesignOptions
+        The design's options, with ``dt`` set.
 
     Returns
     -------
@@ -115,9 +112,9 @@ def converge(
     known: list[Point] = []
     levels: list[dict[str, Any]] = []
     rec: dict[str, Any] = {"converged": None, "dt": None, "delta": None, "tolerance": None, "reason": ""}
-    prev: tuple[Any, dict[str, Any]] | None = None  # the answer of the coarser step
+    prev: tuple[Any, DesignOptions] | None = None  # the answer of the coarser step
 
-    def failed(reason: str) -> tuple[Any, dict[str, Any], dict[str, Any]]:
+    def failed(reason: str) -> tuple[Any, DesignOptions, dict[str, Any]]:
         assert prev is not None
         dt = validation_settings(prev[1])[0].dt
         return prev[0], prev[1], {**rec, "converged": False, "dt": dt, "reason": reason, "levels": levels}

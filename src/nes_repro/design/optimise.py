@@ -55,14 +55,25 @@ so, and the boundary-adjacent ``mu_design`` is the value reported and validated.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
 
-from nes_repro.design.answer import ANSWER_KEYS, limit_answer
+from nes_repro.design.answer import limit_answer
 from nes_repro.design.convergence import structure_step
+from nes_repro.design.options import DesignOptions
 from nes_repro.design.report import complex_str
+from nes_repro.design.result import (
+    DESIGN_KEYS,
+    Design,
+    NESValues,
+    Origin,
+    SimulatedPart,
+    TheoryPart,
+    design_view,
+)
 from nes_repro.design.simulated import checked_refusal, refutation, simulated_design, validated
 from nes_repro.design.theory_path import DesignError, reduce_for_design, theory_curves, theory_result
 from nes_repro.design.validate import json_float
@@ -79,8 +90,11 @@ __all__ = [
     "DesignError",
     "DEFAULT_MU_RANGE",
     "DESIGN_KEYS",
+    "Design",
+    "DesignOptions",
     "design",
     "design_structure",
+    "needs_simulation",
 ]
 
 #: Default search interval of mu: the one of :func:`nes_repro.theory.scaling_law.mu_eps_opt`,
@@ -94,68 +108,31 @@ DEFAULT_MU_RANGE = (1e-3, MU_MAX * (1.0 - 1e-3))
 #: concern the optimum.
 COMPETING_FRACTION = 0.95
 
-#: Keys always present in the result of :func:`design` (values may be ``None``).
-DESIGN_KEYS = (
-    "system",
-    "parameter_name",
-    "parameter_range",
-    "n_dof",
-    "eps",
-    "m_h",
-    "xi_h",
-    "alpha",
-    "coupling",
-    "sigma_hopf",
-    "omega",
-    "growth_slope",
-    "a_re",
-    "a_im",
-    "b_re",
-    "b_im",
-    "mu_range",
-    "mu_star",
-    "mu0_opt",
-    "mu0_opt_closed_form",
-    "rho0_U_max",
-    "sigma0_limit",
-    "mu_eps_opt",
-    "mu_eps_opt_asym",
-    "optimum",
-    "mu_theory",
-    "design_source",
-    "mu_design",
-    "rho_eps_U_max",
-    "sigma_limit",
-    "sigma_margin",
-    "sigma_margin_percent",
-    "zeta_h",
-    "c_h_tilde",
-    "m_h_tilde",
-    "k_h_tilde",
-    "at_optimum",
-    "curve",
-    "simulated_optimum",
-    "step",
-    "convergence",
-    "validated",
-    "theory_validation",
-    "warnings",
-    *ANSWER_KEYS,
-)
 
+def needs_simulation(theory: TheoryPart, optimise: str) -> tuple[bool, str]:
+    """Whether the optimum must come from simulation, and why (step 4 of the module docstring).
 
-def _needs_simulation(out: dict[str, Any], optimise: str) -> tuple[bool, str]:
-    """Whether the optimum must come from simulation, and why."""
+    Parameters
+    ----------
+    theory : TheoryPart
+        The theory's part of the design (its mechanism flag at the optimum and on the curve).
+    optimise : {"auto", "theory", "simulation"}
+
+    Returns
+    -------
+    (bool, str)
+        Whether to simulate the optimum, and the reason ("" if not).
+    """
     if optimise == "simulation":
         return True, "requested (optimise='simulation')"
     if optimise == "theory":
         return False, ""
-    if (out["at_optimum"] or {}).get("paper_mechanism") is False:
-        return True, f"the paper's mechanism fails at the theory's optimum mu={out['mu_theory']:.4g}"
-    c = out["curve"]
+    if (theory.at_optimum or {}).get("paper_mechanism") is False:
+        return True, f"the paper's mechanism fails at the theory's optimum mu={theory.mu_theory:.4g}"
+    c = theory.curve
     vals = [
         v if v is not None else np.nan
-        for v in (c["rho_eps"] if out["rho_eps_U_max"] is not None else c["rho0"])
+        for v in (c["rho_eps"] if theory.rho_eps_U_max is not None else c["rho0"])
     ]
     top = np.nanmax(vals)
     bad = [
@@ -177,13 +154,13 @@ N_MU = 61
 PROGRESS_S = 5.0
 
 
-def _theory_progress(primary: PrimaryStructure, n_mu: int, options: dict[str, Any]) -> ProgressBar:
+def _theory_progress(primary: PrimaryStructure, n_mu: int, options: DesignOptions) -> ProgressBar:
     """Guard the theory's eigen-solves (a structure with many DOF is dear before any simulation)
     and give its progress bar (the Hopf point, the curves, each mu) when it takes more than a
     few seconds."""
     est = EigenEstimate(int(DESIGN_EIGEN_SOLVES * max(1.0, n_mu / N_MU)), primary.n_dof)
-    check_work(est, force=bool(options.get("force", False)))
-    show = options.get("progress") if est.seconds > PROGRESS_S else False
+    check_work(est, force=options.force)
+    show = options.progress if est.seconds > PROGRESS_S else False
     # the Hopf point, the limit curves, then one step per mu of their inversions
     return ProgressBar(show, f"design: theory ({est.describe()})", "step", total=2 + n_mu)
 
@@ -197,12 +174,12 @@ def _theory_part(
     n_mu: int,
     default_range: bool,
     optimise: str,
-    validation_options: dict[str, Any] | None,
-) -> tuple[Any, float, Any, dict[str, Any]]:
-    """The reduction, the theory's curves and its result, with the eigen-solve guard and progress."""
+    options: DesignOptions,
+    warnings: list[str],
+) -> tuple[Any, Any, TheoryPart]:
+    """The reduction, the theory's curves and its part, with the eigen-solve guard and progress."""
     eps, m_h, xi_h = nes
-    warnings: list[str] = []
-    bar = _theory_progress(primary, n_mu, validation_options or {})
+    bar = _theory_progress(primary, n_mu, options)
     try:
         red, slope = reduce_for_design(primary, A, B_tilde, eps, m_h, xi_h)
         bar.update(1)
@@ -211,23 +188,12 @@ def _theory_part(
         except DesignError as err:
             if optimise == "theory" or ": no mitigation:" not in str(err):
                 raise
-            raise checked_refusal(primary, red, err, dict(validation_options or {}), mu_range) from None
+            raise checked_refusal(primary, red, err, options, mu_range) from None
         bar.update(1)
-        out = theory_result(primary, A, B_tilde, red, slope, tc, mu_range, warnings, lambda: bar.update(1))
+        theory = theory_result(primary, A, B_tilde, red, slope, tc, mu_range, warnings, lambda: bar.update(1))
     finally:
         bar.close()
-    return red, slope, tc, out
-
-
-def _nes_values(out: dict[str, Any], omega: float) -> None:
-    """Physical NES values at the design point (mu_design)."""
-    mu, eps, m_h = out["mu_design"], out["eps"], out["m_h"]
-    out.update(
-        zeta_h=mu * omega,
-        c_h_tilde=eps * m_h * mu * omega,
-        m_h_tilde=eps * m_h,
-        k_h_tilde=m_h * out["xi_h"],
-    )
+    return red, tc, theory
 
 
 def _check_inputs(
@@ -243,7 +209,7 @@ def _check_inputs(
     return eps, m_h, xi_h
 
 
-def _null_reasons(out: dict[str, Any], warnings: list[str], a: complex, b: complex) -> dict[str, str]:
+def _null_reasons(out: Mapping[str, Any], warnings: list[str], a: complex, b: complex) -> dict[str, str]:
     """The reason of every null top-level value of a design result."""
     fixed = {
         "mu_star": solve_mu_star(a, b).reason,
@@ -279,10 +245,11 @@ def design(
     validate: bool = False,
     n_mu: int = N_MU,
     validate_mu: Sequence[float] | None = None,
-    validation_options: dict[str, Any] | None = None,
+    options: DesignOptions | None = None,
     optimise: str = "auto",
     check_convergence: bool = True,
-) -> dict[str, Any]:
+    origin: Origin | None = None,
+) -> Design:
     """Optimal NES for ``primary`` and its predicted or simulated limit.
 
     Parameters
@@ -309,23 +276,26 @@ def design(
     validate_mu : sequence of float, optional
         Additional values of mu to simulate (points on the curve); default
         :func:`~nes_repro.design.validate.auto_validation_mu`; ``()`` for none.
-    validation_options : dict, optional
-        Fields of :class:`nes_repro.simulate.limit_search.LimitSettings` for the full-order
-        searches, and ``tolerance`` (of the verdict), ``force``, ``progress``,
-        ``n_limits_max`` and ``mu_tolerance`` (of the simulated optimum).
+    options : DesignOptions, optional
+        Options of the full-order searches (limit-search settings, verdict tolerance,
+        ``force``, ``progress``, budget of the simulated optimum); default
+        ``DesignOptions()``.
     optimise : {"auto", "theory", "simulation"}
         Source of the optimum: ``"auto"`` simulates where the mechanism fails (module
         docstring), ``"theory"`` never, ``"simulation"`` always.
     check_convergence : bool
         Rerun each reported simulated limit with the step halved and refine it until it
         does not move (:mod:`nes_repro.design.convergence`); a map's cells skip it.
+    origin : Origin, optional
+        The structure file of ``primary`` (:func:`design_structure`).
 
     Returns
     -------
-    dict
-        JSON-ready; keys :data:`DESIGN_KEYS` (+ the validation keys when simulated).
-        ``mu_design`` is the recommended mu and ``rho_limit_answer`` its limit, with
-        ``limit_source`` naming where it comes from.
+    Design
+        Its parts' fields read as attributes: ``mu_design`` is the recommended mu and
+        ``rho_limit_answer`` its limit, with ``limit_source`` naming where it comes from;
+        :meth:`~nes_repro.design.result.Design.to_json` is the JSON-ready dict (keys
+        :data:`DESIGN_KEYS`, + the validation keys when simulated).
 
     Raises
     ------
@@ -336,47 +306,94 @@ def design(
         For invalid inputs (naming the parameter).
     """
     eps, m_h, xi_h = _check_inputs(eps, m_h, xi_h, n_mu, optimise)
+    if options is None:
+        options = DesignOptions()
+    elif not isinstance(options, DesignOptions):
+        raise ParameterError(f"options must be a DesignOptions, got {type(options).__name__}")
     default_range = mu_range is None
     lo, hi = DEFAULT_MU_RANGE if default_range else check_mu_range(mu_range, "mu_range")
-    red, slope, tc, out = _theory_part(
-        primary, A, B_tilde, (eps, m_h, xi_h), (lo, hi), n_mu, default_range, optimise, validation_options
+    warnings: list[str] = []
+    red, tc, theory = _theory_part(
+        primary, A, B_tilde, (eps, m_h, xi_h), (lo, hi), n_mu, default_range, optimise, options, warnings
     )
-    warnings = out["warnings"]
-    out.update(design_source="theory", simulated_optimum=None, theory_validation=None, step=None)
-    out["convergence"] = None
-    simulate, why = _needs_simulation(out, optimise)
-    options = dict(validation_options or {})
+    sim = SimulatedPart(mu_design=theory.mu_theory)
+    simulate, why = needs_simulation(theory, optimise)
     if simulate or validate:
-        options, out["step"] = structure_step(red, options, (lo, hi))
+        options, step = structure_step(red, options, (lo, hi))
+        sim = replace(sim, step=step)
     if simulate:
         warnings.append(f"optimum by simulation: {why}")
-        out.update(simulated_design(primary, red, out, options, check_convergence=check_convergence))
-        out["validated"] = out.get("rho_limit_sim") is not None
+        view = design_view(theory, sim, warnings)
+        sim = simulated_design(
+            primary, red, view, sim, options, warnings, check_convergence=check_convergence
+        )
+        sim = replace(sim, validated=sim.rho_limit_sim is not None)
     elif validate:
-        ref = out
-        if not tc.eps_law:
-            # compare the simulation with the zeroth-order prediction, and say so
-            ref = dict(out, rho_eps_U_max=json_float(tc.rho0_max), sigma_limit=out["sigma0_limit"])
-            warnings.append("validation: compared with the zeroth-order limit rho^U_0 (no eps-corrected one)")
-        nes_opt = NES(eps=eps, mass=m_h, damping=tc.mu_opt * red.omega, stiffness=xi_h, A=A, B_tilde=B_tilde)
-        extra = None if validate_mu is None else list(validate_mu)
-        out.update(validated(primary, red, ref, nes_opt, extra, options, check_convergence))
-        out["validated"] = True
-        why = refutation(out) if optimise == "auto" else ""
-        if why:
-            warnings.append(f"optimum by simulation: {why}")
-            out["theory_validation"] = out["validation"]
-            same_step = out["validation"].get("dt") in (None, options["dt"])
-            known = out["validation"]["points"] if same_step else ()
-            out.update(simulated_design(primary, red, out, options, known, check_convergence))
-    _nes_values(out, red.omega)
-    out.update(limit_answer(out))
-    if out["paper_mechanism"] is False and out["limit_source"] is None:
+        sim = _validated(
+            primary, red, tc, theory, sim, (A, B_tilde), validate_mu, options, warnings, check_convergence
+        )
+        sim = _refuted(primary, red, theory, sim, optimise, options, warnings, check_convergence)
+    nes = NESValues.at(sim.mu_design, red.omega, eps, m_h, xi_h)
+    answer = limit_answer(design_view(theory, sim, warnings, nes))
+    if answer.paper_mechanism is False and answer.limit_source is None:
         warnings.append(
             "the paper's limit does not apply here: run design with optimise='auto' for the simulated limit"
         )
-    out["reasons"] = _null_reasons(out, warnings, red.a, red.b)
-    return out
+    reasons = _null_reasons(design_view(theory, sim, warnings, nes, answer), warnings, red.a, red.b)
+    return Design(theory, sim, nes, answer, tuple(warnings), reasons, origin)
+
+
+def _validated(
+    primary: PrimaryStructure,
+    red: Any,
+    tc: Any,
+    theory: TheoryPart,
+    sim: SimulatedPart,
+    attachment: tuple[Any, Any],
+    validate_mu: Sequence[float] | None,
+    options: DesignOptions,
+    warnings: list[str],
+    check_convergence: bool = True,
+) -> SimulatedPart:
+    """The full-order validation at the theory's optimum (``validate=True``)."""
+    ref = design_view(theory, sim, warnings)
+    if not tc.eps_law:
+        # compare the simulation with the zeroth-order prediction, and say so
+        ref = {**ref, "rho_eps_U_max": json_float(tc.rho0_max), "sigma_limit": theory.sigma0_limit}
+        warnings.append("validation: compared with the zeroth-order limit rho^U_0 (no eps-corrected one)")
+    A, B_tilde = attachment
+    nes_opt = NES(
+        eps=theory.eps,
+        mass=theory.m_h,
+        damping=tc.mu_opt * red.omega,
+        stiffness=theory.xi_h,
+        A=A,
+        B_tilde=B_tilde,
+    )
+    extra = None if validate_mu is None else list(validate_mu)
+    return validated(primary, red, ref, sim, nes_opt, extra, options, warnings, check_convergence)
+
+
+def _refuted(
+    primary: PrimaryStructure,
+    red: Any,
+    theory: TheoryPart,
+    sim: SimulatedPart,
+    optimise: str,
+    options: DesignOptions,
+    warnings: list[str],
+    check_convergence: bool,
+) -> SimulatedPart:
+    """``sim``, or the simulated optimum where its validation refutes the theory (``optimise="auto"``)."""
+    why = refutation(design_view(theory, sim, warnings)) if optimise == "auto" else ""
+    if not why:
+        return sim
+    warnings.append(f"optimum by simulation: {why}")
+    sim = replace(sim, theory_validation=sim.validation)
+    same_step = sim.validation.get("dt") in (None, options.limit["dt"])
+    known = sim.validation["points"] if same_step else ()
+    view = design_view(theory, sim, warnings)
+    return simulated_design(primary, red, view, sim, options, warnings, known, check_convergence)
 
 
 def design_structure(
@@ -388,12 +405,13 @@ def design_structure(
     mu_range: tuple[float, float] | None = None,
     validate: bool = False,
     **kwargs: Any,
-) -> dict[str, Any]:
+) -> Design:
     """:func:`design` for a :class:`~nes_repro.model.structure_spec.StructureSpec`.
 
-    ``m_h``, ``xi_h`` and ``mu_range`` default to the values of the structure file.
+    ``m_h``, ``xi_h`` and ``mu_range`` default to the values of the structure file; the
+    result's ``origin`` is the file (``source``, ``placement`` in its JSON).
     """
-    out = design(
+    return design(
         spec.primary,
         spec.A,
         spec.B_tilde,
@@ -402,8 +420,6 @@ def design_structure(
         xi_h=spec.xi_h if xi_h is None else xi_h,
         mu_range=spec.mu_range if mu_range is None else mu_range,
         validate=validate,
+        origin=Origin(spec.source, {k: spec.constants[k] for k in spec.placement}),
         **kwargs,
     )
-    out["source"] = spec.source
-    out["placement"] = {k: spec.constants[k] for k in spec.placement}
-    return out

@@ -28,9 +28,10 @@ import numpy as np
 
 from nes_repro.design.convergence import finer, points_agree, structure_step
 from nes_repro.design.optimise import DEFAULT_MU_RANGE, design_structure
+from nes_repro.design.options import DesignOptions, validation_settings
+from nes_repro.design.result import Design
 from nes_repro.design.simulated import check_validation_work, limit_checker
 from nes_repro.design.theory_path import DesignError, reduce_for_design
-from nes_repro.design.validate import validation_settings
 from nes_repro.model.errors import NumericalError, ParameterError, WorkLimitError
 from nes_repro.model.structure_file import with_constants
 from nes_repro.model.structure_spec import StructureSpec
@@ -102,7 +103,7 @@ def map_options(overrides: dict[str, Any] | None = None) -> dict[str, Any]:
         :class:`~nes_repro.simulate.limit_search.LimitSettings`.
     """
     opts = {**MAP_OPTIONS, **(overrides or {})}
-    validation_settings(opts)  # refuses an unknown limit-search field by name
+    DesignOptions.from_mapping(opts)  # refuses an unknown or invalid option by name
     return opts
 
 
@@ -136,21 +137,22 @@ def placement_values(
     return [float(x) for x in np.linspace(lo, hi, n)]
 
 
-def _cell(value: float, res: dict[str, Any] | None, error: str | None, wall: float) -> dict[str, Any]:
+def _cell(value: float, res: Design | None, error: str | None, wall: float) -> dict[str, Any]:
     cell: dict[str, Any] = {"value": float(value), "wall_s": wall}
     if res is None:
         cell.update({k: None for k in CELL_KEYS}, source="no design", error=error)
         return cell
-    so = res.get("simulated_optimum") or {}
-    pts = (res.get("validation") or {}).get("points", []) if res["design_source"] == "simulation" else []
-    cell.update({k: res.get(k) for k in CELL_KEYS})
+    so = res.simulated_optimum or {}
+    simulated = res.design_source == "simulation"
+    pts = (res.validation or {}).get("points", []) if simulated else []
+    cell.update({k: getattr(res, k) for k in CELL_KEYS})
     cell.update(
-        source="simulation" if res["design_source"] == "simulation" else "theory",
+        source="simulation" if simulated else "theory",
         error=None,
         mu_bracket=so.get("mu_bracket"),
         n_limits=so.get("n_limits", 0),
         n_simulations=so.get("n_simulations", 0),
-        curve={k: res["curve"][k] for k in ("mu", "rho_eps", "rho0", "paper_mechanism")},
+        curve={k: res.curve[k] for k in ("mu", "rho_eps", "rho0", "paper_mechanism")},
         points=[
             {k: p.get(k) for k in ("mu", "rho", "uncertainty", "non_monotone", "roundoff_sensitive")}
             for p in pts
@@ -196,15 +198,15 @@ def _mu_range(spec: StructureSpec) -> tuple[float, float]:
 
 
 def _guard(
-    spec: StructureSpec, eps: float, n_cells: int, options: dict[str, Any], driver: tuple[str, float]
+    spec: StructureSpec, eps: float, n_cells: int, options: DesignOptions, driver: tuple[str, float]
 ) -> None:
     """Cost guard of a map: every cell assumed to need its full simulated search; a refusal
     names ``driver``, the option of the command that sets the work.  The theory's eigen-solves
     are guarded first: for a structure with many DOF they cost more than the simulations."""
-    check_work(_map_eigen_solves(spec, n_cells, driver), force=bool(options.get("force", False)))
+    check_work(_map_eigen_solves(spec, n_cells, driver), force=options.force)
     red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
     settings, _, force, _ = validation_settings(structure_step(red, options, _mu_range(spec))[0])
-    n = n_cells * int(options["n_limits_max"])
+    n = n_cells * options.n_limits_max
     check_validation_work(spec.primary, red, settings, n, force, driver=driver)
 
 
@@ -220,12 +222,12 @@ def map_work_seconds(
     """
     from nes_repro.simulate.cost import estimate_limit
 
-    opts = map_options(options)
+    opts = DesignOptions.from_mapping(map_options(options))
     red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
-    settings = validation_settings(structure_step(red, opts, _mu_range(spec))[0])[0]
+    settings = structure_step(red, opts, _mu_range(spec))[0].settings()
     lo = settings.rho_min if settings.rho_min is not None else 0.05
     hi = settings.rho_max if settings.rho_max is not None else 1.5
-    n = n_cells * int(opts["n_limits_max"])
+    n = n_cells * opts.n_limits_max
     sims = estimate_limit("full", settings, lo, hi, red.eps * red.omega, spec.primary.n_dof, n).seconds
     return sims + _map_eigen_solves(spec, n_cells).seconds
 
@@ -269,7 +271,8 @@ def placement_map(
     values : list of float
         Its values (:func:`placement_values`).
     options : dict, optional
-        ``validation_options`` of the cells (default :data:`MAP_OPTIONS` with ``force``,
+        Search options of the cells (:meth:`DesignOptions.from_mapping
+        <nes_repro.design.options.DesignOptions.from_mapping>`; default :data:`MAP_OPTIONS` with ``force``,
         ``progress`` as given).
     **design_kw
         Passed to :func:`~nes_repro.design.optimise.design_structure` (``m_h``, ``mu_range``, ...).
@@ -283,17 +286,17 @@ def placement_map(
         ``rho_limit_answer``; the primary is the same in every cell, so rho ranks the
         parameter limit too), counts and wall time.
     """
-    opts = {**MAP_OPTIONS, **(options or {})}
-    progress = opts.pop("progress", None)
+    opts = DesignOptions.from_mapping({**MAP_OPTIONS, **(options or {})})
+    progress = opts.progress
     _guard(spec, eps, len(values), opts, ("--n-vary", len(values)))
-    cell_opts = {**opts, "progress": False, "force": True}  # guarded once for the map
+    cell_opts = opts.with_options(progress=False, force=True)  # guarded once for the map
     jobs = [
         (
             v,
             lambda v=v: design_structure(
                 with_constants(spec, {name: v}),
                 eps,
-                validation_options=cell_opts,
+                options=cell_opts,
                 check_convergence=False,
                 **design_kw,
             ),
@@ -321,17 +324,15 @@ def mass_curve(
     spec: StructureSpec, eps_values: list[float], options: dict[str, Any] | None = None, **design_kw: Any
 ) -> dict[str, Any]:
     """The limit at the optimal mu against the NES mass ratio eps (same rule as a map)."""
-    opts = {**MAP_OPTIONS, **(options or {})}
-    progress = opts.pop("progress", None)
+    opts = DesignOptions.from_mapping({**MAP_OPTIONS, **(options or {})})
+    progress = opts.progress
     # a full-order run costs ~1/eps: every cell counted at the lightest NES, the dearest one
     _guard(spec, min(eps_values), len(eps_values), opts, ("--eps-range LO", min(eps_values)))
-    cell_opts = {**opts, "progress": False, "force": True}
+    cell_opts = opts.with_options(progress=False, force=True)
     jobs = [
         (
             e,
-            lambda e=e: design_structure(
-                spec, e, validation_options=cell_opts, check_convergence=False, **design_kw
-            ),
+            lambda e=e: design_structure(spec, e, options=cell_opts, check_convergence=False, **design_kw),
         )
         for e in eps_values
     ]
@@ -348,7 +349,7 @@ def mass_curve(
 
 
 def recommendation_convergence(
-    spec: StructureSpec, eps: float, best: dict[str, Any], options: dict[str, Any], design_kw: dict[str, Any]
+    spec: StructureSpec, eps: float, best: dict[str, Any], options: DesignOptions, design_kw: dict[str, Any]
 ) -> dict[str, Any] | None:
     """The recommended cell's simulated limit rerun at half the step (and, for a lightly damped
     NES, twice the horizon): one limit search, seeded by the cell's limit.
@@ -370,11 +371,11 @@ def recommendation_convergence(
     opts = structure_step(red, options, design_kw.get("mu_range") or _mu_range(spec))[0]
     fine = finer(opts, float(main["mu"]))
     chk = limit_checker(spec.primary, red)(fine, main)
-    ok, delta, tol = points_agree(main, chk, validation_settings(opts)[0].rtol)
+    ok, delta, tol = points_agree(main, chk, opts.settings().rtol)
     return {
         "converged": ok,
-        "dt": validation_settings(opts)[0].dt,
-        "dt_check": validation_settings(fine)[0].dt,
+        "dt": opts.settings().dt,
+        "dt_check": fine.settings().dt,
         "rho_check": chk.get("rho"),
         "delta": delta,
         "tolerance": tol,

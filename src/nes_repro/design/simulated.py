@@ -18,19 +18,20 @@ single-mode premise fails.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from typing import Any
 
 from nes_repro.design.convergence import converge
-from nes_repro.design.sim_search import MU_TOLERANCE, N_LIMITS_MAX, simulated_optimum
+from nes_repro.design.options import DesignOptions, validation_settings
+from nes_repro.design.result import SimulatedPart
+from nes_repro.design.sim_search import simulated_optimum
 from nes_repro.design.validate import (
     auto_validation_mu,
     json_float,
     limit_sigma,
     sim_keys,
     validation_record,
-    validation_settings,
 )
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure
@@ -194,26 +195,25 @@ def check_validation_work(
     )
     if driver is not None:
         est = replace(est, driver=driver[0], driver_value=driver[1])
-    elif est.driver != "--eps":  # the other drivers are validation_options of design()
+    elif est.driver != "--eps":  # the other drivers are limit-search options of design()
         key = est.driver.lstrip("-").replace("-", "_")
-        est = replace(est, driver=f"validation_options[{key!r}] =")
+        est = replace(est, driver=f"DesignOptions.limit[{key!r}] =")
     check_work(est, force=force)
 
 
 def _validate(
     primary: PrimaryStructure,
     red: ModalReduction,
-    out: dict[str, Any],
+    out: Mapping[str, Any],
     nes_opt: NES,
     extra_mu: Sequence[float] | None,
-    options: dict[str, Any],
+    options: DesignOptions,
 ) -> dict[str, Any]:
     """Full-order mitigation limits at ``mu_design`` (and ``extra_mu``), side by side.
 
-    ``options`` holds :class:`~nes_repro.simulate.limit_search.LimitSettings` fields and
-    ``tolerance`` (of the verdict), ``force`` (run even when the work estimate of
-    :mod:`nes_repro.simulate.cost` exceeds 10 minutes) and ``progress`` (tqdm bar on
-    stderr over the points and each search; default: only on a terminal).
+    ``out`` is the view of the design so far (:func:`~nes_repro.design.result.design_view`)
+    with the prediction to compare; ``options.progress`` shows a bar over the points and
+    each search.  Returns the :data:`~nes_repro.design.result.VALIDATION_KEYS` fields.
     """
     settings, tol, force, progress = validation_settings(options)
     mu_d = out["mu_design"]
@@ -236,7 +236,7 @@ def _validate(
     return sim_keys(main, validation_record(out, main, points, tol))
 
 
-def refutation(out: dict[str, Any]) -> str:
+def refutation(out: Mapping[str, Any]) -> str:
     """Why the validation at the theory's optimum refutes the theory ("" if it does not).
 
     Only a converged simulation refutes: one whose limit moves when the step is halved says
@@ -258,20 +258,23 @@ def refutation(out: dict[str, Any]) -> str:
 def _simulated_design(
     primary: PrimaryStructure,
     red: Any,
-    out: dict[str, Any],
-    options: dict[str, Any],
-    known: Sequence[dict[str, Any]] = (),
-) -> dict[str, Any]:
-    """Maximise the simulated full-order limit over the mu range; the keys it sets.
+    ref: Mapping[str, Any],
+    prior: SimulatedPart,
+    options: DesignOptions,
+    known: Sequence[dict[str, Any]],
+    warnings: list[str],
+) -> SimulatedPart:
+    """Maximise the simulated full-order limit over the mu range: ``prior`` with its answer.
 
-    ``known`` holds points already simulated (the validation's), reused by mu.
+    ``ref`` is the view of the design so far; ``known`` holds points already simulated (the
+    validation's), reused by mu.  Where no mu gives a limit, ``prior`` keeps its
+    ``mu_design`` and simulated keys, with the search's summary.
     """
     settings, tol, force, progress = validation_settings(options)
     done = {float(p["mu"]): p for p in known}
-    n_max = int(options.get("n_limits_max", N_LIMITS_MAX))
-    mu_tol = float(options.get("mu_tolerance", MU_TOLERANCE))
+    n_max = options.n_limits_max
     check_validation_work(primary, red, settings, n_max, force)
-    lo, hi = out["mu_range"]
+    lo, hi = ref["mu_range"]
     bar = ProgressBar(progress, "design: simulated optimum", "limit", total=n_max)
     try:
         res = simulated_optimum(
@@ -280,8 +283,8 @@ def _simulated_design(
             ),
             lo,
             hi,
-            out["mu_theory"],
-            mu_tolerance=mu_tol,
+            ref["mu_theory"],
+            mu_tolerance=options.mu_tolerance,
             n_limits_max=n_max,
             bar=bar,
         )
@@ -289,30 +292,32 @@ def _simulated_design(
         bar.close()
     summary = {k: v for k, v in res.items() if k not in ("points", "best")}
     if res["best"] is None:
-        out["warnings"].append(
-            "simulated optimum: no harmless -> harmful transition found at any mu searched"
-        )
-        return {"simulated_optimum": summary}
-    out["mu_design"] = float(res["mu"])
-    out["design_source"] = "simulation"
+        warnings.append("simulated optimum: no harmless -> harmful transition found at any mu searched")
+        return replace(prior, simulated_optimum=summary)
+    mu = float(res["mu"])
     if res["at_end"]:
-        out["warnings"].append(
-            f"simulated optimum at the end mu={res['mu']:.4g} of the mu range: widen the range"
-        )
+        warnings.append(f"simulated optimum at the end mu={res['mu']:.4g} of the mu range: widen the range")
     main = res["best"]
-    return {"simulated_optimum": summary, **sim_keys(main, validation_record(out, main, res["points"], tol))}
+    at = {**ref, "mu_design": mu, "design_source": "simulation"}
+    return replace(
+        prior,
+        mu_design=mu,
+        design_source="simulation",
+        simulated_optimum=summary,
+        **sim_keys(main, validation_record(at, main, res["points"], tol)),
+    )
 
 
-def _main_point(keys: dict[str, Any], mu: float | None) -> Point | None:
+def _main_point(validation: dict[str, Any] | None, mu: float | None) -> Point | None:
     """The simulated point at ``mu`` among a validation's points."""
-    pts = (keys.get("validation") or {}).get("points", [])
+    pts = (validation or {}).get("points", [])
     return next((p for p in pts if p["mu"] == mu), None)
 
 
 def limit_checker(primary: PrimaryStructure, red: Any):
     """``check(options, main)``: the main point's limit search at ``options``."""
 
-    def check(opts: dict[str, Any], main: Point) -> Point:
+    def check(opts: DesignOptions, main: Point) -> Point:
         settings, _, force, _ = validation_settings(opts)
         check_validation_work(primary, red, settings, 1, force)
         return simulated_limit(primary, red, main["mu"], red.nes, settings, progress=False, seed=main["rho"])
@@ -320,85 +325,101 @@ def limit_checker(primary: PrimaryStructure, red: Any):
     return check
 
 
-def _with_convergence(keys: dict[str, Any], record: dict[str, Any], warnings: list[str]) -> dict[str, Any]:
-    """Keys of a simulated answer with its convergence; an unconverged limit is no answer."""
-    val = keys.get("validation")
-    if val is not None:
-        val.update(converged=record["converged"], dt=record["dt"])
+def _with_convergence(
+    part: SimulatedPart, record: dict[str, Any], warnings: list[str], fresh: bool = True
+) -> SimulatedPart:
+    """``part`` with its convergence ``record``; an unconverged limit is no answer.
+
+    ``fresh`` is False where the stage simulated no limit of its own (``part.validation`` is
+    an earlier stage's, left as it is).
+    """
+    val = dict(part.validation, converged=record["converged"], dt=record["dt"]) if fresh else None
+    changes: dict[str, Any] = {"convergence": record}
     if record["converged"] is False:
-        keys.update(rho_limit_sim=None, sigma_limit_sim=None)
+        changes.update(rho_limit_sim=None, sigma_limit_sim=None)
         if val is not None:
             val["verdict"] = f"inconclusive: the simulation did not converge ({record['reason']})"
         warnings.append(
             f"the simulated limit did not converge: {record['reason']}; it is not reported as the answer "
             "(the searches are under convergence.levels; give a smaller --dt)"
         )
-    return {**keys, "convergence": record}
+    if val is not None:
+        changes["validation"] = val
+    return replace(part, **changes)
 
 
 def validated(
     primary: PrimaryStructure,
     red: Any,
-    ref: dict[str, Any],
+    ref: Mapping[str, Any],
+    prior: SimulatedPart,
     nes_opt: NES,
     extra_mu: Sequence[float] | None,
-    options: dict[str, Any],
+    options: DesignOptions,
+    warnings: list[str],
     check_convergence: bool = True,
-) -> dict[str, Any]:
-    """:func:`_validate` with the main point's convergence.
+) -> SimulatedPart:
+    """:func:`_validate` with the main point's convergence: ``prior`` validated.
 
-    A refinement reruns only the point at ``mu_design``; the other points stay at the
-    first step (they are drawn, not reported).
+    ``ref`` is the view of the design so far with the prediction to compare.  A refinement
+    reruns only the point at ``mu_design``; the other points stay at the first step (they
+    are drawn, not reported).
     """
     first = _validate(primary, red, ref, nes_opt, extra_mu, options)
     if not check_convergence:
-        return first
-    tol = validation_settings(options)[1]
+        return replace(prior, validated=True, **first)
+    tol = options.tolerance
     mu_d = ref["mu_design"]
     others = [p for p in first["validation"]["points"] if p["mu"] != mu_d]
 
-    def solve(opts: dict[str, Any], known: list[Point]) -> tuple[dict[str, Any], Point | None]:
+    def solve(opts: DesignOptions, known: list[Point]) -> tuple[dict[str, Any], Point | None]:
         if not known:
-            return first, _main_point(first, mu_d)
+            return first, _main_point(first["validation"], mu_d)
         main = known[0]
         return sim_keys(main, validation_record(ref, main, [main, *others], tol)), main
 
     keys, _, record = converge(solve, limit_checker(primary, red), options)
-    return _with_convergence(keys, record, ref["warnings"])
+    return _with_convergence(replace(prior, validated=True, **keys), record, warnings)
 
 
 def simulated_design(
     primary: PrimaryStructure,
     red: Any,
-    out: dict[str, Any],
-    options: dict[str, Any],
+    ref: Mapping[str, Any],
+    prior: SimulatedPart,
+    options: DesignOptions,
+    warnings: list[str],
     known: Sequence[Point] = (),
     check_convergence: bool = True,
-) -> dict[str, Any]:
+) -> SimulatedPart:
     """:func:`_simulated_design` at a step where its answer has converged.
 
     A refinement reruns the whole maximisation over mu at the finer step (the optimum may
-    move with it), reusing the check's point.
+    move with it), reusing the check's point.  ``warnings`` ends as those of the step kept.
     """
     if not check_convergence:
-        return _simulated_design(primary, red, out, options, known)
-    warnings0 = list(out["warnings"])
+        return _simulated_design(primary, red, ref, prior, options, known, warnings)
+    warnings0 = list(warnings)
 
-    def solve(opts: dict[str, Any], pts: list[Point]) -> tuple[Any, Point | None]:
-        o = {**out, "warnings": list(warnings0)}
-        keys = _simulated_design(primary, red, o, opts, [*known, *pts] if opts is options else pts)
-        return (o, keys), _main_point(keys, o["mu_design"]) if keys.get("validation") else None
+    def solve(opts: DesignOptions, pts: list[Point]) -> tuple[Any, Point | None]:
+        w = list(warnings0)
+        part = _simulated_design(
+            primary, red, ref, prior, opts, [*known, *pts] if opts is options else pts, w
+        )
+        # only a stage that found a limit has a main point of its own (else prior's validation)
+        found = part.design_source == "simulation"
+        return (part, w), _main_point(part.validation, part.mu_design) if found else None
 
-    (o, keys), _, record = converge(solve, limit_checker(primary, red), options)
-    out.update(o)
-    return _with_convergence(keys, record, out["warnings"])
+    (part, w), _, record = converge(solve, limit_checker(primary, red), options)
+    warnings[:] = w
+    return _with_convergence(part, record, warnings, fresh=part.design_source == "simulation")
 
 
 def checked_refusal(
     primary: PrimaryStructure,
     red: Any,
     err: Exception,
-    options: dict[str, Any],
+    options: DesignOptions,
     mu_range: tuple[float, float],
 ) -> Exception:
     """The theory's "no mitigation" refusal, checked by simulation where its premise fails.

@@ -17,6 +17,7 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from nes_repro.design.report import complex_str
+from nes_repro.design.result import TheoryPart
 from nes_repro.design.validate import json_float, limit_sigma
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure, check_light_nes
@@ -345,9 +346,11 @@ def theory_result(
     mu_range: tuple[float, float],
     warnings: list[str],
     tick: Callable[[], None] | None = None,
-) -> dict[str, Any]:
-    """The JSON-ready theory part of a design result (keys of ``DESIGN_KEYS``); ``tick()``
-    after each mu of its curves."""
+) -> TheoryPart:
+    """The theory part of a design result; ``tick()`` after each mu of its curves.
+
+    Its warnings are appended to ``warnings``.
+    """
     eps, m_h, xi_h = red.eps, red.nes.mass, red.nes.stiffness
     omega, a, b, sigma_h = red.omega, red.a, red.b, red.sigma_hopf
     mu_d = tc.mu_opt
@@ -366,42 +369,39 @@ def theory_result(
             "non-Lagrangian attachment: B~ != A^T (the NES force acts elsewhere than where its "
             "displacement is measured); a and b, and so every limit, follow the declared B~"
         )
-    return {
-        "system": primary.name,
-        "parameter_name": primary.parameter_name,
-        "parameter_range": [float(v) for v in primary.sigma_range],
-        "n_dof": primary.n_dof,
-        "eps": eps,
-        "m_h": m_h,
-        "xi_h": xi_h,
-        "alpha": red.alpha,
-        "coupling": "lagrangian" if lagrangian else "non-lagrangian",
-        "sigma_hopf": sigma_h,
-        "omega": omega,
-        "growth_slope": slope,
-        "a_re": a.real,
-        "a_im": a.imag,
-        "b_re": b.real,
-        "b_im": b.imag,
-        "mu_range": list(mu_range),
-        "mu_star": json_float(mu_star(a, b)),
-        "mu0_opt": json_float(tc.mu0) if tc.where0 == "interior" else None,
-        "mu0_opt_closed_form": json_float(tc.mu0_cf),
-        "rho0_U_max": json_float(tc.rho0_max),
-        "sigma0_limit": json_float(sig0_lim),
-        "mu_eps_opt": mu_d if tc.where == "interior" else None,
-        "mu_eps_opt_asym": json_float(mu_asym),
-        "optimum": "interior" if tc.where == "interior" else ("boundary" if tc.eps_law else "zeroth_order"),
-        "mu_theory": mu_d,
-        "mu_design": mu_d,
-        "rho_eps_U_max": json_float(tc.rho_max),
-        "sigma_limit": json_float(sig_lim),
-        "sigma_margin": json_float(margin),
-        "sigma_margin_percent": (
+    return TheoryPart(
+        system=primary.name,
+        parameter_name=primary.parameter_name,
+        parameter_range=[float(v) for v in primary.sigma_range],
+        n_dof=primary.n_dof,
+        eps=eps,
+        m_h=m_h,
+        xi_h=xi_h,
+        alpha=red.alpha,
+        coupling="lagrangian" if lagrangian else "non-lagrangian",
+        sigma_hopf=sigma_h,
+        omega=omega,
+        growth_slope=slope,
+        a_re=a.real,
+        a_im=a.imag,
+        b_re=b.real,
+        b_im=b.imag,
+        mu_range=list(mu_range),
+        mu_star=json_float(mu_star(a, b)),
+        mu0_opt=json_float(tc.mu0) if tc.where0 == "interior" else None,
+        mu0_opt_closed_form=json_float(tc.mu0_cf),
+        rho0_U_max=json_float(tc.rho0_max),
+        sigma0_limit=json_float(sig0_lim),
+        mu_eps_opt=mu_d if tc.where == "interior" else None,
+        mu_eps_opt_asym=json_float(mu_asym),
+        optimum="interior" if tc.where == "interior" else ("boundary" if tc.eps_law else "zeroth_order"),
+        mu_theory=mu_d,
+        rho_eps_U_max=json_float(tc.rho_max),
+        sigma_limit=json_float(sig_lim),
+        sigma_margin=json_float(margin),
+        sigma_margin_percent=(
             json_float(100.0 * margin / abs(sigma_h)) if margin is not None and sigma_h != 0 else None
         ),
-        "at_optimum": at_opt,
-        "curve": _curve_dict(red, tc, warnings, tick),
-        "validated": False,
-        "warnings": warnings,
-    }
+        at_optimum=at_opt,
+        curve=_curve_dict(red, tc, warnings, tick),
+    )

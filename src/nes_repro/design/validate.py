@@ -1,8 +1,7 @@
 """Full-order validation of a design: the simulated mitigation limit next to the predicted one.
 
 The verdict (:func:`verdict`), the ``validation`` record (:func:`validation_record`) and the
-top-level keys (:func:`sim_keys`) of a validated design, its settings
-(:func:`validation_settings`) and mu points (:func:`auto_validation_mu`), and two
+fields (:func:`sim_keys`) of a validated design, its mu points (:func:`auto_validation_mu`), and two
 conversions of a design result's values: :func:`json_float` (JSON-safe) and
 :func:`limit_sigma` (a limit in rho units to the structure's parameter).  The searches
 themselves are :mod:`nes_repro.design.simulated`'s.
@@ -11,10 +10,12 @@ themselves are :mod:`nes_repro.design.simulated`'s.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 
+from nes_repro.design.result import VALIDATION_KEYS
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import PrimaryStructure
 from nes_repro.theory.reduction import ModalReduction
@@ -26,21 +27,10 @@ __all__ = [
     "limit_sigma",
     "sim_keys",
     "validation_record",
-    "validation_settings",
     "verdict",
     "VALIDATION_KEYS",
     "VALIDATION_TOLERANCE",
 ]
-
-#: Keys added by ``validate=True``.
-VALIDATION_KEYS = (
-    "rho_limit_sim",
-    "sigma_limit_sim",
-    "rho_limit_sim_bracket",
-    "sigma_limit_sim_bracket",
-    "validation",
-)
-
 
 # --------------------------------------------------------------------------------------
 # Full-order validation
@@ -137,23 +127,6 @@ def auto_validation_mu(lo: float, hi: float, mu_design: float, n: int = 4) -> li
     return [float(m) for m in pts if abs(m - mu_design) > (hi - lo) / 20.0]
 
 
-def validation_settings(options: dict[str, Any]) -> tuple[Any, float, bool, bool | None]:
-    """``(LimitSettings, verdict tolerance, force, progress)`` from ``validation_options``."""
-    from nes_repro.simulate.limit_search import LimitSettings
-
-    opts = dict(options)
-    tol = float(opts.pop("tolerance", VALIDATION_TOLERANCE))
-    force = bool(opts.pop("force", False))
-    progress = opts.pop("progress", None)
-    for key in ("n_limits_max", "mu_tolerance"):
-        opts.pop(key, None)
-    try:
-        settings = LimitSettings(**opts)
-    except TypeError as err:
-        raise ParameterError(f"validation_options: {err}") from None
-    return settings, tol, force, progress
-
-
 def verdict(rho_p: float | None, rho_s: float | None, tol: float) -> tuple[str, float | None]:
     """Verdict of a simulated limit against a predicted one, and the relative deviation."""
     if rho_s is None:
@@ -171,7 +144,7 @@ def verdict(rho_p: float | None, rho_s: float | None, tol: float) -> tuple[str, 
     return f"refuted (deviation {dev:+.1%}, {side})", dev
 
 
-def _notes(out: dict[str, Any], main: dict[str, Any], best: dict[str, Any] | None) -> list[str]:
+def _notes(out: Mapping[str, Any], main: dict[str, Any], best: dict[str, Any] | None) -> list[str]:
     mu_d, rho_s = out["mu_design"], main["rho"]
     notes = []
     if out["optimum"] != "interior" and out.get("design_source") != "simulation":
@@ -192,9 +165,13 @@ def _notes(out: dict[str, Any], main: dict[str, Any], best: dict[str, Any] | Non
 
 
 def validation_record(
-    out: dict[str, Any], main: dict[str, Any], points: list[dict[str, Any]], tol: float
+    out: Mapping[str, Any], main: dict[str, Any], points: list[dict[str, Any]], tol: float
 ) -> dict[str, Any]:
-    """The ``validation`` entry: the simulated point ``main`` at ``mu_design`` against the theory."""
+    """The ``validation`` entry: the simulated point ``main`` at ``mu_design`` against the theory.
+
+    ``out`` is the view of the design (:func:`~nes_repro.design.result.design_view`) at
+    ``mu_design``, with the prediction to compare (``rho_eps_U_max``, ``sigma_limit``).
+    """
     rho_p = out["rho_eps_U_max"] if out["mu_design"] == out.get("mu_theory") else main.get("rho_predicted")
     sig_p = out["sigma_limit"] if out["mu_design"] == out.get("mu_theory") else None
     rho_s = main["rho"]
@@ -228,7 +205,8 @@ def validation_record(
 
 
 def sim_keys(main: dict[str, Any], val: dict[str, Any]) -> dict[str, Any]:
-    """The top-level keys of a validated design (:data:`VALIDATION_KEYS`)."""
+    """The :data:`VALIDATION_KEYS` fields of a simulated design's
+    :class:`~nes_repro.design.result.SimulatedPart`."""
     return {
         "rho_limit_sim": main["rho"],
         "sigma_limit_sim": main["sigma"],

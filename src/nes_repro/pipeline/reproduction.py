@@ -75,15 +75,15 @@ def _dotted(cfg: dict, key: str) -> float:
     if key.startswith("design_map.search."):
         # a search option of the design map's simulated cells: the library's MAP_OPTIONS
         # and LimitSettings with the config's overrides
+        from nes_repro.design.options import DesignOptions
         from nes_repro.design.placement import map_options
-        from nes_repro.design.validate import validation_settings
 
         field = key.split(".", 2)[2]
         opts = map_options(cfg.get("design_map", {}).get("search", {}))
         if field in opts:
             return float(opts[field])
         try:
-            return float(getattr(validation_settings(opts)[0], field))
+            return float(getattr(DesignOptions.from_mapping(opts).settings(), field))
         except AttributeError:
             raise ValueError(
                 f"reproduction config: {key!r} is not a search option of the design map"
