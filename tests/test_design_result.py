@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import pickle
 import re
 from pathlib import Path
 
@@ -89,7 +90,10 @@ def test_a_design_reads_its_parts_as_attributes_and_is_frozen(validated_design):
         d.answer = None
     with pytest.raises(AttributeError, match="no_such_key"):
         d.no_such_key  # noqa: B018
-    assert isinstance(d, Design) and d.to_json() == out  # built once: to_json() does not change it
+    out["curve"]["mu"].clear()
+    assert isinstance(d, Design) and d.to_json()["curve"]["mu"]  # the JSON is a copy
+    assert {"mu_design", "rho_limit_answer", "sigma_limit"} <= set(dir(d))
+    assert pickle.loads(pickle.dumps(d)) == d
 
 
 def test_a_theory_design_has_no_validation_keys():

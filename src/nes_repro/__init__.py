@@ -61,6 +61,8 @@ _API = {
     "simulate": "nes_repro.simulate.integrate",
     "design": "nes_repro.design.optimise",
     "design_structure": "nes_repro.design.optimise",
+    "Design": "nes_repro.design.result",
+    "DesignOptions": "nes_repro.design.options",
 }
 
 __all__ = ["__version__", *_API]

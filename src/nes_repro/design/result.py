@@ -19,6 +19,7 @@ documents its keys, :data:`DESIGN_KEYS`); the nested records (``at_optimum``, ``
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass, fields
 from typing import Any
 
@@ -370,14 +371,22 @@ class Design:
                 return getattr(obj, name)
         raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
 
+    def __dir__(self) -> list[str]:
+        parts = (self.theory, self.simulated, self.nes, self.answer, self.origin)
+        names = {n for p in parts if p is not None for n in p.__dataclass_fields__}
+        return sorted(set(super().__dir__()) | names)
+
     def to_json(self) -> dict[str, Any]:
         """The JSON-ready dict of the design (keys :data:`DESIGN_KEYS`, :data:`VALIDATION_KEYS`
-        where simulated, ``reasons``, and ``source``, ``placement`` for a structure file)."""
-        out = {**design_view(self.theory, self.simulated, self.warnings, self.nes, self.answer)}
+        where simulated, ``reasons``, and ``source``, ``placement`` for a structure file).
+
+        A new dict each call, nested records copied: changing it leaves the design as it is.
+        """
+        out = design_view(self.theory, self.simulated, self.warnings, self.nes, self.answer)
         out["reasons"] = dict(self.reasons)
         if self.origin is not None:
             out.update(source=self.origin.source, placement=dict(self.origin.placement))
-        return out
+        return copy.deepcopy(out)
 
 
 def design_view(

@@ -79,7 +79,7 @@ def simulated_limit(
     nes0 : NES
         The NES whose damping is set to ``mu omega``.
     settings : LimitSettings
-        The search's settings (:func:`~nes_repro.design.validate.validation_settings`).
+        The search's settings (:meth:`~nes_repro.design.options.DesignOptions.settings`).
     progress : bool or None
         Progress bar of the search (``None``: only on a terminal).
     seed : float, optional
