@@ -110,3 +110,24 @@ def test_budget_counts_the_steps_the_rules_run_with(path, label):
     before = seconds(cfg)
     node[path[-1]] /= 2
     assert seconds(cfg) > before * 1.001
+
+
+def test_every_rule_that_simulates_is_priced():
+    """A rule that takes the compiled kernel as its ``kernel`` input simulates; the budget must
+    price it, or a new simulation would pass the guard unpriced (the engine's compile rule
+    itself is the kernel's producer)."""
+    import re
+
+    from nes_repro.pipeline.atlas import atlas_eps_grid
+
+    simulating = set()
+    for smk in (ROOT / "workflow/rules").glob("*.smk"):
+        for m in re.finditer(r"^rule (\w+):\n(.*?)(?=^rule |\Z)", smk.read_text(), re.S | re.M):
+            if re.search(r"^\s+kernel=", m.group(2), re.M):
+                simulating.add(m.group(1))
+    assert {"limit_sweep", "atlas_chunk", "claims_data"} <= simulating  # the pattern finds them
+    a = CONFIG["atlas"]
+    items = pipeline_work(CONFIG, OMEGA, atlas_eps_grid(a["eps_min"], a["eps_max"], a["n_eps"]), root=ROOT)
+    priced = {r for i in items for r in i.rules}
+    assert simulating - priced == set(), f"rules that simulate with no budget item: {simulating - priced}"
+    assert priced <= simulating

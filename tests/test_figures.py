@@ -120,7 +120,7 @@ def _check_table(df, n_min, tmp_path, name):
 
 
 def test_tables_cover_every_paper_figure():
-    assert set(tables.TABLES) == set(FIGURES)
+    assert set(tables.TABLES) == set(FIGURES), "tables.TABLES lists the paper's figures (group 'paper')"
 
 
 def test_fig01_fig07_fig08_tables(red, tmp_path):
@@ -487,8 +487,11 @@ def test_every_series_of_a_committed_table_moves_its_figure(spec):
     # committed table drawn 5 % high (one numeric column at a time) must change what the
     # figure shows; a series the figure ignores, or draws from elsewhere, fails by name
     path = ROOT / "figures" / "data" / f"{spec.name}.csv"
-    if not path.is_file():
-        pytest.skip(f"no committed table {path.name} in this checkout")
+    if not any(path.parent.glob("*.csv")):
+        pytest.skip("no figure table committed in this checkout")
+    assert path.is_file(), (
+        f"{spec.name} is in the registry without its table {path.name}: build and commit it"
+    )
     module = importlib.import_module(f"nes_repro.figures.{spec.name}")
     df = pd.read_csv(path)
     key = "series" if "series" in df else "law"

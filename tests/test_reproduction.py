@@ -198,6 +198,10 @@ def test_every_committed_table_has_a_key_and_a_tolerance_per_numeric_column():
     ).stdout.split()
     if not tracked:
         pytest.skip("no figure table committed in this checkout")
+    from nes_repro.figures import REGISTRY
+
+    missing = sorted(s.name for s in REGISTRY if f"figures/data/{s.name}.csv" not in tracked)
+    assert not missing, f"figures of the registry without a committed table (build, commit): {missing}"
     for rel in tracked:
         name = Path(rel).stem
         assert name in CONFIG["tables"], rel

@@ -82,7 +82,10 @@ def test_one_rule_draws_every_registered_figure_from_its_module():
         assert (ROOT / "src/nes_repro/figures" / f"{spec.name}.py").is_file(), spec.name
         assert spec.group in ("paper", "atlas"), spec.name
     # the paper's eight figures, in its order; the rest beyond the paper
-    assert len(FIGURES) == 8 and FIGURES[0] == "fig01_critical_manifold"
+    assert len(FIGURES) == 8 and FIGURES[0] == "fig01_critical_manifold", (
+        "group 'paper' holds the paper's eight figures, in its order; a figure beyond the paper "
+        "is in group 'atlas' (built by `snakemake atlas`)"
+    )
     assert {"atlas_error_maps", "atlas_limits"} <= set(ATLAS_FIGURES)
 
 

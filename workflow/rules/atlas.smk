@@ -53,7 +53,7 @@ rule atlas_chunk:
 rule atlas_merge:
     input:
         code("atlas_merge"),
-        kernel="results/engine_kernel.txt",  # its code imports the engine
+        engine="results/engine_kernel.txt",  # its code imports the engine (it does not simulate)
         model="results/model/wing_reduction.nc",
         chunks=ATLAS_CHUNKS,
     output:
@@ -71,7 +71,7 @@ rule atlas_merge:
 rule atlas_claims:
     input:
         code("atlas_claims"),
-        kernel="results/engine_kernel.txt",  # its code imports the engine
+        engine="results/engine_kernel.txt",  # its code imports the engine (it does not simulate)
         registry=REPO / "config/claims_atlas.yaml",
         atlas="results/atlas/atlas.nc",
         figures=[ancient(f"figures/{f}.pdf") for f in ATLAS_FIGURES],  # linked, not read

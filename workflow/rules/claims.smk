@@ -44,7 +44,7 @@ rule claims_data:
 rule claims:
     input:
         code("claims"),
-        kernel="results/engine_kernel.txt",  # its code imports the engine
+        engine="results/engine_kernel.txt",  # its code imports the engine (it does not simulate)
         registry=REPO / "config/claims.yaml",
         shipped_full=REPO / "config/config.yaml",
         shipped_quick=REPO / "config/quick.yaml",

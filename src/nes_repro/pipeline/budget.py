@@ -41,11 +41,15 @@ class WorkItem:
         The config keys that set its size, for the refusal message.
     seconds : float
         CPU seconds on one core.
+    rules : tuple of str
+        The workflow rules whose simulations it prices (a rule that simulates, i.e. takes
+        the compiled kernel as its ``kernel`` input, must be priced by one item).
     """
 
     label: str
     keys: str
     seconds: float
+    rules: tuple[str, ...] = ()
 
 
 def _search_seconds(config: dict[str, Any], systems, eps_values, n_mu: int, omega: float) -> float:
@@ -143,6 +147,7 @@ def pipeline_work(
             "Fig. 6 limit sweeps",
             "fig06.n_mu_sim, fig06.eps, fig06.systems, search",
             _search_seconds(config, f6["systems"], f6["eps"], f6["n_mu_sim"], omega),
+            ("limit_sweep", "limit_sweep_chunk"),
         )
     ]
     f4, f5, f2 = config["fig04"], config["fig05"], config["fig02"]
@@ -151,6 +156,7 @@ def pipeline_work(
             "Fig. 4 runs",
             "fig04.t_end, fig04.dt, fig04.thetas",
             _runs_seconds("full", f4["t_end"], f4["dt"], 1.0, 2 * len(f4["thetas"])),  # t_end in fast time
+            ("fig04_runs",),
         )
     )
     items.append(
@@ -158,19 +164,28 @@ def pipeline_work(
             "Fig. 5 run",
             "fig05.tau_end, fig05.eps, fig05.dt",
             _runs_seconds("slow", f5["tau_end"], f5["dt"], f5["eps"]),
+            ("fig05_slow_flow",),
         )
     )
     span = f2["v_end"] - f2["v0"]  # the slow time of the normal form's run
     fig2 = _runs_seconds("normal-form", span, f2["dt"], f2["eps_hat"]) if span > 0 else 0.0
-    items.append(WorkItem("Fig. 2 run", "fig02.eps_hat, fig02.dt", fig2))
+    items.append(WorkItem("Fig. 2 run", "fig02.eps_hat, fig02.dt", fig2, ("normal_form",)))
     if "jump_scaling" in config:
-        items.append(WorkItem("jump scaling runs", "jump_scaling.eps", _jump_scaling_seconds(config)))
+        items.append(
+            WorkItem(
+                "jump scaling runs",
+                "jump_scaling.eps, jump_scaling.tau_end, jump_scaling.dt",
+                _jump_scaling_seconds(config),
+                ("jump_scaling",),
+            )
+        )
     if "claims_data" in config:
         items.append(
             WorkItem(
                 "claims data runs",
                 "claims_data.fold_passage.eps, claims_data.paired, claims_data.smr_bound",
                 _claims_data_seconds(config, omega),
+                ("claims_data",),
             )
         )
     if "design_map" in config:
@@ -179,6 +194,7 @@ def pipeline_work(
                 "design map",
                 "design_map.n_vary, design_map.eps, design_map.search",
                 _design_map_seconds(config, root),
+                ("design_map",),
             )
         )
     if atlas_eps is not None:
@@ -188,6 +204,7 @@ def pipeline_work(
                 "atlas limit searches",
                 "atlas.n_eps, atlas.eps_min, atlas.n_mu, atlas.systems, search",
                 _search_seconds(config, a["systems"], atlas_eps, a["n_mu"], omega),
+                ("atlas_chunk",),
             )
         )
     return items

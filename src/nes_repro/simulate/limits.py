@@ -108,7 +108,7 @@ def mitigation_limit(
     system: str,
     primary: PrimaryStructure,
     nes: NES,
-    settings: LimitSettings = LimitSettings(),
+    settings: LimitSettings | None = None,
     reduction: ModalReduction | None = None,
     progress: bool | None = None,
     oracle: Oracle | None = None,
@@ -120,15 +120,21 @@ def mitigation_limit(
     ----------
     system : {"slow", "full"}
         ``"slow"``: slow flow (``settings.variant``) with the reduction's ``a, b``;
-        ``"full"``: the rescaled linear primary + NES (eq:airfiolnodim2a).
+        ``"full"``: the rescaled linear primary + NES (eq:airfiolnodim2a).  It also says
+        which system a given ``oracle`` integrates: the full order's scan is capped below
+        the largest rho its eigenvalue curve reaches.
     primary, nes : model objects
         ``nes.eps`` and ``nes.damping`` fix eps and mu.
-    settings : LimitSettings
+    settings : LimitSettings, optional
+        Default ``LimitSettings.for_system(system)`` (the step of :data:`DEFAULT_DT`).
     reduction : ModalReduction, optional
     progress : bool, optional
         Progress bar (default: only on a terminal).
     oracle : optional
-        Replace the engine oracle (the benchmark passes :class:`ScipyFullOrderOracle`).
+        Replace the engine oracle: any callable ``oracle(rhos) -> bool array`` (True =
+        harmful) on the same system; its ``system`` attribute, if any, labels the result
+        (``benchmarks/scipy_baseline.py`` holds ``ScipyFullOrderOracle``, the full order on
+        scipy's ``solve_ivp``).
     seed : float, optional
         Guess of the limit for the seeded search (``settings.seeded``); default
         :func:`theory_seed` (``rho^U_eps``).  A sweep passes its neighbour's limit.
@@ -137,17 +143,19 @@ def mitigation_limit(
     -------
     LimitResult
     """
+    if system not in ("slow", "full"):
+        raise ParameterError(f"system must be 'slow' or 'full', got {system!r}")
+    settings = LimitSettings.for_system(system) if settings is None else settings
     red = reduction if reduction is not None else reduce_system(primary, nes)
     if oracle is None:
-        if system == "slow":
-            oracle = SlowFlowOracle(red, settings)
-        elif system == "full":
-            oracle = FullOrderOracle(primary, nes, red, settings)
-        else:
-            raise ParameterError(f"system must be 'slow' or 'full', got {system!r}")
+        oracle = (
+            SlowFlowOracle(red, settings)
+            if system == "slow"
+            else FullOrderOracle(primary, nes, red, settings)
+        )
     lo, hi = default_range(red, settings)
     note = ""
-    if getattr(oracle, "system", system) in ("full", "scipy"):
+    if system == "full":
         rmax, smax = reachable_rho_max(red)
         if hi > 0.99 * rmax:
             hi = 0.99 * rmax

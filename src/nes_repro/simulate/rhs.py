@@ -1,8 +1,10 @@
-"""Right-hand sides of every system the engine integrates.
+"""Right-hand sides of every system the engine integrates, compiled (:func:`rhs_kernel`).
 
-Four families, each as a frozen parameter bundle that knows how to pack itself into the
-flat parameter vector of the compiled kernel (:mod:`nes_repro.simulate.integrate`) and how to
-evaluate its vector field from Python (for scipy reference solutions):
+The systems themselves are frozen parameter bundles in :mod:`nes_repro.simulate.slow_flow`
+(:class:`SlowFlowSystem`, :class:`NormalFormSystem`) and :mod:`nes_repro.simulate.full_order`
+(:class:`FullOrderSystem`); each packs itself into the flat parameter vector of the compiled
+kernel (:mod:`nes_repro.simulate.rk4`) and evaluates its vector field from Python through
+:func:`evaluate_rhs` (for scipy reference solutions):
 
 * :class:`SlowFlowSystem` -- the complex averaged slow flow eq:slowcomplex2 in the sign
   convention of eq:slowReal (``variant="complex"``), and the approximated slow flow
