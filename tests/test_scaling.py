@@ -205,3 +205,16 @@ def test_asymptotic_series_are_converged_and_insensitive_to_round_off(wing_red):
         r = rho_eps_U_asymptotic(a, b, mu, alpha, eps)
         assert rho_eps_U_asymptotic(a2, b2, mu, alpha, eps) == pytest.approx(r, rel=1e-9)
         assert rho_eps_U_asymptotic(a, b, mu, alpha, eps, h=5e-6) == pytest.approx(r, rel=1e-9)
+
+
+@pytest.mark.parametrize("c", [1e-6, 1e-3, 1e3])
+def test_scaling_law_is_invariant_under_the_scale_of_a_and_b(wing_red, c):
+    # the slow flow eq:slowcomplex2 is unchanged by a, b, rho -> c a, c b, c rho with
+    # eps -> eps / c: the limits scale with c. A light NES on a heavy structure (a, b ~ 1e-6)
+    # is this case; a finite-difference step fixed in rho broke it (nan)
+    a, b, mu, alpha, eps = wing_red.a, wing_red.b, 0.2, wing_red.alpha, 0.005
+    ref_asym = rho_eps_U_asymptotic(a, b, mu, alpha, eps)
+    ref = rho_eps_U(a, b, mu, alpha, eps)
+    assert rho_eps_U_asymptotic(c * a, c * b, mu, alpha, eps / c) == pytest.approx(c * ref_asym, rel=1e-6)
+    assert rho_eps_U(c * a, c * b, mu, alpha, eps / c) == pytest.approx(c * ref, rel=1e-6)
+    assert rho0_U(c * a, c * b, mu) == pytest.approx(c * rho0_U(a, b, mu), rel=1e-12)

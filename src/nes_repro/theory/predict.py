@@ -444,7 +444,8 @@ def _asym(a, b, mu, alpha, eps, c: Collector):
             "rho_eps_U_asym: mu > mu*, eq:mitlimEps expands around rho^U_0 where s^U is s^e_1, "
             "not the limit rho^S"
         )
-    return [rho_eps_U_asymptotic(a, b, mu, alpha, eps)]
+    v = rho_eps_U_asymptotic(a, b, mu, alpha, eps)
+    return [(v, "eq:mitlimEps is not finite here (the finite difference of s^e_2 at rho^U_0 failed)")]
 
 
 def _mu_eps_opt(a, b, alpha, eps, c: Collector):

@@ -201,14 +201,17 @@ def rho_eps_U_asymptotic(
     """First-order expansion in ``nu = eps^(2/3)`` of ``rho^U_eps`` (eq:mitlimEps).
 
     ``rho^U_0 + eps^(2/3) K^inf(rho^U_0) / (H'(s^e_2) d_rho s^e_2)`` at ``rho = rho^U_0``;
-    ``d_rho s^e_2`` by a fourth-order centred difference of step ``h``: on the wing the
-    series moves by at most 3e-10 (relative) under a 1e-15 change of ``a`` and ``b`` and by
-    1e-10 when ``h`` is halved (a larger step meets the curvature of ``s^e_2`` near mu*).
+    ``d_rho s^e_2`` by a fourth-order centred difference of step ``h min(1, rho^U_0)``: on the
+    wing (``rho^U_0 = 2.3``, step ``h``) the series moves by at most 3e-10 (relative) under a
+    1e-15 change of ``a`` and ``b`` and by 1e-10 when ``h`` is halved (a larger step meets the
+    curvature of ``s^e_2`` near mu*).  The step shrinks with ``rho^U_0``, which scales with
+    ``a`` and ``b`` (a light NES on a heavy structure has ``rho^U_0 ~ 1e-6``): a fixed step
+    would straddle ``rho = 0`` there.
     """
     check_mu(mu)
     r0 = rho0_U(a, b, mu)
     s2 = _s_e2(r0, a, b, mu, alpha)
-    ds = _d1(lambda r: _s_e2(r, a, b, mu, alpha), r0, h)
+    ds = _d1(lambda r: _s_e2(r, a, b, mu, alpha), r0, h * min(1.0, abs(r0)))
     fs = fold_scaling(r0, a, b, mu, alpha, eps)
     dH = float(critical_manifold_derivative(s2, mu, alpha))
     return r0 + eps ** (2.0 / 3.0) * fs.Kinf / (dH * ds)
