@@ -177,7 +177,8 @@ def test_design_never_raises_but_for_an_undesignable_structure(p, q):
     try:
         # the wing's step keeps the searches cheap (the structure's own step and the
         # convergence rerun have their tests: test_structure_step_on_random_structures,
-        # test_design_convergence.py); the property is about exceptions and nulls
+        # test_design_convergence.py), as do short, coarse searches: the property is about
+        # exceptions and nulls, not the limits' accuracy
         d = design(
             p,
             nes.A,
@@ -186,7 +187,7 @@ def test_design_never_raises_but_for_an_undesignable_structure(p, q):
             m_h=q["m_h"],
             xi_h=q["xi_h"],
             n_mu=9,
-            options=DesignOptions(limit={"dt": 0.05}),
+            options=DesignOptions(limit={"dt": 0.05, "t_end": 30.0, "rtol": 1e-2, "n_verify": 0}),
             check_convergence=False,
         )
     except DesignError as err:

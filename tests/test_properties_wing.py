@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 from scipy.optimize import brentq, minimize_scalar
 
 from nes_repro.design.optimise import DesignError, design
+from nes_repro.design.options import DesignOptions
 from nes_repro.model.wing import wing_nes, wing_primary
 from nes_repro.theory.centre_manifold import (
     airy_zeros,
@@ -353,8 +354,17 @@ def test_design_never_raises_but_for_an_undesignable_structure(pl):
     p, nes, _ = _reduce(pl)
     try:
         d = design(
-            p, nes.A, nes.B_tilde, pl["eps"], m_h=pl["m_h"], xi_h=pl["xi_h"], n_mu=9, check_convergence=False
-        )  # its own tests: test_design_convergence.py
+            p,
+            nes.A,
+            nes.B_tilde,
+            pl["eps"],
+            m_h=pl["m_h"],
+            xi_h=pl["xi_h"],
+            n_mu=9,
+            check_convergence=False,  # its own tests: test_design_convergence.py
+            # the paths, not the limits' accuracy, are under test: short, coarse searches
+            options=DesignOptions(limit={"t_end": 30.0, "rtol": 1e-2, "n_verify": 0}),
+        )
     except DesignError as err:
         msg = str(err)
         assert "\n" not in msg and "no mitigation" in msg
