@@ -131,3 +131,10 @@ def test_every_rule_that_simulates_is_priced():
     priced = {r for i in items for r in i.rules}
     assert simulating - priced == set(), f"rules that simulate with no budget item: {simulating - priced}"
     assert priced <= simulating
+
+
+def test_a_misspelt_design_map_search_key_is_refused_naming_it():
+    cfg = copy.deepcopy(CONFIG)
+    cfg["design_map"]["search"]["rtoll"] = 1e-3
+    with pytest.raises(ParameterError, match=r"^config design_map\.search: unknown design option\(s\) rtoll"):
+        pipeline_work(cfg, OMEGA, root=ROOT)

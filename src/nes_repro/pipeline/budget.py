@@ -122,7 +122,10 @@ def _design_map_seconds(config: dict[str, Any], root: str | Path) -> float:
     spec = load_structure(Path(root) / d["system"])
     name, lo, hi = parse_vary(d["vary"])
     n = len(placement_values(spec, name, lo, hi, d["n_vary"]))
-    return map_work_seconds(spec, float(d["eps"]), n, d["search"])
+    try:
+        return map_work_seconds(spec, float(d["eps"]), n, d["search"])
+    except ParameterError as err:  # the schema leaves the keys to the design options
+        raise ParameterError(f"config design_map.search: {err}") from None
 
 
 def pipeline_work(
