@@ -19,8 +19,10 @@ from __future__ import annotations
 import math
 import sys
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
+import yaml
 
 from nes_repro.model.wing import wing_nes, wing_primary
 from nes_repro.simulate.full_order import full_order_system
@@ -31,6 +33,11 @@ from nes_repro.simulate.limits import mitigation_limit
 from nes_repro.simulate.slow_flow import SlowFlowSystem
 from nes_repro.theory.reduction import reduce_system
 
+#: The RK4 step of the claims' paired runs, which these runs repeat (config claims_data.paired.dt).
+PAIRED_DT = yaml.safe_load((Path(__file__).resolve().parents[1] / "config/config.yaml").read_text())[
+    "claims_data"
+]["paired"]["dt"]
+
 
 def _paired_runs(eps: float, rho: float, t_end: float = 60.0):
     primary = wing_primary()
@@ -38,7 +45,7 @@ def _paired_runs(eps: float, rho: float, t_end: float = 60.0):
     red = reduce_system(primary, nes)
     full = full_order_system(primary, nes, red.sigma(rho), red)
     sample = 2 * math.pi * eps
-    dt = 0.05  # the step of the claims' paired runs (config claims_data.paired.dt)
+    dt = PAIRED_DT
     rf = simulate(full, full.initial_state(0.05), t_end=t_end, dt=dt, sample_dt=sample, bound=10.0).run(0)
     phi1, phi2 = full.slow_flow_phases(rf["y"][:1], rf["t"][:1])
     slow = SlowFlowSystem.from_reduction(red, rho)

@@ -31,11 +31,11 @@ import xarray as xr
 from scipy import stats
 
 from nes_repro._atomic import atomic_write_text
+from nes_repro._json import to_jsonable
 from nes_repro.claims.pointwise import extremum_index
 from nes_repro.claims.registry import limit_flag, read_claim_records, search_rtol
 from nes_repro.model.errors import ParameterError
 from nes_repro.pipeline.atlas import LAWS, abs_error_bounds, relative_error_bounds
-from nes_repro.pipeline.io import to_jsonable
 from nes_repro.simulate.local_check import reproducible_band
 
 __all__ = [

@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from nes_repro._atomic import atomic_write_text
+from nes_repro._json import to_jsonable
 from nes_repro.claims.measures import MEASURES_THEORY
 from nes_repro.claims.measures_data import MEASURES_DATA
 from nes_repro.claims.measures_fig6 import MEASURES_FIG6
@@ -24,7 +25,6 @@ from nes_repro.claims.registry import INPUT_FILES, ClaimInputs, MeasureError, No
 from nes_repro.claims.report_md import report_markdown
 from nes_repro.claims.sentences import sentences
 from nes_repro.model.errors import ParameterError
-from nes_repro.pipeline.io import to_jsonable
 
 __all__ = [
     "MEASURES",

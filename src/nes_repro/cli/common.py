@@ -281,7 +281,7 @@ def emit_summary(summary: dict[str, Any], as_json: bool) -> None:
     as_json : bool
         ``--json``.
     """
-    from nes_repro.pipeline.io import to_jsonable
+    from nes_repro._json import to_jsonable
 
     if as_json:
         print(json.dumps(to_jsonable(summary), indent=2, sort_keys=True))

@@ -20,7 +20,6 @@ the JSON attributes listed in :data:`JSON_ATTRS` back into Python objects.
 from __future__ import annotations
 
 import json
-import math
 import os
 from collections.abc import Mapping
 from datetime import UTC, datetime
@@ -31,6 +30,7 @@ import numpy as np
 import xarray as xr
 
 from nes_repro._atomic import atomic_write
+from nes_repro._json import to_jsonable
 from nes_repro.model.errors import ParameterError
 from nes_repro.theory.equations import number_refs
 
@@ -44,29 +44,6 @@ __all__ = [
 
 #: Global attributes stored as JSON strings and decoded by :func:`read_dataset`.
 JSON_ATTRS = ("parameters", "summary", "regime_details")
-
-
-def to_jsonable(obj: Any) -> Any:
-    """Recursively convert numpy scalars/arrays, tuples and non-finite floats for JSON.
-
-    Non-finite floats become ``None`` (JSON has no NaN).
-    """
-    if isinstance(obj, Mapping):
-        return {str(k): to_jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [to_jsonable(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return to_jsonable(obj.tolist())
-    if isinstance(obj, (np.bool_, bool)):
-        return bool(obj)
-    if isinstance(obj, np.integer):
-        return int(obj)
-    if isinstance(obj, (np.floating, float)):
-        v = float(obj)
-        return v if math.isfinite(v) else None
-    if isinstance(obj, complex):
-        return {"re": to_jsonable(obj.real), "im": to_jsonable(obj.imag)}
-    return obj
 
 
 def git_commit(start: str | os.PathLike | None = None) -> str | None:

@@ -63,6 +63,7 @@ from typing import Any
 
 import numpy as np
 
+from nes_repro._json import to_jsonable
 from nes_repro.model.errors import ParameterError
 from nes_repro.simulate.local_check import local_check
 from nes_repro.simulate.oracles import FullOrderOracle, SlowFlowOracle
@@ -337,22 +338,7 @@ class LimitResult:
         dict
             Plain ``float``, ``int``, ``bool``, ``str``, ``None``, lists and dicts only.
         """
-        return _json_ready(asdict(self))
-
-
-def _json_ready(obj: Any) -> Any:
-    """``obj`` with tuples as lists, numpy scalars as Python ones and nan/inf as ``None``."""
-    if isinstance(obj, dict):
-        return {str(k): _json_ready(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_json_ready(v) for v in obj]
-    if isinstance(obj, (bool, np.bool_)):
-        return bool(obj)
-    if isinstance(obj, (int, np.integer)):
-        return int(obj)
-    if isinstance(obj, (float, np.floating)):
-        return float(obj) if math.isfinite(obj) else None
-    return obj
+        return to_jsonable(asdict(self))
 
 
 # --------------------------------------------------------------------------------------
