@@ -16,9 +16,14 @@ and prints, for HEAD, one markdown row per command: wall time, CPU time of the j
 the environment that made them, ``OPENBLAS_CORETYPE=Haswell`` -- and the quick profile writes
 under its own output root). Then the CPU-seconds per stage (the sum of the
 rules' Snakemake benchmark files, by rule file of ``workflow/rules/``: stable under load,
-unlike wall time) of HEAD and of the baseline with their ratio, and the job start-up: the
-CPU-seconds of importing what each workflow script imports, before any work. The README's
-timing table is this script's output. Wall times depend on the machine and its load.
+unlike wall time) of HEAD and of the baseline with their ratio, beside HEAD's exact CPU per
+stage from its jobs' logs (the last record of every job, ``nes_repro.pipeline.job.CPU_RECORD``;
+the benchmark files sample a job once a second, every 30 s after its first 30 s, and miss
+up to one interval of each job). Then the job start-up: the CPU-seconds each job of HEAD's
+full build spent before its work began (interpreter, Snakemake's preamble, the script's
+imports), from the same records, and for both commits the CPU-seconds of importing what
+each workflow script imports. The README's timing table is this script's output. Wall
+times depend on the machine and its load.
 """
 
 from __future__ import annotations
@@ -107,6 +112,35 @@ def stage_cpu(root: Path) -> dict[str, float]:
     return totals
 
 
+#: A job's CPU record in its log (the format of nes_repro.pipeline.job.CPU_RECORD).
+CPU_LINE = re.compile(r"job CPU ([0-9.]+) s, of which start-up ([0-9.]+) s")
+
+
+def job_cpu(root: Path) -> dict[str, tuple[float, float]]:
+    """``log stem -> (CPU-s of the job, CPU-s of its start-up)`` from the clone's job logs."""
+    out = {}
+    for log in sorted((root / "logs").glob("*.log")):
+        found = CPU_LINE.findall(log.read_text())
+        if found:
+            out[log.stem] = (float(found[-1][0]), float(found[-1][1]))
+    return out
+
+
+def stage_job_cpu(root: Path) -> dict[str, float]:
+    """Exact CPU-seconds per stage: the jobs' own records, by the stage of their benchmark file."""
+    prefixes = _stage_of_benchmark(root)
+    figures = _figure_names(root)
+    rest = [s for p, s in prefixes if not p and not (figures and s == "figures")]
+    fallback = rest[0] if len(rest) == 1 else "other"
+    totals: dict[str, float] = {}
+    for stem, (cpu, _) in job_cpu(root).items():
+        stage = next((s for p, s in prefixes if p and stem.startswith(p)), None)
+        if stage is None:
+            stage = "figures" if stem in figures else fallback
+        totals[stage] = totals.get(stage, 0.0) + cpu
+    return totals
+
+
 def startup_cpu(root: Path) -> list[tuple[str, float]]:
     """CPU-seconds of each workflow script's imports (``import`` lines only), one process each."""
     out = []
@@ -140,8 +174,9 @@ def main(argv: list[str] | None = None) -> int:
         head, base = _clone(scratch / "head"), _clone(scratch / "base", args.baseline)
         rows = _run_all(head, _clone(scratch / "head-quick"), not args.no_atlas)
         _run_all(base, _clone(scratch / "base-quick", args.baseline), not args.no_atlas)
-        cpu_head, cpu_base = stage_cpu(head), stage_cpu(base)
-        starts = startup_cpu(head)
+        cpu_head, cpu_base, exact = stage_cpu(head), stage_cpu(base), stage_job_cpu(head)
+        jobs = job_cpu(head)
+        starts, starts_base = startup_cpu(head), startup_cpu(base)
     finally:
         if not args.keep:
             shutil.rmtree(scratch, ignore_errors=True)
@@ -152,19 +187,29 @@ def main(argv: list[str] | None = None) -> int:
     for r in rows:
         changed = ", ".join(r["changed"]) or "none"
         print(f"| `{r['command']}` | {r['wall']:.0f} s | {r['cpu']:.0f} s | {r['lines']} | {changed} |")
-    print(f"\n| stage (rule file) | CPU-s, HEAD | CPU-s, {args.baseline} | ratio |")
-    print("|---|---|---|---|")
+    print(
+        f"\n| stage (rule file) | CPU-s, HEAD | CPU-s, {args.baseline} | ratio | CPU-s, HEAD, jobs' records |"
+    )
+    print("|---|---|---|---|---|")
     for stage in sorted(set(cpu_head) | set(cpu_base)):
         a, b = cpu_head.get(stage, 0.0), cpu_base.get(stage, 0.0)
-        print(f"| {stage} | {a:.1f} | {b:.1f} | {a / b if b else float('nan'):.2f} |")
+        ratio = a / b if b else float("nan")
+        print(f"| {stage} | {a:.1f} | {b:.1f} | {ratio:.2f} | {exact.get(stage, 0.0):.1f} |")
     a, b = sum(cpu_head.values()), sum(cpu_base.values())
-    print(f"| all | {a:.1f} | {b:.1f} | {a / b if b else float('nan'):.2f} |")
-    sec = [s for _, s in starts]
-    print(
-        f"\njob start-up (imports of each of {len(sec)} workflow scripts): "
-        f"mean {sum(sec) / len(sec):.2f} CPU-s, "
-        f"max {max(sec):.2f} ({max(starts, key=lambda x: x[1])[0]})"
-    )
+    print(f"| all | {a:.1f} | {b:.1f} | {a / b if b else float('nan'):.2f} | {sum(exact.values()):.1f} |")
+    if jobs:
+        up = sorted((u, stem) for stem, (_, u) in jobs.items())
+        print(
+            f"\njob start-up, measured ({len(up)} jobs of HEAD's builds): mean "
+            f"{sum(u for u, _ in up) / len(up):.2f} CPU-s, median {up[len(up) // 2][0]:.2f}, "
+            f"max {up[-1][0]:.2f} ({up[-1][1]})"
+        )
+    for rev, st in (("HEAD", starts), (args.baseline, starts_base)):
+        sec = [x for _, x in st]
+        print(
+            f"imports of each of {len(sec)} workflow scripts, {rev}: mean {sum(sec) / len(sec):.2f} CPU-s, "
+            f"max {max(sec):.2f} ({max(st, key=lambda x: x[1])[0]})"
+        )
     return 1 if any(r["changed"] for r in rows) else 0
 
 

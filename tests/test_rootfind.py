@@ -55,8 +55,9 @@ def test_brent_is_called_through_refine_root_only():
     from pathlib import Path
 
     src = Path(__file__).resolve().parents[1] / "src" / "nes_repro"
-    users = [p.relative_to(src).as_posix() for p in src.rglob("*.py") if "brentq" in p.read_text()]
-    assert users == ["model/rootfind.py"]
+    users = [p.relative_to(src).as_posix() for p in src.rglob("*.py") if "brent_root(" in p.read_text()]
+    assert sorted(users) == ["model/brent.py", "model/rootfind.py"]
+    assert not [p for p in src.rglob("*.py") if "brentq(" in p.read_text()]
 
 
 def test_prediction_failures_are_caught_by_type_not_as_any_value_error():

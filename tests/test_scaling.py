@@ -72,7 +72,7 @@ def test_K_constants_do_not_depend_on_normalisation():
     assert out[0] == pytest.approx(out[2], rel=1e-4)
 
 
-def test_airy_zeros_from_scipy():
+def test_airy_zeros_are_the_papers():
     z_aip, z_ai = airy_zeros()
     # the paper prints 5 decimals, truncated (2.338107 -> 2.33810): one unit of the last digit
     assert z_aip == pytest.approx(1.01879, abs=1e-5)  # eq:0Aip
@@ -218,3 +218,12 @@ def test_scaling_law_is_invariant_under_the_scale_of_a_and_b(wing_red, c):
     assert rho_eps_U_asymptotic(c * a, c * b, mu, alpha, eps / c) == pytest.approx(c * ref_asym, rel=1e-6)
     assert rho_eps_U(c * a, c * b, mu, alpha, eps / c) == pytest.approx(c * ref, rel=1e-6)
     assert rho0_U(c * a, c * b, mu) == pytest.approx(c * rho0_U(a, b, mu), rel=1e-12)
+
+
+def test_airy_zero_constants_are_scipys_to_the_last_bit():
+    from scipy.special import ai_zeros
+
+    from nes_repro.theory.centre_manifold import AIRY_ZEROS, airy_zeros
+
+    a, ap, _, _ = ai_zeros(1)
+    assert airy_zeros() == AIRY_ZEROS == (float(-ap[0]), float(-a[0]))

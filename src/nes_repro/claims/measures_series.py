@@ -6,10 +6,10 @@ The solved eq:defNewrhoml (root tolerance 1e-12) is the reference of every compa
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 from nes_repro.claims.pointwise import judge
 from nes_repro.claims.registry import ClaimInputs
+from nes_repro.model.brent import bounded_minimum
 from nes_repro.model.rootfind import refine_root
 from nes_repro.theory.scaling_law import fold_scaling, rho_eps_U, rho_eps_U_asymptotic
 from nes_repro.theory.zeroth_order import critical_manifold, fixed_points, fold_points, rho0_U
@@ -72,12 +72,7 @@ def drho1_zero_gives_optimum(d: ClaimInputs):
     alpha = d.alpha()
     pts = []
     for eps in (0.001, 0.005, 0.02):
-        best = minimize_scalar(
-            lambda m, e=eps: -rho_eps_U(a, b, m, alpha, e),
-            bounds=(0.2, 0.55),
-            method="bounded",
-            options={"xatol": 1e-8},
-        )
+        best = bounded_minimum(lambda m, e=eps: -rho_eps_U(a, b, m, alpha, e), 0.2, 0.55, xatol=1e-8)
         grid = np.linspace(0.2, 0.55, 36)
         nums = np.array([_drho1(a, b, alpha, eps, m)[0] for m in grid])
         k = int(np.flatnonzero(np.sign(nums[:-1]) != np.sign(nums[1:]))[0])

@@ -14,11 +14,11 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 from nes_repro.design.report import complex_str
 from nes_repro.design.result import TheoryPart
 from nes_repro.design.validate import json_float, limit_sigma
+from nes_repro.model.brent import bounded_minimum
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure, check_light_nes
 from nes_repro.model.structure_spec import is_lagrangian
@@ -194,7 +194,7 @@ def _maximise(
     if k > 0 and not fin[k - 1]:
         return float(grid[k]), float(vals[k]), "lower_domain", grid, vals
     a_, b_ = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
-    res = minimize_scalar(lambda x: -f(x), bounds=(a_, b_), method="bounded", options={"xatol": 1e-10})
+    res = bounded_minimum(lambda x: -f(x), a_, b_, xatol=1e-10)
     x = float(res.x)
     fx = f(x)
     if not fx >= vals[k]:

@@ -3,7 +3,7 @@
 A sign change found by one evaluation of a function (a vectorised scan, say) need not
 survive a second evaluation by another code path (the scalar one): the two can round
 differently at the 1e-16 level, so that on another BLAS kernel or processor the bracket
-seems to hold no root and :func:`scipy.optimize.brentq` raises ``ValueError``. Here:
+seems to hold no root and a root finder that checks the signs again refuses it. Here:
 
 * the ends are evaluated by the function that refines the root, once;
 * a zero at an end is a root (the closed form that a scan point often is);
@@ -19,13 +19,12 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
-from scipy.optimize import brentq
-
+from nes_repro.model.brent import brent_root
 from nes_repro.model.errors import NumericalError
 
 __all__ = ["NumericalError", "refine_root"]
 
-#: scipy's smallest allowed relative tolerance of Brent's method.
+#: Smallest relative tolerance of Brent's method: four units of round-off (as scipy's brentq).
 RTOL_MIN = 4.0 * 2.220446049250313e-16
 
 
@@ -50,7 +49,7 @@ def refine_root(
     args : tuple
         Extra arguments of ``f``.
     xtol, rtol, maxiter
-        As :func:`scipy.optimize.brentq`.
+        As :func:`nes_repro.model.brent.brent_root` (``rtol`` at least :data:`RTOL_MIN`).
     sign_hint : (float, float), optional
         The values another evaluation (the scan that found the bracket) gave at ``a`` and
         ``b``, of opposite signs. Where ``f`` itself does not change sign between the ends,
@@ -77,4 +76,5 @@ def refine_root(
         if not hinted:
             raise NumericalError(f"no sign change on [{a:.17g}, {b:.17g}]: f = {fa:.6g}, {fb:.6g}")
         return float(a) if abs(fa) <= abs(fb) else float(b)
-    return float(brentq(f, a, b, args=args, xtol=xtol, rtol=max(rtol, RTOL_MIN), maxiter=maxiter))
+    g = (lambda x: f(x, *args)) if args else f
+    return brent_root(g, a, b, xtol=xtol, rtol=max(rtol, RTOL_MIN), maxiter=maxiter, f_ends=(fa, fb))

@@ -10,12 +10,16 @@ import contextlib
 import json
 import logging
 import sys
+import time
 from collections.abc import Iterator
 from typing import Any
 
 from nes_repro.model.errors import ParameterError
 
-__all__ = ["logged", "rule_config", "write_with_provenance"]
+__all__ = ["CPU_RECORD", "logged", "rule_config", "write_with_provenance"]
+
+#: Format of a job's last log record: CPU-seconds of the whole job and of its start-up.
+CPU_RECORD = "job CPU %.3f s, of which start-up %.3f s"
 
 
 def rule_config(params_cfg: str) -> dict[str, Any]:
@@ -51,7 +55,15 @@ def write_with_provenance(
 
 @contextlib.contextmanager
 def logged(log_path: str | None) -> Iterator[logging.Logger]:
-    """Send the library's log records and warnings to ``log_path`` for one job."""
+    """Send the library's log records and warnings to ``log_path`` for one job.
+
+    The last record of a job that succeeds is its CPU time (:data:`CPU_RECORD`): the whole
+    process's, and the part spent before the job's work began (the interpreter, Snakemake's
+    preamble and the script's imports). benchmarks/pipeline_timing.py sums them; Snakemake's
+    benchmark files sample a job's CPU once a second (every 30 s after its first 30 s) and
+    miss up to one interval of each job.
+    """
+    start_cpu = time.process_time()
     logger = logging.getLogger("nes_repro")
     handler: logging.Handler
     if log_path:
@@ -64,6 +76,7 @@ def logged(log_path: str | None) -> Iterator[logging.Logger]:
     logging.captureWarnings(True)
     try:
         yield logger
+        logger.info(CPU_RECORD, time.process_time(), start_cpu)
     except ParameterError as exc:
         # a bad input or an unreadable intermediate: its one-line message is the whole story
         logger.error("job failed: %s", exc)

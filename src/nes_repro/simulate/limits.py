@@ -49,7 +49,7 @@ def reachable_rho_max(red: ModalReduction, n_grid: int = 161) -> tuple[float, fl
     -------
     (rho_max, sigma_at_max) : tuple of float
     """
-    from scipy.optimize import minimize_scalar
+    from nes_repro.model.brent import bounded_minimum
 
     lo, hi = red.primary.sigma_range
     span = max(hi - lo, 1.0)
@@ -73,9 +73,7 @@ def reachable_rho_max(red: ModalReduction, n_grid: int = 161) -> tuple[float, fl
         return float(vals[-1]), float(grid[-1])
     k = int(dec[0])  # first local maximum of the sampled curve, refined in its cell
     a, b = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
-    res = minimize_scalar(
-        lambda g: -growth_rate(red.primary, g), bounds=(a, b), method="bounded", options={"xatol": 1e-8}
-    )
+    res = bounded_minimum(lambda g: -growth_rate(red.primary, g), a, b, xatol=1e-8)
     return float(-res.fun * scale), float(res.x)
 
 

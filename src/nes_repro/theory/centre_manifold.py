@@ -9,12 +9,10 @@ Only the product ``a1 a2`` is physical (docs/errata.md E8).
 from __future__ import annotations
 
 import math
-from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import minimize_scalar
-from scipy.special import ai_zeros
 
+from nes_repro.model.brent import bounded_minimum
 from nes_repro.theory.zeroth_order import check_mu, critical_manifold, fold_points
 
 __all__ = [
@@ -29,17 +27,22 @@ __all__ = [
 ]
 
 
-@lru_cache(maxsize=1)
+#: ``|a'_1|``, ``|a_1|``: the first zeros of ``Ai'`` and ``Ai`` in absolute value, to double
+#: precision (Abramowitz & Stegun, table 10.13). Constants rather than a call of
+#: ``scipy.special.ai_zeros`` so that a job does not import scipy.special for two numbers;
+#: tests/test_scaling.py checks them against it to the last bit.
+AIRY_ZEROS = (1.0187929716474715, 2.3381074104597674)
+
+
 def airy_zeros() -> tuple[float, float]:
-    """First zeros of ``Ai'`` and ``Ai`` in absolute value, from scipy.
+    """First zeros of ``Ai'`` and ``Ai`` in absolute value.
 
     Returns
     -------
     (z_Aip, z_Ai) : tuple of float
         ``|a'_1|`` and ``|a_1|`` (the paper's 1.01879 and 2.33810, eq:0Aip, eq:0Ai).
     """
-    a, ap, _, _ = ai_zeros(1)
-    return float(-ap[0]), float(-a[0])
+    return AIRY_ZEROS
 
 
 def fast_rhs(r, s, Delta, mu: float, alpha: float):
@@ -157,11 +160,8 @@ def centre_manifold_coefficients_numeric(
     ``a1 = l_a^T d^2 g(t_LF + q r_a)/dq^2 / 2``, ``a2 = l_a^T d g / d r`` by centred
     differences of step ``h``.
     """
-    res = minimize_scalar(
-        lambda x: -float(critical_manifold(x, mu, alpha)),
-        bounds=(1e-6, 2.0 / math.sqrt(3 * alpha)),
-        method="bounded",
-        options={"xatol": 1e-13},
+    res = bounded_minimum(
+        lambda x: -float(critical_manifold(x, mu, alpha)), 1e-6, 2.0 / math.sqrt(3 * alpha), xatol=1e-13
     )
     s0 = float(res.x)
     r0 = float(critical_manifold(s0, mu, alpha))

@@ -15,9 +15,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import minimize_scalar
-from scipy.special import airy
 
+from nes_repro.model.brent import bounded_minimum
 from nes_repro.model.errors import NumericalError, ParameterError
 from nes_repro.model.rootfind import refine_root
 from nes_repro.theory.centre_manifold import (
@@ -149,6 +148,8 @@ def airy_law_qa(v, eps_hat: float):
     """
     if not eps_hat > 0:
         raise ParameterError(f"eps_hat must be > 0, got {eps_hat!r}")
+    from scipy.special import airy  # imported here: most jobs never draw the law
+
     v = np.asarray(v, dtype=float)
     x = -(eps_hat ** (-2.0 / 3.0)) * v
     ai, aip, _, _ = airy(x)
@@ -322,12 +323,7 @@ def _maximiser(a: complex, b: complex, alpha: float, eps: float, lo: float, hi: 
             return refine_root(slope, lo, hi, xtol=1e-13)
         except NumericalError:
             pass
-    res = minimize_scalar(
-        lambda m: -rho_eps_U(a, b, m, alpha, eps),
-        bounds=(lo, hi),
-        method="bounded",
-        options={"xatol": 1e-9},
-    )
+    res = bounded_minimum(lambda m: -rho_eps_U(a, b, m, alpha, eps), lo, hi, xatol=1e-9)
     return float(res.x)
 
 

@@ -11,8 +11,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
+from nes_repro.model.brent import bounded_minimum
 from nes_repro.model.errors import ParameterError
 from nes_repro.model.rootfind import refine_root
 from nes_repro.model.structure import MU_MAX
@@ -287,12 +287,7 @@ def mu_star_numeric(a: complex, b: complex, n_grid: int = 2000, margin: float = 
     diff = _touch_or_cross(a, b, grid)
     k = int(np.argmax(diff))
     lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n_grid - 1)]
-    res = minimize_scalar(
-        lambda m: -(rho0_U(a, b, m) - rho_S(a, b, m)),
-        bounds=(lo, hi),
-        method="bounded",
-        options={"xatol": 1e-12},
-    )
+    res = bounded_minimum(lambda m: -(rho0_U(a, b, m) - rho_S(a, b, m)), lo, hi, xatol=1e-12)
     m = float(res.x)
     if abs(rho0_U(a, b, m) - rho_S(a, b, m)) > 1e-6 * max(1.0, abs(rho_S(a, b, m))):
         sign_changes = np.flatnonzero(np.diff(np.sign(diff)))
@@ -339,10 +334,5 @@ def mu0_opt_numeric(a: complex, b: complex) -> float:
     vals = np.array([rho0_U(a, b, m) for m in grid])
     k = int(np.argmax(vals))
     lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
-    res = minimize_scalar(
-        lambda m: -rho0_U(a, b, m),
-        bounds=(lo, hi),
-        method="bounded",
-        options={"xatol": 1e-12},
-    )
+    res = bounded_minimum(lambda m: -rho0_U(a, b, m), lo, hi, xatol=1e-12)
     return float(res.x)
