@@ -12,8 +12,9 @@ Protocol (all of it in :class:`LimitSettings`, documented defaults)
 * initial condition: slow flow ``phi1 = r0`` (real), ``phi2 = s0``; full order: the
   critical mode with ``|phi1(0)| = r0`` and the NES moving with the primary
   (:meth:`~nes_repro.simulate.full_order.FullOrderSystem.initial_state`); ``r0 = 1e-3``;
-* horizon ``t_end = 100`` slow-time units ``tau`` (harmful runs escape within a few
-  relaxation cycles: tau < 6 at eps = 0.005, tau < 40 at eps = 0.1, measured);
+* horizon ``t_end = 100`` slow-time units ``tau``: most harmful runs escape within a few
+  relaxation cycles, but those just above a limit escape late, up to tau ~ 65 at the first
+  harmful grid value (``benchmarks/escape_times.py``), so the horizon is not cut shorter;
 * amplitude bound ``5 r^LF`` (relaxation cycles stay below ``r^inf ~ 1.2 r^LF``);
 * RK4 step in fast time: :data:`DEFAULT_DT`, 0.1 for the full order (wing time t) and
   0.5 for the slow flow (fast time T; its step is bounded by its NES variable, not by
