@@ -11,10 +11,11 @@ after the other:
 3. ``snakemake --cores 2 --profile profiles/quick`` (in a second fresh clone)
 
 and prints, for HEAD, one markdown row per command: wall time, CPU time of the jobs
-(children's rusage), lines printed, and whether every tracked file is unchanged afterwards
-(``git status``: the committed results equal the fresh ones byte for byte -- the builds run in
-the environment that made them, ``OPENBLAS_CORETYPE=Haswell`` -- and the quick profile writes
-under its own output root). Then the CPU-seconds per stage (the sum of the
+(children's rusage, Snakemake's own included), lines printed, whether every tracked file is
+unchanged afterwards (``git status``: the committed results equal the fresh ones byte for
+byte -- the builds run in the environment that made them, ``OPENBLAS_CORETYPE=Haswell`` --
+and the quick profile writes under its own output root), and the baseline's wall and CPU
+time. Then the CPU-seconds per stage (the sum of the
 rules' Snakemake benchmark files, by rule file of ``workflow/rules/``: stable under load,
 unlike wall time) of HEAD and of the baseline with their ratio, beside HEAD's exact CPU per
 stage from its jobs' logs (the last record of every job, ``nes_repro.pipeline.job.CPU_RECORD``;
@@ -134,7 +135,8 @@ def stage_job_cpu(root: Path) -> dict[str, float]:
     fallback = rest[0] if len(rest) == 1 else "other"
     totals: dict[str, float] = {}
     for stem, (cpu, _) in job_cpu(root).items():
-        stage = next((s for p, s in prefixes if p and stem.startswith(p)), None)
+        # a log is named as its rule's benchmark file: logs/<stem>.log, benchmarks/results/<stem>.tsv
+        stage = next((s for p, s in prefixes if p and f"{stem}.tsv".startswith(p)), None)
         if stage is None:
             stage = "figures" if stem in figures else fallback
         totals[stage] = totals.get(stage, 0.0) + cpu
@@ -173,7 +175,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         head, base = _clone(scratch / "head"), _clone(scratch / "base", args.baseline)
         rows = _run_all(head, _clone(scratch / "head-quick"), not args.no_atlas)
-        _run_all(base, _clone(scratch / "base-quick", args.baseline), not args.no_atlas)
+        rows_base = _run_all(base, _clone(scratch / "base-quick", args.baseline), not args.no_atlas)
         cpu_head, cpu_base, exact = stage_cpu(head), stage_cpu(base), stage_job_cpu(head)
         jobs = job_cpu(head)
         starts, starts_base = startup_cpu(head), startup_cpu(base)
@@ -182,11 +184,12 @@ def main(argv: list[str] | None = None) -> int:
             shutil.rmtree(scratch, ignore_errors=True)
     print(f"{os.cpu_count()} cores; load average over the last 15 min: {os.getloadavg()[2]:.1f}\n")
     print("| command (fresh clone of HEAD) | wall time | CPU time of jobs | lines printed", end="")
-    print(" | tracked files changed |")
-    print("|---|---|---|---|---|")
-    for r in rows:
+    print(f" | tracked files changed | {args.baseline}: wall, CPU |")
+    print("|---|---|---|---|---|---|")
+    for r, rb in zip(rows, rows_base):
         changed = ", ".join(r["changed"]) or "none"
-        print(f"| `{r['command']}` | {r['wall']:.0f} s | {r['cpu']:.0f} s | {r['lines']} | {changed} |")
+        print(f"| `{r['command']}` | {r['wall']:.0f} s | {r['cpu']:.0f} s | {r['lines']} | {changed}", end="")
+        print(f" | {rb['wall']:.0f} s, {rb['cpu']:.0f} s |")
     print(
         f"\n| stage (rule file) | CPU-s, HEAD | CPU-s, {args.baseline} | ratio | CPU-s, HEAD, jobs' records |"
     )

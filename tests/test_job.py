@@ -42,3 +42,14 @@ def test_a_failing_job_logs_its_reason_and_no_cpu_record(tmp_path, capsys):
     assert "eps must be > 0, got -1" in capsys.readouterr().err
     text = log.read_text()
     assert "job failed: eps must be > 0" in text and "job CPU" not in text
+
+
+def test_the_timing_benchmark_files_each_job_record_under_its_rule_file(tmp_path):
+    rules = tmp_path / "workflow" / "rules"
+    rules.mkdir(parents=True)
+    for rule_file, bench in (("model", "model.tsv"), ("sweeps", "limit_sweep_{sweep}.tsv")):
+        (rules / f"{rule_file}.smk").write_text(f'    benchmark:\n        "benchmarks/results/{bench}"\n')
+    (tmp_path / "logs").mkdir()
+    for stem, cpu in (("model", 1.5), ("limit_sweep_full_eps0.1", 2.0), ("limit_sweep_slow_eps0.1", 0.5)):
+        (tmp_path / "logs" / f"{stem}.log").write_text("x INFO " + CPU_RECORD % (cpu, 0.4) + "\n")
+    assert _timing_module().stage_job_cpu(tmp_path) == {"model": 1.5, "sweeps": 2.5}
