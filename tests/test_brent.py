@@ -118,3 +118,11 @@ def test_no_module_below_the_claims_imports_scipy_optimize_or_special_at_import(
         if not p.relative_to(SRC).as_posix().startswith("claims/") and _top_level_imports(p) & heavy
     ]
     assert offenders == []
+
+
+def test_a_nan_minimum_is_not_converged_and_a_nan_root_search_fails_by_type():
+    assert not bounded_minimum(lambda x: math.nan, 0.0, 1.0).converged
+    with pytest.raises(NumericalError, match="NaN at 0.5"):
+        brent_root(lambda x: math.nan if 0.2 < x < 0.8 else x - 0.5, 0.0, 1.0, 1e-12, 1e-15)
+    with pytest.raises(NumericalError, match="NaN at a bracket end"):
+        brent_root(lambda x: math.nan, 0.0, 1.0, 1e-12, 1e-15)

@@ -56,9 +56,12 @@ def brent_root(
     Raises
     ------
     NumericalError
-        No sign change between the ends, or no convergence within ``maxiter`` iterations.
+        No sign change between the ends, a NaN value of ``f``, or no convergence within
+        ``maxiter`` iterations.
     """
     fa, fb = (float(f(a)), float(f(b))) if f_ends is None else (float(f_ends[0]), float(f_ends[1]))
+    if math.isnan(fa) or math.isnan(fb):
+        raise NumericalError(f"f is NaN at a bracket end: f({a:.17g})={fa}, f({b:.17g})={fb}")
     if fa == 0.0:
         return float(a)
     if fb == 0.0:
@@ -87,6 +90,8 @@ def brent_root(
         a, fa = b, fb
         b += d if abs(d) > tol else math.copysign(tol, m)
         fb = float(f(b))
+        if math.isnan(fb):
+            raise NumericalError(f"f is NaN at {b:.17g}, inside the bracket: no root can be refined")
     raise NumericalError(f"Brent's method did not converge in {maxiter} iterations on [{a:.17g}, {b:.17g}]")
 
 
@@ -122,7 +127,8 @@ class BoundedMinimum:
     nfev : int
         Evaluations of ``f``.
     converged : bool
-        False when ``maxiter`` evaluations were spent before the tolerance was met.
+        False when ``maxiter`` evaluations were spent before the tolerance was met, or
+        ``f`` gave NaN at the point returned.
     """
 
     x: float
@@ -168,7 +174,7 @@ def bounded_minimum(
         m = 0.5 * (a + b)
         tol = _SQRT_EPS * abs(x) + xatol / 3.0
         if abs(x - m) <= 2.0 * tol - 0.5 * (b - a):
-            return BoundedMinimum(x, fx, nfev, True)
+            return BoundedMinimum(x, fx, nfev, not math.isnan(fx))
         if nfev >= maxiter:
             return BoundedMinimum(x, fx, nfev, False)
         d, e = _minimum_step(a, b, x, w, v, fx, fw, fv, m, tol, d, e)
