@@ -3,8 +3,8 @@
     python benchmarks/pipeline_timing.py [--baseline REV] [--no-atlas] [--keep]
 
 Clones the committed HEAD and a baseline commit (default ``HEAD~1``) into scratch folders
-(so nothing of the work tree leaks in: no results/, no numba cache), then runs in each, one
-after the other:
+(so nothing of the work tree leaks in: no results/, no numba cache), then runs each of these
+commands in HEAD's clone and then in the baseline's, before the next command:
 
 1. ``snakemake --cores 2``                         (the main job: the full configuration)
 2. ``snakemake --cores 2 atlas``                   (unless --no-atlas)
@@ -157,11 +157,20 @@ def startup_cpu(root: Path) -> list[tuple[str, float]]:
     return out
 
 
-def _run_all(clone: Path, quick: Path, atlas: bool) -> list[dict]:
-    rows = [_timed(clone, "--cores", "2")]
+def _run_pairs(clones: dict[str, tuple[Path, Path]], atlas: bool) -> dict[str, list[dict]]:
+    """Each command in the clones of both commits, one commit after the other per command.
+
+    The host's speed drifts over minutes; running HEAD and the baseline side by side, command
+    by command, keeps a drift from landing on one commit only.
+    """
+    commands = [("main", ("--cores", "2"))]
     if atlas:
-        rows.append(_timed(clone, "--cores", "2", "atlas"))
-    rows.append(_timed(quick, "--cores", "2", "--profile", "profiles/quick"))
+        commands.append(("main", ("--cores", "2", "atlas")))
+    commands.append(("quick", ("--cores", "2", "--profile", "profiles/quick")))
+    rows: dict[str, list[dict]] = {rev: [] for rev in clones}
+    for which, cmd in commands:
+        for rev, (main_clone, quick_clone) in clones.items():
+            rows[rev].append(_timed(main_clone if which == "main" else quick_clone, *cmd))
     return rows
 
 
@@ -174,8 +183,9 @@ def main(argv: list[str] | None = None) -> int:
     scratch = Path(tempfile.mkdtemp(prefix="nes-repro-timing-"))
     try:
         head, base = _clone(scratch / "head"), _clone(scratch / "base", args.baseline)
-        rows = _run_all(head, _clone(scratch / "head-quick"), not args.no_atlas)
-        rows_base = _run_all(base, _clone(scratch / "base-quick", args.baseline), not args.no_atlas)
+        quick, quick_base = _clone(scratch / "head-quick"), _clone(scratch / "base-quick", args.baseline)
+        runs = _run_pairs({"head": (head, quick), "base": (base, quick_base)}, not args.no_atlas)
+        rows, rows_base = runs["head"], runs["base"]
         cpu_head, cpu_base, exact = stage_cpu(head), stage_cpu(base), stage_job_cpu(head)
         jobs = job_cpu(head)
         starts, starts_base = startup_cpu(head), startup_cpu(base)
