@@ -95,21 +95,29 @@ def _figure_names(root: Path) -> set[str]:
     return set(re.findall(r'FigureSpec\(\s*"(\w+)"', init.read_text())) if init.is_file() else set()
 
 
-def stage_cpu(root: Path) -> dict[str, float]:
-    """CPU-seconds per stage: the ``cpu_time`` column of the rules' benchmark files."""
+def _stage_namer(root: Path):
+    """``benchmark file stem -> stage`` (its rule file) for the clone ``root``."""
     prefixes = _stage_of_benchmark(root)
     figures = _figure_names(root)
     # a rule whose benchmark file is named by a variable alone takes the rest: the figure
     # rule (its {figure}, the names of the registry) and the design map
     rest = [s for p, s in prefixes if not p and not (figures and s == "figures")]
     fallback = rest[0] if len(rest) == 1 else "other"
+
+    def stage(stem: str) -> str:
+        found = next((s for p, s in prefixes if p and f"{stem}.tsv".startswith(p)), None)
+        return found or ("figures" if stem in figures else fallback)
+
+    return stage
+
+
+def stage_cpu(root: Path) -> dict[str, float]:
+    """CPU-seconds per stage: the ``cpu_time`` column of the rules' benchmark files."""
+    stage = _stage_namer(root)
     totals: dict[str, float] = {}
     for f in sorted((root / "benchmarks" / "results").glob("*.tsv")):
         rows = list(csv.DictReader(f.open(), delimiter="\t"))
-        stage = next((s for p, s in prefixes if p and f.name.startswith(p)), None)
-        if stage is None:
-            stage = "figures" if f.stem in figures else fallback
-        totals[stage] = totals.get(stage, 0.0) + sum(float(r["cpu_time"] or 0) for r in rows)
+        totals[stage(f.stem)] = totals.get(stage(f.stem), 0.0) + sum(float(r["cpu_time"] or 0) for r in rows)
     return totals
 
 
@@ -129,17 +137,11 @@ def job_cpu(root: Path) -> dict[str, tuple[float, float]]:
 
 def stage_job_cpu(root: Path) -> dict[str, float]:
     """Exact CPU-seconds per stage: the jobs' own records, by the stage of their benchmark file."""
-    prefixes = _stage_of_benchmark(root)
-    figures = _figure_names(root)
-    rest = [s for p, s in prefixes if not p and not (figures and s == "figures")]
-    fallback = rest[0] if len(rest) == 1 else "other"
+    stage = _stage_namer(root)
     totals: dict[str, float] = {}
+    # a log is named as its rule's benchmark file: logs/<stem>.log, benchmarks/results/<stem>.tsv
     for stem, (cpu, _) in job_cpu(root).items():
-        # a log is named as its rule's benchmark file: logs/<stem>.log, benchmarks/results/<stem>.tsv
-        stage = next((s for p, s in prefixes if p and f"{stem}.tsv".startswith(p)), None)
-        if stage is None:
-            stage = "figures" if stem in figures else fallback
-        totals[stage] = totals.get(stage, 0.0) + cpu
+        totals[stage(stem)] = totals.get(stage(stem), 0.0) + cpu
     return totals
 
 
