@@ -50,7 +50,6 @@ import xarray as xr
 from nes_repro.claims import registry
 from nes_repro.claims.measures_fig6 import fig6_limit_is_rho_eps_U
 from nes_repro.claims.report import NOT_EVALUATED, evaluate_claims, load_registry
-from nes_repro.theory import centre_manifold
 from nes_repro.theory.zeroth_order import MU_MAX, mitigation_limit_zeroth_order, rho0_U
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -807,7 +806,6 @@ def _clear_caches() -> None:
     # cached by their arguments, not by the functions that computed them: a patched formula
     # must not be answered from the cache, nor leave its answers there for the next claim
     registry._predictions.cache_clear()
-    centre_manifold.airy_zeros.cache_clear()
 
 
 def _verdict(claim: dict, inputs: registry.ClaimInputs) -> str:
