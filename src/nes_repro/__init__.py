@@ -30,7 +30,7 @@ def _engine_cache_dir() -> str:
     # Keying the cache directory on a hash of every compiled source avoids that.
     here = Path(__file__).parent / "simulate"
     h = hashlib.sha256()
-    for name in ("rhs.py", "rk4.py"):
+    for name in ("rhs.py", "rk4.py", "lanes.py"):
         try:
             h.update((here / name).read_bytes())
         except OSError:

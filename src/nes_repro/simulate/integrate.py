@@ -18,11 +18,13 @@ import numpy as np
 
 from nes_repro.model.errors import IntegrationError, ParameterError
 from nes_repro.simulate.full_order import System
+from nes_repro.simulate.lanes import escape_runs, has_lanes
 from nes_repro.simulate.rk4 import BLOWUP, NONFINITE, rk4_batch
 
 __all__ = [
     "BatchResult",
     "IntegrationError",
+    "escape",
     "integrate_batch",
     "simulate",
 ]
@@ -236,6 +238,49 @@ def integrate_batch(
     )
 
 
+def _prepare(systems, y0, t_end, dt, sample_dt, time: str):
+    """The kernel's inputs of a batch: kind, packed parameters, projections, states, steps."""
+    if not isinstance(systems, (list, tuple)):
+        systems = [systems]
+    if not systems:
+        raise ParameterError("no systems given")
+    kinds = {s.kind for s in systems}
+    if len(kinds) != 1:
+        raise ParameterError(f"a batch must contain a single system kind, got {sorted(kinds)}")
+    ns = {s.n_state for s in systems}
+    if len(ns) != 1:
+        raise ParameterError("all systems of a batch must have the same state size")
+    nb = len(systems)
+    n_state = ns.pop()
+    y0 = np.asarray(y0, dtype=float)
+    if y0.ndim == 1 and y0.shape == (n_state,):
+        y0 = np.broadcast_to(y0, (nb, n_state))
+    if y0.shape != (nb, n_state):
+        raise ParameterError(f"y0 must have shape {(n_state,)} or {(nb, n_state)}, got {y0.shape}")
+    if time not in ("slow", "fast"):
+        raise ParameterError(f"time must be 'slow' or 'fast', got {time!r}")
+    stf = np.array([s.slow_time_factor for s in systems])
+    conv = 1.0 / stf if time == "slow" else np.ones(nb)
+    t_end = _as_batch("t_end", t_end, nb, float)
+    if not np.all(np.isfinite(t_end) & (t_end > 0)):
+        raise ParameterError(f"t_end must be finite and > 0, got {t_end}")
+    dt = _as_batch("dt", dt, nb, float)
+    if not np.all(np.isfinite(dt) & (dt > 0)):
+        raise ParameterError(f"dt must be finite and > 0, got {dt}")
+    t_fast = t_end * conv
+    n_steps = np.maximum(1, np.round(t_fast / dt)).astype(np.int64)
+    if sample_dt is None:
+        decim = np.maximum(1, n_steps // 2000)
+    else:
+        sdt = _as_batch("sample_dt", sample_dt, nb, float)
+        if not np.all(np.isfinite(sdt) & (sdt > 0)):
+            raise ParameterError(f"sample_dt must be finite and > 0, got {sdt}")
+        decim = np.maximum(1, np.round(sdt * conv / dt)).astype(np.int64)
+    params = np.array([s.param_vector() for s in systems])
+    proj = np.array([s.projections() for s in systems])
+    return systems[0].kind, params, proj, y0, dt, n_steps, decim, stf
+
+
 def simulate(
     systems: System | Sequence[System],
     y0: np.ndarray,
@@ -279,45 +324,8 @@ def simulate(
         Sample times are in the native fast time; ``BatchResult.run(b)["tau"]`` gives
         slow time.
     """
-    if not isinstance(systems, (list, tuple)):
-        systems = [systems]
-    if not systems:
-        raise ParameterError("no systems given")
-    kinds = {s.kind for s in systems}
-    if len(kinds) != 1:
-        raise ParameterError(f"a batch must contain a single system kind, got {sorted(kinds)}")
-    ns = {s.n_state for s in systems}
-    if len(ns) != 1:
-        raise ParameterError("all systems of a batch must have the same state size")
-    nb = len(systems)
-    n_state = ns.pop()
-    y0 = np.asarray(y0, dtype=float)
-    if y0.ndim == 1 and y0.shape == (n_state,):
-        y0 = np.broadcast_to(y0, (nb, n_state))
-    if y0.shape != (nb, n_state):
-        raise ParameterError(f"y0 must have shape {(n_state,)} or {(nb, n_state)}, got {y0.shape}")
-    if time not in ("slow", "fast"):
-        raise ParameterError(f"time must be 'slow' or 'fast', got {time!r}")
-    stf = np.array([s.slow_time_factor for s in systems])
-    conv = 1.0 / stf if time == "slow" else np.ones(nb)
-    t_end = _as_batch("t_end", t_end, nb, float)
-    if not np.all(np.isfinite(t_end) & (t_end > 0)):
-        raise ParameterError(f"t_end must be finite and > 0, got {t_end}")
-    dt = _as_batch("dt", dt, nb, float)
-    if not np.all(np.isfinite(dt) & (dt > 0)):
-        raise ParameterError(f"dt must be finite and > 0, got {dt}")
-    t_fast = t_end * conv
-    n_steps = np.maximum(1, np.round(t_fast / dt)).astype(np.int64)
-    if sample_dt is None:
-        decim = np.maximum(1, n_steps // 2000)
-    else:
-        sdt = _as_batch("sample_dt", sample_dt, nb, float)
-        if not np.all(np.isfinite(sdt) & (sdt > 0)):
-            raise ParameterError(f"sample_dt must be finite and > 0, got {sdt}")
-        decim = np.maximum(1, np.round(sdt * conv / dt)).astype(np.int64)
-    params = np.array([s.param_vector() for s in systems])
-    proj = np.array([s.projections() for s in systems])
-    res = integrate_batch(systems[0].kind, params, proj, y0, dt, n_steps, decim, bound, stf)
+    kind, params, proj, y0, dt, n_steps, decim, stf = _prepare(systems, y0, t_end, dt, sample_dt, time)
+    res = integrate_batch(kind, params, proj, y0, dt, n_steps, decim, bound, stf)
     if raise_on_nonfinite and np.any(res.status == NONFINITE):
         b = int(np.flatnonzero(res.status == NONFINITE)[0])
         raise IntegrationError(
@@ -326,3 +334,41 @@ def simulate(
             f"reduce dt (={res.dt[b]:.6g}) or lower the bound"
         )
     return res
+
+
+def escape(
+    systems: Sequence[System],
+    y0: np.ndarray,
+    t_end: float,
+    dt: float,
+    bound: float,
+    time: str = "slow",
+) -> tuple[np.ndarray, np.ndarray]:
+    """Status and stop time of each run of a batch: all a limit search asks of it.
+
+    The same integration as :func:`simulate` with one sample at the horizon, without the
+    samples: four full-order runs at a time in lockstep lanes where the batch allows it
+    (:mod:`nes_repro.simulate.lanes`), else the serial kernel, with the same numbers
+    either way.
+
+    Parameters
+    ----------
+    systems, y0, t_end, dt, time
+        As :func:`simulate`.
+    bound : float
+        Amplitude bound on ``r``, > 0.
+
+    Returns
+    -------
+    (status, t_stop) : (n_batch,) arrays
+        :data:`~nes_repro.simulate.rk4.COMPLETED`, :data:`BLOWUP` or :data:`NONFINITE`, and
+        the native time at which each run ended.
+    """
+    kind, params, proj, y0, dt, n_steps, _, stf = _prepare(systems, y0, t_end, dt, None, time)
+    bnd = _as_batch("bound", bound, y0.shape[0], float)
+    if np.any(np.isnan(bnd)) or np.any(bnd <= 0):
+        raise ParameterError(f"bound must be > 0, got {bnd}")
+    if has_lanes(kind, params, dt, n_steps, bnd) and np.all(np.isfinite(y0)) and np.all(np.isfinite(params)):
+        return escape_runs(params, proj, np.ascontiguousarray(y0, dtype=float), dt[0], n_steps[0], bnd[0])
+    res = integrate_batch(kind, params, proj, y0, dt, n_steps, n_steps, bnd, stf)
+    return res.status, res.t_stop

@@ -1,9 +1,10 @@
 """Harmful/harmless oracles of the mitigation-limit search: rho values -> harmful flags.
 
 One batch of rho values is one call of the compiled engine
-(:func:`nes_repro.simulate.integrate.simulate`); harmful = early stop on the amplitude
-bound (``status == BLOWUP``).  The protocol (horizon, bound, step, initial condition) is
-that of :class:`nes_repro.simulate.limit_search.LimitSettings`.
+(:func:`nes_repro.simulate.integrate.escape`: four full-order runs at a time in lockstep
+lanes); harmful = early stop on the amplitude bound (``status == BLOWUP``). The protocol
+(horizon, bound, step, initial condition) is that of
+:class:`nes_repro.simulate.limit_search.LimitSettings`.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import numpy as np
 from nes_repro.model.errors import IntegrationError, ParameterError
 from nes_repro.model.structure import NES, PrimaryStructure
 from nes_repro.simulate.full_order import FullOrderSystem
-from nes_repro.simulate.integrate import simulate
+from nes_repro.simulate.integrate import escape
 from nes_repro.simulate.rk4 import BLOWUP, NONFINITE
 from nes_repro.simulate.slow_flow import SlowFlowSystem, rk4_step_limit
 from nes_repro.theory.reduction import ModalReduction
@@ -53,23 +54,15 @@ class Oracle:
     def _harmful(self, systems, y0, rhos: Sequence[float], what: str) -> np.ndarray:
         """Integrate one batch to the horizon; harmful = crossed the amplitude bound."""
         st = self.settings
-        res = simulate(
-            systems,
-            y0,
-            t_end=st.t_end,
-            dt=st.dt,
-            sample_dt=st.t_end,
-            bound=self.bound,
-            raise_on_nonfinite=False,
-        )
+        status, _ = escape(systems, y0, t_end=st.t_end, dt=st.dt, bound=self.bound)
         self.n_simulations += len(systems)
-        self.n_nonfinite += int(np.sum(res.status == NONFINITE))
-        if np.any(res.status == NONFINITE):
+        self.n_nonfinite += int(np.sum(status == NONFINITE))
+        if np.any(status == NONFINITE):
             raise IntegrationError(
                 f"{what} became non-finite below the amplitude bound for rho={list(rhos)} "
                 f"(RK4 step {st.dt:g}): reduce dt"
             )
-        return res.status == BLOWUP
+        return status == BLOWUP
 
 
 class SlowFlowOracle(Oracle):
