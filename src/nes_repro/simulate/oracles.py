@@ -54,7 +54,13 @@ class Oracle:
     def _harmful(self, systems, y0, rhos: Sequence[float], what: str) -> np.ndarray:
         """Integrate one batch to the horizon; harmful = crossed the amplitude bound."""
         st = self.settings
-        status, _ = escape(systems, y0, t_end=st.t_end, dt=st.dt, bound=self.bound)
+        # in increasing rho, so that lanes of four hold alike runs (the harmless ones run to
+        # the horizon together, the harmful ones stop early together); runs are independent
+        order = np.argsort(np.asarray(rhos, dtype=float), kind="stable")
+        y0 = np.broadcast_to(np.asarray(y0, dtype=float), (len(systems), systems[0].n_state))[order]
+        in_order, _ = escape([systems[i] for i in order], y0, t_end=st.t_end, dt=st.dt, bound=self.bound)
+        status = np.empty_like(in_order)
+        status[order] = in_order
         self.n_simulations += len(systems)
         self.n_nonfinite += int(np.sum(status == NONFINITE))
         if np.any(status == NONFINITE):
