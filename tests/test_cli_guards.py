@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 import pytest
+from fakes import limit_point
 
 from nes_repro.cli.main import main
 from nes_repro.simulate import cost
@@ -232,20 +233,7 @@ def test_design_validate_progress_bar(capsys, monkeypatch):
 
     def fake(primary, red, mu, nes0, settings, progress=False, seed=None):
         seen.append((mu, progress))
-        return {
-            "mu": mu,
-            "rho": 2.0,
-            "rho_bracket": [2.0, 2.01],
-            "sigma": None,
-            "sigma_bracket": [None, None],
-            "rho_predicted": 2.0,
-            "non_monotone": False,
-            "band": [None, None],
-            "n_simulations": 0,
-            "wall_s": 0.0,
-            "message": "",
-            "settings": {},
-        }
+        return limit_point(mu, 2.0, rho_predicted=2.0)
 
     # every simulated limit of the design is faked (the validation's and its convergence
     # reruns: all run through design.simulated, whose name is patched here): the bar, not the

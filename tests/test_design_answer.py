@@ -1,6 +1,7 @@
 """design: the limit reported as the answer follows the paper-mechanism check."""
 
 import pytest
+from fakes import limit_point
 
 from nes_repro.design.answer import ANSWER_KEYS, limit_answer
 from nes_repro.design.optimise import DESIGN_KEYS, DesignOptions, design
@@ -104,21 +105,7 @@ def _fake_limit(scale):
 
     def sim(primary, red, mu, nes0, settings, progress=False, seed=None):
         rho = scale * rho_eps_U(red.a, red.b, mu, red.alpha, red.eps) * (1.0 - (mu - 0.3) ** 2)
-        return {
-            "mu": mu,
-            "rho": rho,
-            "rho_bracket": [rho, rho * 1.001],
-            "sigma": None,
-            "sigma_bracket": [None, None],
-            "rho_predicted": None,
-            "non_monotone": False,
-            "band": [None, None],
-            "uncertainty": rho * 1e-3,
-            "n_simulations": 10,
-            "wall_s": 0.1,
-            "message": "",
-            "settings": {},
-        }
+        return limit_point(mu, rho, uncertainty=rho * 1e-3, n_simulations=10, wall_s=0.1)
 
     return sim
 

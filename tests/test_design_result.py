@@ -9,6 +9,7 @@ import re
 from pathlib import Path
 
 import pytest
+from fakes import limit_point
 
 from nes_repro.design.optimise import DESIGN_KEYS, Design, DesignOptions, design, design_structure
 from nes_repro.design.result import VALIDATION_KEYS
@@ -34,21 +35,7 @@ def _fake_limit(primary, red, mu, nes0, settings, progress=False, seed=None):
     from nes_repro.theory.scaling_law import rho_eps_U
 
     rho = rho_eps_U(red.a, red.b, mu, red.alpha, red.eps)
-    return {
-        "mu": mu,
-        "rho": rho,
-        "rho_bracket": [rho, rho * 1.001],
-        "sigma": None,
-        "sigma_bracket": [None, None],
-        "rho_predicted": rho,
-        "non_monotone": False,
-        "band": [None, None],
-        "uncertainty": rho * 1e-3,
-        "n_simulations": 1,
-        "wall_s": 0.0,
-        "message": "",
-        "settings": {},
-    }
+    return limit_point(mu, rho, rho_predicted=rho, uncertainty=rho * 1e-3, n_simulations=1)
 
 
 @pytest.fixture(scope="module")

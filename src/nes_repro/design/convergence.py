@@ -16,7 +16,7 @@ import math
 from collections.abc import Callable
 from typing import Any
 
-from nes_repro.design.options import DesignOptions, validation_settings
+from nes_repro.design.options import DesignOptions
 from nes_repro.design.step import full_order_step, initial_amplitude
 from nes_repro.model.errors import ParameterError
 from nes_repro.theory.reduction import ModalReduction
@@ -79,7 +79,7 @@ def points_agree(p: Point, q: Point, rtol: float) -> tuple[bool, float | None, f
 
 
 def _level(options: DesignOptions, p: Point) -> dict[str, Any]:
-    s = validation_settings(options)[0]
+    s = options.settings()
     return {"dt": s.dt, "t_end": s.t_end, "rho": p.get("rho"), "sigma": p.get("sigma")}
 
 
@@ -108,7 +108,7 @@ def converge(
         check), ``dt`` (the step of the answer), ``levels`` (step, horizon, rho, sigma of
         each search), ``delta``, ``tolerance`` (of the last comparison) and ``reason``.
     """
-    rtol = validation_settings(options)[0].rtol
+    rtol = options.settings().rtol
     known: list[Point] = []
     levels: list[dict[str, Any]] = []
     rec: dict[str, Any] = {"converged": None, "dt": None, "delta": None, "tolerance": None, "reason": ""}
@@ -116,7 +116,7 @@ def converge(
 
     def failed(reason: str) -> tuple[Any, DesignOptions, dict[str, Any]]:
         assert prev is not None
-        dt = validation_settings(prev[1])[0].dt
+        dt = prev[1].settings().dt
         return prev[0], prev[1], {**rec, "converged": False, "dt": dt, "reason": reason, "levels": levels}
 
     for k in range(MAX_HALVINGS):
@@ -140,7 +140,7 @@ def converge(
             return failed(f"the rerun at half the step was refused: {err}")
         levels.append(_level(fine, chk))
         ok, delta, tol = points_agree(main, chk, rtol)
-        rec.update(dt=validation_settings(options)[0].dt, delta=delta, tolerance=tol)
+        rec.update(dt=options.settings().dt, delta=delta, tolerance=tol)
         if ok:
             return result, options, {**rec, "converged": True, "levels": levels}
         prev = (result, options)

@@ -21,7 +21,7 @@ from nes_repro.design.validate import VALIDATION_TOLERANCE
 from nes_repro.model.errors import ParameterError
 from nes_repro.simulate.limit_search import LimitSettings
 
-__all__ = ["DESIGN_OPTION_NAMES", "DesignOptions", "validation_settings"]
+__all__ = ["DESIGN_OPTION_NAMES", "DesignOptions"]
 
 #: The options of :class:`DesignOptions` that are not fields of ``LimitSettings``.
 DESIGN_OPTION_NAMES = ("tolerance", "force", "progress", "n_limits_max", "mu_tolerance")
@@ -117,8 +117,3 @@ class DesignOptions:
     def with_options(self, **changes: Any) -> DesignOptions:
         """These options with some of :data:`DESIGN_OPTION_NAMES` changed."""
         return replace(self, **changes)
-
-
-def validation_settings(options: DesignOptions) -> tuple[LimitSettings, float, bool, bool | None]:
-    """``(LimitSettings, verdict tolerance, force, progress)`` of ``options``."""
-    return options.settings(), options.tolerance, options.force, options.progress

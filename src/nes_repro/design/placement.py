@@ -28,7 +28,7 @@ import numpy as np
 
 from nes_repro.design.convergence import finer, points_agree, structure_step
 from nes_repro.design.optimise import DEFAULT_MU_RANGE, design_structure
-from nes_repro.design.options import DesignOptions, validation_settings
+from nes_repro.design.options import DesignOptions
 from nes_repro.design.result import Design
 from nes_repro.design.simulated import check_validation_work, limit_checker
 from nes_repro.design.theory_path import DesignError, reduce_for_design
@@ -205,9 +205,9 @@ def _guard(
     are guarded first: for a structure with many DOF they cost more than the simulations."""
     check_work(_map_eigen_solves(spec, n_cells, driver), force=options.force)
     red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
-    settings, _, force, _ = validation_settings(structure_step(red, options, _mu_range(spec))[0])
+    stepped = structure_step(red, options, _mu_range(spec))[0]
     n = n_cells * options.n_limits_max
-    check_validation_work(spec.primary, red, settings, n, force, driver=driver)
+    check_validation_work(spec.primary, red, stepped.settings(), n, stepped.force, driver=driver)
 
 
 def map_work_seconds(

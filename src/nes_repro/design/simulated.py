@@ -23,7 +23,7 @@ from dataclasses import replace
 from typing import Any
 
 from nes_repro.design.convergence import converge
-from nes_repro.design.options import DesignOptions, validation_settings
+from nes_repro.design.options import DesignOptions
 from nes_repro.design.result import SimulatedPart
 from nes_repro.design.sim_search import simulated_optimum
 from nes_repro.design.validate import (
@@ -215,7 +215,7 @@ def _validate(
     with the prediction to compare; ``options.progress`` shows a bar over the points and
     each search.  Returns the :data:`~nes_repro.design.result.VALIDATION_KEYS` fields.
     """
-    settings, tol, force, progress = validation_settings(options)
+    settings, tol, force, progress = options.settings(), options.tolerance, options.force, options.progress
     mu_d = out["mu_design"]
     lo, hi = out["mu_range"]
     if extra_mu is None:
@@ -270,7 +270,7 @@ def _simulated_design(
     validation's), reused by mu.  Where no mu gives a limit, ``prior`` keeps its
     ``mu_design`` and simulated keys, with the search's summary.
     """
-    settings, tol, force, progress = validation_settings(options)
+    settings, tol, force, progress = options.settings(), options.tolerance, options.force, options.progress
     done = {float(p["mu"]): p for p in known}
     n_max = options.n_limits_max
     check_validation_work(primary, red, settings, n_max, force)
@@ -318,8 +318,8 @@ def limit_checker(primary: PrimaryStructure, red: Any):
     """``check(options, main)``: the main point's limit search at ``options``."""
 
     def check(opts: DesignOptions, main: Point) -> Point:
-        settings, _, force, _ = validation_settings(opts)
-        check_validation_work(primary, red, settings, 1, force)
+        settings = opts.settings()
+        check_validation_work(primary, red, settings, 1, opts.force)
         return simulated_limit(primary, red, main["mu"], red.nes, settings, progress=False, seed=main["rho"])
 
     return check
@@ -444,9 +444,9 @@ def checked_refusal(
         f"omega from the critical one, below {MODE_SEPARATION_MIN:g})"
     )
     opts, _ = structure_step(red, options, mu_range)
-    settings, _, force, _ = validation_settings(opts)
+    settings = opts.settings()
     try:
-        check_validation_work(primary, red, settings, 1, force)
+        check_validation_work(primary, red, settings, 1, opts.force)
     except ParameterError as guard:
         return DesignError(f"{err}; {premise}, and the check by simulation was not run: {guard}")
     p = simulated_limit(primary, red, mu, red.nes, settings, progress=False)

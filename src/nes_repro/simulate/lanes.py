@@ -32,10 +32,13 @@ from numba import njit
 from nes_repro.simulate.rhs import FULL_ORDER
 from nes_repro.simulate.rk4 import BLOWUP, NONFINITE
 
-__all__ = ["LANES", "compile_lanes", "escape_lanes4", "escape_runs", "has_lanes"]
+__all__ = ["LANES", "MIN_RUNS", "compile_lanes", "escape_lanes4", "escape_runs", "has_lanes"]
 
 #: Runs per lockstep group.
 LANES = 4
+#: Fewest runs of a batch that take the lanes: a group costs about two serial runs, so a
+#: batch of one or two is cheaper through the serial kernel.
+MIN_RUNS = 3
 
 
 @njit(cache=True, nogil=True, inline="always", fastmath={"contract"})
@@ -171,7 +174,7 @@ def has_lanes(kind: int, params: np.ndarray, dt: np.ndarray, n_steps: np.ndarray
     """Whether a batch can run in lanes: full order, NES on, no cubic term, one step, horizon and bound."""
     return (
         kind == FULL_ORDER
-        and params.shape[0] >= 3
+        and params.shape[0] >= MIN_RUNS
         and bool(np.all(params[:, 4] != 0.0))
         and bool(np.all(params[:, 6] == 0.0))
         and np.unique(dt).size == 1
@@ -226,7 +229,8 @@ def escape_runs(
 
 def compile_lanes() -> None:
     """Compile :func:`escape_lanes4` into the numba cache (or load it): one step of a dummy group."""
-    ns, npar = 6, 7 + 2 * 2 * 2 + 4 * 2
+    n = 2  # the layout of FullOrderSystem.param_vector: 7 scalars, C, K, G (n x n), B, A (n)
+    ns, npar = 2 * n + 2, 7 + 3 * n * n + 2 * n
     P = np.zeros((npar, LANES))
     P[4], P[5] = 1.0, 1.0  # NES on, unit time scale
     status, t_stop = np.zeros(LANES, np.int64), np.zeros(LANES)
