@@ -322,7 +322,8 @@ def test_design_stopped_by_sigterm_leaves_no_output_and_no_traceback(tmp_path):
     import time
 
     out = tmp_path / "out"
-    # a map of 12 placements runs for minutes: the signal surely lands inside the work
+    # a map of 12 placements runs for half a minute: the signal lands inside the work, or in
+    # an import on its way there, where its interrupt can be dropped (recorded: see _interrupt)
     argv = ["design", "--system", WING, "--eps", "0.005", "--vary", "delta=-0.8:0.8", "--n-vary", "12"]
     proc = subprocess.Popen(
         [sys.executable, "-m", "nes_repro.cli", *argv, "--force", "--no-progress", "--out", str(out)],

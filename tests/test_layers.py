@@ -33,6 +33,7 @@ NUMBA_DECORATORS = {"njit", "jit", "vectorize", "guvectorize", "cfunc", "stencil
 RANK = {
     "_root": 0,
     "_atomic": 0,
+    "_interrupt": -1,  # below the writers, which ask it before they commit
     "_json": 0,
     "_sources": 0,
     "model": 1,

@@ -14,6 +14,8 @@ import tempfile
 from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 
+from nes_repro._interrupt import raise_if_stopped
+
 __all__ = ["atomic_files", "atomic_write", "atomic_write_text", "check_writable_dir"]
 
 
@@ -52,6 +54,7 @@ def atomic_write(
     try:
         write(tmp)
         _plain_mode(tmp)
+        raise_if_stopped()  # a stop whose interrupt was lost still leaves no output
         os.replace(tmp, path)
     except BaseException as err:
         try:
@@ -82,7 +85,8 @@ def atomic_files(paths: Iterable[str | os.PathLike]) -> Iterator[dict[str, str]]
     Yields ``{path: temporary path}`` (the temporary files sit in the targets' directories,
     which are created). When the block ends normally the temporary files are renamed onto
     their targets, one after the other with nothing in between; when it ends otherwise (an
-    error, Ctrl-C, a handled SIGTERM, a full disk) they are removed and no target changes.
+    error, Ctrl-C, a handled SIGTERM, a full disk) or a stop was requested
+    (:mod:`nes_repro._interrupt`), they are removed and no target changes.
     """
     staged: dict[str, str] = {}
     try:
@@ -101,6 +105,7 @@ def atomic_files(paths: Iterable[str | os.PathLike]) -> Iterator[dict[str, str]]
             raise OSError(err.errno, err.strerror, target) from err
         for tmp in staged.values():
             _plain_mode(tmp)
+        raise_if_stopped()
         for target, tmp in staged.items():
             os.replace(tmp, target)
     finally:

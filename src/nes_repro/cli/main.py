@@ -12,6 +12,7 @@ import signal
 import sys
 from collections.abc import Sequence
 
+from nes_repro._interrupt import clear_stop, request_stop, stop_requested
 from nes_repro.cli.check_claims import add_check_claims_parser
 from nes_repro.cli.common import OneLineParser
 from nes_repro.cli.predict import add_predict_parser
@@ -50,7 +51,36 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _terminate(signum: int, frame: object) -> None:
+    # recorded first: the raise is lost when it lands in a callback Python only reports
+    request_stop(signum)
     raise KeyboardInterrupt
+
+
+def _install_stop_handlers() -> dict[int, object]:
+    """SIGTERM, and Ctrl-C unless it is ignored, both end the run through :func:`_terminate`."""
+    previous: dict[int, object] = {}
+    for signum in (signal.SIGTERM, signal.SIGINT):
+        if signum == signal.SIGINT and signal.getsignal(signum) is not signal.default_int_handler:
+            continue  # started with Ctrl-C ignored (nohup, a background job): so it stays
+        try:
+            previous[signum] = signal.signal(signum, _terminate)
+        except ValueError:  # not the main thread (an embedding program): its own handlers stay
+            break
+    return previous
+
+
+def _quiet_lost_interrupt(default):
+    """An unraisable-exception hook that drops our own lost ``KeyboardInterrupt`` (the stop is recorded)."""
+
+    def hook(unraisable: object) -> None:
+        if isinstance(getattr(unraisable, "exc_value", None), KeyboardInterrupt) and stop_requested():
+            return  # main() ends the run with its one line, not a traceback of the callback
+        default(unraisable)
+
+    return hook
+
+
+_INTERRUPTED = "nes-repro: interrupted; no partial output was left"
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -58,14 +88,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     # SIGTERM ends the run as Ctrl-C does: through the handlers that remove partial outputs
+    clear_stop()
+    previous = _install_stop_handlers()
+    unraisable_hook, sys.unraisablehook = sys.unraisablehook, _quiet_lost_interrupt(sys.unraisablehook)
     try:
-        previous = signal.signal(signal.SIGTERM, _terminate)
-    except ValueError:  # not the main thread (an embedding program): its own handlers stay
-        previous = None
-    try:
-        return int(args.func(args) or 0)
+        status = int(args.func(args) or 0)
+        if stop_requested():  # the interrupt was lost on its way, but nothing was written
+            print(_INTERRUPTED, file=sys.stderr)
+            return 130
+        return status
     except KeyboardInterrupt:
-        print("nes-repro: interrupted; no partial output was left", file=sys.stderr)
+        print(_INTERRUPTED, file=sys.stderr)
         return 130
     except ParameterError as err:
         print(f"nes-repro: error: {err}", file=sys.stderr)
@@ -78,5 +111,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"nes-repro: error: cannot write output{where}: {err.strerror or err}", file=sys.stderr)
         return 2
     finally:
-        if previous is not None:
-            signal.signal(signal.SIGTERM, previous)
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+        sys.unraisablehook = unraisable_hook
+        clear_stop()

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from nes_repro._interrupt import raise_if_stopped
 from nes_repro.model.errors import IntegrationError, ParameterError
 from nes_repro.simulate.full_order import System
 from nes_repro.simulate.lanes import escape_runs, has_lanes
@@ -240,6 +241,7 @@ def integrate_batch(
 
 def _prepare(systems, y0, t_end, dt, sample_dt, time: str):
     """The kernel's inputs of a batch: kind, packed parameters, projections, states, steps."""
+    raise_if_stopped()  # a batch is where a long run can end promptly after a lost interrupt
     if not isinstance(systems, (list, tuple)):
         systems = [systems]
     if not systems:
