@@ -138,3 +138,17 @@ def test_a_misspelt_design_map_search_key_is_refused_naming_it():
     cfg["design_map"]["search"]["rtoll"] = 1e-3
     with pytest.raises(ParameterError, match=r"^config design_map\.search: unknown design option\(s\) rtoll"):
         pipeline_work(cfg, OMEGA, root=ROOT)
+
+
+def test_the_sweeps_estimate_is_the_sum_of_its_searches():
+    from nes_repro.pipeline.budget import search_seconds
+
+    cfg = yaml.safe_load(open(ROOT / "config" / "config.yaml"))
+    f6 = cfg["fig06"]
+    each = [search_seconds(cfg, s, e, f6["n_mu_sim"], 0.83) for s in f6["systems"] for e in f6["eps"]]
+    item = next(i for i in pipeline_work(cfg, 0.83, root=ROOT) if i.label == "Fig. 6 limit sweeps")
+    assert item.seconds == pytest.approx(sum(each), rel=1e-12)
+    # one full-order search at eps costs what ten at 10 eps do: t_end / (eps omega dt) steps each
+    assert search_seconds(cfg, "full", 0.001, 10, 0.83) == pytest.approx(
+        search_seconds(cfg, "full", 0.01, 100, 0.83)
+    )

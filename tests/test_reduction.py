@@ -155,3 +155,58 @@ def test_sigma_of_rho_reaches_as_far_as_the_limit_searches_cap():
     target = sh + 3.5  # the range is 0.2 wide, its span counted as 1
     rho = (target - 0.02) / 2 / (eps * omega)  # Re lambda = (sigma - 0.02) / 2
     assert sigma_of_rho(p, rho, eps, omega, sh) == pytest.approx(target, rel=1e-3)
+
+
+def _wing_copy(wing):
+    """The same structure, built again: no memo of the first one's eigen-solves."""
+    return PrimaryStructure(
+        wing.mass,
+        wing.damping,
+        wing.stiffness,
+        wing.cubic,
+        wing.parameter_name,
+        wing.sigma_range,
+        wing.dof_names,
+    )
+
+
+def test_a_memoised_eigen_solve_is_the_first_one_to_the_bit(wing, theta_hopf):
+    fresh = _wing_copy(wing)
+    sigmas = [theta_hopf * f for f in (0.9, 1.0, 1.1)]
+    first = [critical_eigenpair(fresh, s) for s in sigmas]
+    again = [critical_eigenpair(fresh, s) for s in reversed(sigmas)][::-1]
+    other = [critical_eigenpair(_wing_copy(wing), s) for s in sigmas]
+    for a, b, c in zip(first, again, other):
+        assert a[0] == b[0] == c[0]
+        for i in (1, 2):
+            assert np.array_equal(a[i], b[i]) and np.array_equal(a[i], c[i])
+            a[i][0] = 99.0  # the caller's copy: the memo is not touched
+    assert critical_eigenpair(fresh, sigmas[0])[1][0] != 99.0
+    assert growth_rate(fresh, sigmas[2]) == first[2][0].real
+    memo = fresh.__dict__["_critical_eig_memo"]
+    assert len(memo) == 3 and not memo[float(sigmas[0])][1].flags.writeable
+
+
+def test_the_memo_is_bounded_and_left_out_of_a_pickle(wing, theta_hopf, monkeypatch):
+    import pickle
+
+    from nes_repro.theory import reduction
+
+    monkeypatch.setattr(reduction, "EIG_MEMO_SIZE", 4)
+    fresh = _wing_copy(wing)
+    for k in range(10):
+        growth_rate(fresh, theta_hopf * (1 + 0.01 * k))
+    memo = fresh.__dict__["_critical_eig_memo"]
+    assert sorted(memo) == [theta_hopf * (1 + 0.01 * k) for k in range(6, 10)]  # the oldest went first
+    back = pickle.loads(pickle.dumps(fresh))
+    assert "_critical_eig_memo" not in back.__dict__
+    assert growth_rate(back, theta_hopf) == growth_rate(fresh, theta_hopf)
+
+
+def test_a_structure_keeps_the_matrices_it_was_built_with(wing):
+    mass = np.array(wing.mass)
+    s = PrimaryStructure(mass, wing.damping, wing.stiffness)
+    mass[0, 0] = 7.0  # the caller's array changes: the structure, and its memos, do not
+    assert s.mass[0, 0] == wing.mass[0, 0]
+    with pytest.raises(ValueError):
+        s.stiffness[0][0, 0] = 1.0

@@ -24,10 +24,12 @@ ATLAS_MERGE_CFG = cfg_of(
 
 
 def atlas_chunk_priority(wildcards):
-    """The scheduler starts the longest chunks first (run_priority): the full order at
+    """The scheduler starts the longest chunks first (work_priority): the full order at
     eps = 5e-4 costs ~5000x the slow flow at eps = 0.2; started last, it would keep one core
     busy alone for minutes at the end of the atlas."""
-    return run_priority(wildcards.system, wildcards.eps)
+    from nes_repro.pipeline.budget import search_seconds
+
+    return work_priority(search_seconds(config, wildcards.system, wildcards.eps, config["atlas"]["n_mu"], HOPF_OMEGA))
 
 
 rule atlas_chunk:

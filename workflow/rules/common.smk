@@ -105,17 +105,14 @@ def _cores():
 HOPF_OMEGA = _hopf_omega()
 
 
-def run_priority(system, eps):
-    """Milliseconds (at least 1) of one full-horizon run of a limit search of the wing, from
-    the cost model of nes_repro.simulate.cost (t_end / (eps omega dt) RK4 steps for the full
-    order): a job's priority, so that the scheduler starts the longest searches first (the
-    other jobs have priority 0) and they do not end the build on one core."""
-    from nes_repro.simulate.cost import estimate_runs
+def work_priority(seconds):
+    """A job's priority: its estimated CPU milliseconds (at least 1), from the work estimate
+    of nes_repro.pipeline.budget (the cost model of nes_repro.simulate.cost), so that the
+    scheduler starts the longest jobs first and they do not end the build on one core (the
+    jobs that do not simulate have priority 0)."""
+    return max(1, round(1e3 * seconds))
 
-    s = search_settings(config["search"], system)
-    factor = float(eps) * (HOPF_OMEGA if system == "full" else 1.0)
-    est = estimate_runs(system, t_end=s.t_end, dt=s.dt, slow_time_factor=factor)
-    return max(1, round(1e3 * est.seconds))
+
 try:
     check_budget(pipeline_work(config, HOPF_OMEGA, root=REPO), config["budget"], _cores())
 except ParameterError as exc:

@@ -27,6 +27,14 @@ def _check_design_map():
 _check_design_map()
 
 
+def design_map_priority(wildcards):
+    """The map is one of the longest jobs of the build: started last, it would end the build
+    on one core (work_priority, from its cost guard's estimate)."""
+    from nes_repro.pipeline.budget import design_map_seconds
+
+    return work_priority(design_map_seconds(config, REPO))
+
+
 rule design_map:
     input:
         code("design_map"),
@@ -43,5 +51,6 @@ rule design_map:
     benchmark:
         f"benchmarks/results/{DESIGN_MAP_NAME}.tsv"
     threads: 1
+    priority: design_map_priority
     script:
         "../scripts/design_map.py"

@@ -88,10 +88,13 @@ def sweep_chunks(system, eps):
 
 
 def sweep_priority(wildcards):
-    """The longest sweeps start first (run_priority), the eps = 0.001 full order above all:
-    it is the longest chain of the build."""
+    """The longest sweeps start first (work_priority), the eps = 0.001 full order among the
+    first: it is one of the longest chains of the build."""
+    from nes_repro.pipeline.budget import search_seconds
+
     system, eps = wildcards.sweep.split("_eps")
-    return run_priority(system, eps)
+    parts = int(getattr(wildcards, "n", 1))  # a chunk holds its share of the mu values
+    return work_priority(search_seconds(config, system, eps, config["fig06"]["n_mu_sim"], HOPF_OMEGA) / parts)
 
 
 def _sweep_names(chunked):

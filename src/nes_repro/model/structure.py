@@ -39,6 +39,14 @@ __all__ = [
 ]
 
 
+def _read_only(a: np.ndarray) -> np.ndarray:
+    # a structure's matrices never change after construction: the eigen-decompositions
+    # memoised on it (nes_repro.theory.reduction) stay those of its matrices
+    a = np.array(a, dtype=float)
+    a.setflags(write=False)
+    return a
+
+
 def _polyval_matrices(coeffs: Sequence[np.ndarray], sigma: float) -> np.ndarray:
     out = np.zeros_like(coeffs[0], dtype=float)
     for c in reversed(coeffs):  # Horner
@@ -97,20 +105,24 @@ class PrimaryStructure:
                     raise ParameterError(f"{label} coefficient has shape {c.shape}, expected {(n, n)}")
                 if not np.all(np.isfinite(c)):
                     raise ParameterError(f"{label} matrix has non-finite entries")
-        object.__setattr__(self, "mass", m)
-        object.__setattr__(self, "damping", damping)
-        object.__setattr__(self, "stiffness", stiffness)
+        object.__setattr__(self, "mass", _read_only(m))
+        object.__setattr__(self, "damping", tuple(map(_read_only, damping)))
+        object.__setattr__(self, "stiffness", tuple(map(_read_only, stiffness)))
         if self.cubic is not None:
             cub = np.asarray(self.cubic, dtype=float).reshape(-1)
             if cub.shape != (n,):
                 raise ParameterError(f"cubic must have {n} entries, got {cub.shape}")
-            object.__setattr__(self, "cubic", cub)
+            object.__setattr__(self, "cubic", _read_only(cub))
         lo, hi = (float(v) for v in self.sigma_range)
         if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
             raise ParameterError(f"sigma_range must be increasing, got {self.sigma_range!r}")
         object.__setattr__(self, "sigma_range", (lo, hi))
         if not self.dof_names:
             object.__setattr__(self, "dof_names", tuple(f"x{i + 1}" for i in range(n)))
+
+    def __getstate__(self) -> dict:
+        # a pickle carries the structure, not the memos the theory keeps on it
+        return {k: v for k, v in self.__dict__.items() if not k.startswith("_")}
 
     @property
     def n_dof(self) -> int:

@@ -22,7 +22,7 @@ from typing import Any
 from nes_repro.model.errors import ParameterError
 from nes_repro.simulate.cost import estimate_runs, format_duration, limit_simulations
 
-__all__ = ["WorkItem", "pipeline_work", "check_budget"]
+__all__ = ["WorkItem", "pipeline_work", "check_budget", "search_seconds", "design_map_seconds"]
 
 #: Scan range (in units of the zeroth-order limit) of an unseeded search: the number of
 #: bisection rounds depends only on its ratio (nes_repro.simulate.limit_search).
@@ -52,17 +52,37 @@ class WorkItem:
     rules: tuple[str, ...] = ()
 
 
-def _search_seconds(config: dict[str, Any], systems, eps_values, n_mu: int, omega: float) -> float:
+def search_seconds(config: dict[str, Any], system: str, eps: float, n_mu: int, omega: float) -> float:
+    """Estimated CPU seconds (one core) of the limit searches of one sweep over ``n_mu`` values of mu.
+
+    Parameters
+    ----------
+    config : dict
+        A validated pipeline config (its ``search`` block).
+    system : {"slow", "full"}
+        The slow flow or the full order.
+    eps : float
+        The mass ratio of the sweep.
+    n_mu : int
+        Limit searches, one per mu.
+    omega : float
+        The wing's Hopf frequency (the full order runs ``t_end / (eps omega dt)`` steps).
+
+    Returns
+    -------
+    float
+        The unseeded protocol, every run over its whole horizon: an upper bound.
+    """
     from nes_repro.pipeline.settings import search_settings
 
-    total = 0.0
-    for system in systems:
-        s = search_settings(config.get("search", {}), system)
-        runs = n_mu * limit_simulations(s, *_SCAN)
-        for eps in eps_values:
-            factor = float(eps) * (omega if system == "full" else 1.0)
-            total += _runs_seconds(system, s.t_end, s.dt, factor, runs)
-    return total
+    s = search_settings(config.get("search", {}), system)
+    runs = n_mu * limit_simulations(s, *_SCAN)
+    factor = float(eps) * (omega if system == "full" else 1.0)
+    return _runs_seconds(system, s.t_end, s.dt, factor, runs)
+
+
+def _search_seconds(config: dict[str, Any], systems, eps_values, n_mu: int, omega: float) -> float:
+    return sum(search_seconds(config, system, eps, n_mu, omega) for system in systems for eps in eps_values)
 
 
 def _runs_seconds(system: str, t_end: float, dt: float, slow_time_factor: float, n_runs: int = 1) -> float:
@@ -113,8 +133,12 @@ def _first_unchecked_seconds(config: dict[str, Any], omega: float) -> float:
     return total + _runs_seconds("full", f4["t_end"], f4["dt"], 1.0, n_full)  # t_end in fast time
 
 
-def _design_map_seconds(config: dict[str, Any], root: str | Path) -> float:
-    """The map's cost-guard estimate (:func:`nes_repro.design.placement.map_work_seconds`)."""
+def design_map_seconds(config: dict[str, Any], root: str | Path) -> float:
+    """Estimated CPU seconds (one core) of the design map of config ``design_map``.
+
+    The map's cost-guard estimate (:func:`nes_repro.design.placement.map_work_seconds`),
+    with its structure file read from ``root``: an upper bound.
+    """
     from nes_repro.design.placement import map_work_seconds, parse_vary, placement_values
     from nes_repro.model.structure_file import load_structure
 
@@ -196,7 +220,7 @@ def pipeline_work(
             WorkItem(
                 "design map",
                 "design_map.n_vary, design_map.eps, design_map.search",
-                _design_map_seconds(config, root),
+                design_map_seconds(config, root),
                 ("design_map",),
             )
         )

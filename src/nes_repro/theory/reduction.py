@@ -71,12 +71,29 @@ def critical_eigenpair(primary: PrimaryStructure, sigma: float) -> tuple[complex
     return complex(lam[i]), R[:, i].copy(), Lt[i, :].copy()
 
 
+#: Eigen-decompositions memoised per primary structure (oldest dropped first). The theory
+#: asks for the same sigma again and again (each inversion rho -> sigma repeats Brent's
+#: iterates): on the wing's design map 80 000 requests hold 13 000 distinct sigma.
+EIG_MEMO_SIZE = 8192
+
+
 def _critical_eig(primary: PrimaryStructure, sigma: float) -> tuple[np.ndarray, np.ndarray, int]:
+    # the memo returns the very arrays of the first solve (read-only): the same bits
+    memo = primary.__dict__.setdefault("_critical_eig_memo", {})
+    key = float(sigma)
+    found = memo.get(key)
+    if found is not None:
+        return found
     lam, R = np.linalg.eig(state_matrix(primary, sigma))
     upper = np.flatnonzero(lam.imag > 1e-12)
     if upper.size == 0:
         raise ParameterError(f"{primary.parameter_name}={sigma}: the state matrix has no oscillatory mode")
-    return lam, R, int(upper[np.argmax(lam.real[upper])])
+    lam.setflags(write=False)
+    R.setflags(write=False)
+    if len(memo) >= EIG_MEMO_SIZE:
+        del memo[next(iter(memo))]
+    memo[key] = found = (lam, R, int(upper[np.argmax(lam.real[upper])]))
+    return found
 
 
 def growth_rate(primary: PrimaryStructure, sigma: float) -> float:
