@@ -137,7 +137,9 @@ design_map:               # placement map of the design tool (docs/design.md, se
   eps: 0.01
   vary: delta=-1.5:1.5    # NAME=LO:HI, a placement parameter of the file and a part of its range
   n_vary: 13              # placements (delta steps of 0.25); 20, the command's default, takes ~1.6x longer
-  search: {}              # overrides of the map's search options (nes_repro.design.placement.MAP_OPTIONS)
+  search:                 # overrides of the map's search options (nes_repro.design.placement.MAP_OPTIONS)
+    dt: 0.1               # the Fig. 6 searches' step (docs/engine.md), not the design rule's 0.05: every
+                          # placement answered alike at 0.05 (benchmarks/design_map_step.py), at 2/3 the CPU
 
 atlas:                    # validity atlas over (eps, mu), beyond the paper: `snakemake --cores 2 atlas`
   eps_min: 0.0005

@@ -60,6 +60,8 @@ def test_theory_map_table_and_figure(wing_spec):
     assert list(df[df["series"] == "best"]["delta [-]"]) == [-0.6]
     fig = draw_map(df)
     assert "2 cells from theory, 0 simulated" in fig._suptitle.get_text()
+    one = df[(df["series"] != "optimum") | (df["delta [-]"] == -0.6)]
+    assert "1 cell from theory, 0 simulated" in draw_map(one)._suptitle.get_text()
 
 
 def test_parse_vary_and_map_options():

@@ -2,6 +2,7 @@
 
 import importlib
 import re
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -505,7 +506,10 @@ def test_every_series_of_a_committed_table_moves_its_figure(spec):
             moved = df.copy()
             moved.loc[rows, col] = df.loc[rows, col] * 1.05 + 1.234567e-3
             try:
-                sig = _signature(module.draw(moved))
+                with warnings.catch_warnings():
+                    # a moved key column (Fig. 4's Theta) empties a panel's selection: its mean is NaN
+                    warnings.simplefilter("ignore", RuntimeWarning)
+                    sig = _signature(module.draw(moved))
             except Exception:  # noqa: BLE001 - a value the figure keys on (a panel's eps): not drawn
                 continue
             if not _same(sig, base):

@@ -182,8 +182,9 @@ def _print_sweep(m: dict[str, Any], p: str) -> None:
             f"{txt[3]:>12} {txt[4]:>9}"
         )
     b = m["best"]
+    cells = "cell" if m["n_theory"] == 1 else "cells"
     print(
-        f"{m['n_theory']} cells from theory, {m['n_simulated']} simulated: {m['n_limits']} limit searches, "
+        f"{m['n_theory']} {cells} from theory, {m['n_simulated']} simulated: {m['n_limits']} limit searches, "
         f"{m['n_simulations']} runs, {m['wall_s']:.1f} s"
     )
     if b is None:

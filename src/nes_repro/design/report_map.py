@@ -273,7 +273,7 @@ def draw_map(df: pd.DataFrame) -> Any:
     n_sim = int((opt["source"] == "simulation").sum())
     fig.suptitle(
         f"placement map of '{df['system'].iloc[0]}' over {name}, eps = {float(df['eps [-]'].iloc[0]):g}\n"
-        f"{n_th} cells from theory, {n_sim} simulated ({int(opt['n_limits [-]'].sum())} limit searches, "
+        f"{_cells(n_th)} from theory, {n_sim} simulated ({int(opt['n_limits [-]'].sum())} limit searches, "
         f"{int(opt['n_simulations [-]'].sum())} runs)",  # no wall time: deterministic
         fontsize=10,
     )
@@ -312,6 +312,10 @@ def write_map_outputs(m: dict[str, Any], system: str, output: Any) -> pd.DataFra
     save_pdf(fig, output.pdf, f"NES placement map: {system}")
     save_png(fig, output.png, source=map_source_hash(output.csv))
     return df
+
+
+def _cells(n: int) -> str:
+    return f"{n} cell" if n == 1 else f"{n} cells"
 
 
 def _as_written(df: pd.DataFrame) -> pd.DataFrame:
@@ -364,7 +368,7 @@ def write_map_pdf(m: dict[str, Any], path: str, system: str) -> None:
     _mass_panel(ax_b, m, "sigma_margin_answer", "parameter margin over the Hopf point at the optimal mu")
     _mass_panel(ax_mu, m, "mu_design", r"optimal $\mu$")
     fig.suptitle(
-        f"mass curve of '{system}': {m['n_theory']} cells from theory, {m['n_simulated']} simulated "
+        f"mass curve of '{system}': {_cells(m['n_theory'])} from theory, {m['n_simulated']} simulated "
         f"({m['n_limits']} limit searches, {m['n_simulations']} runs)",  # no wall time: deterministic
         fontsize=11,
     )
