@@ -64,11 +64,14 @@ def test_design_map_estimate_is_the_cost_guard_s():
     from nes_repro.model.structure_file import load_structure
 
     spec = load_structure(ROOT / CONFIG["design_map"]["system"])
-    one = map_work_seconds(spec, CONFIG["design_map"]["eps"], 1)
+    one = map_work_seconds(spec, CONFIG["design_map"]["eps"], 1, CONFIG["design_map"]["search"])
     item = next(i for i in pipeline_work(CONFIG, OMEGA) if i.label == "design map")
     assert item.seconds == pytest.approx(CONFIG["design_map"]["n_vary"] * one)
     fewer = map_work_seconds(
-        spec, CONFIG["design_map"]["eps"], 1, {"n_limits_max": MAP_OPTIONS["n_limits_max"] // 2}
+        spec,
+        CONFIG["design_map"]["eps"],
+        1,
+        {**CONFIG["design_map"]["search"], "n_limits_max": MAP_OPTIONS["n_limits_max"] // 2},
     )
     # the simulations halve with the searches; the theory's eigen-solves stay
     from nes_repro.simulate.cost import DESIGN_EIGEN_SOLVES, EigenEstimate
@@ -152,3 +155,15 @@ def test_the_sweeps_estimate_is_the_sum_of_its_searches():
     assert search_seconds(cfg, "full", 0.001, 10, 0.83) == pytest.approx(
         search_seconds(cfg, "full", 0.01, 100, 0.83)
     )
+
+
+def test_the_design_map_estimate_follows_its_step():
+    from nes_repro.design.placement import map_work_seconds
+    from nes_repro.model.structure_file import load_structure
+    from nes_repro.simulate.cost import DESIGN_EIGEN_SOLVES, EigenEstimate
+
+    spec = load_structure(ROOT / CONFIG["design_map"]["system"])
+    eps = CONFIG["design_map"]["eps"]
+    eig = EigenEstimate(DESIGN_EIGEN_SOLVES, spec.primary.n_dof).seconds
+    coarse, fine = (map_work_seconds(spec, eps, 1, {"dt": dt}) - eig for dt in (0.1, 0.05))
+    assert fine == pytest.approx(2 * coarse, rel=1e-3)  # twice the RK4 steps a run

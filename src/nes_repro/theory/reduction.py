@@ -20,7 +20,9 @@ The printed definitions (without the ``1/omega`` factors) are in :func:`printed_
 
 from __future__ import annotations
 
+import contextlib
 import math
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -79,7 +81,7 @@ EIG_MEMO_SIZE = 8192
 
 def _critical_eig(primary: PrimaryStructure, sigma: float) -> tuple[np.ndarray, np.ndarray, int]:
     # the memo returns the very arrays of the first solve (read-only): the same bits
-    memo = primary.__dict__.setdefault("_critical_eig_memo", {})
+    memo = primary.__dict__.setdefault("_critical_eig_memo", OrderedDict())
     key = float(sigma)
     found = memo.get(key)
     if found is not None:
@@ -91,7 +93,8 @@ def _critical_eig(primary: PrimaryStructure, sigma: float) -> tuple[np.ndarray, 
     lam.setflags(write=False)
     R.setflags(write=False)
     if len(memo) >= EIG_MEMO_SIZE:
-        del memo[next(iter(memo))]
+        with contextlib.suppress(KeyError):  # atomic pops: threads may share a structure
+            memo.popitem(last=False)
     memo[key] = found = (lam, R, int(upper[np.argmax(lam.real[upper])]))
     return found
 
