@@ -15,7 +15,9 @@ and prints, for HEAD, one markdown row per command: wall time, CPU time of the j
 unchanged afterwards (``git status``: the committed results equal the fresh ones byte for
 byte -- the builds run in the environment that made them, ``OPENBLAS_CORETYPE=Haswell`` --
 and the quick profile writes under its own output root), and the baseline's wall and CPU
-time. Then the CPU-seconds per stage (the sum of the
+time; around each command a fixed workload (:data:`PROBE`) measures the host's speed, and
+each command's CPU is also given scaled to the run's median speed, with the ratio of HEAD to
+the baseline at equal speed. Then the CPU-seconds per stage (the sum of the
 rules' Snakemake benchmark files, by rule file of ``workflow/rules/``: stable under load,
 unlike wall time) of HEAD and of the baseline with their ratio, beside HEAD's exact CPU per
 stage from its jobs' logs (the last record of every job, ``nes_repro.pipeline.job.CPU_RECORD``;
@@ -77,6 +79,32 @@ def _timed(cwd: Path, *args: str) -> dict:
         "lines": len((res.stdout + res.stderr).splitlines()),
         "changed": [c[3:] for c in changed if c.strip()],
     }
+
+
+#: A fixed single-core workload (eigen-solves of the size the theory does, and a Python loop),
+#: timed in a fresh process before and after each command: its CPU-seconds measure the host's
+#: speed at that moment, which drifts over minutes on a shared machine, whatever the code.
+PROBE = """
+import numpy as np
+a = np.random.default_rng(0).standard_normal((6, 6))
+for _ in range(20000):
+    np.linalg.eig(a)
+s = 0.0
+for i in range(3_000_000):
+    s += i * 0.5
+"""
+
+
+def host_probe(repeat: int = 2) -> float:
+    """CPU-seconds of :data:`PROBE` in a fresh single-threaded process, the least of ``repeat``."""
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", **PUBLISH_ENV}
+    times = []
+    for _ in range(repeat):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        subprocess.run([sys.executable, "-c", PROBE], env=env, check=True)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        times.append((after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime))
+    return min(times)
 
 
 def _stage_of_benchmark(root: Path) -> list[tuple[str, str]]:
@@ -172,8 +200,21 @@ def _run_pairs(clones: dict[str, tuple[Path, Path]], atlas: bool) -> dict[str, l
     rows: dict[str, list[dict]] = {rev: [] for rev in clones}
     for which, cmd in commands:
         for rev, (main_clone, quick_clone) in clones.items():
-            rows[rev].append(_timed(main_clone if which == "main" else quick_clone, *cmd))
+            before = host_probe()
+            row = _timed(main_clone if which == "main" else quick_clone, *cmd)
+            rows[rev].append({**row, "probe": (before + host_probe()) / 2})
     return rows
+
+
+def at_median_speed(rows: list[dict]) -> list[float]:
+    """Each row's CPU-seconds scaled to the median host speed of the run: ``cpu * median / probe``.
+
+    A row whose probe took longer ran on a slower host; scaled, HEAD and the baseline compare
+    as if they had run at the same speed.
+    """
+    probes = sorted(r["probe"] for r in rows)
+    median = probes[len(probes) // 2]
+    return [r["cpu"] * median / r["probe"] for r in rows]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -188,6 +229,9 @@ def main(argv: list[str] | None = None) -> int:
         quick, quick_base = _clone(scratch / "head-quick"), _clone(scratch / "base-quick", args.baseline)
         runs = _run_pairs({"head": (head, quick), "base": (base, quick_base)}, not args.no_atlas)
         rows, rows_base = runs["head"], runs["base"]
+        scaled = at_median_speed(rows + rows_base)
+        for r, c in zip(rows + rows_base, scaled):
+            r["scaled"] = c
         cpu_head, cpu_base, exact = stage_cpu(head), stage_cpu(base), stage_job_cpu(head)
         jobs = job_cpu(head)
         starts, starts_base = startup_cpu(head), startup_cpu(base)
@@ -196,12 +240,16 @@ def main(argv: list[str] | None = None) -> int:
             shutil.rmtree(scratch, ignore_errors=True)
     print(f"{os.cpu_count()} cores; load average over the last 15 min: {os.getloadavg()[2]:.1f}\n")
     print("| command (fresh clone of HEAD) | wall time | CPU time of jobs | lines printed", end="")
-    print(f" | tracked files changed | {args.baseline}: wall, CPU |")
-    print("|---|---|---|---|---|---|")
+    print(
+        f" | tracked files changed | {args.baseline}: wall, CPU | host probe, HEAD / {args.baseline}", end=""
+    )
+    print(" | CPU at the run's median host speed, HEAD / baseline: ratio |")
+    print("|---|---|---|---|---|---|---|---|")
     for r, rb in zip(rows, rows_base):
         changed = ", ".join(r["changed"]) or "none"
         print(f"| `{r['command']}` | {r['wall']:.0f} s | {r['cpu']:.0f} s | {r['lines']} | {changed}", end="")
-        print(f" | {rb['wall']:.0f} s, {rb['cpu']:.0f} s |")
+        print(f" | {rb['wall']:.0f} s, {rb['cpu']:.0f} s | {r['probe']:.2f} s / {rb['probe']:.2f} s", end="")
+        print(f" | {r['scaled']:.0f} s / {rb['scaled']:.0f} s: {r['scaled'] / rb['scaled']:.2f} |")
     print(
         f"\n| stage (rule file) | CPU-s, HEAD | CPU-s, {args.baseline} | ratio | CPU-s, HEAD, jobs' records |"
     )

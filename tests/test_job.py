@@ -53,3 +53,10 @@ def test_the_timing_benchmark_files_each_job_record_under_its_rule_file(tmp_path
     for stem, cpu in (("model", 1.5), ("limit_sweep_full_eps0.1", 2.0), ("limit_sweep_slow_eps0.1", 0.5)):
         (tmp_path / "logs" / f"{stem}.log").write_text("x INFO " + CPU_RECORD % (cpu, 0.4) + "\n")
     assert _timing_module().stage_job_cpu(tmp_path) == {"model": 1.5, "sweeps": 2.5}
+
+
+def test_cpu_is_compared_at_the_same_host_speed():
+    # a command that ran while the host was twice as slow (its probe took twice as long)
+    # counts half its CPU at the run's median speed
+    rows = [{"cpu": 100.0, "probe": 1.0}, {"cpu": 200.0, "probe": 2.0}, {"cpu": 50.0, "probe": 1.0}]
+    assert _timing_module().at_median_speed(rows) == [100.0, 100.0, 50.0]
