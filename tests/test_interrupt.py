@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import importlib
 import signal
-import sys
 
 import numpy as np
 import pytest
@@ -61,33 +60,61 @@ def test_the_engine_starts_no_batch_once_a_stop_is_requested():
         simulate(system, y0, t_end=1.0, dt=0.01)
 
 
+def test_the_theory_starts_no_eigen_solve_once_a_stop_is_requested(wing, theta_hopf):
+    from nes_repro.model.structure import PrimaryStructure
+    from nes_repro.theory.reduction import growth_rate
+
+    fresh = PrimaryStructure(wing.mass, wing.damping, wing.stiffness)
+    request_stop(signal.SIGINT)
+    with pytest.raises(KeyboardInterrupt):
+        growth_rate(fresh, theta_hopf)
+
+
 class _SignalInFinaliser:
-    """A finaliser that receives SIGTERM: Python runs the handler there and drops its raise."""
+    """A finaliser that receives SIGTERM: a handler that raised there would have its raise dropped."""
 
     def __del__(self):
         signal.raise_signal(signal.SIGTERM)
 
 
-def test_an_interrupt_lost_in_a_finaliser_still_ends_the_command(tmp_path, capsys, monkeypatch):
-    target = tmp_path / "answer.md"
-
-    def work(args):
-        obj = _SignalInFinaliser()
-        del obj  # the handler's KeyboardInterrupt is reported as unraisable, not raised here
-        atomic_write_text(target, "the answer")
-        return 0
-
+def _command(monkeypatch, work):
     def parser():
         p = argparse.ArgumentParser()
         p.set_defaults(func=work)
         return p
 
     monkeypatch.setattr(cli_main, "build_parser", parser)
-    hook, handler = sys.unraisablehook, signal.getsignal(signal.SIGTERM)
-    assert cli_main.main([]) == 130
+    return cli_main.main([])
+
+
+def test_a_signal_in_a_finaliser_still_ends_the_command_with_no_output(tmp_path, capsys, monkeypatch):
+    target = tmp_path / "answer.md"
+
+    def work(args):
+        obj = _SignalInFinaliser()
+        del obj
+        atomic_write_text(target, "the answer")
+        return 0
+
+    handler = signal.getsignal(signal.SIGTERM)
+    assert _command(monkeypatch, work) == 130
     err = capsys.readouterr().err
     assert "interrupted" in err and "Traceback" not in err and "Exception ignored" not in err
     assert list(tmp_path.iterdir()) == []
     # the command leaves the process as it found it
-    assert sys.unraisablehook is hook and signal.getsignal(signal.SIGTERM) is handler
-    assert not stop_requested()
+    assert signal.getsignal(signal.SIGTERM) is handler and not stop_requested()
+
+
+def test_the_handler_only_records_the_run_ends_at_its_next_check(tmp_path, capsys, monkeypatch):
+    reached = []
+
+    def work(args):
+        signal.raise_signal(signal.SIGTERM)  # no raise here, in whatever code the signal lands
+        reached.append("after the signal")
+        raise_if_stopped()
+        reached.append("after the check")
+        return 0
+
+    assert _command(monkeypatch, work) == 130
+    assert reached == ["after the signal"]
+    assert capsys.readouterr().err.count("interrupted") == 1

@@ -1,13 +1,16 @@
 """A stop request (SIGTERM, Ctrl-C) that cannot be lost on its way to the outputs.
 
-A signal handler runs between two bytecodes of the main thread, wherever that thread is.
-When it lands inside a callback whose exceptions Python only prints (importlib's
-module-lock weakref callback, a ``__del__``), the ``KeyboardInterrupt`` it raises is
-reported as "Exception ignored" and dropped, and the run goes on to write its outputs
-as if no signal had come.  The command line's handler therefore also records the request
-here; the writers of :mod:`nes_repro._atomic` ask :func:`raise_if_stopped` before they
-commit a file, and the engine before each batch of runs, so a recorded request always
-ends the run with no output.
+The command line's signal handler only records the request here; the run ends at the next
+check, :func:`raise_if_stopped`, which the writers of :mod:`nes_repro._atomic` call before
+they commit a file, the engine before each batch of runs and the theory before each
+eigen-solve. So a recorded request always ends the run with no output, and the
+``KeyboardInterrupt`` that ends it is raised in the package's own code. A handler that
+raised it itself would raise it wherever the main thread happens to be: inside a callback
+whose exceptions Python only reports ("Exception ignored in ...": importlib's module-lock
+callback), the interrupt is dropped and the run goes on to write its outputs; and once the
+process ended by SIGINT (exit status -2) after the command had returned 130, which CPython
+does when a ``KeyboardInterrupt`` escaped some Python code run from C code (its
+``_Py_UnhandledKeyboardInterrupt`` flag). Both were seen, one run in about twenty under load.
 
 The record is process-wide, as the signal itself is; only the command line sets and
 clears it (:func:`nes_repro.cli.main.main`), so a library caller never sees it set.

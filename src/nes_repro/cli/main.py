@@ -51,9 +51,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _terminate(signum: int, frame: object) -> None:
-    # recorded first: the raise is lost when it lands in a callback Python only reports
+    # only recorded: the run ends at its next check (nes_repro._interrupt). A raise here
+    # would land wherever the main thread is, and some places lose it or keep it (a callback
+    # whose exceptions Python only reports; Python run from C code, after which CPython ends
+    # the process by SIGINT whatever main returned)
     request_stop(signum)
-    raise KeyboardInterrupt
 
 
 def _install_stop_handlers() -> dict[int, object]:
@@ -69,17 +71,6 @@ def _install_stop_handlers() -> dict[int, object]:
     return previous
 
 
-def _quiet_lost_interrupt(default):
-    """An unraisable-exception hook that drops our own lost ``KeyboardInterrupt`` (the stop is recorded)."""
-
-    def hook(unraisable: object) -> None:
-        if isinstance(getattr(unraisable, "exc_value", None), KeyboardInterrupt) and stop_requested():
-            return  # main() ends the run with its one line, not a traceback of the callback
-        default(unraisable)
-
-    return hook
-
-
 _INTERRUPTED = "nes-repro: interrupted; no partial output was left"
 
 
@@ -87,17 +78,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``nes-repro`` console script."""
     parser = build_parser()
     args = parser.parse_args(argv)
-    # SIGTERM ends the run as Ctrl-C does: through the handlers that remove partial outputs
+    # SIGTERM ends the run as Ctrl-C does: at the next check, through the handlers that
+    # remove partial outputs
     clear_stop()
     previous = _install_stop_handlers()
-    unraisable_hook, sys.unraisablehook = sys.unraisablehook, _quiet_lost_interrupt(sys.unraisablehook)
     try:
         status = int(args.func(args) or 0)
-        if stop_requested():  # the interrupt was lost on its way, but nothing was written
+        if stop_requested():  # a stop after the last check: the outputs were complete
             print(_INTERRUPTED, file=sys.stderr)
             return 130
         return status
-    except KeyboardInterrupt:
+    except KeyboardInterrupt:  # raised by a check once a stop was requested
         print(_INTERRUPTED, file=sys.stderr)
         return 130
     except ParameterError as err:
@@ -113,5 +104,4 @@ def main(argv: Sequence[str] | None = None) -> int:
     finally:
         for signum, handler in previous.items():
             signal.signal(signum, handler)
-        sys.unraisablehook = unraisable_hook
         clear_stop()

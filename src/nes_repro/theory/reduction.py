@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from nes_repro._interrupt import raise_if_stopped
 from nes_repro.model.errors import ParameterError, check_positive
 from nes_repro.model.rootfind import refine_root
 from nes_repro.model.structure import (
@@ -86,6 +87,7 @@ def _critical_eig(primary: PrimaryStructure, sigma: float) -> tuple[np.ndarray, 
     found = memo.get(key)
     if found is not None:
         return found
+    raise_if_stopped()  # the theory's unit of work: a long design stops here on a signal
     lam, R = np.linalg.eig(state_matrix(primary, sigma))
     upper = np.flatnonzero(lam.imag > 1e-12)
     if upper.size == 0:
