@@ -54,7 +54,7 @@ def atomic_write(
     try:
         write(tmp)
         _plain_mode(tmp)
-        raise_if_stopped()  # a stop whose interrupt was lost still leaves no output
+        raise_if_stopped()  # a stop requested (SIGTERM, Ctrl-C) leaves no output
         os.replace(tmp, path)
     except BaseException as err:
         try:

@@ -241,7 +241,7 @@ def integrate_batch(
 
 def _prepare(systems, y0, t_end, dt, sample_dt, time: str):
     """The kernel's inputs of a batch: kind, packed parameters, projections, states, steps."""
-    raise_if_stopped()  # a batch is where a long run can end promptly after a lost interrupt
+    raise_if_stopped()  # a batch is where a long run ends promptly on a stop request
     if not isinstance(systems, (list, tuple)):
         systems = [systems]
     if not systems:
