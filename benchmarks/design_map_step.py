@@ -25,11 +25,14 @@ from pathlib import Path  # noqa: E402
 
 import yaml  # noqa: E402
 
-from nes_repro.design.convergence import structure_step  # noqa: E402
-from nes_repro.design.optimise import DEFAULT_MU_RANGE  # noqa: E402
 from nes_repro.design.options import DesignOptions  # noqa: E402
-from nes_repro.design.placement import map_options, parse_vary, placement_map, placement_values  # noqa: E402
-from nes_repro.design.theory_path import reduce_for_design  # noqa: E402
+from nes_repro.design.placement import (  # noqa: E402
+    map_options,
+    map_search_options,
+    parse_vary,
+    placement_map,
+    placement_values,
+)
 from nes_repro.model.structure_file import load_structure  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -48,12 +51,8 @@ def run_map(spec, d: dict, dt: float) -> tuple[dict, float]:
 
 def map_step(spec, d: dict) -> float:
     """The step the map runs with: ``design_map.search.dt``, else the structure's own."""
-    if "dt" in d["search"]:
-        return float(d["search"]["dt"])
     opts = DesignOptions.from_mapping(map_options(d["search"]))
-    red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, float(d["eps"]), spec.m_h, spec.xi_h)
-    mu_range = tuple(spec.mu_range) if spec.mu_range is not None else DEFAULT_MU_RANGE
-    return structure_step(red, opts, mu_range)[0].settings().dt
+    return map_search_options(spec, float(d["eps"]), opts)[1].settings().dt
 
 
 def _answer(c: dict) -> tuple:

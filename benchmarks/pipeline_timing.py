@@ -55,6 +55,12 @@ def _clone(dest: Path, rev: str = "HEAD") -> Path:
     return dest
 
 
+def _children_cpu() -> float:
+    """User + system CPU-seconds of every finished child process so far."""
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def _timed(cwd: Path, *args: str) -> dict:
     exe = shutil.which("snakemake")
     if exe is None:
@@ -62,11 +68,11 @@ def _timed(cwd: Path, *args: str) -> dict:
     # the environment that made the committed results (reproduction_environments.py, README):
     # there a fresh build leaves every tracked file as it is, byte for byte
     env = {**os.environ, "PYTHONPATH": str(cwd / "src"), **PUBLISH_ENV}
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    before = _children_cpu()
     t0 = time.perf_counter()
     res = subprocess.run([exe, *args], cwd=cwd, env=env, capture_output=True, text=True)
     wall = time.perf_counter() - t0
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = _children_cpu() - before
     if res.returncode != 0:
         sys.exit(f"snakemake {' '.join(args)} failed in {cwd}:\n{res.stderr[-3000:]}")
     changed = subprocess.run(
@@ -75,7 +81,7 @@ def _timed(cwd: Path, *args: str) -> dict:
     return {
         "command": "snakemake " + " ".join(args),
         "wall": wall,
-        "cpu": (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime),
+        "cpu": cpu,
         "lines": len((res.stdout + res.stderr).splitlines()),
         "changed": [c[3:] for c in changed if c.strip()],
     }
@@ -100,10 +106,9 @@ def host_probe(repeat: int = 2) -> float:
     env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", **PUBLISH_ENV}
     times = []
     for _ in range(repeat):
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        before = _children_cpu()
         subprocess.run([sys.executable, "-c", PROBE], env=env, check=True)
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        times.append((after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime))
+        times.append(_children_cpu() - before)
     return min(times)
 
 
@@ -179,11 +184,10 @@ def startup_cpu(root: Path) -> list[tuple[str, float]]:
     for script in sorted((root / "workflow" / "scripts").glob("*.py")):
         tree = ast.parse(script.read_text())
         imports = "\n".join(ast.unparse(n) for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom)))
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         env = {**os.environ, "PYTHONPATH": str(root / "src")}
+        before = _children_cpu()
         subprocess.run([sys.executable, "-c", imports], cwd=root, env=env, check=True)
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        out.append((script.stem, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)))
+        out.append((script.stem, _children_cpu() - before))
     return out
 
 

@@ -42,6 +42,7 @@ __all__ = [
     "MAP_OPTIONS",
     "N_PLACEMENTS",
     "map_options",
+    "map_search_options",
     "map_work_seconds",
     "mass_curve",
     "parse_vary",
@@ -197,6 +198,19 @@ def _mu_range(spec: StructureSpec) -> tuple[float, float]:
     return tuple(spec.mu_range) if spec.mu_range is not None else DEFAULT_MU_RANGE
 
 
+def map_search_options(spec: StructureSpec, eps: float, options: DesignOptions) -> tuple[Any, DesignOptions]:
+    """The reduction of a map's structure at ``eps`` and the options its cells search with.
+
+    Returns
+    -------
+    (ModalReduction, DesignOptions)
+        ``options`` with the structure's RK4 step and initial amplitude where they are not
+        given (:func:`nes_repro.design.convergence.structure_step`).
+    """
+    red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
+    return red, structure_step(red, options, _mu_range(spec))[0]
+
+
 def _guard(
     spec: StructureSpec, eps: float, n_cells: int, options: DesignOptions, driver: tuple[str, float]
 ) -> None:
@@ -204,8 +218,7 @@ def _guard(
     names ``driver``, the option of the command that sets the work.  The theory's eigen-solves
     are guarded first: for a structure with many DOF they cost more than the simulations."""
     check_work(_map_eigen_solves(spec, n_cells, driver), force=options.force)
-    red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
-    stepped = structure_step(red, options, _mu_range(spec))[0]
+    red, stepped = map_search_options(spec, eps, options)
     n = n_cells * options.n_limits_max
     check_validation_work(spec.primary, red, stepped.settings(), n, stepped.force, driver=driver)
 
@@ -223,8 +236,8 @@ def map_work_seconds(
     from nes_repro.simulate.cost import estimate_limit
 
     opts = DesignOptions.from_mapping(map_options(options))
-    red, _ = reduce_for_design(spec.primary, spec.A, spec.B_tilde, eps, spec.m_h, spec.xi_h)
-    settings = structure_step(red, opts, _mu_range(spec))[0].settings()
+    red, stepped = map_search_options(spec, eps, opts)
+    settings = stepped.settings()
     lo = settings.rho_min if settings.rho_min is not None else 0.05
     hi = settings.rho_max if settings.rho_max is not None else 1.5
     n = n_cells * opts.n_limits_max
